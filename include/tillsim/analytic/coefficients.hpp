@@ -1,0 +1,44 @@
+#pragma once
+/// The tractor, implement and measured-time constants of Ong & Lee (seed 000), as parameters.
+/// Every default is the paper's value; change them to study another tractor.
+
+namespace tillsim::analytic {
+
+/// A fitted straight line y = slope·x + intercept (the paper's regressions, x in m, y in s).
+struct LinearFit {
+  double slope = 0.0;
+  double intercept = 0.0;
+  /// y at x.
+  [[nodiscard]] constexpr double operator()(double x) const { return slope * x + intercept; }
+};
+
+/// x where two fitted lines meet (the Fig. 6 crossings). Lines must not be parallel.
+[[nodiscard]] double crossing_m(const LinearFit& a, const LinearFit& b);
+
+/// Measured and design constants of the paper (§1 and Appendices 1-4 of plowing-model.md).
+struct Coefficients {
+  double plow_width_m = 0.7;          ///< b, working width of the two-bottom 14" plow
+  double work_speed_m_s = 1.0;        ///< V1, straight plowing speed
+  double min_turn_radius_m = 2.65;    ///< r; never printed, implied by 2r = 5.3 m (the Ω/U switch)
+  double arc_radius_m = 3.5;          ///< r1, plowing radius of the continuous method
+  double arc_speed_m_s = 0.8;         ///< V3, plowing speed on r1 (the text misprints 8.8, E15)
+  LinearFit figure8{0.78, 12.0};      ///< y8(x), Appendix 1
+  LinearFit omega{-0.6, 13.0};        ///< yΩ(x), Appendix 1
+  LinearFit v{0.32, 16.0};            ///< yV(x) (the ▽ turn with reversing), Appendix 1
+  LinearFit u{1.1, 4.0};              ///< yU(x), Appendix 1
+  LinearFit reverse_run{1.8, 5.0};    ///< yback(x): one reverse-plowing run of length x, Appendix 2
+  LinearFit corner{0.8, 8.0};         ///< yc(l): semi-continuous corner manoeuvre, Appendix 3
+
+  /// True when every member has the paper's value, so the printed (rounded) coefficients apply.
+  [[nodiscard]] bool is_paper_default() const;
+};
+
+/// The paper's field layout around the inner block.
+struct Layout {
+  double width_m = 50.0;     ///< W, field width (across the passes)
+  double length_m = 200.0;   ///< L, field length (the inner passes run along it)
+  double headland_m = 7.0;   ///< l, headland width and ring width
+  double section_m = 7.0;    ///< w, width of one unit turning section (a land)
+};
+
+}  // namespace tillsim::analytic

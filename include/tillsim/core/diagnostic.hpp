@@ -1,0 +1,30 @@
+#pragma once
+/// Input diagnostics in the GCC style editors and CI annotators understand: FILE:LINE:COL: message.
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace tillsim::core {
+
+/// One problem in an input file; line and col are 1-based (0 when unknown).
+struct Diagnostic {
+  std::string file;
+  int line = 0;
+  int col = 0;
+  std::string message;
+  /// "file:line:col: message" (or "file: message" without a position).
+  [[nodiscard]] std::string str() const;
+};
+
+/// Bad user input: every problem found in one file, thrown once (the CLI exits 3).
+class InputError : public std::runtime_error {
+ public:
+  explicit InputError(std::vector<Diagnostic> diagnostics);
+  [[nodiscard]] const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+
+ private:
+  std::vector<Diagnostic> diagnostics_;
+};
+
+}  // namespace tillsim::core

@@ -1,0 +1,20 @@
+# The printed Table 1 is data, kept as CSV in scenarios/paper/ and built into the library so the
+# tillsim binary needs no data path at run time.
+set(TABLE1_CSV ${PROJECT_SOURCE_DIR}/scenarios/paper/table1_printed.csv)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TABLE1_CSV})
+file(READ ${TABLE1_CSV} TILLSIM_TABLE1_CSV)
+configure_file(analytic/table1_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/table1_data.cpp @ONLY)
+
+add_library(tillsim_core
+  core/diagnostic.cpp
+  core/io.cpp
+  core/version.cpp
+  analytic/turn_time.cpp
+  analytic/formulas.cpp
+  analytic/table1.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/table1_data.cpp
+)
+add_library(tillsim::core ALIAS tillsim_core)
+target_include_directories(tillsim_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_compile_definitions(tillsim_core PRIVATE TILLSIM_VERSION="${PROJECT_VERSION}")
+target_link_libraries(tillsim_core PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)

@@ -1,0 +1,23 @@
+find_package(GTest 1.12 REQUIRED)
+include(GoogleTest)
+
+# One binary per area; test names read as the behaviour they pin down.
+function(tillsim_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE tillsim::core GTest::gtest_main fmt::fmt nlohmann_json::nlohmann_json)
+  target_compile_definitions(${name} PRIVATE
+    TILLSIM_EXE="$<TARGET_FILE:tillsim>"
+    TILLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
+endfunction()
+
+tillsim_test(analytic_test
+  unit/analytic/turn_time_test.cpp
+  unit/analytic/formulas_test.cpp
+  unit/analytic/table1_test.cpp)
+tillsim_test(core_test
+  unit/core/diagnostic_test.cpp
+  unit/core/io_test.cpp)
+tillsim_test(cli_test
+  cli/cli_test.cpp)
+add_dependencies(cli_test tillsim)

@@ -1,0 +1,187 @@
+// The tillsim command line end to end: exit codes (docs/cli.md), messages, JSON and CSV shapes.
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int rc = -1;
+  std::string out, err;
+};
+
+fs::path scratch() {
+  const fs::path d = fs::temp_directory_path() / ("tillsim_cli_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// Runs tillsim with `args` (shell words), capturing stdout, stderr and the exit code.
+Result tillsim(const std::string& args) {
+  const fs::path err = scratch() / "stderr.txt";
+  const std::string cmd = std::string(TILLSIM_EXE) + " " + args + " 2>" + err.string();
+  Result r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = ::pclose(p);
+  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = slurp(err);
+  return r;
+}
+
+TEST(Cli, HelpAndVersionExitZero) {
+  for (const char* a : {"--help", "closed-form --help", "table1 --help"}) {
+    const auto r = tillsim(a);
+    EXPECT_EQ(r.rc, 0) << a;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << a;
+  }
+  const auto v = tillsim("--version");
+  EXPECT_EQ(v.rc, 0);
+  EXPECT_EQ(v.out, "0.1.0\n");
+  EXPECT_NE(tillsim("--help").out.find("3 invalid input file"), std::string::npos);
+}
+
+TEST(Cli, UsageErrorsExitTwo) {
+  EXPECT_EQ(tillsim("").rc, 2);                       // no subcommand
+  EXPECT_EQ(tillsim("bogus").rc, 2);                  // unknown subcommand
+  EXPECT_EQ(tillsim("closed-form --frobnicate").rc, 2);
+  EXPECT_EQ(tillsim("table1 --variant wrong").rc, 2);
+}
+
+TEST(Cli, ClosedFormJsonHasTheIssuesKeysAndValues) {
+  // Done-when of issue #2 (values: plowing-model.md §6 and §10.4).
+  const auto r = tillsim("closed-form --width-m 35 --length-m 100 --json");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);  // exactly one object: parse rejects trailing text
+  for (const char* k : {"width_m", "length_m", "headland_m", "section_m", "published", "exact", "repaired"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  // "to 0.01 s" as the issue states them.
+  EXPECT_NEAR(j["published"]["mixed_s"].get<double>(), 5796.42, 0.01);
+  EXPECT_NEAR(j["published"]["semi_continuous_s"].get<double>(), 5822.88, 0.01);
+  EXPECT_EQ(j["published"]["best"], "mixed");
+  EXPECT_NEAR(j["exact"]["semi_continuous_s"].get<double>(), 5881.60, 0.01);
+  EXPECT_NEAR(j["repaired"]["mixed_s"].get<double>(), 6211.74, 0.01);
+  for (const char* v : {"exact", "repaired"})
+    for (const char* k : {"mixed_s", "semi_continuous_s", "back_s", "continuous_s", "best"})
+      EXPECT_TRUE(j[v].contains(k)) << v << "." << k;
+  EXPECT_EQ(j["repaired"]["best"], "semi_continuous");
+}
+
+TEST(Cli, ClosedFormPublishedIsNullWhenTheSectionIsNotSevenMetres) {
+  const auto r = tillsim("closed-form --width-m 35 --length-m 100 --section-m 6.3 --json");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["published"].is_null());
+  EXPECT_NE(j["published_note"].get<std::string>().find("w = 7 m"), std::string::npos);
+  // Any headland is fine for the published forms while w = 7 m.
+  EXPECT_FALSE(nlohmann::json::parse(tillsim("closed-form --headland-m 5 --json").out)["published"].is_null());
+}
+
+TEST(Cli, ClosedFormBadValuesAreOneLineNamingTheArgument) {
+  struct Case {
+    const char* args;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"--width-m 0", "--width-m: must be a finite number > 0 (got '0')"},
+      {"--width-m -3", "--width-m: must be a finite number > 0 (got '-3')"},
+      {"--length-m abc", "--length-m: must be a finite number > 0 (got 'abc')"},
+      {"--length-m nan", "--length-m: must be a finite number > 0 (got 'nan')"},
+      {"--headland-m inf", "--headland-m: must be a finite number > 0 (got 'inf')"},
+      {"--width-m 14", "--width-m: must be ≥ 2·headland + plow width = 14.7 m (got 14)"},
+      {"--length-m 10", "--length-m: must be ≥ 2·headland + plow width = 14.7 m (got 10)"},
+      {"--headland-m 0.5", "--headland-m: must be ≥ the plow width 0.7 m (got 0.5)"},
+  };
+  for (const auto& c : cases) {
+    const auto r = tillsim(std::string("closed-form ") + c.args);
+    EXPECT_EQ(r.rc, 2) << c.args;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_EQ(r.out.find("nan"), std::string::npos) << c.args;
+    EXPECT_TRUE(r.out.empty()) << c.args;
+  }
+}
+
+TEST(Cli, ClosedFormDefaultIsThePapersOneHectareField) {
+  const auto r = tillsim("closed-form");
+  ASSERT_EQ(r.rc, 0);
+  EXPECT_NE(r.out.find("W 50 m × L 200 m"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("14990.77"), std::string::npos);  // (13)' = 1.4·10000 + 6.29·50 + 676.27
+}
+
+TEST(Cli, Table1ShowsAllCellsAndTheClosingCount) {
+  const auto r = tillsim("table1");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("totals: 83 matching, 5 flagged; units: 83 matching, 5 flagged; 12 blank cells (7 infeasible"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("digits transposed"), std::string::npos);
+  const auto e = tillsim("table1 --variant exact");
+  ASSERT_EQ(e.rc, 0);
+  EXPECT_NE(e.out.find("exact vs printed totals over 88 printed cells"), std::string::npos) << e.out;
+}
+
+TEST(Cli, Table1CsvBeginsWithTheFixedHeaderAndHasOneRowPerCell) {
+  const fs::path csv = scratch() / "table1.csv";
+  const auto r = tillsim("table1 --csv " + csv.string());
+  ASSERT_EQ(r.rc, 0) << r.err;
+  std::istringstream in(slurp(csv));
+  std::string header, line;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("l_over_w,area_m2,width_m,length_m,printed_unit_s_per_1000m2,printed_total_s,formula_method,"
+                         "formula_unit_s_per_1000m2,formula_total_s",
+                         0),
+            0u)
+      << header;
+  int rows = 0, blank_printed = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    if (line.find(",,,") != std::string::npos && rows <= 100) ++blank_printed;
+  }
+  EXPECT_EQ(rows, 100);
+  EXPECT_GE(blank_printed, 12);
+  // Deterministic: a second run writes the same bytes.
+  const fs::path again = scratch() / "table1_again.csv";
+  ASSERT_EQ(tillsim("table1 --csv " + again.string()).rc, 0);
+  EXPECT_EQ(slurp(csv), slurp(again));
+}
+
+TEST(Cli, Table1BadTranscriptionExitsThreeWithEveryError) {
+  const fs::path bad = scratch() / "bad_table.csv";
+  std::ofstream(bad) << "l_over_w,area_m2,unit_s_per_1000m2,total_s\n0,1000,1,1\n1,-1,1,1\n";
+  const auto r = tillsim("table1 --printed " + bad.string());
+  EXPECT_EQ(r.rc, 3);
+  EXPECT_NE(r.err.find(bad.string() + ":2:1: l_over_w"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(bad.string() + ":3:3: area_m2"), std::string::npos) << r.err;
+  const auto missing = tillsim("table1 --printed /nonexistent/t.csv");
+  EXPECT_EQ(missing.rc, 3);
+  EXPECT_EQ(missing.err, "/nonexistent/t.csv: cannot open\n");
+}
+
+TEST(Cli, Table1UnwritableCsvIsARuntimeErrorAndLeavesNoFile) {
+  const auto r = tillsim("table1 --csv /nonexistent/dir/t.csv");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.err.find("/nonexistent/dir/t.csv"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+
+}  // namespace

@@ -1,0 +1,195 @@
+// Table 1 of seed 000: the transcription, its regeneration and the judgement of every printed cell.
+// Expected values: plowing-model.md §7 (the Table 1 analysis) and §8 (E1, E9, E23).
+#include "tillsim/analytic/table1.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <utility>
+
+#include <gtest/gtest.h>
+
+#include "tillsim/core/diagnostic.hpp"
+
+namespace tillsim::analytic {
+namespace {
+
+using Key = std::pair<int, int>;  // (L/W, A in m²)
+
+std::vector<Table1Row> rows() {
+  return regenerate_table1(parse_table1_csv(builtin_table1_csv(), "table1_printed.csv"));
+}
+
+Key key(const Table1Row& r) { return {r.printed.l_over_w, static_cast<int>(r.printed.area_m2)}; }
+bool blank(const Table1Row& r) { return !r.printed.total_s && !r.printed.unit_s_per_1000m2; }
+
+TEST(Table1Data, HoldsTheWholeGridWithTwelveBlankCells) {
+  const auto cells = parse_table1_csv(builtin_table1_csv(), "table1_printed.csv");
+  ASSERT_EQ(cells.size(), 100u);
+  int totals = 0, units = 0;
+  for (const auto& c : cells) {
+    totals += c.total_s.has_value();
+    units += c.unit_s_per_1000m2.has_value();
+  }
+  EXPECT_EQ(totals, 88);
+  EXPECT_EQ(units, 88);
+  // Spot checks against the seed: first cell, the last cell, and the printed slips kept verbatim.
+  EXPECT_EQ(*cells[0].total_s, 2243);
+  EXPECT_EQ(*cells[99].total_s, 14875);
+  EXPECT_EQ(*cells[99].unit_s_per_1000m2, 1488);
+  EXPECT_EQ(*cells[86].total_s, 10625);             // (9, 7000), digits transposed (E23)
+  EXPECT_EQ(*cells[66].unit_s_per_1000m2, 1521);    // (7, 7000) (E23)
+}
+
+TEST(Table1, PublishedFormulasReproduce83Of88TotalsAnd83Of88Units) {
+  const auto n = count(rows());
+  EXPECT_EQ(n.totals_matching, 83);
+  EXPECT_EQ(n.totals_flagged, 5);
+  EXPECT_EQ(n.units_matching, 83);
+  EXPECT_EQ(n.units_flagged, 5);
+  EXPECT_EQ(n.blank, 12);
+  EXPECT_EQ(n.blank_infeasible, 7);
+}
+
+TEST(Table1, FlagsExactlyTheKnownSlipsWithTheirReasons) {
+  // §7: totals (3,5000), (3,10000), (4,8000) are rounding slips of under 1 s; (4,4000) prints (14)'
+  // instead of the minimum (13)'; (9,7000) transposes digits. Units (3,6000), (6,5000), (7,5000),
+  // (10,5000) are rounding slips under 0.7; (7,7000) prints 1521 for 1525 (its total is 7 × 1525).
+  const std::map<Key, Flag> totals{{{3, 5000}, Flag::rounding_slip},
+                                   {{3, 10000}, Flag::rounding_slip},
+                                   {{4, 8000}, Flag::rounding_slip},
+                                   {{4, 4000}, Flag::other_method},
+                                   {{9, 7000}, Flag::digits_transposed}};
+  const std::map<Key, Flag> units{{{3, 6000}, Flag::rounding_slip},
+                                  {{6, 5000}, Flag::rounding_slip},
+                                  {{7, 5000}, Flag::rounding_slip},
+                                  {{10, 5000}, Flag::rounding_slip},
+                                  {{7, 7000}, Flag::unit_disagrees_with_total}};
+  for (const auto& r : rows()) {
+    const auto t = totals.find(key(r));
+    const auto u = units.find(key(r));
+    EXPECT_EQ(r.total_check.flag, t == totals.end() ? Flag::none : t->second) << key(r).first << "," << key(r).second;
+    EXPECT_EQ(r.unit_check.flag, u == units.end() ? Flag::none : u->second) << key(r).first << "," << key(r).second;
+    if (t != totals.end() && t->second == Flag::rounding_slip) {
+      EXPECT_LT(std::abs(*r.printed.total_s - r.published.best_s()), 1.0);
+    }
+    if (u != units.end() && u->second == Flag::rounding_slip) {
+      EXPECT_LT(std::abs(*r.printed.unit_s_per_1000m2 - r.published_unit_s_per_1000m2), 0.7);
+    }
+    EXPECT_EQ(r.total_check.reason.empty(), r.total_check.flag == Flag::none);
+    EXPECT_EQ(r.unit_check.reason.empty(), r.unit_check.flag == Flag::none);
+  }
+}
+
+TEST(Table1, FlaggedCellsCarryTheSpecsNumbers) {
+  for (const auto& r : rows()) {
+    if (key(r) == Key{4, 4000}) {
+      EXPECT_NEAR(r.published.mixed_s, 6475.2, 0.05);            // the minimum
+      EXPECT_NEAR(r.published.semi_continuous_s, 6476.6, 0.05);  // what is printed (6477)
+    }
+    if (key(r) == Key{9, 7000}) {
+      EXPECT_NEAR(r.published.best_s(), 10651.7, 0.05);
+    }
+    if (key(r) == Key{7, 7000}) {
+      EXPECT_NEAR(r.published_unit_s_per_1000m2, 1525.0, 0.05);
+    }
+  }
+}
+
+TEST(Table1, BlankCellsAreExactlyTheFieldsNarrowerThan18m) {
+  for (const auto& r : rows()) {
+    EXPECT_EQ(blank(r), r.width_m < 18.0) << key(r).first << "," << key(r).second;
+    EXPECT_EQ(r.feasible, r.width_m - 14.0 >= 0.7);
+  }
+}
+
+TEST(Table1, MixedIsPickedIn58CellsAndSemiContinuousIn30) {
+  int mixed = 0, semi = 0;
+  for (const auto& r : rows()) {
+    if (blank(r)) continue;
+    ++(r.published.best == Method::mixed ? mixed : semi);
+  }
+  EXPECT_EQ(mixed, 58);
+  EXPECT_EQ(semi, 30);
+}
+
+TEST(Table1, CorrectedJt1ConstantReproduces56Of58MixedUnits) {
+  // E1: (13)'' with 676.27 matches 56 of the 58 mixed unit cells (not (3,6000) and (7,7000));
+  // the printed 696.27 matches none.
+  int correct = 0, printed = 0;
+  std::vector<Key> misses;
+  for (const auto& r : rows()) {
+    if (blank(r) || r.published.best != Method::mixed) continue;
+    auto unit = [&](double k) { return 1000.0 * mixed_total_unit_time_published_s_m2(r.width_m, r.length_m, k); };
+    const double p = *r.printed.unit_s_per_1000m2;
+    if (std::floor(unit(kJt1ConstantCorrect) + 0.5) == p) ++correct;
+    else misses.push_back(key(r));
+    if (std::floor(unit(kJt1ConstantPrinted) + 0.5) == p) ++printed;
+  }
+  EXPECT_EQ(correct, 56);
+  EXPECT_EQ(printed, 0);
+  EXPECT_EQ(misses, (std::vector<Key>{{3, 6000}, {7, 7000}}));
+}
+
+TEST(Table1, ExactAndRepairedVariantsSitAboveThePrintedTable) {
+  // §7: exact is 0.45-1.86 % above the printed table; repaired picks semi-continuous in all 88
+  // cells and is 0.45-6.01 % above it (min over all four methods in both).
+  double exact_lo = 1e9, exact_hi = -1e9, rep_lo = 1e9, rep_hi = -1e9;
+  int changed = 0;
+  for (const auto& r : rows()) {
+    if (blank(r)) continue;
+    ASSERT_TRUE(r.exact && r.repaired);
+    // Against the formula value, so the printed slips do not enter.
+    const double base = r.published.best_s();
+    const double e = ((*r.exact)[r.exact->best] - base) / base * 100;
+    const double p = ((*r.repaired)[r.repaired->best] - base) / base * 100;
+    exact_lo = std::min(exact_lo, e), exact_hi = std::max(exact_hi, e);
+    rep_lo = std::min(rep_lo, p), rep_hi = std::max(rep_hi, p);
+    EXPECT_EQ(r.repaired->best, Method::semi_continuous);
+    changed += r.exact->best != r.published.best;
+  }
+  EXPECT_EQ(changed, 20);  // §7: exact arithmetic changes the chosen method in 20 cells
+  EXPECT_NEAR(exact_lo, 0.45, 0.01);
+  EXPECT_NEAR(exact_hi, 1.86, 0.01);
+  EXPECT_NEAR(rep_lo, 0.45, 0.01);
+  EXPECT_NEAR(rep_hi, 6.01, 0.01);
+}
+
+TEST(Table1Parse, ReportsEveryProblemWithLineAndColumn) {
+  const std::string text =
+      "# comment\n"
+      "l_over_w,area_m2,unit_s_per_1000m2,total_s\n"
+      "1,1000,2243,2243\n"
+      "x,2000,1,1\n"
+      "1,1000,,\n"
+      "2,3000,-5,abc\n"
+      "3,4000\n";
+  try {
+    (void)parse_table1_csv(text, "t.csv");
+    FAIL() << "no error";
+  } catch (const core::InputError& e) {
+    std::vector<std::string> got;
+    for (const auto& d : e.diagnostics()) got.push_back(d.str());
+    EXPECT_EQ(got, (std::vector<std::string>{
+                       "t.csv:4:1: l_over_w: must be a whole number ≥ 1 (got 'x')",
+                       "t.csv:5:1: duplicate cell (L/W = 1, A = 1000 m²)",
+                       "t.csv:6:8: unit_s_per_1000m2: must be empty or a number > 0 (got '-5')",
+                       "t.csv:6:11: total_s: must be empty or a number > 0 (got 'abc')",
+                       "t.csv:7:1: expected 4 comma-separated fields, found 2",
+                   }));
+  }
+}
+
+TEST(Table1Parse, RejectsAWrongHeaderAndAnEmptyFile) {
+  EXPECT_THROW((void)parse_table1_csv("a,b,c,d\n", "t.csv"), core::InputError);
+  try {
+    (void)parse_table1_csv("# only a comment\n", "t.csv");
+    FAIL() << "no error";
+  } catch (const core::InputError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 1u);
+    EXPECT_EQ(e.diagnostics()[0].str(), "t.csv: no header 'l_over_w,area_m2,unit_s_per_1000m2,total_s' found");
+  }
+}
+
+}  // namespace
+}  // namespace tillsim::analytic

@@ -1,0 +1,8 @@
+# CLI glue only: parsing, formatting, files. The model lives in tillsim::core.
+add_executable(tillsim
+  main.cpp
+  cli_support.cpp
+  cmd_closed_form.cpp
+  cmd_table1.cpp
+)
+target_link_libraries(tillsim PRIVATE tillsim::core CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

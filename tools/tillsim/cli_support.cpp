@@ -1,0 +1,52 @@
+#include "cli_support.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "tillsim/core/diagnostic.hpp"
+
+namespace tillsim::cli {
+
+CLI::Validator positive_finite() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        double v = 0.0;
+        const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+        if (ec != std::errc{} || end != s.data() + s.size() || !std::isfinite(v) || v <= 0.0)
+          return fmt::format("must be a finite number > 0 (got '{}')", s);
+        return {};
+      },
+      "NUMBER > 0");
+}
+
+void usage_error(std::string_view subcommand, std::string_view option, std::string_view message) {
+  fmt::print(stderr, "tillsim {}: {}: {}\n", subcommand, option, message);
+}
+
+std::string option_name(std::string_view member) {
+  std::string s = "--";
+  for (char ch : member) s += ch == '_' ? '-' : ch;
+  return s;
+}
+
+double tidy(double x) {
+  if (!std::isfinite(x) || x == 0.0) return x;
+  const std::string s = fmt::format("{:.12g}", x);
+  double v = x;
+  std::from_chars(s.data(), s.data() + s.size(), v);
+  return v;
+}
+
+std::string read_input_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw core::InputError({{path, 0, 0, "cannot open"}});
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace tillsim::cli

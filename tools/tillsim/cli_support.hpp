@@ -1,0 +1,34 @@
+#pragma once
+/// Shared pieces of the tillsim command line: exit codes, option validators, output helpers.
+
+#include <string>
+#include <string_view>
+
+#include <CLI/CLI.hpp>
+
+namespace tillsim::cli {
+
+/// Exit codes of every subcommand (docs/cli.md).
+enum ExitCode : int {
+  kOk = 0,            ///< success
+  kRuntimeError = 1,  ///< the run itself failed (e.g. an output file could not be written)
+  kUsageError = 2,    ///< bad flag or value on the command line
+  kInputError = 3,    ///< an input file (scenario, data) is invalid
+};
+
+/// Accepts a finite number > 0; names the option and the allowed range otherwise.
+[[nodiscard]] CLI::Validator positive_finite();
+
+/// Prints "tillsim <sub>: <option>: <message>" to stderr.
+void usage_error(std::string_view subcommand, std::string_view option, std::string_view message);
+
+/// "--width-m" for the model member "width_m".
+[[nodiscard]] std::string option_name(std::string_view member);
+
+/// x rounded to 12 significant digits, so JSON shows 5822.88 rather than 5822.879999999999.
+[[nodiscard]] double tidy(double x);
+
+/// Reads a whole file; throws core::InputError ("FILE: cannot open") when it cannot.
+[[nodiscard]] std::string read_input_file(const std::string& path);
+
+}  // namespace tillsim::cli

@@ -1,0 +1,171 @@
+// `tillsim table1`: Table 1 of Ong & Lee as printed, side by side with the formulas, every slip flagged.
+#include <algorithm>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "tillsim/analytic/table1.hpp"
+#include "tillsim/core/io.hpp"
+
+namespace tillsim::cli {
+namespace {
+
+using analytic::Method;
+using analytic::Table1Row;
+using analytic::Variant;
+
+struct Options {
+  Variant variant = Variant::published;
+  std::string csv_path;
+  std::string printed_path;  // empty: the built-in transcription
+};
+
+std::string opt(const std::optional<double>& v, int decimals) {
+  return v ? fmt::format("{:.{}f}", *v, decimals) : std::string();
+}
+
+/// A CSV field, quoted when it holds a comma or a quote.
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return q + "\"";
+}
+
+/// The chosen variant's best method and total; empty for an infeasible cell outside `published`.
+std::optional<std::pair<Method, double>> variant_best(const Table1Row& r, Variant v) {
+  if (v == Variant::published) return std::pair{r.published.best, r.published.best_s()};
+  const auto& t = v == Variant::exact ? r.exact : r.repaired;
+  if (!t) return std::nullopt;
+  return std::pair{t->best, (*t)[t->best]};
+}
+
+std::string csv(const std::vector<Table1Row>& rows) {
+  // The first nine columns are fixed (issue #2); later columns are appended, never inserted.
+  std::string out =
+      "l_over_w,area_m2,width_m,length_m,printed_unit_s_per_1000m2,printed_total_s,formula_method,"
+      "formula_unit_s_per_1000m2,formula_total_s,feasible,published_mixed_s,published_semi_continuous_s,"
+      "total_flag,total_reason,unit_flag,unit_reason";
+  for (Variant v : {Variant::exact, Variant::repaired}) {
+    out += fmt::format(",{0}_method,{0}_total_s", analytic::name(v));
+    for (Method m : analytic::kAllMethods) out += fmt::format(",{}_{}_s", analytic::name(v), analytic::name(m));
+  }
+  out += '\n';
+  for (const auto& r : rows) {
+    out += fmt::format("{},{:.0f},{:.6f},{:.6f},{},{},{},{:.6f},{:.6f},{},{:.6f},{:.6f},{},{},{},{}", r.printed.l_over_w,
+                       r.printed.area_m2, r.width_m, r.length_m, opt(r.printed.unit_s_per_1000m2, 0),
+                       opt(r.printed.total_s, 0), analytic::name(r.published.best), r.published_unit_s_per_1000m2,
+                       r.published.best_s(), r.feasible ? "true" : "false", r.published.mixed_s,
+                       r.published.semi_continuous_s, analytic::name(r.total_check.flag),
+                       csv_field(r.total_check.reason), analytic::name(r.unit_check.flag),
+                       csv_field(r.unit_check.reason));
+    for (const auto* t : {&r.exact, &r.repaired}) {
+      if (!*t) {
+        out += ",,,,,,";
+        continue;
+      }
+      const auto& mt = **t;
+      out += fmt::format(",{},{:.6f}", analytic::name(mt.best), mt[mt.best]);
+      for (Method m : analytic::kAllMethods) out += fmt::format(",{:.6f}", mt[m]);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+std::string_view short_name(Method m) {
+  switch (m) {
+    case Method::mixed: return "mixed";
+    case Method::back: return "back";
+    case Method::semi_continuous: return "semi";
+    case Method::continuous: return "cont";
+  }
+  return "?";
+}
+
+void print_table(const std::vector<Table1Row>& rows, Variant v) {
+  fmt::print("Table 1 of Ong & Lee (s per 10 a and total s), printed against the {} formulas{}\n",
+             analytic::name(v),
+             v == Variant::published ? " (the smaller of (13)' and (14)')" : " (the fastest of all four methods)");
+  fmt::print("W = sqrt(A/K), L = A/W; flags judge the printed values against the published formulas (|Δ| > 0.5)\n\n");
+  fmt::print("{:>4} {:>6} {:>7} {:>7} | {:>6} {:>6} | {:<6} {:>8} {:>9} | {:>7} {:>7} | {}\n", "L/W", "A m2", "W m",
+             "L m", "unit", "total", "method", "unit", "total", "d unit", "d total", "flag");
+  for (const auto& r : rows) {
+    const auto best = variant_best(r, v);
+    const double per_1000 = r.printed.area_m2 / 1000.0;
+    std::string method, unit, total, du, dt;
+    if (best) {
+      method = short_name(best->first);
+      unit = fmt::format("{:.1f}", best->second / per_1000);
+      total = fmt::format("{:.1f}", best->second);
+      if (r.printed.unit_s_per_1000m2) du = fmt::format("{:+.1f}", *r.printed.unit_s_per_1000m2 - best->second / per_1000);
+      if (r.printed.total_s) dt = fmt::format("{:+.1f}", *r.printed.total_s - best->second);
+    }
+    std::string flag;
+    if (!r.printed.total_s && !r.printed.unit_s_per_1000m2)
+      flag = r.feasible ? "blank in the paper (W < 18 m)" : "blank; infeasible: W - 2l < b";
+    if (r.total_check.flag != analytic::Flag::none) flag += fmt::format("total: {} ", analytic::name(r.total_check.flag));
+    if (r.unit_check.flag != analytic::Flag::none) flag += fmt::format("unit: {}", analytic::name(r.unit_check.flag));
+    fmt::print("{:>4} {:>6.0f} {:>7.2f} {:>7.2f} | {:>6} {:>6} | {:<6} {:>8} {:>9} | {:>7} {:>7} | {}\n",
+               r.printed.l_over_w, r.printed.area_m2, r.width_m, r.length_m, opt(r.printed.unit_s_per_1000m2, 0),
+               opt(r.printed.total_s, 0), method, unit, total, du, dt, flag);
+  }
+
+  fmt::print("\nFlagged printed values (against the published formulas):\n");
+  for (const auto& r : rows) {
+    for (const auto* c : {&r.total_check, &r.unit_check}) {
+      if (c->flag == analytic::Flag::none) continue;
+      fmt::print("  {} (L/W {}, A {:.0f}): {}\n", c == &r.total_check ? "total" : "unit ", r.printed.l_over_w,
+                 r.printed.area_m2, c->reason);
+    }
+  }
+  if (v != Variant::published) {
+    double lo = 1e300, hi = -1e300;
+    int changed = 0, cells = 0;
+    for (const auto& r : rows) {
+      const auto best = variant_best(r, v);
+      if (!r.printed.total_s || !best) continue;
+      const double rel = (best->second - *r.printed.total_s) / *r.printed.total_s * 100.0;
+      lo = std::min(lo, rel);
+      hi = std::max(hi, rel);
+      ++cells;
+      if (best->first != r.published.best) ++changed;
+    }
+    fmt::print("\n{} vs printed totals over {} printed cells: {:+.2f} % ... {:+.2f} %; method differs from the "
+               "published choice in {} cells\n",
+               analytic::name(v), cells, lo, hi, changed);
+  }
+  const auto n = analytic::count(rows);
+  fmt::print("\ntotals: {} matching, {} flagged; units: {} matching, {} flagged; {} blank cells ({} infeasible: W - 2l < b)\n",
+             n.totals_matching, n.totals_flagged, n.units_matching, n.units_flagged, n.blank, n.blank_infeasible);
+}
+
+int run(const Options& o) {
+  const std::string file = o.printed_path.empty() ? "<built-in table1_printed.csv>" : o.printed_path;
+  const std::string text = o.printed_path.empty() ? std::string(analytic::builtin_table1_csv())
+                                                  : read_input_file(o.printed_path);
+  const auto rows = analytic::regenerate_table1(analytic::parse_table1_csv(text, file));
+  if (!o.csv_path.empty()) core::write_file_atomically(o.csv_path, csv(rows));
+  print_table(rows, o.variant);
+  return kOk;
+}
+
+}  // namespace
+
+Runner add_table1(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand("table1", "Table 1 of the paper: printed values against the closed-form model");
+  const std::map<std::string, Variant> variants{
+      {"published", Variant::published}, {"exact", Variant::exact}, {"repaired", Variant::repaired}};
+  sub->add_option("--variant", o->variant, "Formula variant shown: published (default), exact or repaired")
+      ->transform(CLI::CheckedTransformer(variants, CLI::ignore_case));
+  sub->add_option("--csv", o->csv_path, "Also write one CSV row per cell to PATH");
+  sub->add_option("--printed", o->printed_path, "Use this transcription of the printed table instead of the built-in one");
+  return [o] { return run(*o); };
+}
+
+}  // namespace tillsim::cli

@@ -1,0 +1,18 @@
+#pragma once
+/// Every subcommand registers itself on the app and returns the function that runs it
+/// (after a successful parse) and yields the exit code.
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace tillsim::cli {
+
+using Runner = std::function<int()>;
+
+/// `tillsim closed-form`: the paper's closed-form model for one field.
+Runner add_closed_form(CLI::App& app);
+/// `tillsim table1`: Table 1 of the paper, printed against regenerated.
+Runner add_table1(CLI::App& app);
+
+}  // namespace tillsim::cli

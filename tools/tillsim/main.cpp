@@ -1,0 +1,48 @@
+// tillsim: discrete-event field-operation simulator for tractor tillage (command-line front end).
+#include <exception>
+#include <utility>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "tillsim/core/diagnostic.hpp"
+#include "tillsim/core/version.hpp"
+
+int main(int argc, char** argv) {
+  using namespace tillsim;
+  CLI::App app{"tillsim: discrete-event simulator of tractor tillage and the closed-form model of Ong & Lee"};
+  app.set_version_flag("--version", std::string(core::version()));
+  app.require_subcommand(1);
+  app.footer("Exit codes: 0 success, 1 runtime failure, 2 usage error, 3 invalid input file (docs/cli.md).");
+
+  std::vector<std::pair<CLI::App*, cli::Runner>> subcommands;
+  auto add = [&](cli::Runner (*reg)(CLI::App&)) {
+    cli::Runner run = reg(app);
+    subcommands.emplace_back(app.get_subcommands({}).back(), std::move(run));
+  };
+  add(cli::add_closed_form);
+  add(cli::add_table1);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);  // prints help, the version or the error
+    return rc == 0 ? cli::kOk : cli::kUsageError;
+  }
+  for (auto& [sub, run] : subcommands) {
+    if (!sub->parsed()) continue;
+    try {
+      return run();
+    } catch (const core::InputError& e) {
+      for (const auto& d : e.diagnostics()) fmt::print(stderr, "{}\n", d.str());
+      return cli::kInputError;
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "tillsim {}: error: {}\n", sub->get_name(), e.what());
+      return cli::kRuntimeError;
+    }
+  }
+  return cli::kUsageError;  // unreachable: require_subcommand(1)
+}
