@@ -159,12 +159,17 @@ int run(const Options& o) {
 Runner add_table1(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("table1", "Table 1 of the paper: printed values against the closed-form model");
-  const std::map<std::string, Variant> variants{
-      {"published", Variant::published}, {"exact", Variant::exact}, {"repaired", Variant::repaired}};
-  sub->add_option("--variant", o->variant, "Formula variant shown: published (default), exact or repaired")
-      ->transform(CLI::CheckedTransformer(variants, CLI::ignore_case));
-  sub->add_option("--csv", o->csv_path, "Also write one CSV row per cell to PATH");
-  sub->add_option("--printed", o->printed_path, "Use this transcription of the printed table instead of the built-in one");
+  sub->add_option_function<std::string>(
+         "--variant",
+         [o](const std::string& v) {
+           o->variant = v == "exact" ? Variant::exact : v == "repaired" ? Variant::repaired : Variant::published;
+         },
+         "Formula variant shown against the printed values")
+      ->check(CLI::IsMember({"published", "exact", "repaired"}))
+      ->default_str("published");
+  sub->add_option("--csv", o->csv_path, "Also write one CSV row per cell to PATH")->type_name("PATH");
+  sub->add_option("--printed", o->printed_path, "Use this transcription of the printed table instead of the built-in one")
+      ->type_name("FILE");
   return [o] { return run(*o); };
 }
 
