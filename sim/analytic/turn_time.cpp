@@ -11,13 +11,10 @@ double crossing_m(const LinearFit& a, const LinearFit& b) {
 
 bool Coefficients::is_paper_default() const {
   const Coefficients d{};
-  auto same = [](const LinearFit& x, const LinearFit& y) {
-    return x.slope == y.slope && x.intercept == y.intercept;
-  };
   return plow_width_m == d.plow_width_m && work_speed_m_s == d.work_speed_m_s &&
          min_turn_radius_m == d.min_turn_radius_m && arc_radius_m == d.arc_radius_m &&
-         arc_speed_m_s == d.arc_speed_m_s && same(figure8, d.figure8) && same(omega, d.omega) &&
-         same(v, d.v) && same(u, d.u) && same(reverse_run, d.reverse_run) && same(corner, d.corner);
+         arc_speed_m_s == d.arc_speed_m_s && figure8 == d.figure8 && omega == d.omega && v == d.v && u == d.u &&
+         reverse_run == d.reverse_run && corner == d.corner;
 }
 
 std::string_view name(PaperTurn turn) {

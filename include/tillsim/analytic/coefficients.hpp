@@ -2,15 +2,11 @@
 /// The tractor, implement and measured-time constants of Ong & Lee (seed 000), as parameters.
 /// Every default is the paper's value; change them to study another tractor.
 
+#include "tillsim/core/linear_fit.hpp"
+
 namespace tillsim::analytic {
 
-/// A fitted straight line y = slope·x + intercept (the paper's regressions, x in m, y in s).
-struct LinearFit {
-  double slope = 0.0;
-  double intercept = 0.0;
-  /// y at x.
-  [[nodiscard]] constexpr double operator()(double x) const { return slope * x + intercept; }
-};
+using core::LinearFit;
 
 /// x where two fitted lines meet (the Fig. 6 crossings). Lines must not be parallel.
 [[nodiscard]] double crossing_m(const LinearFit& a, const LinearFit& b);

@@ -27,4 +27,17 @@ class InputError : public std::runtime_error {
   std::vector<Diagnostic> diagnostics_;
 };
 
+/// A problem with one value, named by its dotted scenario key ("field.width_m"); the scenario
+/// loader turns it into a Diagnostic at that key's position.
+struct KeyProblem {
+  std::string key_path;
+  std::string message;
+};
+
+/// A bad command-line argument (the CLI exits 2); the message is one line naming the argument.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace tillsim::core

@@ -1,0 +1,31 @@
+#pragma once
+/// The rectangular field: L × W with headlands of width l at both ends (and a ring of width l for
+/// the ring methods). Field frame: origin at the lower-left corner, x across (0…W), y along the
+/// passes (0…L), metres.
+
+namespace tillsim::field {
+
+/// Scenario section `field`.
+struct FieldDef {
+  double length_m = 200.0;  ///< L, along the inner passes
+  double width_m = 50.0;    ///< W, across the passes
+  double headland_m = 7.0;  ///< l, headland width (both ends) and ring width
+};
+
+/// An axis-aligned rectangle in the field frame, m.
+struct Rect {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  [[nodiscard]] double width() const { return x1 - x0; }
+  [[nodiscard]] double height() const { return y1 - y0; }
+  [[nodiscard]] double area() const { return width() * height(); }
+};
+
+/// The whole field.
+[[nodiscard]] inline Rect bounds(const FieldDef& f) { return {0.0, 0.0, f.width_m, f.length_m}; }
+
+/// Number of strips of width `strip_m` that cover `extent_m`: rounded up (`ceil`, the last strip
+/// narrower) or to the nearest whole number (at least 1). Robust to floating-point noise:
+/// 21 m at 0.7 m is 30 strips, not 31.
+[[nodiscard]] int strip_count(double extent_m, double strip_m, bool round_up);
+
+}  // namespace tillsim::field

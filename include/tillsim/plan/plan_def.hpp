@@ -1,0 +1,42 @@
+#pragma once
+/// Scenario section `plan` and the top-level `accounting` key: how the field is to be worked.
+
+#include <string>
+
+namespace tillsim::plan {
+
+/// Order of passes inside a land: gathering (內返耕法, centre outwards) or casting (外返耕法,
+/// edges inwards). Both give the intervals b…(n−1)b.
+enum class InnerPattern { gathering, casting };
+/// How a width that is not a whole number of passes is covered.
+enum class PassRounding { ceil, nearest };
+/// How the periphery is plowed; `best` simulates all four and keeps the fastest.
+enum class Peripheral { mixed, back, semi_continuous, continuous, best };
+/// Reverse distance of a semi-continuous corner: the paper's x = l for every lap, or the physical
+/// d_k + r of lap k (d_k = (k − ½)b from the bund).
+enum class CornerDistance { headland, physical };
+/// discrete: whole passes, one turn between consecutive passes, as a tractor drives.
+/// fractional: the closed form's own approximations (real pass and section counts, the phantom
+/// transition, section-average turn times), so totals equal the exact/repaired closed forms.
+enum class Accounting { discrete, fractional };
+
+/// Scenario section `plan`.
+struct PlanDef {
+  InnerPattern inner_pattern = InnerPattern::gathering;
+  double section_m = 7.0;  ///< w, land width; n = round(w/b) passes
+  PassRounding pass_rounding = PassRounding::ceil;
+  Peripheral peripheral = Peripheral::semi_continuous;
+  std::string turn_policy = "paper";  ///< see turn::TurnPolicy::from_name
+  int mixed_headland_strips = 2;      ///< 2 = the physical field; 1 = the paper's accounting (E9)
+  CornerDistance corner_distance = CornerDistance::headland;
+  double arc_radius_m = 3.5;  ///< r1, plowing radius of the continuous method's corners
+};
+
+// Scenario names of the enumerators ("gathering", "semi_continuous", ...).
+[[nodiscard]] const char* name(InnerPattern v);
+[[nodiscard]] const char* name(PassRounding v);
+[[nodiscard]] const char* name(Peripheral v);
+[[nodiscard]] const char* name(CornerDistance v);
+[[nodiscard]] const char* name(Accounting v);
+
+}  // namespace tillsim::plan

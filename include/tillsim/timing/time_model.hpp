@@ -1,0 +1,50 @@
+#pragma once
+/// Time models: the duration of every operation of a plan. The engine asks a TimeModel and
+/// knows no times of its own, so a kinematic model (durations from path geometry and speeds)
+/// plugs in beside the paper's measured regressions.
+
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "tillsim/core/linear_fit.hpp"
+#include "tillsim/turn/turn_type.hpp"
+
+namespace tillsim::plan {
+struct Operation;
+}
+
+namespace tillsim::timing {
+
+/// Scenario section `time_model`. Every coefficient defaults to the paper's (Appendices 1-4).
+struct TimeModelDef {
+  std::string kind = "paper";
+  core::LinearFit turn_u{1.1, 4.0};         ///< yU(x), s
+  core::LinearFit turn_omega{-0.6, 13.0};   ///< yΩ(x), s
+  core::LinearFit turn_figure8{0.78, 12.0}; ///< y8(x), s
+  core::LinearFit turn_v{0.32, 16.0};       ///< yV(x), s
+  core::LinearFit reverse_run{1.8, 5.0};    ///< one reverse-plowing run of length x, s
+  core::LinearFit corner{0.8, 8.0};         ///< semi-continuous corner at reverse distance x, s
+  double arc_speed_m_s = 0.8;               ///< V3, plowing on the continuous method's arcs
+  double transfer_speed_m_s = 0.0;          ///< 0: transfers take no time, as in the paper
+};
+
+/// Maps operations to durations. Implementations are stateless after construction and thread-safe.
+class TimeModel {
+ public:
+  virtual ~TimeModel() = default;
+  [[nodiscard]] virtual std::string_view name() const = 0;
+  /// Duration of one operation (its weight not applied), s.
+  [[nodiscard]] virtual double duration_s(const plan::Operation& op) const = 0;
+  /// Time of one 180° turn of this type at interval x, s (the policy `fastest` compares these).
+  [[nodiscard]] virtual double turn_s(turn::TurnType type, double interval_m) const = 0;
+};
+
+/// The model the definition names; throws std::invalid_argument for an unknown kind.
+/// `work_speed_m_s` is the implement's working speed V1.
+[[nodiscard]] std::unique_ptr<TimeModel> make_time_model(const TimeModelDef& def, double work_speed_m_s);
+
+/// Kinds make_time_model accepts.
+[[nodiscard]] std::vector<std::string> time_model_kinds();
+
+}  // namespace tillsim::timing

@@ -1,0 +1,58 @@
+#pragma once
+/// The 180° headland turn types and the policy that picks one for a turning interval x (the
+/// distance between the finished pass and the next). Adding a type: extend TurnType, kTurnTypes,
+/// name() and domain(); policies take it without change.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace tillsim::timing {
+class TimeModel;
+}
+
+namespace tillsim::turn {
+
+enum class TurnType { u, omega, figure8, v };
+inline constexpr std::array<TurnType, 4> kTurnTypes{TurnType::u, TurnType::omega, TurnType::figure8, TurnType::v};
+
+/// "u", "omega", "figure8", "v" (tillsim's `v` is the paper's ▽ turn with a reverse leg).
+[[nodiscard]] std::string_view name(TurnType t);
+/// The type with this name, if any.
+[[nodiscard]] std::optional<TurnType> turn_type_from_name(std::string_view s);
+
+/// Intervals a turn can make with minimum radius r: [min_m, max_m] (max may be +inf).
+struct Domain {
+  double min_m = 0.0;
+  double max_m = 0.0;
+  [[nodiscard]] bool contains(double x) const;
+};
+/// U: x ≥ 2r; Ω: x ≤ 2r; figure-8: x ≤ 6r; V: any x ≥ 0.
+[[nodiscard]] Domain domain(TurnType t, double radius_m);
+
+/// How a turn type is chosen (scenario key plan.turn_policy).
+class TurnPolicy {
+ public:
+  /// "paper": Ω below 2r, U at or above (a feasibility rule, not the lower line); "fastest": the
+  /// fastest type under the time model whose domain holds x; or one type's name.
+  [[nodiscard]] static std::optional<TurnPolicy> from_name(std::string_view s);
+  /// Every accepted name, for messages.
+  [[nodiscard]] static std::vector<std::string> names();
+
+  /// The type for interval x, or empty with the reason in *why when no allowed type can make it.
+  [[nodiscard]] std::optional<TurnType> choose(double interval_m, double radius_m, const timing::TimeModel& model,
+                                               std::string* why = nullptr) const;
+  /// Intervals in (a, b) where the choice may change (for piecewise integration of turn times).
+  [[nodiscard]] std::vector<double> breakpoints(double a_m, double b_m, double radius_m,
+                                                const timing::TimeModel& model) const;
+  [[nodiscard]] std::string name() const;
+
+ private:
+  enum class Kind { paper, fastest, fixed };
+  Kind kind_ = Kind::paper;
+  TurnType fixed_ = TurnType::u;
+};
+
+}  // namespace tillsim::turn
