@@ -8,13 +8,24 @@ configure_file(analytic/table1_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/table1_da
 add_library(tillsim_core
   core/diagnostic.cpp
   core/io.cpp
+  core/tidy.cpp
   core/version.cpp
   analytic/turn_time.cpp
   analytic/formulas.cpp
   analytic/table1.cpp
+  des/simulation.cpp
+  field/field.cpp
+  turn/turn_type.cpp
+  plan/plan_def.cpp
+  plan/plan.cpp
+  timing/paper_time_model.cpp
+  scenario/check.cpp
+  run/run.cpp
+  report/report.cpp
+  scenario/yaml_loader.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/table1_data.cpp
 )
 add_library(tillsim::core ALIAS tillsim_core)
 target_include_directories(tillsim_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_compile_definitions(tillsim_core PRIVATE TILLSIM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(tillsim_core PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)
+target_link_libraries(tillsim_core PUBLIC Eigen3::Eigen PRIVATE fmt::fmt nlohmann_json::nlohmann_json yaml-cpp::yaml-cpp)

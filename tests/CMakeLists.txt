@@ -15,9 +15,14 @@ tillsim_test(analytic_test
   unit/analytic/turn_time_test.cpp
   unit/analytic/formulas_test.cpp
   unit/analytic/table1_test.cpp)
+tillsim_test(engine_test
+  unit/des/simulation_test.cpp
+  unit/plan/plan_test.cpp
+  analytic/engine_vs_closed_form_test.cpp)
 tillsim_test(core_test
   unit/core/diagnostic_test.cpp
   unit/core/io_test.cpp)
+tillsim_test(scenario_test unit/scenario/loader_test.cpp)
 tillsim_test(cli_test
   cli/cli_test.cpp)
 add_dependencies(cli_test tillsim)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -107,6 +108,8 @@ double continuous_ring_unit_time_s_m2(const Coefficients& c, const Layout& f) {
 // ---- Totals (13)-(15), exact and repaired -------------------------------------------------------
 
 double total_time_s(const Coefficients& c, const Layout& f, Method method, Variant variant) {
+  if (variant == Variant::published)
+    throw std::invalid_argument("total_time_s: the published variant has its own functions (published_totals)");
   const double ring_block_w = f.width_m - 2.0 * f.headland_m;
   switch (method) {
     case Method::mixed:
@@ -209,8 +212,9 @@ std::optional<PublishedTotals> published_totals(const Coefficients& c, const Lay
   const char* reason = nullptr;
   if (f.section_m != 7.0)
     reason = "the printed coefficients of (13) and (14) build in w = 7 m";
-  else if (!c.is_paper_default())
-    reason = "the printed coefficients of (13) and (14) build in the paper's b, V1, r1, V3 and regressions";
+  else if (!c.matches_published_totals())
+    reason = "the printed coefficients of (13) and (14) build in the paper's b, V1, r and its Ω, U, "
+             "reverse-run and corner regressions";
   if (reason) {
     if (why) *why = reason;
     return std::nullopt;

@@ -9,12 +9,11 @@ double crossing_m(const LinearFit& a, const LinearFit& b) {
   return (b.intercept - a.intercept) / (a.slope - b.slope);
 }
 
-bool Coefficients::is_paper_default() const {
+bool Coefficients::matches_published_totals() const {
   const Coefficients d{};
   return plow_width_m == d.plow_width_m && work_speed_m_s == d.work_speed_m_s &&
-         min_turn_radius_m == d.min_turn_radius_m && arc_radius_m == d.arc_radius_m &&
-         arc_speed_m_s == d.arc_speed_m_s && figure8 == d.figure8 && omega == d.omega && v == d.v && u == d.u &&
-         reverse_run == d.reverse_run && corner == d.corner;
+         min_turn_radius_m == d.min_turn_radius_m && omega == d.omega && u == d.u && reverse_run == d.reverse_run &&
+         corner == d.corner;
 }
 
 std::string_view name(PaperTurn turn) {
@@ -66,15 +65,11 @@ std::optional<double> turn_distance_m(PaperTurn turn, double r, double x) {
   return std::nullopt;
 }
 
-double paper_average_distance_m(PaperTurn turn, double radius_m) {
+std::optional<double> paper_average_distance_m(PaperTurn turn, double radius_m) {
   constexpr double pi = std::numbers::pi;
-  switch (turn) {
-    case PaperTurn::figure8: return 8.0 / 3.0 * pi * radius_m;
-    case PaperTurn::omega: return 5.0 / 3.0 * pi * radius_m;
-    case PaperTurn::v: return *turn_distance_m(PaperTurn::v, radius_m, 0.0);
-    case PaperTurn::u: return pi * radius_m;
-  }
-  return 0.0;
+  if (turn == PaperTurn::figure8) return 8.0 / 3.0 * pi * radius_m;
+  if (turn == PaperTurn::omega) return 5.0 / 3.0 * pi * radius_m;
+  return std::nullopt;
 }
 
 namespace {

@@ -33,14 +33,6 @@ std::string option_name(std::string_view member) {
   return s;
 }
 
-double tidy(double x) {
-  if (!std::isfinite(x) || x == 0.0) return x;
-  const std::string s = fmt::format("{:.12g}", x);
-  double v = x;
-  std::from_chars(s.data(), s.data() + s.size(), v);
-  return v;
-}
-
 std::string read_input_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw core::InputError({{path, 0, 0, "cannot open"}});

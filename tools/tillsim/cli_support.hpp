@@ -25,9 +25,6 @@ void usage_error(std::string_view subcommand, std::string_view option, std::stri
 /// "--width-m" for the model member "width_m".
 [[nodiscard]] std::string option_name(std::string_view member);
 
-/// x rounded to 12 significant digits, so JSON shows 5822.88 rather than 5822.879999999999.
-[[nodiscard]] double tidy(double x);
-
 /// Reads a whole file; throws core::InputError ("FILE: cannot open") when it cannot.
 [[nodiscard]] std::string read_input_file(const std::string& path);
 

@@ -8,6 +8,7 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "tillsim/analytic/formulas.hpp"
+#include "tillsim/core/tidy.hpp"
 
 namespace tillsim::cli {
 namespace {
@@ -15,6 +16,7 @@ namespace {
 using analytic::Method;
 using analytic::Variant;
 using json = nlohmann::ordered_json;
+using core::tidy;
 
 struct Options {
   analytic::Layout layout;

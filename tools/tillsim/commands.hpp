@@ -14,5 +14,9 @@ using Runner = std::function<int()>;
 Runner add_closed_form(CLI::App& app);
 /// `tillsim table1`: Table 1 of the paper, printed against regenerated.
 Runner add_table1(CLI::App& app);
+/// `tillsim run`: a scenario through the discrete-event engine.
+Runner add_run(CLI::App& app);
+/// `tillsim validate`: scenario files checked without running them.
+Runner add_validate(CLI::App& app);
 
 }  // namespace tillsim::cli

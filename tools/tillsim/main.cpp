@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
     cli::Runner run = reg(app);
     subcommands.emplace_back(app.get_subcommands({}).back(), std::move(run));
   };
+  add(cli::add_run);
+  add(cli::add_validate);
   add(cli::add_closed_form);
   add(cli::add_table1);
 
@@ -36,6 +38,9 @@ int main(int argc, char** argv) {
     if (!sub->parsed()) continue;
     try {
       return run();
+    } catch (const core::UsageError& e) {
+      fmt::print(stderr, "{}\n", e.what());
+      return cli::kUsageError;
     } catch (const core::InputError& e) {
       for (const auto& d : e.diagnostics()) fmt::print(stderr, "{}\n", d.str());
       return cli::kInputError;

@@ -25,8 +25,9 @@ struct Coefficients {
   LinearFit reverse_run{1.8, 5.0};    ///< yback(x): one reverse-plowing run of length x, Appendix 2
   LinearFit corner{0.8, 8.0};         ///< yc(l): semi-continuous corner manoeuvre, Appendix 3
 
-  /// True when every member has the paper's value, so the printed (rounded) coefficients apply.
-  [[nodiscard]] bool is_paper_default() const;
+  /// True when every constant that enters (13) and (14) has the paper's value (b, V1, r, the Ω and
+  /// U lines, the reverse-run and corner lines), so their printed (rounded) coefficients apply.
+  [[nodiscard]] bool matches_published_totals() const;
 };
 
 /// The paper's field layout around the inner block.

@@ -65,8 +65,9 @@ enum class Variant { published, exact, repaired };
 
 // ---- Totals, exact and repaired (13)-(15) ---------------------------------------------------
 
-/// Whole-field time of one method: inner block + periphery (§6, §10.4). Variant::published is
-/// not accepted here (use the `_published` functions); repaired differs from exact only for mixed.
+/// Whole-field time of one method: inner block + periphery (§6, §10.4). Throws
+/// std::invalid_argument for Variant::published (use published_totals); repaired differs from
+/// exact only for mixed.
 [[nodiscard]] double total_time_s(const Coefficients& c, const Layout& f, Method method, Variant variant);
 
 /// Totals of all four methods in one variant (exact or repaired) and the fastest.

@@ -29,8 +29,9 @@ enum class PaperTurn { figure8, omega, v, u };
 /// (Ω: x ≤ 2r, figure-8: x ≤ 6r, U: x ≥ 2r, V: x ≥ 0). §2 geometric reconstruction.
 [[nodiscard]] std::optional<double> turn_distance_m(PaperTurn turn, double radius_m, double interval_m);
 
-/// The paper's "average" S of the figure-8 and Ω turns: (8/3)πr and (5/3)πr (endpoint means, E2).
-[[nodiscard]] double paper_average_distance_m(PaperTurn turn, double radius_m);
+/// The paper's "average" S of the figure-8 and Ω turns: (8/3)πr and (5/3)πr (endpoint means, E2);
+/// empty for U and V, for which the paper gives none.
+[[nodiscard]] std::optional<double> paper_average_distance_m(PaperTurn turn, double radius_m);
 
 /// C(w) = ∫₀^w y(x) dx under the choice rule, s·m (A1 + A2 of §III.1.나).
 /// The paper's printed constant 23.9 is C's U-branch constant 23.8235 misadded (E4).

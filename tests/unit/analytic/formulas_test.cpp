@@ -231,6 +231,12 @@ TEST(PublishedTotals, OnlyWhereThePrintedCoefficientsApply) {
   other.plow_width_m = 0.9;
   EXPECT_FALSE(published_totals(other, field(35, 100), &why));
   EXPECT_NE(why.find("regressions"), std::string::npos);
+  // Constants that do not enter (13) or (14) leave the published totals valid.
+  Coefficients unused = paper;
+  unused.figure8 = {1, 1};
+  unused.arc_speed_m_s = 0.5;
+  EXPECT_TRUE(published_totals(unused, field(35, 100)));
+  EXPECT_THROW((void)total_time_s(paper, field(35, 100), Method::mixed, Variant::published), std::invalid_argument);
 }
 
 TEST(Jt1Constant, PrintedConstantIsAMisprint) {

@@ -71,8 +71,9 @@ TEST(TurnDistance, PaperAveragesAreEndpointMeansAndFiveHalvesIsImpossible) {
   // E2: (8/3)πr and (5/3)πr are the means of the endpoint values; (5/2)πr exceeds SΩ's maximum.
   const double omega_mean = (*turn_distance_m(PaperTurn::omega, r, 0) + *turn_distance_m(PaperTurn::omega, r, 2 * r)) / 2;
   const double eight_mean = (*turn_distance_m(PaperTurn::figure8, r, 0) + *turn_distance_m(PaperTurn::figure8, r, 2 * r)) / 2;
-  EXPECT_NEAR(paper_average_distance_m(PaperTurn::omega, r), omega_mean, 1e-12);
-  EXPECT_NEAR(paper_average_distance_m(PaperTurn::figure8, r), eight_mean, 1e-12);
+  EXPECT_NEAR(*paper_average_distance_m(PaperTurn::omega, r), omega_mean, 1e-12);
+  EXPECT_NEAR(*paper_average_distance_m(PaperTurn::figure8, r), eight_mean, 1e-12);
+  EXPECT_FALSE(paper_average_distance_m(PaperTurn::u, r));
   EXPECT_GT(2.5 * pi * r, *turn_distance_m(PaperTurn::omega, r, 0.0));
 }
 

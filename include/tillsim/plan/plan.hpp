@@ -1,0 +1,102 @@
+#pragma once
+/// A plan: the ordered operations that work a whole field, built from its geometry (inner block in
+/// lands, then the periphery by one method). Pure: no time is assigned here (see timing/).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "tillsim/core/diagnostic.hpp"
+#include "tillsim/field/field.hpp"
+#include "tillsim/plan/plan_def.hpp"
+#include "tillsim/turn/turn_type.hpp"
+#include "tillsim/vehicle/vehicle.hpp"
+
+namespace tillsim::timing {
+class TimeModel;
+}
+
+namespace tillsim::plan {
+
+/// What an operation does; the summary breaks time down by these.
+enum class OpKind {
+  work,      ///< a working pass or run at the working speed
+  turn,      ///< a 180° headland turn between two passes
+  reverse,   ///< a reverse-plowing run: reverse x with the plow lifted, then plow x
+  corner,    ///< a semi-continuous corner: lift, turn 90°, reverse to the bund, lower
+  arc,       ///< a plowing arc of the continuous method
+  transfer,  ///< moving between two operations without working
+};
+inline constexpr int kOpKinds = 6;
+/// "work", "turn", "reverse", "corner", "arc", "transfer".
+[[nodiscard]] const char* name(OpKind k);
+
+/// Which part of the field an operation belongs to.
+enum class Part { inner, headland_strip, headland_corner, back_half, ring, ring_corner };
+/// "inner", "headland_strip", ...
+[[nodiscard]] const char* name(Part p);
+
+/// One operation in the field frame (origin at the lower-left corner, x across, y along).
+struct Operation {
+  OpKind kind = OpKind::work;
+  Part part = Part::inner;
+  Eigen::Vector2d start{0, 0};
+  Eigen::Vector2d end{0, 0};
+  double heading_rad = 0.0;   ///< driving heading at the start (0 = +x, π/2 = +y)
+  double length_m = 0.0;      ///< worked length (work, reverse, arc) or distance (transfer)
+  double interval_m = 0.0;    ///< turn: distance between the passes; corner: reverse distance
+  std::optional<turn::TurnType> turn_type;  ///< turns only
+  double worked_width_m = 0.0;  ///< width plowed (the last strip may be clipped); 0 when not working
+  double weight = 1.0;          ///< how many such operations this stands for (fractional accounting)
+  int section = 0;              ///< land (inner block) or headland (1, 2), 0 when none
+  int lap = 0;                  ///< ring lap, from the outside (1…), 0 when none
+  /// Worked area of this operation, weight included, m².
+  [[nodiscard]] double worked_area_m2() const { return weight * worked_width_m * length_m; }
+};
+
+/// Area the plan leaves unplowed or plows twice, with its cause (m², weight included).
+struct AreaNote {
+  double area_m2 = 0.0;
+  std::string reason;
+};
+
+/// A whole-field plan for one peripheral method.
+struct Plan {
+  Peripheral method = Peripheral::semi_continuous;  ///< never `best`
+  Accounting accounting = Accounting::discrete;
+  std::vector<Operation> ops;
+  std::vector<AreaNote> unplowed;     ///< known gaps (rounding, the strip left by 1 mixed strip)
+  std::vector<AreaNote> plowed_twice; ///< known overlaps (continuous arcs in the corners)
+  double field_area_m2 = 0.0;
+  int inner_passes = 0;       ///< passes of the inner block (discrete accounting)
+  int passes_per_section = 0; ///< n = round(w/b)
+};
+
+/// Everything the planner needs.
+struct PlanInput {
+  field::FieldDef field;
+  vehicle::TractorDef tractor;
+  vehicle::ImplementDef implement;
+  PlanDef plan;
+  Accounting accounting = Accounting::discrete;
+};
+
+/// The plan for `method` (not `best`). Turn types come from the plan's turn policy, which may ask
+/// the time model (policy `fastest`). Throws std::invalid_argument when the plan is impossible;
+/// check() first to get the reasons by key.
+[[nodiscard]] Plan build_plan(const PlanInput& in, Peripheral method, const timing::TimeModel& model);
+
+/// Why the plan cannot be built, by scenario key (field.width_m, plan.turn_policy, ...).
+[[nodiscard]] std::vector<core::KeyProblem> check(const PlanInput& in, const timing::TimeModel& model);
+
+/// Passes per land n = round(w/b), at least 1.
+[[nodiscard]] int passes_per_section(const PlanInput& in);
+
+/// The slot order of a block of `passes` slots worked in lands of `per_section` (gathering:
+/// centre out, lands following where the previous one ended; casting: edges in). Slot 0 is at the
+/// block's low edge. Exposed for tests.
+[[nodiscard]] std::vector<int> pass_order(int passes, int per_section, InnerPattern pattern);
+
+}  // namespace tillsim::plan

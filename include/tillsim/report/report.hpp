@@ -1,0 +1,31 @@
+#pragma once
+/// Outputs of a run: events.csv (one row per operation), summary.json, and a readable summary.
+/// The engine never formats output; everything it produced is turned into text here.
+
+#include <string>
+
+#include "tillsim/run/run.hpp"
+#include "tillsim/scenario/scenario.hpp"
+
+namespace tillsim::report {
+
+/// What identifies the run in its outputs; nothing here varies between identical runs.
+struct Provenance {
+  std::string scenario_path;  ///< as given on the command line
+  std::string scenario_hash;  ///< FNV-1a 64 of the resolved scenario, hex
+};
+
+/// FNV-1a 64-bit hash (hex) of the scenario as run, defaults and overrides applied.
+[[nodiscard]] std::string scenario_hash(const scenario::Scenario& s);
+
+/// events.csv of one method: seq,kind,part,start_s,end_s,duration_s,weight,length_m,interval_m,
+/// turn_type,section,lap,x0_m,y0_m,x1_m,y1_m,heading_rad,worked_area_m2.
+[[nodiscard]] std::string events_csv(const run::MethodResult& r);
+
+/// summary.json (2-space indented, keys in a fixed order).
+[[nodiscard]] std::string summary_json(const scenario::Scenario& s, const run::RunResult& r, const Provenance& p);
+
+/// The readable summary for the terminal.
+[[nodiscard]] std::string summary_text(const scenario::Scenario& s, const run::RunResult& r);
+
+}  // namespace tillsim::report

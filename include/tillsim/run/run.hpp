@@ -1,0 +1,80 @@
+#pragma once
+/// Running a scenario: plan every method asked for, drive each plan through the discrete-event
+/// engine with the scenario's time model, account for time and area, and set the closed form of
+/// the paper beside the result.
+
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tillsim/plan/plan.hpp"
+#include "tillsim/scenario/scenario.hpp"
+
+namespace tillsim::run {
+
+/// One operation as the engine ran it.
+struct OperationRecord {
+  double start_s = 0.0;
+  double end_s = 0.0;
+  double duration_s = 0.0;  ///< weight × the time model's duration
+};
+
+/// Worked area against the field's, with the gaps and overlaps explained (m²).
+struct AreaAccount {
+  double field_m2 = 0.0;
+  std::array<double, plan::kOpKinds> worked_by_kind_m2{};
+  double worked_m2 = 0.0;
+  double unplowed_m2 = 0.0;
+  double plowed_twice_m2 = 0.0;
+  std::vector<plan::AreaNote> unplowed;
+  std::vector<plan::AreaNote> plowed_twice;
+};
+
+/// The paper's closed form for the same field and method (analytic/), s.
+struct ClosedForm {
+  std::optional<double> published_s;  ///< (13)'/(14)'; only mixed and semi-continuous with w = 7 m and the paper's constants
+  double exact_s = 0.0;
+  double repaired_s = 0.0;
+};
+
+/// One peripheral method, simulated.
+struct MethodResult {
+  plan::Plan plan;
+  std::vector<OperationRecord> records;  ///< one per plan operation
+  double total_s = 0.0;
+  std::array<double, plan::kOpKinds> time_by_kind_s{};
+  std::array<double, plan::kOpKinds> count_by_kind{};  ///< weights summed (whole numbers when discrete)
+  std::map<std::string, double> turns_by_type;          ///< weights summed per turn type
+  AreaAccount area;
+  ClosedForm closed_form;
+  std::size_t events = 0;       ///< events the engine fired
+  bool time_monotonic = true;   ///< the clock never went back (checked by an observer)
+  double theoretical_time_s = 0.0;  ///< field area / (b·V1): ASABE EP496's theoretical time
+  [[nodiscard]] double field_efficiency() const { return theoretical_time_s / total_s; }
+  /// Effective field capacity, ha/h.
+  [[nodiscard]] double capacity_ha_h() const { return area.field_m2 / 1e4 / (total_s / 3600.0); }
+};
+
+/// A method `best` could not use, and why.
+struct Skipped {
+  plan::Peripheral method;
+  std::string reason;
+};
+
+struct RunResult {
+  std::vector<MethodResult> methods;  ///< the one asked for, or every feasible one for `best`
+  std::vector<Skipped> skipped;
+  std::size_t chosen = 0;             ///< index of the fastest (the one asked for when not `best`)
+  [[nodiscard]] const MethodResult& result() const { return methods[chosen]; }
+};
+
+/// Simulates a valid scenario (see scenario::check). Deterministic: the same scenario gives the
+/// same result, bit for bit.
+[[nodiscard]] RunResult simulate(const scenario::Scenario& s);
+
+/// The planner's input from a scenario.
+[[nodiscard]] plan::PlanInput plan_input(const scenario::Scenario& s);
+
+}  // namespace tillsim::run

@@ -1,0 +1,15 @@
+#include "tillsim/field/field.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tillsim::field {
+
+int strip_count(double extent_m, double strip_m, bool round_up) {
+  const double ratio = extent_m / strip_m;
+  // 1e-9 absorbs representation noise: 21/0.7 = 30.000000000000004 is 30 strips.
+  const double n = round_up ? std::ceil(ratio - 1e-9) : std::floor(ratio + 0.5 + 1e-9);
+  return std::max(1, static_cast<int>(n));
+}
+
+}  // namespace tillsim::field

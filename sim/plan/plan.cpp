@@ -1,0 +1,461 @@
+// Plans are built from the field's geometry: the inner block in lands, then the periphery by the
+// operation sequence of plowing-model.md §10.2-§10.3. The closed forms are what plans are checked
+// against, never what they are built from.
+#include "tillsim/plan/plan.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "tillsim/timing/time_model.hpp"
+
+namespace tillsim::plan {
+
+const char* name(OpKind k) {
+  static constexpr std::array<const char*, kOpKinds> names{"work", "turn", "reverse", "corner", "arc", "transfer"};
+  return names[static_cast<int>(k)];
+}
+
+const char* name(Part p) {
+  switch (p) {
+    case Part::inner: return "inner";
+    case Part::headland_strip: return "headland_strip";
+    case Part::headland_corner: return "headland_corner";
+    case Part::back_half: return "back_half";
+    case Part::ring: return "ring";
+    case Part::ring_corner: return "ring_corner";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+using Eigen::Vector2d;
+
+/// An impossible plan, with the scenario key to blame.
+class PlanError : public std::invalid_argument {
+ public:
+  PlanError(std::string key, const std::string& message) : std::invalid_argument(message), key_(std::move(key)) {}
+  [[nodiscard]] const std::string& key() const { return key_; }
+
+ private:
+  std::string key_;
+};
+
+/// (slot, land) in working order.
+std::vector<std::pair<int, int>> order_with_lands(int passes, int n, InnerPattern pattern) {
+  std::vector<std::pair<int, int>> out;
+  out.reserve(passes);
+  // Gathering lands of even n end at their high edge, so the next land lies above; odd n end at
+  // the low edge, so the block is swept downwards from its high end. Casting always ends mid-land.
+  const bool upwards = pattern == InnerPattern::casting || n % 2 == 0 || passes <= n;
+  for (int land = 0; land * n < passes; ++land) {
+    const int lo = upwards ? land * n : std::max(0, passes - (land + 1) * n);
+    const int hi = upwards ? std::min(passes, lo + n) : passes - land * n;
+    const int m = hi - lo;
+    if (pattern == InnerPattern::gathering) {
+      const int c = (m - 1) / 2;  // centre slot, then c+1, c−1, c+2, …: every turn clockwise
+      out.emplace_back(lo + c, land);
+      for (int k = 1; k < m; ++k) {
+        if (c + k < m) out.emplace_back(lo + c + k, land);
+        if (c - k >= 0) out.emplace_back(lo + c - k, land);
+      }
+    } else {
+      for (int i = 0, j = m - 1; i <= j; ++i, --j) {  // 0, m−1, 1, m−2, …
+        out.emplace_back(lo + i, land);
+        if (i != j) out.emplace_back(lo + j, land);
+      }
+    }
+  }
+  return out;
+}
+
+/// Nodes and weights of 3-point Gauss-Legendre on [a, b]: exact for the paper's linear turn times.
+std::array<std::pair<double, double>, 3> gauss3(double a, double b) {
+  const double h = 0.5 * (b - a), m = 0.5 * (a + b), s = std::sqrt(0.6);
+  return {{{m - h * s, h * 5.0 / 9.0}, {m, h * 8.0 / 9.0}, {m + h * s, h * 5.0 / 9.0}}};
+}
+
+class Builder {
+ public:
+  Builder(const PlanInput& in, Peripheral method, const timing::TimeModel& model)
+      : in_(in), model_(model), b_(in.implement.width_m), r_(in.tractor.min_turn_radius_m),
+        round_up_(in.plan.pass_rounding == PassRounding::ceil), n_(passes_per_section(in)) {
+    const auto policy = turn::TurnPolicy::from_name(in.plan.turn_policy);
+    if (!policy) throw PlanError("plan.turn_policy", fmt::format("unknown turn policy '{}'", in.plan.turn_policy));
+    policy_ = *policy;
+    plan_.method = method;
+    plan_.accounting = in.accounting;
+    plan_.field_area_m2 = in.field.width_m * in.field.length_m;
+    plan_.passes_per_section = n_;
+  }
+
+  Plan build() {
+    const double W = in_.field.width_m, L = in_.field.length_m, l = in_.field.headland_m;
+    const bool ring = plan_.method == Peripheral::semi_continuous || plan_.method == Peripheral::continuous;
+    const field::Rect inner = ring ? field::Rect{l, l, W - l, L - l} : field::Rect{0, l, W, L - l};
+    const bool fractional = in_.accounting == Accounting::fractional;
+    fractional ? fractional_block(inner, true, n_ * b_, Part::inner, 0) : discrete_block(inner, true, n_, Part::inner, 0);
+    if (!fractional) plan_.inner_passes = field::strip_count(inner.width(), b_, round_up_);
+    switch (plan_.method) {
+      case Peripheral::mixed: mixed(); break;
+      case Peripheral::back: back(); break;
+      case Peripheral::semi_continuous: semi_continuous(); break;
+      case Peripheral::continuous: continuous(); break;
+      case Peripheral::best: throw std::logic_error("build_plan: resolve `best` first");
+    }
+    return std::move(plan_);
+  }
+
+ private:
+  // ---- operations ----
+
+  void add(Operation op) {
+    if (has_pos_ && in_.accounting == Accounting::discrete && (op.start - pos_).norm() > 1e-9) {
+      Operation t;
+      t.kind = OpKind::transfer;
+      t.part = op.part;
+      t.start = pos_;
+      t.end = op.start;
+      t.length_m = (op.start - pos_).norm();
+      t.heading_rad = std::atan2(t.end.y() - t.start.y(), t.end.x() - t.start.x());
+      plan_.ops.push_back(t);
+    }
+    pos_ = op.end;
+    has_pos_ = true;
+    plan_.ops.push_back(std::move(op));
+  }
+
+  void add_turn(Vector2d from, Vector2d to, double heading, double interval, Part part, int section, double weight) {
+    std::string why;
+    const auto type = policy_.choose(interval, r_, model_, &why);
+    if (!type) throw PlanError("plan.turn_policy", fmt::format("turn policy '{}' cannot turn here: {}", policy_.name(), why));
+    Operation t;
+    t.kind = OpKind::turn;
+    t.part = part;
+    t.start = from;
+    t.end = to;
+    t.heading_rad = heading;
+    t.interval_m = interval;
+    t.turn_type = type;
+    t.weight = weight;
+    t.section = section;
+    add(std::move(t));
+  }
+
+  Operation work(Vector2d from, Vector2d to, double width, Part part, int section, int lap, double weight = 1.0) {
+    Operation w;
+    w.kind = OpKind::work;
+    w.part = part;
+    w.start = from;
+    w.end = to;
+    w.length_m = (to - from).norm();
+    w.heading_rad = std::atan2(to.y() - from.y(), to.x() - from.x());
+    w.worked_width_m = width;
+    w.section = section;
+    w.lap = lap;
+    w.weight = weight;
+    return w;
+  }
+
+  /// A reverse-plowing run at `at`, facing `heading` away from the bund: reverse `length`, plow back.
+  void reverse_run(Vector2d at, double heading, double length, double width, Part part, int section, double weight) {
+    Operation r;
+    r.kind = OpKind::reverse;
+    r.part = part;
+    r.start = at;
+    r.end = at;
+    r.heading_rad = heading;
+    r.length_m = length;
+    r.worked_width_m = width;
+    r.section = section;
+    r.weight = weight;
+    add(std::move(r));
+  }
+
+  void note_gap(double extent, int strips, double along, const char* what) {
+    const double gap = (extent - strips * b_) * along;
+    if (gap > 1e-9)
+      plan_.unplowed.push_back({gap, fmt::format("{}: {} passes of {:g} m leave {:.3f} m of {:g} m unplowed "
+                                                 "(plan.pass_rounding: nearest)",
+                                                 what, strips, b_, extent - strips * b_, extent)});
+  }
+
+  // ---- blocks of straight passes ----
+
+  /// Passes parallel to y (along_y) or x across `block`, in lands of `per_section`, a turn
+  /// between consecutive passes; sections are numbered from `section_base + 1`.
+  void discrete_block(const field::Rect& block, bool along_y, int per_section, Part part, int section_base) {
+    const double across = along_y ? block.width() : block.height();
+    const double lo_across = along_y ? block.x0 : block.y0;
+    const double lo = along_y ? block.y0 : block.x0, hi = along_y ? block.y1 : block.x1;
+    const int passes = field::strip_count(across, b_, round_up_);
+    note_gap(across, passes, hi - lo, part == Part::inner ? "inner block" : "headland strip");
+    const auto order = order_with_lands(passes, per_section, in_.plan.inner_pattern);
+    auto point = [&](double c, double a) { return along_y ? Vector2d(c, a) : Vector2d(a, c); };
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      const int slot = order[i].first;
+      const double c = lo_across + (slot + 0.5) * b_;
+      const double width = std::min(b_, across - slot * b_);  // the last strip is clipped to the field
+      const bool forward = i % 2 == 0;
+      const Vector2d from = point(c, forward ? lo : hi), to = point(c, forward ? hi : lo);
+      add(work(from, to, width, part, section_base + order[i].second + 1, 0));
+      if (i + 1 == order.size()) break;
+      const int next = order[i + 1].first;
+      const double c_next = lo_across + (next + 0.5) * b_;
+      add_turn(to, point(c_next, forward ? hi : lo), plan_.ops.back().heading_rad, std::abs(next - slot) * b_, part,
+               section_base + order[i].second + 1, 1.0);
+    }
+  }
+
+  /// The closed form's block: across/b passes as a real number and as many turns, priced at the
+  /// mean turn time over intervals 0…section (the phantom transition included), integrated with
+  /// Gauss-Legendre nodes between the policy's breakpoints.
+  void fractional_block(const field::Rect& block, bool along_y, double section_m, Part part, int section) {
+    const double across = along_y ? block.width() : block.height();
+    const double passes = across / b_;
+    const Vector2d from = along_y ? Vector2d(block.x0 + b_ / 2, block.y0) : Vector2d(block.x0, block.y0 + b_ / 2);
+    const Vector2d to = along_y ? Vector2d(block.x0 + b_ / 2, block.y1) : Vector2d(block.x1, block.y0 + b_ / 2);
+    add(work(from, to, b_, part, section, 0, passes));
+    std::vector<double> cuts{0.0};
+    for (double x : policy_.breakpoints(0.0, section_m, r_, model_)) cuts.push_back(x);
+    cuts.push_back(section_m);
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k)
+      for (const auto& [x, w] : gauss3(cuts[k], cuts[k + 1]))
+        add_turn(to, to, plan_.ops.back().heading_rad, x, part, section, passes * w / section_m);
+  }
+
+  // ---- peripheral methods ----
+
+  /// Mixed (混合耕法, Fig. 9): each W × l headland's middle strip as one land of l/b passes with
+  /// its turns in the corners, then its two l × l corners reverse-plowed.
+  void mixed() {
+    const double W = in_.field.width_m, L = in_.field.length_m, l = in_.field.headland_m;
+    const int strips = in_.plan.mixed_headland_strips;
+    const bool fractional = in_.accounting == Accounting::fractional;
+    const std::array<field::Rect, 2> headlands{field::Rect{l, 0, W - l, l}, field::Rect{l, L - l, W - l, L}};
+    for (int h = 0; h < 2; ++h) {
+      const field::Rect& s = headlands[h];
+      if (h < strips) {
+        if (fractional)
+          fractional_block(s, false, l, Part::headland_strip, h + 1);
+        else
+          discrete_block(s, false, field::strip_count(l, b_, round_up_), Part::headland_strip, h);
+      } else {
+        plan_.unplowed.push_back({s.area(), fmt::format("middle strip of headland {} ({:g} m × {:g} m) left unplowed: "
+                                                        "plan.mixed_headland_strips = 1 is the paper's accounting (E9)",
+                                                        h + 1, s.width(), s.height())});
+      }
+      if (fractional) {
+        reverse_run({l, s.y0 + b_ / 2}, 0.0, l, b_, Part::headland_corner, h + 1, 2.0 * l / b_);
+        continue;
+      }
+      const int runs = field::strip_count(l, b_, round_up_);
+      note_gap(l, runs, 2 * l, "headland corners");
+      for (int corner = 0; corner < 2; ++corner) {
+        const double x = corner == 0 ? l : W - l;
+        for (int j = 0; j < runs; ++j)
+          reverse_run({x, s.y0 + (j + 0.5) * b_}, corner == 0 ? 0.0 : kPi, l, std::min(b_, l - j * b_),
+                      Part::headland_corner, h + 1, 1.0);
+      }
+    }
+  }
+
+  /// Back plowing (後退耕法, Fig. 11): each headland split at W/2, each half reverse-plowed in l/b runs.
+  void back() {
+    const double W = in_.field.width_m, L = in_.field.length_m, l = in_.field.headland_m;
+    const bool fractional = in_.accounting == Accounting::fractional;
+    const int runs = field::strip_count(l, b_, round_up_);
+    for (int h = 0; h < 2; ++h) {
+      const double y0 = h == 0 ? 0.0 : L - l;
+      if (fractional) {
+        reverse_run({W / 2, y0 + b_ / 2}, 0.0, W / 2, b_, Part::back_half, h + 1, 2.0 * l / b_);
+        continue;
+      }
+      note_gap(l, runs, W, "back-plowed headland");
+      for (int half = 0; half < 2; ++half)
+        for (int j = 0; j < runs; ++j)
+          reverse_run({W / 2, y0 + (j + 0.5) * b_}, half == 0 ? kPi : 0.0, W / 2, std::min(b_, l - j * b_),
+                      Part::back_half, h + 1, 1.0);
+    }
+  }
+
+  /// Semi-continuous (半接續耕法, Fig. 12): l/b laps from the outside in, each of four runs in a
+  /// pinwheel (W − l, L − l, W − l, L − l, each from the bund to l short of the next bund), a
+  /// corner manoeuvre before every run but the first.
+  void semi_continuous() {
+    const double W = in_.field.width_m, L = in_.field.length_m, l = in_.field.headland_m;
+    const bool physical = in_.plan.corner_distance == CornerDistance::physical;
+    if (in_.accounting == Accounting::fractional) {
+      const double laps = l / b_, d = l / 2;
+      const std::array<std::pair<Vector2d, Vector2d>, 4> runs{{{{0, d}, {W - l, d}},
+                                                               {{W - d, 0}, {W - d, L - l}},
+                                                               {{W, L - d}, {l, L - d}},
+                                                               {{d, L}, {d, l}}}};
+      for (const auto& [from, to] : runs) add(work(from, to, b_, Part::ring, 0, 0, laps));
+      // 4·l/b corners at x = l (the paper), or at the lap-average physical distance l/2 + r.
+      add_corner(runs[3].second, runs[0].first, 3 * kPi / 2, physical ? d + r_ : l, 0, 4 * laps);
+      return;
+    }
+    const int laps = field::strip_count(l, b_, round_up_);
+    note_gap(l, laps, 2 * (W + L - 2 * l), "semi-continuous ring");
+    bool first = true;
+    for (int k = 1; k <= laps; ++k) {
+      const double d = (k - 0.5) * b_, width = std::min(b_, l - (k - 1) * b_);
+      const std::array<std::pair<Vector2d, Vector2d>, 4> runs{{{{0, d}, {W - l, d}},
+                                                               {{W - d, 0}, {W - d, L - l}},
+                                                               {{W, L - d}, {l, L - d}},
+                                                               {{d, L}, {d, l}}}};
+      for (const auto& [from, to] : runs) {
+        if (!first) add_corner(pos_, from, plan_.ops.back().heading_rad, physical ? d + r_ : l, k, 1.0);
+        first = false;
+        add(work(from, to, width, Part::ring, 0, k));
+      }
+    }
+  }
+
+  void add_corner(Vector2d from, Vector2d to, double heading, double reverse_m, int lap, double weight) {
+    Operation c;
+    c.kind = OpKind::corner;
+    c.part = Part::ring_corner;
+    c.start = from;
+    c.end = to;
+    c.heading_rad = heading;
+    c.interval_m = reverse_m;
+    c.lap = lap;
+    c.weight = weight;
+    add(std::move(c));
+  }
+
+  /// Continuous (連續耕法, Fig. 14): l/b laps without stopping, each corner a plowing arc of
+  /// radius r1; the unplowed corner pieces are reverse-plowed last in ⌈r1√2/b⌉ diagonal runs of l√2.
+  void continuous() {
+    const double W = in_.field.width_m, L = in_.field.length_m, l = in_.field.headland_m;
+    const double r1 = in_.plan.arc_radius_m;
+    const bool fractional = in_.accounting == Accounting::fractional;
+    const int laps = field::strip_count(l, b_, round_up_);
+    const double d_max = fractional ? l / 2 : (laps - 0.5) * b_;
+    if (std::min(W, L) - 2 * d_max - 2 * r1 < -1e-9)
+      throw PlanError("plan.arc_radius_m",
+                      fmt::format("continuous laps need 2·r1 + 2·(l − b/2) ≤ min(W, L) = {:g} m; r1 = {:g} m is too large",
+                                  std::min(W, L), r1));
+    double ring_worked = 0.0;
+    const std::size_t first_op = plan_.ops.size();
+    auto lap_ops = [&](double d, double width, int k, double weight) {
+      const std::array<Vector2d, 8> p{Vector2d{d + r1, d},     Vector2d{W - d - r1, d}, Vector2d{W - d, d + r1},
+                                      Vector2d{W - d, L - d - r1}, Vector2d{W - d - r1, L - d},
+                                      Vector2d{d + r1, L - d}, Vector2d{d, L - d - r1}, Vector2d{d, d + r1}};
+      for (int side = 0; side < 4; ++side) {
+        add(work(p[2 * side], p[2 * side + 1], width, Part::ring, 0, k, weight));
+        Operation a;
+        a.kind = OpKind::arc;
+        a.part = Part::ring;
+        a.start = p[2 * side + 1];
+        a.end = p[(2 * side + 2) % 8];
+        a.heading_rad = side * kPi / 2;
+        a.length_m = kPi * r1 / 2;
+        a.worked_width_m = width;
+        a.lap = k;
+        a.weight = weight;
+        add(std::move(a));
+      }
+    };
+    if (fractional) {
+      lap_ops(l / 2, b_, 0, l / b_);
+    } else {
+      note_gap(l, laps, 2 * (W + L - 2 * l), "continuous ring");
+      for (int k = 1; k <= laps; ++k) lap_ops((k - 0.5) * b_, std::min(b_, l - (k - 1) * b_), k, 1.0);
+    }
+    const double runs = fractional ? r1 * std::numbers::sqrt2 / b_ : std::ceil(r1 * std::numbers::sqrt2 / b_ - 1e-9);
+    const std::array<std::pair<Vector2d, double>, 4> corners{
+        {{{l, l}, -3 * kPi / 4}, {{W - l, l}, -kPi / 4}, {{W - l, L - l}, kPi / 4}, {{l, L - l}, 3 * kPi / 4}}};
+    for (int c = 0; c < 4; ++c) {
+      if (fractional) {
+        reverse_run(corners[c].first, corners[c].second + kPi, l * std::numbers::sqrt2, b_, Part::ring_corner, c + 1, runs);
+        continue;
+      }
+      for (int j = 0; j < static_cast<int>(runs); ++j)
+        reverse_run(corners[c].first, corners[c].second + kPi, l * std::numbers::sqrt2, b_, Part::ring_corner, c + 1, 1.0);
+    }
+    for (std::size_t i = first_op; i < plan_.ops.size(); ++i) ring_worked += plan_.ops[i].worked_area_m2();
+    const double ring_area = 2 * l * (W + L - 2 * l);
+    const double excess = ring_worked - ring_area;
+    if (excess > 1e-6)
+      plan_.plowed_twice.push_back(
+          {excess, fmt::format("continuous ring: the arcs plow into the corner squares that the {:g} reverse runs "
+                               "of {:.2f} m per corner plow again",
+                               runs, l * std::numbers::sqrt2)});
+    else if (excess < -1e-6)
+      plan_.unplowed.push_back({-excess, "continuous ring: corner pieces the arcs and reverse runs do not reach"});
+  }
+
+  const PlanInput& in_;
+  const timing::TimeModel& model_;
+  double b_, r_;
+  bool round_up_;
+  int n_;
+  turn::TurnPolicy policy_;
+  Plan plan_;
+  Vector2d pos_{0, 0};
+  bool has_pos_ = false;
+};
+
+}  // namespace
+
+int passes_per_section(const PlanInput& in) {
+  return std::max(1, static_cast<int>(std::lround(in.plan.section_m / in.implement.width_m)));
+}
+
+std::vector<int> pass_order(int passes, int per_section, InnerPattern pattern) {
+  std::vector<int> out;
+  for (const auto& [slot, land] : order_with_lands(passes, per_section, pattern)) out.push_back(slot);
+  return out;
+}
+
+Plan build_plan(const PlanInput& in, Peripheral method, const timing::TimeModel& model) {
+  return Builder(in, method, model).build();
+}
+
+std::vector<core::KeyProblem> check(const PlanInput& in, const timing::TimeModel& model) {
+  std::vector<core::KeyProblem> out;
+  const double b = in.implement.width_m, l = in.field.headland_m;
+  if (l < b)
+    out.push_back({"field.headland_m", fmt::format("must be ≥ implement.width_m = {:g} m (got {:g})", b, l)});
+  for (const auto& [key, side] : {std::pair{"field.width_m", in.field.width_m}, std::pair{"field.length_m", in.field.length_m}})
+    if (side - 2 * l < b - 1e-9)
+      out.push_back({key, fmt::format("must be ≥ 2·field.headland_m + implement.width_m = {:g} m (got {:g})", 2 * l + b, side)});
+  if (in.plan.section_m < b - 1e-9)
+    out.push_back({"plan.section_m", fmt::format("must be ≥ implement.width_m = {:g} m (got {:g})", b, in.plan.section_m)});
+  if (in.plan.mixed_headland_strips != 1 && in.plan.mixed_headland_strips != 2)
+    out.push_back({"plan.mixed_headland_strips", fmt::format("must be 1 or 2 (got {})", in.plan.mixed_headland_strips)});
+  if (!out.empty()) return out;
+  // The rest is whatever stops a plan from being built: try it.
+  const std::vector<Peripheral> methods =
+      in.plan.peripheral == Peripheral::best
+          ? std::vector<Peripheral>{Peripheral::mixed, Peripheral::back, Peripheral::semi_continuous, Peripheral::continuous}
+          : std::vector<Peripheral>{in.plan.peripheral};
+  std::vector<core::KeyProblem> failures;
+  for (Peripheral m : methods) {
+    try {
+      (void)build_plan(in, m, model);
+    } catch (const PlanError& e) {
+      failures.push_back({e.key(), methods.size() > 1 ? fmt::format("{}: {}", name(m), e.what()) : e.what()});
+    }
+  }
+  if (failures.size() == methods.size()) {  // `best` needs one method that works
+    std::sort(failures.begin(), failures.end(), [](const auto& a, const auto& b2) { return a.key_path < b2.key_path; });
+    failures.erase(std::unique(failures.begin(), failures.end(),
+                               [](const auto& a, const auto& b2) { return a.message == b2.message; }),
+                   failures.end());
+    return failures;
+  }
+  return {};
+}
+
+}  // namespace tillsim::plan

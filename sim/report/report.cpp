@@ -1,0 +1,167 @@
+#include "tillsim/report/report.hpp"
+
+#include <cstdint>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "tillsim/core/tidy.hpp"
+#include "tillsim/core/version.hpp"
+#include "tillsim/scenario/load.hpp"
+
+namespace tillsim::report {
+namespace {
+
+using json = nlohmann::ordered_json;
+using core::tidy;
+using plan::OpKind;
+
+json scenario_json(const scenario::Scenario& s) {
+  json j = json::object();
+  for (const auto& kv : scenario::flatten(s)) {
+    // Nest dotted keys: "field.width_m" → {"field": {"width_m": …}}.
+    json* node = &j;
+    std::size_t start = 0;
+    for (std::size_t dot; (dot = kv.key_path.find('.', start)) != std::string::npos; start = dot + 1)
+      node = &(*node)[kv.key_path.substr(start, dot - start)];
+    std::visit([&](const auto& v) { (*node)[kv.key_path.substr(start)] = v; }, kv.value);
+  }
+  return j;
+}
+
+json relative(double sim, const std::optional<double>& ref) {
+  return ref ? json(tidy((sim - *ref) / *ref)) : json(nullptr);
+}
+
+json method_json(const run::MethodResult& r) {
+  json j;
+  j["method"] = plan::name(r.plan.method);
+  j["total_s"] = tidy(r.total_s);
+  json breakdown, counts;
+  for (int k = 0; k < plan::kOpKinds; ++k) {
+    breakdown[plan::name(static_cast<OpKind>(k))] = tidy(r.time_by_kind_s[k]);
+    counts[plan::name(static_cast<OpKind>(k))] = tidy(r.count_by_kind[k]);
+  }
+  j["breakdown_s"] = breakdown;
+  j["counts"] = counts;
+  json turns = json::object();
+  for (const auto& [type, n] : r.turns_by_type) turns[type] = tidy(n);
+  j["turns_by_type"] = turns;
+  const auto& cf = r.closed_form;
+  j["closed_form"] = {{"published_s", cf.published_s ? json(tidy(*cf.published_s)) : json(nullptr)},
+                      {"exact_s", tidy(cf.exact_s)},
+                      {"repaired_s", tidy(cf.repaired_s)},
+                      {"rel_diff_published", relative(r.total_s, cf.published_s)},
+                      {"rel_diff_exact", relative(r.total_s, cf.exact_s)},
+                      {"rel_diff_repaired", relative(r.total_s, cf.repaired_s)}};
+  j["theoretical_time_s"] = tidy(r.theoretical_time_s);
+  j["field_efficiency"] = tidy(r.field_efficiency());
+  j["effective_field_capacity_ha_h"] = tidy(r.capacity_ha_h());
+  json area;
+  area["field_m2"] = tidy(r.area.field_m2);
+  area["worked_m2"] = tidy(r.area.worked_m2);
+  json by_kind;
+  for (int k = 0; k < plan::kOpKinds; ++k)
+    if (r.area.worked_by_kind_m2[k] > 0) by_kind[plan::name(static_cast<OpKind>(k))] = tidy(r.area.worked_by_kind_m2[k]);
+  area["worked_by_kind_m2"] = by_kind;
+  area["unplowed_m2"] = tidy(r.area.unplowed_m2);
+  area["plowed_twice_m2"] = tidy(r.area.plowed_twice_m2);
+  auto notes = [](const std::vector<plan::AreaNote>& ns) {
+    json a = json::array();
+    for (const auto& n : ns) a.push_back({{"area_m2", tidy(n.area_m2)}, {"reason", n.reason}});
+    return a;
+  };
+  area["unplowed"] = notes(r.area.unplowed);
+  area["plowed_twice"] = notes(r.area.plowed_twice);
+  j["area"] = area;
+  double sum = 0.0;
+  for (const auto& rec : r.records) sum += rec.duration_s;
+  j["checks"] = {{"events", r.events},
+                 {"durations_sum_s", tidy(sum)},
+                 {"durations_add_up", std::abs(sum - r.total_s) <= 1e-9 * std::max(1.0, r.total_s)},
+                 {"time_monotonic", r.time_monotonic}};
+  return j;
+}
+
+}  // namespace
+
+std::string scenario_hash(const scenario::Scenario& s) {
+  const std::string text = scenario_json(s).dump();
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char ch : text) {
+    h ^= ch;
+    h *= 0x100000001b3ULL;
+  }
+  return fmt::format("{:016x}", h);
+}
+
+std::string events_csv(const run::MethodResult& r) {
+  std::string out =
+      "seq,kind,part,start_s,end_s,duration_s,weight,length_m,interval_m,turn_type,section,lap,x0_m,y0_m,x1_m,y1_m,"
+      "heading_rad,worked_area_m2\n";
+  for (std::size_t i = 0; i < r.plan.ops.size(); ++i) {
+    const auto& op = r.plan.ops[i];
+    const auto& rec = r.records[i];
+    out += fmt::format("{},{},{},{:.6f},{:.6f},{:.6f},{:.6g},{:.6f},{:.6f},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.6f},{:.6f}\n",
+                       i, plan::name(op.kind), plan::name(op.part), rec.start_s, rec.end_s, rec.duration_s, op.weight,
+                       op.length_m, op.interval_m, op.turn_type ? turn::name(*op.turn_type) : "", op.section, op.lap,
+                       op.start.x(), op.start.y(), op.end.x(), op.end.y(), op.heading_rad, op.worked_area_m2());
+  }
+  return out;
+}
+
+std::string summary_json(const scenario::Scenario& s, const run::RunResult& r, const Provenance& p) {
+  const auto& best = r.result();
+  json j = method_json(best);
+  j["peripheral"] = plan::name(s.plan.peripheral);
+  j["accounting"] = plan::name(s.accounting);
+  if (s.plan.peripheral == plan::Peripheral::best) {
+    json all = json::object();
+    for (const auto& m : r.methods) all[plan::name(m.plan.method)] = method_json(m);
+    j["methods"] = all;
+    json skipped = json::object();
+    for (const auto& sk : r.skipped) skipped[plan::name(sk.method)] = sk.reason;
+    j["skipped"] = skipped;
+  }
+  j["scenario"] = scenario_json(s);
+  j["provenance"] = {{"tillsim_version", core::version()},
+                     {"scenario_path", p.scenario_path},
+                     {"scenario_hash", p.scenario_hash}};
+  return j.dump(2) + "\n";
+}
+
+std::string summary_text(const scenario::Scenario& s, const run::RunResult& r) {
+  const auto& m = r.result();
+  std::string out;
+  out += fmt::format("tillsim run: {} — field {:g} m × {:g} m ({:.3f} ha), headland {:g} m, {} accounting\n",
+                     s.name.empty() ? "scenario" : s.name, s.field.width_m, s.field.length_m, m.area.field_m2 / 1e4,
+                     s.field.headland_m, plan::name(s.accounting));
+  if (r.methods.size() > 1) {
+    out += "methods simulated (peripheral: best):\n";
+    for (const auto& x : r.methods)
+      out += fmt::format("  {:<16} {:>10.2f} s{}\n", plan::name(x.plan.method), x.total_s, &x == &m ? "  <- fastest" : "");
+    for (const auto& sk : r.skipped) out += fmt::format("  {:<16} skipped: {}\n", plan::name(sk.method), sk.reason);
+  }
+  out += fmt::format("method {}: total {:.2f} s ({:.2f} h)\n", plan::name(m.plan.method), m.total_s, m.total_s / 3600);
+  for (int k = 0; k < plan::kOpKinds; ++k)
+    if (m.count_by_kind[k] > 0)
+      out += fmt::format("  {:<9} {:>10.2f} s  {:>9.6g} ops\n", plan::name(static_cast<OpKind>(k)), m.time_by_kind_s[k],
+                         m.count_by_kind[k]);
+  out += fmt::format("closed form ({}): published {}, exact {:.2f} s ({:+.2f} %), repaired {:.2f} s ({:+.2f} %)\n",
+                     plan::name(m.plan.method),
+                     m.closed_form.published_s
+                         ? fmt::format("{:.2f} s ({:+.2f} %)", *m.closed_form.published_s,
+                                       (m.total_s / *m.closed_form.published_s - 1) * 100)
+                         : std::string("n/a"),
+                     m.closed_form.exact_s, (m.total_s / m.closed_form.exact_s - 1) * 100, m.closed_form.repaired_s,
+                     (m.total_s / m.closed_form.repaired_s - 1) * 100);
+  out += fmt::format("field efficiency {:.3f}, effective field capacity {:.4f} ha/h\n", m.field_efficiency(),
+                     m.capacity_ha_h());
+  out += fmt::format("area: worked {:.2f} m² of {:.2f} m²; unplowed {:.2f} m²; plowed twice {:.2f} m²\n", m.area.worked_m2,
+                     m.area.field_m2, m.area.unplowed_m2, m.area.plowed_twice_m2);
+  for (const auto& n : m.area.unplowed) out += fmt::format("  unplowed {:.2f} m²: {}\n", n.area_m2, n.reason);
+  for (const auto& n : m.area.plowed_twice) out += fmt::format("  plowed twice {:.2f} m²: {}\n", n.area_m2, n.reason);
+  return out;
+}
+
+}  // namespace tillsim::report

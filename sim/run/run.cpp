@@ -1,0 +1,139 @@
+#include "tillsim/run/run.hpp"
+
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+
+#include "tillsim/analytic/formulas.hpp"
+#include "tillsim/des/simulation.hpp"
+#include "tillsim/timing/time_model.hpp"
+
+namespace tillsim::run {
+namespace {
+
+using plan::Peripheral;
+
+constexpr int kTractor = 0;  // the one agent of this engine; fleets get more ids
+
+/// Drives the plan through the event kernel: each operation starts when the previous one ends and
+/// lasts what the time model says.
+void drive(MethodResult& r, const timing::TimeModel& model) {
+  const auto& ops = r.plan.ops;
+  r.records.assign(ops.size(), {});
+  des::Simulation sim;
+  double last_s = 0.0;
+  sim.observe([&](const des::EventInfo& e) {
+    if (e.time_s < last_s) r.time_monotonic = false;
+    last_s = e.time_s;
+    ++r.events;
+  });
+  std::function<void(des::Simulation&, std::size_t)> start = [&](des::Simulation& s, std::size_t i) {
+    OperationRecord& rec = r.records[i];
+    rec.start_s = s.now();
+    rec.duration_s = ops[i].weight * model.duration_s(ops[i]);
+    s.schedule(rec.duration_s, kTractor, "op_end", static_cast<std::int64_t>(i), [&, i](des::Simulation& s2) {
+      r.records[i].end_s = s2.now();
+      if (i + 1 < ops.size())
+        s2.schedule(0.0, kTractor, "op_start", static_cast<std::int64_t>(i + 1),
+                    [&, i](des::Simulation& s3) { start(s3, i + 1); });
+    });
+  };
+  if (!ops.empty()) sim.schedule_at(0.0, kTractor, "op_start", 0, [&](des::Simulation& s) { start(s, 0); });
+  sim.run();
+  r.total_s = ops.empty() ? 0.0 : r.records.back().end_s;
+}
+
+void account(MethodResult& r) {
+  for (std::size_t i = 0; i < r.plan.ops.size(); ++i) {
+    const auto& op = r.plan.ops[i];
+    const int k = static_cast<int>(op.kind);
+    r.time_by_kind_s[k] += r.records[i].duration_s;
+    r.count_by_kind[k] += op.weight;
+    if (op.turn_type) r.turns_by_type[std::string(turn::name(*op.turn_type))] += op.weight;
+    r.area.worked_by_kind_m2[k] += op.worked_area_m2();
+    r.area.worked_m2 += op.worked_area_m2();
+  }
+  r.area.field_m2 = r.plan.field_area_m2;
+  r.area.unplowed = r.plan.unplowed;
+  r.area.plowed_twice = r.plan.plowed_twice;
+  for (const auto& n : r.area.unplowed) r.area.unplowed_m2 += n.area_m2;
+  // What was worked beyond the plowed part of the field was worked twice.
+  r.area.plowed_twice_m2 = std::max(0.0, r.area.worked_m2 - (r.area.field_m2 - r.area.unplowed_m2));
+  double explained = 0.0;
+  for (const auto& n : r.area.plowed_twice) explained += n.area_m2;
+  const double rest = r.area.plowed_twice_m2 - explained;
+  if (std::abs(rest) > 1e-6 * r.area.field_m2)
+    r.area.plowed_twice.push_back({rest, "not explained by the plan (overlaps or gaps the planner does not know of)"});
+}
+
+analytic::Coefficients coefficients(const scenario::Scenario& s) {
+  analytic::Coefficients c;
+  c.plow_width_m = s.implement.width_m;
+  c.work_speed_m_s = s.implement.speed_m_s;
+  c.min_turn_radius_m = s.tractor.min_turn_radius_m;
+  c.arc_radius_m = s.plan.arc_radius_m;
+  c.arc_speed_m_s = s.time_model.arc_speed_m_s;
+  c.figure8 = s.time_model.turn_figure8;
+  c.omega = s.time_model.turn_omega;
+  c.v = s.time_model.turn_v;
+  c.u = s.time_model.turn_u;
+  c.reverse_run = s.time_model.reverse_run;
+  c.corner = s.time_model.corner;
+  return c;
+}
+
+ClosedForm closed_form(const scenario::Scenario& s, const plan::Plan& p) {
+  const auto c = coefficients(s);
+  // The simulator works lands of n = round(w/b) passes, so the closed form gets w_eff = n·b.
+  const analytic::Layout f{.width_m = s.field.width_m, .length_m = s.field.length_m,
+                           .headland_m = s.field.headland_m, .section_m = p.passes_per_section * s.implement.width_m};
+  const analytic::Method m = p.method == Peripheral::mixed             ? analytic::Method::mixed
+                             : p.method == Peripheral::back            ? analytic::Method::back
+                             : p.method == Peripheral::semi_continuous ? analytic::Method::semi_continuous
+                                                                       : analytic::Method::continuous;
+  ClosedForm cf;
+  cf.exact_s = analytic::total_time_s(c, f, m, analytic::Variant::exact);
+  cf.repaired_s = analytic::total_time_s(c, f, m, analytic::Variant::repaired);
+  if (const auto pub = analytic::published_totals(c, f)) {
+    if (m == analytic::Method::mixed) cf.published_s = pub->mixed_s;
+    if (m == analytic::Method::semi_continuous) cf.published_s = pub->semi_continuous_s;
+  }
+  return cf;
+}
+
+}  // namespace
+
+plan::PlanInput plan_input(const scenario::Scenario& s) {
+  return {s.field, s.tractor, s.implement, s.plan, s.accounting};
+}
+
+RunResult simulate(const scenario::Scenario& s) {
+  const auto model = timing::make_time_model(s.time_model, s.implement.speed_m_s);
+  const auto in = plan_input(s);
+  const std::vector<Peripheral> methods =
+      s.plan.peripheral == Peripheral::best
+          ? std::vector<Peripheral>{Peripheral::mixed, Peripheral::back, Peripheral::semi_continuous, Peripheral::continuous}
+          : std::vector<Peripheral>{s.plan.peripheral};
+  RunResult out;
+  for (Peripheral m : methods) {
+    MethodResult r;
+    try {
+      r.plan = plan::build_plan(in, m, *model);
+    } catch (const std::invalid_argument& e) {
+      if (methods.size() == 1) throw;
+      out.skipped.push_back({m, e.what()});
+      continue;
+    }
+    drive(r, *model);
+    account(r);
+    r.closed_form = closed_form(s, r.plan);
+    r.theoretical_time_s = r.area.field_m2 / (s.implement.width_m * s.implement.speed_m_s);
+    out.methods.push_back(std::move(r));
+  }
+  if (out.methods.empty()) throw std::invalid_argument("no peripheral method can work this field");
+  for (std::size_t i = 1; i < out.methods.size(); ++i)
+    if (out.methods[i].total_s < out.methods[out.chosen].total_s) out.chosen = i;
+  return out;
+}
+
+}  // namespace tillsim::run

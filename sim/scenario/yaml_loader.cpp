@@ -1,0 +1,576 @@
+/// The scenario loader: YAML text -> Scenario, with every problem of a file reported at once.
+/// This is the only file of tillsim that includes yaml-cpp.
+///
+/// The schema is one table (schema() below): every leaf key with its dotted path, what it accepts,
+/// how it is set from text and how it is read back. The YAML walk, `--set` and flatten all use it,
+/// so a key added there is known to all three.
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include "tillsim/scenario/load.hpp"
+#include "tillsim/timing/time_model.hpp"
+#include "tillsim/turn/turn_type.hpp"
+
+namespace tillsim::scenario {
+namespace {
+
+using Value = std::variant<double, int, std::string>;
+
+// ---------------------------------------------------------------------------------------------
+// Value parsers. Each accepts the value's text (a YAML scalar, or the text after '=' of --set);
+// empty text is "no value" (a YAML null such as `width_m:` reads as empty text).
+
+/// A decimal number as YAML writes it ("3", "-0.6", "+1.5", "1e3"); nullopt for anything else.
+std::optional<double> parse_number(std::string_view t) {
+  if (!t.empty() && t.front() == '+') t.remove_prefix(1);
+  if (t.empty() || t.front() == '+') return std::nullopt;
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (ec != std::errc{} || end != t.data() + t.size()) return std::nullopt;
+  return v;
+}
+
+std::optional<int> parse_int(std::string_view t) {
+  if (!t.empty() && t.front() == '+') t.remove_prefix(1);
+  if (t.empty() || t.front() == '+') return std::nullopt;
+  int v = 0;
+  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (ec != std::errc{} || end != t.data() + t.size()) return std::nullopt;
+  return v;
+}
+
+std::string join(const std::vector<std::string>& items, std::string_view sep) {
+  std::string s;
+  for (const auto& item : items) {
+    if (!s.empty()) s += sep;
+    s += item;
+  }
+  return s;
+}
+
+/// "must be X" for one allowed value, "must be one of X, Y, Z" for several.
+std::string must_be_one_of(const std::vector<std::string>& allowed) {
+  if (allowed.size() == 1) return "must be " + allowed.front();
+  return "must be one of " + join(allowed, ", ");
+}
+
+/// What a rejected value was, for "(got ...)"; line breaks are shown as \n to keep messages one line.
+std::string shown(std::string_view text) {
+  if (text.empty()) return "no value";
+  std::string s;
+  for (char ch : text) s += ch == '\n' ? std::string("\\n") : std::string(1, ch);
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The schema.
+
+/// One leaf key of the schema.
+struct Key {
+  std::string path;   ///< dotted key path, "field.width_m"
+  bool required = false;
+  std::string expect;  ///< the rule, "must be a finite number > 0"; messages add " (got TEXT)"
+  std::function<bool(Scenario&, std::string_view)> set;  ///< false: the text is not allowed
+  std::function<Value(const Scenario&)> get;
+};
+
+/// The rule and the rejected value, "must be a finite number > 0 (got -3)"; the caller prefixes the
+/// key path (file) or the override ("--set field.width_m=-3: ...").
+std::string rejection(const Key& k, std::string_view got) { return fmt::format("{} (got {})", k.expect, got); }
+
+enum class Bound { positive, non_negative, any };
+
+/// A finite number; `ref` maps a Scenario (const or not) to the member.
+template <class Ref>
+Key number(std::string path, Ref ref, Bound bound, bool required = false) {
+  static constexpr std::array<const char*, 3> kExpect{"must be a finite number > 0", "must be a finite number ≥ 0",
+                                                      "must be a finite number"};
+  Key k{std::move(path), required, kExpect[static_cast<std::size_t>(bound)], {}, {}};
+  k.set = [ref, bound](Scenario& s, std::string_view t) {
+    const auto v = parse_number(t);
+    if (!v || !std::isfinite(*v)) return false;
+    if (bound == Bound::positive && !(*v > 0.0)) return false;
+    if (bound == Bound::non_negative && !(*v >= 0.0)) return false;
+    ref(s) = *v == 0.0 ? 0.0 : *v;  // -0 reads as 0
+    return true;
+  };
+  k.get = [ref](const Scenario& s) { return Value{ref(s)}; };
+  return k;
+}
+
+/// An integer in [lo, hi].
+template <class Ref>
+Key integer(std::string path, Ref ref, int lo, int hi, std::string expect, bool required = false) {
+  Key k{std::move(path), required, std::move(expect), {}, {}};
+  k.set = [ref, lo, hi](Scenario& s, std::string_view t) {
+    const auto v = parse_int(t);
+    if (!v || *v < lo || *v > hi) return false;
+    ref(s) = *v;
+    return true;
+  };
+  k.get = [ref](const Scenario& s) { return Value{ref(s)}; };
+  return k;
+}
+
+/// Any text.
+template <class Ref>
+Key text(std::string path, Ref ref) {
+  Key k{std::move(path), false, "must be a string", {}, {}};
+  k.set = [ref](Scenario& s, std::string_view t) {
+    ref(s) = std::string(t);
+    return true;
+  };
+  k.get = [ref](const Scenario& s) { return Value{ref(s)}; };
+  return k;
+}
+
+/// A string that `accepts` allows; `allowed` names the accepted values for the message.
+template <class Ref>
+Key choice(std::string path, Ref ref, const std::vector<std::string>& allowed,
+           std::function<bool(std::string_view)> accepts) {
+  Key k{std::move(path), false, must_be_one_of(allowed), {}, {}};
+  k.set = [ref, accepts = std::move(accepts)](Scenario& s, std::string_view t) {
+    if (!accepts(t)) return false;
+    ref(s) = std::string(t);
+    return true;
+  };
+  k.get = [ref](const Scenario& s) { return Value{ref(s)}; };
+  return k;
+}
+
+template <class Ref>
+Key choice(std::string path, Ref ref, const std::vector<std::string>& allowed) {
+  return choice(std::move(path), ref, allowed,
+                [allowed](std::string_view t) { return std::find(allowed.begin(), allowed.end(), t) != allowed.end(); });
+}
+
+/// An enumerator named by plan::name().
+template <class E, std::size_t N, class Ref>
+Key enumeration(std::string path, Ref ref, const std::array<E, N>& values) {
+  std::vector<std::string> names;
+  for (E v : values) names.emplace_back(plan::name(v));
+  Key k{std::move(path), false, must_be_one_of(names), {}, {}};
+  k.set = [ref, values](Scenario& s, std::string_view t) {
+    for (E v : values)
+      if (t == plan::name(v)) {
+        ref(s) = v;
+        return true;
+      }
+    return false;
+  };
+  k.get = [ref](const Scenario& s) { return Value{std::string(plan::name(ref(s)))}; };
+  return k;
+}
+
+/// A fitted line y = slope·x + intercept: two keys, PATH.slope_s_per_m and PATH.intercept_s.
+template <class Ref>
+void fit(std::vector<Key>& keys, const std::string& path, Ref ref) {
+  keys.push_back(number(path + ".slope_s_per_m", [ref](auto& s) -> auto& { return ref(s).slope; }, Bound::any));
+  keys.push_back(number(path + ".intercept_s", [ref](auto& s) -> auto& { return ref(s).intercept; }, Bound::any));
+}
+
+// The key path is the member path, written once: KEY(field.width_m) gives "field.width_m" and an
+// accessor of s.field.width_m usable on a const or a mutable Scenario.
+#define TILLSIM_KEY(member) #member, [](auto& s) -> auto& { return s.member; }
+
+std::vector<Key> make_keys() {
+  using namespace plan;
+  std::vector<Key> k;
+  k.push_back(integer(TILLSIM_KEY(schema_version), 1, 1, "must be 1", true));
+  k.push_back(text(TILLSIM_KEY(name)));
+
+  k.push_back(number(TILLSIM_KEY(field.length_m), Bound::positive, true));
+  k.push_back(number(TILLSIM_KEY(field.width_m), Bound::positive, true));
+  k.push_back(number(TILLSIM_KEY(field.headland_m), Bound::positive));
+
+  k.push_back(text(TILLSIM_KEY(tractor.name)));
+  k.push_back(number(TILLSIM_KEY(tractor.min_turn_radius_m), Bound::positive));
+
+  k.push_back(choice(TILLSIM_KEY(implement.kind), {"moldboard_plow"}));
+  k.push_back(number(TILLSIM_KEY(implement.width_m), Bound::positive));
+  k.push_back(number(TILLSIM_KEY(implement.speed_m_s), Bound::positive));
+
+  k.push_back(enumeration(TILLSIM_KEY(plan.inner_pattern), std::array{InnerPattern::gathering, InnerPattern::casting}));
+  k.push_back(number(TILLSIM_KEY(plan.section_m), Bound::positive));
+  k.push_back(enumeration(TILLSIM_KEY(plan.pass_rounding), std::array{PassRounding::ceil, PassRounding::nearest}));
+  k.push_back(enumeration(TILLSIM_KEY(plan.peripheral),
+                          std::array{Peripheral::mixed, Peripheral::back, Peripheral::semi_continuous,
+                                     Peripheral::continuous, Peripheral::best}));
+  k.push_back(choice(TILLSIM_KEY(plan.turn_policy), turn::TurnPolicy::names(),
+                     [](std::string_view t) { return turn::TurnPolicy::from_name(t).has_value(); }));
+  k.push_back(integer(TILLSIM_KEY(plan.mixed_headland_strips), 1, 2, "must be 1 or 2"));
+  k.push_back(enumeration(TILLSIM_KEY(plan.corner_distance),
+                          std::array{CornerDistance::headland, CornerDistance::physical}));
+  k.push_back(number(TILLSIM_KEY(plan.arc_radius_m), Bound::positive));
+
+  k.push_back(choice(TILLSIM_KEY(time_model.kind), timing::time_model_kinds()));
+  fit(k, TILLSIM_KEY(time_model.turn_u));
+  fit(k, TILLSIM_KEY(time_model.turn_omega));
+  fit(k, TILLSIM_KEY(time_model.turn_figure8));
+  fit(k, TILLSIM_KEY(time_model.turn_v));
+  fit(k, TILLSIM_KEY(time_model.reverse_run));
+  fit(k, TILLSIM_KEY(time_model.corner));
+  k.push_back(number(TILLSIM_KEY(time_model.arc_speed_m_s), Bound::positive));
+  k.push_back(number(TILLSIM_KEY(time_model.transfer_speed_m_s), Bound::non_negative));
+
+  k.push_back(enumeration(TILLSIM_KEY(accounting), std::array{Accounting::discrete, Accounting::fractional}));
+  return k;
+}
+
+#undef TILLSIM_KEY
+
+std::string parent_of(std::string_view path) {
+  const auto dot = path.rfind('.');
+  return dot == std::string_view::npos ? std::string() : std::string(path.substr(0, dot));
+}
+
+std::string child_path(std::string_view section, std::string_view name) {
+  return section.empty() ? std::string(name) : fmt::format("{}.{}", section, name);
+}
+
+/// The schema table with lookups derived from it: leaves by path, and each section's children.
+class Schema {
+ public:
+  static const Schema& get() {
+    static const Schema schema;
+    return schema;
+  }
+
+  [[nodiscard]] const std::vector<Key>& keys() const { return keys_; }
+  /// The leaf key with this path, or null.
+  [[nodiscard]] const Key* leaf(std::string_view path) const {
+    const auto it = leaves_.find(std::string(path));
+    return it == leaves_.end() ? nullptr : &keys_[it->second];
+  }
+  /// Whether `path` names a section ("" is the top level).
+  [[nodiscard]] bool is_section(const std::string& path) const { return children_.count(path) != 0; }
+  /// Names directly under a section, in schema order.
+  [[nodiscard]] const std::vector<std::string>& children(const std::string& section) const {
+    return children_.at(section);
+  }
+
+ private:
+  Schema() : keys_(make_keys()) {
+    children_[""];
+    for (std::size_t i = 0; i < keys_.size(); ++i) {
+      const std::string& path = keys_[i].path;
+      leaves_.emplace(path, i);
+      // Register every prefix as a section and each component under its parent.
+      std::string child = path;
+      while (true) {
+        const std::string parent = parent_of(child);
+        auto& names = children_[parent];
+        const std::string name = parent.empty() ? child : child.substr(parent.size() + 1);
+        if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+        if (parent.empty()) break;
+        child = parent;
+      }
+    }
+  }
+
+  std::vector<Key> keys_;
+  std::unordered_map<std::string, std::size_t> leaves_;
+  std::map<std::string, std::vector<std::string>> children_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// "Did you mean": optimal string alignment distance (Levenshtein plus adjacent transpositions, so
+// "widht" is one edit from "width").
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  const std::size_t n = a.size(), m = b.size();
+  std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1));
+  for (std::size_t i = 0; i <= n; ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= n; ++i)
+    for (std::size_t j = 1; j <= m; ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[n][m];
+}
+
+/// The closest candidate when it is close: at most max(1, len/3) edits (len of the candidate);
+/// ties go to the earlier candidate.
+std::optional<std::string> closest(std::string_view name, const std::vector<std::string>& candidates) {
+  std::optional<std::string> best;
+  std::size_t best_d = 0;
+  for (const auto& c : candidates) {
+    const std::size_t d = edit_distance(name, c);
+    if (d > std::max<std::size_t>(1, c.size() / 3)) continue;
+    if (!best || d < best_d) {
+      best = c;
+      best_d = d;
+    }
+  }
+  return best;
+}
+
+/// "unknown key 'widht_m' (did you mean 'width_m'?)"
+std::string unknown_key(std::string_view name, const std::vector<std::string>& candidates) {
+  if (const auto c = closest(name, candidates)) return fmt::format("unknown key '{}' (did you mean '{}'?)", name, *c);
+  return fmt::format("unknown key '{}'", name);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The YAML walk.
+
+struct Pos {
+  int line = 0;
+  int col = 0;
+};
+
+Pos pos_of(const YAML::Mark& m) {
+  if (m.is_null() || m.line < 0) return {};
+  return {m.line + 1, m.column + 1};
+}
+
+/// How a node that is not the expected kind is shown in "(got ...)".
+std::string describe(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map: return "a map";
+    case YAML::NodeType::Sequence: return "a sequence";
+    case YAML::NodeType::Scalar: return shown(n.Scalar());
+    default: return "no value";
+  }
+}
+
+class FileReader {
+ public:
+  explicit FileReader(const std::string& file) : file_(file) {}
+
+  /// Reads the document into scenario_, collecting diagnostics.
+  void read(std::string_view yaml) {
+    std::vector<YAML::Node> docs;
+    try {
+      docs = YAML::LoadAll(std::string(yaml));
+    } catch (const YAML::ParserException& e) {
+      add(pos_of(e.mark), "syntax error: " + e.msg);
+      return;
+    } catch (const YAML::Exception& e) {
+      add(pos_of(e.mark), "syntax error: " + e.msg);
+      return;
+    }
+    if (docs.empty() || docs.front().IsNull()) {
+      add({}, "empty scenario: expected a map of keys starting with 'schema_version: 1'");
+      return;
+    }
+    const YAML::Node& root = docs.front();
+    if (!root.IsMap()) {
+      Pos p = pos_of(root.Mark());
+      if (p.line == 0) p = {1, 1};
+      add(p, fmt::format("the top level must be a map of keys (got {})", describe(root)));
+      return;
+    }
+    // A later document with content is an error; empty ones (a trailing `---`) are harmless.
+    if (const auto more = std::find_if(docs.begin() + 1, docs.end(), [](const YAML::Node& d) { return !d.IsNull(); });
+        more != docs.end()) {
+      Pos p = pos_of(more->Mark());
+      if (p.line == 0) p = {1, 1};
+      add(p, "a scenario file holds one YAML document (found a second one)");
+    }
+    walk(root, "");
+    report_missing_required();
+  }
+
+  [[nodiscard]] std::vector<core::Diagnostic> diagnostics() const {
+    auto ds = diagnostics_;
+    std::stable_sort(ds.begin(), ds.end(), [](const core::Diagnostic& a, const core::Diagnostic& b) {
+      return std::pair(a.line, a.col) < std::pair(b.line, b.col);
+    });
+    return ds;
+  }
+  [[nodiscard]] const Scenario& scenario() const { return scenario_; }
+
+  /// Where `path` (a key or section) is best pointed at: its key in the file, else the nearest
+  /// enclosing section's key, else 1:1.
+  [[nodiscard]] Pos position_of(std::string path) const {
+    while (!path.empty()) {
+      if (const auto it = marks_.find(path); it != marks_.end()) return it->second;
+      path = parent_of(path);
+    }
+    return {1, 1};
+  }
+
+ private:
+  void add(Pos p, std::string message) { diagnostics_.push_back({file_, p.line, p.col, std::move(message)}); }
+  void add(Pos p, const std::string& path, const std::string& message) {
+    add(p, path.empty() ? message : fmt::format("{}: {}", path, message));
+  }
+
+  void walk(const YAML::Node& map, const std::string& section) {
+    const Schema& schema = Schema::get();
+    std::map<std::string, int> first_line;
+    // The range-for keeps each entry alive; `it->first` would be a member of a temporary proxy.
+    for (const auto& entry : map) {
+      const YAML::Node key = entry.first;
+      const YAML::Node value = entry.second;
+      const Pos at = pos_of(key.Mark());
+      if (!key.IsScalar()) {
+        add(at, section, fmt::format("a key must be a name (got {})", describe(key)));
+        continue;
+      }
+      const std::string& name = key.Scalar();
+      const std::string path = child_path(section, name);
+      if (const auto [seen, fresh] = first_line.emplace(name, at.line); !fresh) {
+        add(at, path, fmt::format("duplicate key '{}' (first at line {})", name, seen->second));
+        continue;
+      }
+      if (const Key* k = schema.leaf(path)) {
+        marks_.emplace(path, at);
+        if (value.IsMap() || value.IsSequence())
+          add(at, path, rejection(*k, describe(value)));
+        else if (const std::string t = value.IsScalar() ? value.Scalar() : std::string(); !k->set(scenario_, t))
+          add(at, path, rejection(*k, shown(t)));
+      } else if (schema.is_section(path)) {
+        marks_.emplace(path, at);
+        if (value.IsMap()) {
+          walk(value, path);
+        } else {
+          add(at, path, fmt::format("must be a map of keys (got {})", describe(value)));
+          broken_sections_.insert(path);
+        }
+      } else {
+        add(at, path, unknown_key(name, schema.children(section)));
+      }
+    }
+  }
+
+  /// A required key absent from the file, at its section's key (1:1 for a top-level key or a
+  /// missing section). Nothing is said under a section already reported as not a map.
+  void report_missing_required() {
+    for (const Key& k : Schema::get().keys()) {
+      if (!k.required || marks_.count(k.path) != 0) continue;
+      bool under_broken = false;
+      for (std::string p = parent_of(k.path); !p.empty(); p = parent_of(p)) under_broken |= broken_sections_.count(p) != 0;
+      if (under_broken) continue;
+      add(position_of(k.path), k.path, "required key is missing");
+    }
+  }
+
+  const std::string& file_;
+  Scenario scenario_;
+  std::vector<core::Diagnostic> diagnostics_;
+  std::map<std::string, Pos> marks_;  ///< every key of the file (first occurrence), by path
+  std::set<std::string> broken_sections_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Overrides.
+
+[[noreturn]] void bad_override(const Override& o, std::string_view message) {
+  throw core::UsageError(fmt::format("--set {}: {}", o.text, message));
+}
+
+/// The leaf key an override names; a UsageError naming the override otherwise.
+const Key& resolve(const Override& o) {
+  const Schema& schema = Schema::get();
+  std::string section;
+  std::string_view rest = o.key_path;
+  while (true) {
+    const auto dot = rest.find('.');
+    const std::string_view name = rest.substr(0, dot);
+    const std::string path = child_path(section, name);
+    const auto& names = schema.children(section);
+    if (std::find(names.begin(), names.end(), name) == names.end()) bad_override(o, unknown_key(name, names));
+    const bool last = dot == std::string_view::npos;
+    if (const Key* k = schema.leaf(path)) {
+      if (!last) bad_override(o, fmt::format("'{}' is a key, not a section", path));
+      return *k;
+    }
+    if (last)
+      bad_override(o, fmt::format("'{}' is a section, not a key (its keys: {})", path, join(schema.children(path), ", ")));
+    section = path;
+    rest.remove_prefix(dot + 1);
+  }
+}
+
+void apply(Scenario& s, const Override& o) {
+  const Key& k = resolve(o);
+  if (!k.set(s, o.value)) bad_override(o, rejection(k, shown(o.value)));
+}
+
+Scenario load(std::string_view yaml, const std::string& file_name, const std::vector<Override>& overrides) {
+  FileReader reader(file_name);
+  reader.read(yaml);
+  if (auto ds = reader.diagnostics(); !ds.empty()) throw core::InputError(std::move(ds));
+
+  Scenario s = reader.scenario();
+  for (const Override& o : overrides) apply(s, o);
+
+  const auto problems = check(s);
+  if (problems.empty()) return s;
+  std::vector<core::Diagnostic> in_file;
+  std::vector<std::string> in_overrides;
+  for (const core::KeyProblem& p : problems) {
+    // The last override that set this key (or a key under this section) is the one to blame.
+    const Override* by = nullptr;
+    for (const Override& o : overrides)
+      if (!p.key_path.empty() && (o.key_path == p.key_path || o.key_path.rfind(p.key_path + ".", 0) == 0)) by = &o;
+    if (by) {
+      in_overrides.push_back(fmt::format("--set {}: {}", by->text, p.message));
+    } else {
+      const Pos at = reader.position_of(p.key_path);
+      in_file.push_back(
+          {file_name, at.line, at.col, p.key_path.empty() ? p.message : fmt::format("{}: {}", p.key_path, p.message)});
+    }
+  }
+  if (!in_file.empty()) {
+    std::stable_sort(in_file.begin(), in_file.end(), [](const core::Diagnostic& a, const core::Diagnostic& b) {
+      return std::pair(a.line, a.col) < std::pair(b.line, b.col);
+    });
+    throw core::InputError(std::move(in_file));
+  }
+  throw core::UsageError(join(in_overrides, "\n"));
+}
+
+}  // namespace
+
+Override parse_override(std::string_view text) {
+  const auto eq = text.find('=');
+  if (eq == std::string_view::npos || eq == 0)
+    throw core::UsageError(fmt::format("--set {}: expected key.path=value", text));
+  return {std::string(text.substr(0, eq)), std::string(text.substr(eq + 1)), std::string(text)};
+}
+
+Scenario load_string(std::string_view yaml, const std::string& file_name, const std::vector<Override>& overrides) {
+  return load(yaml, file_name, overrides);
+}
+
+Scenario load_file(const std::string& path, const std::vector<Override>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw core::InputError({{path, 0, 0, "cannot open"}});
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw core::InputError({{path, 0, 0, "cannot open"}});
+  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw core::InputError({{path, 0, 0, "cannot open"}});
+  return load(content, path, overrides);
+}
+
+std::vector<KeyValue> flatten(const Scenario& s) {
+  std::vector<KeyValue> out;
+  for (const Key& k : Schema::get().keys()) out.push_back({k.path, k.get(s)});
+  return out;
+}
+
+}  // namespace tillsim::scenario

@@ -1,0 +1,58 @@
+// The paper's time model (seed 000, plowing-model.md §10.1): measured regressions, not path
+// kinematics. A simulator that drove the turn paths at some speed would not reproduce them.
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "tillsim/plan/plan.hpp"
+#include "tillsim/timing/time_model.hpp"
+
+namespace tillsim::timing {
+namespace {
+
+class PaperTimeModel final : public TimeModel {
+ public:
+  PaperTimeModel(const TimeModelDef& def, double work_speed_m_s) : def_(def), work_speed_m_s_(work_speed_m_s) {}
+
+  std::string_view name() const override { return "paper"; }
+
+  double turn_s(turn::TurnType type, double x) const override {
+    switch (type) {
+      case turn::TurnType::u: return def_.turn_u(x);
+      case turn::TurnType::omega: return def_.turn_omega(x);
+      case turn::TurnType::figure8: return def_.turn_figure8(x);
+      case turn::TurnType::v: return def_.turn_v(x);
+    }
+    return 0.0;
+  }
+
+  double duration_s(const plan::Operation& op) const override {
+    switch (op.kind) {
+      case plan::OpKind::work: return op.length_m / work_speed_m_s_;
+      case plan::OpKind::turn:
+        if (!op.turn_type) throw std::logic_error("turn operation without a turn type");
+        return turn_s(*op.turn_type, op.interval_m);
+      case plan::OpKind::reverse: return def_.reverse_run(op.length_m);
+      case plan::OpKind::corner: return def_.corner(op.interval_m);
+      case plan::OpKind::arc: return op.length_m / def_.arc_speed_m_s;
+      case plan::OpKind::transfer:
+        return def_.transfer_speed_m_s > 0.0 ? op.length_m / def_.transfer_speed_m_s : 0.0;
+    }
+    return 0.0;
+  }
+
+ private:
+  TimeModelDef def_;
+  double work_speed_m_s_;
+};
+
+}  // namespace
+
+std::unique_ptr<TimeModel> make_time_model(const TimeModelDef& def, double work_speed_m_s) {
+  if (def.kind == "paper") return std::make_unique<PaperTimeModel>(def, work_speed_m_s);
+  throw std::invalid_argument(fmt::format("unknown time model '{}'", def.kind));
+}
+
+std::vector<std::string> time_model_kinds() { return {"paper"}; }
+
+}  // namespace tillsim::timing

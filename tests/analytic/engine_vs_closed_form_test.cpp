@@ -1,0 +1,158 @@
+// The discrete-event engine against the paper's closed forms and Table 1.
+// Expected values: the golden vectors of plowing-model.md §10.4, the acceptance tests of §11 and
+// the spreads the engine issue states; the closed forms themselves come from analytic/.
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include <gtest/gtest.h>
+
+#include "tillsim/analytic/table1.hpp"
+#include "tillsim/report/report.hpp"
+#include "tillsim/run/run.hpp"
+
+namespace tillsim {
+namespace {
+
+using plan::Peripheral;
+
+scenario::Scenario paper(double w, double len, Peripheral m, plan::Accounting a = plan::Accounting::discrete) {
+  scenario::Scenario s;
+  s.field = {.length_m = len, .width_m = w, .headland_m = 7.0};
+  s.plan.peripheral = m;
+  s.accounting = a;
+  return s;
+}
+
+struct Golden {
+  Peripheral method;
+  double w, len;
+  int passes, turns;
+  double total_s;
+};
+
+TEST(GoldenVectors, DiscreteTotalsMatchSpec10_4) {
+  const Golden rows[] = {
+      {Peripheral::semi_continuous, 28, 100, 20, 19, 4741.96}, {Peripheral::semi_continuous, 35, 150, 30, 29, 8353.19},
+      {Peripheral::semi_continuous, 49, 200, 50, 49, 15075.65}, {Peripheral::mixed, 35, 100, 50, 49, 6169.91},
+      {Peripheral::mixed, 49, 150, 70, 69, 11892.37},          {Peripheral::mixed, 70, 200, 100, 99, 21726.06}};
+  for (const auto& g : rows) {
+    const auto r = run::simulate(paper(g.w, g.len, g.method));
+    const auto& m = r.result();
+    EXPECT_NEAR(m.total_s, g.total_s, 1e-6) << g.w << " x " << g.len;
+    EXPECT_EQ(m.plan.inner_passes, g.passes);
+    // Inner turns: b…9b in every land and 3.5 m between lands.
+    std::map<long, int> iv;
+    int inner_turns = 0;
+    for (const auto& op : m.plan.ops)
+      if (op.kind == plan::OpKind::turn && op.part == plan::Part::inner) {
+        ++iv[std::lround(op.interval_m * 10)];
+        ++inner_turns;
+      }
+    EXPECT_EQ(inner_turns, g.turns);
+    const int lands = g.passes / 10;
+    // 5b = 3.5 m is both an internal interval and the transition: lands + (lands − 1) of them.
+    for (int k = 1; k <= 9; ++k) EXPECT_EQ(iv[7 * k], k == 5 ? 2 * lands - 1 : lands) << k;
+    EXPECT_EQ(iv.size(), 9u);
+  }
+}
+
+TEST(Fractional, EqualsTheExactAndRepairedClosedFormsOnAll88Table1Fields) {
+  const auto cells = analytic::parse_table1_csv(analytic::builtin_table1_csv(), "table1");
+  int fields = 0;
+  for (const auto& cell : cells) {
+    if (!cell.total_s) continue;
+    ++fields;
+    const double w = std::sqrt(cell.area_m2 / cell.l_over_w), len = cell.area_m2 / w;
+    for (auto m : {Peripheral::mixed, Peripheral::back, Peripheral::semi_continuous, Peripheral::continuous}) {
+      auto s = paper(w, len, m, plan::Accounting::fractional);
+      const auto two = run::simulate(s).result();
+      // Mixed with both strips is the repaired closed form; the others the exact one.
+      EXPECT_NEAR(two.total_s, m == Peripheral::mixed ? two.closed_form.repaired_s : two.closed_form.exact_s, 1e-6)
+          << plan::name(m) << " " << cell.l_over_w << "," << cell.area_m2;
+      if (m == Peripheral::mixed) {
+        s.plan.mixed_headland_strips = 1;  // the paper's single strip: the exact (13)
+        const auto one = run::simulate(s).result();
+        EXPECT_NEAR(one.total_s, one.closed_form.exact_s, 1e-6) << cell.l_over_w << "," << cell.area_m2;
+      }
+    }
+  }
+  EXPECT_EQ(fields, 88);
+}
+
+TEST(Discrete, BestMethodLandsWithinTheStatedSpreadOfTable1) {
+  // Engine issue: with `best`, discrete totals are −0.5 % … +6.5 % from the printed totals on all
+  // 88 cells; mixed alone sits up to about 11.5 % above the 58 cells the formulas give to mixed,
+  // because the paper counts one headland strip where a field has two (E9).
+  const auto rows = analytic::regenerate_table1(analytic::parse_table1_csv(analytic::builtin_table1_csv(), "table1"));
+  double lo = 1e9, hi = -1e9, mixed_hi = -1e9;
+  int mixed_cells = 0;
+  for (const auto& row : rows) {
+    if (!row.printed.total_s) continue;
+    const double printed = *row.printed.total_s;
+    const auto best = run::simulate(paper(row.width_m, row.length_m, Peripheral::best));
+    const double rel = (best.result().total_s - printed) / printed * 100;
+    lo = std::min(lo, rel);
+    hi = std::max(hi, rel);
+    if (row.published.best == analytic::Method::mixed) {
+      ++mixed_cells;
+      const auto mixed = run::simulate(paper(row.width_m, row.length_m, Peripheral::mixed));
+      mixed_hi = std::max(mixed_hi, (mixed.result().total_s - printed) / printed * 100);
+    }
+  }
+  EXPECT_GE(lo, -0.5);
+  EXPECT_LE(hi, 6.5);
+  EXPECT_EQ(mixed_cells, 58);
+  EXPECT_NEAR(mixed_hi, 11.5, 0.1);  // measured 11.51 %
+}
+
+TEST(Checks, DurationsAddUpTimeNeverDecreasesAndNothingIsLeftUnplowed) {
+  for (auto m : {Peripheral::mixed, Peripheral::back, Peripheral::semi_continuous, Peripheral::continuous}) {
+    const auto r = run::simulate(paper(50, 200, m)).result();
+    double sum = 0.0, last_end = 0.0;
+    for (const auto& rec : r.records) {
+      sum += rec.duration_s;
+      EXPECT_GE(rec.start_s, last_end - 1e-12);
+      EXPECT_GE(rec.end_s, rec.start_s);
+      last_end = rec.end_s;
+    }
+    EXPECT_NEAR(sum, r.total_s, 1e-9 * r.total_s) << plan::name(m);
+    EXPECT_TRUE(r.time_monotonic);
+    EXPECT_EQ(r.events, 2 * r.plan.ops.size());
+    // ceil rounding and two strips: the whole field is plowed; only the continuous method plows
+    // part of it twice (its arcs inside the re-plowed corners).
+    EXPECT_NEAR(r.area.unplowed_m2, 0.0, 1e-9) << plan::name(m);
+    if (m == Peripheral::continuous) {
+      EXPECT_GT(r.area.plowed_twice_m2, 0.0);
+    } else {
+      EXPECT_NEAR(r.area.plowed_twice_m2, 0.0, 1e-6) << plan::name(m);
+      EXPECT_NEAR(r.area.worked_m2, r.area.field_m2, 1e-6) << plan::name(m);
+    }
+  }
+}
+
+TEST(Checks, FieldEfficiencyAndCapacityFollowEP496) {
+  const auto r = run::simulate(paper(28, 100, Peripheral::semi_continuous)).result();
+  // Theoretical time = A/(b·V1) = 2800/0.7 = 4000 s; total 4741.96 s (hand).
+  EXPECT_NEAR(r.theoretical_time_s, 4000.0, 1e-9);
+  EXPECT_NEAR(r.field_efficiency(), 4000.0 / 4741.96, 1e-9);
+  EXPECT_NEAR(r.capacity_ha_h(), 0.28 / (4741.96 / 3600), 1e-9);
+}
+
+TEST(Best, SimulatesEveryMethodAndKeepsTheFastest) {
+  const auto r = run::simulate(paper(50, 200, Peripheral::best));
+  ASSERT_EQ(r.methods.size(), 4u);
+  for (const auto& m : r.methods) EXPECT_GE(m.total_s, r.result().total_s);
+  EXPECT_EQ(r.result().plan.method, Peripheral::semi_continuous);
+}
+
+TEST(Determinism, TwoRunsWriteTheSameBytes) {
+  const auto s = paper(44.5, 160, Peripheral::best);
+  const auto a = run::simulate(s), b = run::simulate(s);
+  const report::Provenance p{"x.yaml", report::scenario_hash(s)};
+  EXPECT_EQ(report::events_csv(a.result()), report::events_csv(b.result()));
+  EXPECT_EQ(report::summary_json(s, a, p), report::summary_json(s, b, p));
+}
+
+}  // namespace
+}  // namespace tillsim

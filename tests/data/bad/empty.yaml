@@ -1,0 +1,1 @@
+# empty: a file with nothing but this comment

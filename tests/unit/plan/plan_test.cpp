@@ -1,0 +1,225 @@
+// Plans built from field geometry: pass counts, land order, turn intervals, peripheral sequences.
+// Expected values: plowing-model.md §10.2-§10.3 (the normative operation sequences) and hand counts.
+#include "tillsim/plan/plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include <gtest/gtest.h>
+
+#include "tillsim/field/field.hpp"
+#include "tillsim/timing/time_model.hpp"
+
+namespace tillsim::plan {
+namespace {
+
+PlanInput paper_field(double w, double len) {
+  PlanInput in;
+  in.field = {.length_m = len, .width_m = w, .headland_m = 7.0};
+  return in;
+}
+
+const auto model = timing::make_time_model({}, 1.0);
+
+std::vector<double> intervals(const Plan& p, Part part) {
+  std::vector<double> out;
+  for (const auto& op : p.ops)
+    if (op.kind == OpKind::turn && op.part == part) out.push_back(std::round(op.interval_m * 1e6) / 1e6);
+  return out;
+}
+
+int count(const Plan& p, OpKind k) {
+  return static_cast<int>(std::count_if(p.ops.begin(), p.ops.end(), [k](const Operation& o) { return o.kind == k; }));
+}
+
+TEST(StripCount, IsRobustToFloatingPointNoise) {
+  EXPECT_EQ(field::strip_count(21.0, 0.7, true), 30);  // 21/0.7 = 30.000000000000004
+  EXPECT_EQ(field::strip_count(14.0, 0.7, true), 20);
+  EXPECT_EQ(field::strip_count(36.0, 0.7, true), 52);  // 51.43 → 52, the last strip clipped
+  EXPECT_EQ(field::strip_count(36.0, 0.7, false), 51);
+  EXPECT_EQ(field::strip_count(0.3, 0.7, false), 1);
+}
+
+TEST(PassOrder, GatheringStartsAtTheCentreAndAlternates) {
+  // §10.2: c = ⌊(n − 1)/2⌋, then c+1, c−1, c+2, …; an even land ends at its high edge.
+  EXPECT_EQ(pass_order(10, 10, InnerPattern::gathering), (std::vector<int>{4, 5, 3, 6, 2, 7, 1, 8, 0, 9}));
+  // Two full lands: the second starts at its own centre (slot 14), 3.5 m = 5 slots from slot 9.
+  const auto two = pass_order(20, 10, InnerPattern::gathering);
+  EXPECT_EQ(two[10], 14);
+  // Odd lands end at their low edge, so the block is swept from its high end downwards.
+  EXPECT_EQ(pass_order(9, 9, InnerPattern::gathering), (std::vector<int>{4, 5, 3, 6, 2, 7, 1, 8, 0}));
+  const auto odd = pass_order(18, 9, InnerPattern::gathering);
+  EXPECT_EQ(odd.front(), 13);
+  EXPECT_EQ(odd[8], 9);
+  EXPECT_EQ(odd[9], 4);  // (n + 1)/2 = 5 slots
+}
+
+TEST(PassOrder, CastingWorksFromTheEdgesIn) {
+  EXPECT_EQ(pass_order(6, 6, InnerPattern::casting), (std::vector<int>{0, 5, 1, 4, 2, 3}));
+}
+
+TEST(PassOrder, EveryOrderVisitsEverySlotOnce) {
+  for (auto pattern : {InnerPattern::gathering, InnerPattern::casting})
+    for (int passes : {1, 2, 7, 10, 23, 52})
+      for (int n : {1, 3, 9, 10}) {
+        auto o = pass_order(passes, n, pattern);
+        std::sort(o.begin(), o.end());
+        for (int i = 0; i < passes; ++i) ASSERT_EQ(o[i], i) << passes << " " << n;
+      }
+}
+
+TEST(InnerBlock, IntervalsOfTwoFullLands) {
+  // §10.4 golden vector (semi, 28 × 100): 20 passes, 19 turns: b…9b twice and the 3.5 m transition.
+  const Plan p = build_plan(paper_field(28, 100), Peripheral::semi_continuous, *model);
+  auto got = intervals(p, Part::inner);
+  std::sort(got.begin(), got.end());
+  std::vector<double> want;
+  for (int land = 0; land < 2; ++land)
+    for (int k = 1; k <= 9; ++k) want.push_back(std::round(k * 0.7 * 1e6) / 1e6);
+  want.push_back(3.5);
+  std::sort(want.begin(), want.end());
+  EXPECT_EQ(got, want);
+  EXPECT_EQ(p.inner_passes, 20);
+}
+
+TEST(InnerBlock, CastingAndGatheringGiveTheSameIntervals) {
+  for (double w : {28.0, 35.0, 49.0}) {
+    PlanInput in = paper_field(w, 150);
+    auto gather = intervals(build_plan(in, Peripheral::semi_continuous, *model), Part::inner);
+    in.plan.inner_pattern = InnerPattern::casting;
+    auto cast = intervals(build_plan(in, Peripheral::semi_continuous, *model), Part::inner);
+    std::sort(gather.begin(), gather.end());
+    std::sort(cast.begin(), cast.end());
+    EXPECT_EQ(gather, cast) << w;
+  }
+}
+
+TEST(InnerBlock, PartialLandStartsAtItsCentreAndTheLastStripIsClipped) {
+  // W − 2l = 36 m: 52 passes, five lands of 10 and one of 2; transition 4·0.7 + … = slot 49 → 50.
+  const Plan p = build_plan(paper_field(50, 200), Peripheral::semi_continuous, *model);
+  EXPECT_EQ(p.inner_passes, 52);
+  const auto iv = intervals(p, Part::inner);
+  ASSERT_EQ(iv.size(), 51u);
+  EXPECT_DOUBLE_EQ(iv[49], 0.7);  // into slot 50 (the partial land's centre ⌊(2 − 1)/2⌋ = 0)
+  double narrowest = 1.0;
+  for (const auto& op : p.ops)
+    if (op.kind == OpKind::work && op.part == Part::inner) narrowest = std::min(narrowest, op.worked_width_m);
+  EXPECT_NEAR(narrowest, 36.0 - 51 * 0.7, 1e-9);
+  EXPECT_TRUE(p.unplowed.empty());
+}
+
+TEST(InnerBlock, NearestRoundingLeavesTheRestUnplowed) {
+  PlanInput in = paper_field(50, 200);
+  in.plan.pass_rounding = PassRounding::nearest;
+  const Plan p = build_plan(in, Peripheral::semi_continuous, *model);
+  EXPECT_EQ(p.inner_passes, 51);
+  ASSERT_FALSE(p.unplowed.empty());
+  EXPECT_NEAR(p.unplowed[0].area_m2, (36.0 - 51 * 0.7) * 186, 1e-6);
+}
+
+TEST(Peripheral, MixedPlowsBothStripsAndFourCorners) {
+  // §10.3: per headland a land of l/b = 10 passes of W − 2l with 9 turns at b…9b; 4 corners × 10 runs.
+  const Plan p = build_plan(paper_field(35, 100), Peripheral::mixed, *model);
+  EXPECT_EQ(intervals(p, Part::headland_strip).size(), 18u);
+  EXPECT_EQ(count(p, OpKind::reverse), 40);
+  int strip_passes = 0;
+  for (const auto& op : p.ops)
+    if (op.kind == OpKind::work && op.part == Part::headland_strip) {
+      ++strip_passes;
+      EXPECT_NEAR(op.length_m, 21.0, 1e-9);
+    }
+  EXPECT_EQ(strip_passes, 20);
+  EXPECT_EQ(p.inner_passes, 50);  // the full width W
+}
+
+TEST(Peripheral, OneMixedStripLeavesTheOtherUnplowed) {
+  PlanInput in = paper_field(35, 100);
+  in.plan.mixed_headland_strips = 1;
+  const Plan p = build_plan(in, Peripheral::mixed, *model);
+  ASSERT_EQ(p.unplowed.size(), 1u);
+  EXPECT_NEAR(p.unplowed[0].area_m2, 7 * 21, 1e-9);
+  EXPECT_NE(p.unplowed[0].reason.find("E9"), std::string::npos);
+}
+
+TEST(Peripheral, SemiContinuousHas39CornersAndPinwheelRuns) {
+  const Plan p = build_plan(paper_field(28, 100), Peripheral::semi_continuous, *model);
+  EXPECT_EQ(count(p, OpKind::corner), 39);
+  std::map<long, int> lengths;
+  for (const auto& op : p.ops)
+    if (op.kind == OpKind::work && op.part == Part::ring) ++lengths[std::lround(op.length_m * 1000)];
+  EXPECT_EQ(lengths, (std::map<long, int>{{21000, 20}, {93000, 20}}));  // W − l and L − l, 2 per lap
+}
+
+TEST(Peripheral, PhysicalCornerDistanceGrowsWithTheLap) {
+  // §10.3: corner time at d_k + r with d_k = (k − ½)b; at (K = 5, A = 5000) 39 corners take 506.4 s.
+  PlanInput in = paper_field(std::sqrt(1000.0), std::sqrt(1000.0) * 5);
+  in.plan.corner_distance = CornerDistance::physical;
+  const Plan p = build_plan(in, Peripheral::semi_continuous, *model);
+  double corners_s = 0.0;
+  for (const auto& op : p.ops)
+    if (op.kind == OpKind::corner) corners_s += model->duration_s(op);
+  EXPECT_NEAR(corners_s, 506.4, 1e-9);
+}
+
+TEST(Peripheral, BackPlowingRunsHalfTheWidth) {
+  const Plan p = build_plan(paper_field(30, 100), Peripheral::back, *model);
+  EXPECT_EQ(count(p, OpKind::reverse), 40);  // 2 headlands × 2 halves × 10 runs
+  for (const auto& op : p.ops)
+    if (op.kind == OpKind::reverse) {
+      EXPECT_NEAR(op.length_m, 15.0, 1e-12);
+    }
+}
+
+TEST(Peripheral, ContinuousLapsArcsAndCornerResidue) {
+  // §10.3: 10 laps × 4 arcs of r1 = 3.5 m; 4 corners × ⌈7.07⌉ = 8 reverse runs of l√2 = 9.90 m.
+  const Plan p = build_plan(paper_field(35, 100), Peripheral::continuous, *model);
+  EXPECT_EQ(count(p, OpKind::arc), 40);
+  EXPECT_EQ(count(p, OpKind::reverse), 32);
+  double straight = 0.0;
+  for (const auto& op : p.ops)
+    if (op.kind == OpKind::work && op.part == Part::ring) straight += op.length_m;
+  EXPECT_NEAR(straight, 10 * 2 * (35 + 100 - 14 - 14), 1e-9);  // l/b · 2(W + L − 2l − 4r1)
+  ASSERT_EQ(p.plowed_twice.size(), 1u);                       // the arcs inside the re-plowed corners
+}
+
+TEST(Plan, IsContinuousBetweenOperations) {
+  // Every operation starts where the previous ended (transfers fill the gaps).
+  for (auto m : {Peripheral::mixed, Peripheral::back, Peripheral::semi_continuous, Peripheral::continuous}) {
+    const Plan p = build_plan(paper_field(40, 120), m, *model);
+    for (std::size_t i = 1; i < p.ops.size(); ++i)
+      ASSERT_LT((p.ops[i].start - p.ops[i - 1].end).norm(), 1e-9) << name(m) << " op " << i;
+  }
+}
+
+TEST(Check, NamesTheKeyThatMakesThePlanImpossible) {
+  PlanInput in = paper_field(14, 100);
+  auto problems = check(in, *model);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].key_path, "field.width_m");
+  EXPECT_EQ(problems[0].message, "must be ≥ 2·field.headland_m + implement.width_m = 14.7 m (got 14)");
+
+  in = paper_field(35, 100);
+  in.plan.turn_policy = "u";  // inner intervals start at b = 0.7 m < 2r
+  problems = check(in, *model);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].key_path, "plan.turn_policy");
+  EXPECT_NE(problems[0].message.find("a u turn needs an interval in [5.3, inf] m"), std::string::npos)
+      << problems[0].message;
+
+  in = paper_field(35, 100);
+  in.plan.turn_policy = "figure8";  // 6r = 15.9 m covers every interval here
+  EXPECT_TRUE(check(in, *model).empty());
+
+  in = paper_field(20, 100);
+  in.plan.peripheral = Peripheral::continuous;
+  in.plan.arc_radius_m = 5.0;
+  problems = check(in, *model);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].key_path, "plan.arc_radius_m");
+  in.plan.peripheral = Peripheral::best;  // best can do without the continuous method
+  EXPECT_TRUE(check(in, *model).empty());
+}
+
+}  // namespace
+}  // namespace tillsim::plan

@@ -1,0 +1,98 @@
+// `tillsim run` and `tillsim validate`: scenarios through the discrete-event engine.
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "tillsim/core/io.hpp"
+#include "tillsim/report/report.hpp"
+#include "tillsim/run/run.hpp"
+#include "tillsim/scenario/load.hpp"
+
+namespace tillsim::cli {
+namespace {
+
+struct RunOptions {
+  std::string scenario_path;
+  std::vector<std::string> sets;
+  std::string out_dir;
+  std::string summary_json;  // a path, or "-" for standard output
+};
+
+std::vector<scenario::Override> overrides(const std::vector<std::string>& sets) {
+  std::vector<scenario::Override> out;
+  for (const auto& s : sets) out.push_back(scenario::parse_override(s));
+  return out;
+}
+
+int run(const RunOptions& o) {
+  const scenario::Scenario s = scenario::load_file(o.scenario_path, overrides(o.sets));
+  const run::RunResult result = run::simulate(s);
+  const report::Provenance prov{o.scenario_path, report::scenario_hash(s)};
+  const std::string summary = report::summary_json(s, result, prov);
+  if (!o.out_dir.empty()) {
+    std::filesystem::create_directories(o.out_dir);
+    core::write_file_atomically(std::filesystem::path(o.out_dir) / "events.csv", report::events_csv(result.result()));
+    core::write_file_atomically(std::filesystem::path(o.out_dir) / "summary.json", summary);
+  }
+  const bool json_to_stdout = o.summary_json == "-";
+  if (!o.summary_json.empty() && !json_to_stdout) core::write_file_atomically(o.summary_json, summary);
+  if (json_to_stdout) {
+    fmt::print("{}", summary);
+    fmt::print(stderr, "{}", report::summary_text(s, result));
+  } else {
+    fmt::print("{}", report::summary_text(s, result));
+    if (!o.out_dir.empty()) fmt::print("wrote {0}/events.csv and {0}/summary.json\n", o.out_dir);
+  }
+  return kOk;
+}
+
+struct ValidateOptions {
+  std::vector<std::string> paths;
+  std::vector<std::string> sets;
+};
+
+int validate(const ValidateOptions& o) {
+  const auto ov = overrides(o.sets);
+  int rc = kOk;
+  for (const auto& p : o.paths) {
+    try {
+      (void)scenario::load_file(p, ov);
+      fmt::print("{}: ok\n", p);
+    } catch (const core::InputError& e) {
+      for (const auto& d : e.diagnostics()) fmt::print(stderr, "{}\n", d.str());
+      rc = kInputError;
+    }
+  }
+  return rc;
+}
+
+}  // namespace
+
+Runner add_run(CLI::App& app) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* sub = app.add_subcommand("run", "Simulate a scenario with the discrete-event engine");
+  sub->add_option("scenario", o->scenario_path, "Scenario file (YAML)")->required()->type_name("SCENARIO");
+  sub->add_option("--set", o->sets, "Override one scenario key, e.g. --set field.width_m=28 (repeatable)")
+      ->type_name("KEY=VALUE")
+      ->take_all();
+  sub->add_option("--out", o->out_dir, "Write events.csv and summary.json into DIR (created if missing)")
+      ->type_name("DIR");
+  sub->add_option("--summary-json", o->summary_json, "Write summary.json to PATH; '-' for standard output only")
+      ->type_name("PATH");
+  return [o] { return run(*o); };
+}
+
+Runner add_validate(CLI::App& app) {
+  auto o = std::make_shared<ValidateOptions>();
+  CLI::App* sub = app.add_subcommand("validate", "Check scenario files without running them");
+  sub->add_option("scenarios", o->paths, "Scenario files (YAML)")->required()->type_name("SCENARIO...");
+  sub->add_option("--set", o->sets, "Override one scenario key (repeatable)")->type_name("KEY=VALUE");
+  return [o] { return validate(*o); };
+}
+
+}  // namespace tillsim::cli
