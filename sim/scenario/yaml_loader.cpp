@@ -515,33 +515,41 @@ Scenario load(std::string_view yaml, const std::string& file_name, const std::ve
   reader.read(yaml);
   if (auto ds = reader.diagnostics(); !ds.empty()) throw core::InputError(std::move(ds));
 
+  // The file must stand on its own: its problems are the file's (exit 3) ...
   Scenario s = reader.scenario();
-  for (const Override& o : overrides) apply(s, o);
-
-  const auto problems = check(s);
-  if (problems.empty()) return s;
-  std::vector<core::Diagnostic> in_file;
-  std::vector<std::string> in_overrides;
-  for (const core::KeyProblem& p : problems) {
-    // The last override that set this key (or a key under this section) is the one to blame.
-    const Override* by = nullptr;
-    for (const Override& o : overrides)
-      if (!p.key_path.empty() && (o.key_path == p.key_path || o.key_path.rfind(p.key_path + ".", 0) == 0)) by = &o;
-    if (by) {
-      in_overrides.push_back(fmt::format("--set {}: {}", by->text, p.message));
-    } else {
+  if (const auto problems = check(s); !problems.empty()) {
+    std::vector<core::Diagnostic> in_file;
+    for (const core::KeyProblem& p : problems) {
       const Pos at = reader.position_of(p.key_path);
       in_file.push_back(
           {file_name, at.line, at.col, p.key_path.empty() ? p.message : fmt::format("{}: {}", p.key_path, p.message)});
     }
-  }
-  if (!in_file.empty()) {
     std::stable_sort(in_file.begin(), in_file.end(), [](const core::Diagnostic& a, const core::Diagnostic& b) {
       return std::pair(a.line, a.col) < std::pair(b.line, b.col);
     });
     throw core::InputError(std::move(in_file));
   }
-  throw core::UsageError(join(in_overrides, "\n"));
+  if (overrides.empty()) return s;
+
+  // ... and whatever the overrides break is theirs (exit 2).
+  for (const Override& o : overrides) apply(s, o);
+  const auto problems = check(s);
+  if (problems.empty()) return s;
+  std::vector<std::string> all_texts;
+  for (const Override& o : overrides) all_texts.push_back("--set " + o.text);
+  std::vector<std::string> lines;
+  for (const core::KeyProblem& p : problems) {
+    // The last override that set this key (or a key under this section) is the one to blame;
+    // a problem in a key no override touched is the combination's.
+    const Override* by = nullptr;
+    for (const Override& o : overrides)
+      if (!p.key_path.empty() && (o.key_path == p.key_path || o.key_path.rfind(p.key_path + ".", 0) == 0)) by = &o;
+    if (by)
+      lines.push_back(fmt::format("--set {}: {}", by->text, p.message));
+    else
+      lines.push_back(fmt::format("{}: {}: {}", join(all_texts, " "), p.key_path, p.message));
+  }
+  throw core::UsageError(join(lines, "\n"));
 }
 
 }  // namespace

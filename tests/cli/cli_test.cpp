@@ -184,4 +184,140 @@ TEST(Cli, Table1UnwritableCsvIsARuntimeErrorAndLeavesNoFile) {
   EXPECT_TRUE(r.out.empty());
 }
 
+// ---- run and validate (engine issue) ----
+
+std::string scenario_path(const std::string& rel) { return std::string(TILLSIM_SOURCE_DIR) + "/scenarios/" + rel; }
+
+TEST(CliRun, DefaultScenarioPrintsTotalsAndBreakdown) {
+  const auto r = tillsim("run " + scenario_path("paper/default.yaml"));
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("method semi_continuous: total"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("closed form (semi_continuous): published 15204.48 s"), std::string::npos) << r.out;
+}
+
+TEST(CliRun, SemiContinuousGoldenVectorThroughOverridesAndJsonOnStdout) {
+  // Done-when of the engine issue: spec §10.4 golden vector (semi, 28 × 100) = 4741.96 s.
+  const auto r = tillsim("run " + scenario_path("paper/semi_continuous.yaml") +
+                         " --set field.width_m=28 --set field.length_m=100 --summary-json -");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);  // nothing else on standard output
+  EXPECT_NEAR(j["total_s"].get<double>(), 4741.96, 1e-6);
+  for (const char* k : {"work", "turn", "reverse", "corner", "arc", "transfer"})
+    EXPECT_TRUE(j["breakdown_s"].contains(k)) << k;
+  EXPECT_NEAR(j["breakdown_s"]["corner"].get<double>(), 39 * 13.6, 1e-9);
+  EXPECT_EQ(j["counts"]["turn"].get<double>(), 19);
+  EXPECT_NEAR(j["closed_form"]["published_s"].get<double>(), 4727.80, 0.005);
+  EXPECT_NEAR(j["closed_form"]["exact_s"].get<double>(), 4769.07, 0.005);
+  EXPECT_TRUE(j["closed_form"].contains("rel_diff_exact"));
+  EXPECT_NEAR(j["field_efficiency"].get<double>(), 4000 / 4741.96, 1e-9);
+  EXPECT_TRUE(j.contains("effective_field_capacity_ha_h"));
+  EXPECT_EQ(j["scenario"]["field"]["width_m"].get<double>(), 28.0);  // the scenario as run
+  EXPECT_EQ(j["provenance"]["tillsim_version"], "0.1.0");
+  EXPECT_EQ(j["provenance"]["scenario_hash"].get<std::string>().size(), 16u);
+  EXPECT_TRUE(j["checks"]["durations_add_up"].get<bool>());
+  EXPECT_TRUE(j["checks"]["time_monotonic"].get<bool>());
+}
+
+TEST(CliRun, BackAndContinuousHaveNoPublishedTotal) {
+  for (const char* m : {"back", "continuous"}) {
+    const auto r = tillsim("run " + scenario_path(std::string("paper/") + m + ".yaml") + " --summary-json -");
+    ASSERT_EQ(r.rc, 0) << r.err;
+    EXPECT_TRUE(nlohmann::json::parse(r.out)["closed_form"]["published_s"].is_null()) << m;
+  }
+}
+
+TEST(CliRun, BestReportsEveryMethod) {
+  const auto r = tillsim("run " + scenario_path("paper/default.yaml") + " --summary-json -");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* m : {"mixed", "back", "semi_continuous", "continuous"})
+    EXPECT_TRUE(j["methods"][m].contains("total_s")) << m;
+  EXPECT_EQ(j["method"], "semi_continuous");
+}
+
+TEST(CliRun, OneMixedStripReportsTheStripLeftUnplowed) {
+  const auto r = tillsim("run " + scenario_path("paper/mixed.yaml") + " --set plan.mixed_headland_strips=1 --summary-json -");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["area"]["unplowed_m2"].get<double>(), 7 * 36, 1e-9);  // l × (W − 2l) at W = 50
+  EXPECT_NE(j["area"]["unplowed"][0]["reason"].get<std::string>().find("E9"), std::string::npos);
+}
+
+TEST(CliRun, OutWritesEventsAndSummaryByteIdenticallyTwice) {
+  const fs::path a = scratch() / "run_a", b = scratch() / "run_b";
+  fs::remove_all(a);
+  fs::remove_all(b);
+  const std::string args = "run " + scenario_path("examples/casting_nearest.yaml") + " --out ";
+  ASSERT_EQ(tillsim(args + a.string()).rc, 0);
+  ASSERT_EQ(tillsim(args + b.string()).rc, 0);
+  for (const char* f : {"events.csv", "summary.json"}) {
+    ASSERT_TRUE(fs::exists(a / f)) << f;
+    EXPECT_EQ(slurp(a / f), slurp(b / f)) << f;
+  }
+  const std::string events = slurp(a / "events.csv");
+  EXPECT_EQ(events.rfind("seq,kind,part,start_s,end_s,duration_s,weight,length_m,interval_m,turn_type,section,lap,", 0), 0u);
+  const auto j = nlohmann::json::parse(slurp(a / "summary.json"));
+  EXPECT_GT(j["area"]["unplowed_m2"].get<double>(), 0.0);  // nearest rounding leaves a strip
+}
+
+TEST(CliRun, BadScenarioExitsThreeWithEveryErrorAndWritesNothing) {
+  const fs::path out = scratch() / "never";
+  fs::remove_all(out);
+  const std::string bad = std::string(TILLSIM_SOURCE_DIR) + "/tests/data/bad/many_errors.yaml";
+  const auto r = tillsim("run " + bad + " --out " + out.string());
+  EXPECT_EQ(r.rc, 3);
+  EXPECT_NE(r.err.find(bad + ":3:1: field.width_m: required key is missing"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(bad + ":11:3: plan.inner_pattern: must be one of gathering, casting (got spiral)"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_TRUE(r.out.empty());
+}
+
+TEST(CliRun, MissingScenarioIsOneLine) {
+  const auto r = tillsim("run /nonexistent/s.yaml");
+  EXPECT_EQ(r.rc, 3);
+  EXPECT_EQ(r.err, "/nonexistent/s.yaml: cannot open\n");
+}
+
+TEST(CliRun, BadOverridesExitTwoNamingTheKey) {
+  const std::string base = "run " + scenario_path("paper/default.yaml");
+  auto r = tillsim(base + " --set field.widht_m=3");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(r.err, "--set field.widht_m=3: unknown key 'widht_m' (did you mean 'width_m'?)\n");
+  r = tillsim(base + " --set field.width_m=abc");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(r.err, "--set field.width_m=abc: must be a finite number > 0 (got abc)\n");
+  r = tillsim(base + " --set field.width_m=10");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(r.err, "--set field.width_m=10: must be ≥ 2·field.headland_m + implement.width_m = 14.7 m (got 10)\n");
+  r = tillsim(base + " --set plan.turn_policy=u");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("--set plan.turn_policy=u: "), std::string::npos) << r.err;
+  r = tillsim(base + " --set nokey");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(r.err, "--set nokey: expected key.path=value\n");
+}
+
+TEST(CliValidate, EveryShippedScenarioIsValid) {
+  int n = 0;
+  for (const char* dir : {"paper", "examples"})
+    for (const auto& e : fs::directory_iterator(scenario_path(dir))) {
+      if (e.path().extension() != ".yaml") continue;
+      ++n;
+      const auto r = tillsim("validate " + e.path().string());
+      EXPECT_EQ(r.rc, 0) << e.path() << "\n" << r.err;
+      EXPECT_EQ(r.out, e.path().string() + ": ok\n");
+      EXPECT_EQ(tillsim("run " + e.path().string()).rc, 0) << e.path();
+    }
+  EXPECT_GE(n, 10);
+}
+
+TEST(CliValidate, InvalidFilesExitThree) {
+  const std::string dir = std::string(TILLSIM_SOURCE_DIR) + "/tests/data/bad/";
+  const auto r = tillsim("validate " + scenario_path("paper/default.yaml") + " " + dir + "bad_enum.yaml");
+  EXPECT_EQ(r.rc, 3);
+  EXPECT_NE(r.out.find("default.yaml: ok"), std::string::npos);
+  EXPECT_NE(r.err.find("bad_enum.yaml:"), std::string::npos);
+}
+
 }  // namespace

@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "tillsim/analytic/table1.hpp"
 #include "tillsim/core/io.hpp"
+#include "tillsim/run/run.hpp"
 
 namespace tillsim::cli {
 namespace {
@@ -36,6 +37,26 @@ std::string csv_field(const std::string& s) {
   return q + "\"";
 }
 
+/// The engine's results for one cell: the paper's setting with `peripheral: best`.
+struct Simulated {
+  run::RunResult discrete;      ///< both mixed strips, whole passes
+  run::RunResult fractional;    ///< the closed form's accounting, both strips: equals repaired
+  run::RunResult fractional_1;  ///< the same with the paper's single mixed strip: equals exact
+};
+
+std::optional<Simulated> simulate(const Table1Row& r) {
+  if (!r.feasible) return std::nullopt;
+  scenario::Scenario s;  // every default is the paper's setting
+  s.field = {.length_m = r.length_m, .width_m = r.width_m, .headland_m = 7.0};
+  s.plan.peripheral = plan::Peripheral::best;
+  Simulated out{run::simulate(s), {}, {}};
+  s.accounting = plan::Accounting::fractional;
+  out.fractional = run::simulate(s);
+  s.plan.mixed_headland_strips = 1;
+  out.fractional_1 = run::simulate(s);
+  return out;
+}
+
 /// The chosen variant's best method and total; empty for an infeasible cell outside `published`.
 std::optional<std::pair<Method, double>> variant_best(const Table1Row& r, Variant v) {
   if (v == Variant::published) return std::pair{r.published.best, r.published.best_s()};
@@ -44,7 +65,7 @@ std::optional<std::pair<Method, double>> variant_best(const Table1Row& r, Varian
   return std::pair{t->best, (*t)[t->best]};
 }
 
-std::string csv(const std::vector<Table1Row>& rows) {
+std::string csv(const std::vector<Table1Row>& rows, const std::vector<std::optional<Simulated>>& sims) {
   // The first nine columns are fixed (issue #2); later columns are appended, never inserted.
   std::string out =
       "l_over_w,area_m2,width_m,length_m,printed_unit_s_per_1000m2,printed_total_s,formula_method,"
@@ -54,8 +75,11 @@ std::string csv(const std::vector<Table1Row>& rows) {
     out += fmt::format(",{0}_method,{0}_total_s", analytic::name(v));
     for (Method m : analytic::kAllMethods) out += fmt::format(",{}_{}_s", analytic::name(v), analytic::name(m));
   }
+  out += ",discrete_method,discrete_total_s,discrete_minus_formula_s,discrete_vs_printed_pct,fractional_total_s,"
+         "fractional_minus_repaired_s,fractional_one_strip_total_s,fractional_one_strip_minus_exact_s";
   out += '\n';
-  for (const auto& r : rows) {
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& r = rows[i];
     out += fmt::format("{},{:.0f},{:.6f},{:.6f},{},{},{},{:.6f},{:.6f},{},{:.6f},{:.6f},{},{},{},{}", r.printed.l_over_w,
                        r.printed.area_m2, r.width_m, r.length_m, opt(r.printed.unit_s_per_1000m2, 0),
                        opt(r.printed.total_s, 0), analytic::name(r.published.best), r.published_unit_s_per_1000m2,
@@ -72,34 +96,43 @@ std::string csv(const std::vector<Table1Row>& rows) {
       out += fmt::format(",{},{:.6f}", analytic::name(mt.best), mt[mt.best]);
       for (Method m : analytic::kAllMethods) out += fmt::format(",{:.6f}", mt[m]);
     }
+    if (const auto& sim = sims[i]) {
+      const auto& d = sim->discrete.result();
+      const double frac = sim->fractional.result().total_s, frac1 = sim->fractional_1.result().total_s;
+      out += fmt::format(",{},{:.6f},{:.6f},{},{:.6f},{:.6f},{:.6f},{:.6f}", plan::name(d.plan.method), d.total_s,
+                         d.total_s - r.published.best_s(),
+                         r.printed.total_s ? fmt::format("{:.4f}", (d.total_s / *r.printed.total_s - 1) * 100) : "",
+                         frac, frac - (*r.repaired)[r.repaired->best], frac1, frac1 - (*r.exact)[r.exact->best]);
+    } else {
+      out += ",,,,,,,,";
+    }
     out += '\n';
   }
   return out;
 }
 
-std::string_view short_name(Method m) {
-  switch (m) {
-    case Method::mixed: return "mixed";
-    case Method::back: return "back";
-    case Method::semi_continuous: return "semi";
-    case Method::continuous: return "cont";
-  }
-  return "?";
+/// "mixed", "back", "semi", "cont": short names for the table (analytic and plan name methods alike).
+std::string_view short_name(std::string_view method) {
+  if (method == "semi_continuous") return "semi";
+  if (method == "continuous") return "cont";
+  return method;
 }
 
-void print_table(const std::vector<Table1Row>& rows, Variant v) {
+void print_table(const std::vector<Table1Row>& rows, const std::vector<std::optional<Simulated>>& sims, Variant v) {
   fmt::print("Table 1 of Ong & Lee (s per 10 a and total s), printed against the {} formulas{}\n",
              analytic::name(v),
              v == Variant::published ? " (the smaller of (13)' and (14)')" : " (the fastest of all four methods)");
   fmt::print("W = sqrt(A/K), L = A/W; flags judge the printed values against the published formulas (|Δ| > 0.5)\n\n");
-  fmt::print("{:>4} {:>6} {:>7} {:>7} | {:>6} {:>6} | {:<6} {:>8} {:>9} | {:>7} {:>7} | {}\n", "L/W", "A m2", "W m",
-             "L m", "unit", "total", "method", "unit", "total", "d unit", "d total", "flag");
-  for (const auto& r : rows) {
+  fmt::print("{:>4} {:>6} {:>7} {:>7} | {:>6} {:>6} | {:<6} {:>8} {:>9} | {:>7} {:>7} | {:<6} {:>9} {:>7} {:>9} | {}\n",
+             "L/W", "A m2", "W m", "L m", "unit", "total", "method", "unit", "total", "d unit", "d total", "sim", "discrete",
+             "vs pr %", "fraction", "flag");
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& r = rows[i];
     const auto best = variant_best(r, v);
     const double per_1000 = r.printed.area_m2 / 1000.0;
     std::string method, unit, total, du, dt;
     if (best) {
-      method = short_name(best->first);
+      method = short_name(analytic::name(best->first));
       unit = fmt::format("{:.1f}", best->second / per_1000);
       total = fmt::format("{:.1f}", best->second);
       if (r.printed.unit_s_per_1000m2) du = fmt::format("{:+.1f}", *r.printed.unit_s_per_1000m2 - best->second / per_1000);
@@ -110,9 +143,17 @@ void print_table(const std::vector<Table1Row>& rows, Variant v) {
       flag = r.feasible ? "blank in the paper (W < 18 m)" : "blank; infeasible: W - 2l < b";
     if (r.total_check.flag != analytic::Flag::none) flag += fmt::format("total: {} ", analytic::name(r.total_check.flag));
     if (r.unit_check.flag != analytic::Flag::none) flag += fmt::format("unit: {}", analytic::name(r.unit_check.flag));
-    fmt::print("{:>4} {:>6.0f} {:>7.2f} {:>7.2f} | {:>6} {:>6} | {:<6} {:>8} {:>9} | {:>7} {:>7} | {}\n",
+    std::string sim_method, sim_total, sim_rel, sim_frac;
+    if (const auto& sim = sims[i]) {
+      const auto& d = sim->discrete.result();
+      sim_method = short_name(plan::name(d.plan.method));
+      sim_total = fmt::format("{:.1f}", d.total_s);
+      if (r.printed.total_s) sim_rel = fmt::format("{:+.2f}", (d.total_s / *r.printed.total_s - 1) * 100);
+      sim_frac = fmt::format("{:.1f}", sim->fractional.result().total_s);
+    }
+    fmt::print("{:>4} {:>6.0f} {:>7.2f} {:>7.2f} | {:>6} {:>6} | {:<6} {:>8} {:>9} | {:>7} {:>7} | {:<6} {:>9} {:>7} {:>9} | {}\n",
                r.printed.l_over_w, r.printed.area_m2, r.width_m, r.length_m, opt(r.printed.unit_s_per_1000m2, 0),
-               opt(r.printed.total_s, 0), method, unit, total, du, dt, flag);
+               opt(r.printed.total_s, 0), method, unit, total, du, dt, sim_method, sim_total, sim_rel, sim_frac, flag);
   }
 
   fmt::print("\nFlagged printed values (against the published formulas):\n");
@@ -139,6 +180,18 @@ void print_table(const std::vector<Table1Row>& rows, Variant v) {
                "published choice in {} cells\n",
                analytic::name(v), cells, lo, hi, changed);
   }
+  double lo = 1e300, hi = -1e300, frac_dev = 0.0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (!sims[i] || !rows[i].printed.total_s) continue;
+    const double rel = (sims[i]->discrete.result().total_s / *rows[i].printed.total_s - 1) * 100;
+    lo = std::min(lo, rel);
+    hi = std::max(hi, rel);
+    const auto& rep = *rows[i].repaired;
+    frac_dev = std::max(frac_dev, std::abs(sims[i]->fractional.result().total_s - rep[rep.best]));
+  }
+  fmt::print("\nsimulated (paper's setting, peripheral: best, both mixed strips): discrete {:+.2f} % ... {:+.2f} % of the "
+             "printed totals; fractional accounting = the repaired closed form to {:.1e} s\n",
+             lo, hi, frac_dev);
   const auto n = analytic::count(rows);
   fmt::print("\ntotals: {} matching, {} flagged; units: {} matching, {} flagged; {} blank cells ({} infeasible: W - 2l < b)\n",
              n.totals_matching, n.totals_flagged, n.units_matching, n.units_flagged, n.blank, n.blank_infeasible);
@@ -149,8 +202,10 @@ int run(const Options& o) {
   const std::string text = o.printed_path.empty() ? std::string(analytic::builtin_table1_csv())
                                                   : read_input_file(o.printed_path);
   const auto rows = analytic::regenerate_table1(analytic::parse_table1_csv(text, file));
-  if (!o.csv_path.empty()) core::write_file_atomically(o.csv_path, csv(rows));
-  print_table(rows, o.variant);
+  std::vector<std::optional<Simulated>> sims;
+  for (const auto& r : rows) sims.push_back(simulate(r));
+  if (!o.csv_path.empty()) core::write_file_atomically(o.csv_path, csv(rows, sims));
+  print_table(rows, sims, o.variant);
   return kOk;
 }
 

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "tillsim/core/linear_fit.hpp"
 #include "tillsim/turn/turn_type.hpp"
