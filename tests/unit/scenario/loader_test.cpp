@@ -498,5 +498,12 @@ TEST(Check, FileProblemsComeBeforeOverrideProblems) {
   EXPECT_EQ(ds[0].rfind("s.yaml:5:3: field.headland_m: ", 0), 0u) << ds[0];
 }
 
+TEST(Check, ProblemsAnOverrideCausesInOtherKeysAreTheOverrides) {
+  // A valid file; b = 8 m makes l = 7 and w = 7 too small (hand: 7 < 8). Exit 2, not 3.
+  EXPECT_EQ(usage_error(kMinimal, {"implement.width_m=8"}),
+            "--set implement.width_m=8: field.headland_m: must be ≥ implement.width_m = 8 m (got 7)\n"
+            "--set implement.width_m=8: plan.section_m: must be ≥ implement.width_m = 8 m (got 7)");
+}
+
 }  // namespace
 }  // namespace tillsim::scenario
