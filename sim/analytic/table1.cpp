@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "tillsim/core/diagnostic.hpp"
+#include "tillsim/core/parse.hpp"
 
 namespace tillsim::analytic {
 
@@ -47,9 +48,8 @@ std::vector<Field> split(std::string_view line) {
 }
 
 std::optional<double> to_number(std::string_view s) {
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc{} || end != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
+  const auto v = core::parse_number<double>(s);
+  if (!v || !std::isfinite(*v)) return std::nullopt;
   return v;
 }
 }  // namespace

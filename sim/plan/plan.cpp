@@ -116,15 +116,27 @@ class Builder {
  private:
   // ---- operations ----
 
+  /// An operation with the fields every kind has.
+  static Operation make(OpKind kind, Part part, Vector2d from, Vector2d to, double heading, double weight = 1.0,
+                        int section = 0, int lap = 0) {
+    Operation op;
+    op.kind = kind;
+    op.part = part;
+    op.start = from;
+    op.end = to;
+    op.heading_rad = heading;
+    op.weight = weight;
+    op.section = section;
+    op.lap = lap;
+    return op;
+  }
+
+  static double direction_of(Vector2d from, Vector2d to) { return std::atan2(to.y() - from.y(), to.x() - from.x()); }
+
   void add(Operation op) {
     if (has_pos_ && in_.accounting == Accounting::discrete && (op.start - pos_).norm() > 1e-9) {
-      Operation t;
-      t.kind = OpKind::transfer;
-      t.part = op.part;
-      t.start = pos_;
-      t.end = op.start;
+      Operation t = make(OpKind::transfer, op.part, pos_, op.start, direction_of(pos_, op.start));
       t.length_m = (op.start - pos_).norm();
-      t.heading_rad = std::atan2(t.end.y() - t.start.y(), t.end.x() - t.start.x());
       plan_.ops.push_back(t);
     }
     pos_ = op.end;
@@ -136,46 +148,24 @@ class Builder {
     std::string why;
     const auto type = policy_.choose(interval, r_, model_, &why);
     if (!type) throw PlanError("plan.turn_policy", fmt::format("turn policy '{}' cannot turn here: {}", policy_.name(), why));
-    Operation t;
-    t.kind = OpKind::turn;
-    t.part = part;
-    t.start = from;
-    t.end = to;
-    t.heading_rad = heading;
+    Operation t = make(OpKind::turn, part, from, to, heading, weight, section);
     t.interval_m = interval;
     t.turn_type = type;
-    t.weight = weight;
-    t.section = section;
     add(std::move(t));
   }
 
   Operation work(Vector2d from, Vector2d to, double width, Part part, int section, int lap, double weight = 1.0) {
-    Operation w;
-    w.kind = OpKind::work;
-    w.part = part;
-    w.start = from;
-    w.end = to;
+    Operation w = make(OpKind::work, part, from, to, direction_of(from, to), weight, section, lap);
     w.length_m = (to - from).norm();
-    w.heading_rad = std::atan2(to.y() - from.y(), to.x() - from.x());
     w.worked_width_m = width;
-    w.section = section;
-    w.lap = lap;
-    w.weight = weight;
     return w;
   }
 
   /// A reverse-plowing run at `at`, facing `heading` away from the bund: reverse `length`, plow back.
   void reverse_run(Vector2d at, double heading, double length, double width, Part part, int section, double weight) {
-    Operation r;
-    r.kind = OpKind::reverse;
-    r.part = part;
-    r.start = at;
-    r.end = at;
-    r.heading_rad = heading;
+    Operation r = make(OpKind::reverse, part, at, at, heading, weight, section);
     r.length_m = length;
     r.worked_width_m = width;
-    r.section = section;
-    r.weight = weight;
     add(std::move(r));
   }
 
@@ -321,15 +311,8 @@ class Builder {
   }
 
   void add_corner(Vector2d from, Vector2d to, double heading, double reverse_m, int lap, double weight) {
-    Operation c;
-    c.kind = OpKind::corner;
-    c.part = Part::ring_corner;
-    c.start = from;
-    c.end = to;
-    c.heading_rad = heading;
+    Operation c = make(OpKind::corner, Part::ring_corner, from, to, heading, weight, 0, lap);
     c.interval_m = reverse_m;
-    c.lap = lap;
-    c.weight = weight;
     add(std::move(c));
   }
 
@@ -353,16 +336,9 @@ class Builder {
                                       Vector2d{d + r1, L - d}, Vector2d{d, L - d - r1}, Vector2d{d, d + r1}};
       for (int side = 0; side < 4; ++side) {
         add(work(p[2 * side], p[2 * side + 1], width, Part::ring, 0, k, weight));
-        Operation a;
-        a.kind = OpKind::arc;
-        a.part = Part::ring;
-        a.start = p[2 * side + 1];
-        a.end = p[(2 * side + 2) % 8];
-        a.heading_rad = side * kPi / 2;
+        Operation a = make(OpKind::arc, Part::ring, p[2 * side + 1], p[(2 * side + 2) % 8], side * kPi / 2, weight, 0, k);
         a.length_m = kPi * r1 / 2;
         a.worked_width_m = width;
-        a.lap = k;
-        a.weight = weight;
         add(std::move(a));
       }
     };

@@ -26,6 +26,8 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "tillsim/core/parse.hpp"
+
 #include "tillsim/scenario/load.hpp"
 #include "tillsim/timing/time_model.hpp"
 #include "tillsim/turn/turn_type.hpp"
@@ -40,23 +42,9 @@ using Value = std::variant<double, int, std::string>;
 // empty text is "no value" (a YAML null such as `width_m:` reads as empty text).
 
 /// A decimal number as YAML writes it ("3", "-0.6", "+1.5", "1e3"); nullopt for anything else.
-std::optional<double> parse_number(std::string_view t) {
-  if (!t.empty() && t.front() == '+') t.remove_prefix(1);
-  if (t.empty() || t.front() == '+') return std::nullopt;
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-  if (ec != std::errc{} || end != t.data() + t.size()) return std::nullopt;
-  return v;
-}
+std::optional<double> parse_number(std::string_view t) { return core::parse_number<double>(t); }
 
-std::optional<int> parse_int(std::string_view t) {
-  if (!t.empty() && t.front() == '+') t.remove_prefix(1);
-  if (t.empty() || t.front() == '+') return std::nullopt;
-  int v = 0;
-  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-  if (ec != std::errc{} || end != t.data() + t.size()) return std::nullopt;
-  return v;
-}
+std::optional<int> parse_int(std::string_view t) { return core::parse_number<int>(t); }
 
 std::string join(const std::vector<std::string>& items, std::string_view sep) {
   std::string s;

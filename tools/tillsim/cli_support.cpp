@@ -8,15 +8,15 @@
 #include <fmt/format.h>
 
 #include "tillsim/core/diagnostic.hpp"
+#include "tillsim/core/parse.hpp"
 
 namespace tillsim::cli {
 
 CLI::Validator positive_finite() {
   return CLI::Validator(
       [](std::string& s) -> std::string {
-        double v = 0.0;
-        const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-        if (ec != std::errc{} || end != s.data() + s.size() || !std::isfinite(v) || v <= 0.0)
+        const auto v = core::parse_number<double>(s);
+        if (!v || !std::isfinite(*v) || *v <= 0.0)
           return fmt::format("must be a finite number > 0 (got '{}')", s);
         return {};
       },
