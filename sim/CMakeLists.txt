@@ -15,7 +15,9 @@ add_library(tillsim_core
   analytic/table1.cpp
   des/simulation.cpp
   field/field.cpp
+  path/path.cpp
   turn/turn_type.cpp
+  turn/turn_path.cpp
   plan/plan_def.cpp
   plan/plan.cpp
   timing/paper_time_model.cpp

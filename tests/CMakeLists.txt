@@ -19,6 +19,11 @@ tillsim_test(engine_test
   unit/des/simulation_test.cpp
   unit/plan/plan_test.cpp
   analytic/engine_vs_closed_form_test.cpp)
+# OMPL (Debian's libompl-dev) is the reference for exact Dubins and Reeds-Shepp lengths, in tests only.
+find_package(ompl 1.5 REQUIRED)
+tillsim_test(turn_test unit/turn/turn_path_test.cpp)
+target_include_directories(turn_test SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(turn_test PRIVATE ${OMPL_LIBRARIES})
 tillsim_test(core_test
   unit/core/diagnostic_test.cpp
   unit/core/io_test.cpp)

@@ -4,8 +4,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# libompl-dev is for the tests only (exact Dubins/Reeds-Shepp lengths). Its CMake config links
+# boost's serialization, filesystem and system .so files, which it does not depend on: hence the
+# three libboost-*-dev packages.
 packages=(cmake g++ make libeigen3-dev libbox2d-dev libyaml-cpp-dev libgtest-dev libgmock-dev
-          libcli11-dev libfmt-dev nlohmann-json3-dev libbenchmark-dev)
+          libcli11-dev libfmt-dev nlohmann-json3-dev libbenchmark-dev
+          libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -16,14 +16,16 @@ class PaperTimeModel final : public TimeModel {
 
   std::string_view name() const override { return "paper"; }
 
-  double turn_s(turn::TurnType type, double x) const override {
+  std::optional<double> turn_s(turn::TurnType type, double x) const override {
     switch (type) {
       case turn::TurnType::u: return def_.turn_u(x);
       case turn::TurnType::omega: return def_.turn_omega(x);
       case turn::TurnType::figure8: return def_.turn_figure8(x);
       case turn::TurnType::v: return def_.turn_v(x);
+      case turn::TurnType::fishtail:
+      case turn::TurnType::rs_ccc: return std::nullopt;  // never measured by the paper
     }
-    return 0.0;
+    return std::nullopt;
   }
 
   double duration_s(const plan::Operation& op) const override {
@@ -31,7 +33,8 @@ class PaperTimeModel final : public TimeModel {
       case plan::OpKind::work: return op.length_m / work_speed_m_s_;
       case plan::OpKind::turn:
         if (!op.turn_type) throw std::logic_error("turn operation without a turn type");
-        return turn_s(*op.turn_type, op.interval_m);
+        if (const auto t = turn_s(*op.turn_type, op.interval_m)) return *t;
+        throw std::logic_error("the paper time model has no time for this turn type");
       case plan::OpKind::reverse: return def_.reverse_run(op.length_m);
       case plan::OpKind::corner: return def_.corner(op.interval_m);
       case plan::OpKind::arc: return op.length_m / def_.arc_speed_m_s;

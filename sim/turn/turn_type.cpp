@@ -16,6 +16,8 @@ std::string_view name(TurnType t) {
     case TurnType::omega: return "omega";
     case TurnType::figure8: return "figure8";
     case TurnType::v: return "v";
+    case TurnType::fishtail: return "fishtail";
+    case TurnType::rs_ccc: return "rs_ccc";
   }
   return "?";
 }
@@ -38,6 +40,8 @@ Domain domain(TurnType t, double r) {
     case TurnType::omega: return {0.0, 2.0 * r};
     case TurnType::figure8: return {0.0, 6.0 * r};
     case TurnType::v: return {0.0, inf};
+    case TurnType::fishtail: return {0.0, 2.0 * r};
+    case TurnType::rs_ccc: return {0.0, 2.0 * r};
   }
   return {0.0, 0.0};
 }
@@ -79,19 +83,30 @@ std::optional<TurnType> TurnPolicy::choose(double x, double r, const timing::Tim
       return x < 2.0 * r - 1e-9 ? TurnType::omega : TurnType::u;
     case Kind::fixed: {
       const Domain d = domain(fixed_, r);
-      if (d.contains(x)) return fixed_;
-      if (why)
-        *why = fmt::format("a {} turn needs an interval in [{:g}, {:g}] m (r = {:g} m), the plan needs {:g} m",
-                           turn::name(fixed_), d.min_m, d.max_m, r, x);
-      return std::nullopt;
+      if (!d.contains(x)) {
+        if (why)
+          *why = fmt::format("a {} turn needs an interval in [{:g}, {:g}] m (r = {:g} m), the plan needs {:g} m",
+                             turn::name(fixed_), d.min_m, d.max_m, r, x);
+        return std::nullopt;
+      }
+      if (!model.turn_s(fixed_, x)) {
+        if (why)
+          *why = fmt::format("the {} time model has no time for {} turns (the kinematic model prices every type)",
+                             model.name(), turn::name(fixed_));
+        return std::nullopt;
+      }
+      return fixed_;
     }
     case Kind::fastest: {
       std::optional<TurnType> best;
+      std::optional<double> best_s;
       for (TurnType t : kTurnTypes) {
         if (!domain(t, r).contains(x)) continue;
-        if (!best || model.turn_s(t, x) < model.turn_s(*best, x)) best = t;
+        const auto s = model.turn_s(t, x);
+        if (s && (!best_s || *s < *best_s)) best = t, best_s = s;
       }
-      return best;  // V covers every x ≥ 0, so never empty for valid intervals
+      if (!best && why) *why = fmt::format("no turn type the {} time model prices can make {:g} m", model.name(), x);
+      return best;
     }
   }
   return std::nullopt;

@@ -4,6 +4,7 @@
 /// plugs in beside the paper's measured regressions.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -37,8 +38,9 @@ class TimeModel {
   [[nodiscard]] virtual std::string_view name() const = 0;
   /// Duration of one operation (its weight not applied), s.
   [[nodiscard]] virtual double duration_s(const plan::Operation& op) const = 0;
-  /// Time of one 180° turn of this type at interval x, s (the policy `fastest` compares these).
-  [[nodiscard]] virtual double turn_s(turn::TurnType type, double interval_m) const = 0;
+  /// Time of one 180° turn of this type at interval x, s, or empty when the model has no time for
+  /// this type (the paper measured only u, omega, figure8 and v). The policies compare these.
+  [[nodiscard]] virtual std::optional<double> turn_s(turn::TurnType type, double interval_m) const = 0;
 };
 
 /// The model the definition names; throws std::invalid_argument for an unknown kind.

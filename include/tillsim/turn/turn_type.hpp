@@ -15,10 +15,14 @@ class TimeModel;
 
 namespace tillsim::turn {
 
-enum class TurnType { u, omega, figure8, v };
-inline constexpr std::array<TurnType, 4> kTurnTypes{TurnType::u, TurnType::omega, TurnType::figure8, TurnType::v};
+/// u, omega, figure8 and v are the paper's four measured types (tillsim's `v` is its ▽ turn, the
+/// T-turn away, T5 of turns.md); fishtail is the K-turn toward the next pass (T4) and rs_ccc the
+/// symmetric Reeds-Shepp C|C|C turn (T6).
+enum class TurnType { u, omega, figure8, v, fishtail, rs_ccc };
+inline constexpr std::array<TurnType, 6> kTurnTypes{TurnType::u, TurnType::omega,    TurnType::figure8,
+                                                    TurnType::v, TurnType::fishtail, TurnType::rs_ccc};
 
-/// "u", "omega", "figure8", "v" (tillsim's `v` is the paper's ▽ turn with a reverse leg).
+/// "u", "omega", "figure8", "v", "fishtail", "rs_ccc".
 [[nodiscard]] std::string_view name(TurnType t);
 /// The type with this name, if any.
 [[nodiscard]] std::optional<TurnType> turn_type_from_name(std::string_view s);
@@ -29,7 +33,7 @@ struct Domain {
   double max_m = 0.0;
   [[nodiscard]] bool contains(double x) const;
 };
-/// U: x ≥ 2r; Ω: x ≤ 2r; figure-8: x ≤ 6r; V: any x ≥ 0.
+/// U: x ≥ 2r; Ω, fishtail, rs_ccc: x ≤ 2r; figure-8: x ≤ 6r; V: any x ≥ 0.
 [[nodiscard]] Domain domain(TurnType t, double radius_m);
 
 /// How a turn type is chosen (scenario key plan.turn_policy).

@@ -1,0 +1,71 @@
+#pragma once
+/// Paths of arcs and straights in the field frame, with the driving direction of every segment.
+/// A segment has constant curvature dheading/ds (0 for a straight); its pose at arc length s is
+/// closed form, so there is no integration anywhere.
+
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace tillsim::path {
+
+/// Position (m) and heading (rad, 0 = +x, counter-clockwise) of the vehicle's reference point.
+struct Pose {
+  Eigen::Vector2d p{0.0, 0.0};
+  double heading_rad = 0.0;
+};
+
+/// Driving direction of a segment.
+enum class Drive { forward = 1, reverse = -1 };
+
+/// One primitive: length ≥ 0 along the path, constant heading change per metre.
+struct Segment {
+  Pose start;
+  double length_m = 0.0;
+  double curvature_1_m = 0.0;  ///< dheading/ds: + turns the heading counter-clockwise
+  Drive drive = Drive::forward;
+  bool working = false;        ///< implement lowered and working
+
+  /// The pose after s metres (0 ≤ s ≤ length_m).
+  [[nodiscard]] Pose at(double s_m) const;
+  [[nodiscard]] Pose end() const { return at(length_m); }
+  [[nodiscard]] bool is_arc() const { return curvature_1_m != 0.0; }
+};
+
+/// A sequence of segments, each starting where the previous ended.
+class Path {
+ public:
+  Path() = default;
+  explicit Path(Pose start) : end_(start) {}
+
+  /// Appends a straight of `length_m`.
+  Path& straight(double length_m, Drive drive = Drive::forward, bool working = false);
+  /// Appends an arc of `radius_m` that turns the heading by `turn_rad` (+ counter-clockwise).
+  Path& arc(double radius_m, double turn_rad, Drive drive = Drive::forward, bool working = false);
+  /// Appends every segment of `other` (which must start at this path's end).
+  Path& append(const Path& other);
+
+  [[nodiscard]] const std::vector<Segment>& segments() const { return segments_; }
+  [[nodiscard]] Pose start() const { return segments_.empty() ? end_ : segments_.front().start; }
+  [[nodiscard]] Pose end() const { return end_; }
+  [[nodiscard]] double length_m() const;
+  [[nodiscard]] double forward_m() const;
+  [[nodiscard]] double reverse_m() const;
+  /// Changes of driving direction between consecutive segments of non-zero length.
+  [[nodiscard]] int cusps() const;
+  /// The pose after s metres along the whole path.
+  [[nodiscard]] Pose at(double s_m) const;
+
+ private:
+  std::vector<Segment> segments_;
+  Pose end_;
+};
+
+/// Heading difference a − b wrapped to (−π, π].
+[[nodiscard]] double angle_diff(double a_rad, double b_rad);
+
+/// The shortest forward path of curvature ≤ 1/r between two poses (Dubins: one of LSL, RSR, LSR,
+/// RSL, RLR, LRL), plow lifted. Used for transfers between operations.
+[[nodiscard]] Path dubins(const Pose& from, const Pose& to, double radius_m);
+
+}  // namespace tillsim::path

@@ -1,0 +1,40 @@
+#pragma once
+/// Paths of the 180° headland turns (turns.md §2) and their measures. Local frame of turns.md: the
+/// pass ends at (0, 0) heading 0 (+x runs into the headland), the next pass starts at (0, x)
+/// heading π, x metres to the left. turn_path() places that in the field frame.
+
+#include <optional>
+#include <string>
+
+#include "tillsim/path/path.hpp"
+#include "tillsim/turn/turn_type.hpp"
+
+namespace tillsim::turn {
+
+/// The turn in its local frame, or empty (with the reason in *why) outside the type's domain.
+[[nodiscard]] std::optional<path::Path> local_turn_path(TurnType type, double radius_m, double interval_m,
+                                                        std::string* why = nullptr);
+
+/// The turn in the field frame from `exit` (end of the finished pass) to `entry` (start of the next
+/// pass, heading opposite to exit's). The interval and the side (left or right) come from the poses.
+[[nodiscard]] std::optional<path::Path> turn_path(TurnType type, double radius_m, const path::Pose& exit,
+                                                  const path::Pose& entry, std::string* why = nullptr);
+
+/// What `tillsim turn` reports of one turn (local frame, metres).
+struct TurnMeasures {
+  double length_m = 0.0;
+  double forward_m = 0.0;
+  double reverse_m = 0.0;
+  int cusps = 0;
+  double depth_m = 0.0;  ///< furthest reach beyond the pass-end line (the headland it needs)
+  double bulge_m = 0.0;  ///< furthest reach sideways beyond the outer of the two passes (Ω's r − x/2)
+};
+[[nodiscard]] TurnMeasures measure(const path::Path& local, double interval_m);
+
+/// Exact extent of a path (m): the smallest box holding every pose, arcs included.
+struct Extent {
+  double min_x, max_x, min_y, max_y;
+};
+[[nodiscard]] Extent extent(const path::Path& p);
+
+}  // namespace tillsim::turn

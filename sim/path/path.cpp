@@ -1,0 +1,174 @@
+#include "tillsim/path/path.hpp"
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+namespace tillsim::path {
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+double mod2pi(double a) {
+  a = std::fmod(a, 2 * kPi);
+  return a < 0 ? a + 2 * kPi : a;
+}
+}  // namespace
+
+double angle_diff(double a, double b) {
+  double d = std::fmod(a - b, 2 * kPi);
+  if (d <= -kPi) d += 2 * kPi;
+  if (d > kPi) d -= 2 * kPi;
+  return d;
+}
+
+Pose Segment::at(double s) const {
+  const double dir = drive == Drive::forward ? 1.0 : -1.0;
+  const double h0 = start.heading_rad, k = curvature_1_m;
+  Pose out;
+  out.heading_rad = h0 + k * s;
+  if (k == 0.0) {
+    out.p = start.p + dir * s * Eigen::Vector2d(std::cos(h0), std::sin(h0));
+  } else {
+    // dp/ds = dir·(cos h, sin h), h = h0 + k s, integrated in closed form.
+    out.p = start.p + dir / k *
+                          Eigen::Vector2d(std::sin(out.heading_rad) - std::sin(h0), std::cos(h0) - std::cos(out.heading_rad));
+  }
+  return out;
+}
+
+Path& Path::straight(double length_m, Drive drive, bool working) {
+  if (!(length_m >= 0.0)) throw std::invalid_argument("Path::straight: negative length");
+  if (length_m == 0.0) return *this;
+  segments_.push_back({end_, length_m, 0.0, drive, working});
+  end_ = segments_.back().end();
+  return *this;
+}
+
+Path& Path::arc(double radius_m, double turn_rad, Drive drive, bool working) {
+  if (!(radius_m > 0.0)) throw std::invalid_argument("Path::arc: radius must be > 0");
+  if (turn_rad == 0.0) return *this;
+  const double length = radius_m * std::abs(turn_rad);
+  segments_.push_back({end_, length, turn_rad / length, drive, working});
+  end_ = segments_.back().end();
+  return *this;
+}
+
+Path& Path::append(const Path& other) {
+  for (const Segment& s : other.segments_) {
+    segments_.push_back(s);
+    segments_.back().start = end_;  // exact chaining; the caller guarantees the poses agree
+    end_ = segments_.back().end();
+  }
+  if (other.segments_.empty()) end_ = other.end_;
+  return *this;
+}
+
+double Path::length_m() const {
+  double s = 0.0;
+  for (const auto& g : segments_) s += g.length_m;
+  return s;
+}
+
+double Path::forward_m() const {
+  double s = 0.0;
+  for (const auto& g : segments_)
+    if (g.drive == Drive::forward) s += g.length_m;
+  return s;
+}
+
+double Path::reverse_m() const { return length_m() - forward_m(); }
+
+int Path::cusps() const {
+  int n = 0;
+  for (std::size_t i = 1; i < segments_.size(); ++i) n += segments_[i].drive != segments_[i - 1].drive;
+  return n;
+}
+
+Pose Path::at(double s) const {
+  for (const auto& g : segments_) {
+    if (s <= g.length_m) return g.at(std::max(0.0, s));
+    s -= g.length_m;
+  }
+  return end_;
+}
+
+Path dubins(const Pose& from, const Pose& to, double r) {
+  // Normalised frame: start at the origin heading 0, distance in units of r (Shkel & Lumelsky).
+  const Eigen::Vector2d d = to.p - from.p;
+  const double D = d.norm() / r;
+  const double theta = std::atan2(d.y(), d.x());
+  const double a = mod2pi(from.heading_rad - theta), b = mod2pi(to.heading_rad - theta);
+  const double sa = std::sin(a), sb = std::sin(b), ca = std::cos(a), cb = std::cos(b), cab = std::cos(a - b);
+  struct Word {
+    std::array<int, 3> turn;  // +1 left, −1 right, 0 straight
+    std::array<double, 3> len;
+    bool ok = false;
+  };
+  std::array<Word, 6> w{};
+  {  // LSL
+    const double p2 = 2 + D * D - 2 * cab + 2 * D * (sa - sb);
+    if (p2 >= 0) {
+      const double t = std::atan2(cb - ca, D + sa - sb);
+      w[0] = {{1, 0, 1}, {mod2pi(t - a), std::sqrt(p2), mod2pi(b - t)}, true};
+    }
+  }
+  {  // RSR
+    const double p2 = 2 + D * D - 2 * cab + 2 * D * (sb - sa);
+    if (p2 >= 0) {
+      const double t = mod2pi(std::atan2(ca - cb, D - sa + sb));
+      w[1] = {{-1, 0, -1}, {mod2pi(a - std::atan2(ca - cb, D - sa + sb)), std::sqrt(p2), mod2pi(t - b)}, true};
+    }
+  }
+  {  // LSR
+    const double p2 = -2 + D * D + 2 * cab + 2 * D * (sa + sb);
+    if (p2 >= 0) {
+      const double p = std::sqrt(p2);
+      const double t = mod2pi(std::atan2(-ca - cb, D + sa + sb) - std::atan2(-2.0, p));
+      w[2] = {{1, 0, -1}, {mod2pi(t - a), p, mod2pi(t - b)}, true};
+    }
+  }
+  {  // RSL
+    const double p2 = D * D - 2 + 2 * cab - 2 * D * (sa + sb);
+    if (p2 >= 0) {
+      const double p = std::sqrt(p2);
+      const double t = mod2pi(std::atan2(ca + cb, D - sa - sb) - std::atan2(2.0, p));
+      w[3] = {{-1, 0, 1}, {mod2pi(a - t), p, mod2pi(b - t)}, true};
+    }
+  }
+  {  // RLR
+    const double c = (6 - D * D + 2 * cab + 2 * D * (sa - sb)) / 8;
+    if (std::abs(c) <= 1) {
+      const double p = mod2pi(2 * kPi - std::acos(c));
+      const double t = mod2pi(a - std::atan2(ca - cb, D - sa + sb) + p / 2);
+      w[4] = {{-1, 1, -1}, {t, p, mod2pi(a - b - t + p)}, true};
+    }
+  }
+  {  // LRL
+    const double c = (6 - D * D + 2 * cab + 2 * D * (sb - sa)) / 8;
+    if (std::abs(c) <= 1) {
+      const double p = mod2pi(2 * kPi - std::acos(c));
+      const double t = mod2pi(-a + std::atan2(-ca + cb, D + sa - sb) + p / 2);
+      w[5] = {{1, -1, 1}, {t, p, mod2pi(b - a - t + p)}, true};
+    }
+  }
+  const Word* best = nullptr;
+  double best_len = std::numeric_limits<double>::infinity();
+  for (const Word& x : w) {
+    if (!x.ok) continue;
+    const double len = x.len[0] + x.len[1] + x.len[2];
+    if (len < best_len - 1e-12) best_len = len, best = &x;
+  }
+  Path out(from);
+  if (!best) return out;  // unreachable: LSL or RSR always exists
+  for (int i = 0; i < 3; ++i) {
+    if (best->turn[i] == 0)
+      out.straight(best->len[i] * r);
+    else
+      out.arc(r, best->turn[i] * best->len[i]);
+  }
+  return out;
+}
+
+}  // namespace tillsim::path

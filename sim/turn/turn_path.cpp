@@ -1,0 +1,110 @@
+#include "tillsim/turn/turn_path.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+namespace tillsim::turn {
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+using path::Drive;
+using path::Path;
+using path::Pose;
+}  // namespace
+
+std::optional<Path> local_turn_path(TurnType type, double r, double x, std::string* why) {
+  const Domain d = domain(type, r);
+  if (!(r > 0.0) || !(x >= 0.0) || !d.contains(x)) {
+    if (why)
+      *why = fmt::format("a {} turn needs an interval in [{:g}, {:g}] m at r = {:g} m (got {:g})", name(type), d.min_m,
+                         d.max_m, r, x);
+    return std::nullopt;
+  }
+  x = std::clamp(x, d.min_m, d.max_m);  // absorb the domain tolerance
+  Path p;
+  switch (type) {
+    case TurnType::u:  // T1: quarter arc, straight x − 2r, quarter arc (LSL)
+      p.arc(r, kPi / 2).straight(x - 2 * r).arc(r, kPi / 2);
+      break;
+    case TurnType::omega: {  // T2: away α, toward π + 2α, away α (RLR), cos α = (2r + x)/(4r)
+      const double a = std::acos(std::clamp((2 * r + x) / (4 * r), -1.0, 1.0));
+      p.arc(r, -a).arc(r, kPi + 2 * a).arc(r, -a);
+      break;
+    }
+    case TurnType::figure8: {  // T3: toward θ, away π + 2θ, toward θ (LRL), cos θ = (2r − x)/(4r)
+      const double t = std::acos(std::clamp((2 * r - x) / (4 * r), -1.0, 1.0));
+      p.arc(r, t).arc(r, -(kPi + 2 * t)).arc(r, t);
+      break;
+    }
+    case TurnType::v:  // T5, the paper's ▽: forward ¼ arc away, reverse x + 2r, forward ¼ arc
+      p.arc(r, -kPi / 2).straight(x + 2 * r, Drive::reverse).arc(r, -kPi / 2);
+      break;
+    case TurnType::fishtail:  // T4, K-turn: forward ¼ arc toward, reverse 2r − x, forward ¼ arc
+      p.arc(r, kPi / 2).straight(2 * r - x, Drive::reverse).arc(r, kPi / 2);
+      break;
+    case TurnType::rs_ccc: {  // T6: forward α toward, reverse π − 2α, forward α; cos α = (2r − x)/(4r)
+      const double a = std::acos(std::clamp((2 * r - x) / (4 * r), -1.0, 1.0));
+      p.arc(r, a).arc(r, kPi - 2 * a, Drive::reverse).arc(r, a);
+      break;
+    }
+  }
+  return p;
+}
+
+std::optional<Path> turn_path(TurnType type, double r, const Pose& exit, const Pose& entry, std::string* why) {
+  const double h = exit.heading_rad;
+  const Eigen::Vector2d left(-std::sin(h), std::cos(h));
+  const Eigen::Vector2d d = entry.p - exit.p;
+  const double lateral = d.dot(left);
+  const double side = lateral >= 0 ? 1.0 : -1.0;  // the next pass on the left (+1) or right (−1)
+  const auto local = local_turn_path(type, r, std::abs(lateral), why);
+  if (!local) return std::nullopt;
+  // Rotate by the exit heading; mirror for a right turn (which flips every curvature).
+  Path out(exit);
+  for (const auto& s : local->segments()) {
+    const double turn = s.curvature_1_m * s.length_m * side;
+    if (s.is_arc())
+      out.arc(1.0 / std::abs(s.curvature_1_m), turn, s.drive, s.working);
+    else
+      out.straight(s.length_m, s.drive, s.working);
+  }
+  return out;
+}
+
+Extent extent(const Path& p) {
+  const Pose s = p.start();
+  Extent e{s.p.x(), s.p.x(), s.p.y(), s.p.y()};
+  auto take = [&](const Eigen::Vector2d& q) {
+    e.min_x = std::min(e.min_x, q.x());
+    e.max_x = std::max(e.max_x, q.x());
+    e.min_y = std::min(e.min_y, q.y());
+    e.max_y = std::max(e.max_y, q.y());
+  };
+  for (const auto& g : p.segments()) {
+    take(g.end().p);
+    if (!g.is_arc()) continue;
+    // An arc's x or y is extreme where its heading is a multiple of π/2: visit each inside it.
+    const double h0 = g.start.heading_rad, h1 = h0 + g.curvature_1_m * g.length_m;
+    const double lo = std::min(h0, h1), hi = std::max(h0, h1);
+    for (double k = std::ceil(lo / (kPi / 2)); k * (kPi / 2) <= hi; k += 1.0)
+      take(g.at((k * (kPi / 2) - h0) / g.curvature_1_m).p);
+  }
+  return e;
+}
+
+TurnMeasures measure(const Path& local, double x) {
+  TurnMeasures m;
+  m.length_m = local.length_m();
+  m.forward_m = local.forward_m();
+  m.reverse_m = local.reverse_m();
+  m.cusps = local.cusps();
+  const Extent e = extent(local);
+  m.depth_m = e.max_x;
+  m.bulge_m = std::max({0.0, -e.min_y, e.max_y - x});
+  return m;
+}
+
+}  // namespace tillsim::turn

@@ -1,0 +1,150 @@
+// Turn paths against the closed forms of turns.md §2-§3 (lengths, reverse shares, cusps, depths),
+// and the shortest types against OMPL's exact Dubins and Reeds-Shepp distances (turns.md §6).
+#include "tillsim/turn/turn_path.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+#include <ompl/base/spaces/DubinsStateSpace.h>
+#include <ompl/base/spaces/ReedsSheppStateSpace.h>
+
+namespace tillsim::turn {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+namespace ob = ompl::base;
+
+struct Closed {
+  double length, reverse, depth;
+  int cusps;
+};
+
+double clamp1(double v) { return std::clamp(v, -1.0, 1.0); }
+double root(double v) { return std::sqrt(std::max(0.0, v)); }
+
+/// turns.md §2/§3 closed forms for interval x and radius r (cusps: 2 wherever a reverse leg exists).
+Closed closed_form(TurnType t, double r, double x) {
+  switch (t) {
+    case TurnType::u: return {pi * r + x - 2 * r, 0, r, 0};
+    case TurnType::omega:
+      return {r * (pi + 4 * std::acos(clamp1((2 * r + x) / (4 * r)))), 0, r + root(4 * r * r - std::pow(r + x / 2, 2)), 0};
+    case TurnType::figure8:
+      return {r * (3 * pi - 4 * std::asin(clamp1((2 * r - x) / (4 * r)))), 0, r + root(4 * r * r - std::pow(r - x / 2, 2)), 0};
+    case TurnType::v: return {pi * r + 2 * r + x, 2 * r + x, r, 2};
+    case TurnType::fishtail: return {pi * r + 2 * r - x, 2 * r - x, r, x < 2 * r ? 2 : 0};
+    case TurnType::rs_ccc: {
+      const double a = std::acos(clamp1((2 * r - x) / (4 * r)));
+      return {pi * r, r * (pi - 2 * a), r * std::sin(a), x < 2 * r ? 2 : 0};
+    }
+  }
+  return {};
+}
+
+TEST(TurnPath, LengthsReverseCuspsAndDepthsEqualTheClosedFormsAcrossEachDomain) {
+  for (double r : {1.0, 2.65, 2.8, 4.5})
+    for (TurnType t : kTurnTypes) {
+      const Domain d = domain(t, r);
+      const double hi = std::isinf(d.max_m) ? 5 * r : d.max_m;
+      for (int i = 0; i <= 20; ++i) {
+        const double x = d.min_m + (hi - d.min_m) * i / 20.0;
+        // At a domain edge acos is singular (infinite slope), so rounding in x shows up ~1e-7 there.
+        const double tol = (i == 0 || i == 20) ? 1e-6 : 1e-9;
+        const auto p = local_turn_path(t, r, x);
+        ASSERT_TRUE(p) << name(t) << " " << x;
+        const auto m = measure(*p, x);
+        const Closed c = closed_form(t, r, x);
+        EXPECT_NEAR(m.length_m, c.length, tol) << name(t) << " r=" << r << " x=" << x;
+        EXPECT_NEAR(m.reverse_m, c.reverse, tol) << name(t) << " r=" << r << " x=" << x;
+        EXPECT_EQ(m.cusps, c.cusps) << name(t);
+        EXPECT_NEAR(m.depth_m, c.depth, tol) << name(t) << " r=" << r << " x=" << x;
+        // Every path ends exactly at the next pass's start pose (0, x, heading π).
+        const auto end = p->end();
+        EXPECT_NEAR(end.p.x(), 0.0, 1e-9) << name(t) << " " << x;
+        EXPECT_NEAR(end.p.y(), x, 1e-9) << name(t) << " " << x;
+        EXPECT_NEAR(std::abs(path::angle_diff(end.heading_rad, pi)), 0.0, 1e-9) << name(t) << " " << x;
+      }
+    }
+}
+
+TEST(TurnPath, OmegaBulgesSidewaysByRMinusHalfTheInterval) {
+  // turns.md §3: lateral bulge r − x/2 beyond the outer pass; depth 7.43 m at r = 2.8, x = 0.7.
+  const auto m = measure(*local_turn_path(TurnType::omega, 2.8, 0.7), 0.7);
+  EXPECT_NEAR(m.bulge_m, 2.8 - 0.35, 1e-9);
+  EXPECT_NEAR(m.depth_m, 7.43, 0.005);
+  EXPECT_NEAR(measure(*local_turn_path(TurnType::u, 2.8, 7.0), 7.0).bulge_m, 0.0, 1e-12);
+}
+
+TEST(TurnPath, RefusesIntervalsOutsideTheDomain) {
+  std::string why;
+  EXPECT_FALSE(local_turn_path(TurnType::u, 2.8, 5.0, &why));
+  EXPECT_EQ(why, "a u turn needs an interval in [5.6, inf] m at r = 2.8 m (got 5)");
+  EXPECT_FALSE(local_turn_path(TurnType::omega, 2.8, 5.7));
+  EXPECT_FALSE(local_turn_path(TurnType::fishtail, 2.8, 5.7));
+  EXPECT_FALSE(local_turn_path(TurnType::figure8, 2.8, 16.9));
+  EXPECT_TRUE(local_turn_path(TurnType::v, 2.8, 30.0));
+}
+
+TEST(TurnPath, FieldFramePathsJoinTheTwoPasses) {
+  // A pass heading +y ends at (10, 100); the next starts 2.1 m to its right, heading −y.
+  const path::Pose exit{{10.0, 100.0}, pi / 2}, entry{{12.1, 100.0}, -pi / 2};
+  for (TurnType t : {TurnType::omega, TurnType::figure8, TurnType::v, TurnType::fishtail, TurnType::rs_ccc}) {
+    const auto p = turn_path(t, 2.65, exit, entry);
+    ASSERT_TRUE(p) << name(t);
+    EXPECT_LT((p->end().p - entry.p).norm(), 1e-9) << name(t);
+    EXPECT_NEAR(std::abs(path::angle_diff(p->end().heading_rad, entry.heading_rad)), 0.0, 1e-9) << name(t);
+    EXPECT_GE(extent(*p).max_y, 100.0);  // into the headland, beyond the pass end
+  }
+}
+
+double ompl_distance(ob::SE2StateSpace& space, double x0, double y0, double h0, double x1, double y1, double h1) {
+  ob::State* a = space.allocState();
+  ob::State* b = space.allocState();
+  a->as<ob::SE2StateSpace::StateType>()->setXY(x0, y0);
+  a->as<ob::SE2StateSpace::StateType>()->setYaw(h0);
+  b->as<ob::SE2StateSpace::StateType>()->setXY(x1, y1);
+  b->as<ob::SE2StateSpace::StateType>()->setYaw(h1);
+  const double d = space.distance(a, b);
+  space.freeState(a);
+  space.freeState(b);
+  return d;
+}
+
+TEST(TurnPath, ShortestForwardTypeEqualsOmplDubinsAndRsCccEqualsReedsShepp) {
+  // turns.md §6: Dubins shortest = Ω for x ≤ 2r, U above; Reeds-Shepp shortest = πr (rs_ccc) for x ≤ 2r.
+  for (double r : {1.0, 2.8}) {
+    ob::DubinsStateSpace dubins(r);
+    ob::ReedsSheppStateSpace rs(r);
+    for (int i = 0; i <= 28; ++i) {
+      const double x = 0.25 * r * i;
+      const double forward_min = x <= 2 * r ? local_turn_path(TurnType::omega, r, x)->length_m()
+                                            : local_turn_path(TurnType::u, r, x)->length_m();
+      EXPECT_NEAR(forward_min, ompl_distance(dubins, 0, 0, 0, 0, x, pi), 1e-6) << "r=" << r << " x=" << x;
+      if (x <= 2 * r) {
+        EXPECT_NEAR(local_turn_path(TurnType::rs_ccc, r, x)->length_m(), ompl_distance(rs, 0, 0, 0, 0, x, pi), 1e-6)
+            << "r=" << r << " x=" << x;
+      }
+    }
+  }
+}
+
+TEST(Dubins, TransfersEqualOmplAndEndAtTheTargetPose) {
+  const double r = 2.65;
+  ob::DubinsStateSpace space(r);
+  const double cases[][6] = {{0, 0, 0, 0, 0.7, pi},     {0, 0, 0, 0, 0, pi / 2},   {0, 0, 0, 30, 5, 0},
+                             {5, 5, 1, -3, 8, -2},      {0, 0, 0, 0.7, 0, 0},      {10, 0, pi, 0, 0, pi},
+                             {0, 0, pi / 2, 20, 40, 0}, {3, 4, -1.2, 3.5, 4.2, 2.9}};
+  for (const auto& c : cases) {
+    const path::Pose a{{c[0], c[1]}, c[2]}, b{{c[3], c[4]}, c[5]};
+    const auto p = path::dubins(a, b, r);
+    EXPECT_NEAR(p.length_m(), ompl_distance(space, c[0], c[1], c[2], c[3], c[4], c[5]), 1e-6);
+    EXPECT_LT((p.end().p - b.p).norm(), 1e-9);
+    EXPECT_NEAR(std::abs(path::angle_diff(p.end().heading_rad, b.heading_rad)), 0.0, 1e-9);
+  }
+  // turns.md §4: to the same point turned 90°, Dubins 17.9438 m at r = 2.8 (LRL).
+  EXPECT_NEAR(path::dubins({{0, 0}, 0}, {{0, 0}, pi / 2}, 2.8).length_m(), 17.9438, 1e-4);
+}
+
+}  // namespace
+}  // namespace tillsim::turn
