@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "tillsim/timing/time_model.hpp"
+#include "tillsim/turn/turn_path.hpp"
 
 namespace tillsim::plan {
 
@@ -133,13 +134,18 @@ class Builder {
 
   static double direction_of(Vector2d from, Vector2d to) { return std::atan2(to.y() - from.y(), to.x() - from.x()); }
 
+  /// Appends an operation whose path is set; in a discrete plan a transfer (the shortest forward
+  /// path, plow lifted) first joins it to where the tractor is, in position and heading.
   void add(Operation op) {
-    if (has_pos_ && in_.accounting == Accounting::discrete && (op.start - pos_).norm() > 1e-9) {
-      Operation t = make(OpKind::transfer, op.part, pos_, op.start, direction_of(pos_, op.start));
-      t.length_m = (op.start - pos_).norm();
-      plan_.ops.push_back(t);
+    const path::Pose start = op.path.start();
+    if (has_pos_ && in_.accounting == Accounting::discrete &&
+        ((start.p - pos_.p).norm() > 1e-9 || std::abs(path::angle_diff(start.heading_rad, pos_.heading_rad)) > 1e-9)) {
+      Operation t = make(OpKind::transfer, op.part, pos_.p, start.p, pos_.heading_rad);
+      t.path = path::dubins(pos_, start, r_);
+      t.length_m = t.path.length_m();
+      plan_.ops.push_back(std::move(t));
     }
-    pos_ = op.end;
+    pos_ = op.path.end();
     has_pos_ = true;
     plan_.ops.push_back(std::move(op));
   }
@@ -151,6 +157,12 @@ class Builder {
     Operation t = make(OpKind::turn, part, from, to, heading, weight, section);
     t.interval_m = interval;
     t.turn_type = type;
+    // The next pass starts `interval` to the side where `to` lies (a fractional plan's nodes sit in place).
+    const Vector2d left(-std::sin(heading), std::cos(heading));
+    const double side = (to - from).dot(left) < 0 ? -1.0 : 1.0;
+    const path::Pose exit{from, heading}, entry{from + side * interval * left, heading + kPi};
+    t.path = *turn::turn_path(*type, r_, exit, entry);  // the policy checked the domain
+    t.end = entry.p;
     add(std::move(t));
   }
 
@@ -158,6 +170,7 @@ class Builder {
     Operation w = make(OpKind::work, part, from, to, direction_of(from, to), weight, section, lap);
     w.length_m = (to - from).norm();
     w.worked_width_m = width;
+    w.path = path::Path({from, w.heading_rad}).straight(w.length_m, path::Drive::forward, true);
     return w;
   }
 
@@ -166,6 +179,7 @@ class Builder {
     Operation r = make(OpKind::reverse, part, at, at, heading, weight, section);
     r.length_m = length;
     r.worked_width_m = width;
+    r.path = path::Path({at, heading}).straight(length, path::Drive::reverse).straight(length, path::Drive::forward, true);
     add(std::move(r));
   }
 
@@ -303,7 +317,7 @@ class Builder {
                                                                {{W, L - d}, {l, L - d}},
                                                                {{d, L}, {d, l}}}};
       for (const auto& [from, to] : runs) {
-        if (!first) add_corner(pos_, from, plan_.ops.back().heading_rad, physical ? d + r_ : l, k, 1.0);
+        if (!first) add_corner(pos_.p, from, pos_.heading_rad, physical ? d + r_ : l, k, 1.0);
         first = false;
         add(work(from, to, width, Part::ring, 0, k));
       }
@@ -313,6 +327,14 @@ class Builder {
   void add_corner(Vector2d from, Vector2d to, double heading, double reverse_m, int lap, double weight) {
     Operation c = make(OpKind::corner, Part::ring_corner, from, to, heading, weight, 0, lap);
     c.interval_m = reverse_m;
+    // Lift, drive on (or back) to where a left quarter arc of r lands on the next side's line,
+    // the arc, then reverse to the bund where the next side starts; lower.
+    const Vector2d u(std::cos(heading), std::sin(heading)), v(-std::sin(heading), std::cos(heading));
+    const double ahead = (to - from).dot(u) - r_, back = r_ - (to - from).dot(v);
+    c.path = path::Path({from, heading})
+                 .straight(std::abs(ahead), ahead >= 0 ? path::Drive::forward : path::Drive::reverse)
+                 .arc(r_, kPi / 2)
+                 .straight(std::abs(back), back >= 0 ? path::Drive::reverse : path::Drive::forward);
     add(std::move(c));
   }
 
@@ -339,6 +361,7 @@ class Builder {
         Operation a = make(OpKind::arc, Part::ring, p[2 * side + 1], p[(2 * side + 2) % 8], side * kPi / 2, weight, 0, k);
         a.length_m = kPi * r1 / 2;
         a.worked_width_m = width;
+        a.path = path::Path({a.start, a.heading_rad}).arc(r1, kPi / 2, path::Drive::forward, true);
         add(std::move(a));
       }
     };
@@ -378,7 +401,7 @@ class Builder {
   int n_;
   turn::TurnPolicy policy_;
   Plan plan_;
-  Vector2d pos_{0, 0};
+  path::Pose pos_;
   bool has_pos_ = false;
 };
 

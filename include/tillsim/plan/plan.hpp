@@ -10,6 +10,7 @@
 
 #include "tillsim/core/diagnostic.hpp"
 #include "tillsim/field/field.hpp"
+#include "tillsim/path/path.hpp"
 #include "tillsim/plan/plan_def.hpp"
 #include "tillsim/turn/turn_type.hpp"
 #include "tillsim/vehicle/vehicle.hpp"
@@ -52,6 +53,9 @@ struct Operation {
   double weight = 1.0;          ///< how many such operations this stands for (fractional accounting)
   int section = 0;              ///< land (inner block) or headland (1, 2), 0 when none
   int lap = 0;                  ///< ring lap, from the outside (1…), 0 when none
+  /// The manoeuvre as driven: segments with their direction (cusps) and whether the implement
+  /// works. Consecutive operations of a discrete plan join in position and heading.
+  path::Path path;
   /// Worked area of this operation, weight included, m².
   [[nodiscard]] double worked_area_m2() const { return weight * worked_width_m * length_m; }
 };

@@ -183,12 +183,39 @@ TEST(Peripheral, ContinuousLapsArcsAndCornerResidue) {
   ASSERT_EQ(p.plowed_twice.size(), 1u);                       // the arcs inside the re-plowed corners
 }
 
-TEST(Plan, IsContinuousBetweenOperations) {
-  // Every operation starts where the previous ended (transfers fill the gaps).
-  for (auto m : {Peripheral::mixed, Peripheral::back, Peripheral::semi_continuous, Peripheral::continuous}) {
-    const Plan p = build_plan(paper_field(40, 120), m, *model);
-    for (std::size_t i = 1; i < p.ops.size(); ++i)
-      ASSERT_LT((p.ops[i].start - p.ops[i - 1].end).norm(), 1e-9) << name(m) << " op " << i;
+TEST(Plan, PathIsContinuousInPositionAndHeading) {
+  // Every operation's path starts at the pose where the previous one's ends (transfers fill the
+  // gaps), and every segment at the end of the one before; for every method, pattern and rounding.
+  for (auto pattern : {InnerPattern::gathering, InnerPattern::casting})
+    for (auto rounding : {PassRounding::ceil, PassRounding::nearest})
+      for (double w : {40.0, 44.5})
+        for (auto m : {Peripheral::mixed, Peripheral::back, Peripheral::semi_continuous, Peripheral::continuous}) {
+          PlanInput in = paper_field(w, 120.3);
+          in.plan.inner_pattern = pattern;
+          in.plan.pass_rounding = rounding;
+          in.plan.corner_distance = CornerDistance::physical;
+          const Plan p = build_plan(in, m, *model);
+          path::Pose at = p.ops.front().path.start();
+          for (std::size_t i = 0; i < p.ops.size(); ++i) {
+            const auto& segs = p.ops[i].path.segments();
+            ASSERT_FALSE(segs.empty() && p.ops[i].length_m > 0) << name(m) << " op " << i << " has no path";
+            for (const auto& s : segs) {
+              ASSERT_LT((s.start.p - at.p).norm(), 1e-9) << name(m) << " op " << i << " " << name(p.ops[i].kind);
+              ASSERT_LT(std::abs(path::angle_diff(s.start.heading_rad, at.heading_rad)), 1e-9) << name(m) << " op " << i;
+              at = s.end();
+            }
+            ASSERT_LT((p.ops[i].end - at.p).norm(), 1e-9) << name(m) << " op " << i << " " << name(p.ops[i].kind);
+          }
+        }
+}
+
+TEST(Plan, OperationPathsMatchTheirLengthsAndWorkedFlags) {
+  const Plan p = build_plan(paper_field(35, 100), Peripheral::continuous, *model);
+  for (const auto& op : p.ops) {
+    double working = 0.0;
+    for (const auto& s : op.path.segments()) working += s.working ? s.length_m : 0.0;
+    const bool works = op.kind == OpKind::work || op.kind == OpKind::arc || op.kind == OpKind::reverse;
+    EXPECT_NEAR(working, works ? op.length_m : 0.0, 1e-9) << name(op.kind);
   }
 }
 
