@@ -19,7 +19,7 @@ std::optional<Path> local_turn_path(TurnType type, double r, double x, std::stri
   const Domain d = domain(type, r);
   if (!(r > 0.0) || !(x >= 0.0) || !d.contains(x)) {
     if (why)
-      *why = fmt::format("a {} turn needs an interval in [{:g}, {:g}] m at r = {:g} m (got {:g})", name(type), d.min_m,
+      *why = fmt::format("{} turns need an interval in [{:g}, {:g}] m at r = {:g} m (got {:g})", name(type), d.min_m,
                          d.max_m, r, x);
     return std::nullopt;
   }
@@ -72,6 +72,31 @@ std::optional<Path> turn_path(TurnType type, double r, const Pose& exit, const P
       out.straight(s.length_m, s.drive, s.working);
   }
   return out;
+}
+
+std::string_view name(CornerTurn c) {
+  switch (c) {
+    case CornerTurn::round: return "corner_round";
+    case CornerTurn::reverse: return "corner_reverse";
+    case CornerTurn::loop: return "corner_loop";
+  }
+  return "?";
+}
+
+std::optional<CornerTurn> corner_turn_from_name(std::string_view s) {
+  for (CornerTurn c : kCornerTurns)
+    if (name(c) == s) return c;
+  return std::nullopt;
+}
+
+Path corner_turn_path(CornerTurn c, double r) {
+  switch (c) {
+    case CornerTurn::round: return Path({{-r, 0.0}, 0.0}).arc(r, kPi / 2);
+    case CornerTurn::reverse:
+      return Path({{0.0, 0.0}, 0.0}).straight(r).arc(r, kPi / 2, Drive::reverse).straight(r);
+    case CornerTurn::loop: return Path({{0.0, 0.0}, 0.0}).straight(r).arc(r, -3 * kPi / 2).straight(r);
+  }
+  return Path();
 }
 
 Extent extent(const Path& p) {

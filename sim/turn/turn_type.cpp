@@ -85,7 +85,7 @@ std::optional<TurnType> TurnPolicy::choose(double x, double r, const timing::Tim
       const Domain d = domain(fixed_, r);
       if (!d.contains(x)) {
         if (why)
-          *why = fmt::format("a {} turn needs an interval in [{:g}, {:g}] m (r = {:g} m), the plan needs {:g} m",
+          *why = fmt::format("{} turns need an interval in [{:g}, {:g}] m (r = {:g} m), the plan needs {:g} m",
                              turn::name(fixed_), d.min_m, d.max_m, r, x);
         return std::nullopt;
       }

@@ -18,5 +18,7 @@ Runner add_table1(CLI::App& app);
 Runner add_run(CLI::App& app);
 /// `tillsim validate`: scenario files checked without running them.
 Runner add_validate(CLI::App& app);
+/// `tillsim turn`: one turn's path and measures.
+Runner add_turn(CLI::App& app);
 
 }  // namespace tillsim::cli

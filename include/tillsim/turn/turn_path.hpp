@@ -3,6 +3,7 @@
 /// pass ends at (0, 0) heading 0 (+x runs into the headland), the next pass starts at (0, x)
 /// heading π, x metres to the left. turn_path() places that in the field frame.
 
+#include <array>
 #include <optional>
 #include <string>
 
@@ -19,6 +20,21 @@ namespace tillsim::turn {
 /// pass, heading opposite to exit's). The interval and the side (left or right) come from the poses.
 [[nodiscard]] std::optional<path::Path> turn_path(TurnType type, double radius_m, const path::Pose& exit,
                                                   const path::Pose& entry, std::string* why = nullptr);
+
+/// The 90° corner turns for ring work (turns.md §4).
+enum class CornerTurn {
+  round,    ///< a quarter arc inside the corner, πr/2 (leaves an unworked patch)
+  reverse,  ///< three-point: overshoot r, reverse quarter arc, run in r: 2r + πr/2
+  loop,     ///< overshoot r, 270° loop the other way, run in r: 3πr/2 + 2r, forward only
+};
+inline constexpr std::array<CornerTurn, 3> kCornerTurns{CornerTurn::round, CornerTurn::reverse, CornerTurn::loop};
+/// "corner_round", "corner_reverse", "corner_loop".
+[[nodiscard]] std::string_view name(CornerTurn c);
+[[nodiscard]] std::optional<CornerTurn> corner_turn_from_name(std::string_view s);
+
+/// A corner turn in the frame of turns.md §4: the side ends going +x; the next side starts at the
+/// corner point (0, 0) heading +y (the round corner starts r before it, at (−r, 0)).
+[[nodiscard]] path::Path corner_turn_path(CornerTurn c, double radius_m);
 
 /// What `tillsim turn` reports of one turn (local frame, metres).
 struct TurnMeasures {

@@ -231,7 +231,7 @@ TEST(Check, NamesTheKeyThatMakesThePlanImpossible) {
   problems = check(in, *model);
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_EQ(problems[0].key_path, "plan.turn_policy");
-  EXPECT_NE(problems[0].message.find("a u turn needs an interval in [5.3, inf] m"), std::string::npos)
+  EXPECT_NE(problems[0].message.find("u turns need an interval in [5.3, inf] m"), std::string::npos)
       << problems[0].message;
 
   in = paper_field(35, 100);

@@ -79,7 +79,7 @@ TEST(TurnPath, OmegaBulgesSidewaysByRMinusHalfTheInterval) {
 TEST(TurnPath, RefusesIntervalsOutsideTheDomain) {
   std::string why;
   EXPECT_FALSE(local_turn_path(TurnType::u, 2.8, 5.0, &why));
-  EXPECT_EQ(why, "a u turn needs an interval in [5.6, inf] m at r = 2.8 m (got 5)");
+  EXPECT_EQ(why, "u turns need an interval in [5.6, inf] m at r = 2.8 m (got 5)");
   EXPECT_FALSE(local_turn_path(TurnType::omega, 2.8, 5.7));
   EXPECT_FALSE(local_turn_path(TurnType::fishtail, 2.8, 5.7));
   EXPECT_FALSE(local_turn_path(TurnType::figure8, 2.8, 16.9));
@@ -144,6 +144,32 @@ TEST(Dubins, TransfersEqualOmplAndEndAtTheTargetPose) {
   }
   // turns.md §4: to the same point turned 90°, Dubins 17.9438 m at r = 2.8 (LRL).
   EXPECT_NEAR(path::dubins({{0, 0}, 0}, {{0, 0}, pi / 2}, 2.8).length_m(), 17.9438, 1e-4);
+}
+
+}  // namespace
+}  // namespace tillsim::turn
+
+namespace tillsim::turn {
+namespace {
+
+TEST(CornerTurn, LengthsAndEndPosesOfTurnsMd4) {
+  // turns.md §4 at r = 2.8: round πr/2 = 4.3982, reverse 2r + πr/2 = 9.9982, loop 3πr/2 + 2r = 18.7947.
+  const double r = 2.8;
+  const double want[] = {4.3982, 9.9982, 18.7947};
+  for (CornerTurn c : kCornerTurns) {
+    const auto p = corner_turn_path(c, r);
+    EXPECT_NEAR(p.length_m(), want[static_cast<int>(c)], 1e-4) << name(c);
+    EXPECT_LT(std::abs(path::angle_diff(p.end().heading_rad, pi / 2)), 1e-9) << name(c);  // the next side's heading
+  }
+  // The reverse corner drives forward, back and forward again: turns.md counts 1 cusp, the path has
+  // two changes of direction (into reverse and out of it).
+  EXPECT_EQ(corner_turn_path(CornerTurn::reverse, r).cusps(), 2);
+  EXPECT_NEAR(corner_turn_path(CornerTurn::reverse, r).reverse_m(), pi * r / 2, 1e-12);
+  EXPECT_EQ(corner_turn_path(CornerTurn::loop, r).cusps(), 0);
+  // All but the round corner end at the corner point, heading +y.
+  EXPECT_LT(corner_turn_path(CornerTurn::reverse, r).end().p.norm(), 1e-9);
+  EXPECT_LT(corner_turn_path(CornerTurn::loop, r).end().p.norm(), 1e-9);
+  EXPECT_LT((corner_turn_path(CornerTurn::round, r).end().p - Eigen::Vector2d(0, r)).norm(), 1e-9);
 }
 
 }  // namespace
