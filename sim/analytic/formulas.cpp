@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -245,6 +246,20 @@ std::vector<LayoutProblem> layout_problems(const Coefficients& c, const Layout& 
   if (f.headland_m < b) {
     out.push_back({"headland_m", fmt::format("must be ≥ the plow width {:g} m (got {:g})", b, f.headland_m)});
     return out;
+  }
+  // The turn integrals run over intervals 0…w (lands) and 0…l (mixed strips): every turn time
+  // there must be ≥ 0, or the model integrates negative times (a large r keeps Ω turns far out).
+  for (const auto& [member, end] : {std::pair{std::string_view("section_m"), f.section_m},
+                                    std::pair{std::string_view("headland_m"), f.headland_m}}) {
+    if (!(end > 0.0)) continue;
+    const double s = 2.0 * c.min_turn_radius_m;
+    for (const auto& [x, y, line] : {std::tuple{std::min(end, s), c.omega(std::min(end, s)), "Ω"},
+                                     std::tuple{end, end > s ? c.u(end) : 0.0, "U"}, std::tuple{0.0, c.omega(0.0), "Ω"}})
+      if (y < 0.0) {
+        out.push_back({member, fmt::format("gives a negative turn time: the {} line is {:.3g} s at x = {:g} m (r = {:g} m)",
+                                           line, y, x, c.min_turn_radius_m)});
+        break;
+      }
   }
   const double min_side = 2.0 * f.headland_m + b;
   if (w_ok && f.width_m < min_side)

@@ -86,7 +86,10 @@ std::array<std::pair<double, double>, 3> gauss3(double a, double b) {
 class Builder {
  public:
   Builder(const PlanInput& in, Peripheral method, const timing::TimeModel& model)
-      : in_(in), model_(model), b_(in.implement.width_m), r_(in.tractor.min_turn_radius_m),
+      : in_(in),
+        pricer_{std::string(model.name()), [&model](turn::TurnType t, double x) { return model.turn_s(t, x); }},
+        b_(in.implement.width_m),
+        r_(in.tractor.min_turn_radius_m),
         round_up_(in.plan.pass_rounding == PassRounding::ceil), n_(passes_per_section(in)) {
     const auto policy = turn::TurnPolicy::from_name(in.plan.turn_policy);
     if (!policy) throw PlanError("plan.turn_policy", fmt::format("unknown turn policy '{}'", in.plan.turn_policy));
@@ -152,7 +155,7 @@ class Builder {
 
   void add_turn(Vector2d from, Vector2d to, double heading, double interval, Part part, int section, double weight) {
     std::string why;
-    const auto type = policy_.choose(interval, r_, model_, &why);
+    const auto type = policy_.choose(interval, r_, pricer_, &why);
     if (!type) throw PlanError("plan.turn_policy", fmt::format("turn policy '{}' cannot turn here: {}", policy_.name(), why));
     Operation t = make(OpKind::turn, part, from, to, heading, weight, section);
     t.interval_m = interval;
@@ -183,12 +186,14 @@ class Builder {
     add(std::move(r));
   }
 
-  void note_gap(double extent, int strips, double along, const char* what) {
+  /// Records (and returns) the area that `strips` passes of b leave of a band `extent` wide.
+  double note_gap(double extent, int strips, double along, const char* what) {
     const double gap = (extent - strips * b_) * along;
-    if (gap > 1e-9)
-      plan_.unplowed.push_back({gap, fmt::format("{}: {} passes of {:g} m leave {:.3f} m of {:g} m unplowed "
-                                                 "(plan.pass_rounding: nearest)",
-                                                 what, strips, b_, extent - strips * b_, extent)});
+    if (gap <= 1e-9) return 0.0;
+    plan_.unplowed.push_back({gap, fmt::format("{}: {} passes of {:g} m leave {:.3f} m of {:g} m unplowed "
+                                               "(plan.pass_rounding: nearest)",
+                                               what, strips, b_, extent - strips * b_, extent)});
+    return gap;
   }
 
   // ---- blocks of straight passes ----
@@ -228,7 +233,7 @@ class Builder {
     const Vector2d to = along_y ? Vector2d(block.x0 + b_ / 2, block.y1) : Vector2d(block.x1, block.y0 + b_ / 2);
     add(work(from, to, b_, part, section, 0, passes));
     std::vector<double> cuts{0.0};
-    for (double x : policy_.breakpoints(0.0, section_m, r_, model_)) cuts.push_back(x);
+    for (double x : policy_.breakpoints(0.0, section_m, r_, pricer_)) cuts.push_back(x);
     cuts.push_back(section_m);
     for (std::size_t k = 0; k + 1 < cuts.size(); ++k)
       for (const auto& [x, w] : gauss3(cuts[k], cuts[k + 1]))
@@ -365,10 +370,11 @@ class Builder {
         add(std::move(a));
       }
     };
+    double ring_gap = 0.0;
     if (fractional) {
       lap_ops(l / 2, b_, 0, l / b_);
     } else {
-      note_gap(l, laps, 2 * (W + L - 2 * l), "continuous ring");
+      ring_gap = note_gap(l, laps, 2 * (W + L - 2 * l), "continuous ring");
       for (int k = 1; k <= laps; ++k) lap_ops((k - 0.5) * b_, std::min(b_, l - (k - 1) * b_), k, 1.0);
     }
     const double runs = fractional ? r1 * std::numbers::sqrt2 / b_ : std::ceil(r1 * std::numbers::sqrt2 / b_ - 1e-9);
@@ -383,7 +389,7 @@ class Builder {
         reverse_run(corners[c].first, corners[c].second + kPi, l * std::numbers::sqrt2, b_, Part::ring_corner, c + 1, 1.0);
     }
     for (std::size_t i = first_op; i < plan_.ops.size(); ++i) ring_worked += plan_.ops[i].worked_area_m2();
-    const double ring_area = 2 * l * (W + L - 2 * l);
+    const double ring_area = 2 * l * (W + L - 2 * l) - ring_gap;  // what the laps should cover
     const double excess = ring_worked - ring_area;
     if (excess > 1e-6)
       plan_.plowed_twice.push_back(
@@ -395,7 +401,7 @@ class Builder {
   }
 
   const PlanInput& in_;
-  const timing::TimeModel& model_;
+  turn::TurnPricer pricer_;
   double b_, r_;
   bool round_up_;
   int n_;
@@ -405,6 +411,21 @@ class Builder {
   bool has_pos_ = false;
 };
 
+}  // namespace
+
+namespace {
+/// The scenario key whose value sets an operation's time under the paper model.
+std::string duration_key(const Operation& op) {
+  switch (op.kind) {
+    case OpKind::work: return "implement.speed_m_s";
+    case OpKind::turn: return "time_model.turn_" + std::string(turn::name(*op.turn_type));
+    case OpKind::reverse: return "time_model.reverse_run";
+    case OpKind::corner: return "time_model.corner";
+    case OpKind::arc: return "time_model.arc_speed_m_s";
+    case OpKind::transfer: return "time_model.transfer_speed_m_s";
+  }
+  return "time_model";
+}
 }  // namespace
 
 int passes_per_section(const PlanInput& in) {
@@ -433,20 +454,43 @@ std::vector<core::KeyProblem> check(const PlanInput& in, const timing::TimeModel
     out.push_back({"plan.section_m", fmt::format("must be ≥ implement.width_m = {:g} m (got {:g})", b, in.plan.section_m)});
   if (in.plan.mixed_headland_strips != 1 && in.plan.mixed_headland_strips != 2)
     out.push_back({"plan.mixed_headland_strips", fmt::format("must be 1 or 2 (got {})", in.plan.mixed_headland_strips)});
+  // A bound on the plan's size (memory, time): pass counts across and along the field.
+  constexpr double kMaxPasses = 2e5;
+  for (const auto& [key, side] : {std::pair{"field.width_m", in.field.width_m}, std::pair{"field.length_m", in.field.length_m}})
+    if (side / b > kMaxPasses)
+      out.push_back({"implement.width_m", fmt::format("gives {:.3g} passes of {:g} m across {} = {:g} m; a plan holds at "
+                                                      "most {:g}",
+                                                      side / b, b, key, side, kMaxPasses)});
   if (!out.empty()) return out;
-  // The rest is whatever stops a plan from being built: try it.
+  // The rest is whatever stops a plan from being built or timed: try it.
   const std::vector<Peripheral> methods =
       in.plan.peripheral == Peripheral::best
           ? std::vector<Peripheral>{Peripheral::mixed, Peripheral::back, Peripheral::semi_continuous, Peripheral::continuous}
           : std::vector<Peripheral>{in.plan.peripheral};
-  std::vector<core::KeyProblem> failures;
+  std::vector<core::KeyProblem> failures, bad_times;
   for (Peripheral m : methods) {
+    Plan p;
     try {
-      (void)build_plan(in, m, model);
+      p = build_plan(in, m, model);
     } catch (const PlanError& e) {
       failures.push_back({e.key(), methods.size() > 1 ? fmt::format("{}: {}", name(m), e.what()) : e.what()});
+      continue;
+    }
+    // Every operation must take a finite, non-negative time under the model (a fitted line can go
+    // negative at large intervals). Unlike an infeasible method, `best` cannot skip this.
+    for (const Operation& op : p.ops) {
+      const double d = model.duration_s(op);
+      if (std::isfinite(d) && d >= 0.0) continue;
+      const std::string what = op.kind == OpKind::turn || op.kind == OpKind::corner
+                                   ? fmt::format("{} at x = {:g} m", name(op.kind), op.interval_m)
+                                   : fmt::format("{} of {:g} m", name(op.kind), op.length_m);
+      const core::KeyProblem problem{duration_key(op),
+                                     fmt::format("gives {:.4g} s for a {}; every time must be finite and ≥ 0", d, what)};
+      if (std::none_of(bad_times.begin(), bad_times.end(), [&](const auto& b2) { return b2.key_path == problem.key_path; }))
+        bad_times.push_back(problem);
     }
   }
+  if (!bad_times.empty()) return bad_times;
   if (failures.size() == methods.size()) {  // `best` needs one method that works
     std::sort(failures.begin(), failures.end(), [](const auto& a, const auto& b2) { return a.key_path < b2.key_path; });
     failures.erase(std::unique(failures.begin(), failures.end(),

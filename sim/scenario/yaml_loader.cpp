@@ -13,6 +13,7 @@
 #include <fstream>
 #include <functional>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -79,23 +80,35 @@ struct Key {
   std::string expect;  ///< the rule, "must be a finite number > 0"; messages add " (got TEXT)"
   std::function<bool(Scenario&, std::string_view)> set;  ///< false: the text is not allowed
   std::function<Value(const Scenario&)> get;
+  /// Numbers: the largest value allowed. Sizes are capped so that pass counts, times and memory
+  /// stay finite and bounded (a 10 km field at 0.1 m is 10⁵ passes).
+  double max = std::numeric_limits<double>::infinity();
+  /// Numbers: the smallest positive value allowed (speeds: times must stay finite); 0 stays allowed
+  /// where the bound is non_negative.
+  double min = 0.0;
 };
 
 /// The rule and the rejected value, "must be a finite number > 0 (got -3)"; the caller prefixes the
 /// key path (file) or the override ("--set field.width_m=-3: ...").
-std::string rejection(const Key& k, std::string_view got) { return fmt::format("{} (got {})", k.expect, got); }
+std::string rejection(const Key& k, std::string_view got) {
+  if (const auto v = parse_number(got); v && std::isfinite(*v) && *v > k.max)
+    return fmt::format("must be ≤ {:g} (got {})", k.max, got);
+  if (const auto v = parse_number(got); v && *v > 0.0 && *v < k.min) return fmt::format("must be ≥ {:g} (got {})", k.min, got);
+  return fmt::format("{} (got {})", k.expect, got);
+}
 
 enum class Bound { positive, non_negative, any };
 
 /// A finite number; `ref` maps a Scenario (const or not) to the member.
 template <class Ref>
-Key number(std::string path, Ref ref, Bound bound, bool required = false) {
+Key number(std::string path, Ref ref, Bound bound, double max, bool required = false, double min = 0.0) {
   static constexpr std::array<const char*, 3> kExpect{"must be a finite number > 0", "must be a finite number ≥ 0",
                                                       "must be a finite number"};
-  Key k{std::move(path), required, kExpect[static_cast<std::size_t>(bound)], {}, {}};
-  k.set = [ref, bound](Scenario& s, std::string_view t) {
+  Key k{std::move(path), required, kExpect[static_cast<std::size_t>(bound)], {}, {}, max, min};
+  k.set = [ref, bound, max, min](Scenario& s, std::string_view t) {
     const auto v = parse_number(t);
-    if (!v || !std::isfinite(*v)) return false;
+    if (!v || !std::isfinite(*v) || *v > max || (bound == Bound::any && *v < -max)) return false;
+    if (*v > 0.0 && *v < min) return false;
     if (bound == Bound::positive && !(*v > 0.0)) return false;
     if (bound == Bound::non_negative && !(*v >= 0.0)) return false;
     ref(s) = *v == 0.0 ? 0.0 : *v;  // -0 reads as 0
@@ -172,8 +185,8 @@ Key enumeration(std::string path, Ref ref, const std::array<E, N>& values) {
 /// A fitted line y = slope·x + intercept: two keys, PATH.slope_s_per_m and PATH.intercept_s.
 template <class Ref>
 void fit(std::vector<Key>& keys, const std::string& path, Ref ref) {
-  keys.push_back(number(path + ".slope_s_per_m", [ref](auto& s) -> auto& { return ref(s).slope; }, Bound::any));
-  keys.push_back(number(path + ".intercept_s", [ref](auto& s) -> auto& { return ref(s).intercept; }, Bound::any));
+  keys.push_back(number(path + ".slope_s_per_m", [ref](auto& s) -> auto& { return ref(s).slope; }, Bound::any, 1e4));
+  keys.push_back(number(path + ".intercept_s", [ref](auto& s) -> auto& { return ref(s).intercept; }, Bound::any, 1e4));
 }
 
 // The key path is the member path, written once: KEY(field.width_m) gives "field.width_m" and an
@@ -186,19 +199,19 @@ std::vector<Key> make_keys() {
   k.push_back(integer(TILLSIM_KEY(schema_version), 1, 1, "must be 1", true));
   k.push_back(text(TILLSIM_KEY(name)));
 
-  k.push_back(number(TILLSIM_KEY(field.length_m), Bound::positive, true));
-  k.push_back(number(TILLSIM_KEY(field.width_m), Bound::positive, true));
-  k.push_back(number(TILLSIM_KEY(field.headland_m), Bound::positive));
+  k.push_back(number(TILLSIM_KEY(field.length_m), Bound::positive, 1e4, true));
+  k.push_back(number(TILLSIM_KEY(field.width_m), Bound::positive, 1e4, true));
+  k.push_back(number(TILLSIM_KEY(field.headland_m), Bound::positive, 1e3));
 
   k.push_back(text(TILLSIM_KEY(tractor.name)));
-  k.push_back(number(TILLSIM_KEY(tractor.min_turn_radius_m), Bound::positive));
+  k.push_back(number(TILLSIM_KEY(tractor.min_turn_radius_m), Bound::positive, 100));
 
   k.push_back(choice(TILLSIM_KEY(implement.kind), {"moldboard_plow"}));
-  k.push_back(number(TILLSIM_KEY(implement.width_m), Bound::positive));
-  k.push_back(number(TILLSIM_KEY(implement.speed_m_s), Bound::positive));
+  k.push_back(number(TILLSIM_KEY(implement.width_m), Bound::positive, 50, false, 0.01));
+  k.push_back(number(TILLSIM_KEY(implement.speed_m_s), Bound::positive, 50, false, 0.01));
 
   k.push_back(enumeration(TILLSIM_KEY(plan.inner_pattern), std::array{InnerPattern::gathering, InnerPattern::casting}));
-  k.push_back(number(TILLSIM_KEY(plan.section_m), Bound::positive));
+  k.push_back(number(TILLSIM_KEY(plan.section_m), Bound::positive, 1e4));
   k.push_back(enumeration(TILLSIM_KEY(plan.pass_rounding), std::array{PassRounding::ceil, PassRounding::nearest}));
   k.push_back(enumeration(TILLSIM_KEY(plan.peripheral),
                           std::array{Peripheral::mixed, Peripheral::back, Peripheral::semi_continuous,
@@ -208,7 +221,7 @@ std::vector<Key> make_keys() {
   k.push_back(integer(TILLSIM_KEY(plan.mixed_headland_strips), 1, 2, "must be 1 or 2"));
   k.push_back(enumeration(TILLSIM_KEY(plan.corner_distance),
                           std::array{CornerDistance::headland, CornerDistance::physical}));
-  k.push_back(number(TILLSIM_KEY(plan.arc_radius_m), Bound::positive));
+  k.push_back(number(TILLSIM_KEY(plan.arc_radius_m), Bound::positive, 100));
 
   k.push_back(choice(TILLSIM_KEY(time_model.kind), timing::time_model_kinds()));
   fit(k, TILLSIM_KEY(time_model.turn_u));
@@ -217,8 +230,8 @@ std::vector<Key> make_keys() {
   fit(k, TILLSIM_KEY(time_model.turn_v));
   fit(k, TILLSIM_KEY(time_model.reverse_run));
   fit(k, TILLSIM_KEY(time_model.corner));
-  k.push_back(number(TILLSIM_KEY(time_model.arc_speed_m_s), Bound::positive));
-  k.push_back(number(TILLSIM_KEY(time_model.transfer_speed_m_s), Bound::non_negative));
+  k.push_back(number(TILLSIM_KEY(time_model.arc_speed_m_s), Bound::positive, 50, false, 0.01));
+  k.push_back(number(TILLSIM_KEY(time_model.transfer_speed_m_s), Bound::non_negative, 50, false, 0.01));
 
   k.push_back(enumeration(TILLSIM_KEY(accounting), std::array{Accounting::discrete, Accounting::fractional}));
   return k;
@@ -377,6 +390,7 @@ class FileReader {
       if (p.line == 0) p = {1, 1};
       add(p, "a scenario file holds one YAML document (found a second one)");
     }
+    structured_ = true;
     walk(root, "");
     report_missing_required();
   }
@@ -389,6 +403,11 @@ class FileReader {
     return ds;
   }
   [[nodiscard]] const Scenario& scenario() const { return scenario_; }
+  /// True when the file was a map whose required keys are all there, so the scenario read from it
+  /// (defaults standing in for values that were rejected) is worth checking across keys.
+  [[nodiscard]] bool checkable() const { return structured_ && !missing_required_; }
+  /// Whether `path` already has a diagnostic of its own.
+  [[nodiscard]] bool reported(const std::string& path) const { return bad_.count(path) != 0; }
 
   /// Where `path` (a key or section) is best pointed at: its key in the file, else the nearest
   /// enclosing section's key, else 1:1.
@@ -404,6 +423,7 @@ class FileReader {
   void add(Pos p, std::string message) { diagnostics_.push_back({file_, p.line, p.col, std::move(message)}); }
   void add(Pos p, const std::string& path, const std::string& message) {
     add(p, path.empty() ? message : fmt::format("{}: {}", path, message));
+    bad_.insert(path);
   }
 
   void walk(const YAML::Node& map, const std::string& section) {
@@ -453,6 +473,7 @@ class FileReader {
       for (std::string p = parent_of(k.path); !p.empty(); p = parent_of(p)) under_broken |= broken_sections_.count(p) != 0;
       if (under_broken) continue;
       add(position_of(k.path), k.path, "required key is missing");
+      missing_required_ = true;
     }
   }
 
@@ -461,6 +482,9 @@ class FileReader {
   std::vector<core::Diagnostic> diagnostics_;
   std::map<std::string, Pos> marks_;  ///< every key of the file (first occurrence), by path
   std::set<std::string> broken_sections_;
+  std::set<std::string> bad_;  // key paths with a diagnostic
+  bool structured_ = false;    // the document was a map of keys
+  bool missing_required_ = false;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -501,17 +525,20 @@ void apply(Scenario& s, const Override& o) {
 Scenario load(std::string_view yaml, const std::string& file_name, const std::vector<Override>& overrides) {
   FileReader reader(file_name);
   reader.read(yaml);
-  if (auto ds = reader.diagnostics(); !ds.empty()) throw core::InputError(std::move(ds));
+  std::vector<core::Diagnostic> in_file = reader.diagnostics();
 
-  // The file must stand on its own: its problems are the file's (exit 3) ...
+  // The file must stand on its own: its problems are the file's (exit 3), all of them at once, so
+  // the checks across keys run too (skipping keys already reported, whose defaults stand in) ...
   Scenario s = reader.scenario();
-  if (const auto problems = check(s); !problems.empty()) {
-    std::vector<core::Diagnostic> in_file;
-    for (const core::KeyProblem& p : problems) {
+  if (in_file.empty() || reader.checkable()) {
+    for (const core::KeyProblem& p : check(s)) {
+      if (reader.reported(p.key_path)) continue;
       const Pos at = reader.position_of(p.key_path);
       in_file.push_back(
           {file_name, at.line, at.col, p.key_path.empty() ? p.message : fmt::format("{}: {}", p.key_path, p.message)});
     }
+  }
+  if (!in_file.empty()) {
     std::stable_sort(in_file.begin(), in_file.end(), [](const core::Diagnostic& a, const core::Diagnostic& b) {
       return std::pair(a.line, a.col) < std::pair(b.line, b.col);
     });

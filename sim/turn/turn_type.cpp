@@ -6,7 +6,6 @@
 
 #include <fmt/format.h>
 
-#include "tillsim/timing/time_model.hpp"
 
 namespace tillsim::turn {
 
@@ -76,7 +75,7 @@ std::string TurnPolicy::name() const {
   return "?";
 }
 
-std::optional<TurnType> TurnPolicy::choose(double x, double r, const timing::TimeModel& model,
+std::optional<TurnType> TurnPolicy::choose(double x, double r, const TurnPricer& price,
                                            std::string* why) const {
   switch (kind_) {
     case Kind::paper:  // the paper's rule: Ω below 2r, U at or above (seed 000 §III.1.가)
@@ -89,10 +88,10 @@ std::optional<TurnType> TurnPolicy::choose(double x, double r, const timing::Tim
                              turn::name(fixed_), d.min_m, d.max_m, r, x);
         return std::nullopt;
       }
-      if (!model.turn_s(fixed_, x)) {
+      if (!price.time_s(fixed_, x)) {
         if (why)
           *why = fmt::format("the {} time model has no time for {} turns (the kinematic model prices every type)",
-                             model.name(), turn::name(fixed_));
+                             price.model_name, turn::name(fixed_));
         return std::nullopt;
       }
       return fixed_;
@@ -102,17 +101,17 @@ std::optional<TurnType> TurnPolicy::choose(double x, double r, const timing::Tim
       std::optional<double> best_s;
       for (TurnType t : kTurnTypes) {
         if (!domain(t, r).contains(x)) continue;
-        const auto s = model.turn_s(t, x);
+        const auto s = price.time_s(t, x);
         if (s && (!best_s || *s < *best_s)) best = t, best_s = s;
       }
-      if (!best && why) *why = fmt::format("no turn type the {} time model prices can make {:g} m", model.name(), x);
+      if (!best && why) *why = fmt::format("no turn type the {} time model prices can make {:g} m", price.model_name, x);
       return best;
     }
   }
   return std::nullopt;
 }
 
-std::vector<double> TurnPolicy::breakpoints(double a, double b, double r, const timing::TimeModel& model) const {
+std::vector<double> TurnPolicy::breakpoints(double a, double b, double r, const TurnPricer& price) const {
   std::vector<double> out;
   auto add = [&](double x) {
     if (x > a && x < b) out.push_back(x);
@@ -125,7 +124,7 @@ std::vector<double> TurnPolicy::breakpoints(double a, double b, double r, const 
       add(domain(t, r).max_m);
     }
     const int steps = 1000;
-    auto pick = [&](double x) { return choose(x, r, model); };
+    auto pick = [&](double x) { return choose(x, r, price); };
     for (int i = 0; i < steps; ++i) {
       double lo = a + (b - a) * i / steps, hi = a + (b - a) * (i + 1) / steps;
       if (pick(lo) == pick(hi)) continue;

@@ -12,12 +12,13 @@
 
 namespace tillsim::cli {
 
-CLI::Validator positive_finite() {
+CLI::Validator positive_finite(double min, double max) {
   return CLI::Validator(
-      [](std::string& s) -> std::string {
+      [min, max](std::string& s) -> std::string {
         const auto v = core::parse_number<double>(s);
-        if (!v || !std::isfinite(*v) || *v <= 0.0)
-          return fmt::format("must be a finite number > 0 (got '{}')", s);
+        if (!v || !std::isfinite(*v) || *v <= 0.0) return fmt::format("must be a finite number > 0 (got '{}')", s);
+        if (*v < min) return fmt::format("must be ≥ {:g} (got '{}')", min, s);
+        if (*v > max) return fmt::format("must be ≤ {:g} (got '{}')", max, s);
         return {};
       },
       "NUMBER > 0");

@@ -16,8 +16,8 @@ enum ExitCode : int {
   kInputError = 3,    ///< an input file (scenario, data) is invalid
 };
 
-/// Accepts a finite number > 0; names the option and the allowed range otherwise.
-[[nodiscard]] CLI::Validator positive_finite();
+/// Accepts a finite number > 0 (and ≥ min, ≤ max); names the allowed range otherwise.
+[[nodiscard]] CLI::Validator positive_finite(double min = 0.0, double max = 1e4);
 
 /// Prints "tillsim <sub>: <option>: <message>" to stderr.
 void usage_error(std::string_view subcommand, std::string_view option, std::string_view message);

@@ -107,20 +107,20 @@ Runner add_closed_form(CLI::App& app) {
       ->check(positive_finite())
       ->capture_default_str();
   sub->add_option("--headland-m", o->layout.headland_m, "Headland width l, m")
-      ->check(positive_finite())
+      ->check(positive_finite(0, 1e3))
       ->capture_default_str();
   sub->add_option("--section-m", o->layout.section_m, "Unit turning section (land) width w, m")
       ->check(positive_finite())
       ->capture_default_str();
   sub->add_option("--plow-width-m", o->coefficients.plow_width_m, "Plow working width b, m")
-      ->check(positive_finite())
+      ->check(positive_finite(0.05, 50))
       ->capture_default_str();
   sub->add_option("--speed-m-s", o->coefficients.work_speed_m_s, "Straight plowing speed V1, m/s")
-      ->check(positive_finite())
+      ->check(positive_finite(0.01, 50))
       ->capture_default_str();
   sub->add_option("--turn-radius-m", o->coefficients.min_turn_radius_m,
                   "Minimum turning radius r (Ω below 2r, U above), m")
-      ->check(positive_finite())
+      ->check(positive_finite(0, 100))
       ->capture_default_str();
   sub->add_flag("--json", o->json, "Print one JSON object instead of the table");
   return [o] { return run(*o); };

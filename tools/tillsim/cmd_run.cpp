@@ -79,6 +79,7 @@ Runner add_run(CLI::App& app) {
   sub->add_option("scenario", o->scenario_path, "Scenario file (YAML)")->required()->type_name("SCENARIO");
   sub->add_option("--set", o->sets, "Override one scenario key, e.g. --set field.width_m=28 (repeatable)")
       ->type_name("KEY=VALUE")
+      ->allow_extra_args(false)  // one value per --set, so `run --set k=v SCENARIO` leaves SCENARIO alone
       ->take_all();
   sub->add_option("--out", o->out_dir, "Write events.csv and summary.json into DIR (created if missing)")
       ->type_name("DIR");
@@ -91,7 +92,10 @@ Runner add_validate(CLI::App& app) {
   auto o = std::make_shared<ValidateOptions>();
   CLI::App* sub = app.add_subcommand("validate", "Check scenario files without running them");
   sub->add_option("scenarios", o->paths, "Scenario files (YAML)")->required()->type_name("SCENARIO...");
-  sub->add_option("--set", o->sets, "Override one scenario key (repeatable)")->type_name("KEY=VALUE");
+  sub->add_option("--set", o->sets, "Override one scenario key (repeatable)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false)
+      ->take_all();
   return [o] { return validate(*o); };
 }
 

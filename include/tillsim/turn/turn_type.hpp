@@ -4,14 +4,11 @@
 /// name() and domain(); policies take it without change.
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-namespace tillsim::timing {
-class TimeModel;
-}
 
 namespace tillsim::turn {
 
@@ -36,6 +33,13 @@ struct Domain {
 /// U: x ≥ 2r; Ω, fishtail, rs_ccc: x ≤ 2r; figure-8: x ≤ 6r; V: any x ≥ 0.
 [[nodiscard]] Domain domain(TurnType t, double radius_m);
 
+/// What a policy may ask of a time model: the time of a type at an interval, or empty when the
+/// model has none for that type. (Kept as a function so turn/ does not depend on timing/.)
+struct TurnPricer {
+  std::string model_name;
+  std::function<std::optional<double>(TurnType, double)> time_s;
+};
+
 /// How a turn type is chosen (scenario key plan.turn_policy).
 class TurnPolicy {
  public:
@@ -46,11 +50,11 @@ class TurnPolicy {
   [[nodiscard]] static std::vector<std::string> names();
 
   /// The type for interval x, or empty with the reason in *why when no allowed type can make it.
-  [[nodiscard]] std::optional<TurnType> choose(double interval_m, double radius_m, const timing::TimeModel& model,
+  [[nodiscard]] std::optional<TurnType> choose(double interval_m, double radius_m, const TurnPricer& price,
                                                std::string* why = nullptr) const;
   /// Intervals in (a, b) where the choice may change (for piecewise integration of turn times).
   [[nodiscard]] std::vector<double> breakpoints(double a_m, double b_m, double radius_m,
-                                                const timing::TimeModel& model) const;
+                                                const TurnPricer& price) const;
   [[nodiscard]] std::string name() const;
 
  private:
