@@ -83,13 +83,13 @@ std::vector<PrintedCell> parse_table1_csv(std::string_view text, const std::stri
     }
     PrintedCell cell;
     const auto k = to_number(fields[0].text);
-    if (!k || *k < 1 || *k != std::floor(*k))
-      error(fields[0].col, fmt::format("l_over_w: must be a whole number ≥ 1 (got '{}')", fields[0].text));
+    if (!k || *k < 1 || *k > 1000 || *k != std::floor(*k))
+      error(fields[0].col, fmt::format("l_over_w: must be a whole number from 1 to 1000 (got '{}')", fields[0].text));
     else
       cell.l_over_w = static_cast<int>(*k);
     const auto a = to_number(fields[1].text);
-    if (!a || *a <= 0)
-      error(fields[1].col, fmt::format("area_m2: must be a number > 0 (got '{}')", fields[1].text));
+    if (!a || *a <= 0 || *a > 1e8)
+      error(fields[1].col, fmt::format("area_m2: must be a number > 0 and ≤ 1e8 (got '{}')", fields[1].text));
     else
       cell.area_m2 = *a;
     for (int i = 2; i < 4; ++i) {

@@ -186,6 +186,13 @@ class Builder {
     add(std::move(r));
   }
 
+  /// Centre of strip j (0-based) of a band `extent` wide cut in strips of b from its outer edge:
+  /// (j + ½)b, or the middle of the last strip where it is clipped to the band.
+  double strip_centre(int j, double extent) const {
+    const double lo = j * b_;
+    return lo + std::min(b_, std::max(0.0, extent - lo)) / 2;
+  }
+
   /// Records (and returns) the area that `strips` passes of b leave of a band `extent` wide.
   double note_gap(double extent, int strips, double along, const char* what) {
     const double gap = (extent - strips * b_) * along;
@@ -260,6 +267,7 @@ class Builder {
         plan_.unplowed.push_back({s.area(), fmt::format("middle strip of headland {} ({:g} m × {:g} m) left unplowed: "
                                                         "plan.mixed_headland_strips = 1 is the paper's accounting (E9)",
                                                         h + 1, s.width(), s.height())});
+        plan_.incomplete = "plan.mixed_headland_strips = 1 leaves one headland strip unplowed";
       }
       if (fractional) {
         reverse_run({l, s.y0 + b_ / 2}, 0.0, l, b_, Part::headland_corner, h + 1, 2.0 * l / b_);
@@ -270,7 +278,7 @@ class Builder {
       for (int corner = 0; corner < 2; ++corner) {
         const double x = corner == 0 ? l : W - l;
         for (int j = 0; j < runs; ++j)
-          reverse_run({x, s.y0 + (j + 0.5) * b_}, corner == 0 ? 0.0 : kPi, l, std::min(b_, l - j * b_),
+          reverse_run({x, s.y0 + strip_centre(j, l)}, corner == 0 ? 0.0 : kPi, l, std::min(b_, l - j * b_),
                       Part::headland_corner, h + 1, 1.0);
       }
     }
@@ -290,7 +298,7 @@ class Builder {
       note_gap(l, runs, W, "back-plowed headland");
       for (int half = 0; half < 2; ++half)
         for (int j = 0; j < runs; ++j)
-          reverse_run({W / 2, y0 + (j + 0.5) * b_}, half == 0 ? kPi : 0.0, W / 2, std::min(b_, l - j * b_),
+          reverse_run({W / 2, y0 + strip_centre(j, l)}, half == 0 ? kPi : 0.0, W / 2, std::min(b_, l - j * b_),
                       Part::back_half, h + 1, 1.0);
     }
   }
@@ -316,7 +324,7 @@ class Builder {
     note_gap(l, laps, 2 * (W + L - 2 * l), "semi-continuous ring");
     bool first = true;
     for (int k = 1; k <= laps; ++k) {
-      const double d = (k - 0.5) * b_, width = std::min(b_, l - (k - 1) * b_);
+      const double d = strip_centre(k - 1, l), width = std::min(b_, l - (k - 1) * b_);
       const std::array<std::pair<Vector2d, Vector2d>, 4> runs{{{{0, d}, {W - l, d}},
                                                                {{W - d, 0}, {W - d, L - l}},
                                                                {{W, L - d}, {l, L - d}},
@@ -350,7 +358,7 @@ class Builder {
     const double r1 = in_.plan.arc_radius_m;
     const bool fractional = in_.accounting == Accounting::fractional;
     const int laps = field::strip_count(l, b_, round_up_);
-    const double d_max = fractional ? l / 2 : (laps - 0.5) * b_;
+    const double d_max = fractional ? l / 2 : strip_centre(laps - 1, l);
     if (std::min(W, L) - 2 * d_max - 2 * r1 < -1e-9)
       throw PlanError("plan.arc_radius_m",
                       fmt::format("continuous laps need 2·r1 + 2·(l − b/2) ≤ min(W, L) = {:g} m; r1 = {:g} m is too large",
@@ -375,7 +383,7 @@ class Builder {
       lap_ops(l / 2, b_, 0, l / b_);
     } else {
       ring_gap = note_gap(l, laps, 2 * (W + L - 2 * l), "continuous ring");
-      for (int k = 1; k <= laps; ++k) lap_ops((k - 0.5) * b_, std::min(b_, l - (k - 1) * b_), k, 1.0);
+      for (int k = 1; k <= laps; ++k) lap_ops(strip_centre(k - 1, l), std::min(b_, l - (k - 1) * b_), k, 1.0);
     }
     const double runs = fractional ? r1 * std::numbers::sqrt2 / b_ : std::ceil(r1 * std::numbers::sqrt2 / b_ - 1e-9);
     const std::array<std::pair<Vector2d, double>, 4> corners{

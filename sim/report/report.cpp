@@ -53,7 +53,9 @@ json method_json(const run::MethodResult& r) {
                       {"repaired_s", tidy(cf.repaired_s)},
                       {"rel_diff_published", relative(r.total_s, cf.published_s)},
                       {"rel_diff_exact", relative(r.total_s, cf.exact_s)},
-                      {"rel_diff_repaired", relative(r.total_s, cf.repaired_s)}};
+                      {"rel_diff_repaired", relative(r.total_s, cf.repaired_s)},
+                      {"note", cf.note.empty() ? json(nullptr) : json(cf.note)}};
+  j["incomplete"] = r.plan.incomplete.empty() ? json(nullptr) : json(r.plan.incomplete);
   j["theoretical_time_s"] = tidy(r.theoretical_time_s);
   j["field_efficiency"] = tidy(r.field_efficiency());
   j["effective_field_capacity_ha_h"] = tidy(r.capacity_ha_h());
@@ -139,7 +141,8 @@ std::string summary_text(const scenario::Scenario& s, const run::RunResult& r) {
   if (r.methods.size() > 1) {
     out += "methods simulated (peripheral: best):\n";
     for (const auto& x : r.methods)
-      out += fmt::format("  {:<16} {:>10.2f} s{}\n", plan::name(x.plan.method), x.total_s, &x == &m ? "  <- fastest" : "");
+      out += fmt::format("  {:<16} {:>10.2f} s{}{}\n", plan::name(x.plan.method), x.total_s, &x == &m ? "  <- chosen" : "",
+                         x.plan.incomplete.empty() ? "" : "  (not eligible: " + x.plan.incomplete + ")");
     for (const auto& sk : r.skipped) out += fmt::format("  {:<16} skipped: {}\n", plan::name(sk.method), sk.reason);
   }
   out += fmt::format("method {}: total {:.2f} s ({:.2f} h)\n", plan::name(m.plan.method), m.total_s, m.total_s / 3600);
@@ -155,6 +158,7 @@ std::string summary_text(const scenario::Scenario& s, const run::RunResult& r) {
                          : std::string("n/a"),
                      m.closed_form.exact_s, (m.total_s / m.closed_form.exact_s - 1) * 100, m.closed_form.repaired_s,
                      (m.total_s / m.closed_form.repaired_s - 1) * 100);
+  if (!m.closed_form.note.empty()) out += fmt::format("  note: {}\n", m.closed_form.note);
   out += fmt::format("field efficiency {:.3f}, effective field capacity {:.4f} ha/h\n", m.field_efficiency(),
                      m.capacity_ha_h());
   out += fmt::format("area: worked {:.2f} m² of {:.2f} m²; unplowed {:.2f} m²; plowed twice {:.2f} m²\n", m.area.worked_m2,

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <functional>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "tillsim/analytic/formulas.hpp"
 #include "tillsim/des/simulation.hpp"
@@ -98,6 +100,13 @@ ClosedForm closed_form(const scenario::Scenario& s, const plan::Plan& p) {
     if (m == analytic::Method::mixed) cf.published_s = pub->mixed_s;
     if (m == analytic::Method::semi_continuous) cf.published_s = pub->semi_continuous_s;
   }
+  std::vector<std::string> differs;
+  if (s.plan.turn_policy != "paper") differs.push_back("plan.turn_policy is " + s.plan.turn_policy);
+  if (s.plan.corner_distance != plan::CornerDistance::headland && m == analytic::Method::semi_continuous)
+    differs.push_back("plan.corner_distance is physical");
+  if (s.time_model.kind != "paper") differs.push_back("time_model.kind is " + s.time_model.kind);
+  for (const auto& d : differs) cf.note += (cf.note.empty() ? "the closed form assumes the paper's turn rule, time model "
+                                                              "and corners at x = l; here " : ", ") + d;
   return cf;
 }
 
@@ -127,12 +136,15 @@ RunResult simulate(const scenario::Scenario& s) {
     drive(r, *model);
     account(r);
     r.closed_form = closed_form(s, r.plan);
-    r.theoretical_time_s = r.area.field_m2 / (s.implement.width_m * s.implement.speed_m_s);
+    r.theoretical_time_s = (r.area.field_m2 - r.area.unplowed_m2) / (s.implement.width_m * s.implement.speed_m_s);
     out.methods.push_back(std::move(r));
   }
   if (out.methods.empty()) throw std::invalid_argument("no peripheral method can work this field");
+  // `best` compares only plans that work the whole field: a plan that skips a strip by design
+  // (mixed with one headland strip) is reported but never chosen.
+  auto eligible = [&](std::size_t i) { return out.methods[i].plan.incomplete.empty(); };
   for (std::size_t i = 1; i < out.methods.size(); ++i)
-    if (out.methods[i].total_s < out.methods[out.chosen].total_s) out.chosen = i;
+    if (eligible(i) && (!eligible(out.chosen) || out.methods[i].total_s < out.methods[out.chosen].total_s)) out.chosen = i;
   return out;
 }
 

@@ -154,5 +154,35 @@ TEST(Determinism, TwoRunsWriteTheSameBytes) {
   EXPECT_EQ(report::summary_json(s, a, p), report::summary_json(s, b, p));
 }
 
+TEST(Checks, AreaAccountingExplainsEveryGapAndOverlap) {
+  // Whatever the rounding and whether l/b is whole, the worked area equals the field less the
+  // explained gaps plus the explained overlaps (no "not explained" remainder).
+  for (auto rounding : {plan::PassRounding::ceil, plan::PassRounding::nearest})
+    for (double l : {7.0, 7.3, 6.9})
+      for (auto m : {Peripheral::mixed, Peripheral::back, Peripheral::semi_continuous, Peripheral::continuous}) {
+        auto s = paper(44.2, 150.5, m);
+        s.field.headland_m = l;
+        s.plan.pass_rounding = rounding;
+        const auto r = run::simulate(s).result();
+        double twice = 0.0, gaps = 0.0;
+        for (const auto& n : r.area.plowed_twice) {
+          EXPECT_EQ(n.reason.find("not explained"), std::string::npos) << plan::name(m) << " l=" << l;
+          twice += n.area_m2;
+        }
+        for (const auto& n : r.area.unplowed) gaps += n.area_m2;
+        EXPECT_NEAR(r.area.worked_m2, r.area.field_m2 - gaps + twice, 1e-6) << plan::name(m) << " l=" << l;
+      }
+}
+
+TEST(Determinism, EventsOfTheDefaultScenarioArePinned) {
+  // A pinned FNV-1a 64 hash of events.csv for the paper's default field (semi-continuous): any
+  // change to the plan, the times or the output format shows here. Update deliberately.
+  auto s = paper(50, 200, Peripheral::semi_continuous);
+  const std::string csv = report::events_csv(run::simulate(s).result());
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char ch : csv) h = (h ^ ch) * 0x100000001b3ULL;
+  EXPECT_EQ(h, 0x3e0dc68833089a08ULL) << "events.csv hash " << std::hex << h << "\n" << csv.substr(0, 400);
+}
+
 }  // namespace
 }  // namespace tillsim

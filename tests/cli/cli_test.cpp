@@ -33,6 +33,16 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
+/// Each test process removes its scratch folder when it ends.
+class ScratchCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ignored;
+    fs::remove_all(scratch(), ignored);
+  }
+};
+[[maybe_unused]] ::testing::Environment* const kCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+
 /// Runs tillsim with `args` (shell words), capturing stdout, stderr and the exit code.
 Result tillsim(const std::string& args) {
   const fs::path err = scratch() / "stderr.txt";
@@ -318,6 +328,52 @@ TEST(CliValidate, InvalidFilesExitThree) {
   EXPECT_EQ(r.rc, 3);
   EXPECT_NE(r.out.find("default.yaml: ok"), std::string::npos);
   EXPECT_NE(r.err.find("bad_enum.yaml:"), std::string::npos);
+}
+
+TEST(CliRun, OutputsAreAllWrittenOrNoneIsReplaced) {
+  const fs::path out = scratch() / "pair";
+  fs::remove_all(out);
+  fs::create_directories(out / "summary.json");  // a directory where a file should go
+  const auto r = tillsim("run " + scenario_path("paper/default.yaml") + " --out " + out.string());
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.err.find("summary.json: is a directory"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out / "events.csv"));
+  const fs::path out2 = scratch() / "pair2";
+  fs::remove_all(out2);
+  EXPECT_EQ(tillsim("run " + scenario_path("paper/default.yaml") + " --out " + out2.string() +
+                    " --summary-json /nonexistent/s.json")
+                .rc,
+            1);
+  EXPECT_FALSE(fs::exists(out2 / "events.csv"));
+}
+
+TEST(CliRun, SetMayComeBeforeTheScenario) {
+  const auto r = tillsim("run --set field.width_m=28 --set field.length_m=100 " + scenario_path("paper/semi_continuous.yaml") +
+                         " --summary-json -");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NEAR(nlohmann::json::parse(r.out)["total_s"].get<double>(), 4741.96, 1e-6);
+}
+
+TEST(CliRun, SizesAndTimesAreBounded) {
+  const std::string base = "run " + scenario_path("paper/default.yaml");
+  auto r = tillsim(base + " --set field.width_m=1e12");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(r.err, "--set field.width_m=1e12: must be ≤ 10000 (got 1e12)\n");
+  r = tillsim(base + " --set implement.speed_m_s=1e-300");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(r.err, "--set implement.speed_m_s=1e-300: must be ≥ 0.01 (got 1e-300)\n");
+  // A fitted line that goes negative is refused, even for `best` (which skips only infeasible methods).
+  r = tillsim(base + " --set time_model.corner.intercept_s=-1000");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("--set time_model.corner.intercept_s=-1000: gives -994.4 s for a corner at x = 7 m"),
+            std::string::npos)
+      << r.err;
+}
+
+TEST(Cli, UnknownSubcommandIsNamed) {
+  const auto r = tillsim("bogus");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(r.err.rfind("tillsim: unknown subcommand 'bogus' (subcommands: run, ", 0), 0u) << r.err;
 }
 
 }  // namespace

@@ -34,13 +34,16 @@ int run(const RunOptions& o) {
   const run::RunResult result = run::simulate(s);
   const report::Provenance prov{o.scenario_path, report::scenario_hash(s)};
   const std::string summary = report::summary_json(s, result, prov);
+  // Every output file is written to a temporary first; none is replaced unless all could be written.
+  std::vector<std::pair<std::filesystem::path, std::string>> files;
   if (!o.out_dir.empty()) {
     std::filesystem::create_directories(o.out_dir);
-    core::write_file_atomically(std::filesystem::path(o.out_dir) / "events.csv", report::events_csv(result.result()));
-    core::write_file_atomically(std::filesystem::path(o.out_dir) / "summary.json", summary);
+    files.emplace_back(std::filesystem::path(o.out_dir) / "events.csv", report::events_csv(result.result()));
+    files.emplace_back(std::filesystem::path(o.out_dir) / "summary.json", summary);
   }
   const bool json_to_stdout = o.summary_json == "-";
-  if (!o.summary_json.empty() && !json_to_stdout) core::write_file_atomically(o.summary_json, summary);
+  if (!o.summary_json.empty() && !json_to_stdout) files.emplace_back(o.summary_json, summary);
+  core::write_files_atomically(files);
   if (json_to_stdout) {
     fmt::print("{}", summary);
     fmt::print(stderr, "{}", report::summary_text(s, result));

@@ -123,9 +123,9 @@ void print_table(const std::vector<Table1Row>& rows, const std::vector<std::opti
              analytic::name(v),
              v == Variant::published ? " (the smaller of (13)' and (14)')" : " (the fastest of all four methods)");
   fmt::print("W = sqrt(A/K), L = A/W; flags judge the printed values against the published formulas (|Δ| > 0.5)\n\n");
-  fmt::print("{:>4} {:>6} {:>7} {:>7} | {:>6} {:>6} | {:<6} {:>8} {:>9} | {:>7} {:>7} | {:<6} {:>9} {:>7} {:>9} | {}\n",
+  fmt::print("{:>4} {:>6} {:>7} {:>7} | {:>6} {:>6} | {:<6} {:>8} {:>9} | {:>7} {:>7} | {:<5} {:>9} {:>7} {:>9} {:>7} | {}\n",
              "L/W", "A m2", "W m", "L m", "unit", "total", "method", "unit", "total", "d unit", "d total", "sim", "discrete",
-             "vs pr %", "fraction", "flag");
+             "d-f", "fraction", "f-rep", "flag");
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& r = rows[i];
     const auto best = variant_best(r, v);
@@ -143,17 +143,22 @@ void print_table(const std::vector<Table1Row>& rows, const std::vector<std::opti
       flag = r.feasible ? "blank in the paper (W < 18 m)" : "blank; infeasible: W - 2l < b";
     if (r.total_check.flag != analytic::Flag::none) flag += fmt::format("total: {} ", analytic::name(r.total_check.flag));
     if (r.unit_check.flag != analytic::Flag::none) flag += fmt::format("unit: {}", analytic::name(r.unit_check.flag));
-    std::string sim_method, sim_total, sim_rel, sim_frac;
+    // The engine: discrete total and its difference from the published formula; fractional total
+    // and its difference from the repaired closed form (0 up to rounding).
+    std::string sim_method, sim_total, sim_diff, sim_frac, frac_diff;
     if (const auto& sim = sims[i]) {
       const auto& d = sim->discrete.result();
+      const double frac = sim->fractional.result().total_s;
       sim_method = short_name(plan::name(d.plan.method));
       sim_total = fmt::format("{:.1f}", d.total_s);
-      if (r.printed.total_s) sim_rel = fmt::format("{:+.2f}", (d.total_s / *r.printed.total_s - 1) * 100);
-      sim_frac = fmt::format("{:.1f}", sim->fractional.result().total_s);
+      sim_diff = fmt::format("{:+.1f}", d.total_s - r.published.best_s());
+      sim_frac = fmt::format("{:.1f}", frac);
+      frac_diff = fmt::format("{:+.1f}", frac - (*r.repaired)[r.repaired->best]);
     }
-    fmt::print("{:>4} {:>6.0f} {:>7.2f} {:>7.2f} | {:>6} {:>6} | {:<6} {:>8} {:>9} | {:>7} {:>7} | {:<6} {:>9} {:>7} {:>9} | {}\n",
+    fmt::print("{:>4} {:>6.0f} {:>7.2f} {:>7.2f} | {:>6} {:>6} | {:<6} {:>8} {:>9} | {:>7} {:>7} | {:<5} {:>9} {:>7} {:>9} {:>7} | {}\n",
                r.printed.l_over_w, r.printed.area_m2, r.width_m, r.length_m, opt(r.printed.unit_s_per_1000m2, 0),
-               opt(r.printed.total_s, 0), method, unit, total, du, dt, sim_method, sim_total, sim_rel, sim_frac, flag);
+               opt(r.printed.total_s, 0), method, unit, total, du, dt, sim_method, sim_total, sim_diff, sim_frac, frac_diff,
+               flag);
   }
 
   fmt::print("\nFlagged printed values (against the published formulas):\n");
@@ -176,22 +181,26 @@ void print_table(const std::vector<Table1Row>& rows, const std::vector<std::opti
       ++cells;
       if (best->first != r.published.best) ++changed;
     }
-    fmt::print("\n{} vs printed totals over {} printed cells: {:+.2f} % ... {:+.2f} %; method differs from the "
-               "published choice in {} cells\n",
-               analytic::name(v), cells, lo, hi, changed);
+    if (cells > 0)
+      fmt::print("\n{} vs printed totals over {} printed cells: {:+.2f} % ... {:+.2f} %; method differs from the "
+                 "published choice in {} cells\n",
+                 analytic::name(v), cells, lo, hi, changed);
   }
   double lo = 1e300, hi = -1e300, frac_dev = 0.0;
+  int simulated = 0;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     if (!sims[i] || !rows[i].printed.total_s) continue;
+    ++simulated;
     const double rel = (sims[i]->discrete.result().total_s / *rows[i].printed.total_s - 1) * 100;
     lo = std::min(lo, rel);
     hi = std::max(hi, rel);
     const auto& rep = *rows[i].repaired;
     frac_dev = std::max(frac_dev, std::abs(sims[i]->fractional.result().total_s - rep[rep.best]));
   }
-  fmt::print("\nsimulated (paper's setting, peripheral: best, both mixed strips): discrete {:+.2f} % ... {:+.2f} % of the "
-             "printed totals; fractional accounting = the repaired closed form to {:.1e} s\n",
-             lo, hi, frac_dev);
+  if (simulated > 0)
+    fmt::print("\nsimulated (paper's setting, peripheral: best, both mixed strips), {} printed cells: discrete {:+.2f} % "
+               "... {:+.2f} % of the printed totals; fractional accounting = the repaired closed form to {:.1e} s\n",
+               simulated, lo, hi, frac_dev);
   const auto n = analytic::count(rows);
   fmt::print("\ntotals: {} matching, {} flagged; units: {} matching, {} flagged; {} blank cells ({} infeasible: W - 2l < b)\n",
              n.totals_matching, n.totals_flagged, n.units_matching, n.units_flagged, n.blank, n.blank_infeasible);

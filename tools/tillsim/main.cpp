@@ -1,5 +1,6 @@
 // tillsim: discrete-event field-operation simulator for tractor tillage (command-line front end).
 #include <exception>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -29,6 +30,20 @@ int main(int argc, char** argv) {
   add(cli::add_closed_form);
   add(cli::add_table1);
 
+  // One line per usage error, naming the program (CLI11 adds a "Run with --help" line by default).
+  app.failure_message([](const CLI::App*, const CLI::Error& e) { return std::string("tillsim: ") + e.what() + "\n"; });
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const auto& [sub, run] : subcommands) {
+      known |= sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      fmt::print(stderr, "tillsim: unknown subcommand '{}' (subcommands: {})\n", argv[1], names);
+      return cli::kUsageError;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -2,12 +2,19 @@
 /// File output that never leaves a half-written file behind.
 
 #include <filesystem>
+#include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace tillsim::core {
 
 /// Writes `content` to a temporary file beside `path`, then renames it over `path`, so a reader
 /// sees the old file or the whole new one. Throws std::runtime_error naming the path on failure.
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
+
+/// Writes every file to a temporary first; only when all of them are written are they renamed
+/// into place, so a failure leaves every target as it was.
+void write_files_atomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files);
 
 }  // namespace tillsim::core

@@ -74,6 +74,9 @@ struct Plan {
   std::vector<AreaNote> unplowed;     ///< known gaps (rounding, the strip left by 1 mixed strip)
   std::vector<AreaNote> plowed_twice; ///< known overlaps (continuous arcs in the corners)
   double field_area_m2 = 0.0;
+  /// Why the plan does not work the whole field by design (mixed with one headland strip), empty
+  /// when it does; `best` never picks such a plan.
+  std::string incomplete;
   int inner_passes = 0;       ///< passes of the inner block (discrete accounting)
   int passes_per_section = 0; ///< n = round(w/b)
 };

@@ -37,6 +37,9 @@ struct ClosedForm {
   std::optional<double> published_s;  ///< (13)'/(14)'; only mixed and semi-continuous with w = 7 m and the paper's constants
   double exact_s = 0.0;
   double repaired_s = 0.0;
+  /// Where the run departs from what the closed form assumes (the paper's turn rule and time model,
+  /// corners at x = l), so a difference is not mistaken for an error; empty when it does not.
+  std::string note;
 };
 
 /// One peripheral method, simulated.
@@ -51,10 +54,12 @@ struct MethodResult {
   ClosedForm closed_form;
   std::size_t events = 0;       ///< events the engine fired
   bool time_monotonic = true;   ///< the clock never went back (checked by an observer)
-  double theoretical_time_s = 0.0;  ///< field area / (b·V1): ASABE EP496's theoretical time
+  double theoretical_time_s = 0.0;  ///< plowed area / (b·V1): ASABE EP496's theoretical time
   [[nodiscard]] double field_efficiency() const { return theoretical_time_s / total_s; }
-  /// Effective field capacity, ha/h.
-  [[nodiscard]] double capacity_ha_h() const { return area.field_m2 / 1e4 / (total_s / 3600.0); }
+  /// Effective field capacity over the area actually plowed, ha/h.
+  [[nodiscard]] double capacity_ha_h() const {
+    return (area.field_m2 - area.unplowed_m2) / 1e4 / (total_s / 3600.0);
+  }
 };
 
 /// A method `best` could not use, and why.
@@ -66,7 +71,7 @@ struct Skipped {
 struct RunResult {
   std::vector<MethodResult> methods;  ///< the one asked for, or every feasible one for `best`
   std::vector<Skipped> skipped;
-  std::size_t chosen = 0;             ///< index of the fastest (the one asked for when not `best`)
+  std::size_t chosen = 0;  ///< the fastest that works the whole field (the one asked for when not `best`)
   [[nodiscard]] const MethodResult& result() const { return methods[chosen]; }
 };
 

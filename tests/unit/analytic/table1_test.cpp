@@ -171,7 +171,7 @@ TEST(Table1Parse, ReportsEveryProblemWithLineAndColumn) {
     std::vector<std::string> got;
     for (const auto& d : e.diagnostics()) got.push_back(d.str());
     EXPECT_EQ(got, (std::vector<std::string>{
-                       "t.csv:4:1: l_over_w: must be a whole number ≥ 1 (got 'x')",
+                       "t.csv:4:1: l_over_w: must be a whole number from 1 to 1000 (got 'x')",
                        "t.csv:5:1: duplicate cell (L/W = 1, A = 1000 m²)",
                        "t.csv:6:8: unit_s_per_1000m2: must be empty or a number > 0 (got '-5')",
                        "t.csv:6:11: total_s: must be empty or a number > 0 (got 'abc')",

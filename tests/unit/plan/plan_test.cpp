@@ -248,5 +248,61 @@ TEST(Check, NamesTheKeyThatMakesThePlanImpossible) {
   EXPECT_TRUE(check(in, *model).empty());
 }
 
+TEST(TurnPolicy, EachFixedTypeIsRefusedOutsideItsDomainWithTheReason) {
+  // Hand: lands of 10 passes need 0.7…6.3 m; 2r = 5.3 m, 6r = 15.9 m (r = 2.65).
+  PlanInput in = paper_field(35, 100);
+  in.plan.turn_policy = "omega";  // 5.6 and 6.3 m exceed 2r
+  auto problems = check(in, *model);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].message.find("omega turns need an interval in [0, 5.3] m (r = 2.65 m), the plan needs 5.6 m"),
+            std::string::npos)
+      << problems[0].message;
+  in.plan.turn_policy = "figure8";
+  in.plan.section_m = 17.5;  // 25 passes: intervals up to 16.8 m > 6r
+  problems = check(in, *model);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].message.find("figure8 turns need an interval in [0, 15.9] m"), std::string::npos)
+      << problems[0].message;
+  in.plan.turn_policy = "v";  // V turns make any interval
+  EXPECT_TRUE(check(in, *model).empty());
+  in = paper_field(35, 100);
+  in.plan.turn_policy = "fishtail";  // geometrically fine, but the paper never timed it
+  problems = check(in, *model);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].message.find("the paper time model has no time for fishtail turns"), std::string::npos)
+      << problems[0].message;
+}
+
+TEST(TurnPolicy, FastestPicksTheLowestMeasuredLine) {
+  // At x = b = 0.7 m the figure-8 line (12.546 s) is below Ω (12.58 s), spec §2 / E26; at 1.4 m Ω
+  // (12.16 s) beats figure-8 (13.092 s); at 5.6 m Ω is out of its domain and U (10.16 s) is fastest.
+  PlanInput in = paper_field(35, 100);
+  in.plan.turn_policy = "fastest";
+  const Plan p = build_plan(in, Peripheral::semi_continuous, *model);
+  for (const auto& op : p.ops) {
+    if (op.kind != OpKind::turn) continue;
+    const long x10 = std::lround(op.interval_m * 10);
+    const auto want = x10 == 7 ? turn::TurnType::figure8 : x10 == 56 ? turn::TurnType::u : turn::TurnType::omega;
+    if (x10 == 7 || x10 == 14 || x10 == 56) {
+      EXPECT_EQ(*op.turn_type, want) << op.interval_m;
+    }
+  }
+}
+
+TEST(InnerBlock, CastingAndGatheringDifferOnlyInTransitionsIntoAPartialLand) {
+  // W − 2l = 30.2 m: 44 passes, four lands of 10 and one of 4. Gathering enters the partial land at
+  // its centre slot ⌊(4 − 1)/2⌋ = 1 (1.4 m from the last pass), casting at its edge slot 0 after
+  // ending mid-land (3.5 m): the multisets differ by exactly that one transition.
+  PlanInput in = paper_field(44.2, 150);
+  auto gather = intervals(build_plan(in, Peripheral::semi_continuous, *model), Part::inner);
+  in.plan.inner_pattern = InnerPattern::casting;
+  auto cast = intervals(build_plan(in, Peripheral::semi_continuous, *model), Part::inner);
+  std::sort(gather.begin(), gather.end());
+  std::sort(cast.begin(), cast.end());
+  ASSERT_EQ(gather.size(), cast.size());
+  EXPECT_EQ(std::count(gather.begin(), gather.end(), 1.4) - std::count(cast.begin(), cast.end(), 1.4), 1);
+  EXPECT_EQ(std::count(cast.begin(), cast.end(), 3.5) - std::count(gather.begin(), gather.end(), 3.5), 1);
+}
+
 }  // namespace
 }  // namespace tillsim::plan
