@@ -4,6 +4,10 @@ set(TABLE1_CSV ${PROJECT_SOURCE_DIR}/scenarios/paper/table1_printed.csv)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TABLE1_CSV})
 file(READ ${TABLE1_CSV} TILLSIM_TABLE1_CSV)
 configure_file(analytic/table1_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/table1_data.cpp @ONLY)
+set(APPENDIX_CSV ${PROJECT_SOURCE_DIR}/scenarios/paper/appendix_measurements.csv)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${APPENDIX_CSV})
+file(READ ${APPENDIX_CSV} TILLSIM_APPENDIX_CSV)
+configure_file(timing/appendix_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/appendix_data.cpp @ONLY)
 
 add_library(tillsim_core
   core/diagnostic.cpp
@@ -21,11 +25,15 @@ add_library(tillsim_core
   plan/plan_def.cpp
   plan/plan.cpp
   timing/paper_time_model.cpp
+  timing/kinematic_time_model.cpp
   scenario/check.cpp
   run/run.cpp
   report/report.cpp
+  report/svg_plot.cpp
   scenario/yaml_loader.cpp
+  timing/calibrate.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/table1_data.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/appendix_data.cpp
 )
 add_library(tillsim::core ALIAS tillsim_core)
 target_include_directories(tillsim_core PUBLIC ${PROJECT_SOURCE_DIR}/include)

@@ -86,6 +86,20 @@ int Path::cusps() const {
   return n;
 }
 
+Breakdown breakdown(const Path& p) {
+  Breakdown b;
+  for (const auto& g : p.segments()) {
+    if (g.drive == Drive::reverse)
+      b.reverse_m += g.length_m;
+    else if (g.working)
+      (g.is_arc() ? b.working_arc_m : b.working_straight_m) += g.length_m;
+    else
+      (g.is_arc() ? b.forward_arc_m : b.forward_straight_m) += g.length_m;
+  }
+  b.cusps = p.cusps();
+  return b;
+}
+
 Pose Path::at(double s) const {
   for (const auto& g : segments_) {
     if (s <= g.length_m) return g.at(std::max(0.0, s));

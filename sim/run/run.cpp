@@ -117,7 +117,7 @@ plan::PlanInput plan_input(const scenario::Scenario& s) {
 }
 
 RunResult simulate(const scenario::Scenario& s) {
-  const auto model = timing::make_time_model(s.time_model, s.implement.speed_m_s);
+  const auto model = timing::make_time_model(s.time_model, s.tractor, s.implement);
   const auto in = plan_input(s);
   const std::vector<Peripheral> methods =
       s.plan.peripheral == Peripheral::best

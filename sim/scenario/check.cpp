@@ -10,7 +10,7 @@ namespace tillsim::scenario {
 std::vector<core::KeyProblem> check(const Scenario& s) {
   std::unique_ptr<timing::TimeModel> model;
   try {
-    model = timing::make_time_model(s.time_model, s.implement.speed_m_s);
+    model = timing::make_time_model(s.time_model, s.tractor, s.implement);
   } catch (const std::invalid_argument& e) {
     return {{"time_model.kind", e.what()}};
   }

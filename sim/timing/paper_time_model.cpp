@@ -51,11 +51,8 @@ class PaperTimeModel final : public TimeModel {
 
 }  // namespace
 
-std::unique_ptr<TimeModel> make_time_model(const TimeModelDef& def, double work_speed_m_s) {
-  if (def.kind == "paper") return std::make_unique<PaperTimeModel>(def, work_speed_m_s);
-  throw std::invalid_argument(fmt::format("unknown time model '{}'", def.kind));
+std::unique_ptr<TimeModel> make_paper_time_model(const TimeModelDef& def, double work_speed_m_s) {
+  return std::make_unique<PaperTimeModel>(def, work_speed_m_s);
 }
-
-std::vector<std::string> time_model_kinds() { return {"paper"}; }
 
 }  // namespace tillsim::timing

@@ -5,6 +5,7 @@ add_executable(tillsim
   cmd_closed_form.cpp
   cmd_run.cpp
   cmd_turn.cpp
+  cmd_calibrate.cpp
   cmd_table1.cpp
 )
 target_link_libraries(tillsim PRIVATE tillsim::core CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

@@ -20,5 +20,7 @@ Runner add_run(CLI::App& app);
 Runner add_validate(CLI::App& app);
 /// `tillsim turn`: one turn's path and measures.
 Runner add_turn(CLI::App& app);
+/// `tillsim calibrate`: the paper's measurements fitted.
+Runner add_calibrate(CLI::App& app);
 
 }  // namespace tillsim::cli

@@ -61,6 +61,17 @@ class Path {
   Pose end_;
 };
 
+/// A path's lengths by what the vehicle does on them (m), and its cusps.
+struct Breakdown {
+  double working_straight_m = 0.0;
+  double working_arc_m = 0.0;
+  double forward_straight_m = 0.0;  ///< implement lifted
+  double forward_arc_m = 0.0;       ///< implement lifted
+  double reverse_m = 0.0;
+  int cusps = 0;
+};
+[[nodiscard]] Breakdown breakdown(const Path& p);
+
 /// Heading difference a − b wrapped to (−π, π].
 [[nodiscard]] double angle_diff(double a_rad, double b_rad);
 

@@ -11,6 +11,7 @@
 
 #include "tillsim/core/linear_fit.hpp"
 #include "tillsim/turn/turn_type.hpp"
+#include "tillsim/vehicle/vehicle.hpp"
 
 namespace tillsim::plan {
 struct Operation;
@@ -43,9 +44,11 @@ class TimeModel {
   [[nodiscard]] virtual std::optional<double> turn_s(turn::TurnType type, double interval_m) const = 0;
 };
 
-/// The model the definition names; throws std::invalid_argument for an unknown kind.
-/// `work_speed_m_s` is the implement's working speed V1.
-[[nodiscard]] std::unique_ptr<TimeModel> make_time_model(const TimeModelDef& def, double work_speed_m_s);
+/// The model the definition names: `paper` (the measured regressions, seed 000) or `kinematic`
+/// (times from each operation's path and the tractor's speeds). Throws std::invalid_argument for
+/// an unknown kind.
+[[nodiscard]] std::unique_ptr<TimeModel> make_time_model(const TimeModelDef& def, const vehicle::TractorDef& tractor,
+                                                         const vehicle::ImplementDef& implement);
 
 /// Kinds make_time_model accepts.
 [[nodiscard]] std::vector<std::string> time_model_kinds();

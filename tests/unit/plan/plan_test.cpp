@@ -20,7 +20,7 @@ PlanInput paper_field(double w, double len) {
   return in;
 }
 
-const auto model = timing::make_time_model({}, 1.0);
+const auto model = timing::make_time_model({}, {}, {});
 
 std::vector<double> intervals(const Plan& p, Part part) {
   std::vector<double> out;

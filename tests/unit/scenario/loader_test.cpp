@@ -241,6 +241,12 @@ TEST(LoadString, DefaultsFillEveryKeyTheFileLeavesOut) {
       {"field.headland_m", 7.0},
       {"tractor.name", std::string("Ford NAA")},
       {"tractor.min_turn_radius_m", 2.65},
+      {"tractor.travel_speed_m_s", 0.79},
+      {"tractor.turn_speed_m_s", 2.37},
+      {"tractor.reverse_speed_m_s", 3.15},
+      {"tractor.cusp_s", 2.78},
+      {"tractor.lift_lower_s", 5.22},
+      {"tractor.working_arc_speed_m_s", 0.8},
       {"implement.kind", std::string("moldboard_plow")},
       {"implement.width_m", 0.7},
       {"implement.speed_m_s", 1.0},
@@ -287,6 +293,12 @@ field:
 tractor:
   name: Kubota L1
   min_turn_radius_m: 2.5
+  travel_speed_m_s: 1.5
+  turn_speed_m_s: 1.2
+  reverse_speed_m_s: 0.9
+  cusp_s: 2
+  lift_lower_s: 1.5
+  working_arc_speed_m_s: 0.7
 implement:
   kind: moldboard_plow
   width_m: 0.6
@@ -327,6 +339,12 @@ TEST(LoadString, FullScenarioRoundTripsThroughFlatten) {
       {"field.headland_m", 6.0},
       {"tractor.name", std::string("Kubota L1")},
       {"tractor.min_turn_radius_m", 2.5},
+      {"tractor.travel_speed_m_s", 1.5},
+      {"tractor.turn_speed_m_s", 1.2},
+      {"tractor.reverse_speed_m_s", 0.9},
+      {"tractor.cusp_s", 2.0},
+      {"tractor.lift_lower_s", 1.5},
+      {"tractor.working_arc_speed_m_s", 0.7},
       {"implement.kind", std::string("moldboard_plow")},
       {"implement.width_m", 0.6},
       {"implement.speed_m_s", 1.2},

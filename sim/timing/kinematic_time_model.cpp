@@ -1,0 +1,73 @@
+// The kinematic time model: every operation's time from its own path (lengths by driving mode,
+// cusps, lifting and lowering) and the tractor's speeds. Unlike the paper's model it prices every
+// turn type, measured or not.
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "tillsim/plan/plan.hpp"
+#include "tillsim/timing/time_model.hpp"
+#include "tillsim/turn/turn_path.hpp"
+
+namespace tillsim::timing {
+
+std::unique_ptr<TimeModel> make_paper_time_model(const TimeModelDef& def, double work_speed_m_s);
+
+namespace {
+
+class KinematicTimeModel final : public TimeModel {
+ public:
+  KinematicTimeModel(const TimeModelDef& def, const vehicle::TractorDef& t, const vehicle::ImplementDef& i)
+      : def_(def), t_(t), work_speed_m_s_(i.speed_m_s) {}
+
+  std::string_view name() const override { return "kinematic"; }
+
+  std::optional<double> turn_s(turn::TurnType type, double x) const override {
+    const auto p = turn::local_turn_path(type, t_.min_turn_radius_m, x);
+    if (!p) return std::nullopt;
+    return path_s(*p) + t_.lift_lower_s;
+  }
+
+  double duration_s(const plan::Operation& op) const override {
+    const double s = path_s(op.path);
+    switch (op.kind) {
+      case plan::OpKind::work:
+      case plan::OpKind::arc: return s;
+      case plan::OpKind::transfer:
+        // Between two operations the implement is lifted and lowered once; the paper's 0 s
+        // transfers are kept when transfer_speed_m_s is 0.
+        if (def_.transfer_speed_m_s == 0.0) return 0.0;
+        return op.path.length_m() / def_.transfer_speed_m_s + t_.lift_lower_s;
+      case plan::OpKind::turn:
+      case plan::OpKind::reverse:
+      case plan::OpKind::corner: return s + t_.lift_lower_s;
+    }
+    return s;
+  }
+
+ private:
+  /// Driving time along a path: each length at its speed, plus the cusps.
+  double path_s(const path::Path& p) const {
+    const auto b = path::breakdown(p);
+    return b.working_straight_m / work_speed_m_s_ + b.working_arc_m / t_.working_arc_speed_m_s +
+           b.forward_straight_m / t_.travel_speed_m_s + b.forward_arc_m / t_.turn_speed_m_s +
+           b.reverse_m / t_.reverse_speed_m_s + b.cusps * t_.cusp_s;
+  }
+
+  TimeModelDef def_;
+  vehicle::TractorDef t_;
+  double work_speed_m_s_;
+};
+
+}  // namespace
+
+std::unique_ptr<TimeModel> make_time_model(const TimeModelDef& def, const vehicle::TractorDef& tractor,
+                                           const vehicle::ImplementDef& implement) {
+  if (def.kind == "paper") return make_paper_time_model(def, implement.speed_m_s);
+  if (def.kind == "kinematic") return std::make_unique<KinematicTimeModel>(def, tractor, implement);
+  throw std::invalid_argument(fmt::format("unknown time model '{}'", def.kind));
+}
+
+std::vector<std::string> time_model_kinds() { return {"paper", "kinematic"}; }
+
+}  // namespace tillsim::timing
