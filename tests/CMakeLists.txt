@@ -24,6 +24,7 @@ find_package(ompl 1.5 REQUIRED)
 tillsim_test(turn_test unit/turn/turn_path_test.cpp)
 target_include_directories(turn_test SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(turn_test PRIVATE ${OMPL_LIBRARIES})
+tillsim_test(timing_test unit/timing/time_model_test.cpp)
 tillsim_test(core_test
   unit/core/diagnostic_test.cpp
   unit/core/io_test.cpp)

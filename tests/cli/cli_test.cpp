@@ -376,4 +376,47 @@ TEST(Cli, UnknownSubcommandIsNamed) {
   EXPECT_EQ(r.err.rfind("tillsim: unknown subcommand 'bogus' (subcommands: run, ", 0), 0u) << r.err;
 }
 
+// ---- turn and calibrate (turn-path issue) ----
+
+TEST(CliTurn, JsonHasTheIssuesKeys) {
+  // turns.md §2: Ω at r = 2.8, x = 0.7 is 19.6984 m long and reaches 7.43 m into the headland.
+  const auto r = tillsim("turn --type omega --radius-m 2.8 --interval-m 0.7 --json");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* k : {"type", "length_m", "forward_m", "reverse_m", "cusps", "depth_m"}) EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_NEAR(j["length_m"].get<double>(), 19.6984, 1e-4);
+  EXPECT_NEAR(j["depth_m"].get<double>(), 7.43, 0.005);
+  EXPECT_EQ(j["cusps"], 0);
+  const auto v = nlohmann::json::parse(tillsim("turn --type v --radius-m 2.8 --interval-m 0.7 --json").out);
+  EXPECT_NEAR(v["reverse_m"].get<double>(), 5.6 + 0.7, 1e-9);  // T5: reverse 2r + x
+  EXPECT_EQ(v["cusps"], 2);
+  EXPECT_EQ(tillsim("turn --type corner_loop --radius-m 2.8").rc, 0);
+}
+
+TEST(CliTurn, IntervalOutsideTheDomainExitsTwo) {
+  const auto r = tillsim("turn --type u --radius-m 2.8 --interval-m 1");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(r.err, "tillsim turn: --interval-m: u turns need an interval in [5.6, inf] m at r = 2.8 m (got 1)\n");
+  EXPECT_EQ(tillsim("turn --type spiral").rc, 2);
+  EXPECT_EQ(tillsim("turn --type omega --interval-m -1").rc, 2);
+}
+
+TEST(CliCalibrate, ReportsTheRefitsAndTheJointFit) {
+  const auto r = tillsim("calibrate --json");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["straight_lines"]["u"]["parameters"]["slope"]["value"].get<double>(), 1.0758, 5e-5);  // spec §9
+  for (const char* t : {"u", "omega", "figure8", "v"}) EXPECT_TRUE(j["per_type"].contains(t)) << t;
+  EXPECT_TRUE(j["joint"]["tractor"].contains("travel_speed_m_s"));
+}
+
+TEST(CliCalibrate, TheFigureInTheDocsIsCurrent) {
+  // docs/figures/calibration.svg is `tillsim calibrate --svg` output; regenerate it when this fails.
+  const fs::path svg = scratch() / "calibration.svg";
+  ASSERT_EQ(tillsim("calibrate --svg " + svg.string()).rc, 0);
+  const std::string fresh = slurp(svg);
+  EXPECT_EQ(fresh.rfind("<svg xmlns=", 0), 0u);
+  EXPECT_EQ(fresh, slurp(std::string(TILLSIM_SOURCE_DIR) + "/docs/figures/calibration.svg"));
+}
+
 }  // namespace
