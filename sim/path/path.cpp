@@ -90,7 +90,7 @@ Breakdown breakdown(const Path& p) {
   Breakdown b;
   for (const auto& g : p.segments()) {
     if (g.drive == Drive::reverse)
-      b.reverse_m += g.length_m;
+      (g.is_arc() ? b.reverse_arc_m : b.reverse_straight_m) += g.length_m;
     else if (g.working)
       (g.is_arc() ? b.working_arc_m : b.working_straight_m) += g.length_m;
     else

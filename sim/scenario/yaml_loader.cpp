@@ -208,6 +208,7 @@ std::vector<Key> make_keys() {
   k.push_back(number(TILLSIM_KEY(tractor.travel_speed_m_s), Bound::positive, 50, false, 0.01));
   k.push_back(number(TILLSIM_KEY(tractor.turn_speed_m_s), Bound::positive, 50, false, 0.01));
   k.push_back(number(TILLSIM_KEY(tractor.reverse_speed_m_s), Bound::positive, 50, false, 0.01));
+  k.push_back(number(TILLSIM_KEY(tractor.reverse_turn_speed_m_s), Bound::positive, 50, false, 0.01));
   k.push_back(number(TILLSIM_KEY(tractor.cusp_s), Bound::non_negative, 1e3));
   k.push_back(number(TILLSIM_KEY(tractor.lift_lower_s), Bound::non_negative, 1e3));
   k.push_back(number(TILLSIM_KEY(tractor.working_arc_speed_m_s), Bound::positive, 50, false, 0.01));

@@ -125,7 +125,7 @@ Fit fit_joint_kinematic(const std::vector<Measurement>& turns, double r) {
   Eigen::VectorXd y(turns.size());
   for (std::size_t i = 0; i < turns.size(); ++i) {
     const auto b = path::breakdown(turn_path_at(turn_of_series(turns[i].series), r, turns[i].x_m));
-    X.row(i) << 1.0, b.forward_straight_m, b.forward_arc_m, b.reverse_m, static_cast<double>(b.cusps);
+    X.row(i) << 1.0, b.forward_straight_m, b.forward_arc_m, b.reverse_m(), static_cast<double>(b.cusps);
     y(i) = turns[i].y;
   }
   return least_squares(X, y, {"lift_lower_s", "s_per_m_travel", "s_per_m_turn", "s_per_m_reverse", "cusp_s"});
@@ -136,6 +136,7 @@ vehicle::TractorDef tractor_from(const Fit& j, vehicle::TractorDef t) {
   t.travel_speed_m_s = 1.0 / j.value[1];
   t.turn_speed_m_s = 1.0 / j.value[2];
   t.reverse_speed_m_s = 1.0 / j.value[3];
+  t.reverse_turn_speed_m_s = t.reverse_speed_m_s;  // the measured turns reverse on straights only
   t.cusp_s = j.value[4];
   return t;
 }

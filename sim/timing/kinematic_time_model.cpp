@@ -51,7 +51,8 @@ class KinematicTimeModel final : public TimeModel {
     const auto b = path::breakdown(p);
     return b.working_straight_m / work_speed_m_s_ + b.working_arc_m / t_.working_arc_speed_m_s +
            b.forward_straight_m / t_.travel_speed_m_s + b.forward_arc_m / t_.turn_speed_m_s +
-           b.reverse_m / t_.reverse_speed_m_s + b.cusps * t_.cusp_s;
+           b.reverse_straight_m / t_.reverse_speed_m_s + b.reverse_arc_m / t_.reverse_turn_speed_m_s +
+           b.cusps * t_.cusp_s;
   }
 
   TimeModelDef def_;

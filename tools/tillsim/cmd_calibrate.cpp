@@ -33,7 +33,9 @@ struct Options {
 json fit_json(const Fit& f) {
   json p = json::object();
   for (std::size_t i = 0; i < f.names.size(); ++i) p[f.names[i]] = {{"value", tidy(f.value[i])}, {"se", tidy(f.se[i])}};
-  return {{"n", f.n}, {"parameters", p}, {"r2", tidy(f.r2)}, {"rms", tidy(f.rms)}};
+  json res = json::array();
+  for (double r : f.residuals) res.push_back(tidy(r));
+  return {{"n", f.n}, {"parameters", p}, {"r2", tidy(f.r2)}, {"rms", tidy(f.rms)}, {"residuals", res}};
 }
 
 /// RMS of measured − line over the points.

@@ -67,8 +67,10 @@ struct Breakdown {
   double working_arc_m = 0.0;
   double forward_straight_m = 0.0;  ///< implement lifted
   double forward_arc_m = 0.0;       ///< implement lifted
-  double reverse_m = 0.0;
+  double reverse_straight_m = 0.0;
+  double reverse_arc_m = 0.0;
   int cusps = 0;
+  [[nodiscard]] double reverse_m() const { return reverse_straight_m + reverse_arc_m; }
 };
 [[nodiscard]] Breakdown breakdown(const Path& p);
 

@@ -50,7 +50,8 @@ struct Fit {
 /// Parameters: "lift_lower_s", "s_per_m_travel", "s_per_m_turn", "s_per_m_reverse", "cusp_s".
 [[nodiscard]] Fit fit_joint_kinematic(const std::vector<Measurement>& turns, double radius_m);
 
-/// The tractor whose kinematic parameters are a joint fit (speeds = 1/fitted s per m).
+/// The tractor whose kinematic parameters are a joint fit (speeds = 1/fitted s per m; the reverse
+/// turning speed, which no measured turn uses, is set to the reverse speed).
 [[nodiscard]] vehicle::TractorDef tractor_from(const Fit& joint, vehicle::TractorDef base);
 
 /// The turn type a series names (omega, v, figure8, u).

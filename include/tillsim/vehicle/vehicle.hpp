@@ -14,7 +14,8 @@ struct TractorDef {
   double min_turn_radius_m = 2.65;     ///< r; the paper implies 2r = 5.3 m (plowing-model.md §1)
   double travel_speed_m_s = 0.79;      ///< forward on straights, implement lifted (fit: 0.790)
   double turn_speed_m_s = 2.37;        ///< forward on arcs, implement lifted (fit: 2.370)
-  double reverse_speed_m_s = 3.15;     ///< in reverse, straights and arcs (fit: 3.146)
+  double reverse_speed_m_s = 3.15;     ///< in reverse on straights (fit: 3.146)
+  double reverse_turn_speed_m_s = 3.15; ///< in reverse on arcs; never measured, so the reverse speed
   double cusp_s = 2.78;                ///< one change of direction: stop, gear change, start (fit: 2.775)
   double lift_lower_s = 5.22;          ///< lifting the implement at the start of a manoeuvre and lowering it at its end (fit: 5.219)
   double working_arc_speed_m_s = 0.8;  ///< plowing on an arc (the continuous method's r1 = 3.5 m, Appendix 4)

@@ -244,6 +244,7 @@ TEST(LoadString, DefaultsFillEveryKeyTheFileLeavesOut) {
       {"tractor.travel_speed_m_s", 0.79},
       {"tractor.turn_speed_m_s", 2.37},
       {"tractor.reverse_speed_m_s", 3.15},
+      {"tractor.reverse_turn_speed_m_s", 3.15},
       {"tractor.cusp_s", 2.78},
       {"tractor.lift_lower_s", 5.22},
       {"tractor.working_arc_speed_m_s", 0.8},
@@ -296,6 +297,7 @@ tractor:
   travel_speed_m_s: 1.5
   turn_speed_m_s: 1.2
   reverse_speed_m_s: 0.9
+  reverse_turn_speed_m_s: 0.8
   cusp_s: 2
   lift_lower_s: 1.5
   working_arc_speed_m_s: 0.7
@@ -342,6 +344,7 @@ TEST(LoadString, FullScenarioRoundTripsThroughFlatten) {
       {"tractor.travel_speed_m_s", 1.5},
       {"tractor.turn_speed_m_s", 1.2},
       {"tractor.reverse_speed_m_s", 0.9},
+      {"tractor.reverse_turn_speed_m_s", 0.8},
       {"tractor.cusp_s", 2.0},
       {"tractor.lift_lower_s", 1.5},
       {"tractor.working_arc_speed_m_s", 0.7},
