@@ -1,15 +1,17 @@
-# The printed Table 1 is data, kept as CSV in scenarios/paper/ and built into the library so the
-# tillsim binary needs no data path at run time.
-set(TABLE1_CSV ${PROJECT_SOURCE_DIR}/scenarios/paper/table1_printed.csv)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TABLE1_CSV})
-file(READ ${TABLE1_CSV} TILLSIM_TABLE1_CSV)
-configure_file(analytic/table1_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/table1_data.cpp @ONLY)
-set(APPENDIX_CSV ${PROJECT_SOURCE_DIR}/scenarios/paper/appendix_measurements.csv)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${APPENDIX_CSV})
-file(READ ${APPENDIX_CSV} TILLSIM_APPENDIX_CSV)
-configure_file(timing/appendix_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/appendix_data.cpp @ONLY)
+# The paper's data (Table 1, the appendix measurements) are CSV files in scenarios/paper/, built
+# into the library so the tillsim binary needs no data path at run time.
+function(tillsim_embed csv template out)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${csv})
+  file(READ ${csv} TILLSIM_EMBEDDED_CSV)
+  configure_file(${template} ${out} @ONLY)
+endfunction()
+tillsim_embed(${PROJECT_SOURCE_DIR}/scenarios/paper/table1_printed.csv analytic/table1_data.cpp.in
+              ${CMAKE_CURRENT_BINARY_DIR}/table1_data.cpp)
+tillsim_embed(${PROJECT_SOURCE_DIR}/scenarios/paper/appendix_measurements.csv timing/appendix_data.cpp.in
+              ${CMAKE_CURRENT_BINARY_DIR}/appendix_data.cpp)
 
 add_library(tillsim_core
+  core/csv.cpp
   core/diagnostic.cpp
   core/io.cpp
   core/tidy.cpp

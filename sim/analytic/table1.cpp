@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "tillsim/core/csv.hpp"
 #include "tillsim/core/diagnostic.hpp"
 #include "tillsim/core/parse.hpp"
 
@@ -30,23 +31,6 @@ std::string_view name(Flag flag) {
 namespace {
 constexpr std::string_view kHeader = "l_over_w,area_m2,unit_s_per_1000m2,total_s";
 
-struct Field {
-  std::string_view text;
-  int col;  // 1-based
-};
-
-std::vector<Field> split(std::string_view line) {
-  std::vector<Field> out;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = line.find(',', start);
-    out.push_back({line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start),
-                   static_cast<int>(start) + 1});
-    if (comma == std::string_view::npos) return out;
-    start = comma + 1;
-  }
-}
-
 std::optional<double> to_number(std::string_view s) {
   const auto v = core::parse_number<double>(s);
   if (!v || !std::isfinite(*v)) return std::nullopt;
@@ -58,29 +42,9 @@ std::vector<PrintedCell> parse_table1_csv(std::string_view text, const std::stri
   std::vector<core::Diagnostic> errors;
   std::vector<PrintedCell> cells;
   std::set<std::pair<int, double>> seen;
-  bool header_seen = false;
-  int line_no = 0;
-  auto error = [&](int col, std::string msg) { errors.push_back({file_name, line_no, col, std::move(msg)}); };
-
-  std::size_t pos = 0;
-  while (pos <= text.size()) {
-    std::size_t nl = text.find('\n', pos);
-    if (nl == std::string_view::npos) nl = text.size();
-    std::string_view line = text.substr(pos, nl - pos);
-    pos = nl + 1;
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (line.empty() || line.front() == '#') continue;
-    if (!header_seen) {
-      header_seen = true;
-      if (line != kHeader) error(1, fmt::format("header must be '{}'", kHeader));
-      continue;
-    }
-    const auto fields = split(line);
-    if (fields.size() != 4) {
-      error(1, fmt::format("expected 4 comma-separated fields, found {}", fields.size()));
-      continue;
-    }
+  for (const core::CsvRow& row : core::read_csv(text, kHeader, 4, file_name, errors)) {
+    const auto& fields = row.fields;
+    auto error = [&](int col, std::string msg) { errors.push_back({file_name, row.line, col, std::move(msg)}); };
     PrintedCell cell;
     const auto k = to_number(fields[0].text);
     if (!k || *k < 1 || *k > 1000 || *k != std::floor(*k))
@@ -106,7 +70,6 @@ std::vector<PrintedCell> parse_table1_csv(std::string_view text, const std::stri
       error(1, fmt::format("duplicate cell (L/W = {}, A = {:g} m²)", cell.l_over_w, cell.area_m2));
     cells.push_back(cell);
   }
-  if (!header_seen) errors.push_back({file_name, 0, 0, fmt::format("no header '{}' found", kHeader)});
   if (!errors.empty()) throw core::InputError(std::move(errors));
   return cells;
 }

@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 #include <fmt/format.h>
 
+#include "tillsim/core/csv.hpp"
 #include "tillsim/core/diagnostic.hpp"
 #include "tillsim/core/parse.hpp"
 #include "tillsim/path/path.hpp"
@@ -51,42 +52,22 @@ path::Path turn_path_at(turn::TurnType type, double r, double x) {
 std::vector<Measurement> parse_measurements(std::string_view text, const std::string& file_name) {
   std::vector<core::Diagnostic> errors;
   std::vector<Measurement> out;
-  int line_no = 0;
-  bool header = false;
-  std::size_t pos = 0;
-  while (pos <= text.size()) {
-    std::size_t nl = text.find('\n', pos);
-    if (nl == std::string_view::npos) nl = text.size();
-    std::string_view line = text.substr(pos, nl - pos);
-    pos = nl + 1;
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (line.empty() || line.front() == '#') continue;
-    if (!header) {
-      header = true;
-      if (line != "series,x_m,y") errors.push_back({file_name, line_no, 1, "header must be 'series,x_m,y'"});
-      continue;
-    }
-    const auto c1 = line.find(','), c2 = c1 == std::string_view::npos ? c1 : line.find(',', c1 + 1);
-    if (c2 == std::string_view::npos || line.find(',', c2 + 1) != std::string_view::npos) {
-      errors.push_back({file_name, line_no, 1, "expected 3 comma-separated fields: series,x_m,y"});
-      continue;
-    }
-    Measurement m{std::string(line.substr(0, c1)), 0, 0};
+  for (const core::CsvRow& row : core::read_csv(text, "series,x_m,y", 3, file_name, errors)) {
+    const auto& f = row.fields;
+    Measurement m{std::string(f[0].text), 0, 0};
     if (!kSeries.count(m.series))
-      errors.push_back({file_name, line_no, 1,
+      errors.push_back({file_name, row.line, f[0].col,
                         fmt::format("series: must be one of omega, v, figure8, u, reverse_run, corner, arc_speed (got '{}')",
                                     m.series)});
-    const auto x = core::parse_number<double>(line.substr(c1 + 1, c2 - c1 - 1));
-    const auto y = core::parse_number<double>(line.substr(c2 + 1));
+    const auto x = core::parse_number<double>(f[1].text);
+    const auto y = core::parse_number<double>(f[2].text);
     if (!x || !std::isfinite(*x) || *x < 0 || *x > 1e3)
-      errors.push_back({file_name, line_no, static_cast<int>(c1) + 2, "x_m: must be a number from 0 to 1000"});
+      errors.push_back({file_name, row.line, f[1].col, "x_m: must be a number from 0 to 1000"});
     if (!y || !std::isfinite(*y) || *y <= 0 || *y > 1e4)
-      errors.push_back({file_name, line_no, static_cast<int>(c2) + 2, "y: must be a number > 0 and ≤ 10000"});
+      errors.push_back({file_name, row.line, f[2].col, "y: must be a number > 0 and ≤ 10000"});
     if (x && y) m.x_m = *x, m.y = *y;
     out.push_back(m);
   }
-  if (!header) errors.push_back({file_name, 0, 0, "no header 'series,x_m,y' found"});
   if (!errors.empty()) throw core::InputError(std::move(errors));
   return out;
 }

@@ -175,7 +175,7 @@ TEST(Table1Parse, ReportsEveryProblemWithLineAndColumn) {
                        "t.csv:5:1: duplicate cell (L/W = 1, A = 1000 m²)",
                        "t.csv:6:8: unit_s_per_1000m2: must be empty or a number > 0 (got '-5')",
                        "t.csv:6:11: total_s: must be empty or a number > 0 (got 'abc')",
-                       "t.csv:7:1: expected 4 comma-separated fields, found 2",
+                       "t.csv:7:1: expected 4 comma-separated fields (l_over_w,area_m2,unit_s_per_1000m2,total_s), found 2",
                    }));
   }
 }
