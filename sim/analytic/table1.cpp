@@ -70,6 +70,7 @@ std::vector<PrintedCell> parse_table1_csv(std::string_view text, const std::stri
       error(1, fmt::format("duplicate cell (L/W = {}, A = {:g} m²)", cell.l_over_w, cell.area_m2));
     cells.push_back(cell);
   }
+  core::sort_by_position(errors);
   if (!errors.empty()) throw core::InputError(std::move(errors));
   return cells;
 }

@@ -1,5 +1,8 @@
 #include "tillsim/core/diagnostic.hpp"
 
+#include <algorithm>
+#include <utility>
+
 #include <fmt/format.h>
 
 namespace tillsim::core {
@@ -7,6 +10,11 @@ namespace tillsim::core {
 std::string Diagnostic::str() const {
   if (line <= 0) return fmt::format("{}: {}", file, message);
   return fmt::format("{}:{}:{}: {}", file, line, col, message);
+}
+
+void sort_by_position(std::vector<Diagnostic>& ds) {
+  std::stable_sort(ds.begin(), ds.end(),
+                   [](const Diagnostic& a, const Diagnostic& b) { return std::pair(a.line, a.col) < std::pair(b.line, b.col); });
 }
 
 namespace {

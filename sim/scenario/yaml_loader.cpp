@@ -404,9 +404,7 @@ class FileReader {
 
   [[nodiscard]] std::vector<core::Diagnostic> diagnostics() const {
     auto ds = diagnostics_;
-    std::stable_sort(ds.begin(), ds.end(), [](const core::Diagnostic& a, const core::Diagnostic& b) {
-      return std::pair(a.line, a.col) < std::pair(b.line, b.col);
-    });
+    core::sort_by_position(ds);
     return ds;
   }
   [[nodiscard]] const Scenario& scenario() const { return scenario_; }
@@ -546,9 +544,7 @@ Scenario load(std::string_view yaml, const std::string& file_name, const std::ve
     }
   }
   if (!in_file.empty()) {
-    std::stable_sort(in_file.begin(), in_file.end(), [](const core::Diagnostic& a, const core::Diagnostic& b) {
-      return std::pair(a.line, a.col) < std::pair(b.line, b.col);
-    });
+    core::sort_by_position(in_file);
     throw core::InputError(std::move(in_file));
   }
   if (overrides.empty()) return s;

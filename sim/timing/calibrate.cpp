@@ -68,6 +68,7 @@ std::vector<Measurement> parse_measurements(std::string_view text, const std::st
     if (x && y) m.x_m = *x, m.y = *y;
     out.push_back(m);
   }
+  core::sort_by_position(errors);
   if (!errors.empty()) throw core::InputError(std::move(errors));
   return out;
 }

@@ -17,6 +17,9 @@ struct Diagnostic {
   [[nodiscard]] std::string str() const;
 };
 
+/// Puts diagnostics in file order (line, then column), keeping the order of equal positions.
+void sort_by_position(std::vector<Diagnostic>& ds);
+
 /// Bad user input: every problem found in one file, thrown once (the CLI exits 3).
 class InputError : public std::runtime_error {
  public:
