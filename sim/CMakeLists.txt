@@ -32,6 +32,7 @@ add_library(tillsim_core
   run/run.cpp
   report/report.cpp
   report/svg_plot.cpp
+  report/field_map.cpp
   scenario/yaml_loader.cpp
   timing/calibrate.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/table1_data.cpp

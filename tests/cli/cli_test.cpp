@@ -1,6 +1,7 @@
 // The tillsim command line end to end: exit codes (docs/cli.md), messages, JSON and CSV shapes.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -417,6 +418,20 @@ TEST(CliCalibrate, TheFigureInTheDocsIsCurrent) {
   const std::string fresh = slurp(svg);
   EXPECT_EQ(fresh.rfind("<svg xmlns=", 0), 0u);
   EXPECT_EQ(fresh, slurp(std::string(TILLSIM_SOURCE_DIR) + "/docs/figures/calibration.svg"));
+}
+
+TEST(CliRun, SvgMapHasOneGroupPerOperation) {
+  const fs::path out = scratch() / "map";
+  fs::remove_all(out);
+  ASSERT_EQ(tillsim("run " + scenario_path("paper/semi_continuous.yaml") + " --out " + out.string()).rc, 0);
+  const std::string svg = slurp(out / "path.svg");
+  const auto events = slurp(out / "events.csv");
+  const auto rows = std::count(events.begin(), events.end(), '\n') - 1;  // less the header
+  std::size_t groups = 0;
+  for (std::size_t at = 0; (at = svg.find("<g class=\"op\"", at)) != std::string::npos; ++at) ++groups;
+  EXPECT_EQ(static_cast<long>(groups), rows);
+  EXPECT_EQ(svg.rfind("<svg xmlns=", 0), 0u);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
 }
 
 }  // namespace

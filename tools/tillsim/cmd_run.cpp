@@ -9,6 +9,7 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "tillsim/core/io.hpp"
+#include "tillsim/report/field_map.hpp"
 #include "tillsim/report/report.hpp"
 #include "tillsim/run/run.hpp"
 #include "tillsim/scenario/load.hpp"
@@ -21,6 +22,7 @@ struct RunOptions {
   std::vector<std::string> sets;
   std::string out_dir;
   std::string summary_json;  // a path, or "-" for standard output
+  std::string svg_path;
 };
 
 std::vector<scenario::Override> overrides(const std::vector<std::string>& sets) {
@@ -41,6 +43,11 @@ int run(const RunOptions& o) {
     files.emplace_back(std::filesystem::path(o.out_dir) / "events.csv", report::events_csv(result.result()));
     files.emplace_back(std::filesystem::path(o.out_dir) / "summary.json", summary);
   }
+  if (!o.out_dir.empty() || !o.svg_path.empty()) {
+    const std::string map = report::field_map_svg(s.field, result.result(), s.name.empty() ? o.scenario_path : s.name);
+    if (!o.out_dir.empty()) files.emplace_back(std::filesystem::path(o.out_dir) / "path.svg", map);
+    if (!o.svg_path.empty()) files.emplace_back(o.svg_path, map);
+  }
   const bool json_to_stdout = o.summary_json == "-";
   if (!o.summary_json.empty() && !json_to_stdout) files.emplace_back(o.summary_json, summary);
   core::write_files_atomically(files);
@@ -49,7 +56,7 @@ int run(const RunOptions& o) {
     fmt::print(stderr, "{}", report::summary_text(s, result));
   } else {
     fmt::print("{}", report::summary_text(s, result));
-    if (!o.out_dir.empty()) fmt::print("wrote {0}/events.csv and {0}/summary.json\n", o.out_dir);
+    if (!o.out_dir.empty()) fmt::print("wrote {0}/events.csv, {0}/summary.json and {0}/path.svg\n", o.out_dir);
   }
   return kOk;
 }
@@ -88,6 +95,7 @@ Runner add_run(CLI::App& app) {
       ->type_name("DIR");
   sub->add_option("--summary-json", o->summary_json, "Write summary.json to PATH; '-' for standard output only")
       ->type_name("PATH");
+  sub->add_option("--svg", o->svg_path, "Draw the field map of the chosen method to PATH (SVG)")->type_name("PATH");
   return [o] { return run(*o); };
 }
 

@@ -1,0 +1,121 @@
+#include "tillsim/report/field_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include <fmt/format.h>
+
+namespace tillsim::report {
+
+namespace {
+
+using plan::OpKind;
+
+const char* colour_of(const plan::Operation& op) {
+  if (op.kind == OpKind::turn && op.turn_type) {
+    switch (*op.turn_type) {
+      case turn::TurnType::u: return "#1b9e77";
+      case turn::TurnType::omega: return "#d95f02";
+      case turn::TurnType::figure8: return "#7570b3";
+      case turn::TurnType::v: return "#e7298a";
+      case turn::TurnType::fishtail: return "#a6761d";
+      case turn::TurnType::rs_ccc: return "#1f78b4";
+    }
+  }
+  switch (op.kind) {
+    case OpKind::work: return "#6b8e23";
+    case OpKind::reverse: return "#c0392b";
+    case OpKind::corner: return "#2c7fb8";
+    case OpKind::arc: return "#006d2c";
+    case OpKind::transfer: return "#999999";
+    case OpKind::turn: return "#000000";
+  }
+  return "#000000";
+}
+
+std::string legend_name(const plan::Operation& op) {
+  if (op.kind == OpKind::turn && op.turn_type) return fmt::format("turn: {}", turn::name(*op.turn_type));
+  if (op.kind == OpKind::work) return "working pass";
+  return plan::name(op.kind);
+}
+
+}  // namespace
+
+std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, const std::string& title) {
+  // Room for turns that reach beyond the field (shown, not hidden) and for the legend.
+  double min_x = 0, max_x = f.width_m, min_y = 0, max_y = f.length_m;
+  for (const auto& op : r.plan.ops)
+    for (const auto& s : op.path.segments())
+      for (double t : {0.0, 0.5, 1.0}) {
+        const auto p = s.at(t * s.length_m).p;
+        min_x = std::min(min_x, p.x()), max_x = std::max(max_x, p.x());
+        min_y = std::min(min_y, p.y()), max_y = std::max(max_y, p.y());
+      }
+  const double margin = 30, legend_w = 200, target = 900;
+  const double scale = std::min(target / (max_y - min_y), 600.0 / (max_x - min_x));
+  const double W = (max_x - min_x) * scale + 2 * margin + legend_w, H = (max_y - min_y) * scale + 2 * margin + 40;
+  auto X = [&](double x) { return margin + (x - min_x) * scale; };
+  auto Y = [&](double y) { return margin + 30 + (max_y - y) * scale; };  // y flipped: north up
+
+  std::string s = fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0:.0f}\" height=\"{1:.0f}\" viewBox=\"0 0 {0:.0f} {1:.0f}\" "
+      "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"{0:.0f}\" height=\"{1:.0f}\" fill=\"white\"/>\n",
+      W, H);
+  s += fmt::format("<text x=\"{:.1f}\" y=\"20\" font-size=\"14\">{}</text>\n", margin, title);
+  // Field, headlands (the two end bands and, for ring methods, the side bands), bunds.
+  const double l = f.headland_m;
+  s += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"#f3ead7\"/>\n", X(0), Y(f.length_m),
+                   f.width_m * scale, f.length_m * scale);
+  const bool ring = r.plan.method == plan::Peripheral::semi_continuous || r.plan.method == plan::Peripheral::continuous;
+  const double ix0 = ring ? l : 0, ix1 = ring ? f.width_m - l : f.width_m;
+  s += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"#fbf8f0\"/>\n", X(ix0),
+                   Y(f.length_m - l), (ix1 - ix0) * scale, (f.length_m - 2 * l) * scale);
+  s += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"none\" stroke=\"#5a3d1e\" "
+                   "stroke-width=\"2\"/>\n",
+                   X(0), Y(f.length_m), f.width_m * scale, f.length_m * scale);
+  // One group per operation, one polyline per segment (arcs sampled every ~0.25 m).
+  std::map<std::string, std::string> legend;
+  for (std::size_t i = 0; i < r.plan.ops.size(); ++i) {
+    const auto& op = r.plan.ops[i];
+    const char* colour = colour_of(op);
+    legend.emplace(legend_name(op), colour);
+    s += fmt::format("<g class=\"op\" data-seq=\"{}\" data-kind=\"{}\"{}>", i, plan::name(op.kind),
+                     op.turn_type ? fmt::format(" data-turn=\"{}\"", turn::name(*op.turn_type)) : "");
+    for (const auto& seg : op.path.segments()) {
+      const int n = seg.is_arc() ? std::max(2, static_cast<int>(std::ceil(seg.length_m / 0.25))) : 1;
+      std::string pts;
+      for (int k = 0; k <= n; ++k) {
+        const auto p = seg.at(seg.length_m * k / n).p;
+        pts += fmt::format("{:.2f},{:.2f} ", X(p.x()), Y(p.y()));
+      }
+      const bool rev = seg.drive == path::Drive::reverse;
+      const double width = op.kind == OpKind::work ? std::max(0.6, op.worked_width_m * scale * 0.6) : 1.2;
+      s += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"{:.2f}\"{}{}/>", pts, colour, width,
+                       rev ? " stroke-dasharray=\"3 2\"" : "", op.kind == OpKind::transfer ? " stroke-opacity=\"0.6\"" : "");
+    }
+    s += "</g>\n";
+  }
+  // Legend, with a dashed sample for reverse driving, and a scale bar of a round length.
+  const double lx = X(max_x) + 20;
+  double ly = margin + 40;
+  for (const auto& [name, colour] : legend) {
+    s += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{2:.1f}\" y2=\"{1:.1f}\" stroke=\"{3}\" stroke-width=\"3\"/>"
+                     "<text x=\"{4:.1f}\" y=\"{5:.1f}\">{6}</text>\n",
+                     lx, ly, lx + 24, colour, lx + 30, ly + 4, name);
+    ly += 18;
+  }
+  s += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{2:.1f}\" y2=\"{1:.1f}\" stroke=\"black\" stroke-width=\"1.5\" "
+                   "stroke-dasharray=\"3 2\"/><text x=\"{3:.1f}\" y=\"{4:.1f}\">reverse driving (dashed)</text>\n",
+                   lx, ly, lx + 24, lx + 30, ly + 4);
+  ly += 30;
+  const double nice = std::pow(10.0, std::floor(std::log10((max_x - min_x) / 2)));
+  s += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{2:.1f}\" y2=\"{1:.1f}\" stroke=\"black\" stroke-width=\"3\"/>"
+                   "<text x=\"{0:.1f}\" y=\"{3:.1f}\">{4:g} m</text>\n",
+                   lx, ly, lx + nice * scale, ly + 16, nice);
+  s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{} · {:.1f} s</text>\n", lx, ly + 40, plan::name(r.plan.method), r.total_s);
+  s += "</svg>\n";
+  return s;
+}
+
+}  // namespace tillsim::report
