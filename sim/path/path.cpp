@@ -185,4 +185,24 @@ Path dubins(const Pose& from, const Pose& to, double r) {
   return out;
 }
 
+std::optional<Path> sideways_shift(const Pose& from, const Pose& to, double r) {
+  if (std::abs(angle_diff(from.heading_rad, to.heading_rad)) > 1e-9) return std::nullopt;
+  const Eigen::Vector2d u(std::cos(from.heading_rad), std::sin(from.heading_rad)), v(-u.y(), u.x());
+  const Eigen::Vector2d d = to.p - from.p;
+  const double along = d.dot(u), side = d.dot(v);
+  if (std::abs(along) > 1e-9 || std::abs(side) < 1e-12 || std::abs(side) > 4 * r) return std::nullopt;
+  // Two reverse arcs of angle θ shift sideways by 2r(1 − cos θ) and back by 2r·sin θ.
+  const double theta = std::acos(1.0 - std::abs(side) / (2 * r));
+  const double s = side > 0 ? 1.0 : -1.0;
+  // Reversing with the heading turning clockwise moves the reference point to the left.
+  Path p(from);
+  p.arc(r, -s * theta, Drive::reverse).arc(r, s * theta, Drive::reverse).straight(2 * r * std::sin(theta));
+  return p;
+}
+
+Path transfer(const Pose& from, const Pose& to, double r) {
+  if (auto p = sideways_shift(from, to, r)) return *std::move(p);
+  return dubins(from, to, r);
+}
+
 }  // namespace tillsim::path

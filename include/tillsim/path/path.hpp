@@ -3,6 +3,7 @@
 /// A segment has constant curvature dheading/ds (0 for a straight); its pose at arc length s is
 /// closed form, so there is no integration anywhere.
 
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -80,5 +81,14 @@ struct Breakdown {
 /// The shortest forward path of curvature ≤ 1/r between two poses (Dubins: one of LSL, RSR, LSR,
 /// RSL, RLR, LRL), plow lifted. Used for transfers between operations.
 [[nodiscard]] Path dubins(const Pose& from, const Pose& to, double radius_m);
+
+/// A sideways shift to a pose with the same heading, `to` beside `from` (no offset along the
+/// heading) and at most 4r away: two reverse arcs of opposite curvature, then forward back to the
+/// line; empty when the poses are not so placed. This is how a tractor moves from one reverse run
+/// to the next; a forward-only path would loop.
+[[nodiscard]] std::optional<Path> sideways_shift(const Pose& from, const Pose& to, double radius_m);
+
+/// The transfer between two poses: a sideways shift where one applies, else the Dubins path.
+[[nodiscard]] Path transfer(const Pose& from, const Pose& to, double radius_m);
 
 }  // namespace tillsim::path

@@ -174,3 +174,24 @@ TEST(CornerTurn, LengthsAndEndPosesOfTurnsMd4) {
 
 }  // namespace
 }  // namespace tillsim::turn
+
+namespace tillsim::path {
+namespace {
+
+TEST(SidewaysShift, EndsBesideTheStartWithTheSameHeading) {
+  for (double side : {0.7, -0.7, 3.0, -10.0}) {
+    const Pose a{{10, 5}, 0.3};
+    const Eigen::Vector2d v(-std::sin(0.3), std::cos(0.3));
+    const Pose b{a.p + side * v, 0.3};
+    const auto p = sideways_shift(a, b, 2.65);
+    ASSERT_TRUE(p) << side;
+    EXPECT_LT((p->end().p - b.p).norm(), 1e-9) << side;
+    EXPECT_LT(std::abs(angle_diff(p->end().heading_rad, 0.3)), 1e-9) << side;
+    EXPECT_EQ(p->cusps(), 1);
+  }
+  EXPECT_FALSE(sideways_shift({{0, 0}, 0}, {{1, 0.7}, 0}, 2.65));  // offset along the heading
+  EXPECT_FALSE(sideways_shift({{0, 0}, 0}, {{0, 0.7}, 1}, 2.65));  // another heading
+}
+
+}  // namespace
+}  // namespace tillsim::path
