@@ -393,8 +393,12 @@ class Builder {
         reverse_run(corners[c].first, corners[c].second + kPi, l * std::numbers::sqrt2, b_, Part::ring_corner, c + 1, runs);
         continue;
       }
+      // The runs lie side by side across the corner's diagonal, b apart, centred on it.
+      const double h = corners[c].second + kPi;
+      const Vector2d across(-std::sin(h), std::cos(h));
       for (int j = 0; j < static_cast<int>(runs); ++j)
-        reverse_run(corners[c].first, corners[c].second + kPi, l * std::numbers::sqrt2, b_, Part::ring_corner, c + 1, 1.0);
+        reverse_run(corners[c].first + (j - (runs - 1) / 2.0) * b_ * across, h, l * std::numbers::sqrt2, b_,
+                    Part::ring_corner, c + 1, 1.0);
     }
     for (std::size_t i = first_op; i < plan_.ops.size(); ++i) ring_worked += plan_.ops[i].worked_area_m2();
     const double ring_area = 2 * l * (W + L - 2 * l) - ring_gap;  // what the laps should cover

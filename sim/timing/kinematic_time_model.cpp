@@ -17,8 +17,7 @@ namespace {
 
 class KinematicTimeModel final : public TimeModel {
  public:
-  KinematicTimeModel(const TimeModelDef& def, const vehicle::TractorDef& t, const vehicle::ImplementDef& i)
-      : def_(def), t_(t), work_speed_m_s_(i.speed_m_s) {}
+  KinematicTimeModel(const vehicle::TractorDef& t, const vehicle::ImplementDef& i) : t_(t), work_speed_m_s_(i.speed_m_s) {}
 
   std::string_view name() const override { return "kinematic"; }
 
@@ -33,11 +32,7 @@ class KinematicTimeModel final : public TimeModel {
     switch (op.kind) {
       case plan::OpKind::work:
       case plan::OpKind::arc: return s;
-      case plan::OpKind::transfer:
-        // Between two operations the implement is lifted and lowered once; the paper's 0 s
-        // transfers are kept when transfer_speed_m_s is 0.
-        if (def_.transfer_speed_m_s == 0.0) return 0.0;
-        return op.path.length_m() / def_.transfer_speed_m_s + t_.lift_lower_s;
+      case plan::OpKind::transfer: return s;  // driven lifted between two manoeuvres: its path only
       case plan::OpKind::turn:
       case plan::OpKind::reverse:
       case plan::OpKind::corner: return s + t_.lift_lower_s;
@@ -46,16 +41,19 @@ class KinematicTimeModel final : public TimeModel {
   }
 
  private:
-  /// Driving time along a path: each length at its speed, plus the cusps.
+  /// Driving time along a path: each length at its speed, plus the cusps. Operations meet driving
+  /// forward, so a path that starts or ends in reverse has a change of direction there too.
   double path_s(const path::Path& p) const {
     const auto b = path::breakdown(p);
+    const auto& segs = p.segments();
+    const int boundary = segs.empty() ? 0
+                                      : (segs.front().drive == path::Drive::reverse) + (segs.back().drive == path::Drive::reverse);
     return b.working_straight_m / work_speed_m_s_ + b.working_arc_m / t_.working_arc_speed_m_s +
            b.forward_straight_m / t_.travel_speed_m_s + b.forward_arc_m / t_.turn_speed_m_s +
            b.reverse_straight_m / t_.reverse_speed_m_s + b.reverse_arc_m / t_.reverse_turn_speed_m_s +
-           b.cusps * t_.cusp_s;
+           (b.cusps + boundary) * t_.cusp_s;
   }
 
-  TimeModelDef def_;
   vehicle::TractorDef t_;
   double work_speed_m_s_;
 };
@@ -65,7 +63,7 @@ class KinematicTimeModel final : public TimeModel {
 std::unique_ptr<TimeModel> make_time_model(const TimeModelDef& def, const vehicle::TractorDef& tractor,
                                            const vehicle::ImplementDef& implement) {
   if (def.kind == "paper") return make_paper_time_model(def, implement.speed_m_s);
-  if (def.kind == "kinematic") return std::make_unique<KinematicTimeModel>(def, tractor, implement);
+  if (def.kind == "kinematic") return std::make_unique<KinematicTimeModel>(tractor, implement);
   throw std::invalid_argument(fmt::format("unknown time model '{}'", def.kind));
 }
 

@@ -24,6 +24,17 @@ CLI::Validator positive_finite(double min, double max) {
       "NUMBER > 0");
 }
 
+CLI::Validator non_negative_finite(double max) {
+  return CLI::Validator(
+      [max](std::string& s) -> std::string {
+        const auto v = core::parse_number<double>(s);
+        if (!v || !std::isfinite(*v) || *v < 0.0) return fmt::format("must be a finite number ≥ 0 (got '{}')", s);
+        if (*v > max) return fmt::format("must be ≤ {:g} (got '{}')", max, s);
+        return {};
+      },
+      "NUMBER ≥ 0");
+}
+
 void usage_error(std::string_view subcommand, std::string_view option, std::string_view message) {
   fmt::print(stderr, "tillsim {}: {}: {}\n", subcommand, option, message);
 }

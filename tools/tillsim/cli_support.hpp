@@ -19,6 +19,9 @@ enum ExitCode : int {
 /// Accepts a finite number > 0 (and ≥ min, ≤ max); names the allowed range otherwise.
 [[nodiscard]] CLI::Validator positive_finite(double min = 0.0, double max = 1e4);
 
+/// Accepts a finite number ≥ 0 and ≤ max.
+[[nodiscard]] CLI::Validator non_negative_finite(double max = 1e4);
+
 /// Prints "tillsim <sub>: <option>: <message>" to stderr.
 void usage_error(std::string_view subcommand, std::string_view option, std::string_view message);
 

@@ -1,6 +1,8 @@
 // `tillsim calibrate`: the paper's measurements fitted as its own lines and as the kinematic model.
 #include <cmath>
 #include <map>
+#include <optional>
+#include <stdexcept>
 #include <memory>
 #include <string>
 
@@ -67,12 +69,17 @@ int run(const Options& o) {
   for (const auto& s : timing::turn_series())
     for (const auto& m : by[s]) turns.push_back(m);
 
-  const Fit joint = timing::fit_joint_kinematic(turns, o.radius_m);
-  const vehicle::TractorDef fitted = [&] {
-    vehicle::TractorDef t;
-    t.min_turn_radius_m = o.radius_m;
-    return timing::tractor_from(joint, t);
-  }();
+  // Every fit stands alone: one that the data cannot support is reported as skipped, with why.
+  std::optional<Fit> joint;
+  std::string joint_skipped;
+  try {
+    joint = timing::fit_joint_kinematic(turns, o.radius_m);
+  } catch (const std::invalid_argument& e) {
+    joint_skipped = e.what();
+  }
+  vehicle::TractorDef fitted;
+  fitted.min_turn_radius_m = o.radius_m;
+  if (joint) fitted = timing::tractor_from(*joint, fitted);
   const auto model = timing::make_time_model({.kind = "kinematic"}, fitted, {});
 
   json out;
@@ -80,17 +87,22 @@ int run(const Options& o) {
   json lines = json::object(), per_type = json::object();
   std::string text_out;
   text_out += fmt::format("Straight-line least-squares fits y = a·x + c of the paper's measurements (plowing-model.md §9)\n");
-  text_out += fmt::format("{:<12} {:>3} {:>17} {:>17} {:>8} {:>16} {:>9}\n", "series", "n", "slope a (se)", "intercept c (se)",
-                          "R²", "paper line", "max |Δ|");
+  text_out += fmt::format("{:<12} {:>3} {:>17} {:>17} {:>8} {:>16} {:>17} {:>17}\n", "series", "n", "slope a (se)",
+                          "intercept c (se)", "R²", "paper line", "max|fit−paper|", "max|data−paper|");
   for (const auto& [series, pts] : by) {
     if (pts.size() < 3) continue;
     const Fit f = timing::fit_line(pts);
     const auto p = paper_line(series);
-    double dev = 0.0;
-    for (const auto& m : pts) dev = std::max(dev, std::abs(f.value[0] * m.x_m + f.value[1] - p(m.x_m)));
+    double dev = 0.0, data_dev = 0.0;
+    for (const auto& m : pts) {
+      dev = std::max(dev, std::abs(f.value[0] * m.x_m + f.value[1] - p(m.x_m)));
+      data_dev = std::max(data_dev, std::abs(m.y - p(m.x_m)));
+    }
     lines[series] = fit_json(f);
-    text_out += fmt::format("{:<12} {:>3} {:>8.4f} ({:.4f}) {:>8.3f} ({:.3f}) {:>8.4f} {:>7g}x{:+g} {:>9.2f}\n", series,
-                            f.n, f.value[0], f.se[0], f.value[1], f.se[1], f.r2, p.slope, p.intercept, dev);
+    text_out += fmt::format("{:<12} {:>3} {:>8.4f} ({:.4f}) {:>8.3f} ({:.3f}) {:>8.4f} {:>16} {:>17.2f} {:>17.2f}\n", series,
+                            f.n, f.value[0], f.se[0], f.value[1], f.se[1], f.r2,
+                            series == "arc_speed" ? std::string("(none printed)") : fmt::format("{:g}x{:+g}", p.slope, p.intercept),
+                            dev, data_dev);
   }
   out["straight_lines"] = lines;
 
@@ -98,36 +110,52 @@ int run(const Options& o) {
   text_out += fmt::format("{:<8} {:>3} {:>16} {:>18} {:>8} {:>13} {:>13} {:>13}\n", "type", "n", "t0 s (se)", "v m/s (se)", "R²",
                           "rms kin s", "rms joint s", "rms paper s");
   json joint_rms = json::object();
+  json skipped = json::object();
   for (const auto& s : timing::turn_series()) {
     const auto& pts = by[s];
     const auto type = timing::turn_of_series(s);
-    const Fit f = timing::fit_turn_kinematic(type, pts, o.radius_m);
+    Fit f;
+    try {
+      f = timing::fit_turn_kinematic(type, pts, o.radius_m);
+    } catch (const std::invalid_argument& e) {
+      skipped[s] = e.what();
+      text_out += fmt::format("{:<8} skipped: {}\n", s, e.what());
+      continue;
+    }
     const double v = 1.0 / f.value[1], se_v = f.se[1] / (f.value[1] * f.value[1]);
     double ss = 0.0;
-    for (const auto& m : pts) ss += std::pow(m.y - *model->turn_s(type, m.x_m), 2);
+    for (const auto& m : pts) ss += std::pow(m.y - model->turn_s(type, m.x_m).value_or(m.y), 2);
     const double jrms = std::sqrt(ss / pts.size()), prms = rms_of(pts, paper_line(s));
     json j = fit_json(f);
     j["speed_m_s"] = tidy(v);
-    j["rms_joint_s"] = tidy(jrms);
+    j["rms_joint_s"] = joint ? json(tidy(jrms)) : json(nullptr);
     j["rms_paper_line_s"] = tidy(prms);
     per_type[s] = j;
-    text_out += fmt::format("{:<8} {:>3} {:>7.2f} ({:5.2f}) {:>8.3f} ({:7.3f}) {:>8.4f} {:>13.3f} {:>13.3f} {:>13.3f}\n", s, f.n,
-                            f.value[0], f.se[0], v, se_v, f.r2, f.rms, jrms, prms);
+    text_out += fmt::format("{:<8} {:>3} {:>7.2f} ({:5.2f}) {:>8.3f} ({:7.3f}) {:>8.4f} {:>13.3f} {:>13} {:>13.3f}\n", s, f.n,
+                            f.value[0], f.se[0], v, se_v, f.r2, f.rms, joint ? fmt::format("{:.3f}", jrms) : "-", prms);
   }
   out["per_type"] = per_type;
-  out["joint"] = fit_json(joint);
-  out["joint"]["tractor"] = {{"travel_speed_m_s", tidy(fitted.travel_speed_m_s)},
-                             {"turn_speed_m_s", tidy(fitted.turn_speed_m_s)},
-                             {"reverse_speed_m_s", tidy(fitted.reverse_speed_m_s)},
-                             {"cusp_s", tidy(fitted.cusp_s)},
-                             {"lift_lower_s", tidy(fitted.lift_lower_s)}};
-  text_out += fmt::format("\nKinematic model over all {} turns at once (R² {:.4f}, rms {:.3f} s):\n", joint.n, joint.r2, joint.rms);
-  for (std::size_t i = 0; i < joint.names.size(); ++i)
-    text_out += fmt::format("  {:<16} {:>9.4f} (se {:.4f})\n", joint.names[i], joint.value[i], joint.se[i]);
-  text_out += fmt::format("  as a tractor: travel {:.3f} m/s, turning {:.3f} m/s, reverse {:.3f} m/s, cusp {:.2f} s, "
-                          "lift + lower {:.2f} s\n",
-                          fitted.travel_speed_m_s, fitted.turn_speed_m_s, fitted.reverse_speed_m_s, fitted.cusp_s,
-                          fitted.lift_lower_s);
+  out["skipped"] = skipped;
+  if (joint) {
+    out["joint"] = fit_json(*joint);
+    out["joint"]["tractor"] = {{"travel_speed_m_s", tidy(fitted.travel_speed_m_s)},
+                               {"turn_speed_m_s", tidy(fitted.turn_speed_m_s)},
+                               {"reverse_speed_m_s", tidy(fitted.reverse_speed_m_s)},
+                               {"cusp_s", tidy(fitted.cusp_s)},
+                               {"lift_lower_s", tidy(fitted.lift_lower_s)}};
+    text_out += fmt::format("\nKinematic model over all {} turns at once (R² {:.4f}, rms {:.3f} s):\n", joint->n, joint->r2,
+                            joint->rms);
+    for (std::size_t i = 0; i < joint->names.size(); ++i)
+      text_out += fmt::format("  {:<16} {:>9.4f} (se {:.4f})\n", joint->names[i], joint->value[i], joint->se[i]);
+    text_out += fmt::format("  as a tractor: travel {:.3f} m/s, turning {:.3f} m/s, reverse {:.3f} m/s, cusp {:.2f} s, "
+                            "lift + lower {:.2f} s\n",
+                            fitted.travel_speed_m_s, fitted.turn_speed_m_s, fitted.reverse_speed_m_s, fitted.cusp_s,
+                            fitted.lift_lower_s);
+  } else {
+    out["joint"] = nullptr;
+    out["skipped"]["joint"] = joint_skipped;
+    text_out += fmt::format("\nKinematic model over all turns at once: skipped: {}\n", joint_skipped);
+  }
 
   if (!o.svg_path.empty()) {
     report::Plot plot;
@@ -146,11 +174,11 @@ int run(const Options& o) {
       for (int i = 0; i <= 100; ++i) {
         const double x = lo + (hi - lo) * i / 100.0;
         line.points.emplace_back(x, paper_line(s)(x));
-        kin.points.emplace_back(x, *model->turn_s(type, x));
+        if (const auto t = model->turn_s(type, x)) kin.points.emplace_back(x, *t);
       }
-      plot.series.push_back(std::move(pts));
+      if (!pts.points.empty()) plot.series.push_back(std::move(pts));
       plot.series.push_back(std::move(line));
-      plot.series.push_back(std::move(kin));
+      if (joint) plot.series.push_back(std::move(kin));
     }
     core::write_file_atomically(o.svg_path, report::render_svg(plot));
   }

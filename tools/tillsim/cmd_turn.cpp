@@ -59,7 +59,8 @@ int run(const Options& o) {
     fmt::print("{}\n", j.dump(2));
     return kOk;
   }
-  fmt::print("{} turn, r = {:g} m{}\n", o.type, o.radius_m, x > 0 ? fmt::format(", interval {:g} m", x) : "");
+  fmt::print("{} turn, r = {:g} m{}\n", o.type, o.radius_m,
+             turn::corner_turn_from_name(o.type) ? std::string(" (a corner: no interval)") : fmt::format(", interval {:g} m", x));
   fmt::print("  length   {:9.4f} m (forward {:.4f} m, reverse {:.4f} m), {} cusps\n", m.length_m, m.forward_m, m.reverse_m,
              m.cusps);
   fmt::print("  depth    {:9.4f} m beyond the pass end (the headland it needs)\n", m.depth_m);
@@ -79,13 +80,7 @@ Runner add_turn(CLI::App& app) {
   sub->add_option("--type", o->type, "Turn type")->required()->check(CLI::IsMember(type_names()));
   sub->add_option("--radius-m", o->radius_m, "Minimum turning radius r, m")->check(positive_finite())->capture_default_str();
   sub->add_option("--interval-m", o->interval_m, "Turning interval x between the two passes, m (180° turns)")
-      ->check(CLI::Validator(
-          [](std::string& s) -> std::string {
-            // 0 is a valid interval (turning back into the same line), negatives are not.
-            std::string t = s;
-            return positive_finite()(t).empty() || s == "0" ? std::string() : positive_finite()(t);
-          },
-          "NUMBER ≥ 0"))
+      ->check(non_negative_finite())
       ->capture_default_str();
   sub->add_flag("--json", o->json, "Print one JSON object");
   return [o] { return run(*o); };

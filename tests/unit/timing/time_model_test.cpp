@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tillsim/path/path.hpp"
 #include "tillsim/plan/plan.hpp"
 #include "tillsim/run/run.hpp"
 #include "tillsim/timing/calibrate.hpp"
@@ -114,6 +115,33 @@ TEST(KinematicModel, PricesEveryTurnFromItsPath) {
               pi * 2.65 / t.turn_speed_m_s + (5.3 - 0.7) / t.reverse_speed_m_s + 2 * t.cusp_s + t.lift_lower_s, 1e-9);
   EXPECT_FALSE(model->turn_s(turn::TurnType::u, 1.0));  // outside the U domain
   EXPECT_TRUE(model->turn_s(turn::TurnType::rs_ccc, 1.0));  // every type is priced
+}
+
+TEST(KinematicModel, CountsTheChangesOfDirectionWhereOperationsMeet) {
+  // Operations meet driving forward. A reverse run (reverse l, plow forward l) changes direction
+  // twice: into reverse at its start and back; a semi-continuous corner ends reversing to the bund,
+  // so the next pass starts with a change of direction too (hand count).
+  vehicle::TractorDef t;
+  const auto model = make_time_model({.kind = "kinematic"}, t, {});
+  plan::PlanInput in;
+  in.field = {.length_m = 100, .width_m = 35, .headland_m = 7};
+  const auto mixed = plan::build_plan(in, plan::Peripheral::mixed, *model);
+  for (const auto& op : mixed.ops)
+    if (op.kind == plan::OpKind::reverse) {
+      EXPECT_NEAR(model->duration_s(op), 7 / t.reverse_speed_m_s + 7 / 1.0 + 2 * t.cusp_s + t.lift_lower_s, 1e-9);
+      break;
+    }
+  const auto semi = plan::build_plan(in, plan::Peripheral::semi_continuous, *model);
+  for (const auto& op : semi.ops)
+    if (op.kind == plan::OpKind::corner) {
+      const auto b = path::breakdown(op.path);
+      EXPECT_EQ(b.cusps, 1);  // forward → reverse inside the corner
+      EXPECT_NEAR(model->duration_s(op),
+                  b.forward_straight_m / t.travel_speed_m_s + b.forward_arc_m / t.turn_speed_m_s +
+                      b.reverse_m() / t.reverse_speed_m_s + 2 * t.cusp_s + t.lift_lower_s,
+                  1e-9);
+      break;
+    }
 }
 
 TEST(KinematicModel, RunsAPaperScenarioEndToEnd) {
