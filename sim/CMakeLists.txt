@@ -24,6 +24,9 @@ add_library(tillsim_core
   path/path.cpp
   turn/turn_type.cpp
   turn/turn_path.cpp
+  vehicle/footprint.cpp
+  check/clearance.cpp
+  check/box2d_clearance.cpp
   plan/plan_def.cpp
   plan/plan.cpp
   timing/paper_time_model.cpp
@@ -41,4 +44,4 @@ add_library(tillsim_core
 add_library(tillsim::core ALIAS tillsim_core)
 target_include_directories(tillsim_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_compile_definitions(tillsim_core PRIVATE TILLSIM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(tillsim_core PUBLIC Eigen3::Eigen PRIVATE fmt::fmt nlohmann_json::nlohmann_json yaml-cpp::yaml-cpp)
+target_link_libraries(tillsim_core PUBLIC Eigen3::Eigen PRIVATE fmt::fmt nlohmann_json::nlohmann_json yaml-cpp::yaml-cpp box2d::box2d)

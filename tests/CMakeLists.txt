@@ -25,6 +25,7 @@ tillsim_test(turn_test unit/turn/turn_path_test.cpp)
 target_include_directories(turn_test SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(turn_test PRIVATE ${OMPL_LIBRARIES})
 tillsim_test(timing_test unit/timing/time_model_test.cpp)
+tillsim_test(check_test unit/check/clearance_test.cpp)
 tillsim_test(core_test
   unit/core/diagnostic_test.cpp
   unit/core/io_test.cpp)

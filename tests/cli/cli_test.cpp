@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -432,6 +433,22 @@ TEST(CliRun, SvgMapHasOneGroupPerOperation) {
   EXPECT_EQ(static_cast<long>(groups), rows);
   EXPECT_EQ(svg.rfind("<svg xmlns=", 0), 0u);
   EXPECT_NE(svg.find("</svg>"), std::string::npos);
+}
+
+TEST(CliHeadland, JsonHasTheIssuesKeysAndThePointAnswerIsTheDepth) {
+  auto r = tillsim("headland --type omega --radius-m 2.65 --interval-m 0.7 --json");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  for (const char* k : {"type", "min_headland_m", "footprint"}) EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_GT(j["min_headland_m"].get<double>(), 7.02);  // the footprint reaches beyond the path
+  // A point footprint needs the Ω depth r + √(4r² − (r + x/2)²) = 7.019 m (turns.md §3).
+  r = tillsim("headland --type omega --radius-m 2.65 --interval-m 0.7 --point --json");
+  j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["min_headland_m"].get<double>(), 2.65 + std::sqrt(4 * 2.65 * 2.65 - std::pow(2.65 + 0.35, 2)), 2e-3);
+  EXPECT_EQ(j["footprint"]["kind"], "point");
+  r = tillsim("headland --type u --interval-m 1");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("u turns cannot make an interval of 1 m"), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -6,6 +6,7 @@ add_executable(tillsim
   cmd_run.cpp
   cmd_turn.cpp
   cmd_calibrate.cpp
+  cmd_headland.cpp
   cmd_table1.cpp
 )
 target_link_libraries(tillsim PRIVATE tillsim::core CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

@@ -22,5 +22,7 @@ Runner add_validate(CLI::App& app);
 Runner add_turn(CLI::App& app);
 /// `tillsim calibrate`: the paper's measurements fitted.
 Runner add_calibrate(CLI::App& app);
+/// `tillsim headland`: the smallest headland in which a turn fits.
+Runner add_headland(CLI::App& app);
 
 }  // namespace tillsim::cli

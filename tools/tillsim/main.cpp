@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   add(cli::add_validate);
   add(cli::add_turn);
   add(cli::add_calibrate);
+  add(cli::add_headland);
   add(cli::add_closed_form);
   add(cli::add_table1);
 

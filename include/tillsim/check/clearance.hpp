@@ -1,0 +1,52 @@
+#pragma once
+/// Does a manoeuvre stay inside the field? The footprint is swept along a path and its distance to
+/// the boundary (the bunds) measured. Box2D does the measuring behind this interface
+/// (sim/check/box2d_clearance.cpp is the only file that includes it); an Eigen brute force is the
+/// test oracle.
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "tillsim/path/path.hpp"
+#include "tillsim/turn/turn_type.hpp"
+#include "tillsim/vehicle/footprint.hpp"
+
+namespace tillsim::check {
+
+/// A convex boundary polygon, counter-clockwise (the field's bunds), field frame.
+using Boundary = std::vector<Eigen::Vector2d>;
+
+struct Clearance {
+  /// Smallest distance from the footprint to the boundary over the path, m; negative when the
+  /// footprint leaves the field: minus how far its furthest vertex lies outside.
+  double min_clearance_m = 0.0;
+  path::Pose worst;       ///< the pose where it occurs
+  bool crosses = false;   ///< some pose puts part of the footprint outside
+};
+
+/// Measures clearance at poses sampled along the path, at most `step_m` apart.
+/// Threading: implementations may be called from several threads; the Box2D one serialises its
+/// calls behind a mutex because Box2D 2.4 bumps global profiling counters on every query.
+class ClearanceChecker {
+ public:
+  virtual ~ClearanceChecker() = default;
+  [[nodiscard]] virtual Clearance check(const path::Path& p, const vehicle::Footprint& fp, const Boundary& field) const = 0;
+};
+
+/// The Box2D checker (b2Distance between each footprint part and each boundary edge, no radii).
+[[nodiscard]] std::unique_ptr<ClearanceChecker> make_box2d_checker(double step_m = 0.05);
+
+/// The same measure by brute force with Eigen (vertex-to-segment distances): the test oracle.
+[[nodiscard]] Clearance brute_force_clearance(const path::Path& p, const vehicle::Footprint& fp, const Boundary& field,
+                                              double step_m = 0.05);
+
+/// The smallest headland width in which a 180° turn of `type` at interval x stays inside the field
+/// (bisection on the checker, to `tol_m`), for a field that is wide enough on both sides. The turn
+/// starts where the pass ends, on the headland's inner edge. Empty outside the type's domain.
+[[nodiscard]] std::optional<double> min_headland_m(const ClearanceChecker& checker, turn::TurnType type, double radius_m,
+                                                   double interval_m, const vehicle::Footprint& fp, double tol_m = 1e-3);
+
+}  // namespace tillsim::check

@@ -1,0 +1,87 @@
+// Clearance of swept footprints, Box2D against hand calculation and the Eigen brute force.
+#include "tillsim/check/clearance.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "tillsim/turn/turn_path.hpp"
+
+namespace tillsim::check {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+const Boundary square10{{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+
+vehicle::Footprint unit_square() { return {{{{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}}}}; }
+
+TEST(Clearance, FootprintAtAKnownDistanceFromAStraightBoundary) {
+  // Hand: a 1 m square centred at (5, 2) is 1.5 m from the edge y = 0.
+  const auto box2d = make_box2d_checker();
+  const path::Path at(path::Pose{{5, 2}, 0.0});
+  const auto c = box2d->check(at, unit_square(), square10);
+  EXPECT_NEAR(c.min_clearance_m, 1.5, 1e-5);  // Box2D works in float
+  EXPECT_FALSE(c.crosses);
+  EXPECT_NEAR(brute_force_clearance(at, unit_square(), square10).min_clearance_m, 1.5, 1e-12);
+}
+
+TEST(Clearance, RotatedFootprintAtACorner) {
+  // Hand: the square turned 45° at (1, 1) reaches √2/2 from its centre, so it clears both edges
+  // by 1 − √2/2 = 0.2929 m.
+  const auto box2d = make_box2d_checker();
+  const path::Path at(path::Pose{{1, 1}, pi / 4});
+  EXPECT_NEAR(box2d->check(at, unit_square(), square10).min_clearance_m, 1 - std::sqrt(0.5), 1e-5);
+  EXPECT_NEAR(brute_force_clearance(at, unit_square(), square10).min_clearance_m, 1 - std::sqrt(0.5), 1e-12);
+}
+
+TEST(Clearance, ATurnThatMustCrossReportsWhereAndHowFar) {
+  // A point footprint on a U turn reaches r beyond the pass end; with the bund at 0.8 r it crosses
+  // by 0.2 r at the apex (hand).
+  const double r = 2.65;
+  const auto u = *turn::local_turn_path(turn::TurnType::u, r, 7.0);
+  const Boundary field{{-50, -50}, {0.8 * r, -50}, {0.8 * r, 57}, {-50, 57}};
+  const auto c = make_box2d_checker(0.01)->check(u, vehicle::point_footprint(), field);
+  EXPECT_TRUE(c.crosses);
+  EXPECT_NEAR(c.min_clearance_m, -0.2 * r, 1e-4);
+  EXPECT_NEAR(c.worst.p.x(), r, 1e-4);
+}
+
+TEST(Clearance, Box2dAgreesWithTheBruteForceOnRandomTurns) {
+  std::mt19937 rng(7);  // fixed seed: the same cases on every run
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  const auto box2d = make_box2d_checker(0.1);
+  const auto fp = vehicle::make_footprint({});
+  for (int i = 0; i < 40; ++i) {
+    const auto type = turn::kTurnTypes[static_cast<std::size_t>(U(rng) * turn::kTurnTypes.size()) % turn::kTurnTypes.size()];
+    const double r = 2 + 3 * U(rng);
+    const auto d = turn::domain(type, r);
+    const double x = d.min_m + (std::min(d.max_m, 4 * r) - d.min_m) * U(rng);
+    const auto p = *turn::local_turn_path(type, r, x);
+    const double l = 4 + 6 * U(rng);
+    const Boundary field{{-30, -30}, {l, -30}, {l, x + 30}, {-30, x + 30}};
+    const auto a = box2d->check(p, fp, field);
+    const auto b = brute_force_clearance(p, fp, field, 0.1);
+    EXPECT_EQ(a.crosses, b.crosses) << turn::name(type) << " r=" << r << " x=" << x << " l=" << l;
+    EXPECT_NEAR(a.min_clearance_m, b.min_clearance_m, 1e-4) << turn::name(type) << " r=" << r << " x=" << x;
+  }
+}
+
+TEST(Headland, APointFootprintOnAUTurnNeedsExactlyR) {
+  const auto box2d = make_box2d_checker(0.005);
+  for (double r : {2.65, 4.0}) {
+    const auto l = min_headland_m(*box2d, turn::TurnType::u, r, 2.5 * r, vehicle::point_footprint(), 1e-4);
+    ASSERT_TRUE(l);
+    EXPECT_NEAR(*l, r, 2e-4) << r;  // the sampled apex lies within the step of the true one
+  }
+  // Ω reaches r + √(4r² − (r + x/2)²) (turns.md §3).
+  const double r = 2.65, x = 0.7;
+  const auto l = min_headland_m(*box2d, turn::TurnType::omega, r, x, vehicle::point_footprint(), 1e-4);
+  ASSERT_TRUE(l);
+  EXPECT_NEAR(*l, r + std::sqrt(4 * r * r - std::pow(r + x / 2, 2)), 2e-4);
+  EXPECT_FALSE(min_headland_m(*box2d, turn::TurnType::u, r, 1.0, vehicle::point_footprint()));  // outside U's domain
+}
+
+}  // namespace
+}  // namespace tillsim::check
