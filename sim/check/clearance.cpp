@@ -23,6 +23,11 @@ Clearance sweep(const path::Path& p, const vehicle::Footprint& fp, const Boundar
   Clearance out;
   out.min_clearance_m = std::numeric_limits<double>::infinity();
   const std::size_t m = field.size();
+  std::vector<Eigen::Vector2d> outward(m);  // unit outward normals of the CCW boundary's edges
+  for (std::size_t e = 0; e < m; ++e) {
+    const Eigen::Vector2d t = (field[(e + 1) % m] - field[e]).normalized();
+    outward[e] = {t.y(), -t.x()};
+  }
   for (const auto& pose : poses) {
     const Eigen::Rotation2Dd rot(pose.heading_rad);
     double outside = 0.0;  // furthest vertex outside (> 0), from the edges' outward normals
@@ -32,11 +37,7 @@ Clearance sweep(const path::Path& p, const vehicle::Footprint& fp, const Boundar
       auto& w = placed.emplace_back();
       for (const auto& v : part) {
         w.push_back(pose.p + rot * v);
-        for (std::size_t e = 0; e < m; ++e) {
-          const Eigen::Vector2d a = field[e], b = field[(e + 1) % m], t = (b - a).normalized();
-          const double out_dist = (w.back() - a).dot(Eigen::Vector2d(t.y(), -t.x()));  // CCW: outward is right
-          outside = std::max(outside, out_dist);
-        }
+        for (std::size_t e = 0; e < m; ++e) outside = std::max(outside, (w.back() - field[e]).dot(outward[e]));
       }
     }
     double c;

@@ -1,10 +1,13 @@
 #include "tillsim/core/io.hpp"
 
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 #include <system_error>
 
 #include <fmt/format.h>
+
+#include "tillsim/core/diagnostic.hpp"
 #include <unistd.h>
 
 namespace tillsim::core {
@@ -32,6 +35,17 @@ void write_temporary(const fs::path& tmp, const fs::path& target, std::string_vi
   }
 }
 }  // namespace
+
+std::string read_input_file(const fs::path& path) {
+  const InputError cannot_open({{path.string(), 0, 0, "cannot open"}});
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw cannot_open;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw cannot_open;
+  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw cannot_open;
+  return content;
+}
 
 void write_file_atomically(const fs::path& path, std::string_view content) {
   write_files_atomically({{path, std::string(content)}});

@@ -87,15 +87,13 @@ json method_json(const run::MethodResult& r) {
 
 }  // namespace
 
-std::string scenario_hash(const scenario::Scenario& s) {
-  const std::string text = scenario_json(s).dump();
+std::uint64_t fnv1a64(std::string_view text) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char ch : text) {
-    h ^= ch;
-    h *= 0x100000001b3ULL;
-  }
-  return fmt::format("{:016x}", h);
+  for (unsigned char ch : text) h = (h ^ ch) * 0x100000001b3ULL;
+  return h;
 }
+
+std::string scenario_hash(const scenario::Scenario& s) { return fmt::format("{:016x}", fnv1a64(scenario_json(s).dump())); }
 
 std::string events_csv(const run::MethodResult& r) {
   std::string out =

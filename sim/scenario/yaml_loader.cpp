@@ -27,6 +27,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "tillsim/core/io.hpp"
 #include "tillsim/core/parse.hpp"
 
 #include "tillsim/scenario/load.hpp"
@@ -584,13 +585,7 @@ Scenario load_string(std::string_view yaml, const std::string& file_name, const 
 }
 
 Scenario load_file(const std::string& path, const std::vector<Override>& overrides) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw core::InputError({{path, 0, 0, "cannot open"}});
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw core::InputError({{path, 0, 0, "cannot open"}});
-  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw core::InputError({{path, 0, 0, "cannot open"}});
-  return load(content, path, overrides);
+  return load(core::read_input_file(path), path, overrides);
 }
 
 std::vector<KeyValue> flatten(const Scenario& s) {

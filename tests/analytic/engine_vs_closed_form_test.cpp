@@ -179,8 +179,7 @@ TEST(Determinism, EventsOfTheDefaultScenarioArePinned) {
   // change to the plan, the times or the output format shows here. Update deliberately.
   auto s = paper(50, 200, Peripheral::semi_continuous);
   const std::string csv = report::events_csv(run::simulate(s).result());
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char ch : csv) h = (h ^ ch) * 0x100000001b3ULL;
+  const std::uint64_t h = report::fnv1a64(csv);
   EXPECT_EQ(h, 0x3e0dc68833089a08ULL) << "events.csv hash " << std::hex << h << "\n" << csv.substr(0, 400);
 }
 

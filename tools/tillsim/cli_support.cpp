@@ -2,12 +2,9 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 
-#include "tillsim/core/diagnostic.hpp"
 #include "tillsim/core/parse.hpp"
 
 namespace tillsim::cli {
@@ -45,12 +42,5 @@ std::string option_name(std::string_view member) {
   return s;
 }
 
-std::string read_input_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw core::InputError({{path, 0, 0, "cannot open"}});
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 }  // namespace tillsim::cli

@@ -28,7 +28,5 @@ void usage_error(std::string_view subcommand, std::string_view option, std::stri
 /// "--width-m" for the model member "width_m".
 [[nodiscard]] std::string option_name(std::string_view member);
 
-/// Reads a whole file; throws core::InputError ("FILE: cannot open") when it cannot.
-[[nodiscard]] std::string read_input_file(const std::string& path);
 
 }  // namespace tillsim::cli

@@ -61,7 +61,7 @@ core::LinearFit paper_line(const std::string& s) {
 
 int run(const Options& o) {
   const std::string file = o.data_path.empty() ? "<built-in appendix_measurements.csv>" : o.data_path;
-  const std::string text = o.data_path.empty() ? std::string(timing::builtin_appendix_csv()) : read_input_file(o.data_path);
+  const std::string text = o.data_path.empty() ? std::string(timing::builtin_appendix_csv()) : core::read_input_file(o.data_path);
   const auto all = timing::parse_measurements(text, file);
   std::map<std::string, std::vector<Measurement>> by;
   for (const auto& m : all) by[m.series].push_back(m);

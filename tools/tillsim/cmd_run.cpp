@@ -81,17 +81,22 @@ int validate(const ValidateOptions& o) {
   return rc;
 }
 
+/// The repeatable `--set KEY=VALUE`; one value per use, so `run --set k=v SCENARIO` leaves SCENARIO alone.
+void add_set_option(CLI::App* sub, std::vector<std::string>& sets) {
+  sub->add_option("--set", sets, "Override one scenario key, e.g. --set field.width_m=28 (repeatable)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false)
+      ->take_all();
+}
+
 }  // namespace
 
 Runner add_run(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* sub = app.add_subcommand("run", "Simulate a scenario with the discrete-event engine");
   sub->add_option("scenario", o->scenario_path, "Scenario file (YAML)")->required()->type_name("SCENARIO");
-  sub->add_option("--set", o->sets, "Override one scenario key, e.g. --set field.width_m=28 (repeatable)")
-      ->type_name("KEY=VALUE")
-      ->allow_extra_args(false)  // one value per --set, so `run --set k=v SCENARIO` leaves SCENARIO alone
-      ->take_all();
-  sub->add_option("--out", o->out_dir, "Write events.csv and summary.json into DIR (created if missing)")
+  add_set_option(sub, o->sets);
+  sub->add_option("--out", o->out_dir, "Write events.csv, summary.json and path.svg into DIR (created if missing)")
       ->type_name("DIR");
   sub->add_option("--summary-json", o->summary_json, "Write summary.json to PATH; '-' for standard output only")
       ->type_name("PATH");
@@ -103,10 +108,7 @@ Runner add_validate(CLI::App& app) {
   auto o = std::make_shared<ValidateOptions>();
   CLI::App* sub = app.add_subcommand("validate", "Check scenario files without running them");
   sub->add_option("scenarios", o->paths, "Scenario files (YAML)")->required()->type_name("SCENARIO...");
-  sub->add_option("--set", o->sets, "Override one scenario key (repeatable)")
-      ->type_name("KEY=VALUE")
-      ->allow_extra_args(false)
-      ->take_all();
+  add_set_option(sub, o->sets);
   return [o] { return validate(*o); };
 }
 

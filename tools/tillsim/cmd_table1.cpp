@@ -209,7 +209,7 @@ void print_table(const std::vector<Table1Row>& rows, const std::vector<std::opti
 int run(const Options& o) {
   const std::string file = o.printed_path.empty() ? "<built-in table1_printed.csv>" : o.printed_path;
   const std::string text = o.printed_path.empty() ? std::string(analytic::builtin_table1_csv())
-                                                  : read_input_file(o.printed_path);
+                                                  : core::read_input_file(o.printed_path);
   const auto rows = analytic::regenerate_table1(analytic::parse_table1_csv(text, file));
   std::vector<std::optional<Simulated>> sims;
   for (const auto& r : rows) sims.push_back(simulate(r));

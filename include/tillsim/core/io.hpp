@@ -13,6 +13,10 @@ namespace tillsim::core {
 /// sees the old file or the whole new one. Throws std::runtime_error naming the path on failure.
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
 
+/// Reads a whole input file (scenario, data). Throws InputError "PATH: cannot open" when it is
+/// missing, unreadable or a directory.
+[[nodiscard]] std::string read_input_file(const std::filesystem::path& path);
+
 /// Writes every file to a temporary first; only when all of them are written are they renamed
 /// into place, so a failure leaves every target as it was.
 void write_files_atomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files);

@@ -2,7 +2,9 @@
 /// Outputs of a run: events.csv (one row per operation), summary.json, and a readable summary.
 /// The engine never formats output; everything it produced is turned into text here.
 
+#include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "tillsim/run/run.hpp"
 #include "tillsim/scenario/scenario.hpp"
@@ -14,6 +16,9 @@ struct Provenance {
   std::string scenario_path;  ///< as given on the command line
   std::string scenario_hash;  ///< FNV-1a 64 of the resolved scenario, hex
 };
+
+/// FNV-1a 64-bit hash of `text`: deterministic and dependency-free; an identifier, not security.
+[[nodiscard]] std::uint64_t fnv1a64(std::string_view text);
 
 /// FNV-1a 64-bit hash (hex) of the scenario as run, defaults and overrides applied.
 [[nodiscard]] std::string scenario_hash(const scenario::Scenario& s);
