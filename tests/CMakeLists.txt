@@ -18,6 +18,7 @@ tillsim_test(analytic_test
 tillsim_test(engine_test
   unit/des/simulation_test.cpp
   unit/plan/plan_test.cpp
+  unit/run/clearance_run_test.cpp
   analytic/engine_vs_closed_form_test.cpp)
 # OMPL (Debian's libompl-dev) is the reference for exact Dubins and Reeds-Shepp lengths, in tests only.
 find_package(ompl 1.5 REQUIRED)
@@ -30,6 +31,10 @@ tillsim_test(core_test
   unit/core/diagnostic_test.cpp
   unit/core/io_test.cpp)
 tillsim_test(scenario_test unit/scenario/loader_test.cpp)
+# pugixml (Debian's libpugixml-dev) parses the SVG maps, in tests only.
+find_package(pugixml 1.11 REQUIRED)
+tillsim_test(report_test unit/report/field_map_test.cpp)
+target_link_libraries(report_test PRIVATE pugixml::pugixml)
 tillsim_test(cli_test
   cli/cli_test.cpp)
 add_dependencies(cli_test tillsim)

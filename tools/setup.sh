@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 # libompl-dev is for the tests only (exact Dubins/Reeds-Shepp lengths). Its CMake config links
 # boost's serialization, filesystem and system .so files, which it does not depend on: hence the
 # three libboost-*-dev packages.
-packages=(cmake g++ make libeigen3-dev libbox2d-dev libyaml-cpp-dev libgtest-dev libgmock-dev
+packages=(cmake g++ make libeigen3-dev libbox2d-dev libyaml-cpp-dev libgtest-dev libgmock-dev libpugixml-dev
           libcli11-dev libfmt-dev nlohmann-json3-dev
           libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev)
 missing=()

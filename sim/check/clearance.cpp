@@ -11,45 +11,124 @@
 
 namespace tillsim::check {
 
+const char* name(ClearanceMode m) {
+  switch (m) {
+    case ClearanceMode::off: return "off";
+    case ClearanceMode::report: return "report";
+    case ClearanceMode::error: return "error";
+  }
+  return "?";
+}
+
 namespace detail {
 
-Clearance sweep(const path::Path& p, const vehicle::Footprint& fp, const Boundary& field, double step_m,
-                const PartEdgeDistance& distance) {
-  std::vector<path::Pose> poses{p.start()};
-  for (const auto& s : p.segments()) {
-    const int n = std::max(1, static_cast<int>(std::ceil(s.length_m / step_m)));
-    for (int k = 1; k <= n; ++k) poses.push_back(s.at(s.length_m * k / n));
+namespace {
+
+/// The footprint at one pose against the boundary.
+class PoseMeasure {
+ public:
+  PoseMeasure(const vehicle::Footprint& fp, const Boundary& field, const PartEdgeDistance& distance)
+      : fp_(fp), field_(field), distance_(distance) {
+    const std::size_t m = field.size();
+    outward_.resize(m);  // unit outward normals of the CCW boundary's edges
+    for (std::size_t e = 0; e < m; ++e) {
+      const Eigen::Vector2d t = (field[(e + 1) % m] - field[e]).normalized();
+      outward_[e] = {t.y(), -t.x()};
+    }
   }
-  Clearance out;
-  out.min_clearance_m = std::numeric_limits<double>::infinity();
-  const std::size_t m = field.size();
-  std::vector<Eigen::Vector2d> outward(m);  // unit outward normals of the CCW boundary's edges
-  for (std::size_t e = 0; e < m; ++e) {
-    const Eigen::Vector2d t = (field[(e + 1) % m] - field[e]).normalized();
-    outward[e] = {t.y(), -t.x()};
-  }
-  for (const auto& pose : poses) {
+
+  struct Result {
+    double clearance_m;
+    std::size_t edge;
+  };
+
+  /// Clearance at `pose` and the edge it is measured to.
+  Result operator()(const path::Pose& pose) {
     const Eigen::Rotation2Dd rot(pose.heading_rad);
+    const std::size_t m = field_.size();
     double outside = 0.0;  // furthest vertex outside (> 0), from the edges' outward normals
-    double inside = std::numeric_limits<double>::infinity();
-    std::vector<std::vector<Eigen::Vector2d>> placed;
-    for (const auto& part : fp.parts) {
-      auto& w = placed.emplace_back();
-      for (const auto& v : part) {
+    std::size_t outside_edge = 0;
+    Result inside{std::numeric_limits<double>::infinity(), 0};
+    placed_.resize(fp_.parts.size());
+    line_.assign(fp_.parts.size() * m, std::numeric_limits<double>::infinity());
+    for (std::size_t i = 0; i < fp_.parts.size(); ++i) {
+      auto& w = placed_[i];
+      w.clear();
+      for (const auto& v : fp_.parts[i]) {
         w.push_back(pose.p + rot * v);
-        for (std::size_t e = 0; e < m; ++e) outside = std::max(outside, (w.back() - field[e]).dot(outward[e]));
+        for (std::size_t e = 0; e < m; ++e) {
+          const double d = (w.back() - field_[e]).dot(outward_[e]);
+          if (d > outside) outside = d, outside_edge = e;
+          line_[i * m + e] = std::min(line_[i * m + e], -d);
+        }
       }
     }
-    double c;
-    if (outside > 0.0) {
-      c = -outside;
-    } else {
-      for (const auto& w : placed)
-        for (std::size_t e = 0; e < m; ++e) inside = std::min(inside, distance(w, field[e], field[(e + 1) % m]));
-      c = inside;
+    // A vertex on the bund within rounding (a reverse that ends exactly there) touches, not crosses.
+    constexpr double kOnTheBund_m = 1e-9;
+    if (outside > kOnTheBund_m) return {-outside, outside_edge};
+    // Inside a convex field a part is no nearer an edge than its nearest vertex is to the edge's
+    // line: edges whose line is already further than the best distance found need no query.
+    for (std::size_t i = 0; i < placed_.size(); ++i)
+      for (std::size_t e = 0; e < m; ++e)
+        if (line_[i * m + e] < inside.clearance_m) {
+          const double d = distance_(placed_[i], field_[e], field_[(e + 1) % m]);
+          if (d < inside.clearance_m) inside = {d, e};
+        }
+    return inside;
+  }
+
+ private:
+  const vehicle::Footprint& fp_;
+  const Boundary& field_;
+  const PartEdgeDistance& distance_;
+  std::vector<Eigen::Vector2d> outward_;
+  std::vector<Polygon> placed_;
+  std::vector<double> line_;
+};
+
+}  // namespace
+
+Clearance sweep(const path::Path& p, const vehicle::Footprint& fp, const Boundary& field, double step_m,
+                const PartEdgeDistance& distance, const StepContact* contact, double contact_m) {
+  PoseMeasure measure(fp, field, distance);
+  Clearance out;
+  out.min_clearance_m = std::numeric_limits<double>::infinity();
+  auto take = [&](const path::Pose& pose, double s_m) {
+    const auto r = measure(pose);
+    if (r.clearance_m < out.min_clearance_m) out.min_clearance_m = r.clearance_m, out.worst = pose, out.edge = r.edge, out.s_m = s_m;
+    if (r.clearance_m < 0.0) out.crosses = true;
+    return r.clearance_m;
+  };
+  double reach_m = 0.0;  // the footprint's furthest vertex from the reference point
+  for (const auto& part : fp.parts)
+    for (const auto& v : part) reach_m = std::max(reach_m, v.norm());
+  double c_prev = take(p.start(), 0.0);  // each segment starts where the previous one ended
+  double s0_m = 0.0;                      // path length before the segment
+  for (const auto& seg : p.segments()) {
+    const int n = std::max(1, static_cast<int>(std::ceil(seg.length_m / step_m)));
+    for (int k = 1; k <= n; ++k) {
+      const double a_m = seg.length_m * (k - 1) / n, b_m = seg.length_m * k / n;
+      const double c = take(seg.at(b_m), s0_m + b_m);
+      // No vertex moves further than (1 + |κ|·reach) per metre of path, so a step whose ends
+      // both clear the boundary by more than that cannot reach it in between.
+      const double moved_m = (b_m - a_m) * (1.0 + std::abs(seg.curvature_1_m) * reach_m);
+      if (contact && c_prev > 0.0 && c > 0.0 && std::max(c_prev, c) - moved_m < contact_m) {
+        bool touches = false;
+        for (const auto& part : fp.parts)
+          for (std::size_t e = 0; e < field.size() && !touches; ++e)
+            touches = (*contact)(part, seg, a_m, b_m, field[e], field[(e + 1) % field.size()]).has_value();
+        if (touches) {
+          constexpr int kFine = 32;  // the step reaches the boundary: find how far, and whether it crosses
+          for (int j = 1; j < kFine; ++j) {
+            const double s = a_m + (b_m - a_m) * j / kFine;
+            take(seg.at(s), s0_m + s);
+          }
+          ++out.swept_contacts;
+        }
+      }
+      c_prev = c;
     }
-    if (c < out.min_clearance_m) out.min_clearance_m = c, out.worst = pose;
-    if (outside > 0.0) out.crosses = true;
+    s0_m += seg.length_m;
   }
   return out;
 }

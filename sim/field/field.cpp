@@ -12,4 +12,13 @@ int strip_count(double extent_m, double strip_m, bool round_up) {
   return std::max(1, static_cast<int>(n));
 }
 
+std::vector<Eigen::Vector2d> bunds(const FieldDef& f) {
+  return {{0.0, 0.0}, {f.width_m, 0.0}, {f.width_m, f.length_m}, {0.0, f.length_m}};
+}
+
+const char* bund_name(std::size_t edge) {
+  static constexpr const char* kNames[] = {"south", "east", "north", "west"};
+  return edge < 4 ? kNames[edge] : "?";
+}
+
 }  // namespace tillsim::field

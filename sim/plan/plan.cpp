@@ -215,17 +215,27 @@ class Builder {
     note_gap(across, passes, hi - lo, part == Part::inner ? "inner block" : "headland strip");
     const auto order = order_with_lands(passes, per_section, in_.plan.inner_pattern);
     auto point = [&](double c, double a) { return along_y ? Vector2d(c, a) : Vector2d(a, c); };
+    // Slot j's pass runs at (j + ½)b. A last strip narrower than b is plowed with the plow's edge
+    // on the block's edge (the plow overlaps the strip before it), not centred on the strip,
+    // which would put the tractor over the bund; a block narrower than b is plowed centred.
+    auto centre = [&](int j) {
+      const double c = (j + 0.5) * b_;
+      return lo_across + ((j + 1) * b_ <= across + 1e-9 ? c : std::max(across - b_ / 2, across / 2));
+    };
     for (std::size_t i = 0; i < order.size(); ++i) {
       const int slot = order[i].first;
-      const double c = lo_across + (slot + 0.5) * b_;
+      const double c = centre(slot);
       const double width = std::min(b_, across - slot * b_);  // the last strip is clipped to the field
       const bool forward = i % 2 == 0;
       const Vector2d from = point(c, forward ? lo : hi), to = point(c, forward ? hi : lo);
       add(work(from, to, width, part, section_base + order[i].second + 1, 0));
       if (i + 1 == order.size()) break;
       const int next = order[i + 1].first;
-      const double c_next = lo_across + (next + 0.5) * b_;
-      add_turn(to, point(c_next, forward ? hi : lo), plan_.ops.back().heading_rad, std::abs(next - slot) * b_, part,
+      const double c_next = centre(next);
+      // Whole slots: |Δj|·b exactly (the turn-type rule compares intervals with 2r).
+      const bool whole = (std::max(slot, next) + 1) * b_ <= across + 1e-9;
+      add_turn(to, point(c_next, forward ? hi : lo), plan_.ops.back().heading_rad,
+               whole ? std::abs(next - slot) * b_ : std::abs(c_next - c), part,
                section_base + order[i].second + 1, 1.0);
     }
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include <Eigen/Geometry>
 #include <fmt/format.h>
 
 namespace tillsim::report {
@@ -42,7 +43,8 @@ std::string legend_name(const plan::Operation& op) {
 
 }  // namespace
 
-std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, const std::string& title) {
+std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, const vehicle::Footprint& fp,
+                          const std::string& title) {
   // Room for turns that reach beyond the field (shown, not hidden) and for the legend.
   double min_x = 0, max_x = f.width_m, min_y = 0, max_y = f.length_m;
   for (const auto& op : r.plan.ops)
@@ -52,7 +54,7 @@ std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, 
         min_x = std::min(min_x, p.x()), max_x = std::max(max_x, p.x());
         min_y = std::min(min_y, p.y()), max_y = std::max(max_y, p.y());
       }
-  const double margin = 30, legend_w = 200, target = 900;
+  const double margin = 30, legend_w = 300, target = 900;
   const double scale = std::min(target / (max_y - min_y), 600.0 / (max_x - min_x));
   const double W = (max_x - min_x) * scale + 2 * margin + legend_w, H = (max_y - min_y) * scale + 2 * margin + 40;
   auto X = [&](double x) { return margin + (x - min_x) * scale; };
@@ -95,6 +97,37 @@ std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, 
                        rev ? " stroke-dasharray=\"3 2\"" : "", op.kind == OpKind::transfer ? " stroke-opacity=\"0.6\"" : "");
     }
     s += "</g>\n";
+  }
+  // Clearance: a cross at the worst pose of each manoeuvre that leaves the field, and the footprint
+  // at the worst pose of all.
+  const auto& c = r.clearance;
+  if (c.checked) {
+    for (std::size_t i = 0; i < c.by_op.size(); ++i)
+      if (c.by_op[i] && c.by_op[i]->crosses) {
+        const auto p = c.by_op[i]->worst.p;
+        s += fmt::format("<path class=\"leaves\" data-seq=\"{}\" d=\"M{:.2f},{:.2f}l6,6m0,-6l-6,6\" stroke=\"#d7191c\" "
+                         "stroke-width=\"1.5\"/>\n",
+                         i, X(p.x()) - 3, Y(p.y()) - 3);
+      }
+    if (c.worst_op) {
+      const auto& w = c.worst();
+      const Eigen::Rotation2Dd rot(w.worst.heading_rad);
+      s += fmt::format("<g class=\"worst\" data-seq=\"{}\">", *c.worst_op);
+      for (const auto& part : fp.parts) {
+        std::string pts;
+        for (const auto& v : part) {
+          const Eigen::Vector2d q = w.worst.p + rot * v;
+          pts += fmt::format("{:.2f},{:.2f} ", X(q.x()), Y(q.y()));
+        }
+        s += fmt::format("<polygon points=\"{}\" fill=\"#d7191c\" fill-opacity=\"0.35\" stroke=\"#d7191c\" "
+                         "stroke-width=\"1\"/>",
+                         pts);
+      }
+      s += "</g>\n";
+      legend.emplace(fmt::format("footprint at worst clearance {:+.2f} m", w.min_clearance_m),
+                     "#d7191c");
+      if (c.leaving > 0) legend.emplace(fmt::format("× leaves the field ({} of {})", c.leaving, c.manoeuvres), "#d7191c");
+    }
   }
   // Legend, with a dashed sample for reverse driving, and a scale bar of a round length.
   const double lx = X(max_x) + 20;

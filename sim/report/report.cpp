@@ -33,6 +33,35 @@ json relative(double sim, const std::optional<double>& ref) {
   return ref ? json(tidy((sim - *ref) / *ref)) : json(nullptr);
 }
 
+/// "turn omega", "corner", …
+std::string op_label(const plan::Operation& op) {
+  return op.turn_type ? fmt::format("{} {}", plan::name(op.kind), turn::name(*op.turn_type)) : plan::name(op.kind);
+}
+
+json clearance_json(const run::MethodResult& r) {
+  const auto& c = r.clearance;
+  if (!c.checked) return nullptr;
+  json by_bund;
+  for (std::size_t e = 0; e < c.leaving_by_bund.size(); ++e) by_bund[field::bund_name(e)] = c.leaving_by_bund[e];
+  json j{{"manoeuvres_checked", c.manoeuvres}, {"leaving_field", c.leaving}, {"leaving_by_bund", by_bund}};
+  if (c.worst_op) {
+    const auto& w = c.worst();
+    const auto& op = r.plan.ops[*c.worst_op];
+    j["worst"] = {{"seq", *c.worst_op},
+                  {"operation", op_label(op)},
+                  {"min_clearance_m", tidy(w.min_clearance_m)},
+                  {"leaves_field", w.crosses},
+                  {"bund", field::bund_name(w.edge)},
+                  {"x_m", tidy(w.worst.p.x())},
+                  {"y_m", tidy(w.worst.p.y())},
+                  {"heading_rad", tidy(w.worst.heading_rad)},
+                  {"along_path_m", tidy(w.s_m)}};
+  } else {
+    j["worst"] = nullptr;
+  }
+  return j;
+}
+
 json method_json(const run::MethodResult& r) {
   json j;
   j["method"] = plan::name(r.plan.method);
@@ -76,6 +105,7 @@ json method_json(const run::MethodResult& r) {
   area["unplowed"] = notes(r.area.unplowed);
   area["plowed_twice"] = notes(r.area.plowed_twice);
   j["area"] = area;
+  j["clearance"] = clearance_json(r);
   double sum = 0.0;
   for (const auto& rec : r.records) sum += rec.duration_s;
   j["checks"] = {{"events", r.events},
@@ -86,6 +116,23 @@ json method_json(const run::MethodResult& r) {
 }
 
 }  // namespace
+
+std::string clearance_text(const run::MethodResult& m) {
+  const auto& c = m.clearance;
+  if (!c.checked) return "clearance: not checked (clearance.mode: off)\n";
+  std::string out = fmt::format("clearance: {} manoeuvres swept with the footprint; {} leave the field", c.manoeuvres, c.leaving);
+  std::string by;
+  for (std::size_t e = 0; e < c.leaving_by_bund.size(); ++e)
+    if (c.leaving_by_bund[e] > 0) by += fmt::format("{}{} {}", by.empty() ? "" : ", ", field::bund_name(e), c.leaving_by_bund[e]);
+  out += by.empty() ? "\n" : fmt::format(" (over the bund: {})\n", by);
+  if (c.worst_op) {
+    const auto& w = c.worst();
+    out += fmt::format("  worst: #{} {}, {} {:.3f} m {} the {} bund, at ({:.2f}, {:.2f}) m\n", *c.worst_op,
+                       op_label(m.plan.ops[*c.worst_op]), w.crosses ? "reaching" : "clearing", std::abs(w.min_clearance_m),
+                       w.crosses ? "beyond" : "inside", field::bund_name(w.edge), w.worst.p.x(), w.worst.p.y());
+  }
+  return out;
+}
 
 std::uint64_t fnv1a64(std::string_view text) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
@@ -98,14 +145,16 @@ std::string scenario_hash(const scenario::Scenario& s) { return fmt::format("{:0
 std::string events_csv(const run::MethodResult& r) {
   std::string out =
       "seq,kind,part,start_s,end_s,duration_s,weight,length_m,interval_m,turn_type,section,lap,x0_m,y0_m,x1_m,y1_m,"
-      "heading_rad,worked_area_m2\n";
+      "heading_rad,worked_area_m2,clearance_m,clearance_bund\n";
   for (std::size_t i = 0; i < r.plan.ops.size(); ++i) {
     const auto& op = r.plan.ops[i];
     const auto& rec = r.records[i];
-    out += fmt::format("{},{},{},{:.6f},{:.6f},{:.6f},{:.6g},{:.6f},{:.6f},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.6f},{:.6f}\n",
+    const auto* c = r.clearance.checked && r.clearance.by_op[i] ? &*r.clearance.by_op[i] : nullptr;
+    out += fmt::format("{},{},{},{:.6f},{:.6f},{:.6f},{:.6g},{:.6f},{:.6f},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.6f},{:.6f},{},{}\n",
                        i, plan::name(op.kind), plan::name(op.part), rec.start_s, rec.end_s, rec.duration_s, op.weight,
                        op.length_m, op.interval_m, op.turn_type ? turn::name(*op.turn_type) : "", op.section, op.lap,
-                       op.start.x(), op.start.y(), op.end.x(), op.end.y(), op.heading_rad, op.worked_area_m2());
+                       op.start.x(), op.start.y(), op.end.x(), op.end.y(), op.heading_rad, op.worked_area_m2(),
+                       c ? fmt::format("{:.4f}", c->min_clearance_m) : "", c ? field::bund_name(c->edge) : "");
   }
   return out;
 }
@@ -163,6 +212,7 @@ std::string summary_text(const scenario::Scenario& s, const run::RunResult& r) {
                      m.area.field_m2, m.area.unplowed_m2, m.area.plowed_twice_m2);
   for (const auto& n : m.area.unplowed) out += fmt::format("  unplowed {:.2f} m²: {}\n", n.area_m2, n.reason);
   for (const auto& n : m.area.plowed_twice) out += fmt::format("  plowed twice {:.2f} m²: {}\n", n.area_m2, n.reason);
+  out += clearance_text(m);
   return out;
 }
 

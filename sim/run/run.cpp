@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "tillsim/analytic/formulas.hpp"
+#include "tillsim/check/clearance.hpp"
 #include "tillsim/des/simulation.hpp"
 #include "tillsim/timing/time_model.hpp"
 
@@ -68,6 +69,23 @@ void account(MethodResult& r) {
     r.area.plowed_twice.push_back({rest, "not explained by the plan (overlaps or gaps the planner does not know of)"});
 }
 
+/// Sweeps the footprint along every manoeuvre against the bunds.
+void check_clearance(MethodResult& r, const scenario::Scenario& s, const check::ClearanceChecker& checker) {
+  auto& c = r.clearance;
+  c.checked = true;
+  c.by_op.assign(r.plan.ops.size(), std::nullopt);
+  const auto fp = vehicle::make_footprint(s.tractor, s.implement);
+  const auto bunds = field::bunds(s.field);
+  for (std::size_t i = 0; i < r.plan.ops.size(); ++i) {
+    const auto& op = r.plan.ops[i];
+    if (op.kind == plan::OpKind::work) continue;
+    const auto& m = c.by_op[i] = checker.check(op.path, fp, bunds);
+    ++c.manoeuvres;
+    if (m->crosses) ++c.leaving, ++c.leaving_by_bund[m->edge];
+    if (!c.worst_op || m->min_clearance_m < c.worst().min_clearance_m) c.worst_op = i;
+  }
+}
+
 analytic::Coefficients coefficients(const scenario::Scenario& s) {
   analytic::Coefficients c;
   c.plow_width_m = s.implement.width_m;
@@ -119,6 +137,7 @@ plan::PlanInput plan_input(const scenario::Scenario& s) {
 RunResult simulate(const scenario::Scenario& s) {
   const auto model = timing::make_time_model(s.time_model, s.tractor, s.implement);
   const auto in = plan_input(s);
+  const auto checker = check::make_box2d_checker(s.clearance.step_m);
   const std::vector<Peripheral> methods =
       s.plan.peripheral == Peripheral::best
           ? std::vector<Peripheral>{Peripheral::mixed, Peripheral::back, Peripheral::semi_continuous, Peripheral::continuous}
@@ -136,13 +155,19 @@ RunResult simulate(const scenario::Scenario& s) {
     drive(r, *model);
     account(r);
     r.closed_form = closed_form(s, r.plan);
+    if (s.clearance.mode != check::ClearanceMode::off) check_clearance(r, s, *checker);
     r.theoretical_time_s = (r.area.field_m2 - r.area.unplowed_m2) / (s.implement.width_m * s.implement.speed_m_s);
     out.methods.push_back(std::move(r));
   }
   if (out.methods.empty()) throw std::invalid_argument("no peripheral method can work this field");
   // `best` compares only plans that work the whole field: a plan that skips a strip by design
-  // (mixed with one headland strip) is reported but never chosen.
-  auto eligible = [&](std::size_t i) { return out.methods[i].plan.incomplete.empty(); };
+  // (mixed with one headland strip) is reported but never chosen; with clearance.mode: error,
+  // neither is one whose footprint leaves the field, while another stays inside.
+  const bool must_stay_inside = s.clearance.mode == check::ClearanceMode::error;
+  auto eligible = [&](std::size_t i) {
+    const auto& m = out.methods[i];
+    return m.plan.incomplete.empty() && !(must_stay_inside && m.clearance.leaving > 0);
+  };
   for (std::size_t i = 1; i < out.methods.size(); ++i)
     if (eligible(i) && (!eligible(out.chosen) || out.methods[i].total_s < out.methods[out.chosen].total_s)) out.chosen = i;
   return out;

@@ -165,21 +165,21 @@ Key choice(std::string path, Ref ref, const std::vector<std::string>& allowed) {
                 [allowed](std::string_view t) { return std::find(allowed.begin(), allowed.end(), t) != allowed.end(); });
 }
 
-/// An enumerator named by plan::name().
+/// An enumerator named by its name() overload (plan::name, check::name), found by ADL.
 template <class E, std::size_t N, class Ref>
 Key enumeration(std::string path, Ref ref, const std::array<E, N>& values) {
   std::vector<std::string> names;
-  for (E v : values) names.emplace_back(plan::name(v));
+  for (E v : values) names.emplace_back(name(v));
   Key k{std::move(path), false, must_be_one_of(names), {}, {}};
   k.set = [ref, values](Scenario& s, std::string_view t) {
     for (E v : values)
-      if (t == plan::name(v)) {
+      if (t == name(v)) {
         ref(s) = v;
         return true;
       }
     return false;
   };
-  k.get = [ref](const Scenario& s) { return Value{std::string(plan::name(ref(s)))}; };
+  k.get = [ref](const Scenario& s) { return Value{std::string(name(ref(s)))}; };
   return k;
 }
 
@@ -213,10 +213,16 @@ std::vector<Key> make_keys() {
   k.push_back(number(TILLSIM_KEY(tractor.cusp_s), Bound::non_negative, 1e3));
   k.push_back(number(TILLSIM_KEY(tractor.lift_lower_s), Bound::non_negative, 1e3));
   k.push_back(number(TILLSIM_KEY(tractor.working_arc_speed_m_s), Bound::positive, 50, false, 0.01));
+  k.push_back(number(TILLSIM_KEY(tractor.length_m), Bound::positive, 30, false, 0.01));
+  k.push_back(number(TILLSIM_KEY(tractor.width_m), Bound::positive, 30, false, 0.01));
+  k.push_back(number(TILLSIM_KEY(tractor.rear_overhang_m), Bound::non_negative, 30));
 
   k.push_back(choice(TILLSIM_KEY(implement.kind), {"moldboard_plow"}));
   k.push_back(number(TILLSIM_KEY(implement.width_m), Bound::positive, 50, false, 0.01));
   k.push_back(number(TILLSIM_KEY(implement.speed_m_s), Bound::positive, 50, false, 0.01));
+  k.push_back(number(TILLSIM_KEY(implement.hitch_offset_m), Bound::non_negative, 30));
+  k.push_back(number(TILLSIM_KEY(implement.length_m), Bound::non_negative, 30));
+  k.push_back(number(TILLSIM_KEY(implement.body_width_m), Bound::non_negative, 30));
 
   k.push_back(enumeration(TILLSIM_KEY(plan.inner_pattern), std::array{InnerPattern::gathering, InnerPattern::casting}));
   k.push_back(number(TILLSIM_KEY(plan.section_m), Bound::positive, 1e4));
@@ -242,6 +248,11 @@ std::vector<Key> make_keys() {
   k.push_back(number(TILLSIM_KEY(time_model.transfer_speed_m_s), Bound::non_negative, 50, false, 0.01));
 
   k.push_back(enumeration(TILLSIM_KEY(accounting), std::array{Accounting::discrete, Accounting::fractional}));
+
+  using check::ClearanceMode;
+  k.push_back(enumeration(TILLSIM_KEY(clearance.mode),
+                          std::array{ClearanceMode::off, ClearanceMode::report, ClearanceMode::error}));
+  k.push_back(number(TILLSIM_KEY(clearance.step_m), Bound::positive, 10, false, 0.001));
   return k;
 }
 

@@ -8,11 +8,11 @@ std::vector<Eigen::Vector2d> rect(double x0, double x1, double half_width) {
 }
 }  // namespace
 
-Footprint make_footprint(const FootprintDef& d) {
+Footprint make_footprint(const TractorDef& t, const ImplementDef& i) {
   Footprint f;
-  f.parts.push_back(rect(-d.rear_overhang_m, d.tractor_length_m - d.rear_overhang_m, d.tractor_width_m / 2));
-  if (d.implement_length_m > 0 && d.implement_width_m > 0)
-    f.parts.push_back(rect(-d.hitch_offset_m - d.implement_length_m, -d.hitch_offset_m, d.implement_width_m / 2));
+  f.parts.push_back(rect(-t.rear_overhang_m, t.length_m - t.rear_overhang_m, t.width_m / 2));
+  if (i.length_m > 0 && i.body_width_m > 0)
+    f.parts.push_back(rect(-i.hitch_offset_m - i.length_m, -i.hitch_offset_m, i.body_width_m / 2));
   return f;
 }
 

@@ -176,11 +176,12 @@ TEST(Checks, AreaAccountingExplainsEveryGapAndOverlap) {
 
 TEST(Determinism, EventsOfTheDefaultScenarioArePinned) {
   // A pinned FNV-1a 64 hash of events.csv for the paper's default field (semi-continuous): any
-  // change to the plan, the times or the output format shows here. Update deliberately.
+  // change to the plan, the times, the clearance or the output format shows here. Update
+  // deliberately.
   auto s = paper(50, 200, Peripheral::semi_continuous);
   const std::string csv = report::events_csv(run::simulate(s).result());
   const std::uint64_t h = report::fnv1a64(csv);
-  EXPECT_EQ(h, 0x3e0dc68833089a08ULL) << "events.csv hash " << std::hex << h << "\n" << csv.substr(0, 400);
+  EXPECT_EQ(h, 0xc6a2942a6bb9d2cbULL) << "events.csv hash " << std::hex << h << "\n" << csv.substr(0, 400);
 }
 
 }  // namespace

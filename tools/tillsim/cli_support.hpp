@@ -14,6 +14,7 @@ enum ExitCode : int {
   kRuntimeError = 1,  ///< the run itself failed (e.g. an output file could not be written)
   kUsageError = 2,    ///< bad flag or value on the command line
   kInputError = 3,    ///< an input file (scenario, data) is invalid
+  kCheckFailed = 4,   ///< the run completed but fails a check the scenario makes an error (clearance.mode: error)
 };
 
 /// Accepts a finite number > 0 (and ≥ min, ≤ max); names the allowed range otherwise.

@@ -21,13 +21,18 @@ struct Options {
   double radius_m = 2.65;
   double interval_m = 0.7;
   bool point = false;
-  vehicle::FootprintDef footprint;
+  vehicle::TractorDef tractor;
+  vehicle::ImplementDef implement;
   bool json = false;
 };
 
 int run(const Options& o) {
+  if (!o.point && o.tractor.rear_overhang_m >= o.tractor.length_m) {
+    usage_error("headland", "--rear-overhang-m", "must be less than --tractor-length-m");
+    return kUsageError;
+  }
   const auto checker = check::make_box2d_checker(0.01);
-  const auto fp = o.point ? vehicle::point_footprint() : vehicle::make_footprint(o.footprint);
+  const auto fp = o.point ? vehicle::point_footprint() : vehicle::make_footprint(o.tractor, o.implement);
   json types = json::object();
   std::string text = fmt::format("smallest headland at r = {:g} m, interval {:g} m, {}:\n", o.radius_m, o.interval_m,
                                  o.point ? "a point footprint (the path itself)" : "the tractor and implement footprint");
@@ -45,15 +50,16 @@ int run(const Options& o) {
                 fmt::format("{} turns cannot make an interval of {:g} m at r = {:g} m", o.type, o.interval_m, o.radius_m));
     return kUsageError;
   }
-  const auto& d = o.footprint;
+  const auto& t = o.tractor;
+  const auto& i = o.implement;
   const json footprint = o.point ? json{{"kind", "point"}}
                                  : json{{"kind", "tractor_and_implement"},
-                                        {"tractor_length_m", d.tractor_length_m},
-                                        {"tractor_width_m", d.tractor_width_m},
-                                        {"rear_overhang_m", d.rear_overhang_m},
-                                        {"hitch_offset_m", d.hitch_offset_m},
-                                        {"implement_length_m", d.implement_length_m},
-                                        {"implement_width_m", d.implement_width_m}};
+                                        {"tractor_length_m", t.length_m},
+                                        {"tractor_width_m", t.width_m},
+                                        {"rear_overhang_m", t.rear_overhang_m},
+                                        {"hitch_offset_m", i.hitch_offset_m},
+                                        {"implement_length_m", i.length_m},
+                                        {"implement_body_width_m", i.body_width_m}};
   if (o.json) {
     json j{{"type", o.type}, {"radius_m", o.radius_m}, {"interval_m", o.interval_m}};
     if (o.type != "all") j["min_headland_m"] = types[o.type];
@@ -77,13 +83,14 @@ Runner add_headland(CLI::App& app) {
   sub->add_option("--radius-m", o->radius_m, "Minimum turning radius r, m")->check(positive_finite(0, 100))->capture_default_str();
   sub->add_option("--interval-m", o->interval_m, "Turning interval x, m")->check(non_negative_finite(100))->capture_default_str();
   sub->add_flag("--point", o->point, "A point footprint (the path itself) instead of the tractor and implement");
-  auto& f = o->footprint;
-  sub->add_option("--tractor-length-m", f.tractor_length_m, "Tractor overall length, m")->check(positive_finite(0, 30))->capture_default_str();
-  sub->add_option("--tractor-width-m", f.tractor_width_m, "Tractor overall width, m")->check(positive_finite(0, 30))->capture_default_str();
-  sub->add_option("--rear-overhang-m", f.rear_overhang_m, "Rear axle to the tractor's rear, m")->check(non_negative_finite(30))->capture_default_str();
-  sub->add_option("--hitch-offset-m", f.hitch_offset_m, "Rear axle to the implement's front, m")->check(non_negative_finite(30))->capture_default_str();
-  sub->add_option("--implement-length-m", f.implement_length_m, "Implement length, m")->check(non_negative_finite(30))->capture_default_str();
-  sub->add_option("--implement-width-m", f.implement_width_m, "Implement width, m")->check(non_negative_finite(30))->capture_default_str();
+  auto& t = o->tractor;
+  auto& i = o->implement;
+  sub->add_option("--tractor-length-m", t.length_m, "Tractor overall length, m")->check(positive_finite(0, 30))->capture_default_str();
+  sub->add_option("--tractor-width-m", t.width_m, "Tractor overall width, m")->check(positive_finite(0, 30))->capture_default_str();
+  sub->add_option("--rear-overhang-m", t.rear_overhang_m, "Rear axle to the tractor's rear, m")->check(non_negative_finite(30))->capture_default_str();
+  sub->add_option("--hitch-offset-m", i.hitch_offset_m, "Rear axle to the implement's front, m")->check(non_negative_finite(30))->capture_default_str();
+  sub->add_option("--implement-length-m", i.length_m, "Implement length, m")->check(non_negative_finite(30))->capture_default_str();
+  sub->add_option("--implement-body-width-m", i.body_width_m, "Implement overall width, m")->check(non_negative_finite(30))->capture_default_str();
   sub->add_flag("--json", o->json, "Print one JSON object");
   return [o] { return run(*o); };
 }

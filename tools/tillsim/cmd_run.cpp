@@ -44,7 +44,8 @@ int run(const RunOptions& o) {
     files.emplace_back(std::filesystem::path(o.out_dir) / "summary.json", summary);
   }
   if (!o.out_dir.empty() || !o.svg_path.empty()) {
-    const std::string map = report::field_map_svg(s.field, result.result(), s.name.empty() ? o.scenario_path : s.name);
+    const std::string map = report::field_map_svg(s.field, result.result(), vehicle::make_footprint(s.tractor, s.implement),
+                                                  s.name.empty() ? o.scenario_path : s.name);
     if (!o.out_dir.empty()) files.emplace_back(std::filesystem::path(o.out_dir) / "path.svg", map);
     if (!o.svg_path.empty()) files.emplace_back(o.svg_path, map);
   }
@@ -57,6 +58,13 @@ int run(const RunOptions& o) {
   } else {
     fmt::print("{}", report::summary_text(s, result));
     if (!o.out_dir.empty()) fmt::print("wrote {0}/events.csv, {0}/summary.json and {0}/path.svg\n", o.out_dir);
+  }
+  // The outputs are written either way: they show where the footprint leaves the field.
+  const auto& c = result.result().clearance;
+  if (s.clearance.mode == check::ClearanceMode::error && c.leaving > 0) {
+    fmt::print(stderr, "tillsim run: {} of {} manoeuvres of the {} plan leave the field (clearance.mode: error); {}",
+               c.leaving, c.manoeuvres, plan::name(result.result().plan.method), report::clearance_text(result.result()));
+    return kCheckFailed;
   }
   return kOk;
 }

@@ -49,6 +49,7 @@ std::optional<Simulated> simulate(const Table1Row& r) {
   scenario::Scenario s;  // every default is the paper's setting
   s.field = {.length_m = r.length_m, .width_m = r.width_m, .headland_m = 7.0};
   s.plan.peripheral = plan::Peripheral::best;
+  s.clearance.mode = check::ClearanceMode::off;  // a bulk comparison of times: no footprint sweeps
   Simulated out{run::simulate(s), {}, {}};
   s.accounting = plan::Accounting::fractional;
   out.fractional = run::simulate(s);

@@ -16,6 +16,20 @@
 
 namespace tillsim::check {
 
+/// Scenario section `clearance`: whether `tillsim run` sweeps the footprint along every manoeuvre.
+/// off: no check (bulk runs); report: measure and report; error: a manoeuvre that leaves the field
+/// fails the run (exit 4).
+enum class ClearanceMode { off, report, error };
+/// "off", "report", "error".
+[[nodiscard]] const char* name(ClearanceMode m);
+
+struct ClearanceDef {
+  ClearanceMode mode = ClearanceMode::report;
+  /// Sample spacing along a path, m. The time-of-impact sweep between samples finds every contact
+  /// regardless; the spacing bounds how far a reported minimum can sit above the true one.
+  double step_m = 0.1;
+};
+
 /// A convex boundary polygon, counter-clockwise (the field's bunds), field frame.
 using Boundary = std::vector<Eigen::Vector2d>;
 
@@ -24,10 +38,16 @@ struct Clearance {
   /// footprint leaves the field: minus how far its furthest vertex lies outside.
   double min_clearance_m = 0.0;
   path::Pose worst;       ///< the pose where it occurs
+  double s_m = 0.0;       ///< how far along the path it occurs, m
+  std::size_t edge = 0;   ///< the boundary edge it is measured to: from field[edge] to field[edge + 1]
   bool crosses = false;   ///< some pose puts part of the footprint outside
+  /// Steps between two samples that the continuous sweep (time of impact) found reaching the
+  /// boundary, and which were therefore re-sampled finely; 0 for checkers without one.
+  int swept_contacts = 0;
 };
 
-/// Measures clearance at poses sampled along the path, at most `step_m` apart.
+/// Measures clearance at poses sampled along the path, at most `step_m` apart. An empty path is
+/// checked at its start pose.
 /// Threading: implementations may be called from several threads; the Box2D one serialises its
 /// calls behind a mutex because Box2D 2.4 bumps global profiling counters on every query.
 class ClearanceChecker {
@@ -36,7 +56,11 @@ class ClearanceChecker {
   [[nodiscard]] virtual Clearance check(const path::Path& p, const vehicle::Footprint& fp, const Boundary& field) const = 0;
 };
 
-/// The Box2D checker (b2Distance between each footprint part and each boundary edge, no radii).
+/// The Box2D checker: b2Distance (no radii) between each footprint part and each nearby boundary
+/// edge at every sample, and b2TimeOfImpact over every step between samples that could come
+/// within Box2D's contact distance (b2_linearSlop, 5 mm) of the boundary; a step that does is
+/// re-sampled 32 times finer. An arc step is swept as a rotation about the turn centre, so the
+/// continuous sweep follows the true path, not its chord.
 [[nodiscard]] std::unique_ptr<ClearanceChecker> make_box2d_checker(double step_m = 0.05);
 
 /// The same measure by brute force with Eigen (vertex-to-segment distances): the test oracle.

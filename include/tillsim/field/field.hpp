@@ -3,6 +3,11 @@
 /// the ring methods). Field frame: origin at the lower-left corner, x across (0…W), y along the
 /// passes (0…L), metres.
 
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+
 namespace tillsim::field {
 
 /// Scenario section `field`.
@@ -22,6 +27,13 @@ struct Rect {
 
 /// The whole field.
 [[nodiscard]] inline Rect bounds(const FieldDef& f) { return {0.0, 0.0, f.width_m, f.length_m}; }
+
+/// The bunds as a closed counter-clockwise polygon: (0,0), (W,0), (W,L), (0,L). Edge k runs from
+/// corner k to corner k+1: 0 south (y = 0), 1 east (x = W), 2 north (y = L), 3 west (x = 0).
+[[nodiscard]] std::vector<Eigen::Vector2d> bunds(const FieldDef& f);
+/// "south", "east", "north", "west" for edge 0…3 of bunds(); the two ends of the passes are
+/// south and north.
+[[nodiscard]] const char* bund_name(std::size_t edge);
 
 /// Number of strips of width `strip_m` that cover `extent_m`: rounded up (`ceil`, the last strip
 /// narrower) or to the nearest whole number (at least 1). Robust to floating-point noise:

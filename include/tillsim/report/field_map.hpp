@@ -6,11 +6,15 @@
 
 #include "tillsim/field/field.hpp"
 #include "tillsim/run/run.hpp"
+#include "tillsim/vehicle/footprint.hpp"
 
 namespace tillsim::report {
 
 /// The map as an SVG document: one <g class="op"> per operation (data-kind, data-turn), drawn in
 /// plain y-down SVG coordinates (the field's y is flipped in code, so arcs bend the right way).
-[[nodiscard]] std::string field_map_svg(const field::FieldDef& field, const run::MethodResult& r, const std::string& title);
+/// When the run checked clearance, a cross marks the worst pose of every manoeuvre that leaves the
+/// field and `fp` is outlined at the worst pose of all (<g class="worst">).
+[[nodiscard]] std::string field_map_svg(const field::FieldDef& field, const run::MethodResult& r,
+                                        const vehicle::Footprint& fp, const std::string& title);
 
 }  // namespace tillsim::report

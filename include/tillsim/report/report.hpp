@@ -24,11 +24,16 @@ struct Provenance {
 [[nodiscard]] std::string scenario_hash(const scenario::Scenario& s);
 
 /// events.csv of one method: seq,kind,part,start_s,end_s,duration_s,weight,length_m,interval_m,
-/// turn_type,section,lap,x0_m,y0_m,x1_m,y1_m,heading_rad,worked_area_m2.
+/// turn_type,section,lap,x0_m,y0_m,x1_m,y1_m,heading_rad,worked_area_m2,clearance_m,clearance_bund
+/// (the last two empty for passes and when clearance is not checked).
 [[nodiscard]] std::string events_csv(const run::MethodResult& r);
 
 /// summary.json (2-space indented, keys in a fixed order).
 [[nodiscard]] std::string summary_json(const scenario::Scenario& s, const run::RunResult& r, const Provenance& p);
+
+/// The clearance lines of the readable summary: manoeuvres checked, how many leave the field over
+/// which bund, and the worst.
+[[nodiscard]] std::string clearance_text(const run::MethodResult& m);
 
 /// The readable summary for the terminal.
 [[nodiscard]] std::string summary_text(const scenario::Scenario& s, const run::RunResult& r);

@@ -42,6 +42,18 @@ struct ClosedForm {
   std::string note;
 };
 
+/// The footprint swept along every manoeuvre (every operation but a straight working pass) against
+/// the bunds, when the scenario's clearance.mode is not off.
+struct ClearanceReport {
+  bool checked = false;
+  std::vector<std::optional<check::Clearance>> by_op;  ///< one per plan operation; empty for passes
+  std::size_t manoeuvres = 0;                          ///< operations checked
+  std::size_t leaving = 0;                             ///< of them, those whose footprint leaves the field
+  std::array<std::size_t, 4> leaving_by_bund{};        ///< by the bund of their worst pose (field::bund_name)
+  std::optional<std::size_t> worst_op;                 ///< the operation with the smallest clearance
+  [[nodiscard]] const check::Clearance& worst() const { return *by_op[*worst_op]; }
+};
+
 /// One peripheral method, simulated.
 struct MethodResult {
   plan::Plan plan;
@@ -52,6 +64,7 @@ struct MethodResult {
   std::map<std::string, double> turns_by_type;          ///< weights summed per turn type
   AreaAccount area;
   ClosedForm closed_form;
+  ClearanceReport clearance;
   std::size_t events = 0;       ///< events the engine fired
   bool time_monotonic = true;   ///< the clock never went back (checked by an observer)
   double theoretical_time_s = 0.0;  ///< plowed area / (b·V1): ASABE EP496's theoretical time
@@ -71,7 +84,9 @@ struct Skipped {
 struct RunResult {
   std::vector<MethodResult> methods;  ///< the one asked for, or every feasible one for `best`
   std::vector<Skipped> skipped;
-  std::size_t chosen = 0;  ///< the fastest that works the whole field (the one asked for when not `best`)
+  /// The fastest that works the whole field and, with clearance.mode: error, stays inside it (the
+  /// one asked for when not `best`; the fastest overall when none qualifies).
+  std::size_t chosen = 0;
   [[nodiscard]] const MethodResult& result() const { return methods[chosen]; }
 };
 

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "tillsim/check/clearance.hpp"
 #include "tillsim/field/field.hpp"
 #include "tillsim/plan/plan_def.hpp"
 #include "tillsim/timing/time_model.hpp"
@@ -20,6 +21,7 @@ struct Scenario {
   plan::PlanDef plan;
   timing::TimeModelDef time_model;
   plan::Accounting accounting = plan::Accounting::discrete;
+  check::ClearanceDef clearance;
 };
 
 }  // namespace tillsim::scenario

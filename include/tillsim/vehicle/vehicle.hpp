@@ -19,6 +19,12 @@ struct TractorDef {
   double cusp_s = 2.78;                ///< one change of direction: stop, gear change, start (fit: 2.775)
   double lift_lower_s = 5.22;          ///< lifting the implement at the start of a manoeuvre and lowering it at its end (fit: 5.219)
   double working_arc_speed_m_s = 0.8;  ///< plowing on an arc (the continuous method's r1 = 3.5 m, Appendix 4)
+  // The footprint (vehicle/footprint.hpp). The seed gives no dimensions: length and width are
+  // Ford's published figures for the NAA (119 in × 64.75 in; wheelbase 73.875 in); the overhang is
+  // an estimate (the rear tyres, 10-28, about 1.22 m across, are the rearmost part). docs/design.md §Footprint.
+  double length_m = 3.02;              ///< overall length
+  double width_m = 1.64;               ///< overall width
+  double rear_overhang_m = 0.6;        ///< from the rear axle (the reference point) back to the tractor's rear
 };
 
 /// Scenario section `implement`.
@@ -26,6 +32,11 @@ struct ImplementDef {
   std::string kind = "moldboard_plow";
   double width_m = 0.7;    ///< b, working width
   double speed_m_s = 1.0;  ///< V1, straight working speed
+  // The implement's footprint, centred behind the tractor. Estimates for a three-point mounted
+  // two-bottom 14" plow (docs/design.md §Footprint), not figures of the seed.
+  double hitch_offset_m = 0.75;  ///< from the rear axle back to the implement's front (the lower-link hitch points)
+  double length_m = 1.5;         ///< along the tractor, hitch frame to the rear bottom's tail
+  double body_width_m = 0.9;     ///< overall width across (the cut is width_m; moldboards and frame reach wider)
 };
 
 }  // namespace tillsim::vehicle

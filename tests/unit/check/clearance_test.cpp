@@ -52,7 +52,7 @@ TEST(Clearance, Box2dAgreesWithTheBruteForceOnRandomTurns) {
   std::mt19937 rng(7);  // fixed seed: the same cases on every run
   std::uniform_real_distribution<double> U(0.0, 1.0);
   const auto box2d = make_box2d_checker(0.1);
-  const auto fp = vehicle::make_footprint({});
+  const auto fp = vehicle::make_footprint({}, {});
   for (int i = 0; i < 40; ++i) {
     const auto type = turn::kTurnTypes[static_cast<std::size_t>(U(rng) * turn::kTurnTypes.size()) % turn::kTurnTypes.size()];
     const double r = 2 + 3 * U(rng);
@@ -66,6 +66,34 @@ TEST(Clearance, Box2dAgreesWithTheBruteForceOnRandomTurns) {
     EXPECT_EQ(a.crosses, b.crosses) << turn::name(type) << " r=" << r << " x=" << x << " l=" << l;
     EXPECT_NEAR(a.min_clearance_m, b.min_clearance_m, 1e-4) << turn::name(type) << " r=" << r << " x=" << x;
   }
+}
+
+TEST(Clearance, TheContinuousSweepFindsACrossingBetweenSamples) {
+  // The Ω turn's apex, r + √(4r² − (r + x/2)²) beyond the pass end (turns.md §3), lies inside its
+  // big arc. With samples 100 m apart only the segments' ends are checked; a bund 0.1 m short of
+  // the apex is crossed between them. Box2D's time of impact must see it, the sampler cannot.
+  const double r = 2.65, x = 0.7;
+  const double apex = r + std::sqrt(4 * r * r - std::pow(r + x / 2, 2));
+  const auto omega = *turn::local_turn_path(turn::TurnType::omega, r, x);
+  const double l = apex - 0.1;
+  const Boundary field{{-50, -50}, {l, -50}, {l, 57}, {-50, 57}};
+  const auto sampled = brute_force_clearance(omega, vehicle::point_footprint(), field, 100.0);
+  EXPECT_FALSE(sampled.crosses);
+  const auto swept = make_box2d_checker(100.0)->check(omega, vehicle::point_footprint(), field);
+  EXPECT_TRUE(swept.crosses);
+  EXPECT_GE(swept.swept_contacts, 1);
+  EXPECT_NEAR(swept.min_clearance_m, -0.1, 0.01);  // re-sampled 32 times finer: 0.44 m apart on a 14 m arc
+  EXPECT_EQ(swept.edge, 1u);                         // the edge from field[1] to field[2]: the bund x = l
+  // The same with the whole footprint on a turn with reverse arcs (fishtail), the bund put 5 cm
+  // inside the furthest reach that a 1 mm sampling finds.
+  const auto fp = vehicle::make_footprint({}, {});
+  const auto fish = *turn::local_turn_path(turn::TurnType::fishtail, r, x);
+  const double l2 = l - brute_force_clearance(fish, fp, field, 0.001).min_clearance_m - 0.05;
+  const Boundary tight{{-50, -50}, {l2, -50}, {l2, 57}, {-50, 57}};
+  ASSERT_FALSE(brute_force_clearance(fish, fp, tight, 100.0).crosses);
+  const auto coarse = make_box2d_checker(100.0)->check(fish, fp, tight);
+  EXPECT_TRUE(coarse.crosses);
+  EXPECT_NEAR(coarse.min_clearance_m, -0.05, 0.02);
 }
 
 TEST(Headland, APointFootprintOnAUTurnNeedsExactlyR) {

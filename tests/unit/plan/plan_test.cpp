@@ -290,10 +290,11 @@ TEST(TurnPolicy, FastestPicksTheLowestMeasuredLine) {
 }
 
 TEST(InnerBlock, CastingAndGatheringDifferOnlyInTransitionsIntoAPartialLand) {
-  // W − 2l = 30.2 m: 44 passes, four lands of 10 and one of 4. Gathering enters the partial land at
+  // W − 2l = 30.8 m: 44 whole passes, four lands of 10 and one of 4 (a width with a clipped last
+  // strip would also shorten the turns into that strip). Gathering enters the partial land at
   // its centre slot ⌊(4 − 1)/2⌋ = 1 (1.4 m from the last pass), casting at its edge slot 0 after
   // ending mid-land (3.5 m): the multisets differ by exactly that one transition.
-  PlanInput in = paper_field(44.2, 150);
+  PlanInput in = paper_field(44.8, 150);
   auto gather = intervals(build_plan(in, Peripheral::semi_continuous, *model), Part::inner);
   in.plan.inner_pattern = InnerPattern::casting;
   auto cast = intervals(build_plan(in, Peripheral::semi_continuous, *model), Part::inner);

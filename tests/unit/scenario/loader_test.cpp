@@ -248,9 +248,15 @@ TEST(LoadString, DefaultsFillEveryKeyTheFileLeavesOut) {
       {"tractor.cusp_s", 2.78},
       {"tractor.lift_lower_s", 5.22},
       {"tractor.working_arc_speed_m_s", 0.8},
+      {"tractor.length_m", 3.02},
+      {"tractor.width_m", 1.64},
+      {"tractor.rear_overhang_m", 0.6},
       {"implement.kind", std::string("moldboard_plow")},
       {"implement.width_m", 0.7},
       {"implement.speed_m_s", 1.0},
+      {"implement.hitch_offset_m", 0.75},
+      {"implement.length_m", 1.5},
+      {"implement.body_width_m", 0.9},
       {"plan.inner_pattern", std::string("gathering")},
       {"plan.section_m", 7.0},
       {"plan.pass_rounding", std::string("ceil")},
@@ -275,6 +281,8 @@ TEST(LoadString, DefaultsFillEveryKeyTheFileLeavesOut) {
       {"time_model.arc_speed_m_s", 0.8},
       {"time_model.transfer_speed_m_s", 0.0},
       {"accounting", std::string("discrete")},
+      {"clearance.mode", std::string("report")},
+      {"clearance.step_m", 0.1},
   };
   const auto got = flatten(s);
   ASSERT_EQ(got.size(), expected.size());
@@ -301,10 +309,16 @@ tractor:
   cusp_s: 2
   lift_lower_s: 1.5
   working_arc_speed_m_s: 0.7
+  length_m: 2.8
+  width_m: 1.5
+  rear_overhang_m: 0.55
 implement:
   kind: moldboard_plow
   width_m: 0.6
   speed_m_s: 1.2
+  hitch_offset_m: 0.7
+  length_m: 1.2
+  body_width_m: 0.8
 plan:
   inner_pattern: casting
   section_m: 6
@@ -327,6 +341,7 @@ time_model:
   arc_speed_m_s: 0.9
   transfer_speed_m_s: 1.5e0
 accounting: fractional
+clearance: {mode: error, step_m: 0.02}
 )";
 
 TEST(LoadString, FullScenarioRoundTripsThroughFlatten) {
@@ -348,9 +363,15 @@ TEST(LoadString, FullScenarioRoundTripsThroughFlatten) {
       {"tractor.cusp_s", 2.0},
       {"tractor.lift_lower_s", 1.5},
       {"tractor.working_arc_speed_m_s", 0.7},
+      {"tractor.length_m", 2.8},
+      {"tractor.width_m", 1.5},
+      {"tractor.rear_overhang_m", 0.55},
       {"implement.kind", std::string("moldboard_plow")},
       {"implement.width_m", 0.6},
       {"implement.speed_m_s", 1.2},
+      {"implement.hitch_offset_m", 0.7},
+      {"implement.length_m", 1.2},
+      {"implement.body_width_m", 0.8},
       {"plan.inner_pattern", std::string("casting")},
       {"plan.section_m", 6.0},
       {"plan.pass_rounding", std::string("nearest")},
@@ -375,6 +396,8 @@ TEST(LoadString, FullScenarioRoundTripsThroughFlatten) {
       {"time_model.arc_speed_m_s", 0.9},
       {"time_model.transfer_speed_m_s", 1.5},
       {"accounting", std::string("fractional")},
+      {"clearance.mode", std::string("error")},
+      {"clearance.step_m", 0.02},
   };
   const auto got = flatten(s);
   ASSERT_EQ(got.size(), expected.size());
