@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <algorithm>
+#include <array>
 #include <mutex>
 #include <vector>
 
@@ -28,18 +29,22 @@ std::mutex& box2d_mutex() {
 
 b2Vec2 to_b2(const Eigen::Vector2d& v) { return {static_cast<float>(v.x()), static_cast<float>(v.y())}; }
 
-std::vector<b2Vec2> to_b2(const detail::Polygon& poly) {
-  std::vector<b2Vec2> out;
-  out.reserve(poly.size());
-  for (const auto& v : poly) out.push_back(to_b2(v));
-  return out;
-}
+/// A footprint part as Box2D's float vertices (at most b2_maxPolygonVertices, as footprint.hpp
+/// promises), without a heap allocation per query.
+struct B2Polygon {
+  std::array<b2Vec2, b2_maxPolygonVertices> v;
+  int32 count = 0;
+  explicit B2Polygon(const detail::Polygon& poly) {
+    for (const auto& p : poly)
+      if (count < b2_maxPolygonVertices) v[static_cast<std::size_t>(count++)] = to_b2(p);
+  }
+};
 
 double distance(const detail::Polygon& part, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const auto poly = to_b2(part);
+  const B2Polygon poly(part);
   const b2Vec2 edge[2] = {to_b2(a), to_b2(b)};
   b2DistanceInput in;
-  in.proxyA.Set(poly.data(), static_cast<int32>(poly.size()), 0.0f);  // no skin radius: true distances
+  in.proxyA.Set(poly.v.data(), poly.count, 0.0f);  // no skin radius: true distances
   in.proxyB.Set(edge, 2, 0.0f);
   in.transformA.SetIdentity();
   in.transformB.SetIdentity();
@@ -77,10 +82,10 @@ b2Sweep sweep_of(const path::Segment& seg, double s0_m, double s1_m) {
 
 /// Box2D's time of impact from the pose at s0 to the pose at s1: the fraction of the step where
 /// the part first comes within b2_linearSlop of the edge, or nullopt.
-std::optional<double> time_of_impact(const std::vector<b2Vec2>& poly, const b2Vec2 (&edge)[2], const path::Segment& seg,
+std::optional<double> time_of_impact(const B2Polygon& poly, const b2Vec2 (&edge)[2], const path::Segment& seg,
                                      double s0_m, double s1_m) {
   b2TOIInput in;
-  in.proxyA.Set(poly.data(), static_cast<int32>(poly.size()), 0.0f);
+  in.proxyA.Set(poly.v.data(), poly.count, 0.0f);
   in.proxyB.Set(edge, 2, 0.0f);
   in.sweepA = sweep_of(seg, s0_m, s1_m);
   in.sweepB.localCenter.SetZero();
@@ -102,7 +107,7 @@ std::optional<double> time_of_impact(const std::vector<b2Vec2>& poly, const b2Ve
 
 std::optional<double> contact(const detail::Polygon& part, const path::Segment& seg, double s0_m, double s1_m,
                               const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const auto poly = to_b2(part);
+  const B2Polygon poly(part);
   const b2Vec2 edge[2] = {to_b2(a), to_b2(b)};
   // b2TimeOfImpact judges a step by the separation at its end along the axis found at its start.
   // That is exact for a translation (the separation along a fixed axis is then linear in time) but

@@ -66,6 +66,7 @@ std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, 
       W, H);
   s += fmt::format("<text x=\"{:.1f}\" y=\"20\" font-size=\"14\">{}</text>\n", margin, title);
   // Field, headlands (the two end bands and, for ring methods, the side bands), bunds.
+  s += "<g id=\"map\">\n";
   const double l = f.headland_m;
   s += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"#f3ead7\"/>\n", X(0), Y(f.length_m),
                    f.width_m * scale, f.length_m * scale);
@@ -129,6 +130,7 @@ std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, 
       if (c.leaving > 0) legend.emplace(fmt::format("× leaves the field ({} of {})", c.leaving, c.manoeuvres), "#d7191c");
     }
   }
+  s += "</g>\n";
   // Legend, with a dashed sample for reverse driving, and a scale bar of a round length.
   const double lx = X(max_x) + 20;
   double ly = margin + 40;
@@ -147,6 +149,32 @@ std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, 
                    "<text x=\"{0:.1f}\" y=\"{3:.1f}\">{4:g} m</text>\n",
                    lx, ly, lx + nice * scale, ly + 16, nice);
   s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{} · {:.1f} s</text>\n", lx, ly + 40, plan::name(r.plan.method), r.total_s);
+  // An inset at a larger scale, where the turns can be read: around the worst pose, or the
+  // south-west corner. The same drawing reused (<use>), clipped to the window; the window is
+  // outlined on the map.
+  const double win_w = std::min(24.0, max_x - min_x), win_h = std::min(16.0, max_y - min_y);
+  Eigen::Vector2d focus(min_x + win_w / 2, min_y + win_h / 2);
+  if (c.checked && c.worst_op) focus = c.worst().worst.p;
+  const double wx0 = std::clamp(focus.x() - win_w / 2, min_x, max_x - win_w);
+  const double wy0 = std::clamp(focus.y() - win_h / 2, min_y, max_y - win_h);
+  const double inset_w = legend_w - 30, k = inset_w / (win_w * scale), inset_h = win_h * scale * k;
+  const double iy = ly + 60;
+  if (iy + inset_h + 20 < H) {
+    s += fmt::format("<clipPath id=\"window\"><rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\"/></clipPath>\n",
+                     X(wx0), Y(wy0 + win_h), win_w * scale, win_h * scale);
+    s += fmt::format("<rect class=\"window\" x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"none\" "
+                     "stroke=\"#333\" stroke-width=\"1\" stroke-dasharray=\"4 2\"/>\n",
+                     X(wx0), Y(wy0 + win_h), win_w * scale, win_h * scale);
+    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">inset ×{:.1f} of the dashed window</text>\n", lx, iy - 6, k);
+    s += fmt::format("<g class=\"inset\" transform=\"translate({:.2f},{:.2f}) scale({:.4f}) translate({:.2f},{:.2f})\">"
+                     "<use href=\"#map\" clip-path=\"url(#window)\"/></g>\n",
+                     lx, iy, k, -X(wx0), -Y(wy0 + win_h));
+    s += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"none\" stroke=\"#333\"/>\n",
+                     lx, iy, inset_w, inset_h);
+    s += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{2:.1f}\" y2=\"{1:.1f}\" stroke=\"black\" stroke-width=\"3\"/>"
+                     "<text x=\"{0:.1f}\" y=\"{3:.1f}\">5 m</text>\n",
+                     lx, iy + inset_h + 12, lx + 5 * scale * k, iy + inset_h + 28);
+  }
   s += "</svg>\n";
   return s;
 }

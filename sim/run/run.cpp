@@ -4,6 +4,7 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "tillsim/analytic/formulas.hpp"
@@ -160,16 +161,16 @@ RunResult simulate(const scenario::Scenario& s) {
     out.methods.push_back(std::move(r));
   }
   if (out.methods.empty()) throw std::invalid_argument("no peripheral method can work this field");
-  // `best` compares only plans that work the whole field: a plan that skips a strip by design
-  // (mixed with one headland strip) is reported but never chosen; with clearance.mode: error,
-  // neither is one whose footprint leaves the field, while another stays inside.
+  // `best` prefers plans that work the whole field (a plan that skips a strip by design, mixed
+  // with one headland strip, is reported but chosen only when nothing else is), then, with
+  // clearance.mode: error, plans whose footprint stays inside it, then the fastest.
   const bool must_stay_inside = s.clearance.mode == check::ClearanceMode::error;
-  auto eligible = [&](std::size_t i) {
+  auto rank = [&](std::size_t i) {
     const auto& m = out.methods[i];
-    return m.plan.incomplete.empty() && !(must_stay_inside && m.clearance.leaving > 0);
+    return std::tuple(!m.plan.incomplete.empty(), must_stay_inside && m.clearance.leaving > 0, m.total_s);
   };
   for (std::size_t i = 1; i < out.methods.size(); ++i)
-    if (eligible(i) && (!eligible(out.chosen) || out.methods[i].total_s < out.methods[out.chosen].total_s)) out.chosen = i;
+    if (rank(i) < rank(out.chosen)) out.chosen = i;
   return out;
 }
 

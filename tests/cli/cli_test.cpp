@@ -451,4 +451,52 @@ TEST(CliHeadland, JsonHasTheIssuesKeysAndThePointAnswerIsTheDepth) {
   EXPECT_NE(r.err.find("u turns cannot make an interval of 1 m"), std::string::npos) << r.err;
 }
 
+TEST(CliRun, ClearanceIsReportedAndErrorModeExitsFourWithTheOutputsWritten) {
+  // The paper's field with its 7 m headland: the Ω turns at small intervals need 8.6 m with the
+  // default footprint (docs/validation.md §5), so some manoeuvres must leave the field.
+  auto r = tillsim("run " + scenario_path("paper/default.yaml") + " --summary-json -");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& c = j["clearance"];
+  EXPECT_GT(c["manoeuvres_checked"].get<int>(), 50);
+  EXPECT_GT(c["leaving_field"].get<int>(), 0);
+  EXPECT_LT(c["worst"]["min_clearance_m"].get<double>(), 0.0);
+  EXPECT_TRUE(c["worst"]["leaves_field"].get<bool>());
+  EXPECT_NE(r.err.find("leave the field"), std::string::npos) << r.err;  // the readable summary went to stderr
+  const fs::path out = scratch() / "clearance_error";
+  fs::remove_all(out);
+  r = tillsim("run " + scenario_path("paper/default.yaml") + " --set clearance.mode=error --out " + out.string());
+  EXPECT_EQ(r.rc, 4);
+  EXPECT_NE(r.err.find("manoeuvres of the semi_continuous plan leave the field (clearance.mode: error)"), std::string::npos)
+      << r.err;
+  EXPECT_TRUE(fs::exists(out / "events.csv") && fs::exists(out / "summary.json") && fs::exists(out / "path.svg"));
+  r = tillsim("run " + scenario_path("paper/default.yaml") + " --set clearance.mode=off");
+  EXPECT_EQ(r.rc, 0);
+  EXPECT_NE(r.out.find("clearance: not checked"), std::string::npos) << r.out;
+}
+
+TEST(CliRun, ARearOverhangLongerThanTheTractorIsNamed) {
+  const auto r = tillsim("run " + scenario_path("paper/default.yaml") + " --set tractor.rear_overhang_m=3.5");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(r.err, "--set tractor.rear_overhang_m=3.5: must be less than tractor.length_m (3.02 m), got 3.5 m\n");
+}
+
+TEST(CliHeadland, AUTurnNeedsTheReachOfTheTractorsFrontCornerAndBadFootprintsExitTwo) {
+  auto need = [](const std::string& extra) {
+    const auto r = tillsim("headland --type u --interval-m 5.6 --json" + extra);
+    EXPECT_EQ(r.rc, 0) << r.err;
+    return nlohmann::json::parse(r.out)["min_headland_m"].get<double>();
+  };
+  // Hand: the U turn's first quarter arc turns about (0, r) in the vehicle frame; the tractor's
+  // outer front corner, (length − rear overhang, −width/2), is √((3.02 − 0.6)² + (2.65 + 0.82)²)
+  // = 4.231 m from that centre and swings straight out towards the bund on the way; nothing else
+  // of the footprint reaches as far (the plow trails inside the turn).
+  EXPECT_NEAR(need(""), std::hypot(3.02 - 0.6, 2.65 + 0.82), 2e-3);
+  EXPECT_NEAR(need(" --tractor-length-m 4 --tractor-width-m 2"), std::hypot(4 - 0.6, 2.65 + 1), 2e-3);
+  EXPECT_NEAR(need(" --point"), 2.65, 2e-3);  // a point on a U turn needs r (turns.md §3)
+  const auto r = tillsim("headland --rear-overhang-m 3.1");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("--rear-overhang-m: must be less than --tractor-length-m"), std::string::npos) << r.err;
+}
+
 }  // namespace

@@ -84,8 +84,8 @@ struct Skipped {
 struct RunResult {
   std::vector<MethodResult> methods;  ///< the one asked for, or every feasible one for `best`
   std::vector<Skipped> skipped;
-  /// The fastest that works the whole field and, with clearance.mode: error, stays inside it (the
-  /// one asked for when not `best`; the fastest overall when none qualifies).
+  /// The fastest that works the whole field and, with clearance.mode: error, stays inside it; when
+  /// none does, the fastest complete one (the one asked for when not `best`).
   std::size_t chosen = 0;
   [[nodiscard]] const MethodResult& result() const { return methods[chosen]; }
 };

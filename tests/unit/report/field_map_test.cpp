@@ -34,12 +34,12 @@ TEST(FieldMap, ParsesAsXmlWithOneGroupPerPassAndPerManoeuvre) {
     ASSERT_TRUE(parsed) << parsed.description() << " at offset " << parsed.offset;
     std::size_t passes = 0, manoeuvres = 0, want_passes = 0, want_manoeuvres = 0;
     for (const auto& op : r.plan.ops) (op.kind == OpKind::work ? want_passes : want_manoeuvres)++;
-    for (const auto& x : doc.select_nodes("/svg/g[@class='op']"))
+    for (const auto& x : doc.select_nodes("/svg/g[@id='map']/g[@class='op']"))
       (std::string(x.node().attribute("data-kind").value()) == "work" ? passes : manoeuvres)++;
     EXPECT_EQ(passes, want_passes) << plan::name(m);
     EXPECT_EQ(manoeuvres, want_manoeuvres) << plan::name(m);
-    EXPECT_EQ(doc.select_nodes("/svg/path[@class='leaves']").size(), r.clearance.leaving) << plan::name(m);
-    const auto worst = doc.select_node("/svg/g[@class='worst']").node();
+    EXPECT_EQ(doc.select_nodes("/svg/g[@id='map']/path[@class='leaves']").size(), r.clearance.leaving) << plan::name(m);
+    const auto worst = doc.select_node("/svg/g[@id='map']/g[@class='worst']").node();
     ASSERT_TRUE(worst) << plan::name(m);
     EXPECT_EQ(std::distance(worst.children("polygon").begin(), worst.children("polygon").end()), 2);  // tractor, plow
   }
@@ -55,7 +55,7 @@ TEST(FieldMap, TurnsBulgeIntoTheHeadlandTheyTurnIn) {
   ASSERT_TRUE(doc.load_string(
       report::field_map_svg(s.field, r, vehicle::make_footprint(s.tractor, s.implement), "t").c_str()));
   int checked = 0;
-  for (const auto& x : doc.select_nodes("/svg/g[@class='op'][@data-kind='turn']")) {
+  for (const auto& x : doc.select_nodes("/svg/g[@id='map']/g[@class='op'][@data-kind='turn']")) {
     const auto g = x.node();
     const auto& op = r.plan.ops[g.attribute("data-seq").as_ullong()];
     std::vector<double> ys;
