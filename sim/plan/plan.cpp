@@ -90,7 +90,7 @@ class Builder {
         pricer_{std::string(model.name()), [&model](turn::TurnType t, double x) { return model.turn_s(t, x); }},
         b_(in.implement.width_m),
         r_(in.tractor.min_turn_radius_m),
-        round_up_(in.plan.pass_rounding == PassRounding::ceil), n_(passes_per_section(in)) {
+        round_up_(in.plan.pass_rounding == PassRounding::ceil), n_(passes_per_section(in)), paths_(in.paths) {
     const auto policy = turn::TurnPolicy::from_name(in.plan.turn_policy);
     if (!policy) throw PlanError("plan.turn_policy", fmt::format("unknown turn policy '{}'", in.plan.turn_policy));
     policy_ = *policy;
@@ -137,10 +137,12 @@ class Builder {
 
   static double direction_of(Vector2d from, Vector2d to) { return std::atan2(to.y() - from.y(), to.x() - from.x()); }
 
-  /// Appends an operation whose path is set; in a discrete plan a transfer (the shortest forward
-  /// path, plow lifted) first joins it to where the tractor is, in position and heading.
-  void add(Operation op) {
-    const path::Pose start = op.path.start();
+  /// Appends an operation; in a discrete plan a transfer (the shortest forward path, plow lifted)
+  /// first joins it to where the tractor is, in position and heading. The tractor is tracked by the
+  /// operation's nominal poses (start and heading, end and `end_heading`, by default the heading),
+  /// not by its path, so a plan without paths (PlanInput::paths false) is the same plan.
+  void add(Operation op, std::optional<double> end_heading = std::nullopt) {
+    const path::Pose start{op.start, op.heading_rad};
     if (has_pos_ && in_.accounting == Accounting::discrete &&
         ((start.p - pos_.p).norm() > 1e-9 || std::abs(path::angle_diff(start.heading_rad, pos_.heading_rad)) > 1e-9)) {
       Operation t = make(OpKind::transfer, op.part, pos_.p, start.p, pos_.heading_rad);
@@ -148,7 +150,7 @@ class Builder {
       t.length_m = t.path.length_m();
       plan_.ops.push_back(std::move(t));
     }
-    pos_ = op.path.end();
+    pos_ = {op.end, end_heading.value_or(op.heading_rad)};
     has_pos_ = true;
     plan_.ops.push_back(std::move(op));
   }
@@ -164,16 +166,16 @@ class Builder {
     const Vector2d left(-std::sin(heading), std::cos(heading));
     const double side = (to - from).dot(left) < 0 ? -1.0 : 1.0;
     const path::Pose exit{from, heading}, entry{from + side * interval * left, heading + kPi};
-    t.path = *turn::turn_path(*type, r_, exit, entry);  // the policy checked the domain
+    if (paths_) t.path = *turn::turn_path(*type, r_, exit, entry);  // the policy checked the domain
     t.end = entry.p;
-    add(std::move(t));
+    add(std::move(t), entry.heading_rad);
   }
 
   Operation work(Vector2d from, Vector2d to, double width, Part part, int section, int lap, double weight = 1.0) {
     Operation w = make(OpKind::work, part, from, to, direction_of(from, to), weight, section, lap);
     w.length_m = (to - from).norm();
     w.worked_width_m = width;
-    w.path = path::Path({from, w.heading_rad}).straight(w.length_m, path::Drive::forward, true);
+    if (paths_) w.path = path::Path({from, w.heading_rad}).straight(w.length_m, path::Drive::forward, true);
     return w;
   }
 
@@ -182,7 +184,8 @@ class Builder {
     Operation r = make(OpKind::reverse, part, at, at, heading, weight, section);
     r.length_m = length;
     r.worked_width_m = width;
-    r.path = path::Path({at, heading}).straight(length, path::Drive::reverse).straight(length, path::Drive::forward, true);
+    if (paths_)
+      r.path = path::Path({at, heading}).straight(length, path::Drive::reverse).straight(length, path::Drive::forward, true);
     add(std::move(r));
   }
 
@@ -354,11 +357,12 @@ class Builder {
     // the arc, then reverse to the bund where the next side starts; lower.
     const Vector2d u(std::cos(heading), std::sin(heading)), v(-std::sin(heading), std::cos(heading));
     const double ahead = (to - from).dot(u) - r_, back = r_ - (to - from).dot(v);
-    c.path = path::Path({from, heading})
-                 .straight(std::abs(ahead), ahead >= 0 ? path::Drive::forward : path::Drive::reverse)
-                 .arc(r_, kPi / 2)
-                 .straight(std::abs(back), back >= 0 ? path::Drive::reverse : path::Drive::forward);
-    add(std::move(c));
+    if (paths_)
+      c.path = path::Path({from, heading})
+                   .straight(std::abs(ahead), ahead >= 0 ? path::Drive::forward : path::Drive::reverse)
+                   .arc(r_, kPi / 2)
+                   .straight(std::abs(back), back >= 0 ? path::Drive::reverse : path::Drive::forward);
+    add(std::move(c), heading + kPi / 2);
   }
 
   /// Continuous (連續耕法, Fig. 14): l/b laps without stopping, each corner a plowing arc of
@@ -384,8 +388,8 @@ class Builder {
         Operation a = make(OpKind::arc, Part::ring, p[2 * side + 1], p[(2 * side + 2) % 8], side * kPi / 2, weight, 0, k);
         a.length_m = kPi * r1 / 2;
         a.worked_width_m = width;
-        a.path = path::Path({a.start, a.heading_rad}).arc(r1, kPi / 2, path::Drive::forward, true);
-        add(std::move(a));
+        if (paths_) a.path = path::Path({a.start, a.heading_rad}).arc(r1, kPi / 2, path::Drive::forward, true);
+        add(std::move(a), a.heading_rad + kPi / 2);
       }
     };
     double ring_gap = 0.0;
@@ -427,6 +431,7 @@ class Builder {
   double b_, r_;
   bool round_up_;
   int n_;
+  bool paths_;
   turn::TurnPolicy policy_;
   Plan plan_;
   path::Pose pos_;

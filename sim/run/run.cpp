@@ -20,32 +20,45 @@ using plan::Peripheral;
 constexpr int kTractor = 0;  // the one agent of this engine; fleets get more ids
 
 /// Drives the plan through the event kernel: each operation starts when the previous one ends and
-/// lasts what the time model says.
-void drive(MethodResult& r, const timing::TimeModel& model) {
-  const auto& ops = r.plan.ops;
-  r.records.assign(ops.size(), {});
-  des::Simulation sim;
-  double last_s = 0.0;
-  sim.observe([&](const des::EventInfo& e) {
-    if (e.time_s < last_s) r.time_monotonic = false;
-    last_s = e.time_s;
-    ++r.events;
-  });
-  std::function<void(des::Simulation&, std::size_t)> start = [&](des::Simulation& s, std::size_t i) {
-    OperationRecord& rec = r.records[i];
-    rec.start_s = s.now();
-    rec.duration_s = ops[i].weight * model.duration_s(ops[i]);
-    s.schedule(rec.duration_s, kTractor, "op_end", static_cast<std::int64_t>(i), [&, i](des::Simulation& s2) {
-      r.records[i].end_s = s2.now();
-      if (i + 1 < ops.size())
-        s2.schedule(0.0, kTractor, "op_start", static_cast<std::int64_t>(i + 1),
-                    [&, i](des::Simulation& s3) { start(s3, i + 1); });
+/// lasts what the time model says. Actions capture only (this, i), which std::function stores
+/// without allocating.
+class Driver {
+ public:
+  Driver(MethodResult& r, const timing::TimeModel& model) : r_(r), model_(model), ops_(r.plan.ops) {}
+
+  void run() {
+    r_.records.assign(ops_.size(), {});
+    des::Simulation sim;
+    sim.observe([this](const des::EventInfo& e) {
+      if (e.time_s < last_s_) r_.time_monotonic = false;
+      last_s_ = e.time_s;
+      ++r_.events;
     });
-  };
-  if (!ops.empty()) sim.schedule_at(0.0, kTractor, "op_start", 0, [&](des::Simulation& s) { start(s, 0); });
-  sim.run();
-  r.total_s = ops.empty() ? 0.0 : r.records.back().end_s;
-}
+    if (!ops_.empty()) sim.schedule_at(0.0, kTractor, "op_start", 0, [this](des::Simulation& s) { start(s, 0); });
+    sim.run();
+    r_.total_s = ops_.empty() ? 0.0 : r_.records.back().end_s;
+  }
+
+ private:
+  void start(des::Simulation& s, std::size_t i) {
+    OperationRecord& rec = r_.records[i];
+    rec.start_s = s.now();
+    rec.duration_s = ops_[i].weight * model_.duration_s(ops_[i]);
+    s.schedule(rec.duration_s, kTractor, "op_end", static_cast<std::int64_t>(i), [this, i](des::Simulation& s2) { end(s2, i); });
+  }
+
+  void end(des::Simulation& s, std::size_t i) {
+    r_.records[i].end_s = s.now();
+    if (i + 1 < ops_.size())
+      s.schedule(0.0, kTractor, "op_start", static_cast<std::int64_t>(i + 1),
+                 [this, i](des::Simulation& s2) { start(s2, i + 1); });
+  }
+
+  MethodResult& r_;
+  const timing::TimeModel& model_;
+  const std::vector<plan::Operation>& ops_;
+  double last_s_ = 0.0;
+};
 
 void account(MethodResult& r) {
   for (std::size_t i = 0; i < r.plan.ops.size(); ++i) {
@@ -135,9 +148,10 @@ plan::PlanInput plan_input(const scenario::Scenario& s) {
   return {s.field, s.tractor, s.implement, s.plan, s.accounting};
 }
 
-RunResult simulate(const scenario::Scenario& s) {
+RunResult simulate(const scenario::Scenario& s, const Options& options) {
   const auto model = timing::make_time_model(s.time_model, s.tractor, s.implement);
-  const auto in = plan_input(s);
+  auto in = plan_input(s);
+  in.paths = !options.summary_only || model->needs_paths() || s.clearance.mode != check::ClearanceMode::off;
   const auto checker = check::make_box2d_checker(s.clearance.step_m);
   const std::vector<Peripheral> methods =
       s.plan.peripheral == Peripheral::best
@@ -153,7 +167,7 @@ RunResult simulate(const scenario::Scenario& s) {
       out.skipped.push_back({m, e.what()});
       continue;
     }
-    drive(r, *model);
+    Driver(r, *model).run();
     account(r);
     r.closed_form = closed_form(s, r.plan);
     if (s.clearance.mode != check::ClearanceMode::off) check_clearance(r, s, *checker);

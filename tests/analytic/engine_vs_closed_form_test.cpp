@@ -184,5 +184,27 @@ TEST(Determinism, EventsOfTheDefaultScenarioArePinned) {
   EXPECT_EQ(h, 0xc6a2942a6bb9d2cbULL) << "events.csv hash " << std::hex << h << "\n" << csv.substr(0, 400);
 }
 
+TEST(SummaryOnly, PlansWithoutPathsGiveTheSameNumbersBitForBit) {
+  // Sweeps build plans without paths under the paper model; every total, breakdown, count and area
+  // must equal the full run's exactly (==, not near), on whole and clipped widths.
+  for (double w : {35.0, 44.2, 50.0})
+    for (auto a : {plan::Accounting::discrete, plan::Accounting::fractional}) {
+      auto s = paper(w, 150, Peripheral::best, a);
+      s.clearance.mode = check::ClearanceMode::off;
+      s.time_model.transfer_speed_m_s = 0.9;  // transfers keep their paths and their times
+      const auto full = run::simulate(s), lean = run::simulate(s, {.summary_only = true});
+      ASSERT_EQ(full.methods.size(), lean.methods.size());
+      for (std::size_t i = 0; i < full.methods.size(); ++i) {
+        const auto &f = full.methods[i], &l = lean.methods[i];
+        EXPECT_EQ(f.total_s, l.total_s) << w;
+        EXPECT_EQ(f.time_by_kind_s, l.time_by_kind_s) << w;
+        EXPECT_EQ(f.count_by_kind, l.count_by_kind) << w;
+        EXPECT_EQ(f.area.worked_m2, l.area.worked_m2) << w;
+        EXPECT_EQ(f.plan.ops.size(), l.plan.ops.size()) << w;
+      }
+      EXPECT_EQ(full.chosen, lean.chosen);
+    }
+}
+
 }  // namespace
 }  // namespace tillsim

@@ -5,8 +5,6 @@
 
 #include <cstdint>
 #include <functional>
-#include <queue>
-#include <string>
 #include <vector>
 
 namespace tillsim::des {
@@ -18,11 +16,12 @@ struct EventInfo {
   double time_s = 0.0;
   std::uint64_t seq = 0;  ///< insertion sequence: the tie-break at equal times
   int agent = 0;          ///< who scheduled it (a tractor id, ...)
-  std::string tag;        ///< what it is, for logs ("op_start", "op_end", ...)
+  const char* tag = "";   ///< what it is, for logs ("op_start", "op_end", ...): a string with static storage
   std::int64_t ref = -1;  ///< the agent's own reference (an operation index, ...)
 };
 
-/// Runs when the event fires; may schedule further events.
+/// Runs when the event fires; may schedule further events. Captures of up to two pointers fit
+/// std::function's inline buffer, so scheduling such an action allocates nothing.
 using Action = std::function<void(Simulation&)>;
 /// Sees every event just before its action runs.
 using Observer = std::function<void(const EventInfo&)>;
@@ -31,10 +30,11 @@ class Simulation {
  public:
   /// Current simulation time, s.
   [[nodiscard]] double now() const { return now_; }
-  /// Schedules `action` at absolute time t ≥ now(); returns its sequence number.
-  std::uint64_t schedule_at(double t_s, int agent, std::string tag, std::int64_t ref, Action action);
+  /// Schedules `action` at absolute time t ≥ now(); returns its sequence number. `tag` must
+  /// outlive the simulation (a string literal).
+  std::uint64_t schedule_at(double t_s, int agent, const char* tag, std::int64_t ref, Action action);
   /// Schedules `action` delay_s ≥ 0 after now().
-  std::uint64_t schedule(double delay_s, int agent, std::string tag, std::int64_t ref, Action action);
+  std::uint64_t schedule(double delay_s, int agent, const char* tag, std::int64_t ref, Action action);
   /// Fires the next event; false when none is left.
   bool step();
   /// Fires events until none is left; returns how many fired.
@@ -58,7 +58,9 @@ class Simulation {
   };
   double now_ = 0.0;
   std::uint64_t next_seq_ = 0;
-  std::priority_queue<Entry, std::vector<Entry>, Later> queue_;
+  // A binary heap on a vector (std::push_heap/pop_heap) rather than std::priority_queue, whose
+  // const top() would force a copy of every action as it fires.
+  std::vector<Entry> queue_;
   std::vector<Observer> observers_;
 };
 

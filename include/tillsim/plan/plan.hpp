@@ -54,7 +54,8 @@ struct Operation {
   int section = 0;              ///< land (inner block) or headland (1, 2), 0 when none
   int lap = 0;                  ///< ring lap, from the outside (1…), 0 when none
   /// The manoeuvre as driven: segments with their direction (cusps) and whether the implement
-  /// works. Consecutive operations of a discrete plan join in position and heading.
+  /// works. Consecutive operations of a discrete plan join in position and heading. Empty but for
+  /// transfers when the plan was built without paths (PlanInput::paths).
   path::Path path;
   /// Worked area of this operation, weight included, m².
   [[nodiscard]] double worked_area_m2() const { return weight * worked_width_m * length_m; }
@@ -88,6 +89,9 @@ struct PlanInput {
   vehicle::ImplementDef implement;
   PlanDef plan;
   Accounting accounting = Accounting::discrete;
+  /// Give every operation its path. Without, only transfers have one: the plan, its times under
+  /// a model that does not read paths, and its totals are the same, several times faster (sweeps).
+  bool paths = true;
 };
 
 /// The plan for `method` (not `best`). Turn types come from the plan's turn policy, which may ask

@@ -90,9 +90,16 @@ struct RunResult {
   [[nodiscard]] const MethodResult& result() const { return methods[chosen]; }
 };
 
+/// How much of a run to keep.
+struct Options {
+  /// Only the totals, breakdowns and accounting matter (sweeps): operations get no paths when the
+  /// time model does not read them and clearance is off. The numbers are the same either way.
+  bool summary_only = false;
+};
+
 /// Simulates a valid scenario (see scenario::check). Deterministic: the same scenario gives the
 /// same result, bit for bit.
-[[nodiscard]] RunResult simulate(const scenario::Scenario& s);
+[[nodiscard]] RunResult simulate(const scenario::Scenario& s, const Options& options = {});
 
 /// The planner's input from a scenario.
 [[nodiscard]] plan::PlanInput plan_input(const scenario::Scenario& s);

@@ -42,6 +42,8 @@ class TimeModel {
   /// Time of one 180° turn of this type at interval x, s, or empty when the model has no time for
   /// this type (the paper measured only u, omega, figure8 and v). The policies compare these.
   [[nodiscard]] virtual std::optional<double> turn_s(turn::TurnType type, double interval_m) const = 0;
+  /// Whether duration_s reads the operation's path (plans for it must be built with paths).
+  [[nodiscard]] virtual bool needs_paths() const = 0;
 };
 
 /// The model the definition names: `paper` (the measured regressions, seed 000) or `kinematic`
