@@ -37,6 +37,7 @@ add_library(tillsim_core
   report/svg_plot.cpp
   report/field_map.cpp
   scenario/yaml_loader.cpp
+  sweep/sweep.cpp
   timing/calibrate.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/table1_data.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/appendix_data.cpp
@@ -44,4 +45,5 @@ add_library(tillsim_core
 add_library(tillsim::core ALIAS tillsim_core)
 target_include_directories(tillsim_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_compile_definitions(tillsim_core PRIVATE TILLSIM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(tillsim_core PUBLIC Eigen3::Eigen PRIVATE fmt::fmt nlohmann_json::nlohmann_json yaml-cpp::yaml-cpp box2d::box2d)
+find_package(Threads REQUIRED)
+target_link_libraries(tillsim_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE fmt::fmt nlohmann_json::nlohmann_json yaml-cpp::yaml-cpp box2d::box2d)

@@ -112,18 +112,25 @@ Clearance sweep(const path::Path& p, const vehicle::Footprint& fp, const Boundar
       // No vertex moves further than (1 + |κ|·reach) per metre of path, so a step whose ends
       // both clear the boundary by more than that cannot reach it in between.
       const double moved_m = (b_m - a_m) * (1.0 + std::abs(seg.curvature_1_m) * reach_m);
-      if (contact && c_prev > 0.0 && c > 0.0 && std::max(c_prev, c) - moved_m < contact_m) {
-        bool touches = false;
+      if (contact && std::max(c_prev, c) - moved_m < contact_m) {
+        // An end on or over the bund needs no sweep to say the step reaches it.
+        std::optional<double> t = c_prev <= 0.0 ? std::optional(0.0) : c <= 0.0 ? std::optional(1.0) : std::nullopt;
         for (const auto& part : fp.parts)
-          for (std::size_t e = 0; e < field.size() && !touches; ++e)
-            touches = (*contact)(part, seg, a_m, b_m, field[e], field[(e + 1) % field.size()]).has_value();
-        if (touches) {
-          constexpr int kFine = 32;  // the step reaches the boundary: find how far, and whether it crosses
-          for (int j = 1; j < kFine; ++j) {
-            const double s = a_m + (b_m - a_m) * j / kFine;
-            take(seg.at(s), s0_m + s);
-          }
+          for (std::size_t e = 0; e < field.size() && !t; ++e) t = (*contact)(part, seg, a_m, b_m, field[e], field[(e + 1) % field.size()]);
+        if (t) {
+          // The step reaches the bund: find how far it goes, by sampling ever finer around the
+          // best pose (the contact's, then each round's), until the spacing is under 0.1 mm.
           ++out.swept_contacts;
+          double lo = a_m, hi = b_m, best_s = a_m + *t * (b_m - a_m), best = take(seg.at(best_s), s0_m + best_s);
+          constexpr int kFine = 32;
+          while (hi - lo > 1e-4 * kFine) {
+            for (int j = 0; j <= kFine; ++j) {
+              const double sj = lo + (hi - lo) * j / kFine;
+              if (const double cj = take(seg.at(sj), s0_m + sj); cj < best) best = cj, best_s = sj;
+            }
+            const double h = (hi - lo) / kFine;
+            lo = std::max(a_m, best_s - h), hi = std::min(b_m, best_s + h);
+          }
         }
       }
       c_prev = c;

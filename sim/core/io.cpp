@@ -1,5 +1,10 @@
 #include "tillsim/core/io.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
@@ -8,7 +13,6 @@
 #include <fmt/format.h>
 
 #include "tillsim/core/diagnostic.hpp"
-#include <unistd.h>
 
 namespace tillsim::core {
 
@@ -75,6 +79,45 @@ void write_files_atomically(const std::vector<std::pair<fs::path, std::string>>&
       throw std::runtime_error(fmt::format("{}: cannot replace: {}", files[i].first.string(), ec.message()));
     }
   }
+}
+
+AppendFile::AppendFile(const std::filesystem::path& path, std::size_t keep_bytes) : path_(path) {
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0 || ::ftruncate(fd_, static_cast<off_t>(keep_bytes)) != 0 || ::lseek(fd_, 0, SEEK_END) < 0) {
+    const int err = errno;
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+    throw std::runtime_error(fmt::format("{}: cannot write: {}", path.string(), std::strerror(err)));
+  }
+}
+
+AppendFile::~AppendFile() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void AppendFile::append(std::string_view text) {
+  while (!text.empty()) {
+    const ssize_t n = ::write(fd_, text.data(), text.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw std::runtime_error(fmt::format("{}: cannot write: {}", path_.string(), std::strerror(errno)));
+    text.remove_prefix(static_cast<std::size_t>(n));
+  }
+}
+
+void AppendFile::close() {
+  if (fd_ < 0) return;
+  const bool ok = ::fsync(fd_) == 0;
+  const int err = errno;
+  ::close(fd_);
+  fd_ = -1;
+  if (!ok) throw std::runtime_error(fmt::format("{}: cannot write: {}", path_.string(), std::strerror(err)));
+}
+
+void AppendFile::finish_as(const std::filesystem::path& target) {
+  close();
+  std::error_code ec;
+  std::filesystem::rename(path_, target, ec);
+  if (ec) throw std::runtime_error(fmt::format("{}: cannot write: {}", target.string(), ec.message()));
 }
 
 }  // namespace tillsim::core

@@ -228,7 +228,17 @@ class Builder {
     for (std::size_t i = 0; i < order.size(); ++i) {
       const int slot = order[i].first;
       const double c = centre(slot);
-      const double width = std::min(b_, across - slot * b_);  // the last strip is clipped to the field
+      // A clipped last strip is plowed with the whole plow against the edge: it works b, b − w of
+      // it over the strip before (a block narrower than b is worked only where it lies).
+      const double strip = std::min(b_, across - slot * b_);
+      const bool against_edge = strip < b_ - 1e-9 && across >= b_ - 1e-9;
+      const double width = against_edge ? b_ : strip;
+      if (against_edge)
+        plan_.plowed_twice.push_back(
+            {(b_ - strip) * (hi - lo),
+             fmt::format("{}: the last strip, {:.3f} m wide, is plowed with the whole {:g} m plow against the edge, "
+                         "over {:.3f} m of the strip before it",
+                         part == Part::inner ? "inner block" : "headland strip", strip, b_, b_ - strip)});
       const bool forward = i % 2 == 0;
       const Vector2d from = point(c, forward ? lo : hi), to = point(c, forward ? hi : lo);
       add(work(from, to, width, part, section_base + order[i].second + 1, 0));
@@ -469,7 +479,7 @@ Plan build_plan(const PlanInput& in, Peripheral method, const timing::TimeModel&
   return Builder(in, method, model).build();
 }
 
-std::vector<core::KeyProblem> check(const PlanInput& in, const timing::TimeModel& model) {
+std::vector<core::KeyProblem> check_geometry(const PlanInput& in) {
   std::vector<core::KeyProblem> out;
   const double b = in.implement.width_m, l = in.field.headland_m;
   if (l < b)
@@ -488,6 +498,14 @@ std::vector<core::KeyProblem> check(const PlanInput& in, const timing::TimeModel
       out.push_back({"implement.width_m", fmt::format("gives {:.3g} passes of {:g} m across {} = {:g} m; a plan holds at "
                                                       "most {:g}",
                                                       side / b, b, key, side, kMaxPasses)});
+  if (in.tractor.rear_overhang_m >= in.tractor.length_m)
+    out.push_back({"tractor.rear_overhang_m", fmt::format("must be less than tractor.length_m ({:g} m), got {:g} m",
+                                                          in.tractor.length_m, in.tractor.rear_overhang_m)});
+  return out;
+}
+
+std::vector<core::KeyProblem> check(const PlanInput& in, const timing::TimeModel& model) {
+  std::vector<core::KeyProblem> out = check_geometry(in);
   if (!out.empty()) return out;
   // The rest is whatever stops a plan from being built or timed: try it.
   const std::vector<Peripheral> methods =

@@ -54,16 +54,29 @@ std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, 
         min_x = std::min(min_x, p.x()), max_x = std::max(max_x, p.x());
         min_y = std::min(min_y, p.y()), max_y = std::max(max_y, p.y());
       }
+  // The footprint at the worst pose is drawn: make room for it too.
+  const auto& c = r.clearance;
+  std::vector<std::vector<Eigen::Vector2d>> worst_fp;
+  if (c.checked && c.worst_op) {
+    const auto& w = c.worst();
+    const Eigen::Rotation2Dd rot(w.worst.heading_rad);
+    for (const auto& part : fp.parts) {
+      auto& placed = worst_fp.emplace_back();
+      for (const auto& v : part) {
+        placed.push_back(w.worst.p + rot * v);
+        min_x = std::min(min_x, placed.back().x()), max_x = std::max(max_x, placed.back().x());
+        min_y = std::min(min_y, placed.back().y()), max_y = std::max(max_y, placed.back().y());
+      }
+    }
+  }
   const double margin = 30, legend_w = 300, target = 900;
   const double scale = std::min(target / (max_y - min_y), 600.0 / (max_x - min_x));
-  const double W = (max_x - min_x) * scale + 2 * margin + legend_w, H = (max_y - min_y) * scale + 2 * margin + 40;
+  const double W = (max_x - min_x) * scale + 2 * margin + legend_w;
+  double H = (max_y - min_y) * scale + 2 * margin + 40;  // grows if the legend and inset need more
   auto X = [&](double x) { return margin + (x - min_x) * scale; };
   auto Y = [&](double y) { return margin + 30 + (max_y - y) * scale; };  // y flipped: north up
 
-  std::string s = fmt::format(
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0:.0f}\" height=\"{1:.0f}\" viewBox=\"0 0 {0:.0f} {1:.0f}\" "
-      "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"{0:.0f}\" height=\"{1:.0f}\" fill=\"white\"/>\n",
-      W, H);
+  std::string s;  // the body; the <svg> element with the final height goes in front at the end
   s += fmt::format("<text x=\"{:.1f}\" y=\"20\" font-size=\"14\">{}</text>\n", margin, title);
   // Field, headlands (the two end bands and, for ring methods, the side bands), bunds.
   s += "<g id=\"map\">\n";
@@ -101,7 +114,6 @@ std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, 
   }
   // Clearance: a cross at the worst pose of each manoeuvre that leaves the field, and the footprint
   // at the worst pose of all.
-  const auto& c = r.clearance;
   if (c.checked) {
     for (std::size_t i = 0; i < c.by_op.size(); ++i)
       if (c.by_op[i] && c.by_op[i]->crosses) {
@@ -112,14 +124,10 @@ std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, 
       }
     if (c.worst_op) {
       const auto& w = c.worst();
-      const Eigen::Rotation2Dd rot(w.worst.heading_rad);
       s += fmt::format("<g class=\"worst\" data-seq=\"{}\">", *c.worst_op);
-      for (const auto& part : fp.parts) {
+      for (const auto& part : worst_fp) {
         std::string pts;
-        for (const auto& v : part) {
-          const Eigen::Vector2d q = w.worst.p + rot * v;
-          pts += fmt::format("{:.2f},{:.2f} ", X(q.x()), Y(q.y()));
-        }
+        for (const auto& q : part) pts += fmt::format("{:.2f},{:.2f} ", X(q.x()), Y(q.y()));
         s += fmt::format("<polygon points=\"{}\" fill=\"#d7191c\" fill-opacity=\"0.35\" stroke=\"#d7191c\" "
                          "stroke-width=\"1\"/>",
                          pts);
@@ -152,14 +160,18 @@ std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, 
   // An inset at a larger scale, where the turns can be read: around the worst pose, or the
   // south-west corner. The same drawing reused (<use>), clipped to the window; the window is
   // outlined on the map.
-  const double win_w = std::min(24.0, max_x - min_x), win_h = std::min(16.0, max_y - min_y);
+  // The window: at most 24 m × 16 m, and small enough to be drawn at least 1.5 times larger.
+  const double inset_w = legend_w - 30;
+  const double win_w = std::min({24.0, max_x - min_x, inset_w / (1.5 * scale)});
+  const double win_h = std::min(win_w * 2 / 3, max_y - min_y);
   Eigen::Vector2d focus(min_x + win_w / 2, min_y + win_h / 2);
   if (c.checked && c.worst_op) focus = c.worst().worst.p;
   const double wx0 = std::clamp(focus.x() - win_w / 2, min_x, max_x - win_w);
   const double wy0 = std::clamp(focus.y() - win_h / 2, min_y, max_y - win_h);
-  const double inset_w = legend_w - 30, k = inset_w / (win_w * scale), inset_h = win_h * scale * k;
+  const double k = inset_w / (win_w * scale), inset_h = win_h * scale * k;
   const double iy = ly + 60;
-  if (iy + inset_h + 20 < H) {
+  H = std::max(H, iy + inset_h + 40);
+  {
     s += fmt::format("<clipPath id=\"window\"><rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\"/></clipPath>\n",
                      X(wx0), Y(wy0 + win_h), win_w * scale, win_h * scale);
     s += fmt::format("<rect class=\"window\" x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"none\" "
@@ -167,7 +179,7 @@ std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, 
                      X(wx0), Y(wy0 + win_h), win_w * scale, win_h * scale);
     s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">inset ×{:.1f} of the dashed window</text>\n", lx, iy - 6, k);
     s += fmt::format("<g class=\"inset\" transform=\"translate({:.2f},{:.2f}) scale({:.4f}) translate({:.2f},{:.2f})\">"
-                     "<use href=\"#map\" clip-path=\"url(#window)\"/></g>\n",
+                     "<use href=\"#map\" xlink:href=\"#map\" clip-path=\"url(#window)\"/></g>\n",
                      lx, iy, k, -X(wx0), -Y(wy0 + win_h));
     s += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"none\" stroke=\"#333\"/>\n",
                      lx, iy, inset_w, inset_h);
@@ -176,7 +188,11 @@ std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, 
                      lx, iy + inset_h + 12, lx + 5 * scale * k, iy + inset_h + 28);
   }
   s += "</svg>\n";
-  return s;
+  return fmt::format("<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\"{0:.0f}\" "
+                     "height=\"{1:.0f}\" viewBox=\"0 0 {0:.0f} {1:.0f}\" font-family=\"sans-serif\" font-size=\"12\">\n"
+                     "<rect width=\"{0:.0f}\" height=\"{1:.0f}\" fill=\"white\"/>\n",
+                     W, H) +
+         s;
 }
 
 }  // namespace tillsim::report

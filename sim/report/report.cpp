@@ -125,6 +125,8 @@ std::string clearance_text(const run::MethodResult& m) {
   for (std::size_t e = 0; e < c.leaving_by_bund.size(); ++e)
     if (c.leaving_by_bund[e] > 0) by += fmt::format("{}{} {}", by.empty() ? "" : ", ", field::bund_name(e), c.leaving_by_bund[e]);
   out += by.empty() ? "\n" : fmt::format(" (over the bund: {})\n", by);
+  if (m.plan.accounting == plan::Accounting::fractional)
+    out += "  (fractional accounting: each swept operation stands for several, so these count operations, not manoeuvres)\n";
   if (c.worst_op) {
     const auto& w = c.worst();
     out += fmt::format("  worst: #{} {}, {} {:.3f} m {} the {} bund, at ({:.2f}, {:.2f}) m\n", *c.worst_op,

@@ -2,8 +2,6 @@
 
 #include <stdexcept>
 
-#include <fmt/format.h>
-
 #include "tillsim/plan/plan.hpp"
 #include "tillsim/timing/time_model.hpp"
 
@@ -16,11 +14,7 @@ std::vector<core::KeyProblem> check(const Scenario& s) {
   } catch (const std::invalid_argument& e) {
     return {{"time_model.kind", e.what()}};
   }
-  auto problems = plan::check({s.field, s.tractor, s.implement, s.plan, s.accounting}, *model);
-  if (s.tractor.rear_overhang_m >= s.tractor.length_m)
-    problems.push_back({"tractor.rear_overhang_m", fmt::format("must be less than tractor.length_m ({:g} m), got {:g} m",
-                                                               s.tractor.length_m, s.tractor.rear_overhang_m)});
-  return problems;
+  return plan::check({s.field, s.tractor, s.implement, s.plan, s.accounting}, *model);
 }
 
 }  // namespace tillsim::scenario

@@ -29,6 +29,7 @@
 
 #include "tillsim/core/io.hpp"
 #include "tillsim/core/parse.hpp"
+#include "tillsim/core/tidy.hpp"
 
 #include "tillsim/scenario/load.hpp"
 #include "tillsim/timing/time_model.hpp"
@@ -375,42 +376,49 @@ std::string describe(const YAML::Node& n) {
   }
 }
 
+/// The one YAML document of a file, when it is a map of keys; otherwise nothing, and `add` has
+/// been told why (a syntax error, an empty file, a scalar, a second document). `what` names the
+/// kind of file in messages ("scenario", "sweep").
+std::optional<YAML::Node> document_root(std::string_view yaml, const char* what,
+                                        const std::function<void(Pos, std::string)>& add) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(std::string(yaml));
+  } catch (const YAML::Exception& e) {
+    add(pos_of(e.mark), "syntax error: " + e.msg);
+    return std::nullopt;
+  }
+  if (docs.empty() || docs.front().IsNull()) {
+    add({}, fmt::format("empty {}: expected a map of keys starting with 'schema_version: 1'", what));
+    return std::nullopt;
+  }
+  const YAML::Node& root = docs.front();
+  if (!root.IsMap()) {
+    Pos p = pos_of(root.Mark());
+    if (p.line == 0) p = {1, 1};
+    add(p, fmt::format("the top level must be a map of keys (got {})", describe(root)));
+    return std::nullopt;
+  }
+  // A later document with content is an error; empty ones (a trailing `---`) are harmless.
+  if (const auto more = std::find_if(docs.begin() + 1, docs.end(), [](const YAML::Node& d) { return !d.IsNull(); });
+      more != docs.end()) {
+    Pos p = pos_of(more->Mark());
+    if (p.line == 0) p = {1, 1};
+    add(p, fmt::format("a {} file holds one YAML document (found a second one)", what));
+  }
+  return root;
+}
+
 class FileReader {
  public:
   explicit FileReader(const std::string& file) : file_(file) {}
 
   /// Reads the document into scenario_, collecting diagnostics.
   void read(std::string_view yaml) {
-    std::vector<YAML::Node> docs;
-    try {
-      docs = YAML::LoadAll(std::string(yaml));
-    } catch (const YAML::ParserException& e) {
-      add(pos_of(e.mark), "syntax error: " + e.msg);
-      return;
-    } catch (const YAML::Exception& e) {
-      add(pos_of(e.mark), "syntax error: " + e.msg);
-      return;
-    }
-    if (docs.empty() || docs.front().IsNull()) {
-      add({}, "empty scenario: expected a map of keys starting with 'schema_version: 1'");
-      return;
-    }
-    const YAML::Node& root = docs.front();
-    if (!root.IsMap()) {
-      Pos p = pos_of(root.Mark());
-      if (p.line == 0) p = {1, 1};
-      add(p, fmt::format("the top level must be a map of keys (got {})", describe(root)));
-      return;
-    }
-    // A later document with content is an error; empty ones (a trailing `---`) are harmless.
-    if (const auto more = std::find_if(docs.begin() + 1, docs.end(), [](const YAML::Node& d) { return !d.IsNull(); });
-        more != docs.end()) {
-      Pos p = pos_of(more->Mark());
-      if (p.line == 0) p = {1, 1};
-      add(p, "a scenario file holds one YAML document (found a second one)");
-    }
+    const auto root = document_root(yaml, "scenario", [this](Pos p, std::string m) { add(p, std::move(m)); });
+    if (!root) return;
     structured_ = true;
-    walk(root, "");
+    walk(*root, "");
     report_missing_required();
   }
 
@@ -582,6 +590,276 @@ Scenario load(std::string_view yaml, const std::string& file_name, const std::ve
   throw core::UsageError(join(lines, "\n"));
 }
 
+// ---------------------------------------------------------------------------------------------
+// Sweeps.
+
+/// Every leaf key path of the schema, for "did you mean".
+std::vector<std::string> leaf_paths() {
+  std::vector<std::string> out;
+  for (const Key& k : Schema::get().keys()) out.push_back(k.path);
+  return out;
+}
+
+/// Whether the key holds a number (ranges need one); integers also.
+bool numeric(const Key& k) { return !std::holds_alternative<std::string>(k.get(Scenario{})); }
+bool integral(const Key& k) { return std::holds_alternative<int>(k.get(Scenario{})); }
+
+class SweepReader {
+ public:
+  explicit SweepReader(const std::string& file) : file_(file) {}
+
+  SweepDef read(std::string_view yaml) {
+    SweepDef d;
+    d.file = file_;
+    d.base.clearance.mode = check::ClearanceMode::off;  // sweeps time fields; `set` may ask for clearance
+    const auto root = document_root(yaml, "sweep", [this](Pos p, std::string m) { add(p, std::move(m)); });
+    if (!root) return d;
+    static const std::vector<std::string> kTop{"schema_version", "name", "scenario", "set", "axes", "outputs"};
+    std::map<std::string, std::pair<YAML::Node, Pos>> top;
+    for (const auto& entry : *root) {
+      const YAML::Node key = entry.first;
+      const Pos at = pos_of(key.Mark());
+      if (!key.IsScalar()) {
+        add(at, fmt::format("a key must be a name (got {})", describe(key)));
+        continue;
+      }
+      const std::string& name = key.Scalar();
+      if (std::find(kTop.begin(), kTop.end(), name) == kTop.end()) {
+        add(at, unknown_key(name, kTop));
+      } else if (const auto [seen, fresh] = top.try_emplace(name, entry.second, at); !fresh) {
+        add(at, fmt::format("duplicate key '{}' (first at line {})", name, seen->second.second.line));
+      }
+    }
+    if (const auto v = top.find("schema_version"); v == top.end())
+      add({1, 1}, "schema_version: required key is missing");
+    else if (!v->second.first.IsScalar() || v->second.first.Scalar() != "1")
+      add(v->second.second, fmt::format("schema_version: must be 1 (got {})", describe(v->second.first)));
+    if (const auto v = top.find("name"); v != top.end()) d.name = scalar_or_report(v->second, "name");
+    if (const auto v = top.find("scenario"); v != top.end()) read_base(d, v->second);
+    if (const auto v = top.find("set"); v != top.end()) read_set(d, v->second);
+    if (const auto v = top.find("axes"); v != top.end())
+      read_axes(d, v->second);
+    else
+      add({1, 1}, "axes: required key is missing");
+    read_outputs(d, top.count("outputs") ? &top.at("outputs") : nullptr);
+    return d;
+  }
+
+  [[nodiscard]] std::vector<core::Diagnostic> diagnostics() const {
+    auto ds = diagnostics_;
+    core::sort_by_position(ds);
+    ds.insert(ds.end(), base_diagnostics_.begin(), base_diagnostics_.end());
+    return ds;
+  }
+
+ private:
+  using Entry = std::pair<YAML::Node, Pos>;
+
+  void add(Pos p, std::string message) { diagnostics_.push_back({file_, p.line, p.col, std::move(message)}); }
+
+  std::string scalar_or_report(const Entry& e, const char* key) {
+    if (e.first.IsScalar()) return e.first.Scalar();
+    add(e.second, fmt::format("{}: must be a string (got {})", key, describe(e.first)));
+    return {};
+  }
+
+  void read_base(SweepDef& d, const Entry& e) {
+    const std::string path = scalar_or_report(e, "scenario");
+    if (path.empty()) return;
+    std::filesystem::path p(path);
+    if (p.is_relative()) p = std::filesystem::path(file_).parent_path() / p;
+    d.scenario_path = p.lexically_normal().string();
+    try {
+      const auto mode = d.base.clearance.mode;
+      d.base = load_file(d.scenario_path);
+      d.base.clearance.mode = mode;
+    } catch (const core::InputError& err) {
+      base_diagnostics_ = err.diagnostics();
+    }
+  }
+
+  void read_set(SweepDef& d, const Entry& e) {
+    if (!e.first.IsMap()) {
+      add(e.second, fmt::format("set: must be a map of scenario keys to values (got {})", describe(e.first)));
+      return;
+    }
+    for (const auto& entry : e.first) {
+      const Pos at = pos_of(entry.first.Mark());
+      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string();
+      const Key* k = Schema::get().leaf(key);
+      if (!k) {
+        add(at, fmt::format("set: {}", unknown_key(key, leaf_paths())));
+        continue;
+      }
+      const std::string text = entry.second.IsScalar() ? entry.second.Scalar() : std::string();
+      if (!entry.second.IsScalar() && !entry.second.IsNull())
+        add(pos_of(entry.second.Mark()), fmt::format("set.{}: {}", key, rejection(*k, describe(entry.second))));
+      else if (!k->set(d.base, text))
+        add(pos_of(entry.second.Mark()), fmt::format("set.{}: {}", key, rejection(*k, shown(text))));
+    }
+  }
+
+  /// The rule a value of axis `key` breaks, or empty.
+  std::string check_value(const std::string& key, const std::string& text) {
+    if (key == kRatioAxis || key == kAreaAxis) {
+      const auto v = parse_number(text);
+      return v && std::isfinite(*v) && *v > 0 && *v <= 1e8 ? std::string()
+                                                            : fmt::format("must be a finite number > 0 (got {})", shown(text));
+    }
+    Scenario scratch;
+    const Key& k = *Schema::get().leaf(key);
+    return k.set(scratch, text) ? std::string() : rejection(k, shown(text));
+  }
+
+  void read_axes(SweepDef& d, const Entry& e) {
+    if (!e.first.IsMap() || e.first.size() == 0) {
+      add(e.second, fmt::format("axes: must be a map of keys to values or ranges (got {})", describe(e.first)));
+      return;
+    }
+    std::map<std::string, Pos> seen;
+    double points = 1;
+    for (const auto& entry : e.first) {
+      const Pos at = pos_of(entry.first.Mark());
+      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string();
+      const bool special = key == kRatioAxis || key == kAreaAxis;
+      const Key* k = special ? nullptr : Schema::get().leaf(key);
+      if (!special && !k) {
+        auto names = leaf_paths();
+        names.insert(names.begin(), {kRatioAxis, kAreaAxis});
+        add(at, fmt::format("axes: {}", unknown_key(key, names)));
+        continue;
+      }
+      if (const auto [it, fresh] = seen.try_emplace(key, at); !fresh) {
+        add(at, fmt::format("axes: duplicate key '{}' (first at line {})", key, it->second.line));
+        continue;
+      }
+      Axis axis{key, {}};
+      const YAML::Node& v = entry.second;
+      if (v.IsSequence() && v.size() > 0) {
+        for (const auto& item : v) {
+          const std::string text = item.IsScalar() ? item.Scalar() : std::string();
+          const std::string why = item.IsScalar() ? check_value(key, text) : fmt::format("must be a value (got {})", describe(item));
+          if (!why.empty())
+            add(pos_of(item.Mark()), fmt::format("axes.{}: {}", key, why));
+          else
+            axis.values.push_back(text);
+        }
+      } else if (v.IsMap()) {
+        if (!special && !numeric(*k)) {
+          add(at, fmt::format("axes.{}: a range needs a number key; list the values instead", key));
+          continue;
+        }
+        read_range(axis, v, at, !special && integral(*k));
+      } else {
+        add(at, fmt::format("axes.{}: must be a list of values or a range {{from, to, step or count}} (got {})", key,
+                            describe(v)));
+        continue;
+      }
+      if (axis.values.empty()) continue;
+      points *= static_cast<double>(axis.values.size());
+      d.axes.push_back(std::move(axis));
+    }
+    const bool shape = seen.count(kRatioAxis) || seen.count(kAreaAxis);
+    for (const char* side : {"field.width_m", "field.length_m"})
+      if (shape && seen.count(side))
+        add(seen.at(side), fmt::format("axes.{}: cannot be varied with ratio or area_m2, which set it", side));
+    constexpr double kMaxPoints = 1e8;
+    if (points > kMaxPoints) add(e.second, fmt::format("axes: {:.4g} points; a sweep holds at most {:g}", points, kMaxPoints));
+  }
+
+  void read_range(Axis& axis, const YAML::Node& v, Pos at, bool whole) {
+    std::map<std::string, std::pair<double, Pos>> got;
+    for (const auto& entry : v) {
+      const std::string name = entry.first.IsScalar() ? entry.first.Scalar() : std::string();
+      const Pos p = pos_of(entry.first.Mark());
+      static const std::vector<std::string> kRange{"from", "to", "step", "count"};
+      if (std::find(kRange.begin(), kRange.end(), name) == kRange.end()) {
+        add(p, fmt::format("axes.{}: {}", axis.key, unknown_key(name, kRange)));
+        continue;
+      }
+      const auto x = entry.second.IsScalar() ? parse_number(entry.second.Scalar()) : std::nullopt;
+      if (!x || !std::isfinite(*x)) {
+        add(pos_of(entry.second.Mark()), fmt::format("axes.{}.{}: must be a finite number (got {})", axis.key, name,
+                                                    describe(entry.second)));
+        continue;
+      }
+      got[name] = {*x, pos_of(entry.second.Mark())};
+    }
+    const bool bad_parts = got.size() != v.size();
+    for (const char* need : {"from", "to"})
+      if (!got.count(need)) add(at, fmt::format("axes.{}: a range needs '{}'", axis.key, need));
+    if (got.count("step") == got.count("count"))
+      add(at, fmt::format("axes.{}: a range needs exactly one of 'step' and 'count'", axis.key));
+    if (bad_parts || !got.count("from") || !got.count("to") || got.count("step") == got.count("count")) return;
+    const double from = got["from"].first, to = got["to"].first;
+    if (to < from) {
+      add(got["to"].second, fmt::format("axes.{}.to: must be ≥ from = {:g} (got {:g})", axis.key, from, to));
+      return;
+    }
+    constexpr double kMaxValues = 1e7;
+    std::vector<double> xs;
+    if (got.count("step")) {
+      const double step = got["step"].first;
+      if (!(step > 0)) {
+        add(got["step"].second, fmt::format("axes.{}.step: must be > 0 (got {:g})", axis.key, step));
+        return;
+      }
+      const double n = std::floor((to - from) / step + 1e-9) + 1;
+      if (n > kMaxValues) {
+        add(got["step"].second, fmt::format("axes.{}.step: gives {:.4g} values; an axis holds at most {:g}", axis.key, n, kMaxValues));
+        return;
+      }
+      for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) xs.push_back(from + static_cast<double>(i) * step);
+    } else {
+      const double count = got["count"].first;
+      if (count < 1 || count != std::floor(count) || count > kMaxValues) {
+        add(got["count"].second, fmt::format("axes.{}.count: must be a whole number from 1 to {:g} (got {:g})", axis.key,
+                                             kMaxValues, count));
+        return;
+      }
+      const auto n = static_cast<std::int64_t>(count);
+      for (std::int64_t i = 0; i < n; ++i)
+        xs.push_back(n == 1 ? from : from + (to - from) * static_cast<double>(i) / static_cast<double>(n - 1));
+    }
+    // 12 significant digits: 0.1 + 2·0.1 is 0.3, not 0.30000000000000004.
+    for (double x : xs) {
+      const std::string text = whole ? fmt::format("{}", std::llround(x)) : fmt::format("{}", core::tidy(x));
+      if (const std::string why = check_value(axis.key, text); !why.empty()) {
+        add(at, fmt::format("axes.{}: {}", axis.key, why));
+        axis.values.clear();
+        return;
+      }
+      axis.values.push_back(text);
+    }
+  }
+
+  void read_outputs(SweepDef& d, const Entry* e) {
+    std::set<std::string> want;
+    if (!e) {
+      want = {"totals", "breakdown", "closed_form", "efficiency", "methods"};
+    } else if (!e->first.IsSequence()) {
+      add(e->second, fmt::format("outputs: must be a list of groups (got {})", describe(e->first)));
+    } else {
+      const std::vector<std::string> groups(std::begin(kOutputGroups), std::end(kOutputGroups));
+      for (const auto& item : e->first) {
+        const std::string name = item.IsScalar() ? item.Scalar() : std::string();
+        if (std::find(groups.begin(), groups.end(), name) == groups.end())
+          add(pos_of(item.Mark()), fmt::format("outputs: unknown group '{}' (groups: {})", name, join(groups, ", ")));
+        else
+          want.insert(name);
+      }
+    }
+    if (want.count("clearance") && d.base.clearance.mode == check::ClearanceMode::off)
+      add(e ? e->second : Pos{1, 1}, "outputs: 'clearance' needs set: {clearance.mode: report} (sweeps check no clearance otherwise)");
+    for (const char* g : kOutputGroups)
+      if (want.count(g)) d.outputs.emplace_back(g);
+  }
+
+  const std::string& file_;
+  std::vector<core::Diagnostic> diagnostics_;
+  std::vector<core::Diagnostic> base_diagnostics_;  ///< the base scenario's own, in its file order
+};
+
 }  // namespace
 
 Override parse_override(std::string_view text) {
@@ -597,6 +875,21 @@ Scenario load_string(std::string_view yaml, const std::string& file_name, const 
 
 Scenario load_file(const std::string& path, const std::vector<Override>& overrides) {
   return load(core::read_input_file(path), path, overrides);
+}
+
+SweepDef load_sweep_string(std::string_view yaml, const std::string& file_name) {
+  SweepReader reader(file_name);
+  SweepDef d = reader.read(yaml);
+  if (auto ds = reader.diagnostics(); !ds.empty()) throw core::InputError(std::move(ds));
+  return d;
+}
+
+SweepDef load_sweep_file(const std::string& path) { return load_sweep_string(core::read_input_file(path), path); }
+
+std::string set_key(Scenario& s, std::string_view key_path, std::string_view text) {
+  const Key* k = Schema::get().leaf(key_path);
+  if (!k) return unknown_key(key_path, leaf_paths());
+  return k->set(s, text) ? std::string() : rejection(*k, shown(std::string(text)));
 }
 
 std::vector<KeyValue> flatten(const Scenario& s) {

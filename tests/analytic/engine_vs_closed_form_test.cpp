@@ -21,6 +21,7 @@ scenario::Scenario paper(double w, double len, Peripheral m, plan::Accounting a 
   s.field = {.length_m = len, .width_m = w, .headland_m = 7.0};
   s.plan.peripheral = m;
   s.accounting = a;
+  s.clearance.mode = check::ClearanceMode::off;  // times and areas here; clearance has its own tests
   return s;
 }
 
@@ -119,14 +120,17 @@ TEST(Checks, DurationsAddUpTimeNeverDecreasesAndNothingIsLeftUnplowed) {
     EXPECT_NEAR(sum, r.total_s, 1e-9 * r.total_s) << plan::name(m);
     EXPECT_TRUE(r.time_monotonic);
     EXPECT_EQ(r.events, 2 * r.plan.ops.size());
-    // ceil rounding and two strips: the whole field is plowed; only the continuous method plows
-    // part of it twice (its arcs inside the re-plowed corners).
+    // ceil rounding and two strips: the whole field is plowed. The inner block's last strip is
+    // 0.3 m wide (50 m or 36 m across at 0.7 m), plowed with the whole plow against the edge over
+    // 0.4 m of the strip before, along the block's L − 2l = 186 m: 74.4 m² twice (hand). The
+    // continuous method also plows its arcs inside the re-plowed corners.
     EXPECT_NEAR(r.area.unplowed_m2, 0.0, 1e-9) << plan::name(m);
+    const double overlap_m2 = 0.4 * 186;
     if (m == Peripheral::continuous) {
-      EXPECT_GT(r.area.plowed_twice_m2, 0.0);
+      EXPECT_GT(r.area.plowed_twice_m2, overlap_m2 + 1.0);
     } else {
-      EXPECT_NEAR(r.area.plowed_twice_m2, 0.0, 1e-6) << plan::name(m);
-      EXPECT_NEAR(r.area.worked_m2, r.area.field_m2, 1e-6) << plan::name(m);
+      EXPECT_NEAR(r.area.plowed_twice_m2, overlap_m2, 1e-6) << plan::name(m);
+      EXPECT_NEAR(r.area.worked_m2, r.area.field_m2 + overlap_m2, 1e-6) << plan::name(m);
     }
   }
 }
@@ -179,9 +183,10 @@ TEST(Determinism, EventsOfTheDefaultScenarioArePinned) {
   // change to the plan, the times, the clearance or the output format shows here. Update
   // deliberately.
   auto s = paper(50, 200, Peripheral::semi_continuous);
+  s.clearance.mode = check::ClearanceMode::report;  // the clearance columns are pinned too
   const std::string csv = report::events_csv(run::simulate(s).result());
   const std::uint64_t h = report::fnv1a64(csv);
-  EXPECT_EQ(h, 0xc6a2942a6bb9d2cbULL) << "events.csv hash " << std::hex << h << "\n" << csv.substr(0, 400);
+  EXPECT_EQ(h, 0x5f2cd813c1e6cf57ULL) << "events.csv hash " << std::hex << h << "\n" << csv.substr(0, 400);
 }
 
 TEST(SummaryOnly, PlansWithoutPathsGiveTheSameNumbersBitForBit) {

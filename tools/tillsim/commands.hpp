@@ -24,5 +24,9 @@ Runner add_turn(CLI::App& app);
 Runner add_calibrate(CLI::App& app);
 /// `tillsim headland`: the smallest headland in which a turn fits.
 Runner add_headland(CLI::App& app);
+/// `tillsim sweep`: every point of a sweep file.
+Runner add_sweep(CLI::App& app);
+/// `tillsim merge`: the parts of a sharded sweep joined.
+Runner add_merge(CLI::App& app);
 
 }  // namespace tillsim::cli

@@ -25,8 +25,9 @@ enum class ClearanceMode { off, report, error };
 
 struct ClearanceDef {
   ClearanceMode mode = ClearanceMode::report;
-  /// Sample spacing along a path, m. The time-of-impact sweep between samples finds every contact
-  /// regardless; the spacing bounds how far a reported minimum can sit above the true one.
+  /// Sample spacing along a path, m. Between samples the time-of-impact sweep finds every step
+  /// that comes within 5 mm of a bund, and such a step is searched to 0.1 mm; elsewhere the
+  /// spacing bounds how far a reported minimum can sit above the true one.
   double step_m = 0.1;
 };
 
@@ -41,8 +42,8 @@ struct Clearance {
   double s_m = 0.0;       ///< how far along the path it occurs, m
   std::size_t edge = 0;   ///< the boundary edge it is measured to: from field[edge] to field[edge + 1]
   bool crosses = false;   ///< some pose puts part of the footprint outside
-  /// Steps between two samples that the continuous sweep (time of impact) found reaching the
-  /// boundary, and which were therefore re-sampled finely; 0 for checkers without one.
+  /// Steps between two samples that reach the boundary (found by the time-of-impact sweep, or an
+  /// end over it), and which were therefore searched finely; 0 for checkers without a sweep.
   int swept_contacts = 0;
 };
 
@@ -58,8 +59,9 @@ class ClearanceChecker {
 
 /// The Box2D checker: b2Distance (no radii) between each footprint part and each nearby boundary
 /// edge at every sample, and b2TimeOfImpact over every step between samples that could come
-/// within Box2D's contact distance (b2_linearSlop, 5 mm) of the boundary; a step that does is
-/// re-sampled 32 times finer. An arc step is swept as a rotation about the turn centre, so the
+/// within Box2D's contact distance (b2_linearSlop, 5 mm) of the boundary; a step that does (or
+/// that ends on or over it) is searched for its deepest pose by sampling 32 times finer around the
+/// best one found, round after round, to 0.1 mm of path. An arc step is swept as a rotation about the turn centre, so the
 /// continuous sweep follows the true path, not its chord.
 [[nodiscard]] std::unique_ptr<ClearanceChecker> make_box2d_checker(double step_m = 0.05);
 

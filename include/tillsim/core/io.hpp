@@ -21,4 +21,26 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 /// into place, so a failure leaves every target as it was.
 void write_files_atomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files);
 
+/// A file that grows by appends, each written whole with write(2) before append() returns: a
+/// process killed at any moment (SIGKILL included) leaves what was appended, and at most the last
+/// append torn. For results written as they are computed (sweeps).
+class AppendFile {
+ public:
+  /// Opens (creating if needed) `path` for appending, after cutting it to `keep_bytes` (0: empty).
+  /// Throws std::runtime_error naming the path.
+  AppendFile(const std::filesystem::path& path, std::size_t keep_bytes);
+  ~AppendFile();
+  AppendFile(const AppendFile&) = delete;
+  AppendFile& operator=(const AppendFile&) = delete;
+  void append(std::string_view text);
+  /// fsync and close, then rename over `target` (atomic on one file system).
+  void finish_as(const std::filesystem::path& target);
+  /// fsync and close, leaving the file where it is.
+  void close();
+
+ private:
+  std::filesystem::path path_;
+  int fd_ = -1;
+};
+
 }  // namespace tillsim::core

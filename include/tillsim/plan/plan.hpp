@@ -99,8 +99,11 @@ struct PlanInput {
 /// check() first to get the reasons by key.
 [[nodiscard]] Plan build_plan(const PlanInput& in, Peripheral method, const timing::TimeModel& model);
 
-/// Why the plan cannot be built, by scenario key (field.width_m, plan.turn_policy, ...).
+/// Why the plan cannot be built, by scenario key (field.width_m, plan.turn_policy, ...): the
+/// geometry below, then whatever stops a plan from being built or timed (it builds them).
 [[nodiscard]] std::vector<core::KeyProblem> check(const PlanInput& in, const timing::TimeModel& model);
+/// The cheap part of check: sizes that no plan can work (W − 2l < b, l < b, …), without building one.
+[[nodiscard]] std::vector<core::KeyProblem> check_geometry(const PlanInput& in);
 
 /// Passes per land n = round(w/b), at least 1.
 [[nodiscard]] int passes_per_section(const PlanInput& in);

@@ -10,6 +10,7 @@
 
 #include "tillsim/core/diagnostic.hpp"
 #include "tillsim/scenario/scenario.hpp"
+#include "tillsim/scenario/sweep_def.hpp"
 
 namespace tillsim::scenario {
 
@@ -35,6 +36,16 @@ struct Override {
 /// Checks across keys that no single key's range can express (W − 2l ≥ b, a turn policy that
 /// cannot make the plan's intervals, ...), by key path. Empty when the scenario can run.
 [[nodiscard]] std::vector<core::KeyProblem> check(const Scenario& s);
+
+/// Reads and validates a sweep file and its base scenario: every problem of both at once, as
+/// FILE:LINE:COL: message (core::InputError, exit 3).
+[[nodiscard]] SweepDef load_sweep_file(const std::string& path);
+/// The same from text; `file_name` is used in diagnostics and to resolve `scenario:`.
+[[nodiscard]] SweepDef load_sweep_string(std::string_view yaml, const std::string& file_name);
+
+/// Sets one key (a leaf of the schema) from its text as a scenario file would; the message of
+/// the rule it breaks ("must be a finite number > 0 (got -3)"), or empty when it was set.
+[[nodiscard]] std::string set_key(Scenario& s, std::string_view key_path, std::string_view text);
 
 /// One key of the schema with its value: the scenario as run, in schema order.
 struct KeyValue {

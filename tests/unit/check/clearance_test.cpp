@@ -62,9 +62,11 @@ TEST(Clearance, Box2dAgreesWithTheBruteForceOnRandomTurns) {
     const double l = 4 + 6 * U(rng);
     const Boundary field{{-30, -30}, {l, -30}, {l, x + 30}, {-30, x + 30}};
     const auto a = box2d->check(p, fp, field);
-    const auto b = brute_force_clearance(p, fp, field, 0.1);
+    // The oracle samples 50 times finer; the Box2D checker's samples are 0.1 m apart, searched to
+    // 0.1 mm where a step reaches the bund, so the two agree to the sampling's sagitta (~1 mm).
+    const auto b = brute_force_clearance(p, fp, field, 0.002);
     EXPECT_EQ(a.crosses, b.crosses) << turn::name(type) << " r=" << r << " x=" << x << " l=" << l;
-    EXPECT_NEAR(a.min_clearance_m, b.min_clearance_m, 1e-4) << turn::name(type) << " r=" << r << " x=" << x;
+    EXPECT_NEAR(a.min_clearance_m, b.min_clearance_m, 2e-3) << turn::name(type) << " r=" << r << " x=" << x;
   }
 }
 
@@ -94,6 +96,22 @@ TEST(Clearance, TheContinuousSweepFindsACrossingBetweenSamples) {
   const auto coarse = make_box2d_checker(100.0)->check(fish, fp, tight);
   EXPECT_TRUE(coarse.crosses);
   EXPECT_NEAR(coarse.min_clearance_m, -0.05, 0.02);
+}
+
+TEST(Clearance, AnExcursionBetweenTwoSamplesOnTheBundIsFound) {
+  // Hand, independent of the sampler: a point drives 1 m to the bund x = 1, then a left half
+  // circle of r = 0.2 out to x = 1.2 and back onto the bund at (1, 0.4). Both samples of the arc
+  // (its ends) lie on the bund; the true clearance is −0.2 m at (1.2, 0.2).
+  path::Path p(path::Pose{{0, 0}, 0.0});
+  p.straight(1.0).arc(0.2, pi);
+  const Boundary field{{-10, -10}, {1, -10}, {1, 10}, {-10, 10}};
+  for (double step : {1.0, 10.0}) {
+    const auto c = make_box2d_checker(step)->check(p, vehicle::point_footprint(), field);
+    EXPECT_TRUE(c.crosses) << step;
+    EXPECT_NEAR(c.min_clearance_m, -0.2, 1e-6) << step;
+    EXPECT_NEAR(c.worst.p.x(), 1.2, 1e-6) << step;
+    EXPECT_NEAR(c.worst.p.y(), 0.2, 1e-3) << step;
+  }
 }
 
 TEST(Headland, APointFootprintOnAUTurnNeedsExactlyR) {

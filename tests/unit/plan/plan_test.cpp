@@ -95,17 +95,24 @@ TEST(InnerBlock, CastingAndGatheringGiveTheSameIntervals) {
   }
 }
 
-TEST(InnerBlock, PartialLandStartsAtItsCentreAndTheLastStripIsClipped) {
+TEST(InnerBlock, PartialLandStartsAtItsCentreAndTheLastStripIsPlowedAgainstTheEdge) {
   // W − 2l = 36 m: 52 passes, five lands of 10 and one of 2; transition 4·0.7 + … = slot 49 → 50.
   const Plan p = build_plan(paper_field(50, 200), Peripheral::semi_continuous, *model);
   EXPECT_EQ(p.inner_passes, 52);
   const auto iv = intervals(p, Part::inner);
   ASSERT_EQ(iv.size(), 51u);
   EXPECT_DOUBLE_EQ(iv[49], 0.7);  // into slot 50 (the partial land's centre ⌊(2 − 1)/2⌋ = 0)
-  double narrowest = 1.0;
+  // The last strip, 36 − 51·0.7 = 0.3 m, is plowed with the whole plow against the ring's edge:
+  // its pass runs b/2 inside the edge, 0.3 m from the one before, and re-plows 0.4 m of it (hand).
+  double last_x = 0.0;
   for (const auto& op : p.ops)
-    if (op.kind == OpKind::work && op.part == Part::inner) narrowest = std::min(narrowest, op.worked_width_m);
-  EXPECT_NEAR(narrowest, 36.0 - 51 * 0.7, 1e-9);
+    if (op.kind == OpKind::work && op.part == Part::inner) {
+      EXPECT_DOUBLE_EQ(op.worked_width_m, 0.7);
+      last_x = std::max(last_x, op.start.x());
+    }
+  EXPECT_NEAR(last_x, 50 - 7 - 0.35, 1e-9);
+  ASSERT_EQ(p.plowed_twice.size(), 1u);
+  EXPECT_NEAR(p.plowed_twice[0].area_m2, (0.7 - (36.0 - 51 * 0.7)) * 186, 1e-9);
   EXPECT_TRUE(p.unplowed.empty());
 }
 
