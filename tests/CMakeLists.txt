@@ -36,5 +36,6 @@ find_package(pugixml 1.11 REQUIRED)
 tillsim_test(report_test unit/report/field_map_test.cpp)
 target_link_libraries(report_test PRIVATE pugixml::pugixml)
 tillsim_test(cli_test
-  cli/cli_test.cpp)
+  cli/cli_test.cpp
+  cli/sweep_test.cpp)
 add_dependencies(cli_test tillsim)

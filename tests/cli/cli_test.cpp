@@ -13,53 +13,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli_helpers.hpp"
+
 namespace {
 
-namespace fs = std::filesystem;
-
-struct Result {
-  int rc = -1;
-  std::string out, err;
-};
-
-fs::path scratch() {
-  const fs::path d = fs::temp_directory_path() / ("tillsim_cli_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-/// Each test process removes its scratch folder when it ends.
-class ScratchCleanup : public ::testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ignored;
-    fs::remove_all(scratch(), ignored);
-  }
-};
-[[maybe_unused]] ::testing::Environment* const kCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
-
-/// Runs tillsim with `args` (shell words), capturing stdout, stderr and the exit code.
-Result tillsim(const std::string& args) {
-  const fs::path err = scratch() / "stderr.txt";
-  const std::string cmd = std::string(TILLSIM_EXE) + " " + args + " 2>" + err.string();
-  Result r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = ::pclose(p);
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = slurp(err);
-  return r;
-}
+using namespace tillsim_test;
 
 TEST(Cli, HelpAndVersionExitZero) {
   for (const char* a : {"--help", "closed-form --help", "table1 --help"}) {
@@ -198,7 +156,6 @@ TEST(Cli, Table1UnwritableCsvIsARuntimeErrorAndLeavesNoFile) {
 
 // ---- run and validate (engine issue) ----
 
-std::string scenario_path(const std::string& rel) { return std::string(TILLSIM_SOURCE_DIR) + "/scenarios/" + rel; }
 
 TEST(CliRun, DefaultScenarioPrintsTotalsAndBreakdown) {
   const auto r = tillsim("run " + scenario_path("paper/default.yaml"));
