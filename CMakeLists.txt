@@ -11,6 +11,8 @@ endif()
 
 option(TILLSIM_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(TILLSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TILLSIM_REQUIRE_MPI "Fail unless OpenMPI is found and tillsim-mpi is built" OFF)
+option(TILLSIM_BUILD_BENCHMARKS "Build the Google Benchmark suite (tillsim_bench)" ${PROJECT_IS_TOP_LEVEL})
 
 # Every dependency is a Debian 12 package (see tools/setup.sh); nothing is downloaded.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -22,6 +24,12 @@ endif()
 find_package(CLI11 2.1 REQUIRED)
 find_package(fmt 9 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
+# OpenMPI (libopenmpi-dev) is optional: without it there is no tillsim-mpi.
+if(TILLSIM_REQUIRE_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+else()
+  find_package(MPI COMPONENTS CXX)
+endif()
 
 # Same results on every build: no fused multiply-add contraction behind our back.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)

@@ -14,6 +14,7 @@ add_library(tillsim_core
   core/csv.cpp
   core/diagnostic.cpp
   core/io.cpp
+  core/memory.cpp
   core/tidy.cpp
   core/version.cpp
   analytic/turn_time.cpp

@@ -39,3 +39,21 @@ tillsim_test(cli_test
   cli/cli_test.cpp
   cli/sweep_test.cpp)
 add_dependencies(cli_test tillsim)
+
+# The MPI runner against the serial sweep, with 2 ranks; outside the sanitizer pass (label mpi).
+if(TARGET tillsim-mpi)
+  add_test(NAME sweep_mpi
+           COMMAND ${CMAKE_COMMAND} -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DNP_FLAG=${MPIEXEC_NUMPROC_FLAG}
+                   -DTILLSIM=$<TARGET_FILE:tillsim> -DTILLSIM_MPI=$<TARGET_FILE:tillsim-mpi>
+                   -DSWEEP=${PROJECT_SOURCE_DIR}/scenarios/sweeps/table1-grid.yaml
+                   -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/sweep_mpi -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep.cmake)
+  set_tests_properties(sweep_mpi PROPERTIES LABELS mpi TIMEOUT 300
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()
+
+# Benchmarks (Google Benchmark, Debian's libbenchmark-dev): a separate binary, not part of ctest.
+if(TILLSIM_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(tillsim_bench bench/bench.cpp)
+  target_link_libraries(tillsim_bench PRIVATE tillsim::core benchmark::benchmark)
+endif()

@@ -6,10 +6,12 @@ cd "$(dirname "$0")/.."
 
 # libompl-dev is for the tests only (exact Dubins/Reeds-Shepp lengths). Its CMake config links
 # boost's serialization, filesystem and system .so files, which it does not depend on: hence the
-# three libboost-*-dev packages.
+# three libboost-*-dev packages. libpugixml-dev parses the SVG maps in the tests; OpenMPI builds
+# tillsim-mpi; libbenchmark-dev builds the benchmarks (tillsim_bench).
 packages=(cmake g++ make libeigen3-dev libbox2d-dev libyaml-cpp-dev libgtest-dev libgmock-dev libpugixml-dev
           libcli11-dev libfmt-dev nlohmann-json3-dev
-          libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev)
+          libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+          openmpi-bin libopenmpi-dev libbenchmark-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -21,5 +23,5 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
 fi
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "$@" >&2
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTILLSIM_REQUIRE_MPI=ON "$@" >&2
 cmake --build build -j"$(nproc)" >&2

@@ -280,10 +280,12 @@ std::string field_of(std::string_view line, std::string_view key) {
 
 }  // namespace
 
-Part read_part(const std::string& path) {
+Part read_part(const std::string& path) { return parse_part(path, core::read_input_file(path)); }
+
+Part parse_part(const std::string& path, std::string text) {
   Part p;
   p.path = path;
-  p.text = core::read_input_file(path);
+  p.text = std::move(text);
   const std::string_view t = p.text;
   const auto first_end = t.find('\n');
   const auto second_end = first_end == std::string_view::npos ? first_end : t.find('\n', first_end + 1);

@@ -9,10 +9,12 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "tillsim/core/memory.hpp"
 #include "tillsim/core/diagnostic.hpp"
 #include "tillsim/core/version.hpp"
 
 int main(int argc, char** argv) {
+  tillsim::core::keep_freed_memory();
   using namespace tillsim;
   CLI::App app{"tillsim: discrete-event simulator of tractor tillage and the closed-form model of Ong & Lee"};
   app.set_version_flag("--version", std::string(core::version()));

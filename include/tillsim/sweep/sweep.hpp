@@ -75,6 +75,8 @@ struct Part {
 /// in order from the first, a torn last line (no newline) is dropped. Throws core::InputError
 /// naming the file and line for anything else.
 [[nodiscard]] Part read_part(const std::string& path);
+/// The same from text in memory (an MPI rank's rows); `name` stands for the path in messages.
+[[nodiscard]] Part parse_part(const std::string& name, std::string text);
 
 /// Joins the parts of one sweep into the file an unsharded run writes, byte for byte. Throws
 /// core::InputError naming the parts when they are of different sweeps, overlap, miss a shard or

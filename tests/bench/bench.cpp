@@ -1,0 +1,118 @@
+// tillsim's benchmarks (Google Benchmark): the event kernel alone, one paper field planned and
+// simulated, and all 88 Table 1 cells; the paper time model, no clearance check, summary only.
+// Not part of the test run: build/bin/tillsim_bench (docs/performance.md has the commands).
+#include <benchmark/benchmark.h>
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "tillsim/analytic/table1.hpp"
+#include "tillsim/core/memory.hpp"
+#include "tillsim/des/simulation.hpp"
+#include "tillsim/run/run.hpp"
+
+namespace {
+
+using namespace tillsim;
+
+/// One event at a time: each action schedules the next (a tractor's operations in a row).
+void BM_KernelChain(benchmark::State& state) {
+  const auto n = static_cast<std::int64_t>(state.range(0));
+  for (auto _ : state) {
+    des::Simulation sim;
+    std::int64_t left = n;
+    struct Next {
+      std::int64_t* left;
+      void operator()(des::Simulation& s) const {
+        if (--*left > 0) s.schedule(1.0, 0, "e", *left, *this);
+      }
+    };
+    sim.schedule_at(0.0, 0, "e", 0, Next{&left});
+    benchmark::DoNotOptimize(sim.run());
+  }
+  state.SetItemsProcessed(state.iterations() * n);
+  state.counters["events_per_s"] = benchmark::Counter(static_cast<double>(state.iterations() * n), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_KernelChain)->Arg(1 << 16);
+
+/// 1024 events pending at random times; each fired event schedules another (a busy queue).
+void BM_KernelQueue(benchmark::State& state) {
+  const auto n = static_cast<std::int64_t>(state.range(0));
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> delay(0.0, 10.0);
+  std::vector<double> delays(4096);
+  for (auto& d : delays) d = delay(rng);
+  for (auto _ : state) {
+    des::Simulation sim;
+    std::int64_t left = n;
+    std::size_t k = 0;
+    struct Again {
+      std::int64_t* left;
+      std::size_t* k;
+      const std::vector<double>* delays;
+      void operator()(des::Simulation& s) const {
+        if (--*left > 0) s.schedule((*delays)[(*k)++ & 4095], 0, "e", 0, *this);
+      }
+    };
+    for (int i = 0; i < 1024; ++i) sim.schedule_at(delays[static_cast<std::size_t>(i)], 0, "e", 0, Again{&left, &k, &delays});
+    benchmark::DoNotOptimize(sim.run());
+  }
+  state.SetItemsProcessed(state.iterations() * (n + 1023));
+}
+BENCHMARK(BM_KernelQueue)->Arg(1 << 16);
+
+scenario::Scenario paper_field(plan::Peripheral m) {
+  scenario::Scenario s;  // the paper's setting: 1 ha, L/W = 4 (50 m × 200 m), headland 7 m
+  s.plan.peripheral = m;
+  s.clearance.mode = check::ClearanceMode::off;
+  return s;
+}
+
+/// Plan and simulate one paper field with one method, summary only.
+void BM_OneField(benchmark::State& state) {
+  const auto s = paper_field(static_cast<plan::Peripheral>(state.range(0)));
+  std::size_t ops = 0;
+  for (auto _ : state) {
+    const auto r = run::simulate(s, {.summary_only = true});
+    ops = r.result().plan.ops.size();
+    benchmark::DoNotOptimize(r.result().total_s);
+  }
+  state.counters["operations"] = static_cast<double>(ops);
+  state.SetLabel(plan::name(static_cast<plan::Peripheral>(state.range(0))));
+}
+BENCHMARK(BM_OneField)
+    ->Arg(static_cast<int>(plan::Peripheral::mixed))
+    ->Arg(static_cast<int>(plan::Peripheral::back))
+    ->Arg(static_cast<int>(plan::Peripheral::semi_continuous))
+    ->Arg(static_cast<int>(plan::Peripheral::continuous))
+    ->Arg(static_cast<int>(plan::Peripheral::best))
+    ->Unit(benchmark::kMicrosecond);
+
+/// The 88 feasible cells of Table 1, each with `best` (four methods), summary only.
+void BM_Table1Cells(benchmark::State& state) {
+  const auto rows = analytic::regenerate_table1(analytic::parse_table1_csv(analytic::builtin_table1_csv(), "table1"));
+  std::vector<scenario::Scenario> cells;
+  for (const auto& r : rows)
+    if (r.feasible) {
+      auto s = paper_field(plan::Peripheral::best);
+      s.field.width_m = r.width_m, s.field.length_m = r.length_m;
+      cells.push_back(s);
+    }
+  for (auto _ : state)
+    for (const auto& s : cells) benchmark::DoNotOptimize(run::simulate(s, {.summary_only = true}).result().total_s);
+  state.counters["cells"] = static_cast<double>(cells.size());
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(cells.size()));
+}
+BENCHMARK(BM_Table1Cells)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  tillsim::core::keep_freed_memory();  // as the tillsim binary does (core/memory.hpp)
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
