@@ -47,20 +47,27 @@ class Simulation {
   [[nodiscard]] std::size_t pending() const { return queue_.size(); }
 
  private:
-  struct Entry {
+  /// The heap holds small, trivially copyable keys; each event's info and action wait in a slot
+  /// (reused through a free list), so sifting the heap never moves a std::function.
+  struct Key {
+    double time_s;
+    std::uint64_t seq;
+    std::uint32_t slot;
+  };
+  struct Later {
+    bool operator()(const Key& a, const Key& b) const {
+      return a.time_s != b.time_s ? a.time_s > b.time_s : a.seq > b.seq;
+    }
+  };
+  struct Slot {
     EventInfo info;
     Action action;
   };
-  struct Later {
-    bool operator()(const Entry& a, const Entry& b) const {
-      return a.info.time_s != b.info.time_s ? a.info.time_s > b.info.time_s : a.info.seq > b.info.seq;
-    }
-  };
   double now_ = 0.0;
   std::uint64_t next_seq_ = 0;
-  // A binary heap on a vector (std::push_heap/pop_heap) rather than std::priority_queue, whose
-  // const top() would force a copy of every action as it fires.
-  std::vector<Entry> queue_;
+  std::vector<Key> queue_;  // a binary heap (std::push_heap/pop_heap) on (time, seq)
+  std::vector<Slot> slots_;
+  std::vector<std::uint32_t> free_slots_;
   std::vector<Observer> observers_;
 };
 
