@@ -146,8 +146,10 @@ class Builder {
     if (has_pos_ && in_.accounting == Accounting::discrete &&
         ((start.p - pos_.p).norm() > 1e-9 || std::abs(path::angle_diff(start.heading_rad, pos_.heading_rad)) > 1e-9)) {
       Operation t = make(OpKind::transfer, op.part, pos_.p, start.p, pos_.heading_rad);
-      t.path = path::transfer(pos_, start, r_);
-      t.length_m = t.path.length_m();
+      if (paths_ || in_.transfer_lengths) {
+        t.path = path::transfer(pos_, start, r_);
+        t.length_m = t.path.length_m();
+      }
       plan_.ops.push_back(std::move(t));
     }
     pos_ = {op.end, end_heading.value_or(op.heading_rad)};

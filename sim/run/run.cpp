@@ -152,6 +152,7 @@ RunResult simulate(const scenario::Scenario& s, const Options& options) {
   const auto model = timing::make_time_model(s.time_model, s.tractor, s.implement);
   auto in = plan_input(s);
   in.paths = !options.summary_only || model->needs_paths() || s.clearance.mode != check::ClearanceMode::off;
+  in.transfer_lengths = in.paths || model->reads_transfer_length();
   const auto checker = check::make_box2d_checker(s.clearance.step_m);
   const std::vector<Peripheral> methods =
       s.plan.peripheral == Peripheral::best

@@ -4,7 +4,9 @@
 #include <charconv>
 #include <cmath>
 #include <condition_variable>
+#include <iterator>
 #include <map>
+#include <optional>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -32,9 +34,6 @@ constexpr Peripheral kMethods[] = {Peripheral::mixed, Peripheral::back, Peripher
 bool has(const scenario::SweepDef& d, std::string_view group) {
   return std::find(d.outputs.begin(), d.outputs.end(), group) != d.outputs.end();
 }
-
-/// 12 significant digits: enough for any time of the model, and the same text on every run.
-std::string num(double x) { return fmt::format("{:.12g}", x); }
 
 /// A CSV field: quoted when it holds a comma, a quote or a line break.
 std::string csv_field(std::string_view t) {
@@ -149,37 +148,45 @@ std::string file_header(const scenario::SweepDef& d, const Shard& shard) {
 
 std::string row(const scenario::SweepDef& d, std::uint64_t point) {
   const scenario::Scenario s = scenario_at(d, point);
-  std::string out = std::to_string(point);
-  for (const auto& v : values_at(d, point)) out += fmt::format(",{}", csv_field(v));
-  out += fmt::format(",{},{}", num(s.field.width_m), num(s.field.length_m));
+  std::string out;
+  auto to = std::back_inserter(out);
+  // ",x" with 12 significant digits, or "," alone for no value; formatted in place (no temporaries).
+  auto put = [&](std::optional<double> x) { x ? (void)fmt::format_to(to, ",{:.12g}", *x) : out.push_back(','); };
+  fmt::format_to(to, "{}", point);
+  for (const auto& v : values_at(d, point)) fmt::format_to(to, ",{}", csv_field(v));
+  put(s.field.width_m), put(s.field.length_m);
   run::RunResult r;
   if (const std::string why = simulate_point(s, r); !why.empty()) {
-    out += fmt::format(",skipped,{}{}\n", csv_field(why), std::string(result_columns(d), ','));
+    fmt::format_to(to, ",skipped,{}{}\n", csv_field(why), std::string(result_columns(d), ','));
     return out;
   }
   const auto& m = r.result();
   out += ",ok,";
-  if (has(d, "totals")) out += fmt::format(",{},{}", plan::name(m.plan.method), num(m.total_s));
+  if (has(d, "totals")) fmt::format_to(to, ",{}", plan::name(m.plan.method)), put(m.total_s);
   if (has(d, "breakdown")) {
-    for (int k = 0; k < plan::kOpKinds; ++k) out += fmt::format(",{}", num(m.time_by_kind_s[k]));
-    out += fmt::format(",{}", num(m.count_by_kind[static_cast<int>(OpKind::turn)]));
+    for (int k = 0; k < plan::kOpKinds; ++k) put(m.time_by_kind_s[k]);
+    put(m.count_by_kind[static_cast<int>(OpKind::turn)]);
   }
-  if (has(d, "closed_form")) {
-    const auto& cf = m.closed_form;
-    out += fmt::format(",{},{},{}", cf.published_s ? num(*cf.published_s) : "", num(cf.exact_s), num(cf.repaired_s));
-  }
-  if (has(d, "efficiency")) out += fmt::format(",{},{}", num(m.field_efficiency()), num(m.capacity_ha_h()));
+  if (has(d, "closed_form")) put(m.closed_form.published_s), put(m.closed_form.exact_s), put(m.closed_form.repaired_s);
+  if (has(d, "efficiency")) put(m.field_efficiency()), put(m.capacity_ha_h());
   if (has(d, "methods"))
     for (auto method : kMethods) {
-      out += ",";
+      std::optional<double> t;
       for (const auto& x : r.methods)
-        if (x.plan.method == method) out += num(x.total_s);
+        if (x.plan.method == method) t = x.total_s;
+      put(t);
     }
   if (has(d, "clearance")) {
     const auto& c = m.clearance;
-    out += c.checked ? fmt::format(",{},{}", c.leaving, c.worst_op ? num(c.worst().min_clearance_m) : "") : ",,";
+    if (c.checked) {
+      fmt::format_to(to, ",{}", c.leaving);
+      put(c.worst_op ? std::optional(c.worst().min_clearance_m) : std::nullopt);
+    } else {
+      out += ",,";
+    }
   }
-  return out + "\n";
+  out += '\n';
+  return out;
 }
 
 std::uint64_t run(const scenario::SweepDef& d, const RunOptions& o, const std::function<void(std::string_view)>& sink) {

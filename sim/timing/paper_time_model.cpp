@@ -17,6 +17,7 @@ class PaperTimeModel final : public TimeModel {
   std::string_view name() const override { return "paper"; }
 
   bool needs_paths() const override { return false; }
+  bool reads_transfer_length() const override { return def_.transfer_speed_m_s > 0.0; }
   std::optional<double> turn_s(turn::TurnType type, double x) const override {
     switch (type) {
       case turn::TurnType::u: return def_.turn_u(x);

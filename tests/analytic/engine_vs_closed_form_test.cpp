@@ -193,10 +193,11 @@ TEST(SummaryOnly, PlansWithoutPathsGiveTheSameNumbersBitForBit) {
   // Sweeps build plans without paths under the paper model; every total, breakdown, count and area
   // must equal the full run's exactly (==, not near), on whole and clipped widths.
   for (double w : {35.0, 44.2, 50.0})
-    for (auto a : {plan::Accounting::discrete, plan::Accounting::fractional}) {
+    for (auto a : {plan::Accounting::discrete, plan::Accounting::fractional})
+    for (double transfer_speed : {0.0, 0.9}) {  // 0.9: transfers keep their paths for their times
       auto s = paper(w, 150, Peripheral::best, a);
       s.clearance.mode = check::ClearanceMode::off;
-      s.time_model.transfer_speed_m_s = 0.9;  // transfers keep their paths and their times
+      s.time_model.transfer_speed_m_s = transfer_speed;
       const auto full = run::simulate(s), lean = run::simulate(s, {.summary_only = true});
       ASSERT_EQ(full.methods.size(), lean.methods.size());
       for (std::size_t i = 0; i < full.methods.size(); ++i) {

@@ -3,8 +3,13 @@
 /// sequence) so that equal times fire first-in first-out, and observers that see every event.
 /// Deterministic by construction; it knows nothing of tractors, so several agents can share it.
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace tillsim::des {
@@ -20,9 +25,42 @@ struct EventInfo {
   std::int64_t ref = -1;  ///< the agent's own reference (an operation index, ...)
 };
 
-/// Runs when the event fires; may schedule further events. Captures of up to two pointers fit
-/// std::function's inline buffer, so scheduling such an action allocates nothing.
-using Action = std::function<void(Simulation&)>;
+/// Runs when the event fires; may schedule further events. A callable of up to 16 bytes that is
+/// trivially copyable (a lambda capturing a pointer and an index) is stored inline and moved as
+/// plain bytes, so scheduling it neither allocates nor calls anything; others go through a
+/// std::function on the heap. Move-only.
+class Action {
+ public:
+  Action() = default;
+  Action(std::nullptr_t) {}  // NOLINT: an event without an action, as with std::function
+  template <class F, class D = std::decay_t<F>,
+            class = std::enable_if_t<!std::is_same_v<D, Action> && !std::is_same_v<D, std::nullptr_t> &&
+                                     std::is_invocable_v<D&, Simulation&>>>
+  Action(F&& f) {  // NOLINT: implicit, like std::function
+    if constexpr (sizeof(D) <= kInline && alignof(D) <= alignof(std::max_align_t) && std::is_trivially_copyable_v<D>) {
+      ::new (static_cast<void*>(buf_)) D(std::forward<F>(f));
+      call_ = [](void* b, Simulation& s) { (*std::launder(static_cast<D*>(b)))(s); };
+    } else {
+      heap_ = std::make_unique<std::function<void(Simulation&)>>(std::forward<F>(f));
+    }
+  }
+  Action(Action&&) noexcept = default;
+  Action& operator=(Action&&) noexcept = default;
+  Action(const Action&) = delete;
+  Action& operator=(const Action&) = delete;
+
+  explicit operator bool() const { return call_ || heap_; }
+  void operator()(Simulation& s) {
+    if (call_) call_(buf_, s);
+    else if (heap_) (*heap_)(s);
+  }
+
+ private:
+  static constexpr std::size_t kInline = 16;
+  alignas(std::max_align_t) unsigned char buf_[kInline]{};
+  void (*call_)(void*, Simulation&) = nullptr;
+  std::unique_ptr<std::function<void(Simulation&)>> heap_;
+};
 /// Sees every event just before its action runs.
 using Observer = std::function<void(const EventInfo&)>;
 

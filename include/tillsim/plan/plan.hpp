@@ -92,6 +92,9 @@ struct PlanInput {
   /// Give every operation its path. Without, only transfers have one: the plan, its times under
   /// a model that does not read paths, and its totals are the same, several times faster (sweeps).
   bool paths = true;
+  /// Without paths, still find each transfer's path for its length (a time model that reads it).
+  /// Without either, a transfer has no path and length 0.
+  bool transfer_lengths = true;
 };
 
 /// The plan for `method` (not `best`). Turn types come from the plan's turn policy, which may ask

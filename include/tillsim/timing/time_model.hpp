@@ -44,6 +44,8 @@ class TimeModel {
   [[nodiscard]] virtual std::optional<double> turn_s(turn::TurnType type, double interval_m) const = 0;
   /// Whether duration_s reads the operation's path (plans for it must be built with paths).
   [[nodiscard]] virtual bool needs_paths() const = 0;
+  /// Whether a transfer's time depends on its length (plans for it must find transfer paths).
+  [[nodiscard]] virtual bool reads_transfer_length() const = 0;
 };
 
 /// The model the definition names: `paper` (the measured regressions, seed 000) or `kinematic`
