@@ -102,6 +102,12 @@ Clearance sweep(const path::Path& p, const vehicle::Footprint& fp, const Boundar
   double reach_m = 0.0;  // the footprint's furthest vertex from the reference point
   for (const auto& part : fp.parts)
     for (const auto& v : part) reach_m = std::max(reach_m, v.norm());
+  // Steps that reach the bund, with a lower bound on the clearance inside them.
+  struct Reaching {
+    const path::Segment* seg;
+    double a_m, b_m, s0_m, bound_m;
+  };
+  std::vector<Reaching> reaching;
   double c_prev = take(p.start(), 0.0);  // each segment starts where the previous one ended
   double s0_m = 0.0;                      // path length before the segment
   for (const auto& seg : p.segments()) {
@@ -109,33 +115,46 @@ Clearance sweep(const path::Path& p, const vehicle::Footprint& fp, const Boundar
     for (int k = 1; k <= n; ++k) {
       const double a_m = seg.length_m * (k - 1) / n, b_m = seg.length_m * k / n;
       const double c = take(seg.at(b_m), s0_m + b_m);
-      // No vertex moves further than (1 + |κ|·reach) per metre of path, so a step whose ends
-      // both clear the boundary by more than that cannot reach it in between.
-      const double moved_m = (b_m - a_m) * (1.0 + std::abs(seg.curvature_1_m) * reach_m);
-      if (contact && std::max(c_prev, c) - moved_m < contact_m) {
-        // An end on or over the bund needs no sweep to say the step reaches it.
-        std::optional<double> t = c_prev <= 0.0 ? std::optional(0.0) : c <= 0.0 ? std::optional(1.0) : std::nullopt;
-        for (const auto& part : fp.parts)
-          for (std::size_t e = 0; e < field.size() && !t; ++e) t = (*contact)(part, seg, a_m, b_m, field[e], field[(e + 1) % field.size()]);
-        if (t) {
-          // The step reaches the bund: find how far it goes, by sampling ever finer around the
-          // best pose (the contact's, then each round's), until the spacing is under 0.1 mm.
-          ++out.swept_contacts;
-          double lo = a_m, hi = b_m, best_s = a_m + *t * (b_m - a_m), best = take(seg.at(best_s), s0_m + best_s);
-          constexpr int kFine = 32;
-          while (hi - lo > 1e-4 * kFine) {
-            for (int j = 0; j <= kFine; ++j) {
-              const double sj = lo + (hi - lo) * j / kFine;
-              if (const double cj = take(seg.at(sj), s0_m + sj); cj < best) best = cj, best_s = sj;
-            }
-            const double h = (hi - lo) / kFine;
-            lo = std::max(a_m, best_s - h), hi = std::min(b_m, best_s + h);
-          }
+      // The clearance is the smallest signed distance of a footprint vertex to a bund's line (the
+      // field is convex). On a straight each of those is linear along the step, so the step's
+      // minimum is at an end; on an arc each deviates below its chord by at most the vertex's
+      // sagitta ρ(1 − cos(Δθ/2)), ρ ≤ 1/|κ| + reach. Hence a bound on the minimum inside the step.
+      const double k_abs = std::abs(seg.curvature_1_m);
+      const double sagitta_m = k_abs > 0 ? (1.0 / k_abs + reach_m) * (1.0 - std::cos(k_abs * (b_m - a_m) / 2)) : 0.0;
+      const double bound_m = std::min(c_prev, c) - sagitta_m;
+      if (contact && bound_m < contact_m) {
+        if (c_prev <= 0.0 || c <= 0.0) {
+          reaching.push_back({&seg, a_m, b_m, s0_m, bound_m});  // an end on or over the bund: it reaches
+        } else {
+          bool touches = false;  // both ends inside: only the sweep can tell
+          for (const auto& part : fp.parts)
+            for (std::size_t e = 0; e < field.size() && !touches; ++e)
+              touches = (*contact)(part, seg, a_m, b_m, field[e], field[(e + 1) % field.size()]).has_value();
+          // It may hide a crossing between its inside ends: always searched.
+          if (touches) reaching.push_back({&seg, a_m, b_m, s0_m, -std::numeric_limits<double>::infinity()});
         }
       }
       c_prev = c;
     }
     s0_m += seg.length_m;
+  }
+  // Search the steps that could hold a pose deeper than the deepest sample, most promising first,
+  // by sampling ever finer around the best pose of each round until the spacing is under 0.1 mm.
+  std::sort(reaching.begin(), reaching.end(), [](const Reaching& x, const Reaching& y) { return x.bound_m < y.bound_m; });
+  for (const auto& r : reaching) {
+    if (r.bound_m >= out.min_clearance_m) break;
+    ++out.swept_contacts;
+    constexpr int kFine = 32;
+    double lo = r.a_m, hi = r.b_m, best_s = r.a_m, best = std::numeric_limits<double>::infinity();
+    while (true) {
+      for (int j = 0; j <= kFine; ++j) {
+        const double sj = lo + (hi - lo) * j / kFine;
+        if (const double cj = take(r.seg->at(sj), r.s0_m + sj); cj < best) best = cj, best_s = sj;
+      }
+      const double h = (hi - lo) / kFine;
+      if (h < 1e-4) break;
+      lo = std::max(r.a_m, best_s - h), hi = std::min(r.b_m, best_s + h);
+    }
   }
   return out;
 }

@@ -43,7 +43,8 @@ struct Clearance {
   std::size_t edge = 0;   ///< the boundary edge it is measured to: from field[edge] to field[edge + 1]
   bool crosses = false;   ///< some pose puts part of the footprint outside
   /// Steps between two samples that reach the boundary (found by the time-of-impact sweep, or an
-  /// end over it), and which were therefore searched finely; 0 for checkers without a sweep.
+  /// end over it) and could hold a pose deeper than the deepest sample, and which were therefore
+  /// searched finely; 0 for checkers without a sweep.
   int swept_contacts = 0;
 };
 
@@ -59,9 +60,9 @@ class ClearanceChecker {
 
 /// The Box2D checker: b2Distance (no radii) between each footprint part and each nearby boundary
 /// edge at every sample, and b2TimeOfImpact over every step between samples that could come
-/// within Box2D's contact distance (b2_linearSlop, 5 mm) of the boundary; a step that does (or
-/// that ends on or over it) is searched for its deepest pose by sampling 32 times finer around the
-/// best one found, round after round, to 0.1 mm of path. An arc step is swept as a rotation about the turn centre, so the
+/// within Box2D's contact distance (b2_linearSlop, 5 mm) of the boundary. A step that does (or
+/// that ends on or over it) and could hold a pose deeper than the deepest sample is searched by
+/// sampling 32 times finer around the best pose found, round after round, to 0.1 mm of path. An arc step is swept as a rotation about the turn centre, so the
 /// continuous sweep follows the true path, not its chord.
 [[nodiscard]] std::unique_ptr<ClearanceChecker> make_box2d_checker(double step_m = 0.05);
 
