@@ -37,6 +37,7 @@ add_library(tillsim_core
   report/report.cpp
   report/svg_plot.cpp
   report/field_map.cpp
+  report/figures.cpp
   scenario/yaml_loader.cpp
   sweep/sweep.cpp
   timing/calibrate.cpp

@@ -33,7 +33,7 @@ tillsim_test(core_test
 tillsim_test(scenario_test unit/scenario/loader_test.cpp)
 # pugixml (Debian's libpugixml-dev) parses the SVG maps, in tests only.
 find_package(pugixml 1.11 REQUIRED)
-tillsim_test(report_test unit/report/field_map_test.cpp)
+tillsim_test(report_test unit/report/field_map_test.cpp unit/report/figures_test.cpp)
 target_link_libraries(report_test PRIVATE pugixml::pugixml)
 tillsim_test(cli_test
   cli/cli_test.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -33,12 +34,15 @@ std::string escape(const std::string& s) {
 }  // namespace
 
 std::string render_svg(const Plot& plot) {
-  constexpr double W = 980, H = 600, left = 70, right = 250, top = 50, bottom = 60;
+  constexpr double W = 1080, H = 600, left = 70, right = 350, top = 50, bottom = 60;
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
   for (const auto& s : plot.series)
     for (const auto& [x, y] : s.points) {
+      if (!std::isfinite(x) || !std::isfinite(y)) continue;
       x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
     }
+  if (plot.x_range) std::tie(x0, x1) = *plot.x_range;
+  if (plot.y_range) std::tie(y0, y1) = *plot.y_range;
   if (!(x1 > x0)) x0 -= 1, x1 += 1;
   if (!(y1 > y0)) y0 -= 1, y1 += 1;
   const double xs = nice_step(x1 - x0, 8), ys = nice_step(y1 - y0, 8);
@@ -70,22 +74,55 @@ std::string render_svg(const Plot& plot) {
   s += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", left + pw / 2, H - 16, escape(plot.x_label));
   s += fmt::format("<text x=\"18\" y=\"{0}\" text-anchor=\"middle\" transform=\"rotate(-90 18 {0})\">{1}</text>\n",
                    top + ph / 2, escape(plot.y_label));
-  for (std::size_t i = 0; i < plot.series.size(); ++i) {
-    const auto& ser = plot.series[i];
-    const double ly = top + 10 + 18.0 * i, lx = left + pw + 16;
-    if (ser.style == Series::Style::markers) {
+  // The data are clipped to the plot area; the legend lists the series that ask for it.
+  s += fmt::format("<clipPath id=\"plot-area\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/></clipPath>\n", left, top,
+                   pw, ph);
+  int row = 0;
+  for (const auto& ser : plot.series) {
+    const double ly = top + 10 + 18.0 * row, lx = left + pw + 16;
+    const bool dots = ser.style == Series::Style::markers || ser.style == Series::Style::rings;
+    s += fmt::format("<g class=\"series\" data-name=\"{}\" clip-path=\"url(#plot-area)\">", escape(ser.name));
+    if (dots) {
+      const std::string paint = ser.style == Series::Style::markers
+                                    ? fmt::format("fill=\"{}\"", ser.colour)
+                                    : fmt::format("fill=\"none\" stroke=\"{}\" stroke-width=\"1.5\"", ser.colour);
+      // Rings are larger than dots, so a ring drawn over a dot still shows both.
+      const double r = ser.style == Series::Style::markers ? 3.5 : 6.0;
       for (const auto& [x, y] : ser.points)
-        s += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"3.5\" fill=\"{}\"/>\n", px(x), py(y), ser.colour);
-      s += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3.5\" fill=\"{}\"/>\n", lx + 12, ly, ser.colour);
+        if (std::isfinite(x) && std::isfinite(y))
+          s += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{}\" {}/>", px(x), py(y), r, paint);
+      s += "</g>\n";
+      if (ser.in_legend) s += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{}\" {}/>\n", lx + 12, ly, r, paint);
     } else {
       const char* dash = ser.style == Series::Style::dashed ? " stroke-dasharray=\"6 4\"" : "";
       std::string pts;
-      for (const auto& [x, y] : ser.points) pts += fmt::format("{:.2f},{:.2f} ", px(x), py(y));
-      s += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.8\"{}/>\n", pts, ser.colour, dash);
-      s += fmt::format("<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\" stroke-width=\"1.8\"{}/>\n", lx,
-                       ly, lx + 24, ly, ser.colour, dash);
+      auto flush = [&] {
+        if (!pts.empty())
+          s += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.8\"{}/>", pts, ser.colour, dash);
+        pts.clear();
+      };
+      for (const auto& [x, y] : ser.points) {
+        if (!std::isfinite(x) || !std::isfinite(y)) {
+          flush();
+          continue;
+        }
+        pts += fmt::format("{:.2f},{:.2f} ", px(x), py(y));
+      }
+      flush();
+      s += "</g>\n";
+      if (ser.in_legend)
+        s += fmt::format("<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\" stroke-width=\"1.8\"{}/>\n", lx,
+                         ly, lx + 24, ly, ser.colour, dash);
     }
-    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n", lx + 30, ly + 4, escape(ser.name));
+    if (ser.in_legend) {
+      s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n", lx + 30, ly + 4, escape(ser.name));
+      ++row;
+    }
+  }
+  for (const auto& note : plot.notes) {
+    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\">{}</text>\n", left + pw + 16, top + 14 + 18.0 * row,
+                     escape(note));
+    ++row;
   }
   s += "</svg>\n";
   return s;

@@ -456,4 +456,15 @@ TEST(CliHeadland, AUTurnNeedsTheReachOfTheTractorsFrontCornerAndBadFootprintsExi
   EXPECT_NE(r.err.find("--rear-overhang-m: must be less than --tractor-length-m"), std::string::npos) << r.err;
 }
 
+TEST(CliFigures, WritesTheFiveFiguresAndTheDocsHoldTheCurrentOnes) {
+  const fs::path out = scratch() / "figs";
+  const auto r = tillsim("figures --out " + out.string());
+  ASSERT_EQ(r.rc, 0) << r.err;
+  for (const char* f : {"fig06.svg", "fig16.svg", "fig17.svg", "fig18.svg", "fig19.svg"}) {
+    const std::string svg = slurp(out / f);
+    EXPECT_EQ(svg.rfind("<svg xmlns=", 0), 0u) << f;
+    EXPECT_EQ(svg, slurp(fs::path(TILLSIM_SOURCE_DIR) / "docs/figures" / f)) << f << ": rerun tillsim figures --out docs/figures";
+  }
+}
+
 }  // namespace

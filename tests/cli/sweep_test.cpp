@@ -197,7 +197,7 @@ TEST(Sweep, EveryErrorOfASweepFileAtOnce) {
   const auto r = tillsim("sweep " + p.string() + " --out " + (scratch() / "x.csv").string());
   EXPECT_EQ(r.rc, 3);
   const std::string f = p.string();
-  for (const std::string want :
+  for (const std::string& want :
        {f + ":3:24: set.plan.peripheral: must be one of mixed, back, semi_continuous, continuous, best (got fastest)",
         f + ":3:33: set: unknown key 'field.widht_m' (did you mean 'field.width_m'?)",
         f + ":5:24: axes.ratio.to: must be ≥ from = 3 (got 1)", f + ":6:19: axes.area_m2: must be a finite number > 0 (got -5)",

@@ -9,5 +9,6 @@ add_executable(tillsim
   cmd_headland.cpp
   cmd_table1.cpp
   cmd_sweep.cpp
+  cmd_figures.cpp
 )
 target_link_libraries(tillsim PRIVATE tillsim::core CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

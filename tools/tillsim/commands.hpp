@@ -28,5 +28,7 @@ Runner add_headland(CLI::App& app);
 Runner add_sweep(CLI::App& app);
 /// `tillsim merge`: the parts of a sharded sweep joined.
 Runner add_merge(CLI::App& app);
+/// `tillsim figures`: the paper's figures regenerated.
+Runner add_figures(CLI::App& app);
 
 }  // namespace tillsim::cli

@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   add(cli::add_table1);
   add(cli::add_sweep);
   add(cli::add_merge);
+  add(cli::add_figures);
 
   // One line per usage error, naming the program (CLI11 adds a "Run with --help" line by default).
   app.failure_message([](const CLI::App*, const CLI::Error& e) { return std::string("tillsim: ") + e.what() + "\n"; });
