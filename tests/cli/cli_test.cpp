@@ -276,7 +276,8 @@ TEST(CliValidate, EveryShippedScenarioIsValid) {
       const auto r = tillsim("validate " + e.path().string());
       EXPECT_EQ(r.rc, 0) << e.path() << "\n" << r.err;
       EXPECT_EQ(r.out, e.path().string() + ": ok\n");
-      EXPECT_EQ(tillsim("run " + e.path().string()).rc, 0) << e.path();
+      // Samples 0.5 m apart keep this quick under the sanitizers; the clearance tests use 0.1 m.
+      EXPECT_EQ(tillsim("run " + e.path().string() + " --set clearance.step_m=0.5").rc, 0) << e.path();
     }
   EXPECT_GE(n, 10);
 }

@@ -118,16 +118,17 @@ pid_t spawn(const std::vector<std::string>& args) {
 }
 
 TEST(Sweep, KilledAtRandomMomentsAndResumedItLosesAndDoublesNothing) {
-  // 6000 fields, best of four methods: a few seconds of work, killed again and again with
-  // SIGKILL, SIGTERM or SIGINT after a random delay, then resumed, until it completes.
-  const std::string sw = write_sweep("kill.yaml", "set: {plan.peripheral: best}\naxes:\n  ratio: {from: 1, to: 10, count: 100}\n"
+  // 3000 fields, best of four methods: a second or two of work (more under the sanitizers), killed
+  // again and again with SIGKILL, SIGTERM or SIGINT after a random delay, then resumed, until it
+  // completes.
+  const std::string sw = write_sweep("kill.yaml", "set: {plan.peripheral: best}\naxes:\n  ratio: {from: 1, to: 10, count: 50}\n"
                                                   "  area_m2: {from: 2000, to: 10000, count: 60}\n");
   const fs::path ref = scratch() / "ref.csv", out = scratch() / "killed.csv";
   ASSERT_EQ(tillsim("sweep " + sw + " --out " + ref.string()).rc, 0);
   std::mt19937 rng(20261213);  // the delays vary with it; the machine's speed varies the rest
-  std::uniform_int_distribution<int> delay_ms(5, 250), which(0, 2);
+  std::uniform_int_distribution<int> delay_ms(5, 100), which(0, 2);
   const int signals[] = {SIGKILL, SIGTERM, SIGINT};
-  int kills = 0;
+  int kills = 0, interrupted = 0;
   for (int round = 0; round < 60 && !fs::exists(out); ++round) {
     std::vector<std::string> args{"sweep", sw, "--out", out.string(), "-q"};
     if (fs::exists(out.string() + ".partial")) args.push_back("--resume");
@@ -139,9 +140,11 @@ TEST(Sweep, KilledAtRandomMomentsAndResumedItLosesAndDoublesNothing) {
     ::waitpid(pid, &status, 0);
     // Exit 0 (finished first), 130 (stopped by SIGINT/SIGTERM) or killed: nothing else.
     if (WIFEXITED(status)) EXPECT_TRUE(WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == 130) << WEXITSTATUS(status);
+    interrupted += WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) == 130);
   }
   if (!fs::exists(out)) ASSERT_EQ(tillsim("sweep " + sw + " --out " + out.string() + " --resume -q").rc, 0);
   EXPECT_GT(kills, 0);
+  EXPECT_GT(interrupted, 0);  // at least one run really was cut short
   EXPECT_EQ(slurp(out), slurp(ref));
   EXPECT_FALSE(fs::exists(out.string() + ".partial"));
 }
