@@ -20,8 +20,8 @@ using plan::Peripheral;
 constexpr int kTractor = 0;  // the one agent of this engine; fleets get more ids
 
 /// Drives the plan through the event kernel: each operation starts when the previous one ends and
-/// lasts what the time model says. Actions capture only (this, i), which std::function stores
-/// without allocating.
+/// lasts what the time model says. Actions capture only (this, i), which des::Action stores
+/// inline, without allocating.
 class Driver {
  public:
   Driver(MethodResult& r, const timing::TimeModel& model) : r_(r), model_(model), ops_(r.plan.ops) {}
