@@ -40,6 +40,7 @@ add_library(tillsim_core
   report/figures.cpp
   scenario/yaml_loader.cpp
   sweep/sweep.cpp
+  rotary/kinematics.cpp
   timing/calibrate.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/table1_data.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/appendix_data.cpp

@@ -27,6 +27,7 @@ target_include_directories(turn_test SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(turn_test PRIVATE ${OMPL_LIBRARIES})
 tillsim_test(timing_test unit/timing/time_model_test.cpp)
 tillsim_test(check_test unit/check/clearance_test.cpp)
+tillsim_test(rotary_test unit/rotary/kinematics_test.cpp)
 tillsim_test(core_test
   unit/core/diagnostic_test.cpp
   unit/core/io_test.cpp)
