@@ -49,6 +49,16 @@ std::string render_svg(const Plot& plot) {
   x0 = std::floor(x0 / xs) * xs, x1 = std::ceil(x1 / xs) * xs;
   y0 = std::floor(y0 / ys) * ys, y1 = std::ceil(y1 / ys) * ys;
   const double pw = W - left - right, ph = H - top - bottom;
+  if (plot.equal_aspect) {  // widen the range that is drawn larger per unit, about its middle
+    const double per_x = (x1 - x0) / pw, per_y = (y1 - y0) / ph;
+    if (per_x < per_y) {
+      const double mid = 0.5 * (x0 + x1), half = 0.5 * per_y * pw;
+      x0 = mid - half, x1 = mid + half;
+    } else {
+      const double mid = 0.5 * (y0 + y1), half = 0.5 * per_x * ph;
+      y0 = mid - half, y1 = mid + half;
+    }
+  }
   auto px = [&](double x) { return left + (x - x0) / (x1 - x0) * pw; };
   auto py = [&](double y) { return top + ph - (y - y0) / (y1 - y0) * ph; };  // y up in data, down in SVG
 
@@ -58,13 +68,14 @@ std::string render_svg(const Plot& plot) {
       W, H);
   s += fmt::format("<text x=\"{}\" y=\"24\" text-anchor=\"middle\" font-size=\"14\">{}</text>\n", left + pw / 2,
                    escape(plot.title));
-  for (double x = x0; x <= x1 + xs / 2; x += xs) {
+  // Ticks at whole multiples of the step inside the (possibly widened) range.
+  for (double x = std::ceil(x0 / xs - 1e-9) * xs + 0.0; x <= x1 + xs * 1e-9; x += xs) {
     s += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\" stroke=\"#ddd\"/>\n", px(x), top,
                      top + ph);
     s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{:g}</text>\n", px(x), top + ph + 18,
                      std::round(x / xs) * xs);
   }
-  for (double y = y0; y <= y1 + ys / 2; y += ys) {
+  for (double y = std::ceil(y0 / ys - 1e-9) * ys + 0.0; y <= y1 + ys * 1e-9; y += ys) {
     s += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{2:.1f}\" y2=\"{1:.1f}\" stroke=\"#ddd\"/>\n", left, py(y),
                      left + pw);
     s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{:g}</text>\n", left - 6, py(y) + 4,

@@ -468,4 +468,42 @@ TEST(CliFigures, WritesTheFiveFiguresAndTheDocsHoldTheCurrentOnes) {
   }
 }
 
+TEST(CliRotary, JsonHasTheIssuesKeysAndTheSpecsAnchors) {
+  // rotary-tiller.md §6.1, the book's standard case: r = 25 cm, z = 1, v = 0.5 m/s, p = 8 cm, h = 12 cm.
+  const auto r = tillsim("rotary --radius-m 0.25 --blades-per-plane 1 --speed-m-s 0.5 --pitch-m 0.08 --depth-m 0.12 --json");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* k : {"pitch_m", "rpm", "lambda", "circumferential_speed_m_s", "theta7_deg", "theta7_approx_deg",
+                        "ridge_area_m2", "bite_area_m2", "bite_area_approx_m2", "bite_area_as_printed_m2", "untilled_share",
+                        "tip_speed_m_s", "tip_accel_m_s2", "theta_alpha_deg", "theta_beta_deg", "theta_gamma_deg",
+                        "theta_delta_deg", "feasible", "reasons"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_NEAR(j["rpm"].get<double>(), 375.0, 1e-9);
+  EXPECT_NEAR(j["theta7_deg"].get<double>(), 9.70814, 5e-6);
+  EXPECT_NEAR(j["bite_area_m2"].get<double>() * 1e4, 95.0482, 5e-5);
+  EXPECT_NEAR(j["bite_area_as_printed_m2"].get<double>() * 1e4, -303.05, 5e-3);
+  EXPECT_NEAR(j["tip_speed_m_s"].get<double>(), 9.5670, 5e-5);  // at y = h
+  EXPECT_TRUE(j["feasible"].get<bool>());
+  // --rpm in place of the speed; all three is a usage error.
+  EXPECT_NEAR(nlohmann::json::parse(tillsim("rotary --rpm 375 --pitch-m 0.08 --json").out)["speed_m_s"].get<double>(), 0.5, 1e-12);
+  const auto bad = tillsim("rotary --rpm 375 --pitch-m 0.08 --speed-m-s 0.5");
+  EXPECT_EQ(bad.rc, 2);
+  EXPECT_NE(bad.err.find("give two of --speed-m-s, --rpm and --pitch-m"), std::string::npos) << bad.err;
+  // A setting built to fail: a depth above the rolling line is reported, not thrown.
+  const auto deep = nlohmann::json::parse(tillsim("rotary --depth-m 0.245 --json").out);
+  EXPECT_FALSE(deep["feasible"].get<bool>());
+  EXPECT_EQ(deep["reasons"][0]["code"], "depth_above_rolling_line");
+}
+
+TEST(CliRotary, GridAndDrawing) {
+  const fs::path grid = scratch() / "grid.csv", svg = scratch() / "bite.svg";
+  ASSERT_EQ(tillsim("rotary --grid " + grid.string() + " --svg " + svg.string()).rc, 0);
+  const std::string g = slurp(grid);
+  EXPECT_EQ(std::count(g.begin(), g.end(), '\n'), 2101);  // header + 5 r × 6 p × 10 y × 7 v (§2.3)
+  const std::string d = slurp(svg);
+  EXPECT_EQ(d.rfind("<svg xmlns=", 0), 0u);
+  EXPECT_NE(d.find("bite, A = 95.05 cm²"), std::string::npos);
+  EXPECT_NE(d.find("uncut ridge, R = 0.952 cm²"), std::string::npos);
+}
+
 }  // namespace

@@ -10,5 +10,6 @@ add_executable(tillsim
   cmd_table1.cpp
   cmd_sweep.cpp
   cmd_figures.cpp
+  cmd_rotary.cpp
 )
 target_link_libraries(tillsim PRIVATE tillsim::core CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

@@ -30,5 +30,7 @@ Runner add_sweep(CLI::App& app);
 Runner add_merge(CLI::App& app);
 /// `tillsim figures`: the paper's figures regenerated.
 Runner add_figures(CLI::App& app);
+/// `tillsim rotary`: the rotary tiller of seed 001 for one setting.
+Runner add_rotary(CLI::App& app);
 
 }  // namespace tillsim::cli

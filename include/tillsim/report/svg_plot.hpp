@@ -24,6 +24,7 @@ struct Plot {
   std::vector<Series> series;
   std::optional<std::pair<double, double>> x_range, y_range;  ///< fixed axis ranges; else from the data
   std::vector<std::string> notes;                             ///< lines of text under the legend
+  bool equal_aspect = false;  ///< one unit is as long on both axes (drawings to scale)
 };
 
 /// The chart as an SVG document; ranges are taken from the data (rounded out to nice ticks) unless
