@@ -47,6 +47,16 @@ add_library(tillsim_core
 )
 add_library(tillsim::core ALIAS tillsim_core)
 target_include_directories(tillsim_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_compile_definitions(tillsim_core PRIVATE TILLSIM_VERSION="${PROJECT_VERSION}")
+# The commit the build was configured from (re-read when CMake reruns; "unknown" without git).
+execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short=12 HEAD OUTPUT_VARIABLE TILLSIM_SOURCE_REVISION
+                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_rc)
+if(NOT git_rc EQUAL 0 OR TILLSIM_SOURCE_REVISION STREQUAL "")
+  set(TILLSIM_SOURCE_REVISION "unknown")
+endif()
+if(EXISTS ${PROJECT_SOURCE_DIR}/.git/logs/HEAD)  # written on every commit and checkout
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/.git/logs/HEAD)
+endif()
+target_compile_definitions(tillsim_core PRIVATE TILLSIM_VERSION="${PROJECT_VERSION}"
+                                               TILLSIM_SOURCE_REVISION="${TILLSIM_SOURCE_REVISION}")
 find_package(Threads REQUIRED)
 target_link_libraries(tillsim_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE fmt::fmt nlohmann_json::nlohmann_json yaml-cpp::yaml-cpp box2d::box2d)

@@ -122,8 +122,8 @@ Figure fig16() {
       (m == plan::Peripheral::mixed ? mixed_sim : m == plan::Peripheral::semi_continuous ? semi_sim : other_sim)
           .points.emplace_back(len, w);
     }
-  p.series = {published, exact, mixed_pub, semi_pub, mixed_sim, semi_sim};
-  if (!other_sim.points.empty()) p.series.push_back(other_sim);
+  for (auto* ser : {&published, &exact, &mixed_pub, &semi_pub, &mixed_sim, &semi_sim, &other_sim})
+    if (!ser->points.empty()) p.series.push_back(std::move(*ser));  // no legend entry for what never happens
   p.notes = {"repaired (both mixed strips counted, E9):", "semi-continuous everywhere, no line"};
   return f;
 }
@@ -203,7 +203,7 @@ Figure fig19() {
       sim[k - 1][a - 1] = u ? *u : kNaN;
     }
   int colour = 0;
-  for (double level = 1500; level <= 2300; level += 100, ++colour) {
+  for (double level = 1500; level <= 2200; level += 100, ++colour) {
     Series line{fmt::format("{:g} s / 10 a", level), kPalette[colour % kPalette.size()], Series::Style::solid,
                 contour(pub, level, 1, 10, 1000, 10000, 180)};
     Series marks{line.name + " simulated", line.colour, Series::Style::rings, {}, false};

@@ -46,8 +46,8 @@ std::string render_svg(const Plot& plot) {
   if (!(x1 > x0)) x0 -= 1, x1 += 1;
   if (!(y1 > y0)) y0 -= 1, y1 += 1;
   const double xs = nice_step(x1 - x0, 8), ys = nice_step(y1 - y0, 8);
-  x0 = std::floor(x0 / xs) * xs, x1 = std::ceil(x1 / xs) * xs;
-  y0 = std::floor(y0 / ys) * ys, y1 = std::ceil(y1 / ys) * ys;
+  if (!plot.x_range) x0 = std::floor(x0 / xs) * xs, x1 = std::ceil(x1 / xs) * xs;  // fixed ranges stay as asked
+  if (!plot.y_range) y0 = std::floor(y0 / ys) * ys, y1 = std::ceil(y1 / ys) * ys;
   const double pw = W - left - right, ph = H - top - bottom;
   if (plot.equal_aspect) {  // widen the range that is drawn larger per unit, about its middle
     const double per_x = (x1 - x0) / pw, per_y = (y1 - y0) / ph;
@@ -92,7 +92,8 @@ std::string render_svg(const Plot& plot) {
   for (const auto& ser : plot.series) {
     const double ly = top + 10 + 18.0 * row, lx = left + pw + 16;
     const bool dots = ser.style == Series::Style::markers || ser.style == Series::Style::rings;
-    s += fmt::format("<g class=\"series\" data-name=\"{}\" clip-path=\"url(#plot-area)\">", escape(ser.name));
+    // Lines are clipped to the plot area; markers are not, so one on the frame shows whole.
+    s += fmt::format("<g class=\"series\" data-name=\"{}\"{}>", escape(ser.name), dots ? "" : " clip-path=\"url(#plot-area)\"");
     if (dots) {
       const std::string paint = ser.style == Series::Style::markers
                                     ? fmt::format("fill=\"{}\"", ser.colour)

@@ -604,6 +604,19 @@ std::vector<std::string> leaf_paths() {
 bool numeric(const Key& k) { return !std::holds_alternative<std::string>(k.get(Scenario{})); }
 bool integral(const Key& k) { return std::holds_alternative<int>(k.get(Scenario{})); }
 
+/// Where each key of one map was first seen, and the message for a repeat of it.
+class SeenKeys {
+ public:
+  std::optional<std::string> repeat(const std::string& name, Pos at) {
+    const auto [it, fresh] = first_line_.try_emplace(name, at.line);
+    if (fresh) return std::nullopt;
+    return fmt::format("duplicate key '{}' (first at line {})", name, it->second);
+  }
+
+ private:
+  std::map<std::string, int> first_line_;
+};
+
 class SweepReader {
  public:
   explicit SweepReader(const std::string& file) : file_(file) {}
@@ -683,12 +696,17 @@ class SweepReader {
       add(e.second, fmt::format("set: must be a map of scenario keys to values (got {})", describe(e.first)));
       return;
     }
+    SeenKeys seen;
     for (const auto& entry : e.first) {
       const Pos at = pos_of(entry.first.Mark());
       const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string();
       const Key* k = Schema::get().leaf(key);
       if (!k) {
         add(at, fmt::format("set: {}", unknown_key(key, leaf_paths())));
+        continue;
+      }
+      if (const auto dup = seen.repeat(key, at)) {
+        add(at, fmt::format("set: {}", *dup));
         continue;
       }
       const std::string text = entry.second.IsScalar() ? entry.second.Scalar() : std::string();
@@ -701,6 +719,8 @@ class SweepReader {
 
   /// The rule a value of axis `key` breaks, or empty.
   std::string check_value(const std::string& key, const std::string& text) {
+    // A value is a CSV field of every row: one line each, so part files can be read back.
+    if (text.find_first_of("\r\n") != std::string::npos) return "must not hold a line break";
     if (key == kRatioAxis || key == kAreaAxis) {
       const auto v = parse_number(text);
       return v && std::isfinite(*v) && *v > 0 && *v <= 1e8 ? std::string()
@@ -769,12 +789,19 @@ class SweepReader {
 
   void read_range(Axis& axis, const YAML::Node& v, Pos at, bool whole) {
     std::map<std::string, std::pair<double, Pos>> got;
+    SeenKeys seen;
+    bool repeated = false;
     for (const auto& entry : v) {
       const std::string name = entry.first.IsScalar() ? entry.first.Scalar() : std::string();
       const Pos p = pos_of(entry.first.Mark());
       static const std::vector<std::string> kRange{"from", "to", "step", "count"};
       if (std::find(kRange.begin(), kRange.end(), name) == kRange.end()) {
         add(p, fmt::format("axes.{}: {}", axis.key, unknown_key(name, kRange)));
+        continue;
+      }
+      if (const auto dup = seen.repeat(name, p)) {
+        add(p, fmt::format("axes.{}: {}", axis.key, *dup));
+        repeated = true;
         continue;
       }
       const auto x = entry.second.IsScalar() ? parse_number(entry.second.Scalar()) : std::nullopt;
@@ -785,7 +812,7 @@ class SweepReader {
       }
       got[name] = {*x, pos_of(entry.second.Mark())};
     }
-    const bool bad_parts = got.size() != v.size();
+    const bool bad_parts = repeated || got.size() != v.size();
     for (const char* need : {"from", "to"})
       if (!got.count(need)) add(at, fmt::format("axes.{}: a range needs '{}'", axis.key, need));
     if (got.count("step") == got.count("count"))
@@ -818,11 +845,20 @@ class SweepReader {
         return;
       }
       const auto n = static_cast<std::int64_t>(count);
+      if (n == 1 && to != from) {
+        add(got["count"].second, fmt::format("axes.{}.count: 1 value cannot span from {:g} to {:g}", axis.key, from, to));
+        return;
+      }
       for (std::int64_t i = 0; i < n; ++i)
         xs.push_back(n == 1 ? from : from + (to - from) * static_cast<double>(i) / static_cast<double>(n - 1));
     }
     // 12 significant digits: 0.1 + 2·0.1 is 0.3, not 0.30000000000000004.
     for (double x : xs) {
+      if (whole && std::abs(x - std::round(x)) > 1e-9) {
+        add(at, fmt::format("axes.{}: an integer key takes whole values (the range gives {:g})", axis.key, x));
+        axis.values.clear();
+        return;
+      }
       const std::string text = whole ? fmt::format("{}", std::llround(x)) : fmt::format("{}", core::tidy(x));
       if (const std::string why = check_value(axis.key, text); !why.empty()) {
         add(at, fmt::format("axes.{}: {}", axis.key, why));

@@ -128,7 +128,8 @@ scenario::Scenario scenario_at(const scenario::SweepDef& d, std::uint64_t point)
 }
 
 std::string sweep_id(const scenario::SweepDef& d) {
-  std::string text = fmt::format("tillsim {}\nbase {}\n", core::version(), report::scenario_hash(d.base));
+  std::string text =
+      fmt::format("tillsim {} {}\nbase {}\n", core::version(), core::source_revision(), report::scenario_hash(d.base));
   for (const auto& a : d.axes) {
     text += fmt::format("axis {}", a.key);
     for (const auto& v : a.values) text += fmt::format(" {}", v);
@@ -277,6 +278,8 @@ namespace {
 
 /// The value of "key=" in the id line, or empty.
 std::string field_of(std::string_view line, std::string_view key) {
+  // The name is free text and comes last: other fields are looked for before it.
+  if (key != "name") line = line.substr(0, line.find(" name="));
   const std::string k = fmt::format(" {}=", key);
   const auto at = line.find(k);
   if (at == std::string_view::npos) return {};
@@ -364,7 +367,8 @@ std::string merge(const std::vector<Part>& parts) {
   if (!problems.empty()) throw core::InputError(std::move(problems));
   // The whole file's id line is the part's without its shard.
   std::string id_line(a.header().substr(0, a.header().find('\n')));
-  if (const auto s = id_line.find(" shard="); s != std::string::npos) id_line.erase(s, id_line.find(' ', s + 1) - s);
+  if (const auto s = id_line.find(" shard="); s != std::string::npos && s < id_line.find(" name="))
+    id_line.erase(s, id_line.find(' ', s + 1) - s);
   std::string out = fmt::format("{}{}", id_line, a.header().substr(a.header().find('\n')));
   for (std::uint64_t p = 0; p < a.points; ++p) out += by_k[p % a.shard.n]->row(p / a.shard.n);
   return out;

@@ -185,9 +185,22 @@ TEST(Sweep, EveryRowsTotalIsWhatTillsimRunGives) {
   EXPECT_GE(compared, 9);
 }
 
+/// Runs a sweep file with `yaml` and expects exit 3 with each of `wants` in stderr, where "@"
+/// stands for the file's path.
+void expect_sweep_errors(const std::string& name, const std::string& yaml, const std::vector<std::string>& wants) {
+  const fs::path p = scratch() / name;
+  std::ofstream(p) << yaml;
+  const auto r = tillsim("sweep " + p.string() + " --out " + (scratch() / (name + ".csv")).string());
+  EXPECT_EQ(r.rc, 3);
+  for (std::string want : wants) {
+    if (want.rfind('@', 0) == 0) want = p.string() + want.substr(1);
+    EXPECT_NE(r.err.find(want), std::string::npos) << want << "\n--- got:\n" << r.err;
+  }
+}
+
 TEST(Sweep, EveryErrorOfASweepFileAtOnce) {
-  const fs::path p = scratch() / "bad.yaml";
-  std::ofstream(p) << "schema_version: 1\n"
+  expect_sweep_errors("bad.yaml",
+                      "schema_version: 1\n"
                       "scenario: no/such.yaml\n"
                       "set: {plan.peripheral: fastest, field.widht_m: 3}\n"
                       "axes:\n"
@@ -196,18 +209,48 @@ TEST(Sweep, EveryErrorOfASweepFileAtOnce) {
                       "  field.width_m: [30]\n"
                       "  plan.turn_policy: {from: 1, to: 2, count: 2}\n"
                       "outputs: [totals, speed]\n"
-                      "extra: 1\n";
-  const auto r = tillsim("sweep " + p.string() + " --out " + (scratch() / "x.csv").string());
-  EXPECT_EQ(r.rc, 3);
-  const std::string f = p.string();
-  for (const std::string& want :
-       {f + ":3:24: set.plan.peripheral: must be one of mixed, back, semi_continuous, continuous, best (got fastest)",
-        f + ":3:33: set: unknown key 'field.widht_m' (did you mean 'field.width_m'?)",
-        f + ":5:24: axes.ratio.to: must be ≥ from = 3 (got 1)", f + ":6:19: axes.area_m2: must be a finite number > 0 (got -5)",
-        f + ":7:3: axes.field.width_m: cannot be varied with ratio or area_m2, which set it",
-        f + ":8:3: axes.plan.turn_policy: a range needs a number key; list the values instead",
-        f + ":9:19: outputs: unknown group 'speed'", f + ":10:1: unknown key 'extra'", (scratch() / "no/such.yaml: cannot open").string()})
-    EXPECT_NE(r.err.find(want), std::string::npos) << want << "\n--- got:\n" << r.err;
+                      "extra: 1\n",
+                      {"@:3:24: set.plan.peripheral: must be one of mixed, back, semi_continuous, continuous, best (got fastest)",
+                       "@:3:33: set: unknown key 'field.widht_m' (did you mean 'field.width_m'?)",
+                       "@:5:24: axes.ratio.to: must be ≥ from = 3 (got 1)", "@:6:19: axes.area_m2: must be a finite number > 0 (got -5)",
+                       "@:7:3: axes.field.width_m: cannot be varied with ratio or area_m2, which set it",
+                       "@:8:3: axes.plan.turn_policy: a range needs a number key; list the values instead",
+                       "@:9:19: outputs: unknown group 'speed'", "@:10:1: unknown key 'extra'",
+                       (scratch() / "no/such.yaml: cannot open").string()});
+}
+
+TEST(Sweep, RepeatedKeysLineBreaksAndImpossibleRangesAreErrors) {
+  expect_sweep_errors("bad2.yaml",
+                      "schema_version: 1\n"
+                      "set: {plan.peripheral: best, plan.peripheral: back}\n"
+                      "axes:\n"
+                      "  ratio: {from: 1, from: 2, to: 3, step: 1}\n"
+                      "  tractor.name: [\"x\\ny\"]\n"
+                      "  plan.mixed_headland_strips: {from: 1, to: 2, step: 0.5}\n"
+                      "  field.headland_m: {from: 5, to: 9, count: 1}\n",
+                      {"@:2:30: set: duplicate key 'plan.peripheral' (first at line 2)",
+                       "@:4:20: axes.ratio: duplicate key 'from' (first at line 4)", "@:5:18: axes.tractor.name: must not hold a line break",
+                       "@:6:3: axes.plan.mixed_headland_strips: an integer key takes whole values (the range gives 1.5)",
+                       "@:7:45: axes.field.headland_m.count: 1 value cannot span from 5 to 9"});
+}
+
+TEST(Sweep, APartialCutInItsHeaderResumesAndANameMayLookLikeAField) {
+  // A kill while the header is written leaves a prefix of it; --resume starts afresh. A name
+  // holding " shard=" is free text, not the shard field.
+  const std::string file = (scratch() / "n.yaml").string();
+  std::ofstream(file) << "schema_version: 1\nname: grid shard=1/2 points=7\nscenario: " << scenario_path("paper/default.yaml")
+                      << "\naxes:\n  area_m2: [4000, 5000, 6000]\n";
+  const fs::path ref = scratch() / "nref.csv", out = scratch() / "ncut.csv";
+  ASSERT_EQ(tillsim("sweep " + file + " --out " + ref.string()).rc, 0);
+  const std::string whole = slurp(ref);
+  std::ofstream(out.string() + ".partial") << whole.substr(0, 25);  // inside the id line
+  const auto r = tillsim("sweep " + file + " --out " + out.string() + " --resume");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(slurp(out), whole);
+  // The result reads back (merge of one whole file is itself).
+  const fs::path merged = scratch() / "nmerged.csv";
+  ASSERT_EQ(tillsim("merge " + out.string() + " --out " + merged.string()).rc, 0);
+  EXPECT_EQ(slurp(merged), whole);
 }
 
 }  // namespace

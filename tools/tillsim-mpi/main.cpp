@@ -4,6 +4,7 @@
 #include <mpi.h>
 
 #include <climits>
+#include <filesystem>
 #include <cstdint>
 #include <string>
 #include <thread>
@@ -56,8 +57,22 @@ int run(int argc, char** argv, int rank, int size) {
       for (const auto& diag : e.diagnostics()) fmt::print(stderr, "{}\n", diag.str());
     return 3;
   }
+  // Rank 0 makes the output folder before anyone computes; a rank that fails says so to all
+  // before the gather, so no rank waits in it for one that will never come.
+  if (rank == 0 && !std::filesystem::path(out).parent_path().empty())
+    std::filesystem::create_directories(std::filesystem::path(out).parent_path());
   const sweep::Shard shard{static_cast<std::uint64_t>(rank), static_cast<std::uint64_t>(size)};
-  const std::string mine = compute(d, shard, jobs);
+  std::string mine;
+  int ok = 1;
+  try {
+    mine = compute(d, shard, jobs);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "tillsim-mpi: rank {}: {}\n", rank, e.what());
+    ok = 0;
+  }
+  int all_ok = 0;
+  MPI_Allreduce(&ok, &all_ok, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  if (!all_ok) return 1;
   if (mine.size() > static_cast<std::size_t>(INT_MAX)) {
     fmt::print(stderr, "tillsim-mpi: rank {}: {} bytes of rows is more than one MPI message holds; use more ranks\n", rank,
                mine.size());

@@ -108,14 +108,18 @@ int run_sweep(const SweepOptions& o) {
                                                 partial.string()));
       return kUsageError;
     }
-    const sweep::Part p = sweep::read_part(partial.string());
-    if (p.header() != header) {
+    // Killed while the header was being written: nothing to keep, start afresh.
+    const std::string text = core::read_input_file(partial);
+    if (header.compare(0, text.size(), text) == 0 && text.size() <= header.size()) {
+      keep = 0;
+    } else if (const sweep::Part p = sweep::parse_part(partial.string(), text); p.header() != header) {
       usage_error("sweep", "--resume", fmt::format("{} was written by another sweep, shard or tillsim version (id {})",
                                                    partial.string(), p.id));
       return kUsageError;
+    } else {
+      first = p.row_ends.size();
+      keep = p.complete_bytes();
     }
-    first = p.row_ends.size();
-    keep = p.complete_bytes();
   } else if (o.resume && fs::exists(target)) {
     const sweep::Part p = sweep::read_part(target.string());
     if (p.header() == header && p.row_ends.size() == rows) {
@@ -125,7 +129,7 @@ int run_sweep(const SweepOptions& o) {
   }
   if (!target.parent_path().empty()) fs::create_directories(target.parent_path());
   core::AppendFile file(partial, keep);
-  if (keep == 0) file.append(header);
+  if (keep == 0) file.append(header);  // a kill in here leaves a prefix of the header: see above
 
   g_stop.store(false);
   std::signal(SIGINT, on_stop_signal);
@@ -172,6 +176,7 @@ int run_merge(const MergeOptions& o) {
   }
   if (!problems.empty()) throw core::InputError(std::move(problems));
   const std::string merged = sweep::merge(parts);
+  if (const auto dir = fs::path(o.out).parent_path(); !dir.empty()) fs::create_directories(dir);
   core::write_file_atomically(o.out, merged);
   fmt::print("wrote {}: {} points from {} parts\n", o.out, parts.front().points, parts.size());
   return kOk;
