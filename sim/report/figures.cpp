@@ -33,18 +33,39 @@ std::optional<double> published_unit(double area_m2, double ratio) {
   return t->best_s() / (area_m2 / 1000);
 }
 
-/// The engine on the same field: discrete accounting, both mixed strips, `best`, s/10 a.
-std::optional<double> simulated_unit(double area_m2, double ratio, plan::Peripheral* method = nullptr) {
-  scenario::Scenario s;
-  s.field.width_m = std::sqrt(area_m2 / ratio);
-  s.field.length_m = ratio * s.field.width_m;
-  if (s.field.width_m - 2 * kHeadland < kPlow - 1e-9) return std::nullopt;
-  s.plan.peripheral = plan::Peripheral::best;
-  s.clearance.mode = check::ClearanceMode::off;
-  const auto r = run::simulate(s, {.summary_only = true});
-  if (method) *method = r.result().plan.method;
-  return r.result().total_s / (area_m2 / 1000);
-}
+/// The engine on Table 1's grid (L/W 1…10 × A 1000…10000 m²): discrete accounting, both mixed
+/// strips, `best`. Simulated once and shared by Figs. 16–19.
+class EngineGrid {
+ public:
+  struct Cell {
+    double unit_s = 0.0;  ///< s per 10 a
+    plan::Peripheral method{};
+  };
+  EngineGrid() {
+    for (int k = 1; k <= 10; ++k)
+      for (int a = 1; a <= 10; ++a) {
+        scenario::Scenario s;
+        s.field.width_m = std::sqrt(1000.0 * a / k);
+        s.field.length_m = k * s.field.width_m;
+        if (s.field.width_m - 2 * kHeadland < kPlow - 1e-9) continue;  // the ring methods do not fit
+        s.plan.peripheral = plan::Peripheral::best;
+        s.clearance.mode = check::ClearanceMode::off;
+        const auto r = run::simulate(s, {.summary_only = true});
+        cells_[k - 1][a - 1] = Cell{r.result().total_s / a, r.result().plan.method};
+      }
+  }
+  /// The cell at L/W = ratio and A = area (both on the grid); empty where the field is infeasible.
+  [[nodiscard]] const std::optional<Cell>& at(double ratio, double area_m2) const {
+    return cells_[static_cast<std::size_t>(std::lround(ratio) - 1)][static_cast<std::size_t>(std::lround(area_m2 / 1000) - 1)];
+  }
+  [[nodiscard]] std::optional<double> unit(double ratio, double area_m2) const {
+    const auto& c = at(ratio, area_m2);
+    return c ? std::optional(c->unit_s) : std::nullopt;
+  }
+
+ private:
+  std::array<std::array<std::optional<Cell>, 10>, 10> cells_{};
+};
 
 using Range = std::optional<std::pair<double, double>>;
 
@@ -92,7 +113,7 @@ Figure fig06() {
   return f;
 }
 
-Figure fig16() {
+Figure fig16(const EngineGrid& engine) {
   Figure f = figure("fig16.svg", "Fig. 16: which method is faster, over field width W and length L", "field length L (m)",
                     "field width W (m)", std::pair{0.0, 350.0}, std::pair{0.0, 110.0});
   auto& p = f.plot;
@@ -117,8 +138,7 @@ Figure fig16() {
       if (w - 2 * kHeadland < kPlow) continue;
       const auto t = analytic::published_totals({}, {.width_m = w, .length_m = len, .headland_m = 7, .section_m = 7});
       (t->best == analytic::Method::mixed ? mixed_pub : semi_pub).points.emplace_back(len, w);
-      plan::Peripheral m{};
-      simulated_unit(a, k, &m);
+      const plan::Peripheral m = engine.at(k, a)->method;
       (m == plan::Peripheral::mixed ? mixed_sim : m == plan::Peripheral::semi_continuous ? semi_sim : other_sim)
           .points.emplace_back(len, w);
     }
@@ -129,7 +149,7 @@ Figure fig16() {
 }
 
 /// Figs. 17 and 18: unit time against one of (L/W, area), one curve per value of the other.
-Figure unit_time_figure(bool against_ratio) {
+Figure unit_time_figure(bool against_ratio, const EngineGrid& engine) {
   Figure f = figure(against_ratio ? "fig17.svg" : "fig18.svg",
                     against_ratio ? "Fig. 17: time per 10 a against L/W, one curve per field area"
                                   : "Fig. 18: time per 10 a against field area, one curve per L/W",
@@ -147,7 +167,7 @@ Figure unit_time_figure(bool against_ratio) {
     }
     for (int j = 1; j <= 10; ++j) {
       const double x = against_ratio ? j : 1000.0 * j;
-      if (const auto u = against_ratio ? simulated_unit(fixed, x) : simulated_unit(x, fixed)) sim.points.emplace_back(x, *u);
+      if (const auto u = against_ratio ? engine.unit(x, fixed) : engine.unit(fixed, x)) sim.points.emplace_back(x, *u);
     }
     p.series.push_back(std::move(line));
     p.series.push_back(std::move(sim));
@@ -187,7 +207,7 @@ std::vector<std::pair<double, double>> contour(F value, double level, double x0,
   return out;
 }
 
-Figure fig19() {
+Figure fig19(const EngineGrid& engine) {
   Figure f = figure("fig19.svg", "Fig. 19: lines of equal plowing time per 10 a over L/W and field area", "L/W",
                     "field area A (m²)", std::pair{1.0, 10.0}, std::pair{1000.0, 10000.0});
   auto& p = f.plot;
@@ -199,7 +219,7 @@ Figure fig19() {
   std::array<std::array<double, 10>, 10> sim{};
   for (int k = 1; k <= 10; ++k)
     for (int a = 1; a <= 10; ++a) {
-      const auto u = simulated_unit(1000.0 * a, k);
+      const auto u = engine.unit(k, 1000.0 * a);
       sim[k - 1][a - 1] = u ? *u : kNaN;
     }
   int colour = 0;
@@ -225,6 +245,9 @@ Figure fig19() {
 
 }  // namespace
 
-std::vector<Figure> paper_figures() { return {fig06(), fig16(), unit_time_figure(true), unit_time_figure(false), fig19()}; }
+std::vector<Figure> paper_figures() {
+  const EngineGrid engine;
+  return {fig06(), fig16(engine), unit_time_figure(true, engine), unit_time_figure(false, engine), fig19(engine)};
+}
 
 }  // namespace tillsim::report

@@ -43,33 +43,29 @@ std::string csv_field(std::string_view t) {
   return out + "\"";
 }
 
+/// The columns of the output groups, after `reason` (one list, so the header and the empty
+/// cells of a skipped row cannot disagree).
+std::vector<std::string> result_columns(const scenario::SweepDef& d) {
+  std::vector<std::string> c;
+  if (has(d, "totals")) c.insert(c.end(), {"method", "total_s"});
+  if (has(d, "breakdown")) {
+    for (int k = 0; k < plan::kOpKinds; ++k) c.push_back(fmt::format("{}_s", plan::name(static_cast<OpKind>(k))));
+    c.emplace_back("turns");
+  }
+  if (has(d, "closed_form")) c.insert(c.end(), {"published_s", "exact_s", "repaired_s"});
+  if (has(d, "efficiency")) c.insert(c.end(), {"field_efficiency", "capacity_ha_h"});
+  if (has(d, "methods"))
+    for (auto m : kMethods) c.push_back(fmt::format("{}_s", plan::name(m)));
+  if (has(d, "clearance")) c.insert(c.end(), {"leaving_field", "worst_clearance_m"});
+  return c;
+}
+
 std::string columns(const scenario::SweepDef& d) {
   std::string h = "point";
   for (const auto& a : d.axes) h += fmt::format(",{}", csv_field(a.key));
   h += ",width_m,length_m,status,reason";
-  if (has(d, "totals")) h += ",method,total_s";
-  if (has(d, "breakdown")) {
-    for (int k = 0; k < plan::kOpKinds; ++k) h += fmt::format(",{}_s", plan::name(static_cast<OpKind>(k)));
-    h += ",turns";
-  }
-  if (has(d, "closed_form")) h += ",published_s,exact_s,repaired_s";
-  if (has(d, "efficiency")) h += ",field_efficiency,capacity_ha_h";
-  if (has(d, "methods"))
-    for (auto m : kMethods) h += fmt::format(",{}_s", plan::name(m));
-  if (has(d, "clearance")) h += ",leaving_field,worst_clearance_m";
+  for (const auto& c : result_columns(d)) h += fmt::format(",{}", c);
   return h + "\n";
-}
-
-/// Columns after `reason`, all empty (a skipped point).
-std::size_t result_columns(const scenario::SweepDef& d) {
-  std::size_t n = 0;
-  if (has(d, "totals")) n += 2;
-  if (has(d, "breakdown")) n += plan::kOpKinds + 1;
-  if (has(d, "closed_form")) n += 3;
-  if (has(d, "efficiency")) n += 2;
-  if (has(d, "methods")) n += 4;
-  if (has(d, "clearance")) n += 2;
-  return n;
 }
 
 /// Why a point cannot run, or empty: the geometry first (cheap), then what building and timing
@@ -139,12 +135,19 @@ std::string sweep_id(const scenario::SweepDef& d) {
   return fmt::format("{:016x}", report::fnv1a64(text));
 }
 
+namespace {
+/// The first line of every sweep file and part; read_part parses it. The name (free text) comes
+/// last, on one line.
+std::string id_line(std::string_view id, std::uint64_t points, const Shard& shard, std::string_view name) {
+  std::string one_line;
+  for (char c : name) one_line += c == '\n' || c == '\r' ? ' ' : c;
+  return fmt::format("# tillsim sweep id={} points={}{} name={}\n", id, points,
+                     shard.whole() ? std::string() : fmt::format(" shard={}/{}", shard.k, shard.n), one_line);
+}
+}  // namespace
+
 std::string file_header(const scenario::SweepDef& d, const Shard& shard) {
-  std::string name;
-  for (char c : d.name) name += c == '\n' || c == '\r' ? ' ' : c;
-  return fmt::format("# tillsim sweep id={} points={}{} name={}\n", sweep_id(d), d.points(),
-                     shard.whole() ? std::string() : fmt::format(" shard={}/{}", shard.k, shard.n), name) +
-         columns(d);
+  return id_line(sweep_id(d), d.points(), shard, d.name) + columns(d);
 }
 
 std::string row(const scenario::SweepDef& d, std::uint64_t point) {
@@ -158,7 +161,7 @@ std::string row(const scenario::SweepDef& d, std::uint64_t point) {
   put(s.field.width_m), put(s.field.length_m);
   run::RunResult r;
   if (const std::string why = simulate_point(s, r); !why.empty()) {
-    fmt::format_to(to, ",skipped,{}{}\n", csv_field(why), std::string(result_columns(d), ','));
+    fmt::format_to(to, ",skipped,{}{}\n", csv_field(why), std::string(result_columns(d).size(), ','));
     return out;
   }
   const auto& m = r.result();
@@ -303,6 +306,7 @@ Part parse_part(const std::string& path, std::string text) {
     bad_part(path, 1, "not a tillsim sweep file (expected '# tillsim sweep id=…' and a header line)");
   const std::string_view id_line = t.substr(0, first_end);
   p.id = field_of(id_line, "id");
+  p.name = field_of(id_line, "name");
   const auto points = core::parse_number<double>(field_of(id_line, "points"));
   if (p.id.size() != 16 || !points || *points < 0 || *points != std::floor(*points))
     bad_part(path, 1, "the id line has no valid id= and points=");
@@ -366,10 +370,7 @@ std::string merge(const std::vector<Part>& parts) {
   if (!missing.empty()) problems.push_back({"merge", 0, 0, fmt::format("missing shard {}", missing)});
   if (!problems.empty()) throw core::InputError(std::move(problems));
   // The whole file's id line is the part's without its shard.
-  std::string id_line(a.header().substr(0, a.header().find('\n')));
-  if (const auto s = id_line.find(" shard="); s != std::string::npos && s < id_line.find(" name="))
-    id_line.erase(s, id_line.find(' ', s + 1) - s);
-  std::string out = fmt::format("{}{}", id_line, a.header().substr(a.header().find('\n')));
+  std::string out = id_line(a.id, a.points, Shard{}, a.name) + std::string(a.header().substr(a.header().find('\n') + 1));
   for (std::uint64_t p = 0; p < a.points; ++p) out += by_k[p % a.shard.n]->row(p / a.shard.n);
   return out;
 }

@@ -57,6 +57,7 @@ std::uint64_t run(const scenario::SweepDef& d, const RunOptions& options, const 
 struct Part {
   std::string path;
   std::string id;            ///< sweep id
+  std::string name;          ///< the sweep's name, as on the id line
   std::uint64_t points = 0;  ///< of the whole sweep
   Shard shard;               ///< {0, 1} for a whole file
   std::string text;          ///< the file
