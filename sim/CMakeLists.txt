@@ -26,6 +26,7 @@ add_library(tillsim_core
   turn/turn_type.cpp
   turn/turn_path.cpp
   vehicle/footprint.cpp
+  vehicle/rotary_tiller.cpp
   check/clearance.cpp
   check/box2d_clearance.cpp
   plan/plan_def.cpp

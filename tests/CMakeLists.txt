@@ -31,14 +31,15 @@ tillsim_test(rotary_test unit/rotary/kinematics_test.cpp)
 tillsim_test(core_test
   unit/core/diagnostic_test.cpp
   unit/core/io_test.cpp)
-tillsim_test(scenario_test unit/scenario/loader_test.cpp)
+tillsim_test(scenario_test unit/scenario/loader_test.cpp unit/scenario/rotary_scenario_test.cpp)
 # pugixml (Debian's libpugixml-dev) parses the SVG maps, in tests only.
 find_package(pugixml 1.11 REQUIRED)
 tillsim_test(report_test unit/report/field_map_test.cpp unit/report/figures_test.cpp)
 target_link_libraries(report_test PRIVATE pugixml::pugixml)
 tillsim_test(cli_test
   cli/cli_test.cpp
-  cli/sweep_test.cpp)
+  cli/sweep_test.cpp
+  cli/rotary_run_test.cpp)
 add_dependencies(cli_test tillsim)
 
 # The MPI runner against the serial sweep, with 2 ranks; outside the sanitizer pass (label mpi).

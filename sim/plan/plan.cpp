@@ -114,6 +114,17 @@ class Builder {
       case Peripheral::continuous: continuous(); break;
       case Peripheral::best: throw std::logic_error("build_plan: resolve `best` first");
     }
+    // A rotary tiller is lifted for every manoeuvre and never driven backwards engaged (issue #8):
+    // plans that finish pieces with reverse-plowing runs are a plow's (docs/design.md §Rotary tiller).
+    if (vehicle::is_rotary(in_.implement))
+      if (const auto it = std::find_if(plan_.ops.begin(), plan_.ops.end(), [](const Operation& op) { return op.kind == OpKind::reverse; });
+          it != plan_.ops.end())
+        throw PlanError("plan.peripheral",
+                        fmt::format("the {} method works {} with reverse-plowing runs, which tillsim refuses for a rotary "
+                                    "tiller (it is never driven backwards engaged); semi_continuous has none",
+                                    name(plan_.method), it->part == Part::ring_corner ? "the ring's corners"
+                                                        : it->part == Part::back_half ? "the headland halves"
+                                                                                      : "the headland corners"));
     return std::move(plan_);
   }
 
@@ -238,7 +249,7 @@ class Builder {
       if (against_edge)
         plan_.plowed_twice.push_back(
             {(b_ - strip) * (hi - lo),
-             fmt::format("{}: the last strip, {:.3f} m wide, is plowed with the whole {:g} m plow against the edge, "
+             fmt::format("{}: the last strip, {:.3f} m wide, is worked with the whole {:g} m implement against the edge, "
                          "over {:.3f} m of the strip before it",
                          part == Part::inner ? "inner block" : "headland strip", strip, b_, b_ - strip)});
       const bool forward = i % 2 == 0;

@@ -8,6 +8,7 @@
 #include "tillsim/core/tidy.hpp"
 #include "tillsim/core/version.hpp"
 #include "tillsim/scenario/load.hpp"
+#include "tillsim/vehicle/rotary_tiller.hpp"
 
 namespace tillsim::report {
 namespace {
@@ -115,6 +116,76 @@ json method_json(const run::MethodResult& r) {
   return j;
 }
 
+/// Soil the tiller loosens over the area worked (once), m³: A·h·(1 − R/(p·h)) (rotary-tiller.md §7.5).
+double loosened_m3(const vehicle::RotaryTiller& t, const run::MethodResult& m) {
+  return (m.area.field_m2 - m.area.unplowed_m2) * t.loosened_m3_per_m(1.0);
+}
+
+json rotary_json(const scenario::Scenario& s, const run::MethodResult& m) {
+  if (!vehicle::is_rotary(s.implement)) return nullptr;
+  const auto t = vehicle::rotary_tiller(s.implement);
+  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  auto opt = [](const std::optional<rotary::Bite>& b, double rotary::Bite::*f) { return b ? json(tidy((*b).*f)) : json(nullptr); };
+  json gear = nullptr;
+  if (!t.gears.empty()) {
+    json trials = json::array();
+    for (const auto& g : t.gears) {
+      json failed = json::array();
+      for (const auto& r : g.failed) failed.push_back(r.code);
+      trials.push_back({{"speed_m_s", tidy(g.speed_m_s)}, {"pitch_m", tidy(g.pitch_m)}, {"failed", failed}});
+    }
+    gear = {{"chosen_m_s", t.gear ? json(tidy(t.gears[*t.gear].speed_m_s)) : json(nullptr)}, {"gears", trials}};
+  }
+  json checks = json::array();
+  for (const auto& c : vehicle::check_lines(t)) checks.push_back({{"code", c.code}, {"passed", c.passed}, {"what", c.what}});
+  return {{"model", "seed 001 (Nagahiro, ch. 2), corrected (docs/errata.md R1-R8)"},
+          {"radius_m", tidy(t.rotor.radius_m)},
+          {"blades_per_plane", t.rotor.blades_per_plane},
+          {"rotor_rpm", tidy(t.setting.rpm)},
+          {"speed_m_s", tidy(t.setting.speed_m_s)},
+          {"pitch_m", tidy(t.setting.pitch_m)},
+          {"depth_m", tidy(t.depth_m)},
+          {"lambda", tidy(t.kinematics.lambda)},
+          {"circumferential_speed_m_s", tidy(t.kinematics.circumferential_speed_m_s)},
+          {"theta7_deg", t.bite ? json(tidy(t.bite->theta7_rad * kDeg)) : json(nullptr)},
+          {"ridge_height_m", opt(t.bite, &rotary::Bite::ridge_height_m)},
+          {"ridge_area_m2", opt(t.bite, &rotary::Bite::ridge_area_m2)},
+          {"bite_area_m2", opt(t.bite, &rotary::Bite::area_m2)},
+          {"untilled_share", opt(t.bite, &rotary::Bite::untilled_share)},
+          {"tip_speed_bottom_m_s", tidy(t.tip_speed_bottom_m_s)},
+          {"tip_speed_surface_m_s", tidy(t.tip_speed_surface_m_s)},
+          {"tip_accel_surface_m_s2", tidy(t.tip_accel_surface_m_s2)},
+          {"theta_delta_at_depth_deg", tidy(t.angles_at_depth.delta * kDeg)},
+          {"loosened_soil_m3", tidy(loosened_m3(t, m))},
+          {"gear", gear},
+          {"checks", checks},
+          {"manoeuvres", "rotor lifted for every manoeuvre; corners reverse with the rotor lifted"}};
+}
+
+std::string rotary_text(const scenario::Scenario& s, const run::MethodResult& m) {
+  if (!vehicle::is_rotary(s.implement)) return {};
+  const auto t = vehicle::rotary_tiller(s.implement);
+  std::string out = fmt::format(
+      "rotary tiller (seed 001): r {:g} m, z {}, {:.4g} rpm, pitch {:.4g} m, {:.4g} m/s, depth {:g} m, width {:g} m\n",
+      t.rotor.radius_m, t.rotor.blades_per_plane, t.setting.rpm, t.setting.pitch_m, t.setting.speed_m_s, t.depth_m,
+      s.implement.width_m);
+  if (t.gear) out += fmt::format("  gear {:g} m/s: the fastest of {} whose pitch passes the checks\n", t.gears[*t.gear].speed_m_s, t.gears.size());
+  out += fmt::format("  λ {:.4g}, v_r {:.4g} m/s; tip speed {:.4g} m/s at the bottom, {:.4g} m/s at the surface\n",
+                     t.kinematics.lambda, t.kinematics.circumferential_speed_m_s, t.tip_speed_bottom_m_s,
+                     t.tip_speed_surface_m_s);
+  if (t.bite)
+    out += fmt::format("  bite {:.4g} cm² per blade, uncut ridge {:.4g} cm² ({:.3g} % of p·h, {:.3g} mm high); "
+                       "loosened soil {:.5g} m³\n",
+                       1e4 * t.bite->area_m2, 1e4 * t.bite->ridge_area_m2, 100 * t.bite->untilled_share,
+                       1e3 * t.bite->ridge_height_m, loosened_m3(t, m));
+  const auto lines = vehicle::check_lines(t);
+  const auto passed = std::count_if(lines.begin(), lines.end(), [](const auto& c) { return c.passed; });
+  out += fmt::format("  checks: {} of {} pass\n", passed, lines.size());
+  for (const auto& c : lines) out += fmt::format("    {} {}\n", c.passed ? "pass" : "FAIL", c.what);
+  out += "  rotor lifted for every manoeuvre; corners reverse with the rotor lifted\n";
+  return out;
+}
+
 }  // namespace
 
 std::string clearance_text(const run::MethodResult& m) {
@@ -174,6 +245,7 @@ std::string summary_json(const scenario::Scenario& s, const run::RunResult& r, c
     for (const auto& sk : r.skipped) skipped[plan::name(sk.method)] = sk.reason;
     j["skipped"] = skipped;
   }
+  j["rotary_tiller"] = rotary_json(s, best);
   j["scenario"] = scenario_json(s);
   j["provenance"] = {{"tillsim_version", core::version()},
                      {"scenario_path", p.scenario_path},
@@ -187,7 +259,7 @@ std::string summary_text(const scenario::Scenario& s, const run::RunResult& r) {
   out += fmt::format("tillsim run: {} — field {:g} m × {:g} m ({:.3f} ha), headland {:g} m, {} accounting\n",
                      s.name.empty() ? "scenario" : s.name, s.field.width_m, s.field.length_m, m.area.field_m2 / 1e4,
                      s.field.headland_m, plan::name(s.accounting));
-  if (r.methods.size() > 1) {
+  if (s.plan.peripheral == plan::Peripheral::best) {
     out += "methods simulated (peripheral: best):\n";
     for (const auto& x : r.methods)
       out += fmt::format("  {:<16} {:>10.2f} s{}{}\n", plan::name(x.plan.method), x.total_s, &x == &m ? "  <- chosen" : "",
@@ -215,6 +287,7 @@ std::string summary_text(const scenario::Scenario& s, const run::RunResult& r) {
   for (const auto& n : m.area.unplowed) out += fmt::format("  unplowed {:.2f} m²: {}\n", n.area_m2, n.reason);
   for (const auto& n : m.area.plowed_twice) out += fmt::format("  plowed twice {:.2f} m²: {}\n", n.area_m2, n.reason);
   out += clearance_text(m);
+  out += rotary_text(s, m);
   return out;
 }
 

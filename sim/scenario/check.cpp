@@ -4,8 +4,20 @@
 
 #include "tillsim/plan/plan.hpp"
 #include "tillsim/timing/time_model.hpp"
+#include "tillsim/vehicle/rotary_tiller.hpp"
 
 namespace tillsim::scenario {
+
+std::vector<core::KeyProblem> derive(Scenario& s) {
+  const auto given = [&s](std::string_view key) { return s.given.count(key) != 0; };
+  // Reset what may have been derived before (a sweep or an override changed a key since).
+  const vehicle::ImplementDef defaults;
+  if (!given("implement.speed_m_s")) s.implement.speed_m_s = defaults.speed_m_s;
+  if (!given("implement.rotor_rpm")) s.implement.rotor_rpm = defaults.rotor_rpm;
+  if (!given("implement.pitch_m")) s.implement.pitch_m = defaults.pitch_m;
+  if (!given("time_model.kind")) s.time_model.kind = vehicle::is_rotary(s.implement) ? "kinematic" : timing::TimeModelDef{}.kind;
+  return vehicle::resolve_rotary(s.implement, given);
+}
 
 std::vector<core::KeyProblem> check(const Scenario& s) {
   std::unique_ptr<timing::TimeModel> model;

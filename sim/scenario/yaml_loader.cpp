@@ -34,6 +34,7 @@
 #include "tillsim/scenario/load.hpp"
 #include "tillsim/timing/time_model.hpp"
 #include "tillsim/turn/turn_type.hpp"
+#include "tillsim/vehicle/rotary_tiller.hpp"
 
 namespace tillsim::scenario {
 namespace {
@@ -88,6 +89,10 @@ struct Key {
   /// Numbers: the smallest positive value allowed (speeds: times must stay finite); 0 stays allowed
   /// where the bound is non_negative.
   double min = 0.0;
+  /// A list: a YAML sequence of scalars, or as text the items joined with commas ("0.3,0.45").
+  bool list = false;
+  /// Whether the key means anything for this scenario (flatten leaves it out otherwise); null: always.
+  bool (*applies)(const Scenario&) = nullptr;
 };
 
 /// The rule and the rejected value, "must be a finite number > 0 (got -3)"; the caller prefixes the
@@ -131,6 +136,36 @@ Key integer(std::string path, Ref ref, int lo, int hi, std::string expect, bool 
     return true;
   };
   k.get = [ref](const Scenario& s) { return Value{ref(s)}; };
+  return k;
+}
+
+/// A non-empty list of finite numbers > 0, at most `max` each and `max_items` in all.
+template <class Ref>
+Key positive_list(std::string path, Ref ref, double max, std::size_t max_items) {
+  Key k{std::move(path), false, fmt::format("must be a list of 1 to {} finite numbers > 0 and ≤ {:g}", max_items, max), {}, {}};
+  k.list = true;
+  k.set = [ref, max, max_items](Scenario& s, std::string_view t) {
+    std::vector<double> items;
+    while (!t.empty()) {
+      const auto comma = t.find(',');
+      std::string_view item = t.substr(0, comma);
+      while (!item.empty() && item.front() == ' ') item.remove_prefix(1);
+      while (!item.empty() && item.back() == ' ') item.remove_suffix(1);
+      const auto v = parse_number(item);
+      if (!v || !std::isfinite(*v) || !(*v > 0.0) || *v > max) return false;
+      items.push_back(*v);
+      t = comma == std::string_view::npos ? std::string_view() : t.substr(comma + 1);
+      if (comma != std::string_view::npos && t.empty()) return false;  // a trailing comma
+    }
+    if (items.empty() || items.size() > max_items) return false;
+    ref(s) = std::move(items);
+    return true;
+  };
+  k.get = [ref](const Scenario& s) {
+    std::string text;
+    for (double v : ref(s)) text += fmt::format("{}{:g}", text.empty() ? "" : ",", v);
+    return Value{text};
+  };
   return k;
 }
 
@@ -218,12 +253,28 @@ std::vector<Key> make_keys() {
   k.push_back(number(TILLSIM_KEY(tractor.width_m), Bound::positive, 30, false, 0.01));
   k.push_back(number(TILLSIM_KEY(tractor.rear_overhang_m), Bound::non_negative, 30));
 
-  k.push_back(choice(TILLSIM_KEY(implement.kind), {"moldboard_plow"}));
+  k.push_back(choice(TILLSIM_KEY(implement.kind), {"moldboard_plow", "rotary_tiller"}));
   k.push_back(number(TILLSIM_KEY(implement.width_m), Bound::positive, 50, false, 0.01));
   k.push_back(number(TILLSIM_KEY(implement.speed_m_s), Bound::positive, 50, false, 0.01));
   k.push_back(number(TILLSIM_KEY(implement.hitch_offset_m), Bound::non_negative, 30));
   k.push_back(number(TILLSIM_KEY(implement.length_m), Bound::non_negative, 30));
   k.push_back(number(TILLSIM_KEY(implement.body_width_m), Bound::non_negative, 30));
+  // Rotary tiller only (vehicle::rotary_only_keys; refused for a plow, and left out of its flatten).
+  k.push_back(number(TILLSIM_KEY(implement.radius_m), Bound::positive, 2, false, 0.01));
+  k.push_back(integer(TILLSIM_KEY(implement.blades_per_plane), 1, 12, "must be an integer from 1 to 12"));
+  k.push_back(number(TILLSIM_KEY(implement.rotor_rpm), Bound::positive, 2000, false, 1));
+  k.push_back(number(TILLSIM_KEY(implement.pto_rpm), Bound::positive, 3000, false, 1));
+  k.push_back(number(TILLSIM_KEY(implement.reduction_ratio), Bound::positive, 100, false, 0.01));
+  k.push_back(number(TILLSIM_KEY(implement.depth_m), Bound::positive, 1));
+  k.push_back(number(TILLSIM_KEY(implement.pitch_m), Bound::positive, 2, false, 0.001));
+  k.push_back(positive_list(TILLSIM_KEY(implement.gears_m_s), 50, 32));
+  k.push_back(number(TILLSIM_KEY(implement.max_untilled_share), Bound::positive, 1));
+  k.push_back(number(TILLSIM_KEY(implement.relief_angle_deg), Bound::positive, 90));
+  k.push_back(number(TILLSIM_KEY(implement.min_pitch_m), Bound::non_negative, 2));
+  k.push_back(number(TILLSIM_KEY(implement.max_pitch_m), Bound::positive, 2));
+  for (Key& key : k)
+    if (const auto& only = vehicle::rotary_only_keys(); std::find(only.begin(), only.end(), key.path) != only.end())
+      key.applies = [](const Scenario& s) { return vehicle::is_rotary(s.implement); };
 
   k.push_back(enumeration(TILLSIM_KEY(plan.inner_pattern), std::array{InnerPattern::gathering, InnerPattern::casting}));
   k.push_back(number(TILLSIM_KEY(plan.section_m), Bound::positive, 1e4));
@@ -409,6 +460,17 @@ std::optional<YAML::Node> document_root(std::string_view yaml, const char* what,
   return root;
 }
 
+/// A sequence of scalars as a list key's text, the items joined with commas; nothing when an item
+/// is not a scalar (or holds a comma itself).
+std::optional<std::string> joined(const YAML::Node& seq) {
+  std::string t;
+  for (const auto& item : seq) {
+    if (!item.IsScalar() || item.Scalar().find(',') != std::string::npos) return std::nullopt;
+    t += (t.empty() ? "" : ",") + item.Scalar();
+  }
+  return t;
+}
+
 class FileReader {
  public:
   explicit FileReader(const std::string& file) : file_(file) {}
@@ -471,10 +533,14 @@ class FileReader {
       }
       if (const Key* k = schema.leaf(path)) {
         marks_.emplace(path, at);
-        if (value.IsMap() || value.IsSequence())
+        scenario_.given.insert(path);
+        if (k->list && value.IsSequence()) {
+          if (const auto t = joined(value); !t || !k->set(scenario_, *t)) add(at, path, rejection(*k, t ? "[" + *t + "]" : "a nested list"));
+        } else if (value.IsMap() || value.IsSequence()) {
           add(at, path, rejection(*k, describe(value)));
-        else if (const std::string t = value.IsScalar() ? value.Scalar() : std::string(); !k->set(scenario_, t))
+        } else if (const std::string t = value.IsScalar() ? value.Scalar() : std::string(); !k->set(scenario_, t)) {
           add(at, path, rejection(*k, shown(t)));
+        }
       } else if (schema.is_section(path)) {
         marks_.emplace(path, at);
         if (value.IsMap()) {
@@ -545,6 +611,14 @@ const Key& resolve(const Override& o) {
 void apply(Scenario& s, const Override& o) {
   const Key& k = resolve(o);
   if (!k.set(s, o.value)) bad_override(o, rejection(k, shown(o.value)));
+  s.given.insert(k.path);
+}
+
+/// derive() then check(): every problem of the scenario as it would run.
+std::vector<core::KeyProblem> derive_and_check(Scenario& s) {
+  auto problems = derive(s);
+  for (auto& p : check(s)) problems.push_back(std::move(p));
+  return problems;
 }
 
 Scenario load(std::string_view yaml, const std::string& file_name, const std::vector<Override>& overrides) {
@@ -556,7 +630,7 @@ Scenario load(std::string_view yaml, const std::string& file_name, const std::ve
   // the checks across keys run too (skipping keys already reported, whose defaults stand in) ...
   Scenario s = reader.scenario();
   if (in_file.empty() || reader.checkable()) {
-    for (const core::KeyProblem& p : check(s)) {
+    for (const core::KeyProblem& p : derive_and_check(s)) {
       if (reader.reported(p.key_path)) continue;
       const Pos at = reader.position_of(p.key_path);
       in_file.push_back(
@@ -571,7 +645,7 @@ Scenario load(std::string_view yaml, const std::string& file_name, const std::ve
 
   // ... and whatever the overrides break is theirs (exit 2).
   for (const Override& o : overrides) apply(s, o);
-  const auto problems = check(s);
+  const auto problems = derive_and_check(s);
   if (problems.empty()) return s;
   std::vector<std::string> all_texts;
   for (const Override& o : overrides) all_texts.push_back("--set " + o.text);
@@ -709,11 +783,13 @@ class SweepReader {
         add(at, fmt::format("set: {}", *dup));
         continue;
       }
-      const std::string text = entry.second.IsScalar() ? entry.second.Scalar() : std::string();
-      if (!entry.second.IsScalar() && !entry.second.IsNull())
+      const auto list = k->list && entry.second.IsSequence() ? joined(entry.second) : std::nullopt;
+      const std::string text = list ? *list : entry.second.IsScalar() ? entry.second.Scalar() : std::string();
+      if (!list && !entry.second.IsScalar() && !entry.second.IsNull())
         add(pos_of(entry.second.Mark()), fmt::format("set.{}: {}", key, rejection(*k, describe(entry.second))));
       else if (!k->set(d.base, text))
         add(pos_of(entry.second.Mark()), fmt::format("set.{}: {}", key, rejection(*k, shown(text))));
+      d.base.given.insert(key);
     }
   }
 
@@ -925,12 +1001,15 @@ SweepDef load_sweep_file(const std::string& path) { return load_sweep_string(cor
 std::string set_key(Scenario& s, std::string_view key_path, std::string_view text) {
   const Key* k = Schema::get().leaf(key_path);
   if (!k) return unknown_key(key_path, leaf_paths());
-  return k->set(s, text) ? std::string() : rejection(*k, shown(std::string(text)));
+  if (!k->set(s, text)) return rejection(*k, shown(std::string(text)));
+  s.given.insert(k->path);
+  return {};
 }
 
 std::vector<KeyValue> flatten(const Scenario& s) {
   std::vector<KeyValue> out;
-  for (const Key& k : Schema::get().keys()) out.push_back({k.path, k.get(s)});
+  for (const Key& k : Schema::get().keys())
+    if (!k.applies || k.applies(s)) out.push_back({k.path, k.get(s)});
   return out;
 }
 

@@ -70,13 +70,16 @@ std::string columns(const scenario::SweepDef& d) {
 
 /// Why a point cannot run, or empty: the geometry first (cheap), then what building and timing
 /// the plans finds (the engine throws), then times the model makes negative.
+/// "key: message; key: message".
+std::string problem_text(const std::vector<core::KeyProblem>& problems) {
+  std::string why;
+  for (const auto& p : problems) why += fmt::format("{}{}: {}", why.empty() ? "" : "; ", p.key_path, p.message);
+  return why;
+}
+
 std::string simulate_point(const scenario::Scenario& s, run::RunResult& out) {
   const plan::PlanInput in{s.field, s.tractor, s.implement, s.plan, s.accounting};
-  if (const auto problems = plan::check_geometry(in); !problems.empty()) {
-    std::string why;
-    for (const auto& p : problems) why += fmt::format("{}{}: {}", why.empty() ? "" : "; ", p.key_path, p.message);
-    return why;
-  }
+  if (const auto problems = plan::check_geometry(in); !problems.empty()) return problem_text(problems);
   try {
     out = run::simulate(s, {.summary_only = true});
   } catch (const std::invalid_argument& e) {
@@ -102,7 +105,7 @@ std::vector<std::string_view> values_at(const scenario::SweepDef& d, std::uint64
   return out;
 }
 
-scenario::Scenario scenario_at(const scenario::SweepDef& d, std::uint64_t point) {
+scenario::Scenario scenario_at(const scenario::SweepDef& d, std::uint64_t point, std::vector<core::KeyProblem>* problems) {
   scenario::Scenario s = d.base;
   const auto values = values_at(d, point);
   double ratio = s.field.length_m / s.field.width_m, area = s.field.length_m * s.field.width_m;
@@ -120,6 +123,8 @@ scenario::Scenario scenario_at(const scenario::SweepDef& d, std::uint64_t point)
     s.field.width_m = std::sqrt(area / ratio);
     s.field.length_m = ratio * s.field.width_m;
   }
+  auto derived = scenario::derive(s);
+  if (problems) *problems = std::move(derived);
   return s;
 }
 
@@ -151,7 +156,8 @@ std::string file_header(const scenario::SweepDef& d, const Shard& shard) {
 }
 
 std::string row(const scenario::SweepDef& d, std::uint64_t point) {
-  const scenario::Scenario s = scenario_at(d, point);
+  std::vector<core::KeyProblem> problems;
+  const scenario::Scenario s = scenario_at(d, point, &problems);
   std::string out;
   auto to = std::back_inserter(out);
   // ",x" with 12 significant digits, or "," alone for no value; formatted in place (no temporaries).
@@ -160,7 +166,7 @@ std::string row(const scenario::SweepDef& d, std::uint64_t point) {
   for (const auto& v : values_at(d, point)) fmt::format_to(to, ",{}", csv_field(v));
   put(s.field.width_m), put(s.field.length_m);
   run::RunResult r;
-  if (const std::string why = simulate_point(s, r); !why.empty()) {
+  if (const std::string why = problems.empty() ? simulate_point(s, r) : problem_text(problems); !why.empty()) {
     fmt::format_to(to, ",skipped,{}{}\n", csv_field(why), std::string(result_columns(d).size(), ','));
     return out;
   }

@@ -33,6 +33,13 @@ struct Override {
 [[nodiscard]] Scenario load_string(std::string_view yaml, const std::string& file_name,
                                    const std::vector<Override>& overrides = {});
 
+/// Sets what follows from the keys given: a rotary tiller's speed, pitch or rotor speed
+/// (vehicle::resolve_rotary), and the time model when none is given (paper for a plow; kinematic
+/// for a rotary tiller, since the paper's regressions were measured with a plow). Every derived
+/// value not given is first reset to its default, so deriving again after a key changes is
+/// exact. Returns the problems by key path. load_file and sweeps call it before check().
+[[nodiscard]] std::vector<core::KeyProblem> derive(Scenario& s);
+
 /// Checks across keys that no single key's range can express (W − 2l ≥ b, a turn policy that
 /// cannot make the plan's intervals, ...), by key path. Empty when the scenario can run.
 [[nodiscard]] std::vector<core::KeyProblem> check(const Scenario& s);

@@ -2,6 +2,8 @@
 /// A scenario: plain definition structs in SI units, filled from YAML by scenario::load_file
 /// (docs/scenario-schema.md lists every key). Nothing here knows YAML.
 
+#include <functional>
+#include <set>
 #include <string>
 
 #include "tillsim/check/clearance.hpp"
@@ -22,6 +24,9 @@ struct Scenario {
   timing::TimeModelDef time_model;
   plan::Accounting accounting = plan::Accounting::discrete;
   check::ClearanceDef clearance;
+  /// The key paths the file or an override gave; every other key holds its default. scenario::derive
+  /// reads it (what a rotary tiller's setting follows from; the time model a rotary defaults to).
+  std::set<std::string, std::less<>> given;
 };
 
 }  // namespace tillsim::scenario

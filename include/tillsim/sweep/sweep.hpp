@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "tillsim/core/diagnostic.hpp"
 #include "tillsim/scenario/sweep_def.hpp"
 
 namespace tillsim::sweep {
@@ -28,7 +29,9 @@ struct Shard {
 /// The axis values of point p, one per axis (the first axis varies slowest).
 [[nodiscard]] std::vector<std::string_view> values_at(const scenario::SweepDef& d, std::uint64_t point);
 /// The base scenario with point p's values applied (ratio and area_m2 set W = √(A/ratio), L = ratio·W).
-[[nodiscard]] scenario::Scenario scenario_at(const scenario::SweepDef& d, std::uint64_t point);
+/// Derived values (scenario::derive) are set; their problems go to `problems` when it is given.
+[[nodiscard]] scenario::Scenario scenario_at(const scenario::SweepDef& d, std::uint64_t point,
+                                             std::vector<core::KeyProblem>* problems = nullptr);
 
 /// Identifies the sweep: FNV-1a 64 (hex) of the tillsim version, the resolved base scenario, the
 /// axes and the outputs. Parts and partial files of another sweep are refused by it.

@@ -3,6 +3,7 @@
 /// (30 hp) with a two-bottom 14" moldboard plow (seed 000 §II).
 
 #include <string>
+#include <vector>
 
 namespace tillsim::vehicle {
 
@@ -27,16 +28,35 @@ struct TractorDef {
   double rear_overhang_m = 0.6;        ///< from the rear axle (the reference point) back to the tractor's rear
 };
 
-/// Scenario section `implement`.
+/// Scenario section `implement`: a moldboard plow (seed 000) or a rotary tiller (seed 001).
 struct ImplementDef {
-  std::string kind = "moldboard_plow";
+  std::string kind = "moldboard_plow";  ///< moldboard_plow or rotary_tiller
   double width_m = 0.7;    ///< b, working width
-  double speed_m_s = 1.0;  ///< V1, straight working speed
+  double speed_m_s = 1.0;  ///< V1, straight working speed; a rotary tiller's follows from its rotor (vehicle/rotary_tiller.hpp)
   // The implement's footprint, centred behind the tractor. Estimates for a three-point mounted
   // two-bottom 14" plow (docs/design.md §Footprint), not figures of the seed.
   double hitch_offset_m = 0.75;  ///< from the rear axle back to the implement's front (the lower-link hitch points)
   double length_m = 1.5;         ///< along the tractor, hitch frame to the rear bottom's tail
   double body_width_m = 0.9;     ///< overall width across (the cut is width_m; moldboards and frame reach wider)
+
+  // kind: rotary_tiller only (rotary-tiller.md §7). The defaults are the book's standard case
+  // (r = 25 cm, z = 1, n = 375 rpm, p = 8 cm, hence 0.5 m/s; h = 12 cm). Of rotor speed, forward
+  // speed and pitch, two are given and the third follows (vehicle::resolve_rotary).
+  double radius_m = 0.25;         ///< r, blade-tip radius
+  int blades_per_plane = 1;       ///< z
+  double rotor_rpm = 375.0;       ///< n; or pto_rpm / reduction_ratio
+  double pto_rpm = 540.0;         ///< PTO speed, when the rotor speed is given as PTO speed and reduction
+  double reduction_ratio = 1.44;  ///< PTO turns per rotor turn: n = pto_rpm / reduction_ratio
+  double depth_m = 0.12;          ///< h, tilling depth
+  double pitch_m = 0.08;          ///< p, target tilling pitch
+  std::vector<double> gears_m_s;  ///< forward speeds of the gears: the fastest whose pitch passes the checks is used
+  // Limits of the feasibility checks (design choices, rotary-tiller.md §7.4; not the seed's).
+  double max_untilled_share = 0.10;  ///< of R / (p h)
+  double relief_angle_deg = 10.0;    ///< ε: the blade back must clear θδ(h)
+  double min_pitch_m = 0.02, max_pitch_m = 0.20;  ///< the soil's pitch window
 };
+
+/// Whether the implement is a rotary tiller (lifted for every manoeuvre, never driven backwards engaged).
+[[nodiscard]] inline bool is_rotary(const ImplementDef& i) { return i.kind == "rotary_tiller"; }
 
 }  // namespace tillsim::vehicle

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "diagnostics_of.hpp"
 #include "tillsim/timing/time_model.hpp"
 #include "tillsim/turn/turn_type.hpp"
 
@@ -27,18 +28,7 @@ std::string join(const std::vector<std::string>& lines) {
   return s;
 }
 
-/// Every diagnostic of an invalid input, as printed (FILE:LINE:COL: message).
-std::vector<std::string> diagnostics(const std::string& yaml, const std::vector<Override>& overrides = {}) {
-  try {
-    (void)load_string(yaml, "s.yaml", overrides);
-  } catch (const core::InputError& e) {
-    std::vector<std::string> out;
-    for (const auto& d : e.diagnostics()) out.push_back(d.str());
-    return out;
-  }
-  ADD_FAILURE() << "no InputError";
-  return {};
-}
+using testing::diagnostics;
 
 /// The same for a fixture of tests/data/bad; "FILE" in `expected` stands for the fixture's path.
 void expect_fixture(const std::string& name, std::vector<std::string> expected) {
@@ -168,7 +158,7 @@ TEST(LoadFile, OutOfRange) {
 
 TEST(LoadFile, BadEnumeratorsListTheAllowedValues) {
   expect_fixture("bad_enum.yaml", {
-                                      "FILE:7:3: implement.kind: must be moldboard_plow (got chisel_plow)",
+                                      "FILE:7:3: implement.kind: must be one of moldboard_plow, rotary_tiller (got chisel_plow)",
                                       "FILE:9:3: plan.peripheral: must be one of mixed, back, semi_continuous, "
                                       "continuous, best (got spiral)",
                                       "FILE:10:3: plan.pass_rounding: must be one of ceil, nearest (got floor)",

@@ -1,0 +1,70 @@
+#pragma once
+/// A rotary tiller as a scenario implement (rotary-tiller.md §7): its setting resolved from the
+/// keys a scenario gives, the feasibility checks as scenario problems, and what a run reports.
+/// The kinematics are seed 001's (rotary/kinematics.hpp); this file only joins them to ImplementDef.
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "tillsim/core/diagnostic.hpp"
+#include "tillsim/rotary/kinematics.hpp"
+#include "tillsim/vehicle/vehicle.hpp"
+
+namespace tillsim::vehicle {
+
+/// Whether the scenario gave a key (file or override); the others hold their defaults.
+using GivenKey = std::function<bool(std::string_view key_path)>;
+
+/// The keys only a rotary tiller reads ("implement.radius_m", ...).
+[[nodiscard]] const std::vector<std::string_view>& rotary_only_keys();
+
+/// One gear of implement.gears_m_s, tried.
+struct GearTrial {
+  double speed_m_s = 0.0;
+  double pitch_m = 0.0;
+  std::vector<rotary::Reason> failed;  ///< empty: the gear passes every check
+};
+
+/// A resolved tiller and its numbers at the tilling depth.
+struct RotaryTiller {
+  rotary::Rotor rotor;
+  rotary::Setting setting;
+  rotary::Limits limits;
+  double depth_m = 0.0;
+  rotary::Kinematics kinematics;
+  std::optional<rotary::Bite> bite;
+  rotary::Angles angles_at_depth;
+  double tip_speed_bottom_m_s = 0.0;  ///< v_t at y = 0: v_r − v, (2.11)
+  double tip_speed_surface_m_s = 0.0; ///< v_t at y = h, where the blade leaves the soil
+  double tip_accel_surface_m_s2 = 0.0; ///< a_t at y = h, (2.12)
+  std::vector<GearTrial> gears;        ///< every gear when implement.gears_m_s is given, slowest first
+  std::optional<std::size_t> gear;     ///< the gear used (index into gears)
+  std::vector<rotary::Reason> failed;  ///< checks the setting fails (empty for a valid scenario)
+  /// Loosened soil per metre of travel, m³/m: B·h·(1 − R/(p·h)) (§7.5).
+  [[nodiscard]] double loosened_m3_per_m(double width_m) const;
+};
+
+/// One feasibility check of a resolved tiller, for reports: its reason code, what was compared
+/// ("λ = 0.0637 < 1") and whether it passed.
+struct CheckLine {
+  std::string code;
+  std::string what;
+  bool passed = true;
+};
+/// The six checks of rotary::check in its order (rotary-tiller.md §7.4).
+[[nodiscard]] std::vector<CheckLine> check_lines(const RotaryTiller& t);
+
+/// Resolves a rotary implement in place: of rotor speed (rotor_rpm, or pto_rpm / reduction_ratio),
+/// forward speed (speed_m_s, or the fastest passing gear of gears_m_s) and pitch_m, the two given
+/// (defaults fill in the rotor speed, then the pitch) set the third. Writes rotor_rpm, speed_m_s
+/// and pitch_m; returns the problems by key: an over-determined setting, a missing half of the PTO
+/// pair, or a failed feasibility check (named by its reason code). Nothing for a plow.
+[[nodiscard]] std::vector<core::KeyProblem> resolve_rotary(ImplementDef& implement, const GivenKey& given);
+
+/// The tiller a resolved implement describes (kind rotary_tiller).
+[[nodiscard]] RotaryTiller rotary_tiller(const ImplementDef& implement);
+
+}  // namespace tillsim::vehicle

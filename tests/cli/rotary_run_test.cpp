@@ -1,0 +1,76 @@
+// A rotary tiller end to end (issue #8 part 4): scenarios/paper/rotary.yaml through `tillsim run`.
+// Expected values: the spec's anchors for the standard case (rotary-tiller.md §6.1: θ7 9.70814°,
+// ridge 0.95175 cm², bite 95.0482 cm² at h = 12 cm) and hand calculations noted at each check.
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_helpers.hpp"
+
+namespace {
+
+using namespace tillsim_test;
+
+TEST(CliRotaryRun, ThePapersFieldTilledWithTheBooksStandardCase) {
+  const fs::path dir = scratch() / "rotary_run";
+  fs::remove_all(dir);
+  const auto r = tillsim("run " + scenario_path("paper/rotary.yaml") + " --out " + dir.string());
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("checks: 6 of 6 pass"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("rotor lifted for every manoeuvre"), std::string::npos);
+
+  const auto j = nlohmann::json::parse(slurp(dir / "summary.json"));
+  EXPECT_EQ(j["method"], "semi_continuous");
+  for (const char* m : {"mixed", "back", "continuous"})
+    EXPECT_NE(j["skipped"][m].get<std::string>().find("reverse-plowing runs"), std::string::npos) << m;
+  EXPECT_EQ(j["scenario"]["time_model"]["kind"], "kinematic");  // a rotary's default
+  const auto& t = j["rotary_tiller"];
+  EXPECT_DOUBLE_EQ(t["rotor_rpm"].get<double>(), 375.0);
+  EXPECT_NEAR(t["speed_m_s"].get<double>(), 0.5, 1e-12);  // 0.08 m · 375 / 60
+  EXPECT_NEAR(t["theta7_deg"].get<double>(), 9.70814, 5e-6);
+  EXPECT_NEAR(t["ridge_area_m2"].get<double>() * 1e4, 0.95175, 5e-6);
+  EXPECT_NEAR(t["bite_area_m2"].get<double>() * 1e4, 95.0482, 5e-5);
+  // v_r − v = 0.25 · 375π/30 − 0.5 = 9.31748 m/s at the bottom of the path, (2.11) at y = 0.
+  EXPECT_NEAR(t["tip_speed_bottom_m_s"].get<double>(), 0.25 * 375 * M_PI / 30 - 0.5, 1e-9);
+  // The field loosened once: 10 000 m² · 0.12 m · (1 − 0.95175 / (8 · 12)).
+  EXPECT_NEAR(t["loosened_soil_m3"].get<double>(), 1e4 * 0.12 * (1 - 0.95175 / 96), 0.01);
+  for (const auto& c : t["checks"]) EXPECT_TRUE(c["passed"].get<bool>()) << c["code"];
+  EXPECT_EQ(t["checks"].size(), 6u);
+
+  // Every working pass runs at the tilling speed: duration = length / 0.5 m/s.
+  std::istringstream events(slurp(dir / "events.csv"));
+  std::string line;
+  std::getline(events, line);
+  int passes = 0;
+  double work_s = 0.0;
+  while (std::getline(events, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    if (f[1] != "work") continue;
+    ++passes;
+    work_s += std::stod(f[5]);
+    EXPECT_NEAR(std::stod(f[5]), std::stod(f[7]) / 0.5, 1e-6) << line;
+  }
+  // 23 inner passes across 50 − 2·7 = 36 m at 1.6 m (⌈22.5⌉) and 5 laps of 4 sides in the 7 m ring (⌈4.375⌉).
+  EXPECT_EQ(passes, 23 + 20);
+  EXPECT_NEAR(j["breakdown_s"]["work"].get<double>(), work_s, 1e-6);
+}
+
+TEST(CliRotaryRun, AnInfeasibleOverrideExitsTwoNamingTheCheck) {
+  const auto r = tillsim("run " + scenario_path("paper/rotary.yaml") + " --set implement.depth_m=0.24");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("--set implement.depth_m=0.24: the rotary setting"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("fails the check depth_above_rolling_line"), std::string::npos) << r.err;
+  const auto m = tillsim("run " + scenario_path("paper/rotary.yaml") + " --set plan.peripheral=mixed");
+  EXPECT_EQ(m.rc, 2);
+  EXPECT_NE(m.err.find("--set plan.peripheral=mixed: the mixed method works the headland corners with reverse-plowing runs"),
+            std::string::npos)
+      << m.err;
+}
+
+}  // namespace

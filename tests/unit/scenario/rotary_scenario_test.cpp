@@ -1,0 +1,162 @@
+// A rotary tiller as a scenario implement (issue #8 part 4): the setting resolved from the keys
+// given, its checks as scenario errors, the methods refused for a rotary, and the defaults.
+// Expected speeds and pitches are hand calculations of p = 60 v / (z n) (rotary-tiller.md §7.3);
+// lines and columns are counted 1-based in the inline YAML.
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "diagnostics_of.hpp"
+#include "tillsim/scenario/load.hpp"
+
+namespace tillsim::scenario {
+namespace {
+
+/// The book's field with a rotary implement; `implement` holds the extra keys, one per line.
+std::string rotary_yaml(const std::string& implement, const std::string& more = "") {
+  return "schema_version: 1\n"
+         "field: {length_m: 200, width_m: 50, headland_m: 7}\n"
+         "implement:\n"
+         "  kind: rotary_tiller\n"
+         "  width_m: 1.6\n"
+         "  body_width_m: 1.75\n" +
+         implement + more;
+}
+
+std::vector<std::string> errors(const std::string& yaml) { return testing::diagnostics(yaml, {}, "r.yaml"); }
+
+bool has_line(const std::vector<std::string>& lines, const std::string& start, const std::string& part) {
+  for (const auto& l : lines)
+    if (l.rfind(start, 0) == 0 && l.find(part) != std::string::npos) return true;
+  return false;
+}
+
+TEST(RotaryScenario, TheBooksStandardCaseIsTheDefaultAndRunsTheKinematicModel) {
+  const Scenario s = load_string(rotary_yaml(""), "r.yaml");
+  EXPECT_DOUBLE_EQ(s.implement.rotor_rpm, 375.0);
+  EXPECT_DOUBLE_EQ(s.implement.pitch_m, 0.08);
+  EXPECT_NEAR(s.implement.speed_m_s, 0.5, 1e-12);  // 0.08 · 1 · 375 / 60
+  EXPECT_EQ(s.time_model.kind, "kinematic");
+  EXPECT_EQ(s.plan.peripheral, plan::Peripheral::semi_continuous);
+}
+
+TEST(RotaryScenario, AGivenTimeModelIsKept) {
+  const Scenario s = load_string(rotary_yaml("", "time_model: {kind: paper}\n"), "r.yaml");
+  EXPECT_EQ(s.time_model.kind, "paper");
+}
+
+TEST(RotaryScenario, AnyTwoOfRotorSpeedForwardSpeedAndPitchSetTheThird) {
+  Scenario s = load_string(rotary_yaml("  rotor_rpm: 375\n  speed_m_s: 0.4\n"), "r.yaml");
+  EXPECT_NEAR(s.implement.pitch_m, 0.064, 1e-12);  // 60 · 0.4 / 375
+  s = load_string(rotary_yaml("  speed_m_s: 0.6\n  pitch_m: 0.09\n"), "r.yaml");
+  EXPECT_NEAR(s.implement.rotor_rpm, 400.0, 1e-9);  // 60 · 0.6 / 0.09
+  s = load_string(rotary_yaml("  pto_rpm: 540\n  reduction_ratio: 1.8\n  pitch_m: 0.1\n"), "r.yaml");
+  EXPECT_NEAR(s.implement.rotor_rpm, 300.0, 1e-9);  // 540 / 1.8
+  EXPECT_NEAR(s.implement.speed_m_s, 0.5, 1e-12);   // 0.1 · 300 / 60
+  s = load_string(rotary_yaml("  blades_per_plane: 2\n  rotor_rpm: 200\n  pitch_m: 0.06\n"), "r.yaml");
+  EXPECT_NEAR(s.implement.speed_m_s, 0.4, 1e-12);  // 0.06 · 2 · 200 / 60
+}
+
+TEST(RotaryScenario, TheFastestGearWhosePitchPassesIsUsed) {
+  // At 375 rpm the gears give p = 60 v / 375 = 0.048, 0.08 and 0.24 m; 0.24 m is outside the
+  // default pitch window (≤ 0.2 m; its ridge is also above 10 % of p·h), so the 0.5 m/s gear is used.
+  const Scenario s = load_string(rotary_yaml("  rotor_rpm: 375\n  gears_m_s: [0.3, 1.5, 0.5]\n"), "r.yaml");
+  EXPECT_NEAR(s.implement.speed_m_s, 0.5, 1e-12);
+  EXPECT_NEAR(s.implement.pitch_m, 0.08, 1e-12);
+  // The same list as an override's text.
+  const Scenario o = load_string(rotary_yaml("  rotor_rpm: 375\n"), "r.yaml", {parse_override("implement.gears_m_s=0.3, 1.5,0.5")});
+  EXPECT_EQ(o.implement.gears_m_s, (std::vector<double>{0.3, 1.5, 0.5}));
+  EXPECT_NEAR(o.implement.speed_m_s, 0.5, 1e-12);
+}
+
+TEST(RotaryScenario, NoPassingGearIsAnErrorAtTheGearsNamingEachGearsChecks) {
+  const auto e = errors(rotary_yaml("  gears_m_s: [1.5, 2]\n"));
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_TRUE(has_line(e, "r.yaml:7:3: implement.gears_m_s: no gear passes the rotary checks at 375 rpm: 1.5 m/s (p = 0.24 m): "
+                          "untilled_share, pitch_window; ",
+                       "2 m/s (p = 0.32 m): "))
+      << e[0];
+}
+
+TEST(RotaryScenario, BadListsAreRejectedAtTheKey) {
+  const auto e = errors(rotary_yaml("  gears_m_s: [0.3, -1]\n  pitch_m: [0.1]\n"));
+  EXPECT_TRUE(has_line(e, "r.yaml:7:3: implement.gears_m_s: must be a list of 1 to 32 finite numbers > 0", "(got [0.3,-1])"));
+  EXPECT_TRUE(has_line(e, "r.yaml:8:3: implement.pitch_m: must be a finite number > 0", "(got a sequence)"));
+}
+
+TEST(RotaryScenario, AnOverDeterminedSettingIsAnError) {
+  const auto e = errors(rotary_yaml("  rotor_rpm: 375\n  speed_m_s: 0.5\n  pitch_m: 0.08\n"));
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_TRUE(has_line(e, "r.yaml:9:3: implement.pitch_m: over-determined", "give two of them")) << e[0];
+}
+
+TEST(RotaryScenario, TheRotorSpeedIsGivenOnceAndThePtoPairWhole) {
+  auto e = errors(rotary_yaml("  rotor_rpm: 375\n  pto_rpm: 540\n  reduction_ratio: 1.44\n"));
+  EXPECT_TRUE(has_line(e, "r.yaml:8:3: implement.pto_rpm: the rotor speed is given twice", "")) << e.front();
+  e = errors(rotary_yaml("  pto_rpm: 540\n"));
+  EXPECT_TRUE(has_line(e, "r.yaml:7:3: implement.pto_rpm: needs implement.reduction_ratio too", "")) << e.front();
+}
+
+TEST(RotaryScenario, EachFailedCheckIsAnErrorNamingItsReasonCode) {
+  // One case built to fail each check (hand reasoning, rotary-tiller.md §7.4, values of T1-T9):
+  struct Case {
+    std::string keys, at, code;
+  };
+  const std::vector<Case> cases{
+      // v_r = 0.25 · 20π/30 = 0.524 m/s < v = 0.6 m/s: λ = 1.15 (and no bite forms).
+      {"  rotor_rpm: 20\n  speed_m_s: 0.6\n", "r.yaml:7:3: implement.rotor_rpm:", "lambda_not_below_1"},
+      // (pitch_m is not in the file: its problems point at the implement section.)
+      {"  rotor_rpm: 20\n  speed_m_s: 0.6\n", "r.yaml:3:1: implement.pitch_m:", "no_intersection"},
+      // h = 0.24 m > r − a = 0.25 − 0.08/2π = 0.237 m.
+      {"  depth_m: 0.24\n", "r.yaml:7:3: implement.depth_m:", "depth_above_rolling_line"},
+      // The ridge is 0.991 % of p·h at the standard case (0.95175 cm² / 96 cm²).
+      {"  max_untilled_share: 0.005\n", "r.yaml:3:1: implement.pitch_m:", "untilled_share"},
+      // θδ(h = 12 cm) = 2.56° at the standard case.
+      {"  relief_angle_deg: 2\n", "r.yaml:7:3: implement.relief_angle_deg:", "blade_back"},
+      {"  pitch_m: 0.25\n", "r.yaml:7:3: implement.pitch_m:", "pitch_window"},
+  };
+  for (const auto& c : cases) {
+    const auto e = errors(rotary_yaml(c.keys));
+    EXPECT_TRUE(has_line(e, c.at, "fails the check " + c.code + ":")) << c.code << ": " << (e.empty() ? "" : e.front());
+  }
+}
+
+TEST(RotaryScenario, MethodsWithReverseRunsAreRefusedAndBestSkipsThem) {
+  for (const char* m : {"mixed", "back", "continuous"}) {
+    const auto e = errors(rotary_yaml("", std::string("plan: {peripheral: ") + m + "}\n"));
+    ASSERT_EQ(e.size(), 1u) << m;
+    EXPECT_TRUE(has_line(e, "r.yaml:7:8: plan.peripheral: the " + std::string(m) + " method works", "reverse-plowing runs"))
+        << e[0];
+  }
+  (void)load_string(rotary_yaml("", "plan: {peripheral: best}\n"), "r.yaml");  // semi_continuous remains
+}
+
+TEST(RotaryScenario, RotaryKeysAreRefusedForAPlow) {
+  const auto e = errors("schema_version: 1\nfield: {length_m: 200, width_m: 50}\nimplement: {pitch_m: 0.1, depth_m: 0.1}\n");
+  EXPECT_TRUE(has_line(e, "r.yaml:3:13: implement.pitch_m: is a rotary tiller's key", ""));
+  EXPECT_TRUE(has_line(e, "r.yaml:3:27: implement.depth_m: is a rotary tiller's key", ""));
+}
+
+TEST(RotaryScenario, TheCoverSpansTheCut) {
+  const auto e = errors("schema_version: 1\nfield: {length_m: 200, width_m: 50}\n"
+                        "implement: {kind: rotary_tiller, width_m: 1.6, body_width_m: 1.5}\n");
+  EXPECT_TRUE(has_line(e, "r.yaml:3:48: implement.body_width_m: must be ≥ implement.width_m = 1.6 m", "(got 1.5)"));
+  // Not given: the default (the plow's 0.9 m) is too narrow, and the section is pointed at.
+  const auto f = errors("schema_version: 1\nfield: {length_m: 200, width_m: 50}\nimplement: {kind: rotary_tiller, width_m: 1.6}\n");
+  EXPECT_TRUE(has_line(f, "r.yaml:3:1: implement.body_width_m: must be ≥ implement.width_m = 1.6 m",
+                       "(got 0.9, the plow's default: give the tiller's overall width)"));
+}
+
+TEST(RotaryScenario, DerivingAgainAfterAKeyChangesStartsFromTheDefaults) {
+  Scenario s = load_string(rotary_yaml("  speed_m_s: 0.4\n"), "r.yaml");
+  EXPECT_NEAR(s.implement.pitch_m, 0.064, 1e-12);
+  s.implement = vehicle::ImplementDef{};  // back to the plow, keys given cleared as a sweep would not
+  s.given.clear();
+  EXPECT_TRUE(derive(s).empty());
+  EXPECT_DOUBLE_EQ(s.implement.speed_m_s, 1.0);  // not the rotary's derived 0.4
+  EXPECT_EQ(s.time_model.kind, "paper");
+}
+
+}  // namespace
+}  // namespace tillsim::scenario
