@@ -9,6 +9,8 @@ tillsim_embed(${PROJECT_SOURCE_DIR}/scenarios/paper/table1_printed.csv analytic/
               ${CMAKE_CURRENT_BINARY_DIR}/table1_data.cpp)
 tillsim_embed(${PROJECT_SOURCE_DIR}/scenarios/paper/appendix_measurements.csv timing/appendix_data.cpp.in
               ${CMAKE_CURRENT_BINARY_DIR}/appendix_data.cpp)
+tillsim_embed(${PROJECT_SOURCE_DIR}/scenarios/soil/movement_pitch_series.csv soil/pitch_series_data.cpp.in
+              ${CMAKE_CURRENT_BINARY_DIR}/pitch_series_data.cpp)
 
 add_library(tillsim_core
   core/csv.cpp
@@ -42,8 +44,11 @@ add_library(tillsim_core
   sweep/sweep.cpp
   rotary/kinematics.cpp
   timing/calibrate.cpp
+  soil/movement.cpp
+  soil/transfer.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/table1_data.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/appendix_data.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/pitch_series_data.cpp
 )
 add_library(tillsim::core ALIAS tillsim_core)
 target_include_directories(tillsim_core PUBLIC ${PROJECT_SOURCE_DIR}/include)

@@ -28,6 +28,7 @@ target_link_libraries(turn_test PRIVATE ${OMPL_LIBRARIES})
 tillsim_test(timing_test unit/timing/time_model_test.cpp)
 tillsim_test(check_test unit/check/clearance_test.cpp)
 tillsim_test(rotary_test unit/rotary/kinematics_test.cpp)
+tillsim_test(soil_movement_test unit/soil/movement_test.cpp unit/soil/transfer_test.cpp)
 tillsim_test(core_test
   unit/core/diagnostic_test.cpp
   unit/core/io_test.cpp)
@@ -40,6 +41,8 @@ tillsim_test(cli_test
   cli/cli_test.cpp
   cli/sweep_test.cpp)
 add_dependencies(cli_test tillsim)
+tillsim_test(soil_movement_cli_test cli/soil_movement_cli_test.cpp)
+add_dependencies(soil_movement_cli_test tillsim)
 
 # The MPI runner against the serial sweep, with 2 ranks; outside the sanitizer pass (label mpi).
 if(TARGET tillsim-mpi)

@@ -32,5 +32,7 @@ Runner add_merge(CLI::App& app);
 Runner add_figures(CLI::App& app);
 /// `tillsim rotary`: the rotary tiller of seed 001 for one setting.
 Runner add_rotary(CLI::App& app);
+/// `tillsim soil-movement`: the soil transfer matrix from KCl/EC data (seed 002).
+Runner add_soil_movement(CLI::App& app);
 
 }  // namespace tillsim::cli
