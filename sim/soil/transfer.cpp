@@ -78,7 +78,7 @@ TransferMatrix transfer_matrix(RotorType rotor, double pitch_m) {
   const double lo = rows.front().pitch_m, hi = rows.back().pitch_m;
   t.pitch_used_m = std::clamp(pitch_m, lo, hi);
   t.pitch_clamped = t.pitch_used_m != pitch_m;
-  // The midpoints of (24)–(26) sum to 1 only to ~1e-3 (docs/soil-movement.md §4): each plot's row is
+  // The midpoints of (24)–(26) sum to 1 only to ~1e-4 (docs/soil-movement.md §4): each plot's row is
   // scaled to sum 1, then interpolated (convex, so the shares stay ≥ 0 and sum to 1).
   auto unit = [](const Eigen::RowVector3d& r) -> Eigen::RowVector3d { return r / r.sum(); };
   Eigen::RowVector3d row = unit(rows.back().row);
