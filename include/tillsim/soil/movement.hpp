@@ -99,7 +99,8 @@ inline constexpr std::string_view kMovementCsvHeader = "case,plot,kcl_layer,stag
 /// Cases keep their order of first appearance, plots theirs within a case.
 [[nodiscard]] std::vector<Case> parse_movement_csv(std::string_view text, const std::string& file_name);
 
-/// What the thesis computes from one case.
+/// What the thesis computes from one case. The results point into the Case they came from, which
+/// must outlive them.
 struct PlotResult {
   const Plot* plot = nullptr;
   double ec_sum_deviation_pct = 0.0;  ///< before the correction (Tables 4-2-5, 4-2-9)
