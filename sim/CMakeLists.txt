@@ -9,6 +9,9 @@ tillsim_embed(${PROJECT_SOURCE_DIR}/scenarios/paper/table1_printed.csv analytic/
               ${CMAKE_CURRENT_BINARY_DIR}/table1_data.cpp)
 tillsim_embed(${PROJECT_SOURCE_DIR}/scenarios/paper/appendix_measurements.csv timing/appendix_data.cpp.in
               ${CMAKE_CURRENT_BINARY_DIR}/appendix_data.cpp)
+# The clod-size defaults of seed 002 (docs/soil-clods.md).
+tillsim_embed(${PROJECT_SOURCE_DIR}/scenarios/soil/clod_defaults.csv soil/clod_defaults_data.cpp.in
+              ${CMAKE_CURRENT_BINARY_DIR}/clod_defaults_data.cpp)
 
 add_library(tillsim_core
   core/csv.cpp
@@ -42,6 +45,10 @@ add_library(tillsim_core
   sweep/sweep.cpp
   rotary/kinematics.cpp
   timing/calibrate.cpp
+  soil/weibull.cpp
+  soil/sieve_fit.cpp
+  soil/clod_defaults.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/clod_defaults_data.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/table1_data.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/appendix_data.cpp
 )

@@ -36,6 +36,11 @@ tillsim_test(scenario_test unit/scenario/loader_test.cpp)
 find_package(pugixml 1.11 REQUIRED)
 tillsim_test(report_test unit/report/field_map_test.cpp unit/report/figures_test.cpp)
 target_link_libraries(report_test PRIVATE pugixml::pugixml)
+tillsim_test(soil_clods_test
+  unit/soil/sieve_fit_test.cpp
+  unit/soil/clod_defaults_test.cpp)
+tillsim_test(soil_clods_cli_test cli/soil_clods_cli_test.cpp)
+add_dependencies(soil_clods_cli_test tillsim)
 tillsim_test(cli_test
   cli/cli_test.cpp
   cli/sweep_test.cpp)

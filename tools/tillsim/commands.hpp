@@ -32,5 +32,7 @@ Runner add_merge(CLI::App& app);
 Runner add_figures(CLI::App& app);
 /// `tillsim rotary`: the rotary tiller of seed 001 for one setting.
 Runner add_rotary(CLI::App& app);
+/// `tillsim sieve-fit`: sieve data fitted to the clod-size laws of seed 002.
+Runner add_sieve_fit(CLI::App& app);
 
 }  // namespace tillsim::cli

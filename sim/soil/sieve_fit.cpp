@@ -1,0 +1,307 @@
+#include "tillsim/soil/sieve_fit.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "tillsim/core/csv.hpp"
+#include "tillsim/core/diagnostic.hpp"
+#include "tillsim/core/parse.hpp"
+
+namespace tillsim::soil {
+
+namespace {
+
+constexpr double kLn10 = std::numbers::ln10;
+
+/// Σ_{j ≥ i} w_j / Σ w_j, summed from the top so that empty lower sieves give exactly 1.
+std::vector<double> oversize_of(const std::vector<double>& w, double& total) {
+  std::vector<double> tail(w.size() + 1, 0.0);
+  for (std::size_t i = w.size(); i-- > 0;) tail[i] = tail[i + 1] + w[i];
+  total = tail[0];
+  std::vector<double> r(w.size());
+  for (std::size_t i = 0; i < w.size(); ++i) r[i] = total > 0 ? tail[i] / total : 0.0;
+  return r;
+}
+
+/// The checks that need the whole stack: a positive total, and 3 sieves with 0 < R₁ < 1 so that
+/// every law has at least 3 points (a line through 2 points always has |r| = 1).
+void check_whole(const SieveData& d, std::vector<core::Diagnostic>& errors) {
+  double total = 0;
+  const auto r = oversize_of(d.retained_g, total);
+  if (!(total > 0)) {
+    errors.push_back({d.file, 0, 0, "the retained masses sum to 0: nothing to fit"});
+    return;
+  }
+  int inner = 0;
+  for (std::size_t i = 1; i < r.size(); ++i) inner += r[i] > 0 && r[i] < 1;
+  if (inner < 3)
+    errors.push_back({d.file, 0, 0,
+                      fmt::format("too few points for a fit: {} sieve(s) have mass both above and below them, at least 3 "
+                                  "are needed",
+                                  inner)});
+}
+
+/// Per-row checks: the pan first, openings strictly increasing, masses ≥ 0.
+void check_row(const SieveData& d, std::size_t i, int opening_col, int mass_col, std::vector<core::Diagnostic>& errors) {
+  const int line = i < d.line.size() ? d.line[i] : 0;
+  const double x = d.opening_mm[i], w = d.retained_g[i];
+  if (!std::isfinite(x) || x < 0)
+    errors.push_back({d.file, line, opening_col, "opening_mm: must be a finite number ≥ 0"});
+  else if (i == 0 && x != 0)
+    errors.push_back({d.file, line, opening_col, fmt::format("opening_mm: the first row must be the pan, opening 0 (got {})", x)});
+  else if (i > 0 && x == d.opening_mm[i - 1])
+    errors.push_back({d.file, line, opening_col, fmt::format("opening_mm: duplicate opening {}", x)});
+  else if (i > 0 && x < d.opening_mm[i - 1])
+    errors.push_back({d.file, line, opening_col,
+                      fmt::format("opening_mm: openings must increase, finest first (got {} after {})", x, d.opening_mm[i - 1])});
+  if (!std::isfinite(w) || w < 0) errors.push_back({d.file, line, mass_col, "retained_g: must be a finite number ≥ 0"});
+}
+
+[[noreturn]] void fail(std::vector<core::Diagnostic> errors) {
+  core::sort_by_position(errors);
+  throw core::InputError(std::move(errors));
+}
+
+}  // namespace
+
+SieveData parse_sieve_csv(std::string_view text, const std::string& file_name) {
+  std::vector<core::Diagnostic> errors;
+  SieveData d;
+  d.file = file_name;
+  const auto rows = core::read_csv(text, "opening_mm,retained_g", 2, file_name, errors);
+  bool row_errors = !errors.empty();
+  for (const core::CsvRow& row : rows) {
+    const auto x = core::parse_number<double>(row.fields[0].text);
+    const auto w = core::parse_number<double>(row.fields[1].text);
+    if (!x) errors.push_back({file_name, row.line, row.fields[0].col, "opening_mm: must be a number"});
+    if (!w) errors.push_back({file_name, row.line, row.fields[1].col, "retained_g: must be a number"});
+    if (!x || !w) {
+      row_errors = true;
+      continue;
+    }
+    d.opening_mm.push_back(*x);
+    d.retained_g.push_back(*w);
+    d.line.push_back(row.line);
+    const std::size_t before = errors.size();
+    check_row(d, d.opening_mm.size() - 1, row.fields[0].col, row.fields[1].col, errors);
+    row_errors |= errors.size() > before;
+  }
+  if (rows.empty() && errors.empty()) errors.push_back({file_name, 0, 0, "no data rows"});
+  if (!row_errors && !rows.empty()) check_whole(d, errors);
+  if (!errors.empty()) fail(std::move(errors));
+  return d;
+}
+
+void check_sieve_data(const SieveData& d) {
+  std::vector<core::Diagnostic> errors;
+  if (d.opening_mm.size() != d.retained_g.size())
+    throw std::invalid_argument("sieve data: opening_mm and retained_g differ in length");
+  for (std::size_t i = 0; i < d.opening_mm.size(); ++i) check_row(d, i, 1, 0, errors);
+  if (d.opening_mm.empty()) errors.push_back({d.file, 0, 0, "no data rows"});
+  if (errors.empty()) check_whole(d, errors);
+  if (!errors.empty()) fail(std::move(errors));
+}
+
+std::string_view key(Law law) {
+  switch (law) {
+    case Law::log_normal: return "log_normal";
+    case Law::rosin_rammler: return "rosin_rammler";
+    case Law::gaudin_schuhmann: return "gaudin_schuhmann";
+    case Law::weibull_m0_5: return "weibull_m0_5";
+    case Law::weibull_m1: return "weibull_m1";
+    case Law::weibull_m2: return "weibull_m2";
+  }
+  return "?";
+}
+
+std::string_view title(Law law) {
+  switch (law) {
+    case Law::log_normal: return "log-normal";
+    case Law::rosin_rammler: return "Rosin–Rammler";
+    case Law::gaudin_schuhmann: return "Gaudin–Schuhmann";
+    case Law::weibull_m0_5: return "Weibull m = 0.5";
+    case Law::weibull_m1: return "Weibull m = 1";
+    case Law::weibull_m2: return "Weibull m = 2";
+  }
+  return "?";
+}
+
+LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
+  const auto n = static_cast<double>(x.size());
+  double mx = 0, my = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) mx += x[i], my += y[i];
+  mx /= n, my /= n;
+  double sxx = 0, syy = 0, sxy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sxx += (x[i] - mx) * (x[i] - mx);
+    syy += (y[i] - my) * (y[i] - my);
+    sxy += (x[i] - mx) * (y[i] - my);
+  }
+  LineFit f;
+  f.points = static_cast<int>(x.size());
+  f.slope = sxy / sxx;
+  f.intercept = my - f.slope * mx;
+  f.r = syy > 0 ? sxy / std::sqrt(sxx * syy) : std::nan("");
+  return f;
+}
+
+double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::numbers::sqrt2); }
+
+double normal_quantile(double p) {
+  if (!(p > 0 && p < 1)) return p == 0 ? -INFINITY : p == 1 ? INFINITY : std::nan("");
+  // P. J. Acklam's rational approximation (relative error 1.15e-9), then Halley steps to full precision.
+  static constexpr double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
+                                 1.383577518672690e+02,  -3.066479806614716e+01, 2.506628277459239e+00};
+  static constexpr double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
+                                 6.680131188771972e+01,  -1.328068155288572e+01};
+  static constexpr double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
+                                 -2.549732539343734e+00, 4.374664141464968e+00,  2.938163982698783e+00};
+  static constexpr double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
+                                 3.754408661907416e+00};
+  constexpr double lo = 0.02425;
+  auto tail = [&](double q) {
+    return (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+           ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
+  };
+  double x;
+  if (p < lo) {
+    x = tail(std::sqrt(-2 * std::log(p)));
+  } else if (p > 1 - lo) {
+    x = -tail(std::sqrt(-2 * std::log1p(-p)));
+  } else {
+    const double q = p - 0.5, r = q * q;
+    x = (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+        (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
+  }
+  for (int k = 0; k < 2; ++k) {
+    const double e = normal_cdf(x) - p;
+    const double u = e * std::sqrt(2 * std::numbers::pi) * std::exp(x * x / 2);
+    x -= u / (1 + x * u / 2);
+  }
+  return x;
+}
+
+namespace {
+/// The log-normal heights are measured from the 99.9 % oversize line (§3.1.3; soil-outcomes.md §2.2).
+double ln_baseline() { return normal_quantile(0.001); }
+double weibull_shape(Law l) { return l == Law::weibull_m0_5 ? 0.5 : l == Law::weibull_m1 ? 1.0 : 2.0; }
+bool is_weibull(Law l) { return l == Law::weibull_m0_5 || l == Law::weibull_m1 || l == Law::weibull_m2; }
+}  // namespace
+
+double LawFit::param(std::string_view name) const {
+  for (const auto& [k, v] : params)
+    if (k == name) return v;
+  throw std::out_of_range(fmt::format("{} has no parameter '{}'", key(law), name));
+}
+
+double LawFit::oversize(double x_mm) const {
+  if (x_mm <= 0) return 1.0;
+  const double s = line.slope, c = line.intercept, lx = std::log10(x_mm);
+  switch (law) {
+    case Law::log_normal: return 1.0 - normal_cdf(s * lx + c + ln_baseline());
+    case Law::rosin_rammler: return std::pow(10.0, -std::pow(10.0, s * lx + c));          // eq. (3)
+    case Law::gaudin_schuhmann: return 1.0 - std::min(1.0, std::pow(10.0, s * lx + c) / 100);  // eq. (5)–(6)
+    default: return Weibull{weibull_shape(law), s, c}.oversize(x_mm);                   // eq. (9)
+  }
+}
+
+const LawFit& SieveFitResult::law(Law l) const { return laws.at(static_cast<std::size_t>(l)); }
+
+SieveFitResult fit_sieve(const SieveData& data, const FitOptions& options) {
+  check_sieve_data(data);
+  SieveFitResult res;
+  res.oversize = oversize_of(data.retained_g, res.total_g);
+  for (double w : data.retained_g) res.fraction.push_back(w / res.total_g);
+  const auto& xs = data.opening_mm;
+  const auto& r1 = res.oversize;
+
+  for (Law law : kLaws) {
+    LawFit f;
+    f.law = law;
+    std::vector<double> X, Y;
+    if (is_weibull(law) && options.include_origin) X.push_back(0), Y.push_back(0);
+    for (std::size_t i = 1; i < xs.size(); ++i) {
+      const double R = r1[i], U = 1 - R;
+      switch (law) {
+        case Law::log_normal:  // probit height of U on log x (eq. 1)
+          if (R > 0 && R < 1) X.push_back(std::log10(xs[i])), Y.push_back(normal_quantile(U) - ln_baseline());
+          break;
+        case Law::rosin_rammler:  // eq. (3)–(4): log log(100/R)
+          if (R > 0 && R < 1) X.push_back(std::log10(xs[i])), Y.push_back(std::log10(std::log10(1 / R)));
+          break;
+        case Law::gaudin_schuhmann:  // eq. (6)–(7): log U, U in %
+          if (U > 0) X.push_back(std::log10(xs[i])), Y.push_back(std::log10(100 * U));
+          break;
+        default:  // eq. (10)–(11): (−ln R₁)^{1/m}; R₁ = 1 gives y = 0
+          if (R > 0) X.push_back(xs[i]), Y.push_back(std::pow(-std::log(R), 1 / weibull_shape(law)));
+      }
+    }
+    f.line = fit_line(X, Y);
+    if (!std::isfinite(f.line.r))
+      fail({{data.file, 0, 0, fmt::format("{}: the transformed points are all equal, no line can be fitted", title(law))}});
+    const double s = f.line.slope, c = f.line.intercept;
+    switch (law) {
+      case Law::log_normal: {
+        // log₁₀ x₅₀ = (y₅₀ − b)/a with y₅₀ the height at U = 50 %; one σ of log₁₀ x is 1/a height units.
+        // Mass-weighted mean and SD of the log-normal (Table 3-1-13, natural logs; errata S2).
+        const double log_x50 = (-ln_baseline() - c) / s, log_sigma = 1 / s;
+        const double mu = kLn10 * log_x50, sg = kLn10 * log_sigma;
+        f.x50_mm = std::pow(10.0, log_x50);
+        f.mean_mm = std::exp(mu + sg * sg / 2);
+        f.sd_mm = f.mean_mm * std::sqrt(std::expm1(sg * sg));
+        f.params = {{"log_sigma", log_sigma}, {"sigma_g", std::pow(10.0, log_sigma)}, {"x50_mm", f.x50_mm}};
+        break;
+      }
+      case Law::rosin_rammler: {
+        // eq. (4): c = log(log e) − n·log d; mean d·Γ(1+1/n), SD d·√(Γ(1+2/n) − Γ²(1+1/n)) (Table 3-1-13 with
+        // b^{−2/n} in the variance, errata S1); x₅₀ = 10^{−(0.521 + c)/n} (Table 3-1-14, sign as corrected).
+        const double n = s, d = std::pow(10.0, (std::log10(std::log10(std::numbers::e)) - c) / n);
+        const double g1 = std::tgamma(1 + 1 / n);
+        f.mean_mm = d * g1;
+        f.sd_mm = d * std::sqrt(std::tgamma(1 + 2 / n) - g1 * g1);
+        f.x50_mm = std::pow(10.0, (std::log10(std::log10(2.0)) - c) / n);
+        f.params = {{"n", n}, {"c", c}, {"d_mm", d}};
+        break;
+      }
+      case Law::gaudin_schuhmann: {
+        // eq. (7): c = log(100/kᵐ); Table 3-1-14: mean m·k/(m+1), SD k·√(m/(m+2) − (m/(m+1))²), x₅₀ 10^{(log 50 − c)/m}.
+        const double m = s, k = std::pow(10.0, (2 - c) / m);
+        f.mean_mm = m * k / (m + 1);
+        f.sd_mm = k * std::sqrt(m / (m + 2) - (m / (m + 1)) * (m / (m + 1)));
+        f.x50_mm = std::pow(10.0, (std::log10(50.0) - c) / m);
+        f.params = {{"m", m}, {"c", c}, {"k_mm", k}};
+        break;
+      }
+      default: {
+        const Weibull w{weibull_shape(law), s, c};
+        f.mean_mm = w.mean_mm();
+        f.sd_mm = w.sd_mm();
+        f.x50_mm = w.x50_mm();
+        f.params = {{"m", w.m}, {"a", s}, {"b", c}, {"eta_mm", w.eta_mm()}, {"gamma_mm", w.gamma_mm()}};
+      }
+    }
+    f.passing_10mm_pct = 100 * (1 - f.oversize(10));
+    f.passing_20mm_pct = 100 * (1 - f.oversize(20));
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      const double hi = i + 1 < xs.size() ? f.oversize(xs[i + 1]) : 0.0;
+      const double W = f.oversize(xs[i]) - hi;  // eq. (12); the pan holds everything below the finest sieve
+      f.fitted_pct.push_back(100 * W);
+      f.deviation_pct.push_back(W > 0 ? std::optional(100 * (res.fraction[i] - W) / W) : std::nullopt);  // eq. (13)
+    }
+    res.laws.push_back(std::move(f));
+  }
+  auto best_of = [&](auto pick) {
+    const LawFit* best = nullptr;
+    for (const auto& f : res.laws)
+      if (pick(f.law) && (!best || f.line.r > best->line.r)) best = &f;
+    return best->law;
+  };
+  res.best = best_of([](Law) { return true; });
+  res.best_weibull = best_of(is_weibull);
+  return res;
+}
+
+}  // namespace tillsim::soil

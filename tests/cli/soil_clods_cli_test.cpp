@@ -1,0 +1,77 @@
+// `tillsim sieve-fit` and `tillsim sampler-bias` end to end on the thesis' own data (seed 002):
+// exit codes, JSON keys, the numbers of Tables 3-1-5 and 3-3-9, error messages.
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_helpers.hpp"
+
+namespace {
+
+using namespace tillsim_test;
+using nlohmann::json;
+
+std::string soil(const std::string& f) { return scenario_path("soil/" + f); }
+
+TEST(SieveFitCli, WorkedExampleReproducesTable315) {
+  const auto r = tillsim("sieve-fit " + soil("table_3_1_4.csv") + " --json");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto j = json::parse(r.out);
+  for (const char* k : {"log_normal", "rosin_rammler", "gaudin_schuhmann", "weibull_m0_5", "weibull_m1", "weibull_m2"})
+    ASSERT_TRUE(j["models"].contains(k)) << k;
+  for (const char* k : {"weibull_m0_5", "weibull_m1", "weibull_m2"})
+    for (const char* p : {"r", "a", "b", "mean_mm", "sd_mm", "x50_mm"}) EXPECT_TRUE(j["models"][k].contains(p)) << k << p;
+  const auto& w = j["models"]["weibull_m2"];
+  // soil-outcomes.md §6.3 recomputation: r 0.9994, a 0.02173, b 0.06619, mean 37.7, SD 21.3, x50 35.3.
+  EXPECT_NEAR(w["r"].get<double>(), 0.9994, 5e-5);
+  EXPECT_NEAR(w["a"].get<double>(), 0.02173, 5e-6);
+  EXPECT_NEAR(w["b"].get<double>(), 0.06619, 5e-6);
+  EXPECT_NEAR(w["mean_mm"].get<double>(), 37.7, 0.05);
+  EXPECT_NEAR(w["sd_mm"].get<double>(), 21.3, 0.05);
+  EXPECT_NEAR(w["x50_mm"].get<double>(), 35.3, 0.05);
+  // RR r 0.998, n 1.490; GS r 0.9989, m 1.327 (§6.3).
+  EXPECT_NEAR(j["models"]["rosin_rammler"]["r"].get<double>(), 0.998, 5e-4);
+  EXPECT_NEAR(j["models"]["rosin_rammler"]["n"].get<double>(), 1.490, 5e-4);
+  EXPECT_TRUE(j["models"]["rosin_rammler"].contains("d_mm"));
+  EXPECT_NEAR(j["models"]["gaudin_schuhmann"]["r"].get<double>(), 0.9989, 5e-5);
+  EXPECT_NEAR(j["models"]["gaudin_schuhmann"]["m"].get<double>(), 1.327, 5e-4);
+  EXPECT_TRUE(j["models"]["gaudin_schuhmann"].contains("k_mm"));
+  EXPECT_EQ(j["best"], "weibull_m2");
+  // Same inputs, same bytes.
+  EXPECT_EQ(tillsim("sieve-fit " + soil("table_3_1_4.csv") + " --json").out, r.out);
+}
+
+TEST(SieveFitCli, TextOutputNamesTheBestLaw) {
+  const auto r = tillsim("sieve-fit " + soil("table_3_1_4.csv"));
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("best law by r: Weibull m = 2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("0.9994"), std::string::npos) << r.out;
+}
+
+TEST(SieveFitCli, SieveRemovalCasesNeedTheOrigin) {
+  // Table 3-3-9, base and −2,−8,−63 mm: a 0.0237 / 0.0294, b 0.0861 / 0.0369 (printed, ±1e-4).
+  for (const auto& [f, a, b] : {std::tuple{"table_3_3_8_base.csv", 0.0237, 0.0861}, std::tuple{"table_3_3_8_no2_8_63.csv", 0.0294, 0.0369}}) {
+    const auto r = tillsim("sieve-fit --include-origin --json " + soil(f));
+    ASSERT_EQ(r.rc, 0) << r.err;
+    const auto w = json::parse(r.out)["models"]["weibull_m2"];
+    EXPECT_NEAR(w["a"].get<double>(), a, 1e-4) << f;
+    EXPECT_NEAR(w["b"].get<double>(), b, 1e-4) << f;
+    const auto without = json::parse(tillsim("sieve-fit --json " + soil(f)).out)["models"]["weibull_m2"];
+    EXPECT_GT(std::abs(without["b"].get<double>() - b), 0.01) << f;
+  }
+}
+
+TEST(SieveFitCli, BadDataExitsThreeWithPositions) {
+  const fs::path bad = scratch() / "bad_sieves.csv";
+  std::ofstream(bad) << "opening_mm,retained_g\n0,1\n4,-2\n2,3\n";
+  const auto r = tillsim("sieve-fit " + bad.string());
+  EXPECT_EQ(r.rc, 3);
+  EXPECT_NE(r.err.find(bad.string() + ":3:3: retained_g: must be a finite number ≥ 0"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(bad.string() + ":4:1: opening_mm: openings must increase"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(tillsim("sieve-fit " + (scratch() / "missing.csv").string()).rc, 3);
+  EXPECT_EQ(tillsim("sieve-fit").rc, 2);
+}
+
+}  // namespace

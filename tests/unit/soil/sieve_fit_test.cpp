@@ -1,0 +1,185 @@
+// Sieve-data fitting against the thesis' worked example (Tables 3-1-4/3-1-5) and the sieve-removal
+// cases (Tables 3-3-8/3-3-9) of seed 002; expected values from the thesis or soil-outcomes.md §6.3.
+#include "tillsim/soil/sieve_fit.hpp"
+
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "tillsim/core/diagnostic.hpp"
+#include "tillsim/core/io.hpp"
+
+namespace tillsim::soil {
+namespace {
+
+SieveData load(const std::string& name) {
+  const std::string path = std::string(TILLSIM_SOURCE_DIR) + "/scenarios/soil/" + name;
+  return parse_sieve_csv(core::read_input_file(path), path);
+}
+
+TEST(SieveFit, NormalQuantileInvertsTheCdf) {
+  // Tabulated: Φ⁻¹(0.001) = −3.090232306167814, Φ⁻¹(0.975) = 1.959963984540054.
+  EXPECT_NEAR(normal_quantile(0.001), -3.090232306167814, 1e-13);
+  EXPECT_NEAR(normal_quantile(0.975), 1.959963984540054, 1e-13);
+  for (double p : {1e-9, 0.01, 0.3, 0.5, 0.77, 0.99, 1 - 1e-9}) EXPECT_NEAR(normal_cdf(normal_quantile(p)), p, 1e-14 + 1e-12 * p);
+}
+
+TEST(SieveFit, WorkedExampleTable315Rayleigh) {
+  const auto res = fit_sieve(load("table_3_1_4.csv"));
+  // The cumulative oversize column of Table 3-1-4 (printed to 4 decimals).
+  const double r1[] = {1.0000, 0.9965, 0.9892, 0.9721, 0.9355, 0.8339, 0.5792, 0.1275};
+  // ±1e-4: the thesis forms R₁(63) as 1 − Σ of the rounded fractions below it, 0.1275, where
+  // 267.8/2101.4 = 0.12744.
+  for (int i = 0; i < 8; ++i) EXPECT_NEAR(res.oversize[i], r1[i], 1e-4) << i;
+  const auto& w = res.law(Law::weibull_m2);
+  // soil-outcomes.md §6.3 recomputation of Table 3-1-5 (7 points, no origin): r 0.9994, a 0.02173,
+  // b 0.06619, mean 37.7, SD 21.3, x50 35.3, 22.2 % passing 20 mm. The thesis rounds to 0.999,
+  // 0.0217, 0.0660, 37.8, 21.4 (errata S3).
+  EXPECT_EQ(w.line.points, 7);
+  EXPECT_NEAR(w.line.r, 0.9994, 5e-5);
+  EXPECT_NEAR(w.param("a"), 0.02173, 5e-6);
+  EXPECT_NEAR(w.param("b"), 0.06619, 5e-6);
+  EXPECT_NEAR(w.mean_mm, 37.7, 0.05);
+  EXPECT_NEAR(w.sd_mm, 21.3, 0.05);
+  EXPECT_NEAR(w.x50_mm, 35.3, 0.05);
+  EXPECT_NEAR(w.passing_20mm_pct, 22.2, 0.05);
+  // The thesis' printed 0.999 / 0.0217 / 0.0660 are these, rounded.
+  EXPECT_NEAR(w.line.r, 0.999, 5e-4);
+  EXPECT_NEAR(w.param("a"), 0.0217, 5e-5);
+  EXPECT_NEAR(w.param("b"), 0.0660, 5e-4);
+  EXPECT_EQ(res.best_weibull, Law::weibull_m2);
+}
+
+TEST(SieveFit, WorkedExampleOtherLaws) {
+  const auto res = fit_sieve(load("table_3_1_4.csv"));
+  // soil-outcomes.md §6.3 multi-model table [derived]: RR r 0.998, n 1.490, c −2.824, d 44.9 mm;
+  // GS r 0.9989, m 1.327, c −0.393, k 63.6 mm, mean 36.3, SD 17.3; W0.5 r 0.909; W1 r 0.971; LN r 0.967.
+  const auto& rr = res.law(Law::rosin_rammler);
+  EXPECT_NEAR(rr.line.r, 0.998, 5e-4);
+  EXPECT_NEAR(rr.param("n"), 1.490, 5e-4);
+  EXPECT_NEAR(rr.param("c"), -2.824, 5e-4);
+  EXPECT_NEAR(rr.param("d_mm"), 44.9, 0.05);
+  const auto& gs = res.law(Law::gaudin_schuhmann);
+  EXPECT_NEAR(gs.line.r, 0.9989, 5e-5);
+  EXPECT_NEAR(gs.param("m"), 1.327, 5e-4);
+  EXPECT_NEAR(gs.param("c"), -0.393, 5e-4);
+  EXPECT_NEAR(gs.param("k_mm"), 63.6, 0.05);
+  EXPECT_NEAR(gs.mean_mm, 36.3, 0.05);
+  EXPECT_NEAR(gs.sd_mm, 17.3, 0.05);
+  EXPECT_NEAR(res.law(Law::weibull_m0_5).line.r, 0.909, 5e-4);
+  EXPECT_NEAR(res.law(Law::weibull_m1).line.r, 0.971, 5e-4);
+  EXPECT_NEAR(res.law(Law::log_normal).line.r, 0.967, 5e-4);
+  EXPECT_EQ(res.best, Law::weibull_m2);  // 0.9994 beats GS 0.9989
+  // Hand calculation: GS x50 = k·0.5^{1/m}; RR x50 = d·(ln 2)^{1/n}; RR mean d·Γ(1 + 1/n).
+  EXPECT_NEAR(gs.x50_mm, gs.param("k_mm") * std::pow(0.5, 1 / gs.param("m")), 1e-9);
+  EXPECT_NEAR(rr.x50_mm, rr.param("d_mm") * std::pow(std::log(2.0), 1 / rr.param("n")), 1e-9);
+  EXPECT_NEAR(rr.mean_mm, rr.param("d_mm") * std::tgamma(1 + 1 / rr.param("n")), 1e-9);
+}
+
+TEST(SieveFit, RelativeDeviationFollowsEquations12And13) {
+  const auto res = fit_sieve(load("table_3_1_4.csv"));
+  for (const auto& f : res.laws) {
+    double sum = 0;
+    for (std::size_t i = 0; i < f.fitted_pct.size(); ++i) {
+      sum += f.fitted_pct[i];
+      // Weibull m = 0.5 has b < 0 here: its location γ = 7.7 mm puts nothing in the pan, W = 0, no ε.
+      ASSERT_EQ(f.deviation_pct[i].has_value(), f.fitted_pct[i] > 0) << key(f.law) << i;
+      if (f.fitted_pct[i] > 0)
+        EXPECT_NEAR(*f.deviation_pct[i], 100 * (100 * res.fraction[i] - f.fitted_pct[i]) / f.fitted_pct[i], 1e-9);
+    }
+    EXPECT_NEAR(sum, 100.0, 1e-9) << key(f.law);  // the fitted classes cover all the mass
+  }
+  // Hand calculation for the Rayleigh fit on the 63 mm sieve: W = R₁(63) = exp(−(63a + b)²).
+  const auto& w = res.law(Law::weibull_m2);
+  const double a = w.param("a"), b = w.param("b"), W = std::exp(-std::pow(63 * a + b, 2));
+  EXPECT_NEAR(w.fitted_pct.back(), 100 * W, 1e-9);
+}
+
+struct Case {
+  const char* file;
+  double r, mean, sd, a, b;
+};
+// Table 3-3-9 as printed (seed lines 1327-1339), one row per Table 3-3-8 case.
+const Case kTable339[] = {
+    {"table_3_3_8_base.csv", 0.991, 33.8, 19.5, 0.0237, 0.0861},
+    {"table_3_3_8_no63.csv", 0.996, 28.8, 15.8, 0.0293, 0.0412},
+    {"table_3_3_8_no31_5.csv", 0.994, 34.9, 20.0, 0.0231, 0.0778},
+    {"table_3_3_8_no8.csv", 0.990, 33.7, 19.5, 0.0238, 0.0828},
+    {"table_3_3_8_no2_8.csv", 0.989, 33.7, 19.7, 0.0235, 0.0951},
+    {"table_3_3_8_no2_8_31_5.csv", 0.993, 34.9, 20.0, 0.0231, 0.0787},
+    {"table_3_3_8_no2_8_63.csv", 0.996, 28.9, 15.7, 0.0294, 0.0369},
+};
+
+TEST(SieveFit, SieveRemovalCasesOfTable339WithTheOrigin) {
+  for (const auto& c : kTable339) {
+    const auto res = fit_sieve(load(c.file), {.include_origin = true});
+    const auto& w = res.law(Law::weibull_m2);
+    // a, b printed to 4 decimals: ±1e-4. r printed to 3 decimals: half a unit, ±5e-4 (the exact r
+    // of the base case is 0.99056, of the −2,−8 case 0.98923).
+    EXPECT_NEAR(w.param("a"), c.a, 1e-4) << c.file;
+    EXPECT_NEAR(w.param("b"), c.b, 1e-4) << c.file;
+    EXPECT_NEAR(w.line.r, c.r, 5e-4) << c.file;
+    // Mean and SD: ±0.1 mm, except two means the thesis prints 0.12 and 0.10 mm low (errata S4):
+    // −8 mm 33.82 against 33.7, −2,−8,−31.5 mm 35.00 against 34.9.
+    const bool low = std::string(c.file) == "table_3_3_8_no8.csv" || std::string(c.file) == "table_3_3_8_no2_8_31_5.csv";
+    EXPECT_NEAR(w.mean_mm, c.mean, low ? 0.125 : 0.1) << c.file;
+    EXPECT_NEAR(w.sd_mm, c.sd, 0.1) << c.file;
+    EXPECT_EQ(w.line.points, static_cast<int>(res.oversize.size()));  // the sieves and the origin
+  }
+}
+
+TEST(SieveFit, WithoutTheOriginTable339IsNotReproduced) {
+  // soil-outcomes.md §2.3: the base case without the origin gives a 0.0230, b 0.1142, not 0.0237, 0.0861.
+  const auto w = fit_sieve(load("table_3_3_8_base.csv")).law(Law::weibull_m2);
+  EXPECT_NEAR(w.param("b"), 0.1142, 1e-4);
+  EXPECT_GT(std::abs(w.param("b") - 0.0861), 0.02);
+}
+
+TEST(SieveFit, EmptyTopAndBottomClassesAreDroppedPerLaw) {
+  // Hand-made: the pan and the 125 mm sieve empty. R₁ = 1 at the 1 mm sieve is y = 0 for Weibull but
+  // U = 0 for GS (log 0); R₁ = 0 at 125 mm is −ln 0 for Weibull and RR: dropped.
+  SieveData d{{0, 1, 2, 4, 8, 125}, {0, 10, 20, 40, 30, 0}, {}, "hand"};
+  const auto res = fit_sieve(d);
+  EXPECT_EQ(res.law(Law::weibull_m2).line.points, 4);        // 1, 2, 4, 8
+  EXPECT_EQ(res.law(Law::gaudin_schuhmann).line.points, 4);  // 2, 4, 8, 125
+  EXPECT_EQ(res.law(Law::rosin_rammler).line.points, 3);     // 2, 4, 8
+  EXPECT_EQ(res.law(Law::log_normal).line.points, 3);
+  // Nothing measured on 125 mm, something fitted: ε = −100 % (eq. 13).
+  EXPECT_NEAR(*res.law(Law::weibull_m2).deviation_pct.back(), -100.0, 1e-9);
+}
+
+std::string errors_of(const std::string& text) {
+  try {
+    (void)parse_sieve_csv(text, "in.csv");
+  } catch (const core::InputError& e) {
+    std::string s;
+    for (const auto& d : e.diagnostics()) s += d.str() + "\n";
+    return s;
+  }
+  return "";
+}
+
+TEST(SieveFit, BadDataIsReportedWithPositionsAllAtOnce) {
+  const std::string h = "opening_mm,retained_g\n";
+  EXPECT_EQ(errors_of(h + "0,1\n2,-3\n1,4\n4,x\n"),
+            "in.csv:3:3: retained_g: must be a finite number ≥ 0\n"
+            "in.csv:4:1: opening_mm: openings must increase, finest first (got 1 after 2)\n"
+            "in.csv:5:3: retained_g: must be a number\n");
+  EXPECT_EQ(errors_of(h + "0,1\n2,3\n2,4\n8,1\n16,1\n"), "in.csv:4:1: opening_mm: duplicate opening 2\n");
+  EXPECT_EQ(errors_of(h + "1,1\n2,3\n4,4\n8,1\n"), "in.csv:2:1: opening_mm: the first row must be the pan, opening 0 (got 1)\n");
+  EXPECT_EQ(errors_of(h + "0,0\n2,0\n4,0\n8,0\n"), "in.csv: the retained masses sum to 0: nothing to fit\n");
+  EXPECT_EQ(errors_of(h + "0,1\n2,3\n4,4\n"),
+            "in.csv: too few points for a fit: 2 sieve(s) have mass both above and below them, at least 3 are needed\n");
+  EXPECT_EQ(errors_of("opening,mass\n0,1\n"), "in.csv:1:1: header must be 'opening_mm,retained_g'\n");
+  EXPECT_EQ(errors_of(h), "in.csv: no data rows\n");
+}
+
+TEST(SieveFit, AConstantLineIsAnInputError) {
+  // Hand-made: R₁ = 0.9 at 1, 2 and 4 mm (nothing on the 1 and 2 mm sieves): no line for any law.
+  SieveData d{{0, 1, 2, 4}, {10, 0, 0, 90}, {}, "flat"};
+  EXPECT_THROW((void)fit_sieve(d), core::InputError);
+}
+
+}  // namespace
+}  // namespace tillsim::soil
