@@ -38,7 +38,8 @@ tillsim_test(report_test unit/report/field_map_test.cpp unit/report/figures_test
 target_link_libraries(report_test PRIVATE pugixml::pugixml)
 tillsim_test(soil_clods_test
   unit/soil/sieve_fit_test.cpp
-  unit/soil/clod_defaults_test.cpp)
+  unit/soil/clod_defaults_test.cpp
+  unit/soil/sampler_bias_test.cpp)
 tillsim_test(soil_clods_cli_test cli/soil_clods_cli_test.cpp)
 add_dependencies(soil_clods_cli_test tillsim)
 tillsim_test(cli_test

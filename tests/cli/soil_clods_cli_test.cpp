@@ -75,3 +75,28 @@ TEST(SieveFitCli, BadDataExitsThreeWithPositions) {
 }
 
 }  // namespace
+
+namespace {
+using namespace tillsim_test;
+using nlohmann::json;
+
+TEST(SamplerBiasCli, JsonReportsBothCutsAndTheirSum) {
+  const auto r = tillsim("sampler-bias --clod-mm 8 --sampler-mm 100 --separator-mm 50 --json");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto j = json::parse(r.out);
+  // Table 3-2-5 lattice SPL 50 PD 8: 3-axis 1.71 %; Table 3-2-3 SD 100 PD 8: 1.69 % (±0.02, §3.8).
+  EXPECT_NEAR(j["separator"]["three_axis"]["effect_pct"].get<double>(), 1.71, 0.01);
+  EXPECT_NEAR(j["sampler"]["three_axis"]["effect_pct"].get<double>(), 1.69, 0.02);
+  EXPECT_NEAR(j["both_sum"]["three_axis"]["effect_pct"].get<double>(),
+              j["separator"]["three_axis"]["effect_pct"].get<double>() + j["sampler"]["three_axis"]["effect_pct"].get<double>(), 1e-9);
+  EXPECT_NE(j["both_note"].get<std::string>().find("sum"), std::string::npos);
+  for (const char* k : {"three_axis", "equal_volume", "sieve"})
+    for (const char* f : {"mean_mm", "sd_mm", "effect_pct"}) EXPECT_TRUE(j["sampler"][k].contains(f)) << k << f;
+}
+
+TEST(SamplerBiasCli, UsageErrorsExitTwo) {
+  EXPECT_EQ(tillsim("sampler-bias --clod-mm 64 --separator-mm 50").rc, 2);  // PD ≥ SPL
+  EXPECT_EQ(tillsim("sampler-bias --arrangement hexagonal").rc, 2);
+  EXPECT_EQ(tillsim("sampler-bias --sampler-only --separator-only").rc, 2);
+}
+}  // namespace

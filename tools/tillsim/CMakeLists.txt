@@ -12,5 +12,6 @@ add_executable(tillsim
   cmd_figures.cpp
   cmd_rotary.cpp
   cmd_sieve_fit.cpp
+  cmd_sampler_bias.cpp
 )
 target_link_libraries(tillsim PRIVATE tillsim::core CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

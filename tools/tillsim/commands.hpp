@@ -34,5 +34,7 @@ Runner add_figures(CLI::App& app);
 Runner add_rotary(CLI::App& app);
 /// `tillsim sieve-fit`: sieve data fitted to the clod-size laws of seed 002.
 Runner add_sieve_fit(CLI::App& app);
+/// `tillsim sampler-bias`: the sampler and separator cutting bias of seed 002 §3.2.
+Runner add_sampler_bias(CLI::App& app);
 
 }  // namespace tillsim::cli

@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   add(cli::add_figures);
   add(cli::add_rotary);
   add(cli::add_sieve_fit);
+  add(cli::add_sampler_bias);
 
   // One line per usage error, naming the program (CLI11 adds a "Run with --help" line by default).
   app.failure_message([](const CLI::App*, const CLI::Error& e) { return std::string("tillsim: ") + e.what() + "\n"; });
