@@ -11,6 +11,9 @@ tillsim_embed(${PROJECT_SOURCE_DIR}/scenarios/paper/appendix_measurements.csv ti
               ${CMAKE_CURRENT_BINARY_DIR}/appendix_data.cpp)
 tillsim_embed(${PROJECT_SOURCE_DIR}/scenarios/soil/movement_pitch_series.csv soil/pitch_series_data.cpp.in
               ${CMAKE_CURRENT_BINARY_DIR}/pitch_series_data.cpp)
+# The clod-size defaults of seed 002 (docs/soil-clods.md).
+tillsim_embed(${PROJECT_SOURCE_DIR}/scenarios/soil/clod_defaults.csv soil/clod_defaults_data.cpp.in
+              ${CMAKE_CURRENT_BINARY_DIR}/clod_defaults_data.cpp)
 
 add_library(tillsim_core
   core/csv.cpp
@@ -47,6 +50,11 @@ add_library(tillsim_core
   timing/calibrate.cpp
   soil/movement.cpp
   soil/transfer.cpp
+  soil/weibull.cpp
+  soil/sieve_fit.cpp
+  soil/clod_defaults.cpp
+  soil/sampler_bias.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/clod_defaults_data.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/table1_data.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/appendix_data.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/pitch_series_data.cpp

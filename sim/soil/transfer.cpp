@@ -16,6 +16,12 @@ std::string_view builtin_pitch_series_csv();  // pitch_series_data.cpp.in
 
 std::string_view name(RotorType t) { return t == RotorType::down_cut ? "down_cut" : "up_cut"; }
 
+std::optional<RotorType> rotor_type_from_name(std::string_view s) {
+  for (auto r : {RotorType::down_cut, RotorType::up_cut})
+    if (name(r) == s) return r;
+  return std::nullopt;
+}
+
 namespace {
 // Table 4-2-7, mean over b2–b4 (up-cut with rake, pitch 32 mm, linear method), per cent.
 constexpr double kUpCutTable427[3][3] = {{40.9, 36.8, 22.3}, {35.3, 33.4, 31.3}, {28.8, 29.7, 41.5}};

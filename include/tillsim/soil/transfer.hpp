@@ -11,13 +11,10 @@
 
 #include <Eigen/Core>
 
+#include "tillsim/soil/rotor_type.hpp"
+
 namespace tillsim::soil {
 
-enum class RotorType {
-  down_cut,  ///< 正転 (the rotor turns as the wheels do): §4.3's pitch series, 160 rpm
-  up_cut,    ///< 逆転 with rake: §4.2, one pitch (32 mm)
-};
-[[nodiscard]] std::string_view name(RotorType t);
 
 struct TransferMatrix {
   /// R(i, j): share of pre-tillage layer i (0 upper, 1 middle, 2 lower; 5 cm each) ending in
