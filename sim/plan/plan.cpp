@@ -121,7 +121,7 @@ class Builder {
           it != plan_.ops.end())
         throw PlanError("plan.peripheral",
                         fmt::format("the {} method works {} with reverse-plowing runs, which tillsim refuses for a rotary "
-                                    "tiller (it is never driven backwards engaged); semi_continuous has none",
+                                    "tiller (issue #8's rule: a rotary works forward only); semi_continuous has none",
                                     name(plan_.method), it->part == Part::ring_corner ? "the ring's corners"
                                                         : it->part == Part::back_half ? "the headland halves"
                                                                                       : "the headland corners"));

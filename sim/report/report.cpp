@@ -123,7 +123,7 @@ double loosened_m3(const vehicle::RotaryTiller& t, const run::MethodResult& m) {
 
 json rotary_json(const scenario::Scenario& s, const run::MethodResult& m) {
   if (!vehicle::is_rotary(s.implement)) return nullptr;
-  const auto t = vehicle::rotary_tiller(s.implement);
+  const auto t = vehicle::rotary_tiller(s.implement, scenario::given_key(s));
   constexpr double kDeg = 180.0 / 3.14159265358979323846;
   auto opt = [](const std::optional<rotary::Bite>& b, double rotary::Bite::*f) { return b ? json(tidy((*b).*f)) : json(nullptr); };
   json gear = nullptr;
@@ -164,7 +164,7 @@ json rotary_json(const scenario::Scenario& s, const run::MethodResult& m) {
 
 std::string rotary_text(const scenario::Scenario& s, const run::MethodResult& m) {
   if (!vehicle::is_rotary(s.implement)) return {};
-  const auto t = vehicle::rotary_tiller(s.implement);
+  const auto t = vehicle::rotary_tiller(s.implement, scenario::given_key(s));
   std::string out = fmt::format(
       "rotary tiller (seed 001): r {:g} m, z {}, {:.4g} rpm, pitch {:.4g} m, {:.4g} m/s, depth {:g} m, width {:g} m\n",
       t.rotor.radius_m, t.rotor.blades_per_plane, t.setting.rpm, t.setting.pitch_m, t.setting.speed_m_s, t.depth_m,

@@ -9,7 +9,7 @@
 namespace tillsim::scenario {
 
 std::vector<core::KeyProblem> derive(Scenario& s) {
-  const auto given = [&s](std::string_view key) { return s.given.count(key) != 0; };
+  const auto given = given_key(s);
   // Reset what may have been derived before (a sweep or an override changed a key since).
   const vehicle::ImplementDef defaults;
   if (!given("implement.speed_m_s")) s.implement.speed_m_s = defaults.speed_m_s;

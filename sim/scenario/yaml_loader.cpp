@@ -275,6 +275,13 @@ std::vector<Key> make_keys() {
   for (Key& key : k)
     if (const auto& only = vehicle::rotary_only_keys(); std::find(only.begin(), only.end(), key.path) != only.end())
       key.applies = [](const Scenario& s) { return vehicle::is_rotary(s.implement); };
+  // The scenario as run: the PTO pair only when it set the rotor speed, the gears only when given.
+  for (Key& key : k) {
+    if (key.path == "implement.pto_rpm" || key.path == "implement.reduction_ratio")
+      key.applies = [](const Scenario& s) { return vehicle::is_rotary(s.implement) && s.given.count("implement.pto_rpm") != 0; };
+    if (key.path == "implement.gears_m_s")
+      key.applies = [](const Scenario& s) { return vehicle::is_rotary(s.implement) && !s.implement.gears_m_s.empty(); };
+  }
 
   k.push_back(enumeration(TILLSIM_KEY(plan.inner_pattern), std::array{InnerPattern::gathering, InnerPattern::casting}));
   k.push_back(number(TILLSIM_KEY(plan.section_m), Bound::positive, 1e4));
@@ -471,6 +478,11 @@ std::optional<std::string> joined(const YAML::Node& seq) {
   return t;
 }
 
+/// A list key's rejected sequence in "(got ...)".
+std::string list_shown(const std::optional<std::string>& joined_text) {
+  return joined_text ? "[" + *joined_text + "]" : "a list with an item that is not a number";
+}
+
 class FileReader {
  public:
   explicit FileReader(const std::string& file) : file_(file) {}
@@ -535,7 +547,7 @@ class FileReader {
         marks_.emplace(path, at);
         scenario_.given.insert(path);
         if (k->list && value.IsSequence()) {
-          if (const auto t = joined(value); !t || !k->set(scenario_, *t)) add(at, path, rejection(*k, t ? "[" + *t + "]" : "a nested list"));
+          if (const auto t = joined(value); !t || !k->set(scenario_, *t)) add(at, path, rejection(*k, list_shown(t)));
         } else if (value.IsMap() || value.IsSequence()) {
           add(at, path, rejection(*k, describe(value)));
         } else if (const std::string t = value.IsScalar() ? value.Scalar() : std::string(); !k->set(scenario_, t)) {
@@ -630,8 +642,12 @@ Scenario load(std::string_view yaml, const std::string& file_name, const std::ve
   // the checks across keys run too (skipping keys already reported, whose defaults stand in) ...
   Scenario s = reader.scenario();
   if (in_file.empty() || reader.checkable()) {
+    const auto& rotary_keys = vehicle::rotary_only_keys();
     for (const core::KeyProblem& p : derive_and_check(s)) {
       if (reader.reported(p.key_path)) continue;
+      // A rejected kind leaves the tiller's keys unjudged (not "a rotary tiller's key" each).
+      if (reader.reported("implement.kind") && std::find(rotary_keys.begin(), rotary_keys.end(), p.key_path) != rotary_keys.end())
+        continue;
       const Pos at = reader.position_of(p.key_path);
       in_file.push_back(
           {file_name, at.line, at.col, p.key_path.empty() ? p.message : fmt::format("{}: {}", p.key_path, p.message)});
@@ -729,6 +745,7 @@ class SweepReader {
     else
       add({1, 1}, "axes: required key is missing");
     read_outputs(d, top.count("outputs") ? &top.at("outputs") : nullptr);
+    if (const auto v = top.find("axes"); v != top.end() && base_diagnostics_.empty()) check_conflicts(d, v->second.second);
     return d;
   }
 
@@ -765,6 +782,16 @@ class SweepReader {
     }
   }
 
+  /// Keys that clash whatever their values (a rotary setting over-determined by the base, `set`
+  /// and the axes together) would skip every point: an error of the sweep file instead.
+  void check_conflicts(const SweepDef& d, Pos axes_at) {
+    Scenario probe = d.base;
+    for (const auto& a : d.axes) probe.given.insert(a.key);
+    if (!vehicle::is_rotary(probe.implement)) return;
+    for (const auto& p : vehicle::setting_conflicts(probe.implement, given_key(probe)))
+      add(axes_at, fmt::format("{}: {} (the scenario, set and axes give these keys at every point)", p.key_path, p.message));
+  }
+
   void read_set(SweepDef& d, const Entry& e) {
     if (!e.first.IsMap()) {
       add(e.second, fmt::format("set: must be a map of scenario keys to values (got {})", describe(e.first)));
@@ -783,9 +810,12 @@ class SweepReader {
         add(at, fmt::format("set: {}", *dup));
         continue;
       }
-      const auto list = k->list && entry.second.IsSequence() ? joined(entry.second) : std::nullopt;
+      const bool is_list = k->list && entry.second.IsSequence();
+      const auto list = is_list ? joined(entry.second) : std::nullopt;
       const std::string text = list ? *list : entry.second.IsScalar() ? entry.second.Scalar() : std::string();
-      if (!list && !entry.second.IsScalar() && !entry.second.IsNull())
+      if (is_list && !list)
+        add(pos_of(entry.second.Mark()), fmt::format("set.{}: {}", key, rejection(*k, list_shown(list))));
+      else if (!is_list && !entry.second.IsScalar() && !entry.second.IsNull())
         add(pos_of(entry.second.Mark()), fmt::format("set.{}: {}", key, rejection(*k, describe(entry.second))));
       else if (!k->set(d.base, text))
         add(pos_of(entry.second.Mark()), fmt::format("set.{}: {}", key, rejection(*k, shown(text))));

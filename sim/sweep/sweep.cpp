@@ -131,6 +131,10 @@ scenario::Scenario scenario_at(const scenario::SweepDef& d, std::uint64_t point,
 std::string sweep_id(const scenario::SweepDef& d) {
   std::string text =
       fmt::format("tillsim {} {}\nbase {}\n", core::version(), core::source_revision(), report::scenario_hash(d.base));
+  // Which keys were given decides what is derived (scenario::derive), beyond the values.
+  text += "given";
+  for (const auto& k : d.base.given) text += " " + k;
+  text += "\n";
   for (const auto& a : d.axes) {
     text += fmt::format("axis {}", a.key);
     for (const auto& v : a.values) text += fmt::format(" {}", v);

@@ -22,12 +22,37 @@ rotary::Limits limits_of(const ImplementDef& i) {
 
 rotary::Rotor rotor_of(const ImplementDef& i) { return {i.radius_m, i.blades_per_plane}; }
 
-/// The key a failed check is reported at: the setting it is most directly about.
-std::string key_of(const std::string& code) {
-  if (code == "depth_above_rolling_line") return "implement.depth_m";
-  if (code == "blade_back") return "implement.relief_angle_deg";
-  if (code == "lambda_not_below_1") return "implement.rotor_rpm";
-  return "implement.pitch_m";  // no_intersection, untilled_share, pitch_window
+/// Which of the setting's three quantities the scenario gave, and by which keys.
+struct Roles {
+  bool rotor_rpm = false, pto = false, ratio = false, speed = false, gears = false, pitch = false;
+  explicit Roles(const ImplementDef& i, const GivenKey& given)
+      : rotor_rpm(given("implement.rotor_rpm")),
+        pto(given("implement.pto_rpm")),
+        ratio(given("implement.reduction_ratio")),
+        speed(given("implement.speed_m_s")),
+        gears(given("implement.gears_m_s") && !i.gears_m_s.empty()),
+        pitch(given("implement.pitch_m")) {}
+  [[nodiscard]] bool rotor() const { return rotor_rpm || (pto && ratio); }
+  /// The given key a problem of the setting itself is blamed on: the pitch, else the forward
+  /// speed, else the rotor speed (λ, the bite and the checks follow from p and v/n).
+  [[nodiscard]] std::string setting_key() const {
+    if (pitch) return "implement.pitch_m";
+    if (gears) return "implement.gears_m_s";
+    if (speed) return "implement.speed_m_s";
+    if (rotor_rpm) return "implement.rotor_rpm";
+    if (pto) return "implement.pto_rpm";
+    return "implement.pitch_m";
+  }
+};
+
+/// The key a failed check is blamed on: its own limit when the scenario set it, else the setting.
+std::string key_of(const std::string& code, const ImplementDef& i, const Roles& roles, const GivenKey& given) {
+  auto own = [&](const char* key) { return given(key) ? std::string(key) : roles.setting_key(); };
+  if (code == "depth_above_rolling_line") return own("implement.depth_m");
+  if (code == "untilled_share") return own("implement.max_untilled_share");
+  if (code == "blade_back") return own("implement.relief_angle_deg");
+  if (code == "pitch_window") return own(i.pitch_m < i.min_pitch_m ? "implement.min_pitch_m" : "implement.max_pitch_m");
+  return roles.setting_key();  // lambda_not_below_1, no_intersection
 }
 
 std::string codes(const std::vector<rotary::Reason>& rs) {
@@ -36,14 +61,19 @@ std::string codes(const std::vector<rotary::Reason>& rs) {
   return s;
 }
 
-std::vector<GearTrial> try_gears(const ImplementDef& i) {
+/// Every gear at the rotor speed, slowest first; with a target pitch, a gear whose pitch exceeds
+/// it fails too (the target is an upper limit: rotary-tiller.md §7.5, v = min(v_p, v_gear)).
+std::vector<GearTrial> try_gears(const ImplementDef& i, std::optional<double> target_pitch_m) {
   std::vector<double> speeds = i.gears_m_s;
   std::sort(speeds.begin(), speeds.end());
   std::vector<GearTrial> out;
   const auto rotor = rotor_of(i);
   for (double v : speeds) {
     const auto s = rotary::from_speed_and_rpm(rotor, v, i.rotor_rpm);
-    out.push_back({v, s.pitch_m, rotary::check(rotor, s, i.depth_m, limits_of(i))});
+    GearTrial g{v, s.pitch_m, rotary::check(rotor, s, i.depth_m, limits_of(i))};
+    if (target_pitch_m && s.pitch_m > *target_pitch_m * (1 + 1e-12))
+      g.failed.push_back({"above_target_pitch", fmt::format("pitch {:.4g} m is above the target {:g} m", s.pitch_m, *target_pitch_m)});
+    out.push_back(std::move(g));
   }
   return out;
 }
@@ -54,6 +84,10 @@ std::optional<std::size_t> fastest_passing(const std::vector<GearTrial>& gears) 
     if (gears[k].failed.empty()) return k;
   return std::nullopt;
 }
+
+// The ranges a working speed and a rotor speed must stay in, given or derived (the loader's
+// bounds on implement.speed_m_s and implement.rotor_rpm): times stay finite.
+constexpr double kMinSpeed = 0.01, kMaxSpeed = 50.0, kMinRpm = 1.0, kMaxRpm = 2000.0;
 
 }  // namespace
 
@@ -69,6 +103,61 @@ double RotaryTiller::loosened_m3_per_m(double width_m) const {
   return bite ? width_m * depth_m * (1.0 - bite->untilled_share) : 0.0;
 }
 
+std::vector<core::KeyProblem> setting_conflicts(const ImplementDef& i, const GivenKey& given) {
+  const Roles roles(i, given);
+  std::vector<core::KeyProblem> out;
+  if (roles.rotor_rpm && (roles.pto || roles.ratio))
+    out.push_back({roles.pto ? "implement.pto_rpm" : "implement.reduction_ratio",
+                   "the rotor speed is given twice: use implement.rotor_rpm or implement.pto_rpm with implement.reduction_ratio"});
+  else if (roles.pto != roles.ratio)
+    out.push_back({roles.pto ? "implement.pto_rpm" : "implement.reduction_ratio",
+                   fmt::format("needs {} too (the rotor turns at pto_rpm / reduction_ratio)",
+                               roles.pto ? "implement.reduction_ratio" : "implement.pto_rpm")});
+  if (roles.speed && roles.gears)
+    out.push_back({"implement.gears_m_s", "give the forward speed once: implement.speed_m_s or implement.gears_m_s"});
+  else if (roles.rotor() && roles.speed && roles.pitch)
+    out.push_back({"implement.pitch_m",
+                   "over-determined: rotor speed, forward speed and pitch are tied by p = 60 v / (z n); give two of them"});
+  return out;
+}
+
+std::vector<core::KeyProblem> resolve_setting(ImplementDef& i, const GivenKey& given) {
+  std::vector<core::KeyProblem> out = setting_conflicts(i, given);
+  if (!out.empty()) return out;
+  const Roles roles(i, given);
+  if (roles.pto) i.rotor_rpm = i.pto_rpm / i.reduction_ratio;
+  const auto rotor = rotor_of(i);
+  rotary::Setting s;
+  if (roles.gears) {
+    const auto trials = try_gears(i, roles.pitch ? std::optional(i.pitch_m) : std::nullopt);
+    const auto k = fastest_passing(trials);
+    if (!k) {
+      std::string why;
+      for (const auto& g : trials)
+        why += fmt::format("{}{:g} m/s (p = {:.4g} m): {}", why.empty() ? "" : "; ", g.speed_m_s, g.pitch_m, codes(g.failed));
+      return {{"implement.gears_m_s", fmt::format("no gear passes the rotary checks at {:.4g} rpm: {}", i.rotor_rpm, why)}};
+    }
+    s = rotary::from_speed_and_rpm(rotor, trials[*k].speed_m_s, i.rotor_rpm);
+  } else if (roles.speed && roles.pitch) {
+    s = rotary::from_speed_and_pitch(rotor, i.speed_m_s, i.pitch_m);
+  } else if (roles.speed) {
+    s = rotary::from_speed_and_rpm(rotor, i.speed_m_s, i.rotor_rpm);
+  } else {
+    s = rotary::from_rpm_and_pitch(rotor, i.rotor_rpm, i.pitch_m);
+  }
+  i.rotor_rpm = s.rpm;
+  i.speed_m_s = s.speed_m_s;
+  if (!(roles.gears && roles.pitch)) i.pitch_m = s.pitch_m;  // with gears a given pitch stays the target
+  if (!(s.speed_m_s >= kMinSpeed && s.speed_m_s <= kMaxSpeed))
+    out.push_back({roles.setting_key(), fmt::format("gives a working speed of {:.4g} m/s ({:.4g} rpm, pitch {:.4g} m); it must "
+                                                    "be within {:g}…{:g} m/s",
+                                                    s.speed_m_s, s.rpm, s.pitch_m, kMinSpeed, kMaxSpeed)});
+  if (!(s.rpm >= kMinRpm && s.rpm <= kMaxRpm))
+    out.push_back({roles.pto ? "implement.pto_rpm" : roles.setting_key(),
+                   fmt::format("gives a rotor speed of {:.4g} rpm; it must be within {:g}…{:g} rpm", s.rpm, kMinRpm, kMaxRpm)});
+  return out;
+}
+
 std::vector<core::KeyProblem> resolve_rotary(ImplementDef& i, const GivenKey& given) {
   std::vector<core::KeyProblem> out;
   if (!is_rotary(i)) {
@@ -76,31 +165,6 @@ std::vector<core::KeyProblem> resolve_rotary(ImplementDef& i, const GivenKey& gi
       if (given(k)) out.push_back({std::string(k), "is a rotary tiller's key (implement.kind: rotary_tiller)"});
     return out;
   }
-  // The rotor speed: rotor_rpm, or the PTO pair.
-  const bool rpm_given = given("implement.rotor_rpm");
-  const bool pto = given("implement.pto_rpm"), ratio = given("implement.reduction_ratio");
-  if (rpm_given && (pto || ratio))
-    out.push_back({pto ? "implement.pto_rpm" : "implement.reduction_ratio",
-                   "the rotor speed is given twice: use implement.rotor_rpm or implement.pto_rpm with implement.reduction_ratio"});
-  else if (pto != ratio)
-    out.push_back({pto ? "implement.pto_rpm" : "implement.reduction_ratio",
-                   fmt::format("needs {} too (the rotor turns at pto_rpm / reduction_ratio)",
-                               pto ? "implement.reduction_ratio" : "implement.pto_rpm")});
-  else if (pto)
-    i.rotor_rpm = i.pto_rpm / i.reduction_ratio;
-  const bool has_rotor = rpm_given || (pto && ratio);
-  const bool speed_given = given("implement.speed_m_s");
-  const bool gears = given("implement.gears_m_s") && !i.gears_m_s.empty();
-  const bool has_pitch = given("implement.pitch_m");
-  if (speed_given && gears)
-    out.push_back({"implement.gears_m_s", "give the forward speed once: implement.speed_m_s or implement.gears_m_s"});
-  if (gears && has_pitch)
-    out.push_back({"implement.pitch_m",
-                   "is chosen with the gear (the fastest of implement.gears_m_s whose pitch passes the checks); give "
-                   "the rotor speed instead"});
-  else if (has_rotor && (speed_given || gears) && has_pitch)
-    out.push_back({"implement.pitch_m",
-                   "over-determined: rotor speed, forward speed and pitch are tied by p = 60 v / (z n); give two of them"});
   if (i.min_pitch_m > i.max_pitch_m)
     out.push_back({"implement.min_pitch_m", fmt::format("must be ≤ implement.max_pitch_m = {:g} m (got {:g})", i.max_pitch_m,
                                                         i.min_pitch_m)});
@@ -108,33 +172,17 @@ std::vector<core::KeyProblem> resolve_rotary(ImplementDef& i, const GivenKey& gi
     out.push_back({"implement.body_width_m",
                    fmt::format("must be ≥ implement.width_m = {:g} m: the rotor's cover spans its cut (got {:g}{})", i.width_m,
                                i.body_width_m, given("implement.body_width_m") ? "" : ", the plow's default: give the tiller's overall width")});
-  if (!out.empty()) return out;
-
-  const auto rotor = rotor_of(i);
-  rotary::Setting s;
-  if (gears) {
-    const auto trials = try_gears(i);
-    const auto k = fastest_passing(trials);
-    if (!k) {
-      std::string why;
-      for (const auto& g : trials) why += fmt::format("{}{:g} m/s (p = {:.4g} m): {}", why.empty() ? "" : "; ", g.speed_m_s, g.pitch_m, codes(g.failed));
-      return {{"implement.gears_m_s", fmt::format("no gear passes the rotary checks at {:g} rpm: {}", i.rotor_rpm, why)}};
-    }
-    s = rotary::from_speed_and_rpm(rotor, trials[*k].speed_m_s, i.rotor_rpm);
-  } else if (speed_given && !has_rotor && has_pitch) {
-    s = rotary::from_speed_and_pitch(rotor, i.speed_m_s, i.pitch_m);
-  } else if (speed_given) {
-    s = rotary::from_speed_and_rpm(rotor, i.speed_m_s, i.rotor_rpm);
-  } else {
-    s = rotary::from_rpm_and_pitch(rotor, i.rotor_rpm, i.pitch_m);
+  auto setting = resolve_setting(i, given);
+  if (!setting.empty()) {
+    out.insert(out.end(), setting.begin(), setting.end());
+    return out;
   }
-  i.rotor_rpm = s.rpm;
-  i.speed_m_s = s.speed_m_s;
-  i.pitch_m = s.pitch_m;
-  for (const auto& r : rotary::check(rotor, s, i.depth_m, limits_of(i)))
-    out.push_back({key_of(r.code), fmt::format("the rotary setting ({:g} rpm, {:.4g} m/s, pitch {:.4g} m, depth {:g} m) "
-                                               "fails the check {}: {}",
-                                               s.rpm, s.speed_m_s, s.pitch_m, i.depth_m, r.code, r.message)});
+  const Roles roles(i, given);
+  const rotary::Setting s = rotary::from_speed_and_rpm(rotor_of(i), i.speed_m_s, i.rotor_rpm);
+  for (const auto& r : rotary::check(rotor_of(i), s, i.depth_m, limits_of(i)))
+    out.push_back({key_of(r.code, i, roles, given),
+                   fmt::format("the rotary setting ({:.4g} rpm, {:.4g} m/s, pitch {:.4g} m, depth {:g} m) fails the check {}: {}",
+                               s.rpm, s.speed_m_s, s.pitch_m, i.depth_m, r.code, r.message)});
   return out;
 }
 
@@ -158,11 +206,10 @@ std::vector<CheckLine> check_lines(const RotaryTiller& t) {
   return out;
 }
 
-RotaryTiller rotary_tiller(const ImplementDef& i) {
+RotaryTiller rotary_tiller(const ImplementDef& i, const GivenKey& given) {
   RotaryTiller t;
   t.rotor = rotor_of(i);
-  t.setting = rotary::from_rpm_and_pitch(t.rotor, i.rotor_rpm, i.pitch_m);
-  t.setting.speed_m_s = i.speed_m_s;  // as resolved (the same to rounding)
+  t.setting = rotary::from_speed_and_rpm(t.rotor, i.speed_m_s, i.rotor_rpm);
   t.limits = limits_of(i);
   t.depth_m = i.depth_m;
   t.kinematics = rotary::kinematics(t.rotor, t.setting);
@@ -172,7 +219,7 @@ RotaryTiller rotary_tiller(const ImplementDef& i) {
   t.tip_speed_surface_m_s = rotary::tip_speed_m_s(t.rotor, t.setting, i.depth_m);
   t.tip_accel_surface_m_s2 = rotary::tip_accel_m_s2(t.rotor, t.setting, i.depth_m);
   if (!i.gears_m_s.empty()) {
-    t.gears = try_gears(i);
+    t.gears = try_gears(i, given("implement.pitch_m") ? std::optional(i.pitch_m) : std::nullopt);
     t.gear = fastest_passing(t.gears);
   }
   t.failed = rotary::check(t.rotor, t.setting, i.depth_m, t.limits);

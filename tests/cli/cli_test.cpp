@@ -488,7 +488,8 @@ TEST(CliRotary, JsonHasTheIssuesKeysAndTheSpecsAnchors) {
   EXPECT_NEAR(nlohmann::json::parse(tillsim("rotary --rpm 375 --pitch-m 0.08 --json").out)["speed_m_s"].get<double>(), 0.5, 1e-12);
   const auto bad = tillsim("rotary --rpm 375 --pitch-m 0.08 --speed-m-s 0.5");
   EXPECT_EQ(bad.rc, 2);
-  EXPECT_NE(bad.err.find("give two of --speed-m-s, --rpm and --pitch-m"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("--pitch-m: over-determined"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("give two of them"), std::string::npos) << bad.err;
   // A setting built to fail: a depth above the rolling line is reported, not thrown.
   const auto deep = nlohmann::json::parse(tillsim("rotary --depth-m 0.245 --json").out);
   EXPECT_FALSE(deep["feasible"].get<bool>());

@@ -1,5 +1,6 @@
 // `tillsim rotary`: the rotary tiller of seed 001 for one setting: kinematics, bite, checks.
 #include <cmath>
+#include <map>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -14,6 +15,7 @@
 #include "tillsim/core/tidy.hpp"
 #include "tillsim/report/svg_plot.hpp"
 #include "tillsim/rotary/kinematics.hpp"
+#include "tillsim/vehicle/rotary_tiller.hpp"
 
 namespace tillsim::cli {
 namespace {
@@ -28,7 +30,7 @@ struct Options {
   std::optional<double> speed_m_s, rpm, pitch_m, y_m;
   double depth_m = 0.12;
   rotary::Limits limits;
-  double relief_angle_deg = 10.0;
+  double relief_angle_deg = vehicle::ImplementDef{}.relief_angle_deg;
   bool json = false;
   std::string grid_path, svg_path;
 };
@@ -118,16 +120,28 @@ std::string grid_csv(int z) {
 }
 
 int run(const Options& o) {
-  const int given = o.speed_m_s.has_value() + o.rpm.has_value() + o.pitch_m.has_value();
-  if (given == 3) {
-    usage_error("rotary", "--rpm", "give two of --speed-m-s, --rpm and --pitch-m; the third follows");
+  // The scenario implement's resolution (vehicle::resolve_setting): two of speed, rotor speed and
+  // pitch set the third; missing ones default to the book's standard case, the rotor speed
+  // (375 rpm) first, then the pitch (8 cm).
+  vehicle::ImplementDef imp;
+  imp.kind = "rotary_tiller";
+  imp.radius_m = o.rotor.radius_m;
+  imp.blades_per_plane = o.rotor.blades_per_plane;
+  imp.depth_m = o.depth_m;
+  if (o.speed_m_s) imp.speed_m_s = *o.speed_m_s;
+  if (o.rpm) imp.rotor_rpm = *o.rpm;
+  if (o.pitch_m) imp.pitch_m = *o.pitch_m;
+  static const std::map<std::string, std::string, std::less<>> kFlag{
+      {"implement.speed_m_s", "--speed-m-s"}, {"implement.rotor_rpm", "--rpm"}, {"implement.pitch_m", "--pitch-m"}};
+  const auto given = [&o](std::string_view k) {
+    return (k == "implement.speed_m_s" && o.speed_m_s) || (k == "implement.rotor_rpm" && o.rpm) || (k == "implement.pitch_m" && o.pitch_m);
+  };
+  if (const auto problems = vehicle::resolve_setting(imp, given); !problems.empty()) {
+    const auto it = kFlag.find(problems.front().key_path);
+    usage_error("rotary", it == kFlag.end() ? problems.front().key_path : it->second, problems.front().message);
     return kUsageError;
   }
-  // Missing values default to the book's standard case: v = 0.5 m/s, p = 8 cm.
-  rotary::Setting s;
-  if (o.speed_m_s && o.rpm) s = rotary::from_speed_and_rpm(o.rotor, *o.speed_m_s, *o.rpm);
-  else if (o.rpm) s = rotary::from_rpm_and_pitch(o.rotor, *o.rpm, o.pitch_m.value_or(0.08));
-  else s = rotary::from_speed_and_pitch(o.rotor, o.speed_m_s.value_or(0.5), o.pitch_m.value_or(0.08));
+  const rotary::Setting s = rotary::from_speed_and_rpm(o.rotor, imp.speed_m_s, imp.rotor_rpm);
   auto limits = o.limits;
   limits.relief_angle_rad = o.relief_angle_deg * kPi / 180;
   const double y = o.y_m.value_or(o.depth_m);
@@ -202,10 +216,10 @@ Runner add_rotary(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("rotary", "The rotary tiller of seed 001: kinematics, bite, uncut ridge and checks");
   sub->add_option("--radius-m", o->rotor.radius_m, "Blade-tip radius r, m")->check(positive_finite(0.01, 2))->capture_default_str();
   sub->add_option("--blades-per-plane", o->rotor.blades_per_plane, "Blades cutting in one plane z")->check(CLI::Range(1, 12))->capture_default_str();
-  sub->add_option("--speed-m-s", o->speed_m_s, "Forward speed v, m/s (default 0.5)")->check(positive_finite(0.001, 20));
-  sub->add_option("--rpm", o->rpm, "Rotor speed n, rev/min")->check(positive_finite(1, 5000));
+  sub->add_option("--speed-m-s", o->speed_m_s, "Forward speed v, m/s")->check(positive_finite(0.01, 50));
+  sub->add_option("--rpm", o->rpm, "Rotor speed n, rev/min (default 375)")->check(positive_finite(1, 2000));
   sub->add_option("--pitch-m", o->pitch_m, "Tilling pitch p, m (default 0.08)")->check(positive_finite(0.001, 2));
-  sub->add_option("--depth-m", o->depth_m, "Tilling depth h, m")->check(positive_finite(0.001, 2))->capture_default_str();
+  sub->add_option("--depth-m", o->depth_m, "Tilling depth h, m")->check(positive_finite(0.001, 1))->capture_default_str();
   sub->add_option("--y-m", o->y_m, "Height above the furrow bottom for the speeds and angles, m (default: the depth)")
       ->check(non_negative_finite(2));
   sub->add_option("--max-untilled-share", o->limits.max_untilled_share, "Limit on R/(p h)")->check(positive_finite(0, 1))->capture_default_str();

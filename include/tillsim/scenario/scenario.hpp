@@ -5,6 +5,7 @@
 #include <functional>
 #include <set>
 #include <string>
+#include <string_view>
 
 #include "tillsim/check/clearance.hpp"
 #include "tillsim/field/field.hpp"
@@ -28,5 +29,10 @@ struct Scenario {
   /// reads it (what a rotary tiller's setting follows from; the time model a rotary defaults to).
   std::set<std::string, std::less<>> given;
 };
+
+/// Whether `s` gave a key, as vehicle::GivenKey asks it.
+[[nodiscard]] inline auto given_key(const Scenario& s) {
+  return [&s](std::string_view key_path) { return s.given.count(key_path) != 0; };
+}
 
 }  // namespace tillsim::scenario

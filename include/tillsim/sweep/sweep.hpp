@@ -33,8 +33,8 @@ struct Shard {
 [[nodiscard]] scenario::Scenario scenario_at(const scenario::SweepDef& d, std::uint64_t point,
                                              std::vector<core::KeyProblem>* problems = nullptr);
 
-/// Identifies the sweep: FNV-1a 64 (hex) of the tillsim version, the resolved base scenario, the
-/// axes and the outputs. Parts and partial files of another sweep are refused by it.
+/// Identifies the sweep: FNV-1a 64 (hex) of the tillsim version, the resolved base scenario and
+/// the keys it was given, the axes and the outputs. Parts and partial files of another sweep are refused by it.
 [[nodiscard]] std::string sweep_id(const scenario::SweepDef& d);
 /// The first two lines of a sweep file: "# tillsim sweep id=… points=…[ shard=K/N] name=…" and the
 /// column header. A merged file has no shard.

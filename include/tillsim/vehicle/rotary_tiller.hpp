@@ -57,14 +57,26 @@ struct CheckLine {
 /// The six checks of rotary::check in its order (rotary-tiller.md §7.4).
 [[nodiscard]] std::vector<CheckLine> check_lines(const RotaryTiller& t);
 
-/// Resolves a rotary implement in place: of rotor speed (rotor_rpm, or pto_rpm / reduction_ratio),
-/// forward speed (speed_m_s, or the fastest passing gear of gears_m_s) and pitch_m, the two given
-/// (defaults fill in the rotor speed, then the pitch) set the third. Writes rotor_rpm, speed_m_s
-/// and pitch_m; returns the problems by key: an over-determined setting, a missing half of the PTO
-/// pair, or a failed feasibility check (named by its reason code). Nothing for a plow.
+/// Which keys of a rotary setting clash, whatever their values: the rotor or forward speed given
+/// twice, half of the PTO pair, all three of rotor speed, forward speed and pitch.
+[[nodiscard]] std::vector<core::KeyProblem> setting_conflicts(const ImplementDef& implement, const GivenKey& given);
+
+/// The setting of a rotary implement, in place: of rotor speed (rotor_rpm, or pto_rpm /
+/// reduction_ratio), forward speed (speed_m_s, or the fastest passing gear of gears_m_s, a given
+/// pitch_m then being the largest pitch allowed) and pitch_m, the two given set the third; what is
+/// not given takes its default, the rotor speed first, then the pitch. Writes rotor_rpm, speed_m_s
+/// and (unless it is a gear's target) pitch_m. The problems by key: the rotor or forward speed given
+/// twice, half of the PTO pair, an over-determined setting, no passing gear, or a derived speed or
+/// rotor speed out of range (0.01…50 m/s, 1…2000 rpm). `tillsim rotary` resolves its options so too.
+[[nodiscard]] std::vector<core::KeyProblem> resolve_setting(ImplementDef& implement, const GivenKey& given);
+
+/// resolve_setting, and every other problem of a rotary implement: the cover narrower than the cut,
+/// a pitch window upside down, each failed feasibility check (named by its reason code, at the key
+/// it is most about that the scenario gave: its own limit, else the pitch, the speed or the rotor
+/// speed). For a plow: any rotary key given.
 [[nodiscard]] std::vector<core::KeyProblem> resolve_rotary(ImplementDef& implement, const GivenKey& given);
 
-/// The tiller a resolved implement describes (kind rotary_tiller).
-[[nodiscard]] RotaryTiller rotary_tiller(const ImplementDef& implement);
+/// The tiller a resolved implement describes (kind rotary_tiller); `given` tells a gear's target pitch.
+[[nodiscard]] RotaryTiller rotary_tiller(const ImplementDef& implement, const GivenKey& given);
 
 }  // namespace tillsim::vehicle

@@ -2,8 +2,11 @@
 /// The tractor and its implement, as the scenario describes them. Defaults: the paper's Ford NAA
 /// (30 hp) with a two-bottom 14" moldboard plow (seed 000 §II).
 
+#include <numbers>
 #include <string>
 #include <vector>
+
+#include "tillsim/rotary/kinematics.hpp"
 
 namespace tillsim::vehicle {
 
@@ -50,10 +53,11 @@ struct ImplementDef {
   double depth_m = 0.12;          ///< h, tilling depth
   double pitch_m = 0.08;          ///< p, target tilling pitch
   std::vector<double> gears_m_s;  ///< forward speeds of the gears: the fastest whose pitch passes the checks is used
-  // Limits of the feasibility checks (design choices, rotary-tiller.md §7.4; not the seed's).
-  double max_untilled_share = 0.10;  ///< of R / (p h)
-  double relief_angle_deg = 10.0;    ///< ε: the blade back must clear θδ(h)
-  double min_pitch_m = 0.02, max_pitch_m = 0.20;  ///< the soil's pitch window
+  // Limits of the feasibility checks (design choices, rotary-tiller.md §7.4; not the seed's),
+  // rotary::Limits' defaults.
+  double max_untilled_share = rotary::Limits{}.max_untilled_share;  ///< of R / (p h)
+  double relief_angle_deg = rotary::Limits{}.relief_angle_rad * 180.0 / std::numbers::pi;  ///< ε: the blade back must clear θδ(h)
+  double min_pitch_m = rotary::Limits{}.min_pitch_m, max_pitch_m = rotary::Limits{}.max_pitch_m;  ///< the soil's pitch window
 };
 
 /// Whether the implement is a rotary tiller (lifted for every manoeuvre, never driven backwards engaged).

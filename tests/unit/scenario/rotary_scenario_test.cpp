@@ -2,6 +2,7 @@
 // given, its checks as scenario errors, the methods refused for a rotary, and the defaults.
 // Expected speeds and pitches are hand calculations of p = 60 v / (z n) (rotary-tiller.md §7.3);
 // lines and columns are counted 1-based in the inline YAML.
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,7 @@
 
 #include "diagnostics_of.hpp"
 #include "tillsim/scenario/load.hpp"
+#include "tillsim/sweep/sweep.hpp"
 
 namespace tillsim::scenario {
 namespace {
@@ -38,7 +40,6 @@ TEST(RotaryScenario, TheBooksStandardCaseIsTheDefaultAndRunsTheKinematicModel) {
   EXPECT_DOUBLE_EQ(s.implement.pitch_m, 0.08);
   EXPECT_NEAR(s.implement.speed_m_s, 0.5, 1e-12);  // 0.08 · 1 · 375 / 60
   EXPECT_EQ(s.time_model.kind, "kinematic");
-  EXPECT_EQ(s.plan.peripheral, plan::Peripheral::semi_continuous);
 }
 
 TEST(RotaryScenario, AGivenTimeModelIsKept) {
@@ -105,13 +106,14 @@ TEST(RotaryScenario, EachFailedCheckIsAnErrorNamingItsReasonCode) {
   };
   const std::vector<Case> cases{
       // v_r = 0.25 · 20π/30 = 0.524 m/s < v = 0.6 m/s: λ = 1.15 (and no bite forms).
-      {"  rotor_rpm: 20\n  speed_m_s: 0.6\n", "r.yaml:7:3: implement.rotor_rpm:", "lambda_not_below_1"},
-      // (pitch_m is not in the file: its problems point at the implement section.)
-      {"  rotor_rpm: 20\n  speed_m_s: 0.6\n", "r.yaml:3:1: implement.pitch_m:", "no_intersection"},
+      // A failed check is blamed on its own limit when the file gives it, else on the setting's
+      // given keys: the pitch, else the speed, else the rotor speed.
+      {"  rotor_rpm: 20\n  speed_m_s: 0.6\n", "r.yaml:8:3: implement.speed_m_s:", "lambda_not_below_1"},
+      {"  rotor_rpm: 20\n  speed_m_s: 0.6\n", "r.yaml:8:3: implement.speed_m_s:", "no_intersection"},
       // h = 0.24 m > r − a = 0.25 − 0.08/2π = 0.237 m.
       {"  depth_m: 0.24\n", "r.yaml:7:3: implement.depth_m:", "depth_above_rolling_line"},
       // The ridge is 0.991 % of p·h at the standard case (0.95175 cm² / 96 cm²).
-      {"  max_untilled_share: 0.005\n", "r.yaml:3:1: implement.pitch_m:", "untilled_share"},
+      {"  max_untilled_share: 0.005\n", "r.yaml:7:3: implement.max_untilled_share:", "untilled_share"},
       // θδ(h = 12 cm) = 2.56° at the standard case.
       {"  relief_angle_deg: 2\n", "r.yaml:7:3: implement.relief_angle_deg:", "blade_back"},
       {"  pitch_m: 0.25\n", "r.yaml:7:3: implement.pitch_m:", "pitch_window"},
@@ -149,13 +151,106 @@ TEST(RotaryScenario, TheCoverSpansTheCut) {
 }
 
 TEST(RotaryScenario, DerivingAgainAfterAKeyChangesStartsFromTheDefaults) {
+  // Speed given, pitch derived (0.064 m at 375 rpm); a rotor speed set later derives it anew:
+  // 60 · 0.4 / 300 = 0.08 m, not the stale 0.064 m.
   Scenario s = load_string(rotary_yaml("  speed_m_s: 0.4\n"), "r.yaml");
   EXPECT_NEAR(s.implement.pitch_m, 0.064, 1e-12);
-  s.implement = vehicle::ImplementDef{};  // back to the plow, keys given cleared as a sweep would not
-  s.given.clear();
+  ASSERT_EQ(set_key(s, "implement.rotor_rpm", "300"), "");
   EXPECT_TRUE(derive(s).empty());
-  EXPECT_DOUBLE_EQ(s.implement.speed_m_s, 1.0);  // not the rotary's derived 0.4
-  EXPECT_EQ(s.time_model.kind, "paper");
+  EXPECT_NEAR(s.implement.pitch_m, 0.08, 1e-12);
+  // Switched to a plow: the derived speed and time model go back to the plow's defaults.
+  Scenario t = load_string(rotary_yaml(""), "r.yaml");
+  EXPECT_NEAR(t.implement.speed_m_s, 0.5, 1e-12);
+  ASSERT_EQ(set_key(t, "implement.kind", "moldboard_plow"), "");
+  ASSERT_EQ(set_key(t, "implement.width_m", "0.7"), "");
+  EXPECT_TRUE(derive(t).empty());
+  EXPECT_DOUBLE_EQ(t.implement.speed_m_s, 1.0);
+  EXPECT_EQ(t.time_model.kind, "paper");
+}
+
+TEST(RotaryScenario, EverySweepPointDerivesItsOwnSetting) {
+  SweepDef d;
+  d.base = load_string(rotary_yaml("  pitch_m: 0.08\n"), "r.yaml");
+  d.axes = {{"implement.rotor_rpm", {"300", "450"}}};
+  EXPECT_NEAR(sweep::scenario_at(d, 0).implement.speed_m_s, 0.4, 1e-12);  // 0.08 · 300 / 60
+  EXPECT_NEAR(sweep::scenario_at(d, 1).implement.speed_m_s, 0.6, 1e-12);  // 0.08 · 450 / 60
+}
+
+TEST(RotaryScenario, ASweepWhoseKeysClashAtEveryPointIsAnErrorOfTheFile) {
+  // scenarios/paper/rotary.yaml gives rotor_rpm and pitch_m; `set` adds the speed: every point
+  // would be over-determined.
+  const std::string file = std::string(TILLSIM_SOURCE_DIR) + "/scenarios/sweeps/clash.yaml";
+  try {
+    (void)load_sweep_string("schema_version: 1\nscenario: ../paper/rotary.yaml\nset: {implement.speed_m_s: 0.4}\n"
+                            "axes:\n  implement.depth_m: [0.1, 0.12]\n",
+                            file);
+    ADD_FAILURE() << "no InputError";
+  } catch (const core::InputError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 1u);
+    EXPECT_EQ(e.diagnostics()[0].str(), file + ":4:1: implement.pitch_m: over-determined: rotor speed, forward speed and pitch "
+                                               "are tied by p = 60 v / (z n); give two of them (the scenario, set and axes "
+                                               "give these keys at every point)");
+  }
+}
+
+TEST(RotaryScenario, DerivedSpeedsAndRotorSpeedsStayInTheKeysRanges) {
+  // 3000 / 0.01 = 300 000 rpm; at p = 8 cm that is 400 m/s.
+  auto e = errors(rotary_yaml("  pto_rpm: 3000\n  reduction_ratio: 0.01\n"));
+  EXPECT_TRUE(has_line(e, "r.yaml:7:3: implement.pto_rpm: gives a working speed of 400 m/s", "within 0.01…50 m/s"))
+      << (e.empty() ? "" : e.front());
+  EXPECT_TRUE(has_line(e, "r.yaml:7:3: implement.pto_rpm: gives a rotor speed of 3e+05 rpm", "within 1…2000 rpm"));
+  // 60 · 0.5 / 0.001 = 30 000 rpm from a speed and a pitch.
+  e = errors(rotary_yaml("  speed_m_s: 0.5\n  pitch_m: 0.001\n  min_pitch_m: 0\n"));
+  EXPECT_TRUE(has_line(e, "r.yaml:8:3: implement.pitch_m: gives a rotor speed of 3e+04 rpm", ""));
+}
+
+TEST(RotaryScenario, TheChecksAreReportedWithTheOtherProblemsAtAGivenKey) {
+  // The cover too narrow and a pitch of 0.5 m: both are reported (all problems at once), the
+  // failed checks at the pitch the file gave.
+  const auto e = errors("schema_version: 1\nfield: {length_m: 200, width_m: 50}\n"
+                        "implement: {kind: rotary_tiller, width_m: 1.6, pitch_m: 0.5}\n");
+  EXPECT_TRUE(has_line(e, "r.yaml:3:1: implement.body_width_m: must be", ""));
+  EXPECT_TRUE(has_line(e, "r.yaml:3:48: implement.pitch_m:", "fails the check pitch_window"));
+  // Only the speed given: a failed check is blamed on it.
+  const auto f = errors(rotary_yaml("  speed_m_s: 3\n"));
+  EXPECT_TRUE(has_line(f, "r.yaml:7:3: implement.speed_m_s:", "fails the check pitch_window")) << f.front();
+}
+
+TEST(RotaryScenario, AGivenPitchIsTheGearsUpperLimit) {
+  // At 375 rpm: 0.3 → 0.048 m, 0.5 → 0.08 m, 0.9 → 0.144 m; a target of 0.1 m leaves 0.5 m/s.
+  const Scenario s = load_string(rotary_yaml("  gears_m_s: [0.3, 0.5, 0.9]\n  pitch_m: 0.1\n"), "r.yaml");
+  EXPECT_NEAR(s.implement.speed_m_s, 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(s.implement.pitch_m, 0.1);  // the target stays as given
+  const auto e = errors(rotary_yaml("  gears_m_s: [0.9]\n  pitch_m: 0.1\n"));
+  EXPECT_TRUE(has_line(e, "r.yaml:7:3: implement.gears_m_s: no gear passes", "0.9 m/s (p = 0.144 m): above_target_pitch"));
+}
+
+TEST(RotaryScenario, ARejectedKindLeavesTheTillersKeysUnjudged) {
+  const auto e = errors("schema_version: 1\nfield: {length_m: 200, width_m: 50}\n"
+                        "implement: {kind: rotary_tiler, width_m: 1.6, pitch_m: 0.08}\n");
+  ASSERT_EQ(e.size(), 1u) << e.back();
+  EXPECT_TRUE(has_line(e, "r.yaml:3:13: implement.kind: must be one of moldboard_plow, rotary_tiller", ""));
+}
+
+TEST(RotaryScenario, AListWithAnItemThatIsNotANumberIsNamed) {
+  const auto e = errors(rotary_yaml("  gears_m_s: [0.3, ~]\n"));
+  EXPECT_TRUE(has_line(e, "r.yaml:7:3: implement.gears_m_s:", "(got a list with an item that is not a number)"));
+}
+
+TEST(RotaryScenario, TheEchoHoldsTheRouteTheRotorSpeedTook) {
+  auto keys = [](const Scenario& s) {
+    std::vector<std::string> out;
+    for (const auto& kv : flatten(s)) out.push_back(kv.key_path);
+    return out;
+  };
+  auto has = [](const std::vector<std::string>& ks, const char* k) { return std::find(ks.begin(), ks.end(), k) != ks.end(); };
+  const auto direct = keys(load_string(rotary_yaml("  rotor_rpm: 300\n"), "r.yaml"));
+  EXPECT_TRUE(has(direct, "implement.rotor_rpm"));
+  EXPECT_FALSE(has(direct, "implement.pto_rpm"));
+  EXPECT_FALSE(has(direct, "implement.gears_m_s"));
+  const auto pto = keys(load_string(rotary_yaml("  pto_rpm: 540\n  reduction_ratio: 1.8\n"), "r.yaml"));
+  EXPECT_TRUE(has(pto, "implement.pto_rpm"));
+  EXPECT_TRUE(has(pto, "implement.reduction_ratio"));
 }
 
 }  // namespace
