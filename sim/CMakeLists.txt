@@ -53,6 +53,7 @@ add_library(tillsim_core
   soil/weibull.cpp
   soil/sieve_fit.cpp
   soil/clod_defaults.cpp
+  soil/pass_outcomes.cpp
   soil/sampler_bias.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/clod_defaults_data.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/table1_data.cpp

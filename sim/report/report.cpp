@@ -8,6 +8,7 @@
 #include "tillsim/core/tidy.hpp"
 #include "tillsim/core/version.hpp"
 #include "tillsim/scenario/load.hpp"
+#include "tillsim/soil/pass_outcomes.hpp"
 #include "tillsim/vehicle/rotary_tiller.hpp"
 
 namespace tillsim::report {
@@ -121,6 +122,94 @@ double loosened_m3(const vehicle::RotaryTiller& t, const run::MethodResult& m) {
   return (m.area.field_m2 - m.area.unplowed_m2) * t.loosened_m3_per_m(1.0);
 }
 
+/// The soil outcomes of the run's rotary passes (seed 002's empirical defaults).
+soil::PassOutcomes soil_outcomes(const scenario::Scenario& s, const run::MethodResult& m, const vehicle::RotaryTiller& t) {
+  soil::PassSetting p;
+  p.rotor = *soil::rotor_type_from_name(s.implement.rotor_type);  // the loader allows only these names
+  p.soil = *soil::soil_from_name(s.field.soil);
+  p.pitch_m = t.setting.pitch_m;
+  p.depth_m = t.depth_m;
+  p.area_twice_m2 = m.area.plowed_twice_m2;
+  p.area_once_m2 = m.area.field_m2 - m.area.unplowed_m2 - m.area.plowed_twice_m2;
+  return soil::pass_outcomes(p);
+}
+
+/// A 3×3 share matrix in per cent, rows first.
+json percent(const Eigen::Matrix3d& x) {
+  json rows = json::array();
+  for (int i = 0; i < 3; ++i) rows.push_back({tidy(100 * x(i, 0)), tidy(100 * x(i, 1)), tidy(100 * x(i, 2))});
+  return rows;
+}
+
+json soil_json(const soil::PassOutcomes& o) {
+  json clods = json::array();
+  for (const auto& c : o.clods)
+    clods.push_back({{"layer", soil::name(c.layer)},
+                     {"weibull", {{"m", tidy(c.weibull.m)}, {"a_per_mm", tidy(c.weibull.a_per_mm)}, {"b", tidy(c.weibull.b)}}},
+                     {"mean_mm", tidy(c.mean_mm)},
+                     {"sd_mm", tidy(c.sd_mm)},
+                     {"x50_mm", tidy(c.x50_mm)},
+                     {"passing_10mm_pct", tidy(c.passing_10mm_pct)},
+                     {"passing_20mm_pct", tidy(c.passing_20mm_pct)},
+                     {"clamped", c.clamped},
+                     {"flags", c.flags},
+                     {"row", c.row_id},
+                     {"source", c.source}});
+  const auto& t = o.transfer;
+  auto composition = [](const soil::LayerComposition& c, double area_m2) {
+    return json{{"passes", c.passes}, {"area_m2", tidy(area_m2)}, {"moved_pct", percent(c.moved)},
+                {"composition_pct", percent(c.composition)}, {"extrapolated", c.extrapolated}, {"flags", c.flags}};
+  };
+  return {{"empirical_default", true},
+          {"note", "seed 002's few measurements as defaults, not a model of the rotor (docs/soil-clods.md, docs/soil-movement.md)"},
+          {"rotor_type", soil::name(o.setting.rotor)},
+          {"soil", soil::name(o.setting.soil)},
+          {"pitch_mm", tidy(1e3 * o.setting.pitch_m)},
+          {"flags", o.flags},
+          {"clods", clods},
+          {"transfer", {{"R_pct", percent(t.R)},
+                        {"pitch_used_mm", tidy(1e3 * t.pitch_used_m)},
+                        {"pitch_clamped", t.pitch_clamped},
+                        {"rows_completed", t.row_completed},
+                        {"source", t.source},
+                        {"flags", t.flags}}},
+          {"after_one_pass", composition(o.once, o.setting.area_once_m2)},
+          {"worked_twice", o.setting.area_twice_m2 > 0 ? composition(o.twice, o.setting.area_twice_m2) : json(nullptr)}};
+}
+
+std::string soil_text(const soil::PassOutcomes& o) {
+  std::string out = fmt::format(
+      "soil outcomes (seed 002, EMPIRICAL DEFAULTS, not a model): {} rotor, {}, pitch {:.4g} mm\n", soil::name(o.setting.rotor),
+      soil::name(o.setting.soil), 1e3 * o.setting.pitch_m);
+  for (const auto& f : o.flags) out += fmt::format("  flag: {}\n", f);
+  for (const auto& c : o.clods) {
+    std::string flags;
+    for (const auto& f : c.flags) flags += (flags.empty() ? "; flags: " : ", ") + f;
+    out += fmt::format("  clods, {:<6} layer: mean {:.3g} mm, SD {:.3g} mm, x50 {:.3g} mm, passing 10 mm {:.3g} %, 20 mm {:.3g} % "
+                       "(Weibull m = {:g}; row {}{})\n",
+                       soil::name(c.layer), c.mean_mm, c.sd_mm, c.x50_mm, c.passing_10mm_pct, c.passing_20mm_pct, c.weibull.m,
+                       c.row_id, flags);
+  }
+  // The thesis' one quality target (§2.1, citing Kanaya): dry direct-seeded rice wants 60-70 % of
+  // the upper layer's clods by mass at or below 20 mm.
+  if (!o.clods.empty())
+    out += fmt::format("  upper layer passing 20 mm: {:.3g} % ({} the 60-70 % dry direct-seeded rice asks, §2.1)\n",
+                       o.clods.front().passing_20mm_pct, o.clods.front().passing_20mm_pct >= 60 ? "within or above" : "below");
+  auto matrix = [&out](const char* title, const Eigen::Matrix3d& x) {
+    out += fmt::format("  {} (%, rows: from the layer before, columns: to upper, middle, lower)\n", title);
+    for (int i = 0; i < 3; ++i)
+      out += fmt::format("    {:<6} {:6.1f} {:6.1f} {:6.1f}\n", soil::name(static_cast<soil::Layer>(i)), 100 * x(i, 0), 100 * x(i, 1),
+                         100 * x(i, 2));
+  };
+  matrix("soil movement R of one pass", o.transfer.R);
+  for (const auto& f : o.transfer.flags) out += fmt::format("    flag: {}\n", f);
+  if (o.setting.area_twice_m2 > 0) {
+    matrix(fmt::format("worked twice, {:.2f} m²: R²", o.setting.area_twice_m2).c_str(), o.twice.moved);
+    out += "    flag: R applied twice, an extrapolation (the thesis measured single passes)\n";
+  }
+  return out;
+}
+
 json rotary_json(const scenario::Scenario& s, const run::MethodResult& m) {
   if (!vehicle::is_rotary(s.implement)) return nullptr;
   const auto t = vehicle::rotary_tiller(s.implement, scenario::given_key(s));
@@ -159,7 +248,11 @@ json rotary_json(const scenario::Scenario& s, const run::MethodResult& m) {
           {"loosened_soil_m3", tidy(loosened_m3(t, m))},
           {"gear", gear},
           {"checks", checks},
-          {"manoeuvres", "rotor lifted for every manoeuvre; corners reverse with the rotor lifted"}};
+          {"kinematics_note", s.implement.rotor_type == "down_cut" ? json(nullptr)
+                                                                     : json("seed 001's kinematics are a down-cut rotor's; the numbers "
+                                                                            "above do not describe an up-cut rotor")},
+          {"manoeuvres", "rotor lifted for every manoeuvre; corners reverse with the rotor lifted"},
+          {"soil_outcomes", soil_json(soil_outcomes(s, m, t))}};
 }
 
 std::string rotary_text(const scenario::Scenario& s, const run::MethodResult& m) {
@@ -183,6 +276,9 @@ std::string rotary_text(const scenario::Scenario& s, const run::MethodResult& m)
   out += fmt::format("  checks: {} of {} pass\n", passed, lines.size());
   for (const auto& c : lines) out += fmt::format("    {} {}\n", c.passed ? "pass" : "FAIL", c.what);
   out += "  rotor lifted for every manoeuvre; corners reverse with the rotor lifted\n";
+  if (s.implement.rotor_type != "down_cut")
+    out += "  note: seed 001's kinematics are a down-cut rotor's; the numbers above do not describe an up-cut rotor\n";
+  out += soil_text(soil_outcomes(s, m, t));
   return out;
 }
 

@@ -95,7 +95,8 @@ const std::vector<std::string_view>& rotary_only_keys() {
   static const std::vector<std::string_view> keys{
       "implement.radius_m",  "implement.blades_per_plane", "implement.rotor_rpm",          "implement.pto_rpm",
       "implement.reduction_ratio", "implement.depth_m",    "implement.pitch_m",            "implement.gears_m_s",
-      "implement.max_untilled_share", "implement.relief_angle_deg", "implement.min_pitch_m", "implement.max_pitch_m"};
+      "implement.max_untilled_share", "implement.relief_angle_deg", "implement.min_pitch_m", "implement.max_pitch_m",
+      "implement.rotor_type", "field.soil"};
   return keys;
 }
 
@@ -162,7 +163,7 @@ std::vector<core::KeyProblem> resolve_rotary(ImplementDef& i, const GivenKey& gi
   std::vector<core::KeyProblem> out;
   if (!is_rotary(i)) {
     for (std::string_view k : rotary_only_keys())
-      if (given(k)) out.push_back({std::string(k), "is a rotary tiller's key (implement.kind: rotary_tiller)"});
+      if (given(k)) out.push_back({std::string(k), "is read only for a rotary tiller (implement.kind: rotary_tiller)"});
     return out;
   }
   if (i.min_pitch_m > i.max_pitch_m)

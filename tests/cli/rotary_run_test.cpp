@@ -1,6 +1,7 @@
 // A rotary tiller end to end (issue #8 part 4): scenarios/paper/rotary.yaml through `tillsim run`.
 // Expected values: the spec's anchors for the standard case (rotary-tiller.md §6.1: θ7 9.70814°,
 // ridge 0.95175 cm², bite 95.0482 cm² at h = 12 cm) and hand calculations noted at each check.
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -40,6 +41,36 @@ TEST(CliRotaryRun, ThePapersFieldTilledWithTheBooksStandardCase) {
   EXPECT_NEAR(t["loosened_soil_m3"].get<double>(), 1e4 * 0.12 * (1 - 0.95175 / 96), 0.01);
   for (const auto& c : t["checks"]) EXPECT_TRUE(c["passed"].get<bool>()) << c["code"];
   EXPECT_EQ(t["checks"].size(), 6u);
+
+  // The soil outcomes (issue #9 part 4), seed 002's defaults, flagged.
+  const auto& o = t["soil_outcomes"];
+  EXPECT_TRUE(o["empirical_default"].get<bool>());
+  EXPECT_EQ(o["rotor_type"], "down_cut");
+  EXPECT_EQ(o["soil"], "alluvial_paddy");
+  // 80 mm is beyond the down-cut pitch series (20.8-72.8 mm): clamped to 72.8 mm, whose upper row
+  // is (55.9, 27.6, 16.5) % (soil-outcomes.md §6.6); rows 2 and 3 completed, and flagged.
+  EXPECT_TRUE(o["transfer"]["pitch_clamped"].get<bool>());
+  EXPECT_DOUBLE_EQ(o["transfer"]["pitch_used_mm"].get<double>(), 72.8);
+  const std::vector<double> upper{55.9, 27.6, 16.5};
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(o["transfer"]["R_pct"][0][j].get<double>(), upper[j], 0.1) << j;
+  for (int i = 0; i < 3; ++i) {
+    double row = 0;
+    for (int j = 0; j < 3; ++j) row += o["transfer"]["R_pct"][i][j].get<double>();
+    EXPECT_NEAR(row, 100.0, 1e-9) << i;
+  }
+  EXPECT_EQ(o["transfer"]["rows_completed"], nlohmann::json::parse("[false, true, true]"));
+  // The clipped last inner strip is worked twice: 0.8 m × (200 − 2·7) m = 148.8 m², R applied twice.
+  EXPECT_NEAR(o["worked_twice"]["area_m2"].get<double>(), 148.8, 1e-6);
+  EXPECT_TRUE(o["worked_twice"]["extrapolated"].get<bool>());
+  // Clods: the paddy row nearest 80 mm is Table 3-3-9's base (46-50 mm): a 0.0237, b 0.0861, so
+  // the mean is (Γ(1.5) − 0.0861)/0.0237 = 33.76 mm; an up-cut row for a down-cut rotor, flagged.
+  ASSERT_EQ(o["clods"].size(), 3u);
+  for (const auto& c : o["clods"]) {
+    EXPECT_EQ(c["row"], "uc_alluvial_p46_50");
+    EXPECT_NEAR(c["mean_mm"].get<double>(), (0.886227 - 0.0861) / 0.0237, 0.01);
+    EXPECT_NE(std::find(c["flags"].begin(), c["flags"].end(), "rotor_not_in_data"), c["flags"].end());
+  }
+  EXPECT_NE(r.out.find("soil outcomes (seed 002, EMPIRICAL DEFAULTS, not a model)"), std::string::npos);
 
   // Every working pass runs at the tilling speed: duration = length / 0.5 m/s.
   std::istringstream events(slurp(dir / "events.csv"));

@@ -4,6 +4,7 @@
 /// passes (0…L), metres.
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -15,6 +16,9 @@ struct FieldDef {
   double length_m = 200.0;  ///< L, along the inner passes
   double width_m = 50.0;    ///< W, across the passes
   double headland_m = 7.0;  ///< l, headland width (both ends) and ring width
+  /// The soil, for a rotary pass's soil outcomes (seed 002, soil::Soil): alluvial_paddy (SiC, the
+  /// thesis' Kawasato paddy) or diluvial_upland (CL–LiC Andosol).
+  std::string soil = "alluvial_paddy";
 };
 
 /// An axis-aligned rectangle in the field frame, m.

@@ -18,7 +18,7 @@ namespace tillsim::vehicle {
 /// Whether the scenario gave a key (file or override); the others hold their defaults.
 using GivenKey = std::function<bool(std::string_view key_path)>;
 
-/// The keys only a rotary tiller reads ("implement.radius_m", ...).
+/// The keys only a rotary tiller reads ("implement.radius_m", ..., "field.soil" for its soil outcomes).
 [[nodiscard]] const std::vector<std::string_view>& rotary_only_keys();
 
 /// One gear of implement.gears_m_s, tried.

@@ -53,6 +53,9 @@ struct ImplementDef {
   double depth_m = 0.12;          ///< h, tilling depth
   double pitch_m = 0.08;          ///< p, target tilling pitch
   std::vector<double> gears_m_s;  ///< forward speeds of the gears: the fastest whose pitch passes the checks is used
+  /// down_cut (正転, turning as the wheels do: seed 001's rotor) or up_cut (逆転, with rake); the
+  /// soil outcomes of seed 002 depend on it, seed 001's kinematics are a down-cut rotor's.
+  std::string rotor_type = "down_cut";
   // Limits of the feasibility checks (design choices, rotary-tiller.md §7.4; not the seed's),
   // rotary::Limits' defaults.
   double max_untilled_share = rotary::Limits{}.max_untilled_share;  ///< of R / (p h)

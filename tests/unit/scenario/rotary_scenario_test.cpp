@@ -136,8 +136,8 @@ TEST(RotaryScenario, MethodsWithReverseRunsAreRefusedAndBestSkipsThem) {
 
 TEST(RotaryScenario, RotaryKeysAreRefusedForAPlow) {
   const auto e = errors("schema_version: 1\nfield: {length_m: 200, width_m: 50}\nimplement: {pitch_m: 0.1, depth_m: 0.1}\n");
-  EXPECT_TRUE(has_line(e, "r.yaml:3:13: implement.pitch_m: is a rotary tiller's key", ""));
-  EXPECT_TRUE(has_line(e, "r.yaml:3:27: implement.depth_m: is a rotary tiller's key", ""));
+  EXPECT_TRUE(has_line(e, "r.yaml:3:13: implement.pitch_m: is read only for a rotary tiller", ""));
+  EXPECT_TRUE(has_line(e, "r.yaml:3:27: implement.depth_m: is read only for a rotary tiller", ""));
 }
 
 TEST(RotaryScenario, TheCoverSpansTheCut) {
