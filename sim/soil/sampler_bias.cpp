@@ -60,22 +60,27 @@ CutEffects summarise(double pd, const std::vector<std::array<double, 3>>& per_po
   return out;
 }
 
-/// Clod centres of one horizontal row of clods covering a disc of radius `reach` about the origin.
-std::vector<std::array<double, 2>> row_centres(Arrangement a, double pd, double reach, bool second_row) {
-  std::vector<std::array<double, 2>> c;
-  const double pr = pd / 2;
-  if (a == Arrangement::lattice) {  // centres at half-integer multiples of PD (SANPCUT1)
-    const int n = static_cast<int>(reach / pd) + 2;
-    for (int i = -n; i <= n; ++i)
-      for (int j = -n; j <= n; ++j) c.push_back({(i + 0.5) * pd, (j + 0.5) * pd});
-  } else {  // hexagonal in the plane, nearest neighbours PD apart; the next row shifted by PR (BOTHCUT2)
-    const int n = static_cast<int>(reach / pr) + 3, m = static_cast<int>(reach / (2 * kSqrt3 * pr)) + 2;
-    for (int i = -n; i <= n; ++i)
-      for (int j = -m; j <= m; ++j)
-        c.push_back({i * pr + (second_row ? pr : 0.0), j * 2 * kSqrt3 * pr + ((i % 2 != 0) ? kSqrt3 * pr : 0.0)});
+/// One column of clod centres of a horizontal row: x fixed, y = y0 + j·step for every integer j.
+struct Column {
+  double x, y0, step;
+};
+
+/// The columns of one horizontal row of clods, i-th column for every integer i (no storage: the
+/// caller asks for the columns it needs).
+/// Lattice: centres at half-integer multiples of PD (SANPCUT1). Close packing: hexagonal in the plane,
+/// nearest neighbours PD apart, the next row shifted by PR (BOTHCUT2).
+struct RowLayout {
+  Arrangement a;
+  double pd;
+  bool second_row;
+  [[nodiscard]] double pitch() const { return a == Arrangement::lattice ? pd : pd / 2; }  // column spacing
+  [[nodiscard]] double x_offset() const { return a == Arrangement::lattice ? pd / 2 : (second_row ? pd / 2 : 0.0); }
+  [[nodiscard]] Column column(long long i) const {
+    const double pr = pd / 2;
+    if (a == Arrangement::lattice) return {(static_cast<double>(i) + 0.5) * pd, 0.5 * pd, pd};
+    return {static_cast<double>(i) * pr + (second_row ? pr : 0.0), (i % 2 != 0) ? kSqrt3 * pr : 0.0, 2 * kSqrt3 * pr};
   }
-  return c;
-}
+};
 
 }  // namespace
 
@@ -98,31 +103,68 @@ double sphere_in_cylinder_volume(double r, double R, double d) {
 
 CutEffects sampler_cut(Arrangement arrangement, double pd, double sd, int steps) {
   if (!(pd > 0 && pd < sd) || steps < 1) throw std::invalid_argument(fmt::format("sampler_cut: need 0 < PD {} < SD {}", pd, sd));
+  if (sd / pd > kMaxSamplerRatio)
+    throw std::invalid_argument(fmt::format("sampler_cut: SD/PD {} exceeds {}", sd / pd, kMaxSamplerRatio));
   const double pr = pd / 2, sr = sd / 2, stu = pr / steps, vl = 4.0 / 3 * kPi * pr * pr * pr;
+  const double r_in = sr - pr, r_out = sr + pr;
   const int rows = arrangement == Arrangement::lattice ? 1 : 2;  // every row alike in the lattice
-  std::vector<std::vector<std::array<double, 2>>> centres;
-  for (int row = 0; row < rows; ++row) centres.push_back(row_centres(arrangement, pd, sr + 2 * pd, row == 1));
   std::vector<std::array<double, 3>> per_position;
   for (int ix = 0; ix <= steps; ++ix)
     for (int iy = 0; iy <= steps; ++iy) {
+      const double px = ix * stu, py = iy * stu;
       Sums sums;
-      for (const auto& row : centres)
-        for (const auto& c : row) {
-          const double xi = std::hypot(c[0] - ix * stu, c[1] - iy * stu);
-          if (xi <= sr - pr) {
-            sums.add(vl, {pd, pd, pd});
-            continue;
-          }
-          if (xi >= sr + pr) continue;
-          // The cut piece (SANPSETUKEI): radial extent D, vertical A1, tangential A2 (Fig. 3-2-2).
-          const double vs = sphere_in_cylinder_volume(pr, sr, xi);
-          const double D = sr + pr - xi;
-          const double a1 = D >= pr ? pd : 2 * std::sqrt(std::max(0.0, pr * pr - (D - pr) * (D - pr)));
-          const double xa = (sr * sr - pr * pr + xi * xi) / (2 * xi);  // sampler centre to the common chord
-          const double xb = xa - xi, yb = std::sqrt(std::max(0.0, sr * sr - xa * xa));
-          const double a2 = xa > xi ? pd : 2 * yb;
-          sums.add(vs, {(D + a1 + a2) / 3, equal_volume_diameter(vs), sieve_diameter(pd, xb, yb)});
+      long long whole = 0;  // clods wholly inside, counted column by column (never stored)
+      // One clod centre: wholly inside, cut (SANPSETUKEI: radial extent D, vertical A1, tangential A2,
+      // Fig. 3-2-2) or outside.
+      auto visit = [&](double cx, double cy) {
+        const double xi = std::hypot(cx - px, cy - py);
+        if (xi <= r_in) {
+          ++whole;
+          return;
         }
+        if (xi >= r_out) return;
+        const double vs = sphere_in_cylinder_volume(pr, sr, xi);
+        const double D = sr + pr - xi;
+        const double a1 = D >= pr ? pd : 2 * std::sqrt(std::max(0.0, pr * pr - (D - pr) * (D - pr)));
+        const double xa = (sr * sr - pr * pr + xi * xi) / (2 * xi);  // sampler centre to the common chord
+        const double xb = xa - xi, yb = std::sqrt(std::max(0.0, sr * sr - xa * xa));
+        const double a2 = xa > xi ? pd : 2 * yb;
+        sums.add(vs, {(D + a1 + a2) / 3, equal_volume_diameter(vs), sieve_diameter(pd, xb, yb)});
+      };
+      for (int row = 0; row < rows; ++row) {
+        const RowLayout layout{arrangement, pd, row == 1};
+        const double pitch = layout.pitch(), x0 = layout.x_offset();
+        // Only the columns within SR + PR of the sampler centre can hold a clod that meets it; one
+        // column of margin each side, the exact test decides.
+        const auto ilo = static_cast<long long>(std::floor((px - r_out - x0) / pitch)) - 1;
+        const auto ihi = static_cast<long long>(std::ceil((px + r_out - x0) / pitch)) + 1;
+        for (long long i = ilo; i <= ihi; ++i) {
+          const Column c = layout.column(i);
+          const double dx = c.x - px;
+          if (std::abs(dx) >= r_out) continue;
+          const double wo = std::sqrt(r_out * r_out - dx * dx);
+          const auto jlo = static_cast<long long>(std::floor((py - wo - c.y0) / c.step)) - 1;
+          const auto jhi = static_cast<long long>(std::ceil((py + wo - c.y0) / c.step)) + 1;
+          // Centres a whole step inside the disc of radius SR − PR are surely whole clods: counted
+          // without visiting; the rest of the column (the annulus and the margins) by the exact test.
+          long long klo = jhi + 1, khi = jhi;  // empty
+          if (std::abs(dx) < r_in) {
+            const double wi = std::sqrt(r_in * r_in - dx * dx);
+            klo = static_cast<long long>(std::ceil((py - wi - c.y0) / c.step)) + 1;
+            khi = static_cast<long long>(std::floor((py + wi - c.y0) / c.step)) - 1;
+          }
+          if (klo <= khi) {
+            whole += khi - klo + 1;
+            for (long long j = jlo; j < klo; ++j) visit(c.x, c.y0 + static_cast<double>(j) * c.step);
+            for (long long j = khi + 1; j <= jhi; ++j) visit(c.x, c.y0 + static_cast<double>(j) * c.step);
+          } else {
+            for (long long j = jlo; j <= jhi; ++j) visit(c.x, c.y0 + static_cast<double>(j) * c.step);
+          }
+        }
+      }
+      const double wv = static_cast<double>(whole) * vl;
+      sums.v += wv;
+      for (int k = 0; k < 3; ++k) sums.vd[k] += wv * pd;
       per_position.push_back({sums.vd[0] / sums.v, sums.vd[1] / sums.v, sums.vd[2] / sums.v});
     }
   return summarise(pd, per_position);

@@ -98,5 +98,12 @@ TEST(SamplerBiasCli, UsageErrorsExitTwo) {
   EXPECT_EQ(tillsim("sampler-bias --clod-mm 64 --separator-mm 50").rc, 2);  // PD ≥ SPL
   EXPECT_EQ(tillsim("sampler-bias --arrangement hexagonal").rc, 2);
   EXPECT_EQ(tillsim("sampler-bias --sampler-only --separator-only").rc, 2);
+  // SD/PD = 10000 once ran for minutes in gigabytes; the limit is SD/PD ≤ 1000 (docs/cli.md).
+  const auto big = tillsim("sampler-bias --clod-mm 0.05 --sampler-mm 500 --sampler-only");
+  EXPECT_EQ(big.rc, 2);
+  EXPECT_NE(big.err.find("--sampler-mm"), std::string::npos) << big.err;
+  EXPECT_NE(big.err.find("1000"), std::string::npos) << big.err;
+  // The separator alone does not meet the sampler's limit (SPL/PD = 10000 is cheap: one column of clods).
+  EXPECT_EQ(tillsim("sampler-bias --clod-mm 0.05 --separator-mm 500 --separator-only").rc, 0);
 }
 }  // namespace

@@ -68,6 +68,12 @@ int run(const Options& o) {
     usage_error("sampler-bias", "--clod-mm", "the clod diameter must be smaller than the sampler diameter");
     return kUsageError;
   }
+  if (do_sampler && o.sampler_mm / o.clod_mm > soil::kMaxSamplerRatio) {
+    usage_error("sampler-bias", "--sampler-mm",
+                fmt::format("the sampler diameter may be at most {:g} clod diameters (SD/PD = {:g})",
+                            soil::kMaxSamplerRatio, o.sampler_mm / o.clod_mm));
+    return kUsageError;
+  }
   if (do_separator && o.clod_mm >= o.separator_mm) {
     usage_error("sampler-bias", "--clod-mm", "the clod diameter must be smaller than the separator spacing");
     return kUsageError;

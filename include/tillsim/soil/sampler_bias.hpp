@@ -25,8 +25,13 @@ struct CutEffect {
 };
 using CutEffects = std::array<CutEffect, 3>;
 
+/// The largest sampler-to-clod diameter ratio SD/PD sampler_cut accepts: the work grows as SD/PD (only
+/// the clods the sampler wall cuts are integrated; those wholly inside are counted column by column),
+/// and the thesis' grid goes to 250. Larger ratios throw std::invalid_argument.
+inline constexpr double kMaxSamplerRatio = 1000;
+
 /// Sampler cut only (§3.2.3, SANPCUT1): the sampler centre visits an (steps+1)² mesh over one clod
-/// radius in x and y (the thesis: 10 steps, 121 positions). Requires 0 < PD < SD.
+/// radius in x and y (the thesis: 10 steps, 121 positions). Requires 0 < PD < SD, SD/PD ≤ kMaxSamplerRatio.
 [[nodiscard]] CutEffects sampler_cut(Arrangement arrangement, double clod_diameter_mm, double sampler_diameter_mm,
                                      int steps = 10);
 

@@ -57,6 +57,17 @@ TEST(SamplerBias, SamplerCutLatticeReproducesTable323ForSmallClods) {
   EXPECT_GT(a[0].sd_mm, 0.0);
 }
 
+TEST(SamplerBias, LargestSamplerRatioIsBoundedAndScalesAsOneOverSd) {
+  // §3.2.4: the effect is inversely proportional to SD at fixed PD, so at SD/PD = 1000 (the limit) it is
+  // 1/20 of Table 3-2-3's SD 100, PD 2 (SD/PD = 50): 0.43/20 ≈ 0.0215 % (3-axis), 0.30/20 = 0.015 % (sieve).
+  // The largest allowed ratio must finish (only the cut clods are integrated) and one more is refused.
+  const auto e = sampler_cut(Arrangement::lattice, 0.1, 100);
+  EXPECT_NEAR(e[0].effect_pct, 0.43 / 20, 0.002);
+  EXPECT_NEAR(e[2].effect_pct, 0.30 / 20, 0.002);
+  EXPECT_THROW((void)sampler_cut(Arrangement::lattice, 0.1, 100.001), std::invalid_argument);
+  EXPECT_THROW((void)sampler_cut(Arrangement::close_packed, 0.05, 500), std::invalid_argument);
+}
+
 TEST(SamplerBias, CloseClodsArrangementAgreesLooselyWithTables324And325) {
   // Table 3-2-4, close-packed, SD 100, PD 8: 1.68 / 1.79 / 1.25 (±10 % relative, §7 E).
   const auto s = sampler_cut(Arrangement::close_packed, 8, 100);
