@@ -31,6 +31,10 @@ std::vector<double> oversize_of(const std::vector<double>& w, double& total) {
 void check_whole(const SieveData& d, std::vector<core::Diagnostic>& errors) {
   double total = 0;
   const auto r = oversize_of(d.retained_g, total);
+  if (!std::isfinite(total)) {
+    errors.push_back({d.file, 0, 0, "the retained masses sum to more than the largest representable number: scale them down"});
+    return;
+  }
   if (!(total > 0)) {
     errors.push_back({d.file, 0, 0, "the retained masses sum to 0: nothing to fit"});
     return;
@@ -44,17 +48,20 @@ void check_whole(const SieveData& d, std::vector<core::Diagnostic>& errors) {
                                   inner)});
 }
 
-/// Per-row checks: the pan first, openings strictly increasing, masses ≥ 0.
-void check_row(const SieveData& d, std::size_t i, int opening_col, int mass_col, std::vector<core::Diagnostic>& errors) {
+/// Per-row checks: the pan first, openings strictly increasing, masses ≥ 0. `first_row`: row i is the
+/// file's first data row; `after_previous`: the file's previous row is d's row i − 1 (false when that
+/// row failed to parse, so there is nothing to compare the order with).
+void check_row(const SieveData& d, std::size_t i, bool first_row, bool after_previous, int opening_col, int mass_col,
+               std::vector<core::Diagnostic>& errors) {
   const int line = i < d.line.size() ? d.line[i] : 0;
   const double x = d.opening_mm[i], w = d.retained_g[i];
   if (!std::isfinite(x) || x < 0)
     errors.push_back({d.file, line, opening_col, "opening_mm: must be a finite number ≥ 0"});
-  else if (i == 0 && x != 0)
+  else if (first_row && x != 0)
     errors.push_back({d.file, line, opening_col, fmt::format("opening_mm: the first row must be the pan, opening 0 (got {})", x)});
-  else if (i > 0 && x == d.opening_mm[i - 1])
+  else if (after_previous && i > 0 && x == d.opening_mm[i - 1])
     errors.push_back({d.file, line, opening_col, fmt::format("opening_mm: duplicate opening {}", x)});
-  else if (i > 0 && x < d.opening_mm[i - 1])
+  else if (after_previous && i > 0 && x < d.opening_mm[i - 1])
     errors.push_back({d.file, line, opening_col,
                       fmt::format("opening_mm: openings must increase, finest first (got {} after {})", x, d.opening_mm[i - 1])});
   if (!std::isfinite(w) || w < 0) errors.push_back({d.file, line, mass_col, "retained_g: must be a finite number ≥ 0"});
@@ -72,21 +79,24 @@ SieveData parse_sieve_csv(std::string_view text, const std::string& file_name) {
   SieveData d;
   d.file = file_name;
   const auto rows = core::read_csv(text, "opening_mm,retained_g", 2, file_name, errors);
-  bool row_errors = !errors.empty();
-  for (const core::CsvRow& row : rows) {
+  bool row_errors = !errors.empty(), previous_parsed = true;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const core::CsvRow& row = rows[k];
     const auto x = core::parse_number<double>(row.fields[0].text);
     const auto w = core::parse_number<double>(row.fields[1].text);
     if (!x) errors.push_back({file_name, row.line, row.fields[0].col, "opening_mm: must be a number"});
     if (!w) errors.push_back({file_name, row.line, row.fields[1].col, "retained_g: must be a number"});
     if (!x || !w) {
       row_errors = true;
+      previous_parsed = false;
       continue;
     }
     d.opening_mm.push_back(*x);
     d.retained_g.push_back(*w);
     d.line.push_back(row.line);
     const std::size_t before = errors.size();
-    check_row(d, d.opening_mm.size() - 1, row.fields[0].col, row.fields[1].col, errors);
+    check_row(d, d.opening_mm.size() - 1, k == 0, previous_parsed, row.fields[0].col, row.fields[1].col, errors);
+    previous_parsed = true;
     row_errors |= errors.size() > before;
   }
   if (rows.empty() && errors.empty()) errors.push_back({file_name, 0, 0, "no data rows"});
@@ -99,7 +109,7 @@ void check_sieve_data(const SieveData& d) {
   std::vector<core::Diagnostic> errors;
   if (d.opening_mm.size() != d.retained_g.size())
     throw std::invalid_argument("sieve data: opening_mm and retained_g differ in length");
-  for (std::size_t i = 0; i < d.opening_mm.size(); ++i) check_row(d, i, 1, 0, errors);
+  for (std::size_t i = 0; i < d.opening_mm.size(); ++i) check_row(d, i, i == 0, true, 1, 0, errors);
   if (d.opening_mm.empty()) errors.push_back({d.file, 0, 0, "no data rows"});
   if (errors.empty()) check_whole(d, errors);
   if (!errors.empty()) fail(std::move(errors));
@@ -232,8 +242,10 @@ SieveFitResult fit_sieve(const SieveData& data, const FitOptions& options) {
         case Law::rosin_rammler:  // eq. (3)–(4): log log(100/R)
           if (R > 0 && R < 1) X.push_back(std::log10(xs[i])), Y.push_back(std::log10(std::log10(1 / R)));
           break;
-        case Law::gaudin_schuhmann:  // eq. (6)–(7): log U, U in %
-          if (U > 0) X.push_back(std::log10(xs[i])), Y.push_back(std::log10(100 * U));
+        case Law::gaudin_schuhmann:  // eq. (6)–(7): log U, U in %; law (5) holds only for x ≤ k, so a sieve
+                                     // that passes everything (U = 100 %) is not a point (as the empty 125 mm
+                                     // sieve of the thesis' worked example, "not listed")
+          if (U > 0 && U < 1) X.push_back(std::log10(xs[i])), Y.push_back(std::log10(100 * U));
           break;
         default:  // eq. (10)–(11): (−ln R₁)^{1/m}; R₁ = 1 gives y = 0
           if (R > 0) X.push_back(xs[i]), Y.push_back(std::pow(-std::log(R), 1 / weibull_shape(law)));

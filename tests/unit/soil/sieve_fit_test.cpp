@@ -138,15 +138,31 @@ TEST(SieveFit, WithoutTheOriginTable339IsNotReproduced) {
 
 TEST(SieveFit, EmptyTopAndBottomClassesAreDroppedPerLaw) {
   // Hand-made: the pan and the 125 mm sieve empty. R₁ = 1 at the 1 mm sieve is y = 0 for Weibull but
-  // U = 0 for GS (log 0); R₁ = 0 at 125 mm is −ln 0 for Weibull and RR: dropped.
+  // U = 0 for GS (log 0); R₁ = 0 at 125 mm is −ln 0 for Weibull and RR, and U = 100 % for GS, where
+  // law (5) no longer holds (x > k): dropped by every law.
   SieveData d{{0, 1, 2, 4, 8, 125}, {0, 10, 20, 40, 30, 0}, {}, "hand"};
   const auto res = fit_sieve(d);
   EXPECT_EQ(res.law(Law::weibull_m2).line.points, 4);        // 1, 2, 4, 8
-  EXPECT_EQ(res.law(Law::gaudin_schuhmann).line.points, 4);  // 2, 4, 8, 125
+  EXPECT_EQ(res.law(Law::gaudin_schuhmann).line.points, 3);  // 2, 4, 8
   EXPECT_EQ(res.law(Law::rosin_rammler).line.points, 3);     // 2, 4, 8
   EXPECT_EQ(res.law(Law::log_normal).line.points, 3);
   // Nothing measured on 125 mm, something fitted: ε = −100 % (eq. 13).
   EXPECT_NEAR(*res.law(Law::weibull_m2).deviation_pct.back(), -100.0, 1e-9);
+}
+
+TEST(SieveFit, AnEmptyTopSieveLeavesEveryFitUnchanged) {
+  // The thesis' worked example (soil-outcomes.md §6.3): its 125 mm sieve "retained nothing and is not
+  // listed". Listing it (mass 0) must not change any law's line: the same points, slope, intercept and r.
+  SieveData a = load("table_3_1_4.csv"), b = a;
+  b.opening_mm.push_back(125), b.retained_g.push_back(0), b.line.push_back(0);
+  const auto fa = fit_sieve(a), fb = fit_sieve(b);
+  for (const Law law : kLaws) {
+    const auto &la = fa.law(law).line, &lb = fb.law(law).line;
+    EXPECT_EQ(la.points, lb.points) << title(law);
+    EXPECT_EQ(la.slope, lb.slope) << title(law);
+    EXPECT_EQ(la.intercept, lb.intercept) << title(law);
+    EXPECT_EQ(la.r, lb.r) << title(law);
+  }
 }
 
 std::string errors_of(const std::string& text) {
@@ -173,6 +189,25 @@ TEST(SieveFit, BadDataIsReportedWithPositionsAllAtOnce) {
             "in.csv: too few points for a fit: 2 sieve(s) have mass both above and below them, at least 3 are needed\n");
   EXPECT_EQ(errors_of("opening,mass\n0,1\n"), "in.csv:1:1: header must be 'opening_mm,retained_g'\n");
   EXPECT_EQ(errors_of(h), "in.csv: no data rows\n");
+}
+
+TEST(SieveFit, ARowThatFailsToParseIsNotJudgedAgainst) {
+  // The second data row follows an unparseable first row: it is not the file's first row (no "pan"
+  // complaint) and has nothing to be compared with (no order complaint); only the bad field is reported.
+  const std::string h = "opening_mm,retained_g\n";
+  EXPECT_EQ(errors_of(h + "0,\xff\xfe\n1,2\n"), "in.csv:2:3: retained_g: must be a number\n");
+  EXPECT_EQ(errors_of(h + "0,1\n4,2\nz,1\n2,3\n"), "in.csv:4:1: opening_mm: must be a number\n");
+  // The order is still checked between two rows that parsed.
+  EXPECT_EQ(errors_of(h + "0,1\nz,1\n4,2\n2,3\n"),
+            "in.csv:3:1: opening_mm: must be a number\n"
+            "in.csv:5:1: opening_mm: openings must increase, finest first (got 2 after 4)\n");
+}
+
+TEST(SieveFit, MassesWhoseSumOverflowsAreReportedAsSuch) {
+  // Five finite masses of 1e308 sum to inf (the largest double is about 1.8e308).
+  const std::string h = "opening_mm,retained_g\n";
+  EXPECT_EQ(errors_of(h + "0,1e308\n1,1e308\n2,1e308\n4,1e308\n8,1e308\n"),
+            "in.csv: the retained masses sum to more than the largest representable number: scale them down\n");
 }
 
 TEST(SieveFit, AConstantLineIsAnInputError) {
