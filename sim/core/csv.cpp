@@ -7,6 +7,8 @@ namespace tillsim::core {
 std::vector<CsvRow> read_csv(std::string_view text, std::string_view header, std::size_t fields,
                              const std::string& file_name, std::vector<Diagnostic>& errors) {
   std::vector<CsvRow> rows;
+  // A UTF-8 byte-order mark (Excel's "CSV UTF-8") is not part of the header; columns count after it.
+  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
   bool header_seen = false;
   int line_no = 0;
   for (std::size_t pos = 0; pos <= text.size();) {

@@ -21,7 +21,8 @@ struct CsvRow {
   std::vector<CsvField> fields;
 };
 
-/// The data rows of `text`: blank and '#' comment lines skipped, '\r' stripped. The first row must
+/// The data rows of `text`: a leading UTF-8 byte-order mark dropped, blank and '#' comment lines
+/// skipped, '\r' stripped. The first row must
 /// be `header` exactly; a wrong or missing header, or a row with other than `fields` fields, is a
 /// diagnostic appended to `errors` (the row is then left out). Views point into `text`.
 [[nodiscard]] std::vector<CsvRow> read_csv(std::string_view text, std::string_view header, std::size_t fields,
