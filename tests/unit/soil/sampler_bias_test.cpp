@@ -24,16 +24,18 @@ TEST(SamplerBias, SphereInCylinderVolumeIsExact) {
 }
 
 TEST(SamplerBias, SeparatorCutLatticeReproducesTable325) {
-  // Table 3-2-5, lattice (printed to 0.01; ±0.01 covers the thesis' last digit).
+  // Table 3-2-5, lattice, printed to 0.01: every cell within ±0.01 (one unit of the last printed digit),
+  // not "exactly": the sieve cell at SPL 50/PD 2 computes 0.2934 (0.29) against the printed 0.30
+  // (errata S8); the other cells round to the printed values.
   const double spl50[3][5] = {{0.43, 0.86, 1.71, 3.41, 6.92}, {0.45, 0.89, 1.77, 3.54, 7.36}, {0.30, 0.59, 1.17, 2.33, 4.94}};
   for (int j = 0; j < 5; ++j) {
     const auto e = separator_cut(Arrangement::lattice, std::pow(2.0, j + 1), 50);
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(e[k].effect_pct, spl50[k][j], 0.0101) << "PD " << std::pow(2, j + 1) << " def " << k;
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(e[k].effect_pct, spl50[k][j], 0.01) << "PD " << std::pow(2, j + 1) << " def " << k;
   }
   const auto e = separator_cut(Arrangement::lattice, 128, 150);  // 8.93 / 9.27 / 6.13
-  EXPECT_NEAR(e[0].effect_pct, 8.93, 0.0101);
-  EXPECT_NEAR(e[1].effect_pct, 9.27, 0.0101);
-  EXPECT_NEAR(e[2].effect_pct, 6.13, 0.0101);
+  EXPECT_NEAR(e[0].effect_pct, 8.93, 0.01);
+  EXPECT_NEAR(e[1].effect_pct, 9.27, 0.01);
+  EXPECT_NEAR(e[2].effect_pct, 6.13, 0.01);
   // Scale invariance (§3.8): only PD/SPL matters.
   const auto a = separator_cut(Arrangement::lattice, 8, 100), b = separator_cut(Arrangement::lattice, 4, 50);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(a[k].effect_pct, b[k].effect_pct, 1e-9);
