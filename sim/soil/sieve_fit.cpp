@@ -232,8 +232,9 @@ SieveFitResult fit_sieve(const SieveData& data, const FitOptions& options) {
     LawFit f;
     f.law = law;
     std::vector<double> X, Y;
-    if (is_weibull(law) && options.include_origin) X.push_back(0), Y.push_back(0);
+    if (is_weibull(law) && options.include_origin) X.push_back(0), Y.push_back(0), f.openings_mm.push_back(0);
     for (std::size_t i = 1; i < xs.size(); ++i) {
+      const std::size_t before = X.size();
       const double R = r1[i], U = 1 - R;
       switch (law) {
         case Law::log_normal:  // probit height of U on log x (eq. 1)
@@ -250,6 +251,7 @@ SieveFitResult fit_sieve(const SieveData& data, const FitOptions& options) {
         default:  // eq. (10)–(11): (−ln R₁)^{1/m}; R₁ = 1 gives y = 0
           if (R > 0) X.push_back(xs[i]), Y.push_back(std::pow(-std::log(R), 1 / weibull_shape(law)));
       }
+      if (X.size() > before) f.openings_mm.push_back(xs[i]);
     }
     f.line = fit_line(X, Y);
     if (!std::isfinite(f.line.r))

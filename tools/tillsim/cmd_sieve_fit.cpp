@@ -25,6 +25,9 @@ struct Options {
 
 json law_json(const soil::LawFit& f) {
   json j{{"r", tidy(f.line.r)}, {"slope", tidy(f.line.slope)}, {"intercept", tidy(f.line.intercept)}, {"points", f.line.points}};
+  json used = json::array();
+  for (double x : f.openings_mm) used.push_back(tidy(x));
+  j["openings_mm"] = used;
   for (const auto& [k, v] : f.params) j[k] = tidy(v);
   j["mean_mm"] = tidy(f.mean_mm);
   j["sd_mm"] = tidy(f.sd_mm);
@@ -88,6 +91,17 @@ int run(const Options& o) {
       fmt::print(" {:>17}", f.deviation_pct[i] ? fmt::format("{:.1f}", *f.deviation_pct[i]) : std::string("—"));
     fmt::print("\n");
   }
+  fmt::print("\n  points each line used (openings, mm; 0 with --include-origin is the origin point):\n");
+  bool same = true;
+  for (const auto& f : res.laws) {
+    same = same && f.openings_mm == res.laws.front().openings_mm;
+    std::string list;
+    for (double x : f.openings_mm) list += fmt::format(" {:g}", x);
+    fmt::print("    {:<17}{}\n", soil::title(f.law), list);
+  }
+  if (!same)
+    fmt::print("  the laws were fitted on different points (RR and log-normal keep 0 < R1 < 1, GS 0 < U < 1, Weibull\n"
+               "  R1 > 0 where R1 = 1 is y = 0), so their r compare different data\n");
   fmt::print("\n  best law by r: {}; best Weibull shape: {}\n", soil::title(res.best), soil::title(res.best_weibull));
   return kOk;
 }

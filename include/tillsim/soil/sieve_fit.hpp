@@ -53,6 +53,10 @@ struct LineFit {
 struct LawFit {
   Law law{};
   LineFit line;
+  /// The openings (mm) whose points entered the line, in order; 0 is the origin point of
+  /// `include_origin` (Weibull only). The laws keep different points (docs/soil-clods.md): RR and
+  /// log-normal 0 < R₁ < 1, GS 0 < U < 1, Weibull R₁ > 0 (R₁ = 1 is y = 0).
+  std::vector<double> openings_mm;
   /// Named parameters in output order: Weibull m, a, b, eta_mm, gamma_mm; Rosin–Rammler n, c, d_mm;
   /// Gaudin–Schuhmann m, c, k_mm; log-normal log_sigma, sigma_g, x50_mm.
   std::vector<std::pair<std::string, double>> params;

@@ -146,6 +146,10 @@ TEST(SieveFit, EmptyTopAndBottomClassesAreDroppedPerLaw) {
   EXPECT_EQ(res.law(Law::gaudin_schuhmann).line.points, 3);  // 2, 4, 8
   EXPECT_EQ(res.law(Law::rosin_rammler).line.points, 3);     // 2, 4, 8
   EXPECT_EQ(res.law(Law::log_normal).line.points, 3);
+  // Which points, by the same hand reasoning.
+  EXPECT_EQ(res.law(Law::weibull_m2).openings_mm, (std::vector<double>{1, 2, 4, 8}));
+  EXPECT_EQ(res.law(Law::gaudin_schuhmann).openings_mm, (std::vector<double>{2, 4, 8}));
+  EXPECT_EQ(res.law(Law::rosin_rammler).openings_mm, (std::vector<double>{2, 4, 8}));
   // Nothing measured on 125 mm, something fitted: ε = −100 % (eq. 13).
   EXPECT_NEAR(*res.law(Law::weibull_m2).deviation_pct.back(), -100.0, 1e-9);
 }
