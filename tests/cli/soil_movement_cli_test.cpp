@@ -55,6 +55,10 @@ TEST(SoilMovementCli, PitchSeriesGivesTheUpperRowOfFig433) {
     EXPECT_TRUE(c["R"][1].is_null());
     EXPECT_TRUE(c["column_sums_pct"].is_null());
   }
+  // The text names the rows a one-plot case cannot estimate (the pitch series' KCl is in the upper layer).
+  const auto t = tillsim("soil-movement " + scenario_path("soil/movement_pitch_series.csv"));
+  ASSERT_EQ(t.rc, 0) << t.err;
+  EXPECT_NE(t.out.find("rows not estimated: middle, lower"), std::string::npos) << t.out;
   // The thesis' text on Fig. 4-3-3 (±0.5 %, erratum M4): B → upper 33.0, E → upper 55.5, A → lower 31.0, E → lower 16.2.
   EXPECT_NEAR(at(j["cases"][1]["R"], 0, 0), 33.0, 0.5);
   EXPECT_NEAR(at(j["cases"][4]["R"], 0, 0), 55.5, 0.5);

@@ -97,7 +97,16 @@ void print_matrix(const char* title, const Rows& R) {
     fmt::print("    {:<12}{:>9.2f}{:>9.2f}{:>9.2f}{:>10.2f}\n", soil::kLayerNames[i], 100 * r[0], 100 * r[1], 100 * r[2],
                100 * (r[0] + r[1] + r[2]));
   }
-  if (full(R)) fmt::print("    {:<12}{:>9.2f}{:>9.2f}{:>9.2f}\n", "column sum", 100 * col[0], 100 * col[1], 100 * col[2]);
+  if (full(R)) {
+    fmt::print("    {:<12}{:>9.2f}{:>9.2f}{:>9.2f}\n", "column sum", 100 * col[0], 100 * col[1], 100 * col[2]);
+    return;
+  }
+  std::string missing;
+  for (std::size_t i = 0; i < 3; ++i)
+    if (!R[i]) missing += fmt::format("{}{}", missing.empty() ? "" : ", ", soil::kLayerNames[i]);
+  fmt::print("    rows not estimated: {} (no plot had its KCl in that layer; the inequality method gives only the\n"
+             "    KCl layer's row, and column sums need all three)\n",
+             missing);
 }
 
 /// Linear against midpoints: the largest difference, where both exist.
