@@ -41,7 +41,7 @@ TEST(SoilMovementCli, UpCutReproducesTable427AndItsMean) {
   EXPECT_NEAR(m["column_sums_pct"][2].get<double>(), 95.1, 0.3);
   for (const auto& s : m["row_sums_pct"]) EXPECT_NEAR(s.get<double>(), 100.0, 1e-9);
   // Plot X has E12 = E13 (Table 4-2-6): the failed condition is reported, not an error.
-  EXPECT_EQ(c["plots"][0]["conditions_failed"].size(), 1u);
+  EXPECT_EQ(c["plots"][0]["bounds"]["conditions_failed"].size(), 1u);
 }
 
 TEST(SoilMovementCli, PitchSeriesGivesTheUpperRowOfFig433) {
