@@ -41,6 +41,7 @@ add_library(tillsim_core
   scenario/check.cpp
   run/run.cpp
   report/report.cpp
+  report/rotary_report.cpp
   report/svg_plot.cpp
   report/field_map.cpp
   report/figures.cpp

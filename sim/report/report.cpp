@@ -8,8 +8,7 @@
 #include "tillsim/core/tidy.hpp"
 #include "tillsim/core/version.hpp"
 #include "tillsim/scenario/load.hpp"
-#include "tillsim/soil/pass_outcomes.hpp"
-#include "tillsim/vehicle/rotary_tiller.hpp"
+#include "rotary_report.hpp"
 
 namespace tillsim::report {
 namespace {
@@ -117,171 +116,6 @@ json method_json(const run::MethodResult& r) {
   return j;
 }
 
-/// Soil the tiller loosens over the area worked (once), m³: A·h·(1 − R/(p·h)) (rotary-tiller.md §7.5).
-double loosened_m3(const vehicle::RotaryTiller& t, const run::MethodResult& m) {
-  return (m.area.field_m2 - m.area.unplowed_m2) * t.loosened_m3_per_m(1.0);
-}
-
-/// The soil outcomes of the run's rotary passes (seed 002's empirical defaults).
-soil::PassOutcomes soil_outcomes(const scenario::Scenario& s, const run::MethodResult& m, const vehicle::RotaryTiller& t) {
-  soil::PassSetting p;
-  p.rotor = *soil::rotor_type_from_name(s.implement.rotor_type);  // the loader allows only these names
-  p.soil = *soil::soil_from_name(s.field.soil);
-  p.pitch_m = t.setting.pitch_m;
-  p.depth_m = t.depth_m;
-  p.area_twice_m2 = m.area.plowed_twice_m2;
-  p.area_once_m2 = m.area.field_m2 - m.area.unplowed_m2 - m.area.plowed_twice_m2;
-  return soil::pass_outcomes(p);
-}
-
-/// A 3×3 share matrix in per cent, rows first.
-json percent(const Eigen::Matrix3d& x) {
-  json rows = json::array();
-  for (int i = 0; i < 3; ++i) rows.push_back({tidy(100 * x(i, 0)), tidy(100 * x(i, 1)), tidy(100 * x(i, 2))});
-  return rows;
-}
-
-json soil_json(const soil::PassOutcomes& o) {
-  json clods = json::array();
-  for (const auto& c : o.clods)
-    clods.push_back({{"layer", soil::name(c.layer)},
-                     {"weibull", {{"m", tidy(c.weibull.m)}, {"a_per_mm", tidy(c.weibull.a_per_mm)}, {"b", tidy(c.weibull.b)}}},
-                     {"mean_mm", tidy(c.mean_mm)},
-                     {"sd_mm", tidy(c.sd_mm)},
-                     {"x50_mm", tidy(c.x50_mm)},
-                     {"passing_10mm_pct", tidy(c.passing_10mm_pct)},
-                     {"passing_20mm_pct", tidy(c.passing_20mm_pct)},
-                     {"clamped", c.clamped},
-                     {"flags", c.flags},
-                     {"row", c.row_id},
-                     {"source", c.source}});
-  const auto& t = o.transfer;
-  auto composition = [](const soil::LayerComposition& c, double area_m2) {
-    return json{{"passes", c.passes}, {"area_m2", tidy(area_m2)}, {"moved_pct", percent(c.moved)},
-                {"composition_pct", percent(c.composition)}, {"extrapolated", c.extrapolated}, {"flags", c.flags}};
-  };
-  return {{"empirical_default", true},
-          {"note", "seed 002's few measurements as defaults, not a model of the rotor (docs/soil-clods.md, docs/soil-movement.md)"},
-          {"rotor_type", soil::name(o.setting.rotor)},
-          {"soil", soil::name(o.setting.soil)},
-          {"pitch_mm", tidy(1e3 * o.setting.pitch_m)},
-          {"flags", o.flags},
-          {"clods", clods},
-          {"transfer", {{"R_pct", percent(t.R)},
-                        {"pitch_used_mm", tidy(1e3 * t.pitch_used_m)},
-                        {"pitch_clamped", t.pitch_clamped},
-                        {"rows_completed", t.row_completed},
-                        {"source", t.source},
-                        {"flags", t.flags}}},
-          {"after_one_pass", composition(o.once, o.setting.area_once_m2)},
-          {"worked_twice", o.setting.area_twice_m2 > 0 ? composition(o.twice, o.setting.area_twice_m2) : json(nullptr)}};
-}
-
-std::string soil_text(const soil::PassOutcomes& o) {
-  std::string out = fmt::format(
-      "soil outcomes (seed 002, EMPIRICAL DEFAULTS, not a model): {} rotor, {}, pitch {:.4g} mm\n", soil::name(o.setting.rotor),
-      soil::name(o.setting.soil), 1e3 * o.setting.pitch_m);
-  for (const auto& f : o.flags) out += fmt::format("  flag: {}\n", f);
-  for (const auto& c : o.clods) {
-    std::string flags;
-    for (const auto& f : c.flags) flags += (flags.empty() ? "; flags: " : ", ") + f;
-    out += fmt::format("  clods, {:<6} layer: mean {:.3g} mm, SD {:.3g} mm, x50 {:.3g} mm, passing 10 mm {:.3g} %, 20 mm {:.3g} % "
-                       "(Weibull m = {:g}; row {}{})\n",
-                       soil::name(c.layer), c.mean_mm, c.sd_mm, c.x50_mm, c.passing_10mm_pct, c.passing_20mm_pct, c.weibull.m,
-                       c.row_id, flags);
-  }
-  // The thesis' one quality target (§2.1, citing Kanaya): dry direct-seeded rice wants 60-70 % of
-  // the upper layer's clods by mass at or below 20 mm.
-  if (!o.clods.empty())
-    out += fmt::format("  upper layer passing 20 mm: {:.3g} % ({} the 60-70 % dry direct-seeded rice asks, §2.1)\n",
-                       o.clods.front().passing_20mm_pct, o.clods.front().passing_20mm_pct >= 60 ? "within or above" : "below");
-  auto matrix = [&out](const char* title, const Eigen::Matrix3d& x) {
-    out += fmt::format("  {} (%, rows: from the layer before, columns: to upper, middle, lower)\n", title);
-    for (int i = 0; i < 3; ++i)
-      out += fmt::format("    {:<6} {:6.1f} {:6.1f} {:6.1f}\n", soil::name(static_cast<soil::Layer>(i)), 100 * x(i, 0), 100 * x(i, 1),
-                         100 * x(i, 2));
-  };
-  matrix("soil movement R of one pass", o.transfer.R);
-  for (const auto& f : o.transfer.flags) out += fmt::format("    flag: {}\n", f);
-  if (o.setting.area_twice_m2 > 0) {
-    matrix(fmt::format("worked twice, {:.2f} m²: R²", o.setting.area_twice_m2).c_str(), o.twice.moved);
-    out += "    flag: R applied twice, an extrapolation (the thesis measured single passes)\n";
-  }
-  return out;
-}
-
-json rotary_json(const scenario::Scenario& s, const run::MethodResult& m) {
-  if (!vehicle::is_rotary(s.implement)) return nullptr;
-  const auto t = vehicle::rotary_tiller(s.implement, scenario::given_key(s));
-  constexpr double kDeg = 180.0 / 3.14159265358979323846;
-  auto opt = [](const std::optional<rotary::Bite>& b, double rotary::Bite::*f) { return b ? json(tidy((*b).*f)) : json(nullptr); };
-  json gear = nullptr;
-  if (!t.gears.empty()) {
-    json trials = json::array();
-    for (const auto& g : t.gears) {
-      json failed = json::array();
-      for (const auto& r : g.failed) failed.push_back(r.code);
-      trials.push_back({{"speed_m_s", tidy(g.speed_m_s)}, {"pitch_m", tidy(g.pitch_m)}, {"failed", failed}});
-    }
-    gear = {{"chosen_m_s", t.gear ? json(tidy(t.gears[*t.gear].speed_m_s)) : json(nullptr)}, {"gears", trials}};
-  }
-  json checks = json::array();
-  for (const auto& c : vehicle::check_lines(t)) checks.push_back({{"code", c.code}, {"passed", c.passed}, {"what", c.what}});
-  return {{"model", "seed 001 (Nagahiro, ch. 2), corrected (docs/errata.md R1-R8)"},
-          {"radius_m", tidy(t.rotor.radius_m)},
-          {"blades_per_plane", t.rotor.blades_per_plane},
-          {"rotor_rpm", tidy(t.setting.rpm)},
-          {"speed_m_s", tidy(t.setting.speed_m_s)},
-          {"pitch_m", tidy(t.setting.pitch_m)},
-          {"depth_m", tidy(t.depth_m)},
-          {"lambda", tidy(t.kinematics.lambda)},
-          {"circumferential_speed_m_s", tidy(t.kinematics.circumferential_speed_m_s)},
-          {"theta7_deg", t.bite ? json(tidy(t.bite->theta7_rad * kDeg)) : json(nullptr)},
-          {"ridge_height_m", opt(t.bite, &rotary::Bite::ridge_height_m)},
-          {"ridge_area_m2", opt(t.bite, &rotary::Bite::ridge_area_m2)},
-          {"bite_area_m2", opt(t.bite, &rotary::Bite::area_m2)},
-          {"untilled_share", opt(t.bite, &rotary::Bite::untilled_share)},
-          {"tip_speed_bottom_m_s", tidy(t.tip_speed_bottom_m_s)},
-          {"tip_speed_surface_m_s", tidy(t.tip_speed_surface_m_s)},
-          {"tip_accel_surface_m_s2", tidy(t.tip_accel_surface_m_s2)},
-          {"theta_delta_at_depth_deg", tidy(t.angles_at_depth.delta * kDeg)},
-          {"loosened_soil_m3", tidy(loosened_m3(t, m))},
-          {"gear", gear},
-          {"checks", checks},
-          {"kinematics_note", s.implement.rotor_type == "down_cut" ? json(nullptr)
-                                                                     : json("seed 001's kinematics are a down-cut rotor's; the numbers "
-                                                                            "above do not describe an up-cut rotor")},
-          {"manoeuvres", "rotor lifted for every manoeuvre; corners reverse with the rotor lifted"},
-          {"soil_outcomes", soil_json(soil_outcomes(s, m, t))}};
-}
-
-std::string rotary_text(const scenario::Scenario& s, const run::MethodResult& m) {
-  if (!vehicle::is_rotary(s.implement)) return {};
-  const auto t = vehicle::rotary_tiller(s.implement, scenario::given_key(s));
-  std::string out = fmt::format(
-      "rotary tiller (seed 001): r {:g} m, z {}, {:.4g} rpm, pitch {:.4g} m, {:.4g} m/s, depth {:g} m, width {:g} m\n",
-      t.rotor.radius_m, t.rotor.blades_per_plane, t.setting.rpm, t.setting.pitch_m, t.setting.speed_m_s, t.depth_m,
-      s.implement.width_m);
-  if (t.gear) out += fmt::format("  gear {:g} m/s: the fastest of {} whose pitch passes the checks\n", t.gears[*t.gear].speed_m_s, t.gears.size());
-  out += fmt::format("  λ {:.4g}, v_r {:.4g} m/s; tip speed {:.4g} m/s at the bottom, {:.4g} m/s at the surface\n",
-                     t.kinematics.lambda, t.kinematics.circumferential_speed_m_s, t.tip_speed_bottom_m_s,
-                     t.tip_speed_surface_m_s);
-  if (t.bite)
-    out += fmt::format("  bite {:.4g} cm² per blade, uncut ridge {:.4g} cm² ({:.3g} % of p·h, {:.3g} mm high); "
-                       "loosened soil {:.5g} m³\n",
-                       1e4 * t.bite->area_m2, 1e4 * t.bite->ridge_area_m2, 100 * t.bite->untilled_share,
-                       1e3 * t.bite->ridge_height_m, loosened_m3(t, m));
-  const auto lines = vehicle::check_lines(t);
-  const auto passed = std::count_if(lines.begin(), lines.end(), [](const auto& c) { return c.passed; });
-  out += fmt::format("  checks: {} of {} pass\n", passed, lines.size());
-  for (const auto& c : lines) out += fmt::format("    {} {}\n", c.passed ? "pass" : "FAIL", c.what);
-  out += "  rotor lifted for every manoeuvre; corners reverse with the rotor lifted\n";
-  if (s.implement.rotor_type != "down_cut")
-    out += "  note: seed 001's kinematics are a down-cut rotor's; the numbers above do not describe an up-cut rotor\n";
-  out += soil_text(soil_outcomes(s, m, t));
-  return out;
-}
-
 }  // namespace
 
 std::string clearance_text(const run::MethodResult& m) {
@@ -341,7 +175,7 @@ std::string summary_json(const scenario::Scenario& s, const run::RunResult& r, c
     for (const auto& sk : r.skipped) skipped[plan::name(sk.method)] = sk.reason;
     j["skipped"] = skipped;
   }
-  j["rotary_tiller"] = rotary_json(s, best);
+  j["rotary_tiller"] = detail::rotary_json(s, best);
   j["scenario"] = scenario_json(s);
   j["provenance"] = {{"tillsim_version", core::version()},
                      {"scenario_path", p.scenario_path},
@@ -383,7 +217,7 @@ std::string summary_text(const scenario::Scenario& s, const run::RunResult& r) {
   for (const auto& n : m.area.unplowed) out += fmt::format("  unplowed {:.2f} m²: {}\n", n.area_m2, n.reason);
   for (const auto& n : m.area.plowed_twice) out += fmt::format("  plowed twice {:.2f} m²: {}\n", n.area_m2, n.reason);
   out += clearance_text(m);
-  out += rotary_text(s, m);
+  out += detail::rotary_text(s, m);
   return out;
 }
 
