@@ -55,9 +55,11 @@ json soil_json(const soil::PassOutcomes& o) {
                      {"row", c.row_id},
                      {"source", c.source}});
   const auto& t = o.transfer;
+  // moved_pct: rows = the layer before, columns = where its soil goes. made_of_pct: rows = the layer
+  // after, columns = the share of it from the upper, middle and lower layer before.
   auto composition = [](const soil::LayerComposition& c, double area_m2) {
     return json{{"passes", c.passes}, {"area_m2", tidy(area_m2)}, {"moved_pct", percent(c.moved)},
-                {"composition_pct", percent(c.composition)}, {"extrapolated", c.extrapolated}, {"flags", c.flags}};
+                {"made_of_pct", percent(c.composition.transpose())}, {"extrapolated", c.extrapolated}, {"flags", c.flags}};
   };
   return {{"empirical_default", true},
           {"note", "seed 002's few measurements as defaults, not a model of the rotor (docs/soil-clods.md, docs/soil-movement.md)"},
@@ -91,20 +93,26 @@ std::string soil_text(const soil::PassOutcomes& o) {
   }
   // The thesis' one quality target (§2.1, citing Kanaya): dry direct-seeded rice wants 60-70 % of
   // the upper layer's clods by mass at or below 20 mm.
-  if (!o.clods.empty())
-    out += fmt::format("  upper layer passing 20 mm: {:.3g} % ({} the 60-70 % dry direct-seeded rice asks, §2.1)\n",
-                       o.clods.front().passing_20mm_pct, o.clods.front().passing_20mm_pct >= 60 ? "within or above" : "below");
-  auto matrix = [&out](const char* title, const Eigen::Matrix3d& x) {
-    out += fmt::format("  {} (%, rows: from the layer before, columns: to upper, middle, lower)\n", title);
+  if (!o.clods.empty()) {
+    const double p20 = o.clods.front().passing_20mm_pct;
+    out += fmt::format("  upper layer passing 20 mm: {:.3g} % ({} the 60-70 % dry direct-seeded rice asks, §2.1)\n", p20,
+                       p20 < 60 ? "below" : p20 <= 70 ? "within" : "above");
+  }
+  auto matrix = [&out](const std::string& title, const char* orientation, const Eigen::Matrix3d& x) {
+    out += fmt::format("  {} (%, {})\n", title, orientation);
     for (int i = 0; i < 3; ++i)
       out += fmt::format("    {:<6} {:6.1f} {:6.1f} {:6.1f}\n", soil::name(static_cast<soil::Layer>(i)), 100 * x(i, 0), 100 * x(i, 1),
                          100 * x(i, 2));
   };
-  matrix("soil movement R of one pass", o.transfer.R);
+  constexpr const char* kMoved = "rows: the layer before, columns: where its soil goes, upper, middle, lower";
+  constexpr const char* kMadeOf = "rows: the layer after, columns: its soil from the upper, middle, lower layer before";
+  matrix("soil movement R of one pass", kMoved, o.transfer.R);
   for (const auto& f : o.transfer.flags) out += fmt::format("    flag: {}\n", f);
+  matrix(fmt::format("layers after one pass, {:.2f} m²", o.setting.area_once_m2), kMadeOf, o.once.composition.transpose());
   if (o.setting.area_twice_m2 > 0) {
-    matrix(fmt::format("worked twice, {:.2f} m²: R²", o.setting.area_twice_m2).c_str(), o.twice.moved);
-    out += "    flag: R applied twice, an extrapolation (the thesis measured single passes)\n";
+    matrix(fmt::format("layers after two passes, the {:.2f} m² worked twice", o.setting.area_twice_m2), kMadeOf,
+           o.twice.composition.transpose());
+    if (!o.twice.flags.empty()) out += fmt::format("    flag: {}\n", o.twice.flags.back());  // the extrapolation
   }
   return out;
 }
@@ -150,8 +158,8 @@ json rotary_json(const scenario::Scenario& s, const run::MethodResult& m) {
           {"gear", gear},
           {"checks", checks},
           {"kinematics_note", s.implement.rotor_type == "down_cut" ? json(nullptr)
-                                                                     : json("seed 001's kinematics are a down-cut rotor's; the numbers "
-                                                                            "above do not describe an up-cut rotor")},
+                                                                     : json("seed 001's kinematics are a down-cut rotor's; this block's "
+                                                                            "kinematic numbers do not describe an up-cut rotor")},
           {"manoeuvres", "rotor lifted for every manoeuvre; corners reverse with the rotor lifted"},
           {"soil_outcomes", soil_json(soil_outcomes(s, m, t))}};
 }

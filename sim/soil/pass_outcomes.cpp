@@ -13,6 +13,11 @@ PassOutcomes pass_outcomes(const PassSetting& s) {
   out.setting = s;
   out.clods = clod_layers(s.rotor, s.soil, s.pitch_m);
   out.transfer = transfer_matrix(s.rotor, s.pitch_m);
+  // Every transfer matrix of the thesis was measured in one field (the diluvial upland Andosol, Ch. 4).
+  if (s.soil != Soil::diluvial_upland)
+    out.transfer.flags.push_back(fmt::format("soil_not_in_data: the soil-movement data are of the diluvial upland only; "
+                                             "the matrix stands in for the {}",
+                                             name(s.soil)));
   out.once = layer_composition(out.transfer, 1);
   out.twice = layer_composition(out.transfer, 2);
   // The thesis sampled three 5 cm layers of a pass about 15 cm deep (§3.3, §4.2-4.3; Fig. 5-3-1).

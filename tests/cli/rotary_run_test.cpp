@@ -59,6 +59,9 @@ TEST(CliRotaryRun, ThePapersFieldTilledWithTheBooksStandardCase) {
     EXPECT_NEAR(row, 100.0, 1e-9) << i;
   }
   EXPECT_EQ(o["transfer"]["rows_completed"], nlohmann::json::parse("[false, true, true]"));
+  // The movement data are the upland Andosol's, so a paddy is flagged.
+  EXPECT_TRUE(std::any_of(o["transfer"]["flags"].begin(), o["transfer"]["flags"].end(),
+                          [](const auto& f) { return f.template get<std::string>().rfind("soil_not_in_data", 0) == 0; }));
   // The clipped last inner strip is worked twice: 0.8 m × (200 − 2·7) m = 148.8 m², R applied twice.
   EXPECT_NEAR(o["worked_twice"]["area_m2"].get<double>(), 148.8, 1e-6);
   EXPECT_TRUE(o["worked_twice"]["extrapolated"].get<bool>());
@@ -90,6 +93,32 @@ TEST(CliRotaryRun, ThePapersFieldTilledWithTheBooksStandardCase) {
   // 23 inner passes across 50 − 2·7 = 36 m at 1.6 m (⌈22.5⌉) and 5 laps of 4 sides in the 7 m ring (⌈4.375⌉).
   EXPECT_EQ(passes, 23 + 20);
   EXPECT_NEAR(j["breakdown_s"]["work"].get<double>(), work_s, 1e-6);
+}
+
+TEST(CliRotaryRun, AnUpCutRotorOnTheUplandUsesTable427AndSaysWhatEachLayerIsMadeOf) {
+  const auto r = tillsim("run " + scenario_path("paper/rotary.yaml") +
+                         " --set implement.rotor_type=up_cut --set field.soil=diluvial_upland --summary-json -");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto o = nlohmann::json::parse(r.out)["rotary_tiller"]["soil_outcomes"];
+  // Table 4-2-7's mean, pre-upper row 40.9 / 36.8 / 22.3 % and pre-lower to upper 28.8 % (spec §8).
+  const auto& R = o["transfer"]["R_pct"];
+  EXPECT_NEAR(R[0][0].get<double>(), 40.9, 0.1);
+  EXPECT_NEAR(R[0][1].get<double>(), 36.8, 0.1);
+  EXPECT_NEAR(R[0][2].get<double>(), 22.3, 0.1);
+  EXPECT_NEAR(R[2][0].get<double>(), 28.8, 0.1);
+  // The upper layer after the pass: R's first column over its sum (105.0 %, erratum M2), e.g.
+  // 40.9 / 1.05 = 38.95 % of it was upper soil and 28.8 / 1.05 = 27.43 % lower soil.
+  double col = 0;
+  for (int i = 0; i < 3; ++i) col += R[i][0].get<double>();
+  EXPECT_NEAR(col, 105.0, 0.1);
+  const auto& made = o["after_one_pass"]["made_of_pct"][0];
+  EXPECT_NEAR(made[0].get<double>(), 100 * R[0][0].get<double>() / col, 1e-9);
+  EXPECT_NEAR(made[2].get<double>(), 100 * R[2][0].get<double>() / col, 1e-9);
+  EXPECT_NEAR(made[0].get<double>() + made[1].get<double>() + made[2].get<double>(), 100.0, 1e-9);
+  // The upland's Andosol is the soil the movement data come from: no soil_not_in_data flag.
+  for (const auto& f : o["transfer"]["flags"]) EXPECT_EQ(f.get<std::string>().rfind("soil_not_in_data", 0), std::string::npos);
+  // Upland clods: Table 3-3-10's m = 1 examples, finer than the paddy's (mean 8.9 mm).
+  EXPECT_NEAR(o["clods"][0]["mean_mm"].get<double>(), 8.9, 0.05);
 }
 
 TEST(CliRotaryRun, AnInfeasibleOverrideExitsTwoNamingTheCheck) {
