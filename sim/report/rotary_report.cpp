@@ -18,7 +18,7 @@ using json = nlohmann::ordered_json;
 
 /// Soil the tiller loosens over the area worked (once), m³: A·h·(1 − R/(p·h)) (rotary-tiller.md §7.5).
 double loosened_m3(const vehicle::RotaryTiller& t, const run::MethodResult& m) {
-  return (m.area.field_m2 - m.area.unplowed_m2) * t.loosened_m3_per_m(1.0);
+  return (m.area.field_m2 - m.area.unplowed_m2) * t.loosened_m3_per_m2();
 }
 
 /// The soil outcomes of the run's rotary passes (seed 002's empirical defaults).

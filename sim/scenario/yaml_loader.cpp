@@ -202,12 +202,19 @@ Key choice(std::string path, Ref ref, const std::vector<std::string>& allowed) {
                 [allowed](std::string_view t) { return std::find(allowed.begin(), allowed.end(), t) != allowed.end(); });
 }
 
-/// An enumerator named by its name() overload (plan::name, check::name), found by ADL.
+/// The scenario names of some enumerators, by their name() overloads (plan::name, soil::name, ...)
+/// found by ADL.
+template <class E, std::size_t N>
+std::vector<std::string> names_of(const std::array<E, N>& values) {
+  std::vector<std::string> out;
+  for (E v : values) out.emplace_back(name(v));
+  return out;
+}
+
+/// An enumerator named by its name() overload.
 template <class E, std::size_t N, class Ref>
 Key enumeration(std::string path, Ref ref, const std::array<E, N>& values) {
-  std::vector<std::string> names;
-  for (E v : values) names.emplace_back(name(v));
-  Key k{std::move(path), false, must_be_one_of(names), {}, {}};
+  Key k{std::move(path), false, must_be_one_of(names_of(values)), {}, {}};
   k.set = [ref, values](Scenario& s, std::string_view t) {
     for (E v : values)
       if (t == name(v)) {
@@ -227,14 +234,6 @@ void fit(std::vector<Key>& keys, const std::string& path, Ref ref) {
   keys.push_back(number(path + ".intercept_s", [ref](auto& s) -> auto& { return ref(s).intercept; }, Bound::any, 1e4));
 }
 
-/// The scenario names of some enumerators (name() found by ADL).
-template <class E>
-std::vector<std::string> names_of(std::initializer_list<E> values) {
-  std::vector<std::string> out;
-  for (E v : values) out.emplace_back(name(v));
-  return out;
-}
-
 // The key path is the member path, written once: KEY(field.width_m) gives "field.width_m" and an
 // accessor of s.field.width_m usable on a const or a mutable Scenario.
 #define TILLSIM_KEY(member) #member, [](auto& s) -> auto& { return s.member; }
@@ -248,7 +247,7 @@ std::vector<Key> make_keys() {
   k.push_back(number(TILLSIM_KEY(field.length_m), Bound::positive, 1e4, true));
   k.push_back(number(TILLSIM_KEY(field.width_m), Bound::positive, 1e4, true));
   k.push_back(number(TILLSIM_KEY(field.headland_m), Bound::positive, 1e3));
-  k.push_back(choice(TILLSIM_KEY(field.soil), names_of({soil::Soil::alluvial_paddy, soil::Soil::diluvial_upland})));
+  k.push_back(choice(TILLSIM_KEY(field.soil), names_of(std::array{soil::Soil::alluvial_paddy, soil::Soil::diluvial_upland})));
 
   k.push_back(text(TILLSIM_KEY(tractor.name)));
   k.push_back(number(TILLSIM_KEY(tractor.min_turn_radius_m), Bound::positive, 100));
@@ -282,7 +281,7 @@ std::vector<Key> make_keys() {
   k.push_back(number(TILLSIM_KEY(implement.relief_angle_deg), Bound::positive, 90));
   k.push_back(number(TILLSIM_KEY(implement.min_pitch_m), Bound::non_negative, 2));
   k.push_back(number(TILLSIM_KEY(implement.max_pitch_m), Bound::positive, 2));
-  k.push_back(choice(TILLSIM_KEY(implement.rotor_type), names_of({soil::RotorType::down_cut, soil::RotorType::up_cut})));
+  k.push_back(choice(TILLSIM_KEY(implement.rotor_type), names_of(std::array{soil::RotorType::down_cut, soil::RotorType::up_cut})));
   for (Key& key : k)
     if (const auto& only = vehicle::rotary_only_keys(); std::find(only.begin(), only.end(), key.path) != only.end())
       key.applies = [](const Scenario& s) { return vehicle::is_rotary(s.implement); };

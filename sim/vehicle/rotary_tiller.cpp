@@ -46,12 +46,12 @@ struct Roles {
 };
 
 /// The key a failed check is blamed on: its own limit when the scenario set it, else the setting.
-std::string key_of(const std::string& code, const ImplementDef& i, const Roles& roles, const GivenKey& given) {
+std::string key_of(const std::string& code, double pitch_m, const ImplementDef& i, const Roles& roles, const GivenKey& given) {
   auto own = [&](const char* key) { return given(key) ? std::string(key) : roles.setting_key(); };
   if (code == "depth_above_rolling_line") return own("implement.depth_m");
   if (code == "untilled_share") return own("implement.max_untilled_share");
   if (code == "blade_back") return own("implement.relief_angle_deg");
-  if (code == "pitch_window") return own(i.pitch_m < i.min_pitch_m ? "implement.min_pitch_m" : "implement.max_pitch_m");
+  if (code == "pitch_window") return own(pitch_m < i.min_pitch_m ? "implement.min_pitch_m" : "implement.max_pitch_m");
   return roles.setting_key();  // lambda_not_below_1, no_intersection
 }
 
@@ -100,9 +100,7 @@ const std::vector<std::string_view>& rotary_only_keys() {
   return keys;
 }
 
-double RotaryTiller::loosened_m3_per_m(double width_m) const {
-  return bite ? width_m * depth_m * (1.0 - bite->untilled_share) : 0.0;
-}
+double RotaryTiller::loosened_m3_per_m2() const { return bite ? depth_m * (1.0 - bite->untilled_share) : 0.0; }
 
 std::vector<core::KeyProblem> setting_conflicts(const ImplementDef& i, const GivenKey& given) {
   const Roles roles(i, given);
@@ -181,7 +179,7 @@ std::vector<core::KeyProblem> resolve_rotary(ImplementDef& i, const GivenKey& gi
   const Roles roles(i, given);
   const rotary::Setting s = rotary::from_speed_and_rpm(rotor_of(i), i.speed_m_s, i.rotor_rpm);
   for (const auto& r : rotary::check(rotor_of(i), s, i.depth_m, limits_of(i)))
-    out.push_back({key_of(r.code, i, roles, given),
+    out.push_back({key_of(r.code, s.pitch_m, i, roles, given),
                    fmt::format("the rotary setting ({:.4g} rpm, {:.4g} m/s, pitch {:.4g} m, depth {:g} m) fails the check {}: {}",
                                s.rpm, s.speed_m_s, s.pitch_m, i.depth_m, r.code, r.message)});
   return out;

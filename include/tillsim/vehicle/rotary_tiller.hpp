@@ -43,8 +43,8 @@ struct RotaryTiller {
   std::vector<GearTrial> gears;        ///< every gear when implement.gears_m_s is given, slowest first
   std::optional<std::size_t> gear;     ///< the gear used (index into gears)
   std::vector<rotary::Reason> failed;  ///< checks the setting fails (empty for a valid scenario)
-  /// Loosened soil per metre of travel, m³/m: B·h·(1 − R/(p·h)) (§7.5).
-  [[nodiscard]] double loosened_m3_per_m(double width_m) const;
+  /// Loosened soil per square metre worked, m³/m²: h·(1 − R/(p·h)) (§7.5: B·v·h·(1 − R/(p·h)) per second).
+  [[nodiscard]] double loosened_m3_per_m2() const;
 };
 
 /// One feasibility check of a resolved tiller, for reports: its reason code, what was compared
