@@ -21,6 +21,7 @@ add_library(tillsim_core
   core/io.cpp
   core/memory.cpp
   core/tidy.cpp
+  core/utf8.cpp
   core/version.cpp
   analytic/turn_time.cpp
   analytic/formulas.cpp
@@ -45,6 +46,7 @@ add_library(tillsim_core
   report/svg_plot.cpp
   report/field_map.cpp
   report/figures.cpp
+  scenario/yaml_document.cpp
   scenario/yaml_loader.cpp
   sweep/sweep.cpp
   rotary/kinematics.cpp

@@ -31,8 +31,9 @@ tillsim_test(rotary_test unit/rotary/kinematics_test.cpp)
 tillsim_test(soil_movement_test unit/soil/movement_test.cpp unit/soil/transfer_test.cpp)
 tillsim_test(core_test
   unit/core/diagnostic_test.cpp
-  unit/core/io_test.cpp unit/core/csv_test.cpp)
-tillsim_test(scenario_test unit/scenario/loader_test.cpp unit/scenario/rotary_scenario_test.cpp)
+  unit/core/io_test.cpp unit/core/csv_test.cpp unit/core/utf8_test.cpp)
+tillsim_test(scenario_test unit/scenario/loader_test.cpp unit/scenario/rotary_scenario_test.cpp
+  unit/scenario/hostile_input_test.cpp)
 # pugixml (Debian's libpugixml-dev) parses the SVG maps, in tests only.
 find_package(pugixml 1.11 REQUIRED)
 tillsim_test(report_test unit/report/field_map_test.cpp unit/report/figures_test.cpp)
@@ -46,7 +47,8 @@ add_dependencies(soil_clods_cli_test tillsim)
 tillsim_test(cli_test
   cli/cli_test.cpp
   cli/sweep_test.cpp
-  cli/rotary_run_test.cpp)
+  cli/rotary_run_test.cpp
+  cli/run_rough_edges_test.cpp)
 add_dependencies(cli_test tillsim)
 tillsim_test(soil_movement_cli_test cli/soil_movement_cli_test.cpp)
 add_dependencies(soil_movement_cli_test tillsim)

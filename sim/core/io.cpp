@@ -1,12 +1,12 @@
 #include "tillsim/core/io.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <stdexcept>
 #include <system_error>
 
@@ -26,29 +26,74 @@ void remove_quietly(const fs::path& p) {
   fs::remove(p, ignored);
 }
 
-/// Writes `content` to `tmp`; throws naming `target` on failure (and removes `tmp`).
+/// Removes the temporaries of `target` ("NAME.tmp.PID") that a process killed while writing left
+/// behind: those whose process no longer exists. A live writer's temporary is left alone.
+void remove_stale_temporaries(const fs::path& target) {
+  const std::string prefix = target.filename().string() + ".tmp.";
+  std::error_code ec;
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string digits = name.substr(prefix.size());
+    if (digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    const auto pid = static_cast<pid_t>(std::stol(digits));
+    if (pid > 0 && pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH) remove_quietly(it->path());
+  }
+}
+
+/// Writes `content` to `tmp`; throws naming `target` and the system's reason on failure (and
+/// removes `tmp`).
 void write_temporary(const fs::path& tmp, const fs::path& target, std::string_view content) {
-  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error(fmt::format("{}: cannot open for writing", target.string()));
-  out.write(content.data(), static_cast<std::streamsize>(content.size()));
-  out.flush();
-  if (!out) {
-    out.close();
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error(fmt::format("{}: cannot write: {}", target.string(), std::strerror(errno)));
+  while (!content.empty()) {
+    const ssize_t n = ::write(fd, content.data(), content.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = n < 0 ? errno : EIO;
+      ::close(fd);
+      remove_quietly(tmp);
+      throw std::runtime_error(fmt::format("{}: cannot write: {}", target.string(), std::strerror(err)));
+    }
+    content.remove_prefix(static_cast<std::size_t>(n));
+  }
+  if (::close(fd) != 0) {
+    const int err = errno;
     remove_quietly(tmp);
-    throw std::runtime_error(fmt::format("{}: write failed", target.string()));
+    throw std::runtime_error(fmt::format("{}: cannot write: {}", target.string(), std::strerror(err)));
   }
 }
 }  // namespace
 
-std::string read_input_file(const fs::path& path) {
-  const InputError cannot_open({{path.string(), 0, 0, "cannot open"}});
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw cannot_open;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw cannot_open;
-  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw cannot_open;
+std::string read_input_file(const fs::path& path, std::size_t max_bytes) {
+  auto refuse = [&](std::string why) { throw InputError({{path.string(), 0, 0, std::move(why)}}); };
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) refuse(fmt::format("cannot open: {}", std::strerror(errno)));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) refuse("cannot open: is a directory, not a file");
+  std::string content;
+  char buf[1 << 16];
+  while (true) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) refuse(fmt::format("cannot read: {}", std::strerror(errno)));
+    if (n == 0) break;
+    if (content.size() + static_cast<std::size_t>(n) > max_bytes)
+      refuse(fmt::format("larger than {}, the limit for this kind of input file: refused", bytes_shown(max_bytes)));
+    content.append(buf, static_cast<std::size_t>(n));
+  }
   return content;
+}
+
+std::string bytes_shown(std::size_t bytes) {
+  if (bytes >= (std::size_t{1} << 20) && bytes % (std::size_t{1} << 20) == 0) return fmt::format("{} MiB", bytes >> 20);
+  if (bytes >= (std::size_t{1} << 10) && bytes % (std::size_t{1} << 10) == 0) return fmt::format("{} KiB", bytes >> 10);
+  return fmt::format("{} bytes", bytes);
 }
 
 void write_file_atomically(const fs::path& path, std::string_view content) {
@@ -61,6 +106,7 @@ void write_files_atomically(const std::vector<std::pair<fs::path, std::string>>&
     std::error_code ec;
     if (fs::is_directory(path, ec)) throw std::runtime_error(fmt::format("{}: is a directory", path.string()));
   }
+  for (const auto& [path, content] : files) remove_stale_temporaries(path);
   std::vector<fs::path> written;
   try {
     for (const auto& [path, content] : files) {

@@ -165,6 +165,9 @@ class Builder {
     }
     pos_ = {op.end, end_heading.value_or(op.heading_rad)};
     has_pos_ = true;
+    // check_geometry's estimate keeps plans far below this; the cap is what bounds memory regardless.
+    if (plan_.ops.size() + 1 >= kMaxOperations)
+      throw PlanError("implement.width_m", fmt::format("the plan needs more than {} operations", kMaxOperations));
     plan_.ops.push_back(std::move(op));
   }
 
@@ -478,6 +481,13 @@ std::string duration_key(const Operation& op) {
 }
 }  // namespace
 
+double estimated_operations(const PlanInput& in) {
+  const double b = in.implement.width_m;
+  // Inner passes and their turns across the field; each headland strip of every method is worked by
+  // at most 4 passes, 4 corners or turns and their reverse runs and transfers in a lap.
+  return 2 * std::ceil(in.field.width_m / b) + 16 * std::ceil(in.field.headland_m / b) + 16;
+}
+
 int passes_per_section(const PlanInput& in) {
   return std::max(1, static_cast<int>(std::lround(in.plan.section_m / in.implement.width_m)));
 }
@@ -504,13 +514,12 @@ std::vector<core::KeyProblem> check_geometry(const PlanInput& in) {
     out.push_back({"plan.section_m", fmt::format("must be ≥ implement.width_m = {:g} m (got {:g})", b, in.plan.section_m)});
   if (in.plan.mixed_headland_strips != 1 && in.plan.mixed_headland_strips != 2)
     out.push_back({"plan.mixed_headland_strips", fmt::format("must be 1 or 2 (got {})", in.plan.mixed_headland_strips)});
-  // A bound on the plan's size (memory, time): pass counts across and along the field.
-  constexpr double kMaxPasses = 2e5;
-  for (const auto& [key, side] : {std::pair{"field.width_m", in.field.width_m}, std::pair{"field.length_m", in.field.length_m}})
-    if (side / b > kMaxPasses)
-      out.push_back({"implement.width_m", fmt::format("gives {:.3g} passes of {:g} m across {} = {:g} m; a plan holds at "
-                                                      "most {:g}",
-                                                      side / b, b, key, side, kMaxPasses)});
+  // A bound on the plan's size (memory, time), before any plan is built.
+  if (const double n = estimated_operations(in); n > static_cast<double>(kMaxOperations))
+    out.push_back({"implement.width_m",
+                   fmt::format("gives about {:.3g} operations per plan ({:g} m passes across a {:g} m × {:g} m field with {:g} m "
+                               "headlands); a plan holds at most {}: use a wider implement or a smaller field",
+                               n, b, in.field.width_m, in.field.length_m, l, kMaxOperations)});
   if (in.tractor.rear_overhang_m >= in.tractor.length_m)
     out.push_back({"tractor.rear_overhang_m", fmt::format("must be less than tractor.length_m ({:g} m), got {:g} m",
                                                           in.tractor.length_m, in.tractor.rear_overhang_m)});

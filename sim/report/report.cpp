@@ -1,6 +1,8 @@
 #include "tillsim/report/report.hpp"
 
+#include <cmath>
 #include <cstdint>
+#include <filesystem>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -63,19 +65,27 @@ json clearance_json(const run::MethodResult& r) {
   return j;
 }
 
+/// A count as JSON: an integer when it is whole (discrete plans), else the weighted count.
+json count_json(double n) {
+  if (n == std::floor(n) && std::abs(n) < 9e15) return json(static_cast<std::int64_t>(n));
+  return json(tidy(n));
+}
+
 json method_json(const run::MethodResult& r) {
   json j;
   j["method"] = plan::name(r.plan.method);
   j["total_s"] = tidy(r.total_s);
+  j["total_h"] = tidy(r.total_s / 3600);
+  j["h_per_ha"] = r.area.field_m2 > 0 ? json(tidy(r.total_s / 3600 / (r.area.field_m2 / 1e4))) : json(nullptr);
   json breakdown, counts;
   for (int k = 0; k < plan::kOpKinds; ++k) {
     breakdown[plan::name(static_cast<OpKind>(k))] = tidy(r.time_by_kind_s[k]);
-    counts[plan::name(static_cast<OpKind>(k))] = tidy(r.count_by_kind[k]);
+    counts[plan::name(static_cast<OpKind>(k))] = count_json(r.count_by_kind[k]);
   }
   j["breakdown_s"] = breakdown;
   j["counts"] = counts;
   json turns = json::object();
-  for (const auto& [type, n] : r.turns_by_type) turns[type] = tidy(n);
+  for (const auto& [type, n] : r.turns_by_type) turns[type] = count_json(n);
   j["turns_by_type"] = turns;
   const auto& cf = r.closed_form;
   j["closed_form"] = {{"published_s", cf.published_s ? json(tidy(*cf.published_s)) : json(nullptr)},
@@ -109,7 +119,9 @@ json method_json(const run::MethodResult& r) {
   j["clearance"] = clearance_json(r);
   double sum = 0.0;
   for (const auto& rec : r.records) sum += rec.duration_s;
+  // events: the kernel's, two per operation (its start and its end); operations: rows of events.csv.
   j["checks"] = {{"events", r.events},
+                 {"operations", r.records.size()},
                  {"durations_sum_s", tidy(sum)},
                  {"durations_add_up", std::abs(sum - r.total_s) <= 1e-9 * std::max(1.0, r.total_s)},
                  {"time_monotonic", r.time_monotonic}};
@@ -183,20 +195,32 @@ std::string summary_json(const scenario::Scenario& s, const run::RunResult& r, c
   return j.dump(2) + "\n";
 }
 
-std::string summary_text(const scenario::Scenario& s, const run::RunResult& r) {
+std::string title(const scenario::Scenario& s, std::string_view scenario_path) {
+  if (!s.name.empty()) return s.name;
+  const std::string stem = std::filesystem::path(scenario_path).stem().string();
+  return stem.empty() ? "scenario" : stem;
+}
+
+std::string hours_text(double total_s, double field_m2) {
+  return fmt::format("{:.2f} h, {:.2f} h/ha", total_s / 3600, field_m2 > 0 ? total_s / 3600 / (field_m2 / 1e4) : 0.0);
+}
+
+std::string summary_text(const scenario::Scenario& s, const run::RunResult& r, std::string_view title) {
   const auto& m = r.result();
   std::string out;
   out += fmt::format("tillsim run: {} — field {:g} m × {:g} m ({:.3f} ha), headland {:g} m, {} accounting\n",
-                     s.name.empty() ? "scenario" : s.name, s.field.width_m, s.field.length_m, m.area.field_m2 / 1e4,
+                     title, s.field.width_m, s.field.length_m, m.area.field_m2 / 1e4,
                      s.field.headland_m, plan::name(s.accounting));
   if (s.plan.peripheral == plan::Peripheral::best) {
     out += "methods simulated (peripheral: best):\n";
     for (const auto& x : r.methods)
-      out += fmt::format("  {:<16} {:>10.2f} s{}{}\n", plan::name(x.plan.method), x.total_s, &x == &m ? "  <- chosen" : "",
+      out += fmt::format("  {:<16} {:>10.2f} s  ({}){}{}\n", plan::name(x.plan.method), x.total_s,
+                         hours_text(x.total_s, x.area.field_m2), &x == &m ? "  <- chosen" : "",
                          x.plan.incomplete.empty() ? "" : "  (not eligible: " + x.plan.incomplete + ")");
     for (const auto& sk : r.skipped) out += fmt::format("  {:<16} skipped: {}\n", plan::name(sk.method), sk.reason);
   }
-  out += fmt::format("method {}: total {:.2f} s ({:.2f} h)\n", plan::name(m.plan.method), m.total_s, m.total_s / 3600);
+  out += fmt::format("method {}: total {:.2f} s ({})\n", plan::name(m.plan.method), m.total_s,
+                     hours_text(m.total_s, m.area.field_m2));
   for (int k = 0; k < plan::kOpKinds; ++k)
     if (m.count_by_kind[k] > 0)
       out += fmt::format("  {:<9} {:>10.2f} s  {:>9.6g} ops\n", plan::name(static_cast<OpKind>(k)), m.time_by_kind_s[k],

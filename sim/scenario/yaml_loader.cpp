@@ -1,5 +1,5 @@
 /// The scenario loader: YAML text -> Scenario, with every problem of a file reported at once.
-/// This is the only file of tillsim that includes yaml-cpp.
+/// It walks the document tree the YAML reader (yaml_document.cpp) makes.
 ///
 /// The schema is one table (schema() below): every leaf key with its dotted path, what it accepts,
 /// how it is set from text and how it is read back. The YAML walk, `--set` and flatten all use it,
@@ -25,17 +25,18 @@
 #include <vector>
 
 #include <fmt/format.h>
-#include <yaml-cpp/yaml.h>
 
 #include "tillsim/core/io.hpp"
 #include "tillsim/core/parse.hpp"
 #include "tillsim/core/tidy.hpp"
+#include "tillsim/core/utf8.hpp"
 
 #include "tillsim/scenario/load.hpp"
 #include "tillsim/timing/time_model.hpp"
 #include "tillsim/soil/clod_defaults.hpp"
 #include "tillsim/turn/turn_type.hpp"
 #include "tillsim/vehicle/rotary_tiller.hpp"
+#include "yaml_document.hpp"
 
 namespace tillsim::scenario {
 namespace {
@@ -69,8 +70,22 @@ std::string must_be_one_of(const std::vector<std::string>& allowed) {
 /// What a rejected value was, for "(got ...)"; line breaks are shown as \n to keep messages one line.
 std::string shown(std::string_view text) {
   if (text.empty()) return "no value";
+  // Messages quote at most this much of a value, and never a byte that is not UTF-8.
+  constexpr std::size_t kShownBytes = 80;
+  const bool utf8 = !core::first_invalid_utf8(text);
+  std::size_t n = std::min(text.size(), kShownBytes);
+  while (utf8 && n < text.size() && n > 0 && (static_cast<unsigned char>(text[n]) & 0xC0) == 0x80) --n;  // whole characters
   std::string s;
-  for (char ch : text) s += ch == '\n' ? std::string("\\n") : std::string(1, ch);
+  for (const char ch : text.substr(0, n)) {
+    const auto byte = static_cast<unsigned char>(ch);
+    if (ch == '\n')
+      s += "\\n";
+    else if (byte < 0x20 || (!utf8 && byte >= 0x80))
+      s += fmt::format("\\x{:02x}", byte);
+    else
+      s += ch;
+  }
+  if (n < text.size()) s += fmt::format("… ({} bytes)", text.size());
   return s;
 }
 
@@ -94,6 +109,10 @@ struct Key {
   bool list = false;
   /// Whether the key means anything for this scenario (flatten leaves it out otherwise); null: always.
   bool (*applies)(const Scenario&) = nullptr;
+  /// A key in other units (speed_km_h) sets the SI key named here; the scenario records that key
+  /// as given and echoes only it.
+  std::string si_path;
+  [[nodiscard]] const std::string& given_path() const { return si_path.empty() ? path : si_path; }
 };
 
 /// The rule and the rejected value, "must be a finite number > 0 (got -3)"; the caller prefixes the
@@ -170,11 +189,15 @@ Key positive_list(std::string path, Ref ref, double max, std::size_t max_items) 
   return k;
 }
 
-/// Any text.
+/// The longest text a name key takes: names head outputs and are echoed in every summary.
+constexpr std::size_t kMaxTextBytes = 1000;
+
+/// Any UTF-8 text of at most kMaxTextBytes bytes.
 template <class Ref>
 Key text(std::string path, Ref ref) {
-  Key k{std::move(path), false, "must be a string", {}, {}};
+  Key k{std::move(path), false, fmt::format("must be UTF-8 text of at most {} bytes", kMaxTextBytes), {}, {}};
   k.set = [ref](Scenario& s, std::string_view t) {
+    if (t.size() > kMaxTextBytes || core::first_invalid_utf8(t)) return false;
     ref(s) = std::string(t);
     return true;
   };
@@ -232,6 +255,41 @@ template <class Ref>
 void fit(std::vector<Key>& keys, const std::string& path, Ref ref) {
   keys.push_back(number(path + ".slope_s_per_m", [ref](auto& s) -> auto& { return ref(s).slope; }, Bound::any, 1e4));
   keys.push_back(number(path + ".intercept_s", [ref](auto& s) -> auto& { return ref(s).intercept; }, Bound::any, 1e4));
+}
+
+/// The same speed (or list of speeds) in km/h: "tractor.turn_speed_km_h" beside
+/// "tractor.turn_speed_m_s". It converts to m/s and lets the m/s key judge the value, so both
+/// spellings accept the same speeds.
+Key in_km_h(const Key& m_s) {
+  constexpr double kKmH = 3.6;  // km/h per m/s
+  Key k = m_s;
+  k.path = m_s.path.substr(0, m_s.path.size() - 4) + "_km_h";
+  k.si_path = m_s.path;
+  k.required = false;
+  k.applies = [](const Scenario&) { return false; };
+  k.max = m_s.max * kKmH;
+  k.min = m_s.min * kKmH;
+  const auto to_m_s = [](std::string_view t) -> std::optional<std::string> {
+    std::string out;
+    while (true) {
+      const auto comma = t.find(',');
+      std::string_view item = t.substr(0, comma);
+      while (!item.empty() && item.front() == ' ') item.remove_prefix(1);
+      while (!item.empty() && item.back() == ' ') item.remove_suffix(1);
+      const auto v = parse_number(item);
+      if (!v || !std::isfinite(*v)) return std::nullopt;
+      out += fmt::format("{}{}", out.empty() ? "" : ",", *v / kKmH);
+      if (comma == std::string_view::npos) return out;
+      t.remove_prefix(comma + 1);
+    }
+  };
+  k.expect = m_s.expect;
+  if (const auto at = k.expect.find("≤ "); at != std::string::npos) k.expect = fmt::format("{}≤ {:g}", k.expect.substr(0, at), k.max);
+  k.set = [set = m_s.set, to_m_s](Scenario& s, std::string_view t) {
+    const auto v = to_m_s(t);
+    return v && set(s, *v);
+  };
+  return k;
 }
 
 // The key path is the member path, written once: KEY(field.width_m) gives "field.width_m" and an
@@ -322,6 +380,15 @@ std::vector<Key> make_keys() {
   k.push_back(enumeration(TILLSIM_KEY(clearance.mode),
                           std::array{ClearanceMode::off, ClearanceMode::report, ClearanceMode::error}));
   k.push_back(number(TILLSIM_KEY(clearance.step_m), Bound::positive, 10, false, 0.001));
+
+  // Every speed also in km/h, right after its m/s key.
+  for (std::size_t i = 0; i < k.size(); ++i) {
+    const std::string& path = k[i].path;
+    if (path.size() <= 4 || path.compare(path.size() - 4, 4, "_m_s") != 0) continue;
+    Key twin = in_km_h(k[i]);
+    k.insert(k.begin() + static_cast<std::ptrdiff_t>(i + 1), std::move(twin));
+    ++i;
+  }
   return k;
 }
 
@@ -403,6 +470,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 /// ties go to the earlier candidate.
 std::optional<std::string> closest(std::string_view name, const std::vector<std::string>& candidates) {
   std::optional<std::string> best;
+  constexpr std::size_t kLongest = 64;  // no key is longer; the distance table grows as the product
+  if (name.size() > kLongest) return best;
   std::size_t best_d = 0;
   for (const auto& c : candidates) {
     const std::size_t d = edit_distance(name, c);
@@ -415,75 +484,100 @@ std::optional<std::string> closest(std::string_view name, const std::vector<std:
   return best;
 }
 
-/// "unknown key 'widht_m' (did you mean 'width_m'?)"
+/// A key without its unit: "speed" for speed_m_s and speed_km_h, so a key written without its
+/// unit (or with another) finds the keys it meant.
+std::string_view stem(std::string_view key) {
+  static constexpr std::array<std::string_view, 10> kUnits{"_s_per_m", "_km_h", "_m_s", "_deg", "_rpm",
+                                                           "_m2",      "_ha",   "_mm",  "_m",   "_s"};
+  for (const std::string_view u : kUnits)
+    if (key.size() > u.size() && key.ends_with(u)) return key.substr(0, key.size() - u.size());
+  return key;
+}
+
+/// "unknown key 'widht_m' (did you mean 'width_m'?)", "unknown key 'speed' (did you mean
+/// 'speed_m_s' or 'speed_km_h'?)"
 std::string unknown_key(std::string_view name, const std::vector<std::string>& candidates) {
-  if (const auto c = closest(name, candidates)) return fmt::format("unknown key '{}' (did you mean '{}'?)", name, *c);
-  return fmt::format("unknown key '{}'", name);
+  std::vector<std::string> same_stem;
+  for (const auto& c : candidates)
+    if (stem(c) == stem(name)) same_stem.push_back("'" + c + "'");
+  if (!same_stem.empty()) return fmt::format("unknown key '{}' (did you mean {}?)", shown(name), join(same_stem, " or "));
+  if (const auto c = closest(name, candidates)) return fmt::format("unknown key '{}' (did you mean '{}'?)", shown(name), *c);
+  return fmt::format("unknown key '{}'", shown(name));
 }
 
 // ---------------------------------------------------------------------------------------------
 // The YAML walk.
 
-struct Pos {
-  int line = 0;
-  int col = 0;
-};
-
-Pos pos_of(const YAML::Mark& m) {
-  if (m.is_null() || m.line < 0) return {};
-  return {m.line + 1, m.column + 1};
-}
+using Pos = Mark;
 
 /// How a node that is not the expected kind is shown in "(got ...)".
-std::string describe(const YAML::Node& n) {
-  switch (n.Type()) {
-    case YAML::NodeType::Map: return "a map";
-    case YAML::NodeType::Sequence: return "a sequence";
-    case YAML::NodeType::Scalar: return shown(n.Scalar());
+std::string describe(const Node& n) {
+  switch (n.kind) {
+    case Node::Kind::map: return "a map";
+    case Node::Kind::sequence: return "a sequence";
+    case Node::Kind::scalar: return shown(n.scalar);
     default: return "no value";
   }
 }
 
-/// The one YAML document of a file, when it is a map of keys; otherwise nothing, and `add` has
+/// The one document of a file, when it is a map of keys; otherwise nothing, and `add` has
 /// been told why (a syntax error, an empty file, a scalar, a second document). `what` names the
 /// kind of file in messages ("scenario", "sweep").
-std::optional<YAML::Node> document_root(std::string_view yaml, const char* what,
-                                        const std::function<void(Pos, std::string)>& add) {
-  std::vector<YAML::Node> docs;
-  try {
-    docs = YAML::LoadAll(std::string(yaml));
-  } catch (const YAML::Exception& e) {
-    add(pos_of(e.mark), "syntax error: " + e.msg);
-    return std::nullopt;
-  }
-  if (docs.empty() || docs.front().IsNull()) {
+std::optional<Node> document_root(std::string_view yaml, const char* what,
+                                  const std::function<void(Pos, std::string)>& add) {
+  bool failed = false;
+  // Two documents with content are enough to know that there is a second one.
+  std::vector<Node> docs = read_yaml(yaml, 2, [&](Pos p, std::string m) {
+    failed = true;
+    add(p, std::move(m));
+  });
+  if (failed) return std::nullopt;
+  if (docs.empty() || docs.front().is_null()) {
     add({}, fmt::format("empty {}: expected a map of keys starting with 'schema_version: 1'", what));
     return std::nullopt;
   }
-  const YAML::Node& root = docs.front();
-  if (!root.IsMap()) {
-    Pos p = pos_of(root.Mark());
+  Node& root = docs.front();
+  if (!root.is_map()) {
+    Pos p = root.mark;
     if (p.line == 0) p = {1, 1};
     add(p, fmt::format("the top level must be a map of keys (got {})", describe(root)));
     return std::nullopt;
   }
   // A later document with content is an error; empty ones (a trailing `---`) are harmless.
-  if (const auto more = std::find_if(docs.begin() + 1, docs.end(), [](const YAML::Node& d) { return !d.IsNull(); });
+  if (const auto more = std::find_if(docs.begin() + 1, docs.end(), [](const Node& d) { return !d.is_null(); });
       more != docs.end()) {
-    Pos p = pos_of(more->Mark());
+    Pos p = more->mark;
     if (p.line == 0) p = {1, 1};
     add(p, fmt::format("a {} file holds one YAML document (found a second one)", what));
   }
-  return root;
+  return std::move(root);
+}
+
+/// The top-level key of `root` named `name`, or null.
+const MapEntry* top_key(const Node& root, std::string_view name) {
+  for (const MapEntry& e : root.entries)
+    if (e.key.is_scalar() && e.key.scalar == name) return &e;
+  return nullptr;
+}
+
+/// A sweep file given where a scenario is read, or the other way round, is one error that says
+/// which command reads it (rather than a dozen unknown and missing keys); empty otherwise.
+std::string other_kind_of_file(const Node& root, bool want_sweep) {
+  if (!want_sweep && top_key(root, "axes") && !top_key(root, "field"))
+    return "this is a sweep file (it has 'axes'), not a scenario: run it with 'tillsim sweep FILE --out RESULT.csv'";
+  if (want_sweep && !top_key(root, "axes") && top_key(root, "field"))
+    return "this is a scenario file (it has 'field'), not a sweep: run it with 'tillsim run FILE'; a sweep names it "
+           "with 'scenario: FILE' and varies keys under 'axes'";
+  return {};
 }
 
 /// A sequence of scalars as a list key's text, the items joined with commas; nothing when an item
 /// is not a scalar (or holds a comma itself).
-std::optional<std::string> joined(const YAML::Node& seq) {
+std::optional<std::string> joined(const Node& seq) {
   std::string t;
-  for (const auto& item : seq) {
-    if (!item.IsScalar() || item.Scalar().find(',') != std::string::npos) return std::nullopt;
-    t += (t.empty() ? "" : ",") + item.Scalar();
+  for (const auto& item : seq.items) {
+    if (!item.is_scalar() || item.scalar.find(',') != std::string::npos) return std::nullopt;
+    t += (t.empty() ? "" : ",") + item.scalar;
   }
   return t;
 }
@@ -501,6 +595,10 @@ class FileReader {
   void read(std::string_view yaml) {
     const auto root = document_root(yaml, "scenario", [this](Pos p, std::string m) { add(p, std::move(m)); });
     if (!root) return;
+    if (const std::string other = other_kind_of_file(*root, false); !other.empty()) {
+      add({1, 1}, other);
+      return;
+    }
     structured_ = true;
     walk(*root, "");
     report_missing_required();
@@ -535,37 +633,45 @@ class FileReader {
     bad_.insert(path);
   }
 
-  void walk(const YAML::Node& map, const std::string& section) {
+  void walk(const Node& map, const std::string& section) {
     const Schema& schema = Schema::get();
     std::map<std::string, int> first_line;
     // The range-for keeps each entry alive; `it->first` would be a member of a temporary proxy.
-    for (const auto& entry : map) {
-      const YAML::Node key = entry.first;
-      const YAML::Node value = entry.second;
-      const Pos at = pos_of(key.Mark());
-      if (!key.IsScalar()) {
+    for (const auto& entry : map.entries) {
+      const Node key = entry.key;
+      const Node value = entry.value;
+      const Pos at = key.mark;
+      if (!key.is_scalar()) {
         add(at, section, fmt::format("a key must be a name (got {})", describe(key)));
         continue;
       }
-      const std::string& name = key.Scalar();
+      const std::string& name = key.scalar;
       const std::string path = child_path(section, name);
       if (const auto [seen, fresh] = first_line.emplace(name, at.line); !fresh) {
         add(at, path, fmt::format("duplicate key '{}' (first at line {})", name, seen->second));
         continue;
       }
       if (const Key* k = schema.leaf(path)) {
+        // A value in other units names the same SI key: only one of the two may be given.
+        if (const auto other = given_as_.find(k->given_path()); other != given_as_.end()) {
+          add(at, path, fmt::format("gives the same value as {} (line {}): give only one of them", other->second.first,
+                                    other->second.second.line));
+          continue;
+        }
+        given_as_.emplace(k->given_path(), std::pair{path, at});
         marks_.emplace(path, at);
-        scenario_.given.insert(path);
-        if (k->list && value.IsSequence()) {
+        marks_.emplace(k->given_path(), at);
+        scenario_.given.insert(k->given_path());
+        if (k->list && value.is_sequence()) {
           if (const auto t = joined(value); !t || !k->set(scenario_, *t)) add(at, path, rejection(*k, list_shown(t)));
-        } else if (value.IsMap() || value.IsSequence()) {
+        } else if (value.is_map() || value.is_sequence()) {
           add(at, path, rejection(*k, describe(value)));
-        } else if (const std::string t = value.IsScalar() ? value.Scalar() : std::string(); !k->set(scenario_, t)) {
+        } else if (const std::string t = value.is_scalar() ? value.scalar : std::string(); !k->set(scenario_, t)) {
           add(at, path, rejection(*k, shown(t)));
         }
       } else if (schema.is_section(path)) {
         marks_.emplace(path, at);
-        if (value.IsMap()) {
+        if (value.is_map()) {
           walk(value, path);
         } else {
           add(at, path, fmt::format("must be a map of keys (got {})", describe(value)));
@@ -594,6 +700,7 @@ class FileReader {
   Scenario scenario_;
   std::vector<core::Diagnostic> diagnostics_;
   std::map<std::string, Pos> marks_;  ///< every key of the file (first occurrence), by path
+  std::map<std::string, std::pair<std::string, Pos>> given_as_;  ///< SI key path -> the key that gave it
   std::set<std::string> broken_sections_;
   std::set<std::string> bad_;  // key paths with a diagnostic
   bool structured_ = false;    // the document was a map of keys
@@ -604,7 +711,7 @@ class FileReader {
 // Overrides.
 
 [[noreturn]] void bad_override(const Override& o, std::string_view message) {
-  throw core::UsageError(fmt::format("--set {}: {}", o.text, message));
+  throw core::UsageError(fmt::format("--set {}: {}", shown(o.text), message));
 }
 
 /// The leaf key an override names; a UsageError naming the override otherwise.
@@ -633,7 +740,7 @@ const Key& resolve(const Override& o) {
 void apply(Scenario& s, const Override& o) {
   const Key& k = resolve(o);
   if (!k.set(s, o.value)) bad_override(o, rejection(k, shown(o.value)));
-  s.given.insert(k.path);
+  s.given.insert(k.given_path());
 }
 
 /// derive() then check(): every problem of the scenario as it would run.
@@ -674,16 +781,18 @@ Scenario load(std::string_view yaml, const std::string& file_name, const std::ve
   const auto problems = derive_and_check(s);
   if (problems.empty()) return s;
   std::vector<std::string> all_texts;
-  for (const Override& o : overrides) all_texts.push_back("--set " + o.text);
+  for (const Override& o : overrides) all_texts.push_back("--set " + shown(o.text));
   std::vector<std::string> lines;
   for (const core::KeyProblem& p : problems) {
     // The last override that set this key (or a key under this section) is the one to blame;
     // a problem in a key no override touched is the combination's.
     const Override* by = nullptr;
-    for (const Override& o : overrides)
-      if (!p.key_path.empty() && (o.key_path == p.key_path || o.key_path.rfind(p.key_path + ".", 0) == 0)) by = &o;
+    for (const Override& o : overrides) {
+      const std::string& set = resolve(o).given_path();
+      if (!p.key_path.empty() && (set == p.key_path || set.rfind(p.key_path + ".", 0) == 0)) by = &o;
+    }
     if (by)
-      lines.push_back(fmt::format("--set {}: {}", by->text, p.message));
+      lines.push_back(fmt::format("--set {}: {}", shown(by->text), p.message));
     else
       lines.push_back(fmt::format("{}: {}: {}", join(all_texts, " "), p.key_path, p.message));
   }
@@ -727,25 +836,29 @@ class SweepReader {
     d.base.clearance.mode = check::ClearanceMode::off;  // sweeps time fields; `set` may ask for clearance
     const auto root = document_root(yaml, "sweep", [this](Pos p, std::string m) { add(p, std::move(m)); });
     if (!root) return d;
+    if (const std::string other = other_kind_of_file(*root, true); !other.empty()) {
+      add({1, 1}, other);
+      return d;
+    }
     static const std::vector<std::string> kTop{"schema_version", "name", "scenario", "set", "axes", "outputs"};
-    std::map<std::string, std::pair<YAML::Node, Pos>> top;
-    for (const auto& entry : *root) {
-      const YAML::Node key = entry.first;
-      const Pos at = pos_of(key.Mark());
-      if (!key.IsScalar()) {
+    std::map<std::string, std::pair<Node, Pos>> top;
+    for (const auto& entry : root->entries) {
+      const Node key = entry.key;
+      const Pos at = key.mark;
+      if (!key.is_scalar()) {
         add(at, fmt::format("a key must be a name (got {})", describe(key)));
         continue;
       }
-      const std::string& name = key.Scalar();
+      const std::string& name = key.scalar;
       if (std::find(kTop.begin(), kTop.end(), name) == kTop.end()) {
         add(at, unknown_key(name, kTop));
-      } else if (const auto [seen, fresh] = top.try_emplace(name, entry.second, at); !fresh) {
+      } else if (const auto [seen, fresh] = top.try_emplace(name, entry.value, at); !fresh) {
         add(at, fmt::format("duplicate key '{}' (first at line {})", name, seen->second.second.line));
       }
     }
     if (const auto v = top.find("schema_version"); v == top.end())
       add({1, 1}, "schema_version: required key is missing");
-    else if (!v->second.first.IsScalar() || v->second.first.Scalar() != "1")
+    else if (!v->second.first.is_scalar() || v->second.first.scalar != "1")
       add(v->second.second, fmt::format("schema_version: must be 1 (got {})", describe(v->second.first)));
     if (const auto v = top.find("name"); v != top.end()) d.name = scalar_or_report(v->second, "name");
     if (const auto v = top.find("scenario"); v != top.end()) read_base(d, v->second);
@@ -767,12 +880,12 @@ class SweepReader {
   }
 
  private:
-  using Entry = std::pair<YAML::Node, Pos>;
+  using Entry = std::pair<Node, Pos>;
 
   void add(Pos p, std::string message) { diagnostics_.push_back({file_, p.line, p.col, std::move(message)}); }
 
   std::string scalar_or_report(const Entry& e, const char* key) {
-    if (e.first.IsScalar()) return e.first.Scalar();
+    if (e.first.is_scalar()) return e.first.scalar;
     add(e.second, fmt::format("{}: must be a string (got {})", key, describe(e.first)));
     return {};
   }
@@ -796,21 +909,21 @@ class SweepReader {
   /// and the axes together) would skip every point: an error of the sweep file instead.
   void check_conflicts(const SweepDef& d, Pos axes_at) {
     Scenario probe = d.base;
-    for (const auto& a : d.axes) probe.given.insert(a.key);
+    for (const auto& a : d.axes) probe.given.insert(Schema::get().leaf(a.key) ? Schema::get().leaf(a.key)->given_path() : a.key);
     if (!vehicle::is_rotary(probe.implement)) return;
     for (const auto& p : vehicle::setting_conflicts(probe.implement, given_key(probe)))
       add(axes_at, fmt::format("{}: {} (the scenario, set and axes give these keys at every point)", p.key_path, p.message));
   }
 
   void read_set(SweepDef& d, const Entry& e) {
-    if (!e.first.IsMap()) {
+    if (!e.first.is_map()) {
       add(e.second, fmt::format("set: must be a map of scenario keys to values (got {})", describe(e.first)));
       return;
     }
     SeenKeys seen;
-    for (const auto& entry : e.first) {
-      const Pos at = pos_of(entry.first.Mark());
-      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string();
+    for (const auto& entry : e.first.entries) {
+      const Pos at = entry.key.mark;
+      const std::string key = entry.key.is_scalar() ? entry.key.scalar : std::string();
       const Key* k = Schema::get().leaf(key);
       if (!k) {
         add(at, fmt::format("set: {}", unknown_key(key, leaf_paths())));
@@ -820,16 +933,16 @@ class SweepReader {
         add(at, fmt::format("set: {}", *dup));
         continue;
       }
-      const bool is_list = k->list && entry.second.IsSequence();
-      const auto list = is_list ? joined(entry.second) : std::nullopt;
-      const std::string text = list ? *list : entry.second.IsScalar() ? entry.second.Scalar() : std::string();
+      const bool is_list = k->list && entry.value.is_sequence();
+      const auto list = is_list ? joined(entry.value) : std::nullopt;
+      const std::string text = list ? *list : entry.value.is_scalar() ? entry.value.scalar : std::string();
       if (is_list && !list)
-        add(pos_of(entry.second.Mark()), fmt::format("set.{}: {}", key, rejection(*k, list_shown(list))));
-      else if (!is_list && !entry.second.IsScalar() && !entry.second.IsNull())
-        add(pos_of(entry.second.Mark()), fmt::format("set.{}: {}", key, rejection(*k, describe(entry.second))));
+        add(entry.value.mark, fmt::format("set.{}: {}", key, rejection(*k, list_shown(list))));
+      else if (!is_list && !entry.value.is_scalar() && !entry.value.is_null())
+        add(entry.value.mark, fmt::format("set.{}: {}", key, rejection(*k, describe(entry.value))));
       else if (!k->set(d.base, text))
-        add(pos_of(entry.second.Mark()), fmt::format("set.{}: {}", key, rejection(*k, shown(text))));
-      d.base.given.insert(key);
+        add(entry.value.mark, fmt::format("set.{}: {}", key, rejection(*k, shown(text))));
+      d.base.given.insert(k->given_path());
     }
   }
 
@@ -848,15 +961,15 @@ class SweepReader {
   }
 
   void read_axes(SweepDef& d, const Entry& e) {
-    if (!e.first.IsMap() || e.first.size() == 0) {
+    if (!e.first.is_map() || e.first.size() == 0) {
       add(e.second, fmt::format("axes: must be a map of keys to values or ranges (got {})", describe(e.first)));
       return;
     }
     std::map<std::string, Pos> seen;
     double points = 1;
-    for (const auto& entry : e.first) {
-      const Pos at = pos_of(entry.first.Mark());
-      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string();
+    for (const auto& entry : e.first.entries) {
+      const Pos at = entry.key.mark;
+      const std::string key = entry.key.is_scalar() ? entry.key.scalar : std::string();
       const bool special = key == kRatioAxis || key == kAreaAxis;
       const Key* k = special ? nullptr : Schema::get().leaf(key);
       if (!special && !k) {
@@ -870,17 +983,17 @@ class SweepReader {
         continue;
       }
       Axis axis{key, {}};
-      const YAML::Node& v = entry.second;
-      if (v.IsSequence() && v.size() > 0) {
-        for (const auto& item : v) {
-          const std::string text = item.IsScalar() ? item.Scalar() : std::string();
-          const std::string why = item.IsScalar() ? check_value(key, text) : fmt::format("must be a value (got {})", describe(item));
+      const Node& v = entry.value;
+      if (v.is_sequence() && v.size() > 0) {
+        for (const auto& item : v.items) {
+          const std::string text = item.is_scalar() ? item.scalar : std::string();
+          const std::string why = item.is_scalar() ? check_value(key, text) : fmt::format("must be a value (got {})", describe(item));
           if (!why.empty())
-            add(pos_of(item.Mark()), fmt::format("axes.{}: {}", key, why));
+            add(item.mark, fmt::format("axes.{}: {}", key, why));
           else
             axis.values.push_back(text);
         }
-      } else if (v.IsMap()) {
+      } else if (v.is_map()) {
         if (!special && !numeric(*k)) {
           add(at, fmt::format("axes.{}: a range needs a number key; list the values instead", key));
           continue;
@@ -903,13 +1016,13 @@ class SweepReader {
     if (points > kMaxPoints) add(e.second, fmt::format("axes: {:.4g} points; a sweep holds at most {:g}", points, kMaxPoints));
   }
 
-  void read_range(Axis& axis, const YAML::Node& v, Pos at, bool whole) {
+  void read_range(Axis& axis, const Node& v, Pos at, bool whole) {
     std::map<std::string, std::pair<double, Pos>> got;
     SeenKeys seen;
     bool repeated = false;
-    for (const auto& entry : v) {
-      const std::string name = entry.first.IsScalar() ? entry.first.Scalar() : std::string();
-      const Pos p = pos_of(entry.first.Mark());
+    for (const auto& entry : v.entries) {
+      const std::string name = entry.key.is_scalar() ? entry.key.scalar : std::string();
+      const Pos p = entry.key.mark;
       static const std::vector<std::string> kRange{"from", "to", "step", "count"};
       if (std::find(kRange.begin(), kRange.end(), name) == kRange.end()) {
         add(p, fmt::format("axes.{}: {}", axis.key, unknown_key(name, kRange)));
@@ -920,13 +1033,13 @@ class SweepReader {
         repeated = true;
         continue;
       }
-      const auto x = entry.second.IsScalar() ? parse_number(entry.second.Scalar()) : std::nullopt;
+      const auto x = entry.value.is_scalar() ? parse_number(entry.value.scalar) : std::nullopt;
       if (!x || !std::isfinite(*x)) {
-        add(pos_of(entry.second.Mark()), fmt::format("axes.{}.{}: must be a finite number (got {})", axis.key, name,
-                                                    describe(entry.second)));
+        add(entry.value.mark, fmt::format("axes.{}.{}: must be a finite number (got {})", axis.key, name,
+                                                    describe(entry.value)));
         continue;
       }
-      got[name] = {*x, pos_of(entry.second.Mark())};
+      got[name] = {*x, entry.value.mark};
     }
     const bool bad_parts = repeated || got.size() != v.size();
     for (const char* need : {"from", "to"})
@@ -989,14 +1102,14 @@ class SweepReader {
     std::set<std::string> want;
     if (!e) {
       want = {"totals", "breakdown", "closed_form", "efficiency", "methods"};
-    } else if (!e->first.IsSequence()) {
+    } else if (!e->first.is_sequence()) {
       add(e->second, fmt::format("outputs: must be a list of groups (got {})", describe(e->first)));
     } else {
       const std::vector<std::string> groups(std::begin(kOutputGroups), std::end(kOutputGroups));
-      for (const auto& item : e->first) {
-        const std::string name = item.IsScalar() ? item.Scalar() : std::string();
+      for (const auto& item : e->first.items) {
+        const std::string name = item.is_scalar() ? item.scalar : std::string();
         if (std::find(groups.begin(), groups.end(), name) == groups.end())
-          add(pos_of(item.Mark()), fmt::format("outputs: unknown group '{}' (groups: {})", name, join(groups, ", ")));
+          add(item.mark, fmt::format("outputs: unknown group '{}' (groups: {})", name, join(groups, ", ")));
         else
           want.insert(name);
       }
@@ -1017,7 +1130,7 @@ class SweepReader {
 Override parse_override(std::string_view text) {
   const auto eq = text.find('=');
   if (eq == std::string_view::npos || eq == 0)
-    throw core::UsageError(fmt::format("--set {}: expected key.path=value", text));
+    throw core::UsageError(fmt::format("--set {}: expected key.path=value", text.empty() ? std::string() : shown(text)));
   return {std::string(text.substr(0, eq)), std::string(text.substr(eq + 1)), std::string(text)};
 }
 
@@ -1026,7 +1139,7 @@ Scenario load_string(std::string_view yaml, const std::string& file_name, const 
 }
 
 Scenario load_file(const std::string& path, const std::vector<Override>& overrides) {
-  return load(core::read_input_file(path), path, overrides);
+  return load(core::read_input_file(path, kMaxYamlBytes), path, overrides);
 }
 
 SweepDef load_sweep_string(std::string_view yaml, const std::string& file_name) {
@@ -1036,13 +1149,15 @@ SweepDef load_sweep_string(std::string_view yaml, const std::string& file_name) 
   return d;
 }
 
-SweepDef load_sweep_file(const std::string& path) { return load_sweep_string(core::read_input_file(path), path); }
+SweepDef load_sweep_file(const std::string& path) {
+  return load_sweep_string(core::read_input_file(path, kMaxYamlBytes), path);
+}
 
 std::string set_key(Scenario& s, std::string_view key_path, std::string_view text) {
   const Key* k = Schema::get().leaf(key_path);
   if (!k) return unknown_key(key_path, leaf_paths());
   if (!k->set(s, text)) return rejection(*k, shown(std::string(text)));
-  s.given.insert(k->path);
+  s.given.insert(k->given_path());
   return {};
 }
 

@@ -144,7 +144,7 @@ TEST(Cli, Table1BadTranscriptionExitsThreeWithEveryError) {
   EXPECT_NE(r.err.find(bad.string() + ":3:3: area_m2"), std::string::npos) << r.err;
   const auto missing = tillsim("table1 --printed /nonexistent/t.csv");
   EXPECT_EQ(missing.rc, 3);
-  EXPECT_EQ(missing.err, "/nonexistent/t.csv: cannot open\n");
+  EXPECT_EQ(missing.err, "/nonexistent/t.csv: cannot open: No such file or directory\n");
 }
 
 TEST(Cli, Table1UnwritableCsvIsARuntimeErrorAndLeavesNoFile) {
@@ -245,7 +245,7 @@ TEST(CliRun, BadScenarioExitsThreeWithEveryErrorAndWritesNothing) {
 TEST(CliRun, MissingScenarioIsOneLine) {
   const auto r = tillsim("run /nonexistent/s.yaml");
   EXPECT_EQ(r.rc, 3);
-  EXPECT_EQ(r.err, "/nonexistent/s.yaml: cannot open\n");
+  EXPECT_EQ(r.err, "/nonexistent/s.yaml: cannot open: No such file or directory\n");
 }
 
 TEST(CliRun, BadOverridesExitTwoNamingTheKey) {

@@ -31,21 +31,54 @@ std::vector<scenario::Override> overrides(const std::vector<std::string>& sets) 
   return out;
 }
 
+namespace fs = std::filesystem;
+
+/// The files the options ask for, each with the option that asks: two options on one file, or an
+/// output over the scenario file, are refused before any work (a usage error).
+void check_outputs(const RunOptions& o) {
+  std::vector<std::pair<std::string, fs::path>> outs;
+  if (!o.out_dir.empty())
+    for (const char* f : {"events.csv", "summary.json", "path.svg"}) outs.emplace_back("--out " + o.out_dir, fs::path(o.out_dir) / f);
+  if (!o.svg_path.empty()) outs.emplace_back("--svg " + o.svg_path, o.svg_path);
+  if (!o.summary_json.empty() && o.summary_json != "-") outs.emplace_back("--summary-json " + o.summary_json, o.summary_json);
+  // The same file however it is spelled (d1/./path.svg, a symbolic link to it).
+  auto same_file = [](const fs::path& p) {
+    std::error_code ec;
+    const fs::path c = fs::weakly_canonical(p, ec);
+    return ec ? fs::absolute(p).lexically_normal() : c;
+  };
+  const fs::path input = same_file(o.scenario_path);
+  for (std::size_t i = 0; i < outs.size(); ++i) {
+    if (same_file(outs[i].second) == input)
+      throw core::UsageError(fmt::format("tillsim run: {}: would overwrite the scenario file {}", outs[i].first, o.scenario_path));
+    for (std::size_t j = i + 1; j < outs.size(); ++j)
+      if (same_file(outs[i].second) == same_file(outs[j].second))
+        throw core::UsageError(fmt::format("tillsim run: {} and {} both write {}: give each output a file of its own",
+                                           outs[i].first, outs[j].first, outs[j].second.string()));
+  }
+}
+
 int run(const RunOptions& o) {
+  check_outputs(o);
   const scenario::Scenario s = scenario::load_file(o.scenario_path, overrides(o.sets));
+  if (!o.out_dir.empty()) {
+    std::error_code ec;
+    fs::create_directories(o.out_dir, ec);
+    if (ec) throw std::runtime_error(fmt::format("--out {}: cannot create the directory: {}", o.out_dir, ec.message()));
+  }
   const run::RunResult result = run::simulate(s);
   const report::Provenance prov{o.scenario_path, report::scenario_hash(s)};
   const std::string summary = report::summary_json(s, result, prov);
+  const std::string title = report::title(s, o.scenario_path);
   // Every output file is written to a temporary first; none is replaced unless all could be written.
   std::vector<std::pair<std::filesystem::path, std::string>> files;
   if (!o.out_dir.empty()) {
-    std::filesystem::create_directories(o.out_dir);
     files.emplace_back(std::filesystem::path(o.out_dir) / "events.csv", report::events_csv(result.result()));
     files.emplace_back(std::filesystem::path(o.out_dir) / "summary.json", summary);
   }
   if (!o.out_dir.empty() || !o.svg_path.empty()) {
     const std::string map = report::field_map_svg(s.field, result.result(), vehicle::make_footprint(s.tractor, s.implement),
-                                                  s.name.empty() ? o.scenario_path : s.name);
+                                                  title);
     if (!o.out_dir.empty()) files.emplace_back(std::filesystem::path(o.out_dir) / "path.svg", map);
     if (!o.svg_path.empty()) files.emplace_back(o.svg_path, map);
   }
@@ -54,9 +87,9 @@ int run(const RunOptions& o) {
   core::write_files_atomically(files);
   if (json_to_stdout) {
     fmt::print("{}", summary);
-    fmt::print(stderr, "{}", report::summary_text(s, result));
+    fmt::print(stderr, "{}", report::summary_text(s, result, title));
   } else {
-    fmt::print("{}", report::summary_text(s, result));
+    fmt::print("{}", report::summary_text(s, result, title));
     if (!o.out_dir.empty()) fmt::print("wrote {0}/events.csv, {0}/summary.json and {0}/path.svg\n", o.out_dir);
   }
   // The outputs are written either way: they show where the footprint leaves the field.

@@ -13,9 +13,17 @@ namespace tillsim::core {
 /// sees the old file or the whole new one. Throws std::runtime_error naming the path on failure.
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
 
-/// Reads a whole input file (scenario, data). Throws InputError "PATH: cannot open" when it is
-/// missing, unreadable or a directory.
-[[nodiscard]] std::string read_input_file(const std::filesystem::path& path);
+/// The largest input file tillsim reads unless a reader sets its own limit (data files).
+inline constexpr std::size_t kMaxInputBytes = std::size_t{64} << 20;
+
+/// Reads a whole input file (scenario, data) in bounded memory. Throws InputError naming the path
+/// and the system's reason when it is missing, unreadable or a directory ("PATH: cannot open: No
+/// such file or directory"), or when it holds more than `max_bytes` (then nothing past the limit
+/// is read, so /dev/zero is refused at once).
+[[nodiscard]] std::string read_input_file(const std::filesystem::path& path, std::size_t max_bytes = kMaxInputBytes);
+
+/// "64 MiB", "4 MiB", "512 KiB": a byte limit as messages state it.
+[[nodiscard]] std::string bytes_shown(std::size_t bytes);
 
 /// Writes every file to a temporary first; only when all of them are written are they renamed
 /// into place, so a failure leaves every target as it was.

@@ -108,6 +108,12 @@ struct PlanInput {
 /// The cheap part of check: sizes that no plan can work (W − 2l < b, l < b, …), without building one.
 [[nodiscard]] std::vector<core::KeyProblem> check_geometry(const PlanInput& in);
 
+/// The most operations one plan may hold; check_geometry refuses, before building, a field whose
+/// estimated_operations exceed it.
+inline constexpr std::size_t kMaxOperations = 250'000;
+/// An upper estimate of a plan's operations for any method: 2·⌈W/b⌉ + 16·⌈l/b⌉ + 16.
+[[nodiscard]] double estimated_operations(const PlanInput& in);
+
 /// Passes per land n = round(w/b), at least 1.
 [[nodiscard]] int passes_per_section(const PlanInput& in);
 

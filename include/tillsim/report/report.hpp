@@ -35,7 +35,14 @@ struct Provenance {
 /// which bund, and the worst.
 [[nodiscard]] std::string clearance_text(const run::MethodResult& m);
 
-/// The readable summary for the terminal.
-[[nodiscard]] std::string summary_text(const scenario::Scenario& s, const run::RunResult& r);
+/// What a run is called in its outputs: the scenario's name, else its file's name without the
+/// extension ("scenario" when there is neither).
+[[nodiscard]] std::string title(const scenario::Scenario& s, std::string_view scenario_path);
+
+/// "4.30 h, 4.30 h/ha": a time in hours and in hours per hectare of the field.
+[[nodiscard]] std::string hours_text(double total_s, double field_m2);
+
+/// The readable summary for the terminal, headed by `title`.
+[[nodiscard]] std::string summary_text(const scenario::Scenario& s, const run::RunResult& r, std::string_view title);
 
 }  // namespace tillsim::report

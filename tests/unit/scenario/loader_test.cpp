@@ -70,7 +70,7 @@ TEST(LoadFile, MissingFileCannotBeOpened) {
   } catch (const core::InputError& e) {
     ASSERT_EQ(e.diagnostics().size(), 1u);
     EXPECT_EQ(e.diagnostics()[0].line, 0);
-    EXPECT_STREQ(e.what(), (kBad + "no_such_file.yaml: cannot open").c_str());
+    EXPECT_STREQ(e.what(), (kBad + "no_such_file.yaml: cannot open: No such file or directory").c_str());
   }
 }
 
@@ -79,7 +79,7 @@ TEST(LoadFile, DirectoryCannotBeOpened) {
     (void)load_file(kBad);
     FAIL() << "no error";
   } catch (const core::InputError& e) {
-    EXPECT_STREQ(e.what(), (kBad + ": cannot open").c_str());
+    EXPECT_STREQ(e.what(), (kBad + ": cannot open: is a directory, not a file").c_str());
   }
 }
 
@@ -462,7 +462,10 @@ TEST(Overrides, UnknownKeySuggestsTheClosest) {
   EXPECT_EQ(usage_error(kMinimal, {"fild.width_m=3"}), "--set fild.width_m=3: unknown key 'fild' (did you mean 'field'?)");
   EXPECT_EQ(usage_error(kMinimal, {"seed=3"}), "--set seed=3: unknown key 'seed'");
   EXPECT_EQ(usage_error(kMinimal, {"time_model.turn_u.slope=3"}),
-            "--set time_model.turn_u.slope=3: unknown key 'slope'");
+            "--set time_model.turn_u.slope=3: unknown key 'slope' (did you mean 'slope_s_per_m'?)");
+  // A key without its unit finds every spelling of it.
+  EXPECT_EQ(usage_error(kMinimal, {"implement.speed=7"}),
+            "--set implement.speed=7: unknown key 'speed' (did you mean 'speed_m_s' or 'speed_km_h'?)");
 }
 
 TEST(Overrides, OnlyLeavesCanBeSet) {
