@@ -1,5 +1,5 @@
 #pragma once
-/// Loading scenarios from YAML. The only module that sees YAML (sim/scenario/yaml_loader.cpp is
+/// Loading scenarios from YAML. The only module that sees YAML (sim/scenario/yaml_document.cpp is
 /// the one file that includes yaml-cpp). Every problem of a file is reported at once, each as
 /// FILE:LINE:COL: message naming the key.
 
