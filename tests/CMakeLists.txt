@@ -48,7 +48,8 @@ tillsim_test(cli_test
   cli/cli_test.cpp
   cli/sweep_test.cpp
   cli/rotary_run_test.cpp
-  cli/run_rough_edges_test.cpp)
+  cli/run_rough_edges_test.cpp
+  cli/tutorial_test.cpp)
 add_dependencies(cli_test tillsim)
 tillsim_test(soil_movement_cli_test cli/soil_movement_cli_test.cpp)
 add_dependencies(soil_movement_cli_test tillsim)
