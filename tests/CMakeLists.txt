@@ -71,3 +71,10 @@ if(TILLSIM_BUILD_BENCHMARKS)
   add_executable(tillsim_bench bench/bench.cpp)
   target_link_libraries(tillsim_bench PRIVATE tillsim::core benchmark::benchmark)
 endif()
+
+# The outputs of every shipped scenario, Table 1, the figures and the closed forms against the
+# recorded fixture, byte for byte (tests/outputs/generate.sh says how to record it).
+add_test(NAME outputs_fixture
+         COMMAND bash -c "rm -rf \"$1\" && \"${CMAKE_CURRENT_SOURCE_DIR}/outputs/generate.sh\" \"$0\" \"$1\" && diff -r \"${CMAKE_CURRENT_SOURCE_DIR}/outputs/expected\" \"$1\""
+                 $<TARGET_FILE:tillsim> ${CMAKE_CURRENT_BINARY_DIR}/outputs_now)
+set_tests_properties(outputs_fixture PROPERTIES TIMEOUT 300)
