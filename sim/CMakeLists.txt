@@ -35,12 +35,24 @@ add_library(tillsim_core
   vehicle/rotary_tiller.cpp
   check/clearance.cpp
   check/box2d_clearance.cpp
+  route/operation.cpp
   plan/plan_def.cpp
   plan/plan.cpp
+  plan/planner_base.cpp
+  plan/discrete_planner.cpp
+  plan/fractional_planner.cpp
+  plan/registry.cpp
+  plan/methods/mixed.cpp
+  plan/methods/back.cpp
+  plan/methods/semi_continuous.cpp
+  plan/methods/continuous.cpp
+  plan/patterns/gathering.cpp
+  plan/patterns/casting.cpp
   timing/paper_time_model.cpp
   timing/kinematic_time_model.cpp
   scenario/check.cpp
   run/run.cpp
+  run/world.cpp
   report/report.cpp
   report/rotary_report.cpp
   report/svg_plot.cpp

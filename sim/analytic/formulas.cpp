@@ -22,6 +22,12 @@ std::string_view name(Method method) {
   return "?";
 }
 
+std::optional<Method> method_from_name(std::string_view n) {
+  for (Method m : kAllMethods)
+    if (name(m) == n) return m;
+  return std::nullopt;
+}
+
 std::string_view name(Variant variant) {
   switch (variant) {
     case Variant::published: return "published";
@@ -253,8 +259,8 @@ std::vector<LayoutProblem> layout_problems(const Coefficients& c, const Layout& 
                                     std::pair{std::string_view("headland_m"), f.headland_m}}) {
     if (!(end > 0.0)) continue;
     const double s = 2.0 * c.min_turn_radius_m;
-    for (const auto& [x, y, line] : {std::tuple{std::min(end, s), c.omega(std::min(end, s)), "Ω"},
-                                     std::tuple{end, end > s ? c.u(end) : 0.0, "U"}, std::tuple{0.0, c.omega(0.0), "Ω"}})
+    for (const auto& [x, y, line] : {std::tuple{std::min(end, s), c.turn_omega(std::min(end, s)), "Ω"},
+                                     std::tuple{end, end > s ? c.turn_u(end) : 0.0, "U"}, std::tuple{0.0, c.turn_omega(0.0), "Ω"}})
       if (y < 0.0) {
         out.push_back({member, fmt::format("gives a negative turn time: the {} line is {:.3g} s at x = {:g} m (r = {:g} m)",
                                            line, y, x, c.min_turn_radius_m)});

@@ -12,7 +12,7 @@ double crossing_m(const LinearFit& a, const LinearFit& b) {
 bool Coefficients::matches_published_totals() const {
   const Coefficients d{};
   return plow_width_m == d.plow_width_m && work_speed_m_s == d.work_speed_m_s &&
-         min_turn_radius_m == d.min_turn_radius_m && omega == d.omega && u == d.u && reverse_run == d.reverse_run &&
+         min_turn_radius_m == d.min_turn_radius_m && turn_omega == d.turn_omega && turn_u == d.turn_u && reverse_run == d.reverse_run &&
          corner == d.corner;
 }
 
@@ -28,10 +28,10 @@ std::string_view name(PaperTurn turn) {
 
 double turn_time_s(const Coefficients& c, PaperTurn turn, double interval_m) {
   switch (turn) {
-    case PaperTurn::figure8: return c.figure8(interval_m);
-    case PaperTurn::omega: return c.omega(interval_m);
-    case PaperTurn::v: return c.v(interval_m);
-    case PaperTurn::u: return c.u(interval_m);
+    case PaperTurn::figure8: return c.turn_figure8(interval_m);
+    case PaperTurn::omega: return c.turn_omega(interval_m);
+    case PaperTurn::v: return c.turn_v(interval_m);
+    case PaperTurn::u: return c.turn_u(interval_m);
   }
   return 0.0;
 }
@@ -81,8 +81,8 @@ double integral(const LinearFit& y, double x0, double x1) {
 
 double turn_time_integral_s_m(const Coefficients& c, double w) {
   const double switch_m = 2.0 * c.min_turn_radius_m;
-  if (w <= switch_m) return integral(c.omega, 0.0, w);
-  return integral(c.omega, 0.0, switch_m) + integral(c.u, switch_m, w);  // A1 + A2
+  if (w <= switch_m) return integral(c.turn_omega, 0.0, w);
+  return integral(c.turn_omega, 0.0, switch_m) + integral(c.turn_u, switch_m, w);  // A1 + A2
 }
 
 double section_turn_time_s(const Coefficients& c, double section_m) {
@@ -93,9 +93,9 @@ double optimum_section_integral_m(const Coefficients& c) {
   // On the U branch C(x)/x = (aU/2)x + cU + K/x with K = C(2r) − (aU/2)(2r)² − cU·2r,
   // so x* = √(2K/aU). Where that falls below 2r the mean still falls up to the switch.
   const double s = 2.0 * c.min_turn_radius_m;
-  const double k = turn_time_integral_s_m(c, s) - c.u.slope / 2.0 * s * s - c.u.intercept * s;
-  if (c.u.slope > 0.0 && k > 0.0) {
-    const double x = std::sqrt(2.0 * k / c.u.slope);
+  const double k = turn_time_integral_s_m(c, s) - c.turn_u.slope / 2.0 * s * s - c.turn_u.intercept * s;
+  if (c.turn_u.slope > 0.0 && k > 0.0) {
+    const double x = std::sqrt(2.0 * k / c.turn_u.slope);
     if (x >= s) return x;
   }
   return s;

@@ -1,5 +1,7 @@
 #include "tillsim/report/field_map.hpp"
 
+#include "tillsim/plan/method.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -11,9 +13,9 @@ namespace tillsim::report {
 
 namespace {
 
-using plan::OpKind;
+using route::OpKind;
 
-const char* colour_of(const plan::Operation& op) {
+const char* colour_of(const route::Operation& op) {
   if (op.kind == OpKind::turn && op.turn_type) {
     switch (*op.turn_type) {
       case turn::TurnType::u: return "#1b9e77";
@@ -35,10 +37,10 @@ const char* colour_of(const plan::Operation& op) {
   return "#000000";
 }
 
-std::string legend_name(const plan::Operation& op) {
+std::string legend_name(const route::Operation& op) {
   if (op.kind == OpKind::turn && op.turn_type) return fmt::format("turn: {}", turn::name(*op.turn_type));
   if (op.kind == OpKind::work) return "working pass";
-  return plan::name(op.kind);
+  return route::name(op.kind);
 }
 
 }  // namespace
@@ -83,7 +85,7 @@ std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, 
   const double l = f.headland_m;
   s += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"#f3ead7\"/>\n", X(0), Y(f.length_m),
                    f.width_m * scale, f.length_m * scale);
-  const bool ring = r.plan.method == plan::Peripheral::semi_continuous || r.plan.method == plan::Peripheral::continuous;
+  const bool ring = r.plan.method && r.plan.method->inner_block() == plan::InnerBlock::inside_ring;
   const double ix0 = ring ? l : 0, ix1 = ring ? f.width_m - l : f.width_m;
   s += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"#fbf8f0\"/>\n", X(ix0),
                    Y(f.length_m - l), (ix1 - ix0) * scale, (f.length_m - 2 * l) * scale);
@@ -96,7 +98,7 @@ std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, 
     const auto& op = r.plan.ops[i];
     const char* colour = colour_of(op);
     legend.emplace(legend_name(op), colour);
-    s += fmt::format("<g class=\"op\" data-seq=\"{}\" data-kind=\"{}\"{}>", i, plan::name(op.kind),
+    s += fmt::format("<g class=\"op\" data-seq=\"{}\" data-kind=\"{}\"{}>", i, route::name(op.kind),
                      op.turn_type ? fmt::format(" data-turn=\"{}\"", turn::name(*op.turn_type)) : "");
     for (const auto& seg : op.path.segments()) {
       const int n = seg.is_arc() ? std::max(2, static_cast<int>(std::ceil(seg.length_m / 0.25))) : 1;
@@ -156,7 +158,7 @@ std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, 
   s += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{2:.1f}\" y2=\"{1:.1f}\" stroke=\"black\" stroke-width=\"3\"/>"
                    "<text x=\"{0:.1f}\" y=\"{3:.1f}\">{4:g} m</text>\n",
                    lx, ly, lx + nice * scale, ly + 16, nice);
-  s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{} · {:.1f} s</text>\n", lx, ly + 40, plan::name(r.plan.method), r.total_s);
+  s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{} · {:.1f} s</text>\n", lx, ly + 40, r.plan.method_name(), r.total_s);
   // An inset at a larger scale, where the turns can be read: around the worst pose, or the
   // south-west corner. The same drawing reused (<use>), clipped to the window; the window is
   // outlined on the map.

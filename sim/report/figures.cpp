@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "tillsim/analytic/formulas.hpp"
+#include "tillsim/plan/method.hpp"
 #include "tillsim/run/run.hpp"
 #include "tillsim/timing/calibrate.hpp"
 
@@ -39,7 +40,7 @@ class EngineGrid {
  public:
   struct Cell {
     double unit_s = 0.0;  ///< s per 10 a
-    plan::Peripheral method{};
+    std::string method;  ///< the method chosen
   };
   EngineGrid() {
     for (int k = 1; k <= 10; ++k)
@@ -48,10 +49,10 @@ class EngineGrid {
         s.field.width_m = std::sqrt(1000.0 * a / k);
         s.field.length_m = k * s.field.width_m;
         if (s.field.width_m - 2 * kHeadland < kPlow - 1e-9) continue;  // the ring methods do not fit
-        s.plan.peripheral = plan::Peripheral::best;
+        s.plan.peripheral = plan::kBest;
         s.clearance.mode = check::ClearanceMode::off;
         const auto r = run::simulate(s, {.summary_only = true});
-        cells_[k - 1][a - 1] = Cell{r.result().total_s / a, r.result().plan.method};
+        cells_[k - 1][a - 1] = Cell{r.result().total_s / a, std::string(r.result().plan.method_name())};
       }
   }
   /// The cell at L/W = ratio and A = area (both on the grid); empty where the field is infeasible.
@@ -86,7 +87,7 @@ Figure fig06() {
   auto& p = f.plot;
   const analytic::Coefficients c;
   const std::map<std::string, std::pair<core::LinearFit, const char*>> lines{
-      {"figure8", {c.figure8, "#7570b3"}}, {"omega", {c.omega, "#d95f02"}}, {"u", {c.u, "#1b9e77"}}, {"v", {c.v, "#e7298a"}}};
+      {"figure8", {c.turn_figure8, "#7570b3"}}, {"omega", {c.turn_omega, "#d95f02"}}, {"u", {c.turn_u, "#1b9e77"}}, {"v", {c.turn_v, "#e7298a"}}};
   std::map<std::string, std::vector<timing::Measurement>> by;
   for (const auto& m : timing::parse_measurements(timing::builtin_appendix_csv(), "appendix"))
     if (lines.count(m.series)) by[m.series].push_back(m);
@@ -131,15 +132,22 @@ Figure fig16(const EngineGrid& engine) {
   Series semi_pub{"semi-continuous is faster (published)", "#d62728", Series::Style::markers, {}};
   Series mixed_sim{"mixed chosen by the engine", "#1f77b4", Series::Style::rings, {}};
   Series semi_sim{"semi-continuous chosen by the engine", "#d62728", Series::Style::rings, {}};
-  Series other_sim{"back or continuous chosen by the engine", "#2ca02c", Series::Style::rings, {}};
+  // Every other registered method shares one series.
+  std::vector<std::string> others;
+  for (const auto* m : plan::methods())
+    if (m->name() != "mixed" && m->name() != "semi_continuous") others.emplace_back(m->name());
+  std::string other_names;
+  for (std::size_t i = 0; i < others.size(); ++i)
+    other_names += (i == 0 ? "" : i + 1 == others.size() ? " or " : ", ") + others[i];
+  Series other_sim{other_names + " chosen by the engine", "#2ca02c", Series::Style::rings, {}};
   for (int k = 1; k <= 10; ++k)
     for (int a = 1000; a <= 10000; a += 1000) {
       const double w = std::sqrt(a / double(k)), len = k * w;
       if (w - 2 * kHeadland < kPlow) continue;
       const auto t = analytic::published_totals({}, {.width_m = w, .length_m = len, .headland_m = 7, .section_m = 7});
       (t->best == analytic::Method::mixed ? mixed_pub : semi_pub).points.emplace_back(len, w);
-      const plan::Peripheral m = engine.at(k, a)->method;
-      (m == plan::Peripheral::mixed ? mixed_sim : m == plan::Peripheral::semi_continuous ? semi_sim : other_sim)
+      const std::string& m = engine.at(k, a)->method;
+      (m == "mixed" ? mixed_sim : m == "semi_continuous" ? semi_sim : other_sim)
           .points.emplace_back(len, w);
     }
   for (auto* ser : {&published, &exact, &mixed_pub, &semi_pub, &mixed_sim, &semi_sim, &other_sim})

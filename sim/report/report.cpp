@@ -17,7 +17,7 @@ namespace {
 
 using json = nlohmann::ordered_json;
 using core::tidy;
-using plan::OpKind;
+using route::OpKind;
 
 json scenario_json(const scenario::Scenario& s) {
   json j = json::object();
@@ -37,8 +37,8 @@ json relative(double sim, const std::optional<double>& ref) {
 }
 
 /// "turn omega", "corner", …
-std::string op_label(const plan::Operation& op) {
-  return op.turn_type ? fmt::format("{} {}", plan::name(op.kind), turn::name(*op.turn_type)) : plan::name(op.kind);
+std::string op_label(const route::Operation& op) {
+  return op.turn_type ? fmt::format("{} {}", route::name(op.kind), turn::name(*op.turn_type)) : route::name(op.kind);
 }
 
 json clearance_json(const run::MethodResult& r) {
@@ -71,30 +71,39 @@ json count_json(double n) {
   return json(tidy(n));
 }
 
+/// events.csv's interval_m: a turn's interval, a corner's reverse distance, else 0.
+double interval_column(const route::Operation& op) {
+  return op.kind == OpKind::turn ? op.paper.turn_interval_m : op.kind == OpKind::corner ? op.paper.corner_reverse_m : 0.0;
+}
+
 json method_json(const run::MethodResult& r) {
   json j;
-  j["method"] = plan::name(r.plan.method);
+  j["method"] = r.plan.method_name();
   j["total_s"] = tidy(r.total_s);
   j["total_h"] = tidy(r.total_s / 3600);
   j["h_per_ha"] = r.area.field_m2 > 0 ? json(tidy(r.total_s / 3600 / (r.area.field_m2 / 1e4))) : json(nullptr);
   json breakdown, counts;
-  for (int k = 0; k < plan::kOpKinds; ++k) {
-    breakdown[plan::name(static_cast<OpKind>(k))] = tidy(r.time_by_kind_s[k]);
-    counts[plan::name(static_cast<OpKind>(k))] = count_json(r.count_by_kind[k]);
+  for (int k = 0; k < route::kOpKinds; ++k) {
+    breakdown[route::name(static_cast<OpKind>(k))] = tidy(r.time_by_kind_s[k]);
+    counts[route::name(static_cast<OpKind>(k))] = count_json(r.count_by_kind[k]);
   }
   j["breakdown_s"] = breakdown;
   j["counts"] = counts;
   json turns = json::object();
   for (const auto& [type, n] : r.turns_by_type) turns[type] = count_json(n);
   j["turns_by_type"] = turns;
-  const auto& cf = r.closed_form;
-  j["closed_form"] = {{"published_s", cf.published_s ? json(tidy(*cf.published_s)) : json(nullptr)},
-                      {"exact_s", tidy(cf.exact_s)},
-                      {"repaired_s", tidy(cf.repaired_s)},
-                      {"rel_diff_published", relative(r.total_s, cf.published_s)},
-                      {"rel_diff_exact", relative(r.total_s, cf.exact_s)},
-                      {"rel_diff_repaired", relative(r.total_s, cf.repaired_s)},
-                      {"note", cf.note.empty() ? json(nullptr) : json(cf.note)}};
+  if (r.closed_form) {
+    const auto& cf = *r.closed_form;
+    j["closed_form"] = {{"published_s", cf.published_s ? json(tidy(*cf.published_s)) : json(nullptr)},
+                        {"exact_s", tidy(cf.exact_s)},
+                        {"repaired_s", tidy(cf.repaired_s)},
+                        {"rel_diff_published", relative(r.total_s, cf.published_s)},
+                        {"rel_diff_exact", relative(r.total_s, cf.exact_s)},
+                        {"rel_diff_repaired", relative(r.total_s, cf.repaired_s)},
+                        {"note", cf.note.empty() ? json(nullptr) : json(cf.note)}};
+  } else {
+    j["closed_form"] = nullptr;  // the paper has no formula for this method
+  }
   j["incomplete"] = r.plan.incomplete.empty() ? json(nullptr) : json(r.plan.incomplete);
   j["theoretical_time_s"] = tidy(r.theoretical_time_s);
   j["field_efficiency"] = tidy(r.field_efficiency());
@@ -103,8 +112,8 @@ json method_json(const run::MethodResult& r) {
   area["field_m2"] = tidy(r.area.field_m2);
   area["worked_m2"] = tidy(r.area.worked_m2);
   json by_kind;
-  for (int k = 0; k < plan::kOpKinds; ++k)
-    if (r.area.worked_by_kind_m2[k] > 0) by_kind[plan::name(static_cast<OpKind>(k))] = tidy(r.area.worked_by_kind_m2[k]);
+  for (int k = 0; k < route::kOpKinds; ++k)
+    if (r.area.worked_by_kind_m2[k] > 0) by_kind[route::name(static_cast<OpKind>(k))] = tidy(r.area.worked_by_kind_m2[k]);
   area["worked_by_kind_m2"] = by_kind;
   area["unplowed_m2"] = tidy(r.area.unplowed_m2);
   area["plowed_twice_m2"] = tidy(r.area.plowed_twice_m2);
@@ -166,8 +175,8 @@ std::string events_csv(const run::MethodResult& r) {
     const auto& rec = r.records[i];
     const auto* c = r.clearance.checked && r.clearance.by_op[i] ? &*r.clearance.by_op[i] : nullptr;
     out += fmt::format("{},{},{},{:.6f},{:.6f},{:.6f},{:.6g},{:.6f},{:.6f},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.6f},{:.6f},{},{}\n",
-                       i, plan::name(op.kind), plan::name(op.part), rec.start_s, rec.end_s, rec.duration_s, op.weight,
-                       op.length_m, op.interval_m, op.turn_type ? turn::name(*op.turn_type) : "", op.section, op.lap,
+                       i, route::name(op.kind), route::name(op.part), rec.start_s, rec.end_s, rec.duration_s, op.weight,
+                       op.paper.length_m, interval_column(op), op.turn_type ? turn::name(*op.turn_type) : "", op.section, op.lap,
                        op.start.x(), op.start.y(), op.end.x(), op.end.y(), op.heading_rad, op.worked_area_m2(),
                        c ? fmt::format("{:.4f}", c->min_clearance_m) : "", c ? field::bund_name(c->edge) : "");
   }
@@ -177,14 +186,14 @@ std::string events_csv(const run::MethodResult& r) {
 std::string summary_json(const scenario::Scenario& s, const run::RunResult& r, const Provenance& p) {
   const auto& best = r.result();
   json j = method_json(best);
-  j["peripheral"] = plan::name(s.plan.peripheral);
+  j["peripheral"] = s.plan.peripheral;
   j["accounting"] = plan::name(s.accounting);
-  if (s.plan.peripheral == plan::Peripheral::best) {
+  if (s.plan.peripheral == plan::kBest) {
     json all = json::object();
-    for (const auto& m : r.methods) all[plan::name(m.plan.method)] = method_json(m);
+    for (const auto& m : r.methods) all[m.plan.method_name()] = method_json(m);
     j["methods"] = all;
     json skipped = json::object();
-    for (const auto& sk : r.skipped) skipped[plan::name(sk.method)] = sk.reason;
+    for (const auto& sk : r.skipped) skipped[sk.method] = sk.why.reason;
     j["skipped"] = skipped;
   }
   j["rotary_tiller"] = detail::rotary_json(s, best);
@@ -211,29 +220,30 @@ std::string summary_text(const scenario::Scenario& s, const run::RunResult& r, s
   out += fmt::format("tillsim run: {} — field {:g} m × {:g} m ({:.3f} ha), headland {:g} m, {} accounting\n",
                      title, s.field.width_m, s.field.length_m, m.area.field_m2 / 1e4,
                      s.field.headland_m, plan::name(s.accounting));
-  if (s.plan.peripheral == plan::Peripheral::best) {
+  if (s.plan.peripheral == plan::kBest) {
     out += "methods simulated (peripheral: best):\n";
     for (const auto& x : r.methods)
-      out += fmt::format("  {:<16} {:>10.2f} s  ({}){}{}\n", plan::name(x.plan.method), x.total_s,
+      out += fmt::format("  {:<16} {:>10.2f} s  ({}){}{}\n", x.plan.method_name(), x.total_s,
                          hours_text(x.total_s, x.area.field_m2), &x == &m ? "  <- chosen" : "",
                          x.plan.incomplete.empty() ? "" : "  (not eligible: " + x.plan.incomplete + ")");
-    for (const auto& sk : r.skipped) out += fmt::format("  {:<16} skipped: {}\n", plan::name(sk.method), sk.reason);
+    for (const auto& sk : r.skipped) out += fmt::format("  {:<16} skipped: {}\n", sk.method, sk.why.reason);
   }
-  out += fmt::format("method {}: total {:.2f} s ({})\n", plan::name(m.plan.method), m.total_s,
+  out += fmt::format("method {}: total {:.2f} s ({})\n", m.plan.method_name(), m.total_s,
                      hours_text(m.total_s, m.area.field_m2));
-  for (int k = 0; k < plan::kOpKinds; ++k)
+  for (int k = 0; k < route::kOpKinds; ++k)
     if (m.count_by_kind[k] > 0)
-      out += fmt::format("  {:<9} {:>10.2f} s  {:>9.6g} ops\n", plan::name(static_cast<OpKind>(k)), m.time_by_kind_s[k],
+      out += fmt::format("  {:<9} {:>10.2f} s  {:>9.6g} ops\n", route::name(static_cast<OpKind>(k)), m.time_by_kind_s[k],
                          m.count_by_kind[k]);
-  out += fmt::format("closed form ({}): published {}, exact {:.2f} s ({:+.2f} %), repaired {:.2f} s ({:+.2f} %)\n",
-                     plan::name(m.plan.method),
-                     m.closed_form.published_s
-                         ? fmt::format("{:.2f} s ({:+.2f} %)", *m.closed_form.published_s,
-                                       (m.total_s / *m.closed_form.published_s - 1) * 100)
-                         : std::string("n/a"),
-                     m.closed_form.exact_s, (m.total_s / m.closed_form.exact_s - 1) * 100, m.closed_form.repaired_s,
-                     (m.total_s / m.closed_form.repaired_s - 1) * 100);
-  if (!m.closed_form.note.empty()) out += fmt::format("  note: {}\n", m.closed_form.note);
+  if (const auto& cf = m.closed_form) {
+    out += fmt::format("closed form ({}): published {}, exact {:.2f} s ({:+.2f} %), repaired {:.2f} s ({:+.2f} %)\n",
+                       m.plan.method_name(),
+                       cf->published_s ? fmt::format("{:.2f} s ({:+.2f} %)", *cf->published_s, (m.total_s / *cf->published_s - 1) * 100)
+                                       : std::string("n/a"),
+                       cf->exact_s, (m.total_s / cf->exact_s - 1) * 100, cf->repaired_s, (m.total_s / cf->repaired_s - 1) * 100);
+    if (!cf->note.empty()) out += fmt::format("  note: {}\n", cf->note);
+  } else {
+    out += fmt::format("closed form ({}): none (the paper has formulas for its four methods only)\n", m.plan.method_name());
+  }
   out += fmt::format("field efficiency {:.3f}, effective field capacity {:.4f} ha/h\n", m.field_efficiency(),
                      m.capacity_ha_h());
   out += fmt::format("area: worked {:.2f} m² of {:.2f} m²; unplowed {:.2f} m²; plowed twice {:.2f} m²\n", m.area.worked_m2,

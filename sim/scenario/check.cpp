@@ -1,5 +1,6 @@
 #include "tillsim/scenario/load.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "tillsim/plan/plan.hpp"
@@ -26,7 +27,14 @@ std::vector<core::KeyProblem> check(const Scenario& s) {
   } catch (const std::invalid_argument& e) {
     return {{"time_model.kind", e.what()}};
   }
-  return plan::check({s.field, s.tractor, s.implement, s.plan, s.accounting}, *model);
+  auto problems = key_problems(plan::check({s.field, s.tractor, s.implement, s.plan, s.accounting}, *model));
+  // Several methods that cannot work the field (`best`): by key, each message once.
+  if (problems.size() > 1) {
+    std::stable_sort(problems.begin(), problems.end(), [](const auto& a, const auto& b) { return a.key_path < b.key_path; });
+    problems.erase(std::unique(problems.begin(), problems.end(), [](const auto& a, const auto& b) { return a.message == b.message; }),
+                   problems.end());
+  }
+  return problems;
 }
 
 }  // namespace tillsim::scenario

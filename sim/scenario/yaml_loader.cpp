@@ -30,6 +30,7 @@
 #include "tillsim/core/parse.hpp"
 #include "tillsim/core/tidy.hpp"
 #include "tillsim/core/utf8.hpp"
+#include "tillsim/plan/method.hpp"
 
 #include "tillsim/scenario/load.hpp"
 #include "tillsim/timing/time_model.hpp"
@@ -113,6 +114,10 @@ struct Key {
   /// as given and echoes only it.
   std::string si_path;
   [[nodiscard]] const std::string& given_path() const { return si_path.empty() ? path : si_path; }
+  /// The member the key sets, in a given Scenario (its Subject is found from it).
+  std::function<const void*(const Scenario&)> address;
+  /// The rule as it stands now, for a key whose allowed values can grow (registered names).
+  std::function<std::string()> expect_now;
 };
 
 /// The rule and the rejected value, "must be a finite number > 0 (got -3)"; the caller prefixes the
@@ -121,7 +126,7 @@ std::string rejection(const Key& k, std::string_view got) {
   if (const auto v = parse_number(got); v && std::isfinite(*v) && *v > k.max)
     return fmt::format("must be ≤ {:g} (got {})", k.max, got);
   if (const auto v = parse_number(got); v && *v > 0.0 && *v < k.min) return fmt::format("must be ≥ {:g} (got {})", k.min, got);
-  return fmt::format("{} (got {})", k.expect, got);
+  return fmt::format("{} (got {})", k.expect_now ? k.expect_now() : k.expect, got);
 }
 
 enum class Bound { positive, non_negative, any };
@@ -142,6 +147,7 @@ Key number(std::string path, Ref ref, Bound bound, double max, bool required = f
     return true;
   };
   k.get = [ref](const Scenario& s) { return Value{ref(s)}; };
+  k.address = [ref](const Scenario& s) -> const void* { return &ref(s); };
   return k;
 }
 
@@ -156,6 +162,7 @@ Key integer(std::string path, Ref ref, int lo, int hi, std::string expect, bool 
     return true;
   };
   k.get = [ref](const Scenario& s) { return Value{ref(s)}; };
+  k.address = [ref](const Scenario& s) -> const void* { return &ref(s); };
   return k;
 }
 
@@ -186,6 +193,7 @@ Key positive_list(std::string path, Ref ref, double max, std::size_t max_items) 
     for (double v : ref(s)) text += fmt::format("{}{:g}", text.empty() ? "" : ",", v);
     return Value{text};
   };
+  k.address = [ref](const Scenario& s) -> const void* { return &ref(s); };
   return k;
 }
 
@@ -202,6 +210,7 @@ Key text(std::string path, Ref ref) {
     return true;
   };
   k.get = [ref](const Scenario& s) { return Value{ref(s)}; };
+  k.address = [ref](const Scenario& s) -> const void* { return &ref(s); };
   return k;
 }
 
@@ -216,6 +225,7 @@ Key choice(std::string path, Ref ref, const std::vector<std::string>& allowed,
     return true;
   };
   k.get = [ref](const Scenario& s) { return Value{ref(s)}; };
+  k.address = [ref](const Scenario& s) -> const void* { return &ref(s); };
   return k;
 }
 
@@ -223,6 +233,26 @@ template <class Ref>
 Key choice(std::string path, Ref ref, const std::vector<std::string>& allowed) {
   return choice(std::move(path), ref, allowed,
                 [allowed](std::string_view t) { return std::find(allowed.begin(), allowed.end(), t) != allowed.end(); });
+}
+
+/// A name from a registry that can grow at run time (peripheral methods, inner patterns): the
+/// allowed names are asked for at every check.
+template <class Ref>
+Key registered_name(std::string path, Ref ref, std::function<std::vector<std::string>()> names) {
+  Key k = choice(std::move(path), ref, names(), [names](std::string_view t) {
+    const auto all = names();
+    return std::find(all.begin(), all.end(), t) != all.end();
+  });
+  k.expect_now = [names] { return must_be_one_of(names()); };
+  return k;
+}
+
+/// The names of a registry's entries, in its order.
+template <class T>
+std::vector<std::string> names_in(const std::vector<const T*>& entries) {
+  std::vector<std::string> out;
+  for (const T* e : entries) out.emplace_back(e->name());
+  return out;
 }
 
 /// The scenario names of some enumerators, by their name() overloads (plan::name, soil::name, ...)
@@ -247,6 +277,7 @@ Key enumeration(std::string path, Ref ref, const std::array<E, N>& values) {
     return false;
   };
   k.get = [ref](const Scenario& s) { return Value{std::string(name(ref(s)))}; };
+  k.address = [ref](const Scenario& s) -> const void* { return &ref(s); };
   return k;
 }
 
@@ -351,12 +382,14 @@ std::vector<Key> make_keys() {
       key.applies = [](const Scenario& s) { return vehicle::is_rotary(s.implement) && !s.implement.gears_m_s.empty(); };
   }
 
-  k.push_back(enumeration(TILLSIM_KEY(plan.inner_pattern), std::array{InnerPattern::gathering, InnerPattern::casting}));
+  k.push_back(registered_name(TILLSIM_KEY(plan.inner_pattern), [] { return names_in(plan::inner_patterns()); }));
   k.push_back(number(TILLSIM_KEY(plan.section_m), Bound::positive, 1e4));
   k.push_back(enumeration(TILLSIM_KEY(plan.pass_rounding), std::array{PassRounding::ceil, PassRounding::nearest}));
-  k.push_back(enumeration(TILLSIM_KEY(plan.peripheral),
-                          std::array{Peripheral::mixed, Peripheral::back, Peripheral::semi_continuous,
-                                     Peripheral::continuous, Peripheral::best}));
+  k.push_back(registered_name(TILLSIM_KEY(plan.peripheral), [] {
+    auto names = names_in(plan::methods());
+    names.emplace_back(plan::kBest);
+    return names;
+  }));
   k.push_back(choice(TILLSIM_KEY(plan.turn_policy), turn::TurnPolicy::names(),
                      [](std::string_view t) { return turn::TurnPolicy::from_name(t).has_value(); }));
   k.push_back(integer(TILLSIM_KEY(plan.mixed_headland_strips), 1, 2, "must be 1 or 2"));
@@ -423,10 +456,45 @@ class Schema {
   [[nodiscard]] const std::vector<std::string>& children(const std::string& section) const {
     return children_.at(section);
   }
+  /// The key path of a member ("field.width_m"; "time_model.turn_u" for a whole fit), or empty.
+  [[nodiscard]] std::string path_of(const core::Subject& subject) const {
+    const auto it = paths_.find(subject);
+    return it == paths_.end() ? std::string() : it->second;
+  }
 
  private:
+  /// The member at `address` of a Scenario as a Subject: a member of the section struct that holds
+  /// it, else of the Scenario itself.
+  static core::Subject subject_at(const Scenario& s, const void* address) {
+    const auto* at = static_cast<const char*>(address);
+    struct Section {
+      const void* begin;
+      std::size_t size;
+      const std::type_info& type;
+    };
+    const Section sections[] = {{&s.field, sizeof s.field, typeid(s.field)},
+                                {&s.tractor, sizeof s.tractor, typeid(s.tractor)},
+                                {&s.implement, sizeof s.implement, typeid(s.implement)},
+                                {&s.plan, sizeof s.plan, typeid(s.plan)},
+                                {&s.time_model, sizeof s.time_model, typeid(s.time_model)},
+                                {&s.clearance, sizeof s.clearance, typeid(s.clearance)}};
+    for (const Section& sec : sections) {
+      const auto* b = static_cast<const char*>(sec.begin);
+      if (at >= b && at < b + sec.size) return core::Subject::at(sec.type, static_cast<std::size_t>(at - b));
+    }
+    return core::Subject::at(typeid(Scenario), static_cast<std::size_t>(at - reinterpret_cast<const char*>(&s)));
+  }
+
   Schema() : keys_(make_keys()) {
     children_[""];
+    const Scenario probe;
+    for (const Key& k : keys_) {
+      if (!k.si_path.empty() || !k.address) continue;  // a twin in other units names its SI key's member
+      // A fit's slope sits where the fit does: the fit (its section) is what a problem names.
+      const std::string_view slope = ".slope_s_per_m";
+      const bool fit_slope = k.path.size() > slope.size() && k.path.ends_with(slope);
+      paths_.emplace(subject_at(probe, k.address(probe)), fit_slope ? parent_of(k.path) : k.path);
+    }
     for (std::size_t i = 0; i < keys_.size(); ++i) {
       const std::string& path = keys_[i].path;
       leaves_.emplace(path, i);
@@ -446,6 +514,7 @@ class Schema {
   std::vector<Key> keys_;
   std::unordered_map<std::string, std::size_t> leaves_;
   std::map<std::string, std::vector<std::string>> children_;
+  std::map<core::Subject, std::string> paths_;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -1159,6 +1228,14 @@ std::string set_key(Scenario& s, std::string_view key_path, std::string_view tex
   if (!k->set(s, text)) return rejection(*k, shown(std::string(text)));
   s.given.insert(k->given_path());
   return {};
+}
+
+std::string key_path(const core::Subject& subject) { return Schema::get().path_of(subject); }
+
+std::vector<core::KeyProblem> key_problems(const std::vector<core::Problem>& problems) {
+  std::vector<core::KeyProblem> out;
+  for (const auto& p : problems) out.push_back({key_path(p.subject), p.message});
+  return out;
 }
 
 std::vector<KeyValue> flatten(const Scenario& s) {

@@ -5,7 +5,6 @@
 
 #include <fmt/format.h>
 
-#include "tillsim/plan/plan.hpp"
 #include "tillsim/timing/time_model.hpp"
 #include "tillsim/turn/turn_path.hpp"
 
@@ -29,15 +28,15 @@ class KinematicTimeModel final : public TimeModel {
     return path_s(*p) + t_.lift_lower_s;
   }
 
-  double duration_s(const plan::Operation& op) const override {
+  double duration_s(const route::Operation& op) const override {
     const double s = path_s(op.path);
     switch (op.kind) {
-      case plan::OpKind::work:
-      case plan::OpKind::arc: return s;
-      case plan::OpKind::transfer: return s;  // driven lifted between two manoeuvres: its path only
-      case plan::OpKind::turn:
-      case plan::OpKind::reverse:
-      case plan::OpKind::corner: return s + t_.lift_lower_s;
+      case route::OpKind::work:
+      case route::OpKind::arc: return s;
+      case route::OpKind::transfer: return s;  // driven lifted between two manoeuvres: its path only
+      case route::OpKind::turn:
+      case route::OpKind::reverse:
+      case route::OpKind::corner: return s + t_.lift_lower_s;
     }
     return s;
   }

@@ -1,10 +1,9 @@
-// The paper's time model (seed 000, plowing-model.md §10.1): measured regressions, not path
-// kinematics. A simulator that drove the turn paths at some speed would not reproduce them.
+// The paper's time model: its measured regressions, read from each operation's paper quantities
+// (never its path). A simulator that drove the turn paths at some speed would not reproduce them.
 #include <stdexcept>
 
 #include <fmt/format.h>
 
-#include "tillsim/plan/plan.hpp"
 #include "tillsim/timing/time_model.hpp"
 
 namespace tillsim::timing {
@@ -30,18 +29,18 @@ class PaperTimeModel final : public TimeModel {
     return std::nullopt;
   }
 
-  double duration_s(const plan::Operation& op) const override {
+  double duration_s(const route::Operation& op) const override {
+    const route::PaperMeasure& q = op.paper;
     switch (op.kind) {
-      case plan::OpKind::work: return op.length_m / work_speed_m_s_;
-      case plan::OpKind::turn:
+      case route::OpKind::work: return q.length_m / work_speed_m_s_;
+      case route::OpKind::turn:
         if (!op.turn_type) throw std::logic_error("turn operation without a turn type");
-        if (const auto t = turn_s(*op.turn_type, op.interval_m)) return *t;
+        if (const auto t = turn_s(*op.turn_type, q.turn_interval_m)) return *t;
         throw std::logic_error("the paper time model has no time for this turn type");
-      case plan::OpKind::reverse: return def_.reverse_run(op.length_m);
-      case plan::OpKind::corner: return def_.corner(op.interval_m);
-      case plan::OpKind::arc: return op.length_m / def_.arc_speed_m_s;
-      case plan::OpKind::transfer:
-        return def_.transfer_speed_m_s > 0.0 ? op.length_m / def_.transfer_speed_m_s : 0.0;
+      case route::OpKind::reverse: return def_.reverse_run(q.length_m);
+      case route::OpKind::corner: return def_.corner(q.corner_reverse_m);
+      case route::OpKind::arc: return q.length_m / def_.arc_speed_m_s;
+      case route::OpKind::transfer: return def_.transfer_speed_m_s > 0.0 ? q.length_m / def_.transfer_speed_m_s : 0.0;
     }
     return 0.0;
   }

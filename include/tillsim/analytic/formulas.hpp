@@ -24,6 +24,8 @@ inline constexpr std::array<Method, 4> kAllMethods{Method::mixed, Method::back,
                                                    Method::semi_continuous, Method::continuous};
 /// Scenario/output name: "mixed", "back", "semi_continuous", "continuous".
 [[nodiscard]] std::string_view name(Method method);
+/// The method of that name ("mixed", ...), or nothing: the paper has formulas for its four only.
+[[nodiscard]] std::optional<Method> method_from_name(std::string_view name);
 
 enum class Variant { published, exact, repaired };
 /// "published", "exact", "repaired".

@@ -1,18 +1,21 @@
 #pragma once
-/// A plan: the ordered operations that work a whole field, built from its geometry (inner block in
-/// lands, then the periphery by one method). Pure: no time is assigned here (see timing/).
+/// A plan: the ordered operations that work a whole field, built from its geometry (the inner
+/// block in lands, then the periphery by one method). Pure: no time is assigned here (timing/).
+///
+/// The stages: the field's geometry (field/) → the inner block's lands and passes, in the order of
+/// an inner pattern → the periphery, by a peripheral method (plan/method.hpp; each method is one
+/// file of sim/plan/methods/) → the route, with transfers → paths. A planner (plan/planner.hpp)
+/// turns what a method asks for into operations under an accounting: discrete (whole passes, as a
+/// tractor drives) or fractional (the closed form's real counts).
 
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
-#include "tillsim/core/diagnostic.hpp"
+#include "tillsim/core/subject.hpp"
 #include "tillsim/field/field.hpp"
-#include "tillsim/path/path.hpp"
 #include "tillsim/plan/plan_def.hpp"
-#include "tillsim/turn/turn_type.hpp"
+#include "tillsim/route/operation.hpp"
 #include "tillsim/vehicle/vehicle.hpp"
 
 namespace tillsim::timing {
@@ -21,45 +24,7 @@ class TimeModel;
 
 namespace tillsim::plan {
 
-/// What an operation does; the summary breaks time down by these.
-enum class OpKind {
-  work,      ///< a working pass or run at the working speed
-  turn,      ///< a 180° headland turn between two passes
-  reverse,   ///< a reverse-plowing run: reverse x with the plow lifted, then plow x
-  corner,    ///< a semi-continuous corner: lift, turn 90°, reverse to the bund, lower
-  arc,       ///< a plowing arc of the continuous method
-  transfer,  ///< moving between two operations without working
-};
-inline constexpr int kOpKinds = 6;
-/// "work", "turn", "reverse", "corner", "arc", "transfer".
-[[nodiscard]] const char* name(OpKind k);
-
-/// Which part of the field an operation belongs to.
-enum class Part { inner, headland_strip, headland_corner, back_half, ring, ring_corner };
-/// "inner", "headland_strip", ...
-[[nodiscard]] const char* name(Part p);
-
-/// One operation in the field frame (origin at the lower-left corner, x across, y along).
-struct Operation {
-  OpKind kind = OpKind::work;
-  Part part = Part::inner;
-  Eigen::Vector2d start{0, 0};
-  Eigen::Vector2d end{0, 0};
-  double heading_rad = 0.0;   ///< driving heading at the start (0 = +x, π/2 = +y)
-  double length_m = 0.0;      ///< worked length (work, reverse, arc) or distance (transfer)
-  double interval_m = 0.0;    ///< turn: distance between the passes; corner: reverse distance
-  std::optional<turn::TurnType> turn_type;  ///< turns only
-  double worked_width_m = 0.0;  ///< width plowed (the last strip may be clipped); 0 when not working
-  double weight = 1.0;          ///< how many such operations this stands for (fractional accounting)
-  int section = 0;              ///< land (inner block) or headland (1, 2), 0 when none
-  int lap = 0;                  ///< ring lap, from the outside (1…), 0 when none
-  /// The manoeuvre as driven: segments with their direction (cusps) and whether the implement
-  /// works. Consecutive operations of a discrete plan join in position and heading. Empty but for
-  /// transfers when the plan was built without paths (PlanInput::paths).
-  path::Path path;
-  /// Worked area of this operation, weight included, m².
-  [[nodiscard]] double worked_area_m2() const { return weight * worked_width_m * length_m; }
-};
+class PeripheralMethod;
 
 /// Area the plan leaves unplowed or plows twice, with its cause (m², weight included).
 struct AreaNote {
@@ -69,9 +34,9 @@ struct AreaNote {
 
 /// A whole-field plan for one peripheral method.
 struct Plan {
-  Peripheral method = Peripheral::semi_continuous;  ///< never `best`
+  const PeripheralMethod* method = nullptr;
   Accounting accounting = Accounting::discrete;
-  std::vector<Operation> ops;
+  std::vector<route::Operation> ops;
   std::vector<AreaNote> unplowed;     ///< known gaps (rounding, the strip left by 1 mixed strip)
   std::vector<AreaNote> plowed_twice; ///< known overlaps (continuous arcs in the corners)
   double field_area_m2 = 0.0;
@@ -80,6 +45,8 @@ struct Plan {
   std::string incomplete;
   int inner_passes = 0;       ///< passes of the inner block (discrete accounting)
   int passes_per_section = 0; ///< n = round(w/b)
+  /// The method's name ("semi_continuous", ...).
+  [[nodiscard]] std::string_view method_name() const;
 };
 
 /// Everything the planner needs.
@@ -97,16 +64,28 @@ struct PlanInput {
   bool transfer_lengths = true;
 };
 
-/// The plan for `method` (not `best`). Turn types come from the plan's turn policy, which may ask
-/// the time model (policy `fastest`). Throws std::invalid_argument when the plan is impossible;
-/// check() first to get the reasons by key.
-[[nodiscard]] Plan build_plan(const PlanInput& in, Peripheral method, const timing::TimeModel& model);
+/// Why a method cannot work a field: the setting to blame and the reason.
+struct Infeasible {
+  core::Subject subject;
+  std::string reason;
+};
 
-/// Why the plan cannot be built, by scenario key (field.width_m, plan.turn_policy, ...): the
-/// geometry below, then whatever stops a plan from being built or timed (it builds them).
-[[nodiscard]] std::vector<core::KeyProblem> check(const PlanInput& in, const timing::TimeModel& model);
+/// A plan, or why there is none.
+struct Outcome {
+  std::optional<Plan> plan;
+  Infeasible why;  ///< when there is no plan
+  [[nodiscard]] bool ok() const { return plan.has_value(); }
+};
+
+/// The plan of `method`. Turn types come from the plan's turn policy, which may ask the time model
+/// (policy `fastest`).
+[[nodiscard]] Outcome build_plan(const PlanInput& in, const PeripheralMethod& method, const timing::TimeModel& model);
+
+/// Why the plan cannot be built: the geometry below, then whatever stops a plan of the scenario's
+/// method (every method for `best`, which needs one) from being built or timed (it builds them).
+[[nodiscard]] std::vector<core::Problem> check(const PlanInput& in, const timing::TimeModel& model);
 /// The cheap part of check: sizes that no plan can work (W − 2l < b, l < b, …), without building one.
-[[nodiscard]] std::vector<core::KeyProblem> check_geometry(const PlanInput& in);
+[[nodiscard]] std::vector<core::Problem> check_geometry(const PlanInput& in);
 
 /// The most operations one plan may hold; check_geometry refuses, before building, a field whose
 /// estimated_operations exceed it.
@@ -117,9 +96,8 @@ inline constexpr std::size_t kMaxOperations = 250'000;
 /// Passes per land n = round(w/b), at least 1.
 [[nodiscard]] int passes_per_section(const PlanInput& in);
 
-/// The slot order of a block of `passes` slots worked in lands of `per_section` (gathering:
-/// centre out, lands following where the previous one ended; casting: edges in). Slot 0 is at the
-/// block's low edge. Exposed for tests.
-[[nodiscard]] std::vector<int> pass_order(int passes, int per_section, InnerPattern pattern);
+/// The slot order of a block of `passes` slots worked in lands of `per_section` by the named inner
+/// pattern. Slot 0 is at the block's low edge. Exposed for tests.
+[[nodiscard]] std::vector<int> pass_order(int passes, int per_section, std::string_view pattern);
 
 }  // namespace tillsim::plan

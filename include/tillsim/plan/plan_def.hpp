@@ -5,13 +5,10 @@
 
 namespace tillsim::plan {
 
-/// Order of passes inside a land: gathering (內返耕法, centre outwards) or casting (外返耕法,
-/// edges inwards). Both give the intervals b…(n−1)b.
-enum class InnerPattern { gathering, casting };
 /// How a width that is not a whole number of passes is covered.
 enum class PassRounding { ceil, nearest };
-/// How the periphery is plowed; `best` simulates all four and keeps the fastest.
-enum class Peripheral { mixed, back, semi_continuous, continuous, best };
+/// The peripheral-method name that simulates every registered method and keeps the fastest.
+inline constexpr const char* kBest = "best";
 /// Reverse distance of a semi-continuous corner: the paper's x = l for every lap, or the physical
 /// d_k + r of lap k (d_k = (k − ½)b from the bund).
 enum class CornerDistance { headland, physical };
@@ -22,20 +19,22 @@ enum class Accounting { discrete, fractional };
 
 /// Scenario section `plan`.
 struct PlanDef {
-  InnerPattern inner_pattern = InnerPattern::gathering;
+  /// Order of the passes in a land, by the name of a registered inner pattern (plan/method.hpp):
+  /// gathering (內返耕法, centre outwards) or casting (外返耕法, edges inwards).
+  std::string inner_pattern = "gathering";
   double section_m = 7.0;  ///< w, land width; n = round(w/b) passes
   PassRounding pass_rounding = PassRounding::ceil;
-  Peripheral peripheral = Peripheral::semi_continuous;
+  /// How the periphery is plowed, by the name of a registered method (mixed, back,
+  /// semi_continuous, continuous, ...), or kBest.
+  std::string peripheral = "semi_continuous";
   std::string turn_policy = "paper";  ///< see turn::TurnPolicy::from_name
   int mixed_headland_strips = 2;      ///< 2 = the physical field; 1 = the paper's accounting (E9)
   CornerDistance corner_distance = CornerDistance::headland;
   double arc_radius_m = 3.5;  ///< r1, plowing radius of the continuous method's corners
 };
 
-// Scenario names of the enumerators ("gathering", "semi_continuous", ...).
-[[nodiscard]] const char* name(InnerPattern v);
+// Scenario names of the enumerators ("ceil", "headland", ...).
 [[nodiscard]] const char* name(PassRounding v);
-[[nodiscard]] const char* name(Peripheral v);
 [[nodiscard]] const char* name(CornerDistance v);
 [[nodiscard]] const char* name(Accounting v);
 

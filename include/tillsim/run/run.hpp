@@ -6,25 +6,30 @@
 #include <array>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "tillsim/check/clearance.hpp"
 #include "tillsim/plan/plan.hpp"
 #include "tillsim/scenario/scenario.hpp"
+#include "tillsim/soil/pass_outcomes.hpp"
+#include "tillsim/vehicle/rotary_tiller.hpp"
 
 namespace tillsim::run {
 
-/// One operation as the engine ran it.
+/// One operation as the engine ran it: its price (what it cost) and when.
 struct OperationRecord {
   double start_s = 0.0;
   double end_s = 0.0;
   double duration_s = 0.0;  ///< weight × the time model's duration
+  int agent = 0;            ///< the machine that did it
 };
 
 /// Worked area against the field's, with the gaps and overlaps explained (m²).
 struct AreaAccount {
   double field_m2 = 0.0;
-  std::array<double, plan::kOpKinds> worked_by_kind_m2{};
+  std::array<double, route::kOpKinds> worked_by_kind_m2{};
   double worked_m2 = 0.0;
   double unplowed_m2 = 0.0;
   double plowed_twice_m2 = 0.0;
@@ -54,17 +59,28 @@ struct ClearanceReport {
   [[nodiscard]] const check::Clearance& worst() const { return *by_op[*worst_op]; }
 };
 
+/// What a rotary tiller's run did besides its times: the setting as run, with its kinematics and
+/// checks, the soil it loosened and the soil outcomes of its passes (seed 002's empirical defaults).
+struct RotaryOutcome {
+  vehicle::RotaryTiller tiller;
+  double loosened_m3 = 0.0;  ///< A·h·(1 − R/(p·h)) over the area worked
+  soil::PassOutcomes soil;
+};
+
 /// One peripheral method, simulated.
 struct MethodResult {
   plan::Plan plan;
   std::vector<OperationRecord> records;  ///< one per plan operation
   double total_s = 0.0;
-  std::array<double, plan::kOpKinds> time_by_kind_s{};
-  std::array<double, plan::kOpKinds> count_by_kind{};  ///< weights summed (whole numbers when discrete)
+  std::array<double, route::kOpKinds> time_by_kind_s{};
+  std::array<double, route::kOpKinds> count_by_kind{};  ///< weights summed (whole numbers when discrete)
   std::map<std::string, double> turns_by_type;          ///< weights summed per turn type
   AreaAccount area;
-  ClosedForm closed_form;
+  /// The paper's closed form for the same field and method; none for a method the paper has no
+  /// formula for.
+  std::optional<ClosedForm> closed_form;
   ClearanceReport clearance;
+  std::optional<RotaryOutcome> rotary;  ///< for a rotary tiller
   std::size_t events = 0;       ///< events the engine fired
   bool time_monotonic = true;   ///< the clock never went back (checked by an observer)
   double theoretical_time_s = 0.0;  ///< plowed area / (b·V1): ASABE EP496's theoretical time
@@ -77,8 +93,8 @@ struct MethodResult {
 
 /// A method `best` could not use, and why.
 struct Skipped {
-  plan::Peripheral method;
-  std::string reason;
+  std::string method;
+  plan::Infeasible why;
 };
 
 struct RunResult {
@@ -97,8 +113,20 @@ struct Options {
   bool summary_only = false;
 };
 
-/// Simulates a valid scenario (see scenario::check). Deterministic: the same scenario gives the
-/// same result, bit for bit.
+/// Why a scenario cannot be run: no method can work its field (the method asked for, or every
+/// registered one for `best`); each reason names the setting to blame.
+class Unworkable : public std::runtime_error {
+ public:
+  Unworkable(std::string what, std::vector<Skipped> reasons) : std::runtime_error(std::move(what)), reasons_(std::move(reasons)) {}
+  [[nodiscard]] const std::vector<Skipped>& reasons() const { return reasons_; }
+
+ private:
+  std::vector<Skipped> reasons_;
+};
+
+/// Simulates a valid scenario (see scenario::check) to the end: World(s, options).run(). Throws
+/// Unworkable when no method can work it. Deterministic: the same scenario gives the same result,
+/// bit for bit.
 [[nodiscard]] RunResult simulate(const scenario::Scenario& s, const Options& options = {});
 
 /// The planner's input from a scenario.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "tillsim/core/diagnostic.hpp"
+#include "tillsim/core/subject.hpp"
 #include "tillsim/scenario/scenario.hpp"
 #include "tillsim/scenario/sweep_def.hpp"
 
@@ -53,6 +54,12 @@ struct Override {
 /// Sets one key (a leaf of the schema) from its text as a scenario file would; the message of
 /// the rule it breaks ("must be a finite number > 0 (got -3)"), or empty when it was set.
 [[nodiscard]] std::string set_key(Scenario& s, std::string_view key_path, std::string_view text);
+
+/// The key path of a definition struct's member ("field.width_m"; "time_model.turn_u" for a
+/// whole fit), or empty for a member no key sets.
+[[nodiscard]] std::string key_path(const core::Subject& subject);
+/// Problems by member as problems by key path.
+[[nodiscard]] std::vector<core::KeyProblem> key_problems(const std::vector<core::Problem>& problems);
 
 /// One key of the schema with its value: the scenario as run, in schema order.
 struct KeyValue {

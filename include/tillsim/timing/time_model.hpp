@@ -9,27 +9,21 @@
 #include <string_view>
 #include <vector>
 
+#include "tillsim/analytic/coefficients.hpp"
 #include "tillsim/core/linear_fit.hpp"
+#include "tillsim/route/operation.hpp"
 #include "tillsim/turn/turn_type.hpp"
 #include "tillsim/vehicle/vehicle.hpp"
 
-namespace tillsim::plan {
-struct Operation;
-}
-
 namespace tillsim::timing {
 
-/// Scenario section `time_model`. Every coefficient defaults to the paper's (Appendices 1-4).
-struct TimeModelDef {
+/// Scenario section `time_model`. The regressions and V3 default to the paper's measured times
+/// (analytic::MeasuredTimes, Appendices 1-4): turn_u, turn_omega, turn_figure8, turn_v (180° turns
+/// at interval x), reverse_run (one reverse-plowing run of length x), corner (a semi-continuous
+/// corner at reverse distance x), arc_speed_m_s (plowing on the continuous method's arcs).
+struct TimeModelDef : analytic::MeasuredTimes {
   std::string kind = "paper";
-  core::LinearFit turn_u{1.1, 4.0};         ///< yU(x), s
-  core::LinearFit turn_omega{-0.6, 13.0};   ///< yΩ(x), s
-  core::LinearFit turn_figure8{0.78, 12.0}; ///< y8(x), s
-  core::LinearFit turn_v{0.32, 16.0};       ///< yV(x), s
-  core::LinearFit reverse_run{1.8, 5.0};    ///< one reverse-plowing run of length x, s
-  core::LinearFit corner{0.8, 8.0};         ///< semi-continuous corner at reverse distance x, s
-  double arc_speed_m_s = 0.8;               ///< V3, plowing on the continuous method's arcs
-  double transfer_speed_m_s = 0.0;          ///< 0: transfers take no time, as in the paper
+  double transfer_speed_m_s = 0.0;  ///< 0: transfers take no time, as in the paper
 };
 
 /// Maps operations to durations. Implementations are stateless after construction and thread-safe.
@@ -38,7 +32,7 @@ class TimeModel {
   virtual ~TimeModel() = default;
   [[nodiscard]] virtual std::string_view name() const = 0;
   /// Duration of one operation (its weight not applied), s.
-  [[nodiscard]] virtual double duration_s(const plan::Operation& op) const = 0;
+  [[nodiscard]] virtual double duration_s(const route::Operation& op) const = 0;
   /// Time of one 180° turn of this type at interval x, s, or empty when the model has no time for
   /// this type (the paper measured only u, omega, figure8 and v). The policies compare these.
   [[nodiscard]] virtual std::optional<double> turn_s(turn::TurnType type, double interval_m) const = 0;

@@ -233,7 +233,7 @@ TEST(PublishedTotals, OnlyWhereThePrintedCoefficientsApply) {
   EXPECT_NE(why.find("regressions"), std::string::npos);
   // Constants that do not enter (13) or (14) leave the published totals valid.
   Coefficients unused = paper;
-  unused.figure8 = {1, 1};
+  unused.turn_figure8 = {1, 1};
   unused.arc_speed_m_s = 0.5;
   EXPECT_TRUE(published_totals(unused, field(35, 100)));
   EXPECT_THROW((void)total_time_s(paper, field(35, 100), Method::mixed, Variant::published), std::invalid_argument);

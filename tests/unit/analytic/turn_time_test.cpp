@@ -24,11 +24,11 @@ TEST(TurnTime, RegressionsGiveThePrintedLines) {
 
 TEST(TurnTime, Fig6LinesCrossWhereTheSpecSays) {
   // Spec §2 / §12: 0.725, 5.294 (= 9/1.7), 8.70 and 15.4 m.
-  EXPECT_NEAR(crossing_m(paper.figure8, paper.omega), 0.725, 5e-4);
-  EXPECT_NEAR(crossing_m(paper.omega, paper.u), 9.0 / 1.7, 1e-12);
-  EXPECT_NEAR(paper.u(9.0 / 1.7), 9.82, 5e-3);
-  EXPECT_NEAR(crossing_m(paper.figure8, paper.v), 8.70, 5e-3);
-  EXPECT_NEAR(crossing_m(paper.v, paper.u), 15.4, 0.05);
+  EXPECT_NEAR(crossing_m(paper.turn_figure8, paper.turn_omega), 0.725, 5e-4);
+  EXPECT_NEAR(crossing_m(paper.turn_omega, paper.turn_u), 9.0 / 1.7, 1e-12);
+  EXPECT_NEAR(paper.turn_u(9.0 / 1.7), 9.82, 5e-3);
+  EXPECT_NEAR(crossing_m(paper.turn_figure8, paper.turn_v), 8.70, 5e-3);
+  EXPECT_NEAR(crossing_m(paper.turn_v, paper.turn_u), 15.4, 0.05);
 }
 
 TEST(TurnTime, ChoiceRuleIsFeasibilityNotTheLowerLine) {
@@ -38,7 +38,7 @@ TEST(TurnTime, ChoiceRuleIsFeasibilityNotTheLowerLine) {
   EXPECT_EQ(paper_turn_choice(paper, 5.29), PaperTurn::omega);
   EXPECT_EQ(paper_turn_choice(paper, 5.3), PaperTurn::u);
   EXPECT_NEAR(paper_turn_time_s(paper, 7.0), 11.7, 1e-12);
-  EXPECT_NEAR(paper.omega(7.0), 8.8, 1e-12);
+  EXPECT_NEAR(paper.turn_omega(7.0), 8.8, 1e-12);
   EXPECT_NEAR(paper_turn_time_s(paper, 3.5), 10.9, 1e-12);  // the transition turn between lands
 }
 
@@ -111,9 +111,9 @@ TEST(SectionOptimum, DiscreteGatheringSumPrefersTenPasses) {
 TEST(SectionOptimum, RefittedAppendixLinesKeepTheOptimumNear6point6m) {
   // §9: with the least-squares Ω and U lines the switch is 5.230 m, x* = 6.55 m, C(7)/b = 112.20 s.
   Coefficients fit;
-  fit.omega = {-0.6122, 12.986};
-  fit.u = {1.0758, 4.156};
-  fit.min_turn_radius_m = crossing_m(fit.omega, fit.u) / 2.0;
+  fit.turn_omega = {-0.6122, 12.986};
+  fit.turn_u = {1.0758, 4.156};
+  fit.min_turn_radius_m = crossing_m(fit.turn_omega, fit.turn_u) / 2.0;
   EXPECT_NEAR(2 * fit.min_turn_radius_m, 5.230, 2e-3);  // the spec rounds the refit lines
   EXPECT_NEAR(optimum_section_integral_m(fit), 6.55, 5e-3);
   EXPECT_NEAR(section_turn_time_s(fit, 7.0), 112.20, 0.01);

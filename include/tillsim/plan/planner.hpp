@@ -1,0 +1,116 @@
+#pragma once
+/// What a peripheral method asks of the planner: blocks of passes, reverse runs and rings, in the
+/// field frame. The planner turns each into operations under the plan's accounting, so a method
+/// never asks which accounting it is planned under: the discrete planner (whole passes, strips and
+/// laps, as a tractor drives; transfers join the operations) and the fractional one (the closed
+/// form's real counts, one weighted operation standing for many) read the same requests.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "tillsim/core/subject.hpp"
+#include "tillsim/field/field.hpp"
+#include "tillsim/plan/plan.hpp"
+#include "tillsim/route/operation.hpp"
+
+namespace tillsim::plan {
+
+/// Parallel passes across a rectangle with a turn between consecutive ones, in lands.
+struct PassBlock {
+  field::Rect area;
+  bool along_y = true;        ///< passes parallel to y (across x), else parallel to x
+  int passes_per_land = 1;    ///< discrete: whole passes in a land
+  double land_m = 0.0;        ///< fractional: the width of a land, whose turns are priced on average
+  route::Part part = route::Part::inner;
+  int first_section = 1;      ///< the first land's number; the next ones count up
+};
+
+/// Where a run starts, and the way it faces.
+struct Placement {
+  Eigen::Vector2d at{0, 0};
+  double heading_rad = 0.0;
+};
+
+/// A band of strips of the implement's width, stacked from an edge, each worked by a reverse run at
+/// every placement (the same strip of each), the strips' centres offset along `stack`.
+struct ReverseStrips {
+  std::vector<Placement> places;
+  Eigen::Vector2d stack{0, 1};  ///< unit vector: the way the strips stack from the band's edge
+  double band_m = 0.0;          ///< the band's width across the strips
+  double run_m = 0.0;           ///< each run's length
+  route::Part part = route::Part::headland_corner;
+  int section = 0;
+  std::string gap_what;         ///< names the band when whole strips leave part of it unplowed
+};
+
+/// `count` reverse runs side by side, the implement's width apart, centred on a placement
+/// (discrete: ⌈count⌉ whole runs; fractional: count).
+struct CentredRuns {
+  Placement centre;
+  double count = 0.0;
+  double run_m = 0.0;
+  route::Part part = route::Part::ring_corner;
+  int section = 0;
+};
+
+/// One piece of a ring lap: a working straight, or a working arc of `radius_m` turning left.
+struct RingPiece {
+  bool arc = false;
+  Eigen::Vector2d from{0, 0}, to{0, 0};
+  double heading_rad = 0.0;  ///< an arc's heading at `from` (a straight's is from → to)
+  double radius_m = 0.0;
+};
+
+/// Laps of a band around the field from the outside in, each lap's pieces at distance d from the
+/// bunds; consecutive straights joined by corner manoeuvres when `corner_reverse_m` is given
+/// (discrete: one between each two runs; fractional: one per run, the closed form's count).
+struct Ring {
+  double band_m = 0.0;
+  double gap_along_m = 0.0;   ///< the ring's length, for the area whole laps leave unplowed
+  std::string gap_what;
+  std::function<std::vector<RingPiece>(double d)> lap;
+  std::function<double(double d)> corner_reverse_m;  ///< empty: pieces join without corners
+};
+
+/// The planner a method works through. It also keeps the plan's area notes.
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  [[nodiscard]] const PlanInput& input() const { return in_; }
+  [[nodiscard]] double width_m() const { return in_.field.width_m; }
+  [[nodiscard]] double length_m() const { return in_.field.length_m; }
+  [[nodiscard]] double headland_m() const { return in_.field.headland_m; }
+  [[nodiscard]] double implement_width_m() const { return in_.implement.width_m; }
+  [[nodiscard]] double turn_radius_m() const { return in_.tractor.min_turn_radius_m; }
+  /// Strips of the implement's width that cover `extent_m` (plan.pass_rounding).
+  [[nodiscard]] int strips(double extent_m) const;
+
+  virtual void pass_block(const PassBlock& b) = 0;
+  virtual void reverse_strips(const ReverseStrips& r) = 0;
+  /// Returns the number of runs planned (whole when discrete).
+  virtual double centred_runs(const CentredRuns& r) = 0;
+  /// Returns the area the laps leave unplowed (noted in the plan).
+  virtual double ring(const Ring& r) = 0;
+  /// The distance from the bunds of the innermost lap of a band `band_m` wide.
+  [[nodiscard]] virtual double innermost_lap_m(double band_m) const = 0;
+
+  /// Operations planned so far; worked area of the operations from `mark` on.
+  [[nodiscard]] std::size_t mark() const { return plan_.ops.size(); }
+  [[nodiscard]] double worked_since(std::size_t mark) const;
+  void unplowed(double area_m2, std::string reason) { plan_.unplowed.push_back({area_m2, std::move(reason)}); }
+  void plowed_twice(double area_m2, std::string reason) { plan_.plowed_twice.push_back({area_m2, std::move(reason)}); }
+  /// The plan leaves part of the field by design (`best` does not choose it).
+  void incomplete(std::string why) { plan_.incomplete = std::move(why); }
+  /// The method cannot work this field: planning stops, and build_plan says why.
+  [[noreturn]] void infeasible(core::Subject subject, std::string reason) const;
+
+ protected:
+  Planner(const PlanInput& in, Plan& plan) : in_(in), plan_(plan) {}
+  const PlanInput& in_;
+  Plan& plan_;
+};
+
+}  // namespace tillsim::plan

@@ -1,0 +1,118 @@
+// The discrete planner: whole passes, strips and laps, one turn between consecutive passes and a
+// transfer wherever an operation does not start where the last one ended, as a tractor drives.
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "planner_base.hpp"
+
+namespace tillsim::plan::detail {
+namespace {
+
+using Eigen::Vector2d;
+using route::Part;
+
+class DiscretePlanner final : public PlannerBase {
+ public:
+  using PlannerBase::PlannerBase;
+
+  void inner_block(const field::Rect& area) override {
+    pass_block({area, true, n_, n_ * b_, Part::inner, 1});
+    plan_.inner_passes = strips(area.width());
+  }
+
+  void pass_block(const PassBlock& blk) override {
+    const field::Rect& block = blk.area;
+    const bool along_y = blk.along_y;
+    const double across = along_y ? block.width() : block.height();
+    const double lo_across = along_y ? block.x0 : block.y0;
+    const double lo = along_y ? block.y0 : block.x0, hi = along_y ? block.y1 : block.x1;
+    const int passes = strips(across);
+    const char* what = blk.part == Part::inner ? "inner block" : "headland strip";
+    note_gap(across, passes, hi - lo, what);
+    const auto order = pattern_.order(passes, blk.passes_per_land);
+    auto point = [&](double c, double a) { return along_y ? Vector2d(c, a) : Vector2d(a, c); };
+    // Slot j's pass runs at (j + ½)b. A last strip narrower than b is plowed with the plow's edge
+    // on the block's edge (the plow overlaps the strip before it), not centred on the strip,
+    // which would put the tractor over the bund; a block narrower than b is plowed centred.
+    auto centre = [&](int j) {
+      const double c = (j + 0.5) * b_;
+      return lo_across + ((j + 1) * b_ <= across + 1e-9 ? c : std::max(across - b_ / 2, across / 2));
+    };
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      const int slot = order[i].first;
+      const int section = blk.first_section + order[i].second;
+      const double c = centre(slot);
+      // A clipped last strip is plowed with the whole plow against the edge: it works b, b − w of
+      // it over the strip before (a block narrower than b is worked only where it lies).
+      const double strip = std::min(b_, across - slot * b_);
+      const bool against_edge = strip < b_ - 1e-9 && across >= b_ - 1e-9;
+      const double width = against_edge ? b_ : strip;
+      if (against_edge)
+        plowed_twice((b_ - strip) * (hi - lo),
+                     fmt::format("{}: the last strip, {:.3f} m wide, is worked with the whole {:g} m implement against the "
+                                 "edge, over {:.3f} m of the strip before it",
+                                 what, strip, b_, b_ - strip));
+      const bool forward = i % 2 == 0;
+      const Vector2d from = point(c, forward ? lo : hi), to = point(c, forward ? hi : lo);
+      add(work(from, to, width, blk.part, section, 0));
+      if (i + 1 == order.size()) break;
+      const int next = order[i + 1].first;
+      const double c_next = centre(next);
+      // Whole slots: |Δj|·b exactly (the turn-type rule compares intervals with 2r).
+      const bool whole = (std::max(slot, next) + 1) * b_ <= across + 1e-9;
+      add_turn(to, point(c_next, forward ? hi : lo), plan_.ops.back().heading_rad,
+               whole ? std::abs(next - slot) * b_ : std::abs(c_next - c), blk.part, section, 1.0);
+    }
+  }
+
+  void reverse_strips(const ReverseStrips& r) override {
+    const int runs = strips(r.band_m);
+    note_gap(r.band_m, runs, r.run_m * static_cast<double>(r.places.size()), r.gap_what);
+    for (const Placement& p : r.places)
+      for (int j = 0; j < runs; ++j)
+        reverse_run(p.at + strip_centre(j, r.band_m) * r.stack, p.heading_rad, r.run_m, std::min(b_, r.band_m - j * b_),
+                    r.part, r.section, 1.0);
+  }
+
+  double centred_runs(const CentredRuns& r) override {
+    // The runs lie side by side across the placement's line, b apart, centred on it.
+    const double runs = std::ceil(r.count - 1e-9);
+    const double h = r.centre.heading_rad;
+    const Vector2d across(-std::sin(h), std::cos(h));
+    for (int j = 0; j < static_cast<int>(runs); ++j)
+      reverse_run(r.centre.at + (j - (runs - 1) / 2.0) * b_ * across, h, r.run_m, b_, r.part, r.section, 1.0);
+    return runs;
+  }
+
+  double ring(const Ring& ring) override {
+    const int laps = strips(ring.band_m);
+    const double gap = note_gap(ring.band_m, laps, ring.gap_along_m, ring.gap_what);
+    bool first = true;
+    for (int k = 1; k <= laps; ++k) {
+      const double d = strip_centre(k - 1, ring.band_m), width = std::min(b_, ring.band_m - (k - 1) * b_);
+      for (const RingPiece& piece : ring.lap(d)) {
+        if (piece.arc) {
+          add_arc(piece.from, piece.to, piece.heading_rad, piece.radius_m, width, k, 1.0);
+          continue;
+        }
+        if (ring.corner_reverse_m && !first) add_corner(pos_.p, piece.from, pos_.heading_rad, ring.corner_reverse_m(d), k, 1.0);
+        first = false;
+        add(work(piece.from, piece.to, width, Part::ring, 0, k));
+      }
+    }
+    return gap;
+  }
+
+  double innermost_lap_m(double band_m) const override { return strip_centre(strips(band_m) - 1, band_m); }
+};
+
+}  // namespace
+
+std::unique_ptr<PlannerBase> make_discrete_planner(const PlanInput& in, Plan& plan, const timing::TimeModel& model,
+                                                   const InnerPattern& pattern) {
+  return std::make_unique<DiscretePlanner>(in, plan, model, pattern);
+}
+
+}  // namespace tillsim::plan::detail

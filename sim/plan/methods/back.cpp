@@ -1,0 +1,36 @@
+// Back plowing (後退耕法, Fig. 11): each headland split at W/2, each half reverse-plowed in l/b runs.
+#include <memory>
+#include <numbers>
+
+#include "tillsim/plan/method.hpp"
+#include "tillsim/plan/planner.hpp"
+
+namespace tillsim::plan::detail {
+namespace {
+
+class Back final : public PeripheralMethod {
+ public:
+  std::string_view name() const override { return "back"; }
+  InnerBlock inner_block() const override { return InnerBlock::between_end_headlands; }
+
+  void plan_periphery(Planner& p) const override {
+    const double W = p.width_m(), L = p.length_m(), l = p.headland_m();
+    for (int h = 0; h < 2; ++h) {
+      const double y0 = h == 0 ? 0.0 : L - l;
+      // Both halves start at the middle: one run faces west, the other east.
+      p.reverse_strips({{{{W / 2, y0}, std::numbers::pi}, {{W / 2, y0}, 0.0}},
+                        {0, 1},
+                        l,
+                        W / 2,
+                        route::Part::back_half,
+                        h + 1,
+                        "back-plowed headland"});
+    }
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<PeripheralMethod> make_back() { return std::make_unique<Back>(); }
+
+}  // namespace tillsim::plan::detail

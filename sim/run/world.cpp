@@ -1,0 +1,263 @@
+// The world: each candidate method's plan driven through the event kernel by its agent, then
+// accounted (time, area), set beside the paper's closed form, checked for clearance, and, for a
+// rotary tiller, given its setting's kinematics and soil outcomes, so that the reports only format.
+#include "tillsim/run/world.hpp"
+
+#include <cmath>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "tillsim/analytic/formulas.hpp"
+#include "tillsim/check/clearance.hpp"
+#include "tillsim/des/simulation.hpp"
+#include "tillsim/plan/method.hpp"
+#include "tillsim/timing/time_model.hpp"
+
+namespace tillsim::run {
+namespace {
+
+void account(MethodResult& r) {
+  for (std::size_t i = 0; i < r.plan.ops.size(); ++i) {
+    const auto& op = r.plan.ops[i];
+    const int k = static_cast<int>(op.kind);
+    r.time_by_kind_s[k] += r.records[i].duration_s;
+    r.count_by_kind[k] += op.weight;
+    if (op.turn_type) r.turns_by_type[std::string(turn::name(*op.turn_type))] += op.weight;
+    r.area.worked_by_kind_m2[k] += op.worked_area_m2();
+    r.area.worked_m2 += op.worked_area_m2();
+  }
+  r.area.field_m2 = r.plan.field_area_m2;
+  r.area.unplowed = r.plan.unplowed;
+  r.area.plowed_twice = r.plan.plowed_twice;
+  for (const auto& n : r.area.unplowed) r.area.unplowed_m2 += n.area_m2;
+  // What was worked beyond the plowed part of the field was worked twice.
+  r.area.plowed_twice_m2 = std::max(0.0, r.area.worked_m2 - (r.area.field_m2 - r.area.unplowed_m2));
+  double explained = 0.0;
+  for (const auto& n : r.area.plowed_twice) explained += n.area_m2;
+  const double rest = r.area.plowed_twice_m2 - explained;
+  if (std::abs(rest) > 1e-6 * r.area.field_m2)
+    r.area.plowed_twice.push_back({rest, "not explained by the plan (overlaps or gaps the planner does not know of)"});
+}
+
+/// Sweeps the footprint along every manoeuvre against the bunds.
+void check_clearance(MethodResult& r, const scenario::Scenario& s, const check::ClearanceChecker& checker) {
+  auto& c = r.clearance;
+  c.checked = true;
+  c.by_op.assign(r.plan.ops.size(), std::nullopt);
+  const auto fp = vehicle::make_footprint(s.tractor, s.implement);
+  const auto bunds = field::bunds(s.field);
+  for (std::size_t i = 0; i < r.plan.ops.size(); ++i) {
+    const auto& op = r.plan.ops[i];
+    if (op.kind == route::OpKind::work) continue;
+    const auto& m = c.by_op[i] = checker.check(op.path, fp, bunds);
+    ++c.manoeuvres;
+    if (m->crosses) ++c.leaving, ++c.leaving_by_bund[m->edge];
+    if (!c.worst_op || m->min_clearance_m < c.worst().min_clearance_m) c.worst_op = i;
+  }
+}
+
+analytic::Coefficients coefficients(const scenario::Scenario& s) {
+  analytic::Coefficients c;
+  static_cast<analytic::MeasuredTimes&>(c) = s.time_model;
+  c.plow_width_m = s.implement.width_m;
+  c.work_speed_m_s = s.implement.speed_m_s;
+  c.min_turn_radius_m = s.tractor.min_turn_radius_m;
+  c.arc_radius_m = s.plan.arc_radius_m;
+  return c;
+}
+
+/// The paper's closed form for the plan's field and method, when the paper has one for the method.
+std::optional<ClosedForm> closed_form(const scenario::Scenario& s, const plan::Plan& p) {
+  const auto m = analytic::method_from_name(p.method_name());
+  if (!m) return std::nullopt;
+  const auto c = coefficients(s);
+  // The simulator works lands of n = round(w/b) passes, so the closed form gets w_eff = n·b.
+  const analytic::Layout f{.width_m = s.field.width_m, .length_m = s.field.length_m,
+                           .headland_m = s.field.headland_m, .section_m = p.passes_per_section * s.implement.width_m};
+  ClosedForm cf;
+  cf.exact_s = analytic::total_time_s(c, f, *m, analytic::Variant::exact);
+  cf.repaired_s = analytic::total_time_s(c, f, *m, analytic::Variant::repaired);
+  if (const auto pub = analytic::published_totals(c, f)) {
+    if (*m == analytic::Method::mixed) cf.published_s = pub->mixed_s;
+    if (*m == analytic::Method::semi_continuous) cf.published_s = pub->semi_continuous_s;
+  }
+  std::vector<std::string> differs;
+  if (s.plan.turn_policy != "paper") differs.push_back("plan.turn_policy is " + s.plan.turn_policy);
+  if (s.plan.corner_distance != plan::CornerDistance::headland && *m == analytic::Method::semi_continuous)
+    differs.push_back("plan.corner_distance is physical");
+  if (s.time_model.kind != "paper") differs.push_back("time_model.kind is " + s.time_model.kind);
+  for (const auto& d : differs) cf.note += (cf.note.empty() ? "the closed form assumes the paper's turn rule, time model "
+                                                              "and corners at x = l; here " : ", ") + d;
+  return cf;
+}
+
+/// A rotary tiller's setting, loosened soil and soil outcomes over the area the plan worked.
+RotaryOutcome rotary_outcome(const scenario::Scenario& s, const MethodResult& m) {
+  RotaryOutcome o{vehicle::rotary_tiller(s.implement, scenario::given_key(s)), 0.0, {}};
+  o.loosened_m3 = (m.area.field_m2 - m.area.unplowed_m2) * o.tiller.loosened_m3_per_m2();
+  soil::PassSetting p;
+  p.rotor = *soil::rotor_type_from_name(s.implement.rotor_type);  // the loader allows only these names
+  p.soil = *soil::soil_from_name(s.field.soil);
+  p.pitch_m = o.tiller.setting.pitch_m;
+  p.depth_m = o.tiller.depth_m;
+  p.area_twice_m2 = m.area.plowed_twice_m2;
+  p.area_once_m2 = m.area.field_m2 - m.area.unplowed_m2 - m.area.plowed_twice_m2;
+  o.soil = soil::pass_outcomes(p);
+  return o;
+}
+
+}  // namespace
+
+struct World::Impl {
+  const scenario::Scenario& s;
+  std::unique_ptr<timing::TimeModel> model;
+  plan::PlanInput in;
+  std::unique_ptr<check::ClearanceChecker> checker;
+  std::vector<const plan::PeripheralMethod*> candidates;
+  std::size_t next = 0;  ///< the next candidate to plan
+  RunResult out;
+  bool active = false;   ///< out.methods.back() is being simulated
+  bool finished = false;
+  // The method being simulated: its kernel and the time seen last (the clock never goes back).
+  des::Simulation sim;
+  double last_s = 0.0;
+
+  Impl(const scenario::Scenario& scenario, const Options& options) : s(scenario) {
+    model = timing::make_time_model(s.time_model, s.tractor, s.implement);
+    in = plan_input(s);
+    in.paths = !options.summary_only || model->needs_paths() || s.clearance.mode != check::ClearanceMode::off;
+    in.transfer_lengths = in.paths || model->reads_transfer_length();
+    if (s.clearance.mode != check::ClearanceMode::off) checker = check::make_box2d_checker(s.clearance.step_m);
+    if (s.plan.peripheral == plan::kBest) {
+      candidates = plan::methods();
+    } else if (const auto* m = plan::find_method(s.plan.peripheral)) {
+      candidates = {m};
+    }
+    activate();
+    if (!active) {
+      // The one method asked for says why itself; `best` names every reason in `reasons()`.
+      const std::string why = candidates.empty()        ? fmt::format("unknown peripheral method '{}'", s.plan.peripheral)
+                              : candidates.size() == 1 ? out.skipped.front().why.reason
+                                                       : std::string("no peripheral method can work this field");
+      throw Unworkable(why, out.skipped);
+    }
+  }
+
+  /// Plans the next candidates until one can work the field, and starts it.
+  void activate() {
+    active = false;
+    while (next < candidates.size()) {
+      const plan::PeripheralMethod* m = candidates[next++];
+      plan::Outcome o = plan::build_plan(in, *m, *model);
+      if (!o.ok()) {
+        out.skipped.push_back({std::string(m->name()), o.why});
+        continue;
+      }
+      MethodResult r;
+      r.plan = std::move(*o.plan);
+      r.records.assign(r.plan.ops.size(), {});
+      out.methods.push_back(std::move(r));
+      start_kernel();
+      active = true;
+      return;
+    }
+  }
+
+  MethodResult& current() { return out.methods.back(); }
+
+  /// A fresh kernel for the current method: its agent starts its first operation at 0. Actions
+  /// capture only (this, i), which des::Action stores inline, without allocating.
+  void start_kernel() {
+    sim = des::Simulation();
+    last_s = 0.0;
+    sim.observe([this](const des::EventInfo& e) {
+      MethodResult& r = current();
+      if (e.time_s < last_s) r.time_monotonic = false;
+      last_s = e.time_s;
+      ++r.events;
+    });
+    if (!current().plan.ops.empty())
+      sim.schedule_at(0.0, current().plan.ops[0].agent, "op_start", 0, [this](des::Simulation& k) { op_start(k, 0); });
+  }
+
+  void op_start(des::Simulation& k, std::size_t i) {
+    MethodResult& r = current();
+    const route::Operation& op = r.plan.ops[i];
+    OperationRecord& rec = r.records[i];
+    rec.start_s = k.now();
+    rec.agent = op.agent;
+    rec.duration_s = op.weight * model->duration_s(op);
+    k.schedule(rec.duration_s, op.agent, "op_end", static_cast<std::int64_t>(i), [this, i](des::Simulation& k2) { op_end(k2, i); });
+  }
+
+  void op_end(des::Simulation& k, std::size_t i) {
+    MethodResult& r = current();
+    r.records[i].end_s = k.now();
+    if (i + 1 < r.plan.ops.size())
+      k.schedule(0.0, r.plan.ops[i + 1].agent, "op_start", static_cast<std::int64_t>(i + 1),
+                 [this, i](des::Simulation& k2) { op_start(k2, i + 1); });
+  }
+
+  /// The current method has run: its totals, accounts and checks.
+  void finish_method() {
+    MethodResult& r = current();
+    r.total_s = r.plan.ops.empty() ? 0.0 : r.records.back().end_s;
+    account(r);
+    r.closed_form = closed_form(s, r.plan);
+    if (checker) check_clearance(r, s, *checker);
+    r.theoretical_time_s = (r.area.field_m2 - r.area.unplowed_m2) / (s.implement.width_m * s.implement.speed_m_s);
+    if (vehicle::is_rotary(s.implement)) r.rotary = rotary_outcome(s, r);
+  }
+
+  /// `best` prefers plans that work the whole field (a plan that skips a strip by design, mixed
+  /// with one headland strip, is reported but chosen only when nothing else is), then, with
+  /// clearance.mode: error, plans whose footprint stays inside it, then the fastest.
+  void choose() {
+    const bool must_stay_inside = s.clearance.mode == check::ClearanceMode::error;
+    auto rank = [&](std::size_t i) {
+      const auto& m = out.methods[i];
+      return std::tuple(!m.plan.incomplete.empty(), must_stay_inside && m.clearance.leaving > 0, m.total_s);
+    };
+    out.chosen = 0;
+    for (std::size_t i = 1; i < out.methods.size(); ++i)
+      if (rank(i) < rank(out.chosen)) out.chosen = i;
+    finished = true;
+  }
+
+  bool step() {
+    if (finished) return false;
+    if (sim.step()) return true;
+    // The current method has no event left.
+    finish_method();
+    activate();
+    if (!active) {
+      choose();
+      return false;
+    }
+    return true;
+  }
+};
+
+World::World(const scenario::Scenario& s, const Options& options) : impl_(std::make_unique<Impl>(s, options)) {}
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+bool World::step() { return impl_->step(); }
+void World::run() {
+  while (impl_->step()) {
+  }
+}
+bool World::done() const { return impl_->finished; }
+double World::now_s() const { return impl_->sim.now(); }
+std::string_view World::method() const {
+  const auto& o = impl_->out;
+  return o.methods.empty() ? std::string_view() : (impl_->finished ? o.result() : o.methods.back()).plan.method_name();
+}
+const RunResult& World::result() const { return impl_->out; }
+RunResult World::take_result() && { return std::move(impl_->out); }
+
+}  // namespace tillsim::run
