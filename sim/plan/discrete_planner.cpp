@@ -42,7 +42,7 @@ class DiscretePlanner final : public PlannerBase {
     };
     for (std::size_t i = 0; i < order.size(); ++i) {
       const int slot = order[i].first;
-      const int section = blk.first_section + order[i].second;
+      const int section = blk.first_section + (blk.one_section ? 0 : order[i].second);
       const double c = centre(slot);
       // A clipped last strip is plowed with the whole plow against the edge: it works b, b − w of
       // it over the strip before (a block narrower than b is worked only where it lies).

@@ -6,6 +6,7 @@
 // them. No transfers: the closed form has none.
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <utility>
 
 #include "planner_base.hpp"
@@ -35,8 +36,7 @@ class FractionalPlanner final : public PlannerBase {
     const field::Rect& block = blk.area;
     const double across = blk.along_y ? block.width() : block.height();
     const double passes = across / b_;
-    // One row stands for the block's lands: it is numbered only when the block is one land.
-    const int section = across <= blk.land_m * (1 + 1e-9) ? blk.first_section : 0;
+    const int section = blk.one_section ? blk.first_section : 0;
     const Vector2d from = blk.along_y ? Vector2d(block.x0 + b_ / 2, block.y0) : Vector2d(block.x0, block.y0 + b_ / 2);
     const Vector2d to = blk.along_y ? Vector2d(block.x0 + b_ / 2, block.y1) : Vector2d(block.x1, block.y0 + b_ / 2);
     add(work(from, to, b_, blk.part, section, 0, passes));
@@ -49,7 +49,7 @@ class FractionalPlanner final : public PlannerBase {
   }
 
   void reverse_strips(const ReverseStrips& r) override {
-    const Placement& p = r.places.front();
+    const Placement& p = r.places.at(r.representative);
     reverse_run(p.at + (b_ / 2) * r.stack, p.heading_rad, r.run_m, b_, r.part, r.section,
                 static_cast<double>(r.places.size()) * r.band_m / b_);
   }
@@ -71,9 +71,12 @@ class FractionalPlanner final : public PlannerBase {
         ++straights;
       }
     }
-    // One corner per straight of every lap: 4·l/b, as the closed form counts them.
-    if (ring.corner_reverse_m && !pieces.empty())
-      add_corner(pieces.back().to, pieces.front().from, pos_.heading_rad, ring.corner_reverse_m(d), 0, straights * laps);
+    // One corner per straight of every lap: 4·l/b, as the closed form counts them; it stands at the
+    // lap's end, facing as the last run does (a heading in [0, 2π)).
+    if (ring.corner_reverse_m && !pieces.empty()) {
+      const double heading = pos_.heading_rad < 0 ? pos_.heading_rad + 2 * std::numbers::pi : pos_.heading_rad;
+      add_corner(pieces.back().to, pieces.front().from, heading, ring.corner_reverse_m(d), 0, straights * laps);
+    }
     return 0.0;
   }
 

@@ -145,8 +145,11 @@ std::vector<core::Problem> check_geometry(const PlanInput& in) {
 
 std::vector<core::Problem> check(const PlanInput& in, const timing::TimeModel& model) {
   std::vector<core::Problem> out = check_geometry(in);
-  if (!out.empty()) return out;
-  // The rest is whatever stops a plan from being built or timed: try it.
+  return out.empty() ? check_methods(in, model) : out;
+}
+
+std::vector<core::Problem> check_methods(const PlanInput& in, const timing::TimeModel& model) {
+  // Whatever stops a plan from being built or timed: try it.
   const bool best = in.plan.peripheral == kBest;
   std::vector<const PeripheralMethod*> candidates;
   if (best) {

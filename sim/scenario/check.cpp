@@ -27,7 +27,9 @@ std::vector<core::KeyProblem> check(const Scenario& s) {
   } catch (const std::invalid_argument& e) {
     return {{"time_model.kind", e.what()}};
   }
-  auto problems = key_problems(plan::check({s.field, s.tractor, s.implement, s.plan, s.accounting}, *model));
+  const plan::PlanInput in{s.field, s.tractor, s.implement, s.plan, s.accounting};
+  if (auto geometry = plan::check_geometry(in); !geometry.empty()) return key_problems(geometry);
+  auto problems = key_problems(plan::check_methods(in, *model));
   // Several methods that cannot work the field (`best`): by key, each message once.
   if (problems.size() > 1) {
     std::stable_sort(problems.begin(), problems.end(), [](const auto& a, const auto& b) { return a.key_path < b.key_path; });

@@ -17,6 +17,7 @@
 #include "tillsim/core/io.hpp"
 #include "tillsim/core/parse.hpp"
 #include "tillsim/core/version.hpp"
+#include "tillsim/plan/method.hpp"
 #include "tillsim/plan/plan.hpp"
 #include "tillsim/report/report.hpp"
 #include "tillsim/run/run.hpp"
@@ -26,10 +27,7 @@ namespace tillsim::sweep {
 
 namespace {
 
-using plan::OpKind;
-using plan::Peripheral;
-
-constexpr Peripheral kMethods[] = {Peripheral::mixed, Peripheral::back, Peripheral::semi_continuous, Peripheral::continuous};
+using route::OpKind;
 
 bool has(const scenario::SweepDef& d, std::string_view group) {
   return std::find(d.outputs.begin(), d.outputs.end(), group) != d.outputs.end();
@@ -49,13 +47,13 @@ std::vector<std::string> result_columns(const scenario::SweepDef& d) {
   std::vector<std::string> c;
   if (has(d, "totals")) c.insert(c.end(), {"method", "total_s"});
   if (has(d, "breakdown")) {
-    for (int k = 0; k < plan::kOpKinds; ++k) c.push_back(fmt::format("{}_s", plan::name(static_cast<OpKind>(k))));
+    for (int k = 0; k < route::kOpKinds; ++k) c.push_back(fmt::format("{}_s", route::name(static_cast<OpKind>(k))));
     c.emplace_back("turns");
   }
   if (has(d, "closed_form")) c.insert(c.end(), {"published_s", "exact_s", "repaired_s"});
   if (has(d, "efficiency")) c.insert(c.end(), {"field_efficiency", "capacity_ha_h"});
   if (has(d, "methods"))
-    for (auto m : kMethods) c.push_back(fmt::format("{}_s", plan::name(m)));
+    for (const auto* m : plan::methods()) c.push_back(fmt::format("{}_s", m->name()));
   if (has(d, "clearance")) c.insert(c.end(), {"leaving_field", "worst_clearance_m"});
   return c;
 }
@@ -79,17 +77,17 @@ std::string problem_text(const std::vector<core::KeyProblem>& problems) {
 
 std::string simulate_point(const scenario::Scenario& s, run::RunResult& out) {
   const plan::PlanInput in{s.field, s.tractor, s.implement, s.plan, s.accounting};
-  if (const auto problems = plan::check_geometry(in); !problems.empty()) return problem_text(problems);
+  if (const auto problems = plan::check_geometry(in); !problems.empty()) return problem_text(scenario::key_problems(problems));
   try {
     out = run::simulate(s, {.summary_only = true});
-  } catch (const std::invalid_argument& e) {
+  } catch (const run::Unworkable& e) {
     return e.what();
   }
   for (const auto& m : out.methods)
     for (std::size_t i = 0; i < m.records.size(); ++i)
       if (!std::isfinite(m.records[i].duration_s) || m.records[i].duration_s < 0)
         return fmt::format("{}: the time model gives {:g} s for a {} (every time must be finite and ≥ 0)",
-                           plan::name(m.plan.method), m.records[i].duration_s, plan::name(m.plan.ops[i].kind));
+                           m.plan.method_name(), m.records[i].duration_s, route::name(m.plan.ops[i].kind));
   return {};
 }
 
@@ -176,15 +174,20 @@ std::string row(const scenario::SweepDef& d, std::uint64_t point) {
   }
   const auto& m = r.result();
   out += ",ok,";
-  if (has(d, "totals")) fmt::format_to(to, ",{}", plan::name(m.plan.method)), put(m.total_s);
+  if (has(d, "totals")) fmt::format_to(to, ",{}", m.plan.method_name()), put(m.total_s);
   if (has(d, "breakdown")) {
-    for (int k = 0; k < plan::kOpKinds; ++k) put(m.time_by_kind_s[k]);
+    for (int k = 0; k < route::kOpKinds; ++k) put(m.time_by_kind_s[k]);
     put(m.count_by_kind[static_cast<int>(OpKind::turn)]);
   }
-  if (has(d, "closed_form")) put(m.closed_form.published_s), put(m.closed_form.exact_s), put(m.closed_form.repaired_s);
+  if (has(d, "closed_form")) {
+    if (const auto& cf = m.closed_form)
+      put(cf->published_s), put(cf->exact_s), put(cf->repaired_s);
+    else
+      out += ",,,";
+  }
   if (has(d, "efficiency")) put(m.field_efficiency()), put(m.capacity_ha_h());
   if (has(d, "methods"))
-    for (auto method : kMethods) {
+    for (const auto* method : plan::methods()) {
       std::optional<double> t;
       for (const auto& x : r.methods)
         if (x.plan.method == method) t = x.total_s;

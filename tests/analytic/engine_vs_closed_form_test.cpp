@@ -14,9 +14,8 @@
 namespace tillsim {
 namespace {
 
-using plan::Peripheral;
 
-scenario::Scenario paper(double w, double len, Peripheral m, plan::Accounting a = plan::Accounting::discrete) {
+scenario::Scenario paper(double w, double len, std::string m, plan::Accounting a = plan::Accounting::discrete) {
   scenario::Scenario s;
   s.field = {.length_m = len, .width_m = w, .headland_m = 7.0};
   s.plan.peripheral = m;
@@ -26,7 +25,7 @@ scenario::Scenario paper(double w, double len, Peripheral m, plan::Accounting a 
 }
 
 struct Golden {
-  Peripheral method;
+  std::string method;
   double w, len;
   int passes, turns;
   double total_s;
@@ -34,9 +33,9 @@ struct Golden {
 
 TEST(GoldenVectors, DiscreteTotalsMatchSpec10_4) {
   const Golden rows[] = {
-      {Peripheral::semi_continuous, 28, 100, 20, 19, 4741.96}, {Peripheral::semi_continuous, 35, 150, 30, 29, 8353.19},
-      {Peripheral::semi_continuous, 49, 200, 50, 49, 15075.65}, {Peripheral::mixed, 35, 100, 50, 49, 6169.91},
-      {Peripheral::mixed, 49, 150, 70, 69, 11892.37},          {Peripheral::mixed, 70, 200, 100, 99, 21726.06}};
+      {"semi_continuous", 28, 100, 20, 19, 4741.96}, {"semi_continuous", 35, 150, 30, 29, 8353.19},
+      {"semi_continuous", 49, 200, 50, 49, 15075.65}, {"mixed", 35, 100, 50, 49, 6169.91},
+      {"mixed", 49, 150, 70, 69, 11892.37},          {"mixed", 70, 200, 100, 99, 21726.06}};
   for (const auto& g : rows) {
     const auto r = run::simulate(paper(g.w, g.len, g.method));
     const auto& m = r.result();
@@ -46,8 +45,8 @@ TEST(GoldenVectors, DiscreteTotalsMatchSpec10_4) {
     std::map<long, int> iv;
     int inner_turns = 0;
     for (const auto& op : m.plan.ops)
-      if (op.kind == plan::OpKind::turn && op.part == plan::Part::inner) {
-        ++iv[std::lround(op.interval_m * 10)];
+      if (op.kind == route::OpKind::turn && op.part == route::Part::inner) {
+        ++iv[std::lround(op.paper.turn_interval_m * 10)];
         ++inner_turns;
       }
     EXPECT_EQ(inner_turns, g.turns);
@@ -65,16 +64,16 @@ TEST(Fractional, EqualsTheExactAndRepairedClosedFormsOnAll88Table1Fields) {
     if (!cell.total_s) continue;
     ++fields;
     const double w = std::sqrt(cell.area_m2 / cell.l_over_w), len = cell.area_m2 / w;
-    for (auto m : {Peripheral::mixed, Peripheral::back, Peripheral::semi_continuous, Peripheral::continuous}) {
+    for (std::string m : {"mixed", "back", "semi_continuous", "continuous"}) {
       auto s = paper(w, len, m, plan::Accounting::fractional);
       const auto two = run::simulate(s).result();
       // Mixed with both strips is the repaired closed form; the others the exact one.
-      EXPECT_NEAR(two.total_s, m == Peripheral::mixed ? two.closed_form.repaired_s : two.closed_form.exact_s, 1e-6)
-          << plan::name(m) << " " << cell.l_over_w << "," << cell.area_m2;
-      if (m == Peripheral::mixed) {
+      EXPECT_NEAR(two.total_s, m == "mixed" ? two.closed_form->repaired_s : two.closed_form->exact_s, 1e-6)
+          << m << " " << cell.l_over_w << "," << cell.area_m2;
+      if (m == "mixed") {
         s.plan.mixed_headland_strips = 1;  // the paper's single strip: the exact (13)
         const auto one = run::simulate(s).result();
-        EXPECT_NEAR(one.total_s, one.closed_form.exact_s, 1e-6) << cell.l_over_w << "," << cell.area_m2;
+        EXPECT_NEAR(one.total_s, one.closed_form->exact_s, 1e-6) << cell.l_over_w << "," << cell.area_m2;
       }
     }
   }
@@ -91,13 +90,13 @@ TEST(Discrete, BestMethodLandsWithinTheStatedSpreadOfTable1) {
   for (const auto& row : rows) {
     if (!row.printed.total_s) continue;
     const double printed = *row.printed.total_s;
-    const auto best = run::simulate(paper(row.width_m, row.length_m, Peripheral::best));
+    const auto best = run::simulate(paper(row.width_m, row.length_m, "best"));
     const double rel = (best.result().total_s - printed) / printed * 100;
     lo = std::min(lo, rel);
     hi = std::max(hi, rel);
     if (row.published.best == analytic::Method::mixed) {
       ++mixed_cells;
-      const auto mixed = run::simulate(paper(row.width_m, row.length_m, Peripheral::mixed));
+      const auto mixed = run::simulate(paper(row.width_m, row.length_m, "mixed"));
       mixed_hi = std::max(mixed_hi, (mixed.result().total_s - printed) / printed * 100);
     }
   }
@@ -108,7 +107,7 @@ TEST(Discrete, BestMethodLandsWithinTheStatedSpreadOfTable1) {
 }
 
 TEST(Checks, DurationsAddUpTimeNeverDecreasesAndNothingIsLeftUnplowed) {
-  for (auto m : {Peripheral::mixed, Peripheral::back, Peripheral::semi_continuous, Peripheral::continuous}) {
+  for (std::string m : {"mixed", "back", "semi_continuous", "continuous"}) {
     const auto r = run::simulate(paper(50, 200, m)).result();
     double sum = 0.0, last_end = 0.0;
     for (const auto& rec : r.records) {
@@ -117,26 +116,26 @@ TEST(Checks, DurationsAddUpTimeNeverDecreasesAndNothingIsLeftUnplowed) {
       EXPECT_GE(rec.end_s, rec.start_s);
       last_end = rec.end_s;
     }
-    EXPECT_NEAR(sum, r.total_s, 1e-9 * r.total_s) << plan::name(m);
+    EXPECT_NEAR(sum, r.total_s, 1e-9 * r.total_s) << m;
     EXPECT_TRUE(r.time_monotonic);
     EXPECT_EQ(r.events, 2 * r.plan.ops.size());
     // ceil rounding and two strips: the whole field is plowed. The inner block's last strip is
     // 0.3 m wide (50 m or 36 m across at 0.7 m), plowed with the whole plow against the edge over
     // 0.4 m of the strip before, along the block's L − 2l = 186 m: 74.4 m² twice (hand). The
     // continuous method also plows its arcs inside the re-plowed corners.
-    EXPECT_NEAR(r.area.unplowed_m2, 0.0, 1e-9) << plan::name(m);
+    EXPECT_NEAR(r.area.unplowed_m2, 0.0, 1e-9) << m;
     const double overlap_m2 = 0.4 * 186;
-    if (m == Peripheral::continuous) {
+    if (m == "continuous") {
       EXPECT_GT(r.area.plowed_twice_m2, overlap_m2 + 1.0);
     } else {
-      EXPECT_NEAR(r.area.plowed_twice_m2, overlap_m2, 1e-6) << plan::name(m);
-      EXPECT_NEAR(r.area.worked_m2, r.area.field_m2 + overlap_m2, 1e-6) << plan::name(m);
+      EXPECT_NEAR(r.area.plowed_twice_m2, overlap_m2, 1e-6) << m;
+      EXPECT_NEAR(r.area.worked_m2, r.area.field_m2 + overlap_m2, 1e-6) << m;
     }
   }
 }
 
 TEST(Checks, FieldEfficiencyAndCapacityFollowEP496) {
-  const auto r = run::simulate(paper(28, 100, Peripheral::semi_continuous)).result();
+  const auto r = run::simulate(paper(28, 100, "semi_continuous")).result();
   // Theoretical time = A/(b·V1) = 2800/0.7 = 4000 s; total 4741.96 s (hand).
   EXPECT_NEAR(r.theoretical_time_s, 4000.0, 1e-9);
   EXPECT_NEAR(r.field_efficiency(), 4000.0 / 4741.96, 1e-9);
@@ -144,14 +143,14 @@ TEST(Checks, FieldEfficiencyAndCapacityFollowEP496) {
 }
 
 TEST(Best, SimulatesEveryMethodAndKeepsTheFastest) {
-  const auto r = run::simulate(paper(50, 200, Peripheral::best));
+  const auto r = run::simulate(paper(50, 200, "best"));
   ASSERT_EQ(r.methods.size(), 4u);
   for (const auto& m : r.methods) EXPECT_GE(m.total_s, r.result().total_s);
-  EXPECT_EQ(r.result().plan.method, Peripheral::semi_continuous);
+  EXPECT_EQ(r.result().plan.method_name(), "semi_continuous");
 }
 
 TEST(Determinism, TwoRunsWriteTheSameBytes) {
-  const auto s = paper(44.5, 160, Peripheral::best);
+  const auto s = paper(44.5, 160, "best");
   const auto a = run::simulate(s), b = run::simulate(s);
   const report::Provenance p{"x.yaml", report::scenario_hash(s)};
   EXPECT_EQ(report::events_csv(a.result()), report::events_csv(b.result()));
@@ -163,18 +162,18 @@ TEST(Checks, AreaAccountingExplainsEveryGapAndOverlap) {
   // explained gaps plus the explained overlaps (no "not explained" remainder).
   for (auto rounding : {plan::PassRounding::ceil, plan::PassRounding::nearest})
     for (double l : {7.0, 7.3, 6.9})
-      for (auto m : {Peripheral::mixed, Peripheral::back, Peripheral::semi_continuous, Peripheral::continuous}) {
+      for (std::string m : {"mixed", "back", "semi_continuous", "continuous"}) {
         auto s = paper(44.2, 150.5, m);
         s.field.headland_m = l;
         s.plan.pass_rounding = rounding;
         const auto r = run::simulate(s).result();
         double twice = 0.0, gaps = 0.0;
         for (const auto& n : r.area.plowed_twice) {
-          EXPECT_EQ(n.reason.find("not explained"), std::string::npos) << plan::name(m) << " l=" << l;
+          EXPECT_EQ(n.reason.find("not explained"), std::string::npos) << m << " l=" << l;
           twice += n.area_m2;
         }
         for (const auto& n : r.area.unplowed) gaps += n.area_m2;
-        EXPECT_NEAR(r.area.worked_m2, r.area.field_m2 - gaps + twice, 1e-6) << plan::name(m) << " l=" << l;
+        EXPECT_NEAR(r.area.worked_m2, r.area.field_m2 - gaps + twice, 1e-6) << m << " l=" << l;
       }
 }
 
@@ -182,7 +181,7 @@ TEST(Determinism, EventsOfTheDefaultScenarioArePinned) {
   // A pinned FNV-1a 64 hash of events.csv for the paper's default field (semi-continuous): any
   // change to the plan, the times, the clearance or the output format shows here. Update
   // deliberately.
-  auto s = paper(50, 200, Peripheral::semi_continuous);
+  auto s = paper(50, 200, "semi_continuous");
   s.clearance.mode = check::ClearanceMode::report;  // the clearance columns are pinned too
   const std::string csv = report::events_csv(run::simulate(s).result());
   const std::uint64_t h = report::fnv1a64(csv);
@@ -195,7 +194,7 @@ TEST(SummaryOnly, PlansWithoutPathsGiveTheSameNumbersBitForBit) {
   for (double w : {35.0, 44.2, 50.0})
     for (auto a : {plan::Accounting::discrete, plan::Accounting::fractional})
     for (double transfer_speed : {0.0, 0.9}) {  // 0.9: transfers keep their paths for their times
-      auto s = paper(w, 150, Peripheral::best, a);
+      auto s = paper(w, 150, "best", a);
       s.clearance.mode = check::ClearanceMode::off;
       s.time_model.transfer_speed_m_s = transfer_speed;
       const auto full = run::simulate(s), lean = run::simulate(s, {.summary_only = true});

@@ -62,16 +62,20 @@ void BM_KernelQueue(benchmark::State& state) {
 }
 BENCHMARK(BM_KernelQueue)->Arg(1 << 16);
 
-scenario::Scenario paper_field(plan::Peripheral m) {
+scenario::Scenario paper_field(const std::string& m) {
   scenario::Scenario s;  // the paper's setting: 1 ha, L/W = 4 (50 m × 200 m), headland 7 m
   s.plan.peripheral = m;
   s.clearance.mode = check::ClearanceMode::off;
   return s;
 }
 
+/// BM_OneField's argument: 0…3 one method, 4 `best`.
+constexpr const char* kOneFieldMethods[] = {"mixed", "back", "semi_continuous", "continuous", "best"};
+
 /// Plan and simulate one paper field with one method, summary only.
 void BM_OneField(benchmark::State& state) {
-  const auto s = paper_field(static_cast<plan::Peripheral>(state.range(0)));
+  const char* method = kOneFieldMethods[state.range(0)];
+  const auto s = paper_field(method);
   std::size_t ops = 0;
   for (auto _ : state) {
     const auto r = run::simulate(s, {.summary_only = true});
@@ -79,15 +83,9 @@ void BM_OneField(benchmark::State& state) {
     benchmark::DoNotOptimize(r.result().total_s);
   }
   state.counters["operations"] = static_cast<double>(ops);
-  state.SetLabel(plan::name(static_cast<plan::Peripheral>(state.range(0))));
+  state.SetLabel(method);
 }
-BENCHMARK(BM_OneField)
-    ->Arg(static_cast<int>(plan::Peripheral::mixed))
-    ->Arg(static_cast<int>(plan::Peripheral::back))
-    ->Arg(static_cast<int>(plan::Peripheral::semi_continuous))
-    ->Arg(static_cast<int>(plan::Peripheral::continuous))
-    ->Arg(static_cast<int>(plan::Peripheral::best))
-    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_OneField)->DenseRange(0, 4)->Unit(benchmark::kMicrosecond);
 
 /// The 88 feasible cells of Table 1, each with `best` (four methods), summary only.
 void BM_Table1Cells(benchmark::State& state) {
@@ -95,7 +93,7 @@ void BM_Table1Cells(benchmark::State& state) {
   std::vector<scenario::Scenario> cells;
   for (const auto& r : rows)
     if (r.feasible) {
-      auto s = paper_field(plan::Peripheral::best);
+      auto s = paper_field("best");
       s.field.width_m = r.width_m, s.field.length_m = r.length_m;
       cells.push_back(s);
     }

@@ -96,7 +96,7 @@ int run(const RunOptions& o) {
   const auto& c = result.result().clearance;
   if (s.clearance.mode == check::ClearanceMode::error && c.leaving > 0) {
     fmt::print(stderr, "tillsim run: {} of {} manoeuvres of the {} plan leave the field (clearance.mode: error); {}",
-               c.leaving, c.manoeuvres, plan::name(result.result().plan.method), report::clearance_text(result.result()));
+               c.leaving, c.manoeuvres, result.result().plan.method_name(), report::clearance_text(result.result()));
     return kCheckFailed;
   }
   return kOk;

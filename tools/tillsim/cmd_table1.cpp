@@ -48,7 +48,7 @@ std::optional<Simulated> simulate(const Table1Row& r) {
   if (!r.feasible) return std::nullopt;
   scenario::Scenario s;  // every default is the paper's setting
   s.field = {.length_m = r.length_m, .width_m = r.width_m, .headland_m = 7.0};
-  s.plan.peripheral = plan::Peripheral::best;
+  s.plan.peripheral = plan::kBest;
   s.clearance.mode = check::ClearanceMode::off;  // a bulk comparison of times: no footprint sweeps
   Simulated out{run::simulate(s), {}, {}};
   s.accounting = plan::Accounting::fractional;
@@ -100,7 +100,7 @@ std::string csv(const std::vector<Table1Row>& rows, const std::vector<std::optio
     if (const auto& sim = sims[i]) {
       const auto& d = sim->discrete.result();
       const double frac = sim->fractional.result().total_s, frac1 = sim->fractional_1.result().total_s;
-      out += fmt::format(",{},{:.6f},{:.6f},{},{:.6f},{:.6f},{:.6f},{:.6f}", plan::name(d.plan.method), d.total_s,
+      out += fmt::format(",{},{:.6f},{:.6f},{},{:.6f},{:.6f},{:.6f},{:.6f}", d.plan.method_name(), d.total_s,
                          d.total_s - r.published.best_s(),
                          r.printed.total_s ? fmt::format("{:.4f}", (d.total_s / *r.printed.total_s - 1) * 100) : "",
                          frac, frac - (*r.repaired)[r.repaired->best], frac1, frac1 - (*r.exact)[r.exact->best]);
@@ -150,7 +150,7 @@ void print_table(const std::vector<Table1Row>& rows, const std::vector<std::opti
     if (const auto& sim = sims[i]) {
       const auto& d = sim->discrete.result();
       const double frac = sim->fractional.result().total_s;
-      sim_method = short_name(plan::name(d.plan.method));
+      sim_method = short_name(d.plan.method_name());
       sim_total = fmt::format("{:.1f}", d.total_s);
       sim_diff = fmt::format("{:+.1f}", d.total_s - r.published.best_s());
       sim_frac = fmt::format("{:.1f}", frac);

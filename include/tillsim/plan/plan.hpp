@@ -86,6 +86,9 @@ struct Outcome {
 [[nodiscard]] std::vector<core::Problem> check(const PlanInput& in, const timing::TimeModel& model);
 /// The cheap part of check: sizes that no plan can work (W − 2l < b, l < b, …), without building one.
 [[nodiscard]] std::vector<core::Problem> check_geometry(const PlanInput& in);
+/// The rest of check, for a field check_geometry passes: times the model makes negative, else, when
+/// no candidate method can work the field, why each cannot (`best` needs one).
+[[nodiscard]] std::vector<core::Problem> check_methods(const PlanInput& in, const timing::TimeModel& model);
 
 /// The most operations one plan may hold; check_geometry refuses, before building, a field whose
 /// estimated_operations exceed it.

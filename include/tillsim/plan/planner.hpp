@@ -26,6 +26,9 @@ struct PassBlock {
   double land_m = 0.0;        ///< fractional: the width of a land, whose turns are priced on average
   route::Part part = route::Part::inner;
   int first_section = 1;      ///< the first land's number; the next ones count up
+  /// Every pass is in section `first_section` (a headland's number), rather than numbered by land
+  /// (where a fractional plan's one row, standing for all lands, is in none: 0).
+  bool one_section = false;
 };
 
 /// Where a run starts, and the way it faces.
@@ -44,6 +47,7 @@ struct ReverseStrips {
   route::Part part = route::Part::headland_corner;
   int section = 0;
   std::string gap_what;         ///< names the band when whole strips leave part of it unplowed
+  std::size_t representative = 0;  ///< the placement where one run stands for them all (fractional)
 };
 
 /// `count` reverse runs side by side, the implement's width apart, centred on a placement

@@ -17,14 +17,16 @@ class Back final : public PeripheralMethod {
     const double W = p.width_m(), L = p.length_m(), l = p.headland_m();
     for (int h = 0; h < 2; ++h) {
       const double y0 = h == 0 ? 0.0 : L - l;
-      // Both halves start at the middle: one run faces west, the other east.
+      // Both halves start at the middle: the west half's runs face west, the east half's east; one
+      // run facing east stands for both where one run stands for all.
       p.reverse_strips({{{{W / 2, y0}, std::numbers::pi}, {{W / 2, y0}, 0.0}},
                         {0, 1},
                         l,
                         W / 2,
                         route::Part::back_half,
                         h + 1,
-                        "back-plowed headland"});
+                        "back-plowed headland",
+                        1});
     }
   }
 };

@@ -26,7 +26,7 @@ class Mixed final : public PeripheralMethod {
     for (int h = 0; h < 2; ++h) {
       const field::Rect& s = headlands[h];
       if (h < strips) {
-        p.pass_block({s, false, p.strips(l), l, Part::headland_strip, h + 1});
+        p.pass_block({s, false, p.strips(l), l, Part::headland_strip, h + 1, true});
       } else {
         p.unplowed(s.area(), fmt::format("middle strip of headland {} ({:g} m × {:g} m) left unplowed: "
                                          "plan.mixed_headland_strips = 1 is the paper's accounting (E9)",

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "tillsim/field/field.hpp"
+#include "tillsim/plan/method.hpp"
 #include "tillsim/timing/time_model.hpp"
 
 namespace tillsim::plan {
@@ -22,10 +23,29 @@ PlanInput paper_field(double w, double len) {
 
 const auto model = timing::make_time_model({}, {}, {});
 
+using route::OpKind;
+using route::Operation;
+using route::Part;
+
+/// The plan of the named method; a failure of the test when there is none.
+Plan build(const PlanInput& in, std::string_view method) {
+  const PeripheralMethod* m = find_method(method);
+  if (!m) {
+    ADD_FAILURE() << "no method " << method;
+    return {};
+  }
+  Outcome o = build_plan(in, *m, *model);
+  if (!o.ok()) {
+    ADD_FAILURE() << method << ": " << o.why.reason;
+    return {};
+  }
+  return std::move(*o.plan);
+}
+
 std::vector<double> intervals(const Plan& p, Part part) {
   std::vector<double> out;
   for (const auto& op : p.ops)
-    if (op.kind == OpKind::turn && op.part == part) out.push_back(std::round(op.interval_m * 1e6) / 1e6);
+    if (op.kind == OpKind::turn && op.part == part) out.push_back(std::round(op.paper.turn_interval_m * 1e6) / 1e6);
   return out;
 }
 
@@ -43,24 +63,24 @@ TEST(StripCount, IsRobustToFloatingPointNoise) {
 
 TEST(PassOrder, GatheringStartsAtTheCentreAndAlternates) {
   // §10.2: c = ⌊(n − 1)/2⌋, then c+1, c−1, c+2, …; an even land ends at its high edge.
-  EXPECT_EQ(pass_order(10, 10, InnerPattern::gathering), (std::vector<int>{4, 5, 3, 6, 2, 7, 1, 8, 0, 9}));
+  EXPECT_EQ(pass_order(10, 10, "gathering"), (std::vector<int>{4, 5, 3, 6, 2, 7, 1, 8, 0, 9}));
   // Two full lands: the second starts at its own centre (slot 14), 3.5 m = 5 slots from slot 9.
-  const auto two = pass_order(20, 10, InnerPattern::gathering);
+  const auto two = pass_order(20, 10, "gathering");
   EXPECT_EQ(two[10], 14);
   // Odd lands end at their low edge, so the block is swept from its high end downwards.
-  EXPECT_EQ(pass_order(9, 9, InnerPattern::gathering), (std::vector<int>{4, 5, 3, 6, 2, 7, 1, 8, 0}));
-  const auto odd = pass_order(18, 9, InnerPattern::gathering);
+  EXPECT_EQ(pass_order(9, 9, "gathering"), (std::vector<int>{4, 5, 3, 6, 2, 7, 1, 8, 0}));
+  const auto odd = pass_order(18, 9, "gathering");
   EXPECT_EQ(odd.front(), 13);
   EXPECT_EQ(odd[8], 9);
   EXPECT_EQ(odd[9], 4);  // (n + 1)/2 = 5 slots
 }
 
 TEST(PassOrder, CastingWorksFromTheEdgesIn) {
-  EXPECT_EQ(pass_order(6, 6, InnerPattern::casting), (std::vector<int>{0, 5, 1, 4, 2, 3}));
+  EXPECT_EQ(pass_order(6, 6, "casting"), (std::vector<int>{0, 5, 1, 4, 2, 3}));
 }
 
 TEST(PassOrder, EveryOrderVisitsEverySlotOnce) {
-  for (auto pattern : {InnerPattern::gathering, InnerPattern::casting})
+  for (auto pattern : {"gathering", "casting"})
     for (int passes : {1, 2, 7, 10, 23, 52})
       for (int n : {1, 3, 9, 10}) {
         auto o = pass_order(passes, n, pattern);
@@ -71,7 +91,7 @@ TEST(PassOrder, EveryOrderVisitsEverySlotOnce) {
 
 TEST(InnerBlock, IntervalsOfTwoFullLands) {
   // §10.4 golden vector (semi, 28 × 100): 20 passes, 19 turns: b…9b twice and the 3.5 m transition.
-  const Plan p = build_plan(paper_field(28, 100), Peripheral::semi_continuous, *model);
+  const Plan p = build(paper_field(28, 100), "semi_continuous");
   auto got = intervals(p, Part::inner);
   std::sort(got.begin(), got.end());
   std::vector<double> want;
@@ -86,9 +106,9 @@ TEST(InnerBlock, IntervalsOfTwoFullLands) {
 TEST(InnerBlock, CastingAndGatheringGiveTheSameIntervals) {
   for (double w : {28.0, 35.0, 49.0}) {
     PlanInput in = paper_field(w, 150);
-    auto gather = intervals(build_plan(in, Peripheral::semi_continuous, *model), Part::inner);
-    in.plan.inner_pattern = InnerPattern::casting;
-    auto cast = intervals(build_plan(in, Peripheral::semi_continuous, *model), Part::inner);
+    auto gather = intervals(build(in, "semi_continuous"), Part::inner);
+    in.plan.inner_pattern = "casting";
+    auto cast = intervals(build(in, "semi_continuous"), Part::inner);
     std::sort(gather.begin(), gather.end());
     std::sort(cast.begin(), cast.end());
     EXPECT_EQ(gather, cast) << w;
@@ -97,7 +117,7 @@ TEST(InnerBlock, CastingAndGatheringGiveTheSameIntervals) {
 
 TEST(InnerBlock, PartialLandStartsAtItsCentreAndTheLastStripIsPlowedAgainstTheEdge) {
   // W − 2l = 36 m: 52 passes, five lands of 10 and one of 2; transition 4·0.7 + … = slot 49 → 50.
-  const Plan p = build_plan(paper_field(50, 200), Peripheral::semi_continuous, *model);
+  const Plan p = build(paper_field(50, 200), "semi_continuous");
   EXPECT_EQ(p.inner_passes, 52);
   const auto iv = intervals(p, Part::inner);
   ASSERT_EQ(iv.size(), 51u);
@@ -119,7 +139,7 @@ TEST(InnerBlock, PartialLandStartsAtItsCentreAndTheLastStripIsPlowedAgainstTheEd
 TEST(InnerBlock, NearestRoundingLeavesTheRestUnplowed) {
   PlanInput in = paper_field(50, 200);
   in.plan.pass_rounding = PassRounding::nearest;
-  const Plan p = build_plan(in, Peripheral::semi_continuous, *model);
+  const Plan p = build(in, "semi_continuous");
   EXPECT_EQ(p.inner_passes, 51);
   ASSERT_FALSE(p.unplowed.empty());
   EXPECT_NEAR(p.unplowed[0].area_m2, (36.0 - 51 * 0.7) * 186, 1e-6);
@@ -127,14 +147,14 @@ TEST(InnerBlock, NearestRoundingLeavesTheRestUnplowed) {
 
 TEST(Peripheral, MixedPlowsBothStripsAndFourCorners) {
   // §10.3: per headland a land of l/b = 10 passes of W − 2l with 9 turns at b…9b; 4 corners × 10 runs.
-  const Plan p = build_plan(paper_field(35, 100), Peripheral::mixed, *model);
+  const Plan p = build(paper_field(35, 100), "mixed");
   EXPECT_EQ(intervals(p, Part::headland_strip).size(), 18u);
   EXPECT_EQ(count(p, OpKind::reverse), 40);
   int strip_passes = 0;
   for (const auto& op : p.ops)
     if (op.kind == OpKind::work && op.part == Part::headland_strip) {
       ++strip_passes;
-      EXPECT_NEAR(op.length_m, 21.0, 1e-9);
+      EXPECT_NEAR(op.paper.length_m, 21.0, 1e-9);
     }
   EXPECT_EQ(strip_passes, 20);
   EXPECT_EQ(p.inner_passes, 50);  // the full width W
@@ -143,18 +163,18 @@ TEST(Peripheral, MixedPlowsBothStripsAndFourCorners) {
 TEST(Peripheral, OneMixedStripLeavesTheOtherUnplowed) {
   PlanInput in = paper_field(35, 100);
   in.plan.mixed_headland_strips = 1;
-  const Plan p = build_plan(in, Peripheral::mixed, *model);
+  const Plan p = build(in, "mixed");
   ASSERT_EQ(p.unplowed.size(), 1u);
   EXPECT_NEAR(p.unplowed[0].area_m2, 7 * 21, 1e-9);
   EXPECT_NE(p.unplowed[0].reason.find("E9"), std::string::npos);
 }
 
 TEST(Peripheral, SemiContinuousHas39CornersAndPinwheelRuns) {
-  const Plan p = build_plan(paper_field(28, 100), Peripheral::semi_continuous, *model);
+  const Plan p = build(paper_field(28, 100), "semi_continuous");
   EXPECT_EQ(count(p, OpKind::corner), 39);
   std::map<long, int> lengths;
   for (const auto& op : p.ops)
-    if (op.kind == OpKind::work && op.part == Part::ring) ++lengths[std::lround(op.length_m * 1000)];
+    if (op.kind == OpKind::work && op.part == Part::ring) ++lengths[std::lround(op.paper.length_m * 1000)];
   EXPECT_EQ(lengths, (std::map<long, int>{{21000, 20}, {93000, 20}}));  // W − l and L − l, 2 per lap
 }
 
@@ -162,7 +182,7 @@ TEST(Peripheral, PhysicalCornerDistanceGrowsWithTheLap) {
   // §10.3: corner time at d_k + r with d_k = (k − ½)b; at (K = 5, A = 5000) 39 corners take 506.4 s.
   PlanInput in = paper_field(std::sqrt(1000.0), std::sqrt(1000.0) * 5);
   in.plan.corner_distance = CornerDistance::physical;
-  const Plan p = build_plan(in, Peripheral::semi_continuous, *model);
+  const Plan p = build(in, "semi_continuous");
   double corners_s = 0.0;
   for (const auto& op : p.ops)
     if (op.kind == OpKind::corner) corners_s += model->duration_s(op);
@@ -170,22 +190,22 @@ TEST(Peripheral, PhysicalCornerDistanceGrowsWithTheLap) {
 }
 
 TEST(Peripheral, BackPlowingRunsHalfTheWidth) {
-  const Plan p = build_plan(paper_field(30, 100), Peripheral::back, *model);
+  const Plan p = build(paper_field(30, 100), "back");
   EXPECT_EQ(count(p, OpKind::reverse), 40);  // 2 headlands × 2 halves × 10 runs
   for (const auto& op : p.ops)
     if (op.kind == OpKind::reverse) {
-      EXPECT_NEAR(op.length_m, 15.0, 1e-12);
+      EXPECT_NEAR(op.paper.length_m, 15.0, 1e-12);
     }
 }
 
 TEST(Peripheral, ContinuousLapsArcsAndCornerResidue) {
   // §10.3: 10 laps × 4 arcs of r1 = 3.5 m; 4 corners × ⌈7.07⌉ = 8 reverse runs of l√2 = 9.90 m.
-  const Plan p = build_plan(paper_field(35, 100), Peripheral::continuous, *model);
+  const Plan p = build(paper_field(35, 100), "continuous");
   EXPECT_EQ(count(p, OpKind::arc), 40);
   EXPECT_EQ(count(p, OpKind::reverse), 32);
   double straight = 0.0;
   for (const auto& op : p.ops)
-    if (op.kind == OpKind::work && op.part == Part::ring) straight += op.length_m;
+    if (op.kind == OpKind::work && op.part == Part::ring) straight += op.paper.length_m;
   EXPECT_NEAR(straight, 10 * 2 * (35 + 100 - 14 - 14), 1e-9);  // l/b · 2(W + L − 2l − 4r1)
   ASSERT_EQ(p.plowed_twice.size(), 1u);                       // the arcs inside the re-plowed corners
 }
@@ -193,36 +213,36 @@ TEST(Peripheral, ContinuousLapsArcsAndCornerResidue) {
 TEST(Plan, PathIsContinuousInPositionAndHeading) {
   // Every operation's path starts at the pose where the previous one's ends (transfers fill the
   // gaps), and every segment at the end of the one before; for every method, pattern and rounding.
-  for (auto pattern : {InnerPattern::gathering, InnerPattern::casting})
+  for (auto pattern : {"gathering", "casting"})
     for (auto rounding : {PassRounding::ceil, PassRounding::nearest})
       for (double w : {40.0, 44.5})
-        for (auto m : {Peripheral::mixed, Peripheral::back, Peripheral::semi_continuous, Peripheral::continuous}) {
+        for (std::string m : {"mixed", "back", "semi_continuous", "continuous"}) {
           PlanInput in = paper_field(w, 120.3);
           in.plan.inner_pattern = pattern;
           in.plan.pass_rounding = rounding;
           in.plan.corner_distance = CornerDistance::physical;
-          const Plan p = build_plan(in, m, *model);
+          const Plan p = build(in, m);
           path::Pose at = p.ops.front().path.start();
           for (std::size_t i = 0; i < p.ops.size(); ++i) {
             const auto& segs = p.ops[i].path.segments();
-            ASSERT_FALSE(segs.empty() && p.ops[i].length_m > 0) << name(m) << " op " << i << " has no path";
+            ASSERT_FALSE(segs.empty() && p.ops[i].paper.length_m > 0) << m << " op " << i << " has no path";
             for (const auto& s : segs) {
-              ASSERT_LT((s.start.p - at.p).norm(), 1e-9) << name(m) << " op " << i << " " << name(p.ops[i].kind);
-              ASSERT_LT(std::abs(path::angle_diff(s.start.heading_rad, at.heading_rad)), 1e-9) << name(m) << " op " << i;
+              ASSERT_LT((s.start.p - at.p).norm(), 1e-9) << m << " op " << i << " " << name(p.ops[i].kind);
+              ASSERT_LT(std::abs(path::angle_diff(s.start.heading_rad, at.heading_rad)), 1e-9) << m << " op " << i;
               at = s.end();
             }
-            ASSERT_LT((p.ops[i].end - at.p).norm(), 1e-9) << name(m) << " op " << i << " " << name(p.ops[i].kind);
+            ASSERT_LT((p.ops[i].end - at.p).norm(), 1e-9) << m << " op " << i << " " << name(p.ops[i].kind);
           }
         }
 }
 
 TEST(Plan, OperationPathsMatchTheirLengthsAndWorkedFlags) {
-  const Plan p = build_plan(paper_field(35, 100), Peripheral::continuous, *model);
+  const Plan p = build(paper_field(35, 100), "continuous");
   for (const auto& op : p.ops) {
     double working = 0.0;
     for (const auto& s : op.path.segments()) working += s.working ? s.length_m : 0.0;
     const bool works = op.kind == OpKind::work || op.kind == OpKind::arc || op.kind == OpKind::reverse;
-    EXPECT_NEAR(working, works ? op.length_m : 0.0, 1e-9) << name(op.kind);
+    EXPECT_NEAR(working, works ? op.paper.length_m : 0.0, 1e-9) << name(op.kind);
   }
 }
 
@@ -230,14 +250,14 @@ TEST(Check, NamesTheKeyThatMakesThePlanImpossible) {
   PlanInput in = paper_field(14, 100);
   auto problems = check(in, *model);
   ASSERT_EQ(problems.size(), 1u);
-  EXPECT_EQ(problems[0].key_path, "field.width_m");
+  EXPECT_EQ(problems[0].subject, core::Subject::of(&field::FieldDef::width_m));
   EXPECT_EQ(problems[0].message, "must be ≥ 2·field.headland_m + implement.width_m = 14.7 m (got 14)");
 
   in = paper_field(35, 100);
   in.plan.turn_policy = "u";  // inner intervals start at b = 0.7 m < 2r
   problems = check(in, *model);
   ASSERT_EQ(problems.size(), 1u);
-  EXPECT_EQ(problems[0].key_path, "plan.turn_policy");
+  EXPECT_EQ(problems[0].subject, core::Subject::of(&PlanDef::turn_policy));
   EXPECT_NE(problems[0].message.find("u turns need an interval in [5.3, inf] m"), std::string::npos)
       << problems[0].message;
 
@@ -246,12 +266,12 @@ TEST(Check, NamesTheKeyThatMakesThePlanImpossible) {
   EXPECT_TRUE(check(in, *model).empty());
 
   in = paper_field(20, 100);
-  in.plan.peripheral = Peripheral::continuous;
+  in.plan.peripheral = "continuous";
   in.plan.arc_radius_m = 5.0;
   problems = check(in, *model);
   ASSERT_EQ(problems.size(), 1u);
-  EXPECT_EQ(problems[0].key_path, "plan.arc_radius_m");
-  in.plan.peripheral = Peripheral::best;  // best can do without the continuous method
+  EXPECT_EQ(problems[0].subject, core::Subject::of(&PlanDef::arc_radius_m));
+  in.plan.peripheral = "best";  // best can do without the continuous method
   EXPECT_TRUE(check(in, *model).empty());
 }
 
@@ -285,13 +305,13 @@ TEST(TurnPolicy, FastestPicksTheLowestMeasuredLine) {
   // (12.16 s) beats figure-8 (13.092 s); at 5.6 m Ω is out of its domain and U (10.16 s) is fastest.
   PlanInput in = paper_field(35, 100);
   in.plan.turn_policy = "fastest";
-  const Plan p = build_plan(in, Peripheral::semi_continuous, *model);
+  const Plan p = build(in, "semi_continuous");
   for (const auto& op : p.ops) {
     if (op.kind != OpKind::turn) continue;
-    const long x10 = std::lround(op.interval_m * 10);
+    const long x10 = std::lround(op.paper.turn_interval_m * 10);
     const auto want = x10 == 7 ? turn::TurnType::figure8 : x10 == 56 ? turn::TurnType::u : turn::TurnType::omega;
     if (x10 == 7 || x10 == 14 || x10 == 56) {
-      EXPECT_EQ(*op.turn_type, want) << op.interval_m;
+      EXPECT_EQ(*op.turn_type, want) << op.paper.turn_interval_m;
     }
   }
 }
@@ -302,9 +322,9 @@ TEST(InnerBlock, CastingAndGatheringDifferOnlyInTransitionsIntoAPartialLand) {
   // its centre slot ⌊(4 − 1)/2⌋ = 1 (1.4 m from the last pass), casting at its edge slot 0 after
   // ending mid-land (3.5 m): the multisets differ by exactly that one transition.
   PlanInput in = paper_field(44.8, 150);
-  auto gather = intervals(build_plan(in, Peripheral::semi_continuous, *model), Part::inner);
-  in.plan.inner_pattern = InnerPattern::casting;
-  auto cast = intervals(build_plan(in, Peripheral::semi_continuous, *model), Part::inner);
+  auto gather = intervals(build(in, "semi_continuous"), Part::inner);
+  in.plan.inner_pattern = "casting";
+  auto cast = intervals(build(in, "semi_continuous"), Part::inner);
   std::sort(gather.begin(), gather.end());
   std::sort(cast.begin(), cast.end());
   ASSERT_EQ(gather.size(), cast.size());

@@ -12,7 +12,7 @@
 namespace tillsim {
 namespace {
 
-using plan::OpKind;
+using route::OpKind;
 
 std::vector<double> ys_of(const char* points) {
   std::vector<double> ys;
@@ -23,8 +23,8 @@ std::vector<double> ys_of(const char* points) {
 }
 
 TEST(FieldMap, ParsesAsXmlWithOneGroupPerPassAndPerManoeuvre) {
-  for (auto m : {plan::Peripheral::mixed, plan::Peripheral::back, plan::Peripheral::semi_continuous,
-                 plan::Peripheral::continuous}) {
+  for (std::string m : {"mixed", "back", "semi_continuous",
+                 "continuous"}) {
     scenario::Scenario s;
     s.plan.peripheral = m;
     const auto r = run::simulate(s).result();
@@ -36,11 +36,11 @@ TEST(FieldMap, ParsesAsXmlWithOneGroupPerPassAndPerManoeuvre) {
     for (const auto& op : r.plan.ops) (op.kind == OpKind::work ? want_passes : want_manoeuvres)++;
     for (const auto& x : doc.select_nodes("/svg/g[@id='map']/g[@class='op']"))
       (std::string(x.node().attribute("data-kind").value()) == "work" ? passes : manoeuvres)++;
-    EXPECT_EQ(passes, want_passes) << plan::name(m);
-    EXPECT_EQ(manoeuvres, want_manoeuvres) << plan::name(m);
-    EXPECT_EQ(doc.select_nodes("/svg/g[@id='map']/path[@class='leaves']").size(), r.clearance.leaving) << plan::name(m);
+    EXPECT_EQ(passes, want_passes) << m;
+    EXPECT_EQ(manoeuvres, want_manoeuvres) << m;
+    EXPECT_EQ(doc.select_nodes("/svg/g[@id='map']/path[@class='leaves']").size(), r.clearance.leaving) << m;
     const auto worst = doc.select_node("/svg/g[@id='map']/g[@class='worst']").node();
-    ASSERT_TRUE(worst) << plan::name(m);
+    ASSERT_TRUE(worst) << m;
     EXPECT_EQ(std::distance(worst.children("polygon").begin(), worst.children("polygon").end()), 2);  // tractor, plow
   }
 }
@@ -49,7 +49,7 @@ TEST(FieldMap, TurnsBulgeIntoTheHeadlandTheyTurnIn) {
   // SVG y points down: a turn at the north end (field y = L − l) must be drawn above its start
   // (smaller SVG y), one at the south end below it.
   scenario::Scenario s;
-  s.plan.peripheral = plan::Peripheral::semi_continuous;
+  s.plan.peripheral = "semi_continuous";
   const auto r = run::simulate(s).result();
   pugi::xml_document doc;
   ASSERT_TRUE(doc.load_string(

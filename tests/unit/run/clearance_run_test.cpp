@@ -12,10 +12,9 @@
 namespace tillsim {
 namespace {
 
-using plan::OpKind;
-using plan::Peripheral;
+using route::OpKind;
 
-scenario::Scenario paper(Peripheral m) {
+scenario::Scenario paper(std::string m) {
   scenario::Scenario s;  // the paper's default field, 50 m × 200 m, headland 7 m
   s.plan.peripheral = m;
   return s;
@@ -24,7 +23,7 @@ scenario::Scenario paper(Peripheral m) {
 TEST(RunClearance, OmegaTurnsOverrunTheHeadlandByWhatTheBisectionSays) {
   // The 7 m headland against the smallest one in which an Ω turn at x fits (bisection in the
   // turn's own frame): the run must report 7 − min_headland_m(x) for every inner Ω turn.
-  const auto s = paper(Peripheral::semi_continuous);
+  const auto s = paper("semi_continuous");
   const auto r = run::simulate(s).result();
   ASSERT_TRUE(r.clearance.checked);
   const auto checker = check::make_box2d_checker(0.01);
@@ -34,12 +33,12 @@ TEST(RunClearance, OmegaTurnsOverrunTheHeadlandByWhatTheBisectionSays) {
   for (std::size_t i = 0; i < r.plan.ops.size(); ++i) {
     const auto& op = r.plan.ops[i];
     if (op.kind != OpKind::turn || op.turn_type != turn::TurnType::omega) continue;
-    auto [it, fresh] = need_by_interval.try_emplace(op.interval_m);
-    if (fresh) it->second = check::min_headland_m(*checker, turn::TurnType::omega, 2.65, op.interval_m, fp, 1e-4);
+    auto [it, fresh] = need_by_interval.try_emplace(op.paper.turn_interval_m);
+    if (fresh) it->second = check::min_headland_m(*checker, turn::TurnType::omega, 2.65, op.paper.turn_interval_m, fp, 1e-4);
     const auto& need = it->second;
     ASSERT_TRUE(need);
     const auto& c = *r.clearance.by_op[i];
-    EXPECT_NEAR(c.min_clearance_m, 7.0 - *need, 2e-3) << "op " << i << " x=" << op.interval_m;
+    EXPECT_NEAR(c.min_clearance_m, 7.0 - *need, 2e-3) << "op " << i << " x=" << op.paper.turn_interval_m;
     EXPECT_EQ(c.crosses, *need > 7.0);
     EXPECT_STREQ(field::bund_name(c.edge), op.start.y() > 100 ? "north" : "south");
     ++omegas;
@@ -50,7 +49,7 @@ TEST(RunClearance, OmegaTurnsOverrunTheHeadlandByWhatTheBisectionSays) {
 TEST(RunClearance, CornersThatReverseTheAxleToTheBundPutTheImplementBeyondIt) {
   // corner_distance: headland reverses the reference point (the rear axle) to the bund, so the
   // implement's tail, hitch_offset + length = 0.75 + 1.5 m behind the axle, is 2.25 m over (hand).
-  const auto r = run::simulate(paper(Peripheral::semi_continuous)).result();
+  const auto r = run::simulate(paper("semi_continuous")).result();
   int corners = 0;
   for (std::size_t i = 0; i < r.plan.ops.size(); ++i)
     if (r.plan.ops[i].kind == OpKind::corner) {
@@ -61,7 +60,7 @@ TEST(RunClearance, CornersThatReverseTheAxleToTheBundPutTheImplementBeyondIt) {
 }
 
 TEST(RunClearance, CountsAndTheWorstAgreeWithThePerOperationResults) {
-  for (auto m : {Peripheral::mixed, Peripheral::back, Peripheral::semi_continuous, Peripheral::continuous}) {
+  for (std::string m : {"mixed", "back", "semi_continuous", "continuous"}) {
     const auto r = run::simulate(paper(m)).result();
     const auto& c = r.clearance;
     std::size_t checked = 0, leaving = 0;
@@ -72,8 +71,8 @@ TEST(RunClearance, CountsAndTheWorstAgreeWithThePerOperationResults) {
       leaving += c.by_op[i]->crosses;
       EXPECT_LE(c.worst().min_clearance_m, c.by_op[i]->min_clearance_m);
     }
-    EXPECT_EQ(c.manoeuvres, checked) << plan::name(m);
-    EXPECT_EQ(c.leaving, leaving) << plan::name(m);
+    EXPECT_EQ(c.manoeuvres, checked) << m;
+    EXPECT_EQ(c.leaving, leaving) << m;
     std::size_t by_bund = 0;
     for (auto n : c.leaving_by_bund) by_bund += n;
     EXPECT_EQ(by_bund, leaving);
@@ -85,7 +84,7 @@ TEST(RunClearance, AWideHeadlandHoldsEveryTurnAndReverseRunsOverhangByTheRearOve
   // Ω turns at r = 2.65 reach at most 7.02 m beyond the pass end (turns.md §3), so nothing crosses
   // the end bunds. The headland corners' reverse runs back the axle exactly to the side bund, so
   // each overhangs it by the rear overhang, 0.01 m (hand).
-  auto s = paper(Peripheral::mixed);
+  auto s = paper("mixed");
   s.field.headland_m = 12.0;
   s.tractor.length_m = 0.02, s.tractor.width_m = 0.02, s.tractor.rear_overhang_m = 0.01;
   s.implement.length_m = 0.0;
@@ -102,7 +101,7 @@ TEST(RunClearance, AWideHeadlandHoldsEveryTurnAndReverseRunsOverhangByTheRearOve
 }
 
 TEST(RunClearance, ModeOffChecksNothingAndErrorModeMakesBestPreferAPlanThatStaysInside) {
-  auto s = paper(Peripheral::best);
+  auto s = paper("best");
   s.clearance.mode = check::ClearanceMode::off;
   for (const auto& m : run::simulate(s).methods) EXPECT_FALSE(m.clearance.checked);
   // A near-point tractor without rear overhang, a 12 m headland and W = 49 m (lands of 7 m, so no
@@ -113,11 +112,11 @@ TEST(RunClearance, ModeOffChecksNothingAndErrorModeMakesBestPreferAPlanThatStays
   s.implement.length_m = 0.0;
   s.clearance.mode = check::ClearanceMode::report;
   const auto fastest = run::simulate(s);
-  EXPECT_EQ(fastest.result().plan.method, Peripheral::continuous);
+  EXPECT_EQ(fastest.result().plan.method_name(), "continuous");
   EXPECT_GT(fastest.result().clearance.leaving, 0u);
   s.clearance.mode = check::ClearanceMode::error;
   const auto inside = run::simulate(s);
-  EXPECT_EQ(inside.result().plan.method, Peripheral::mixed);
+  EXPECT_EQ(inside.result().plan.method_name(), "mixed");
   EXPECT_EQ(inside.result().clearance.leaving, 0u);
 }
 

@@ -336,7 +336,7 @@ clearance: {mode: error, step_m: 0.02}
 
 TEST(LoadString, FullScenarioRoundTripsThroughFlatten) {
   const Scenario s = load_string(kFull, "full.yaml");
-  EXPECT_EQ(s.plan.peripheral, plan::Peripheral::best);
+  EXPECT_EQ(s.plan.peripheral, "best");
   EXPECT_EQ(s.time_model.turn_v, (core::LinearFit{0.3, 15.0}));
   const std::vector<KeyValue> expected{
       {"schema_version", 1},
@@ -451,7 +451,7 @@ TEST(Overrides, ApplyInOrderOverTheFile) {
                                   parse_override("time_model.turn_u.intercept_s=-2")});
   EXPECT_EQ(s.field.width_m, 70.0);
   EXPECT_EQ(s.field.length_m, 200.0);
-  EXPECT_EQ(s.plan.peripheral, plan::Peripheral::best);
+  EXPECT_EQ(s.plan.peripheral, "best");
   EXPECT_EQ(s.name, "from the command line");
   EXPECT_EQ(s.time_model.turn_u, (core::LinearFit{1.1, -2.0}));
 }

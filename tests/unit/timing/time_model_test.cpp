@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "tillsim/path/path.hpp"
+#include "tillsim/plan/method.hpp"
 #include "tillsim/plan/plan.hpp"
 #include "tillsim/run/run.hpp"
 #include "tillsim/timing/calibrate.hpp"
@@ -15,6 +16,13 @@
 
 namespace tillsim::timing {
 namespace {
+
+/// The plan of the named built-in method (the test fails when there is none).
+plan::Plan build_method(const plan::PlanInput& in, std::string_view method, const TimeModel& model) {
+  auto o = plan::build_plan(in, *plan::find_method(method), model);
+  EXPECT_TRUE(o.ok()) << o.why.reason;
+  return o.ok() ? std::move(*o.plan) : plan::Plan{};
+}
 
 constexpr double pi = std::numbers::pi;
 
@@ -125,15 +133,15 @@ TEST(KinematicModel, CountsTheChangesOfDirectionWhereOperationsMeet) {
   const auto model = make_time_model({.kind = "kinematic"}, t, {});
   plan::PlanInput in;
   in.field = {.length_m = 100, .width_m = 35, .headland_m = 7};
-  const auto mixed = plan::build_plan(in, plan::Peripheral::mixed, *model);
+  const auto mixed = build_method(in, "mixed", *model);
   for (const auto& op : mixed.ops)
-    if (op.kind == plan::OpKind::reverse) {
+    if (op.kind == route::OpKind::reverse) {
       EXPECT_NEAR(model->duration_s(op), 7 / t.reverse_speed_m_s + 7 / 1.0 + 2 * t.cusp_s + t.lift_lower_s, 1e-9);
       break;
     }
-  const auto semi = plan::build_plan(in, plan::Peripheral::semi_continuous, *model);
+  const auto semi = build_method(in, "semi_continuous", *model);
   for (const auto& op : semi.ops)
-    if (op.kind == plan::OpKind::corner) {
+    if (op.kind == route::OpKind::corner) {
       const auto b = path::breakdown(op.path);
       EXPECT_EQ(b.cusps, 1);  // forward → reverse inside the corner
       EXPECT_NEAR(model->duration_s(op),
@@ -158,8 +166,8 @@ TEST(KinematicModel, RunsAPaperScenarioEndToEnd) {
   }
   EXPECT_NEAR(r.total_s, sum, 1e-9);
   // Working passes still take length / V1: 2800 m² / 0.7 m of work at 1 m/s (ring and block).
-  EXPECT_NEAR(r.time_by_kind_s[static_cast<int>(plan::OpKind::work)], 4000.0, 1e-6);
-  EXPECT_FALSE(r.closed_form.note.empty());  // the closed form assumes the paper's model
+  EXPECT_NEAR(r.time_by_kind_s[static_cast<int>(route::OpKind::work)], 4000.0, 1e-6);
+  EXPECT_FALSE(r.closed_form->note.empty());  // the closed form assumes the paper's model
 }
 
 }  // namespace
