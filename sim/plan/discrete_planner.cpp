@@ -90,9 +90,11 @@ class DiscretePlanner final : public PlannerBase {
     const int laps = strips(ring.band_m);
     const double gap = note_gap(ring.band_m, laps, ring.gap_along_m, ring.gap_what);
     bool first = true;
+    std::vector<RingPiece> pieces;
     for (int k = 1; k <= laps; ++k) {
       const double d = strip_centre(k - 1, ring.band_m), width = std::min(b_, ring.band_m - (k - 1) * b_);
-      for (const RingPiece& piece : ring.lap(d)) {
+      ring.lap(d, pieces);
+      for (const RingPiece& piece : pieces) {
         if (piece.arc) {
           add_arc(piece.from, piece.to, piece.heading_rad, piece.radius_m, width, k, 1.0);
           continue;

@@ -61,7 +61,8 @@ class FractionalPlanner final : public PlannerBase {
 
   double ring(const Ring& ring) override {
     const double laps = ring.band_m / b_, d = ring.band_m / 2;
-    const auto pieces = ring.lap(d);
+    std::vector<RingPiece> pieces;
+    ring.lap(d, pieces);
     double straights = 0;
     for (const RingPiece& piece : pieces) {
       if (piece.arc) {

@@ -49,21 +49,7 @@ PlannerBase::PlannerBase(const PlanInput& in, Plan& plan, const timing::TimeMode
   policy_ = *policy;
 }
 
-Operation PlannerBase::make(OpKind kind, Part part, Vector2d from, Vector2d to, double heading, double weight, int section,
-                            int lap) {
-  Operation op;
-  op.kind = kind;
-  op.part = part;
-  op.start = from;
-  op.end = to;
-  op.heading_rad = heading;
-  op.weight = weight;
-  op.section = section;
-  op.lap = lap;
-  return op;
-}
 
-double PlannerBase::direction_of(Vector2d from, Vector2d to) { return std::atan2(to.y() - from.y(), to.x() - from.x()); }
 
 void PlannerBase::add(Operation op, std::optional<double> end_heading) {
   const path::Pose start{op.start, op.heading_rad};
@@ -102,52 +88,12 @@ void PlannerBase::add_turn(Vector2d from, Vector2d to, double heading, double in
   add(std::move(t), entry.heading_rad);
 }
 
-Operation PlannerBase::work(Vector2d from, Vector2d to, double width, Part part, int section, int lap, double weight) const {
-  Operation w = make(OpKind::work, part, from, to, direction_of(from, to), weight, section, lap);
-  w.paper.length_m = (to - from).norm();
-  w.worked_width_m = width;
-  if (paths_) w.path = path::Path({from, w.heading_rad}).straight(w.paper.length_m, path::Drive::forward, true);
-  return w;
-}
 
-void PlannerBase::reverse_run(Vector2d at, double heading, double length, double width, Part part, int section, double weight) {
-  Operation r = make(OpKind::reverse, part, at, at, heading, weight, section);
-  r.paper.length_m = length;
-  r.worked_width_m = width;
-  if (paths_)
-    r.path = path::Path({at, heading}).straight(length, path::Drive::reverse).straight(length, path::Drive::forward, true);
-  add(std::move(r));
-}
 
-void PlannerBase::add_corner(Vector2d from, Vector2d to, double heading, double reverse_m, int lap, double weight) {
-  Operation c = make(OpKind::corner, Part::ring_corner, from, to, heading, weight, 0, lap);
-  c.paper.corner_reverse_m = reverse_m;
-  // Lift, drive on (or back) to where a left quarter arc of r lands on the next side's line,
-  // the arc, then reverse to the bund where the next side starts; lower.
-  const Vector2d u(std::cos(heading), std::sin(heading)), v(-std::sin(heading), std::cos(heading));
-  const double ahead = (to - from).dot(u) - r_, back = r_ - (to - from).dot(v);
-  if (paths_)
-    c.path = path::Path({from, heading})
-                 .straight(std::abs(ahead), ahead >= 0 ? path::Drive::forward : path::Drive::reverse)
-                 .arc(r_, kPi / 2)
-                 .straight(std::abs(back), back >= 0 ? path::Drive::reverse : path::Drive::forward);
-  add(std::move(c), heading + kPi / 2);
-}
 
-void PlannerBase::add_arc(Vector2d from, Vector2d to, double heading, double radius_m, double width, int lap, double weight) {
-  Operation a = make(OpKind::arc, Part::ring, from, to, heading, weight, 0, lap);
-  a.paper.length_m = kPi * radius_m / 2;
-  a.worked_width_m = width;
-  if (paths_) a.path = path::Path({a.start, a.heading_rad}).arc(radius_m, kPi / 2, path::Drive::forward, true);
-  add(std::move(a), heading + kPi / 2);
-}
 
-double PlannerBase::strip_centre(int j, double extent) const {
-  const double lo = j * b_;
-  return lo + std::min(b_, std::max(0.0, extent - lo)) / 2;
-}
 
-double PlannerBase::note_gap(double extent, int strips, double along, const std::string& what) {
+double PlannerBase::note_gap(double extent, int strips, double along, std::string_view what) {
   const double gap = (extent - strips * b_) * along;
   if (gap <= 1e-9) return 0.0;
   unplowed(gap, fmt::format("{}: {} passes of {:g} m leave {:.3f} m of {:g} m unplowed (plan.pass_rounding: nearest)", what,

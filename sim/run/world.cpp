@@ -121,7 +121,9 @@ struct World::Impl {
   RunResult out;
   bool active = false;   ///< out.methods.back() is being simulated
   bool finished = false;
-  // The method being simulated: its kernel and the time seen last (the clock never goes back).
+  // The method being simulated: its result, its kernel and the time seen last (the clock never
+  // goes back).
+  MethodResult* cur = nullptr;
   des::Simulation sim;
   double last_s = 0.0;
 
@@ -136,6 +138,7 @@ struct World::Impl {
     } else if (const auto* m = plan::find_method(s.plan.peripheral)) {
       candidates = {m};
     }
+    out.methods.reserve(candidates.size());
     activate();
     if (!active) {
       // The one method asked for says why itself; `best` names every reason in `reasons()`.
@@ -156,17 +159,15 @@ struct World::Impl {
         out.skipped.push_back({std::string(m->name()), o.why});
         continue;
       }
-      MethodResult r;
+      MethodResult& r = out.methods.emplace_back();
       r.plan = std::move(*o.plan);
       r.records.assign(r.plan.ops.size(), {});
-      out.methods.push_back(std::move(r));
+      cur = &r;
       start_kernel();
       active = true;
       return;
     }
   }
-
-  MethodResult& current() { return out.methods.back(); }
 
   /// A fresh kernel for the current method: its agent starts its first operation at 0. Actions
   /// capture only (this, i), which des::Action stores inline, without allocating.
@@ -174,17 +175,16 @@ struct World::Impl {
     sim = des::Simulation();
     last_s = 0.0;
     sim.observe([this](const des::EventInfo& e) {
-      MethodResult& r = current();
-      if (e.time_s < last_s) r.time_monotonic = false;
+      if (e.time_s < last_s) cur->time_monotonic = false;
       last_s = e.time_s;
-      ++r.events;
+      ++cur->events;
     });
-    if (!current().plan.ops.empty())
-      sim.schedule_at(0.0, current().plan.ops[0].agent, "op_start", 0, [this](des::Simulation& k) { op_start(k, 0); });
+    if (!cur->plan.ops.empty())
+      sim.schedule_at(0.0, cur->plan.ops[0].agent, "op_start", 0, [this](des::Simulation& k) { op_start(k, 0); });
   }
 
   void op_start(des::Simulation& k, std::size_t i) {
-    MethodResult& r = current();
+    MethodResult& r = *cur;
     const route::Operation& op = r.plan.ops[i];
     OperationRecord& rec = r.records[i];
     rec.start_s = k.now();
@@ -194,7 +194,7 @@ struct World::Impl {
   }
 
   void op_end(des::Simulation& k, std::size_t i) {
-    MethodResult& r = current();
+    MethodResult& r = *cur;
     r.records[i].end_s = k.now();
     if (i + 1 < r.plan.ops.size())
       k.schedule(0.0, r.plan.ops[i + 1].agent, "op_start", static_cast<std::int64_t>(i + 1),
@@ -203,7 +203,7 @@ struct World::Impl {
 
   /// The current method has run: its totals, accounts and checks.
   void finish_method() {
-    MethodResult& r = current();
+    MethodResult& r = *cur;
     r.total_s = r.plan.ops.empty() ? 0.0 : r.records.back().end_s;
     account(r);
     r.closed_form = closed_form(s, r.plan);
@@ -227,17 +227,24 @@ struct World::Impl {
     finished = true;
   }
 
-  bool step() {
-    if (finished) return false;
-    if (sim.step()) return true;
-    // The current method has no event left.
+  /// After the current method's last event: the next method, or the choice.
+  bool next_method() {
     finish_method();
     activate();
-    if (!active) {
-      choose();
-      return false;
-    }
-    return true;
+    if (active) return true;
+    choose();
+    return false;
+  }
+
+  bool step() {
+    if (finished) return false;
+    return sim.step() || next_method();
+  }
+
+  void run() {
+    if (finished) return;
+    do sim.run();
+    while (next_method());
   }
 };
 
@@ -247,10 +254,7 @@ World::World(World&&) noexcept = default;
 World& World::operator=(World&&) noexcept = default;
 
 bool World::step() { return impl_->step(); }
-void World::run() {
-  while (impl_->step()) {
-  }
-}
+void World::run() { impl_->run(); }
 bool World::done() const { return impl_->finished; }
 double World::now_s() const { return impl_->sim.now(); }
 std::string_view World::method() const {

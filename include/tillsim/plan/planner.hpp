@@ -75,7 +75,8 @@ struct Ring {
   double band_m = 0.0;
   double gap_along_m = 0.0;   ///< the ring's length, for the area whole laps leave unplowed
   std::string gap_what;
-  std::function<std::vector<RingPiece>(double d)> lap;
+  /// Fills `pieces` with one lap's pieces at distance d (the vector is reused from lap to lap).
+  std::function<void(double d, std::vector<RingPiece>& pieces)> lap;
   std::function<double(double d)> corner_reverse_m;  ///< empty: pieces join without corners
 };
 

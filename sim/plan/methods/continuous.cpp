@@ -35,16 +35,15 @@ class Continuous final : public PeripheralMethod {
     ring.band_m = l;
     ring.gap_along_m = 2 * (W + L - 2 * l);
     ring.gap_what = "continuous ring";
-    ring.lap = [=](double d) {
+    ring.lap = [=](double d, std::vector<RingPiece>& pieces) {
       const std::array<Vector2d, 8> q{Vector2d{d + r1, d},         Vector2d{W - d - r1, d}, Vector2d{W - d, d + r1},
                                       Vector2d{W - d, L - d - r1}, Vector2d{W - d - r1, L - d},
                                       Vector2d{d + r1, L - d},     Vector2d{d, L - d - r1}, Vector2d{d, d + r1}};
-      std::vector<RingPiece> pieces;
+      pieces.clear();
       for (int side = 0; side < 4; ++side) {
         pieces.push_back({false, q[2 * side], q[2 * side + 1]});
         pieces.push_back({true, q[2 * side + 1], q[(2 * side + 2) % 8], side * kPi / 2, r1});
       }
-      return pieces;
     };
     const double ring_gap = p.ring(ring);
     // The corner squares, each by runs across its diagonal, facing into the field.

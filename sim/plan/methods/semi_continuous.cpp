@@ -23,11 +23,8 @@ class SemiContinuous final : public PeripheralMethod {
     ring.band_m = l;
     ring.gap_along_m = 2 * (W + L - 2 * l);
     ring.gap_what = "semi-continuous ring";
-    ring.lap = [=](double d) {
-      return std::vector<RingPiece>{{false, {0, d}, {W - l, d}},
-                                    {false, {W - d, 0}, {W - d, L - l}},
-                                    {false, {W, L - d}, {l, L - d}},
-                                    {false, {d, L}, {d, l}}};
+    ring.lap = [=](double d, std::vector<RingPiece>& pieces) {
+      pieces = {{false, {0, d}, {W - l, d}}, {false, {W - d, 0}, {W - d, L - l}}, {false, {W, L - d}, {l, L - d}}, {false, {d, L}, {d, l}}};
     };
     ring.corner_reverse_m = [=](double d) { return physical ? d + r : l; };
     p.ring(ring);

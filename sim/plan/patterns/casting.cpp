@@ -13,12 +13,11 @@ class Casting final : public InnerPattern {
   std::vector<std::pair<int, int>> order(int passes, int n) const override {
     std::vector<std::pair<int, int>> out;
     out.reserve(static_cast<std::size_t>(passes));
-    const auto lands = land_ranges(passes, n, true);
-    for (std::size_t land = 0; land < lands.size(); ++land) {
-      const auto [lo, hi] = lands[land];
+    for (int land = 0; land * n < passes; ++land) {
+      const auto [lo, hi] = land_range(land, passes, n, true);
       for (int i = 0, j = hi - lo - 1; i <= j; ++i, --j) {  // 0, m−1, 1, m−2, …
-        out.emplace_back(lo + i, static_cast<int>(land));
-        if (i != j) out.emplace_back(lo + j, static_cast<int>(land));
+        out.emplace_back(lo + i, land);
+        if (i != j) out.emplace_back(lo + j, land);
       }
     }
     return out;

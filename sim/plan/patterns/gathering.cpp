@@ -15,11 +15,10 @@ class Gathering final : public InnerPattern {
     out.reserve(static_cast<std::size_t>(passes));
     // Lands of even n end at their high edge, so the next land lies above; odd n end at the low
     // edge, so the block is swept downwards from its high end.
-    const auto lands = land_ranges(passes, n, n % 2 == 0 || passes <= n);
-    for (std::size_t land = 0; land < lands.size(); ++land) {
-      const auto [lo, hi] = lands[land];
+    const bool upwards = n % 2 == 0 || passes <= n;
+    for (int l = 0; l * n < passes; ++l) {
+      const auto [lo, hi] = land_range(l, passes, n, upwards);
       const int m = hi - lo, c = (m - 1) / 2;  // centre slot, then c+1, c−1, c+2, …
-      const int l = static_cast<int>(land);
       out.emplace_back(lo + c, l);
       for (int k = 1; k < m; ++k) {
         if (c + k < m) out.emplace_back(lo + c + k, l);

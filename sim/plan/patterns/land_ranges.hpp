@@ -3,20 +3,16 @@
 
 #include <algorithm>
 #include <utility>
-#include <vector>
 
 namespace tillsim::plan::detail {
 
-/// [lo, hi) of every land of `per_land` slots of a block of `passes`, in working order: from the
-/// block's low edge up, or (downwards) from its high edge down, the partial land last either way.
-inline std::vector<std::pair<int, int>> land_ranges(int passes, int per_land, bool upwards) {
-  std::vector<std::pair<int, int>> out;
-  for (int land = 0; land * per_land < passes; ++land) {
-    const int lo = upwards ? land * per_land : std::max(0, passes - (land + 1) * per_land);
-    const int hi = upwards ? std::min(passes, lo + per_land) : passes - land * per_land;
-    out.emplace_back(lo, hi);
-  }
-  return out;
+/// Land `land` (0-based, in working order) of a block of `passes` slots in lands of `per_land`:
+/// [lo, hi), from the block's low edge up, or (downwards) from its high edge down, the partial land
+/// last either way. There are ⌈passes/per_land⌉ lands.
+inline std::pair<int, int> land_range(int land, int passes, int per_land, bool upwards) {
+  const int lo = upwards ? land * per_land : std::max(0, passes - (land + 1) * per_land);
+  const int hi = upwards ? std::min(passes, lo + per_land) : passes - land * per_land;
+  return {lo, hi};
 }
 
 }  // namespace tillsim::plan::detail
