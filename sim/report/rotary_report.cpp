@@ -1,5 +1,5 @@
-// The rotary tiller's part of a run's outputs (issues #8 and #9): its setting, kinematics and
-// checks (seed 001), and the soil outcomes of its passes (seed 002's empirical defaults).
+// The rotary tiller's part of a run's outputs: its setting, kinematics and checks (seed 001), and
+// the soil outcomes of its passes (seed 002's empirical defaults), as the run computed them.
 #include "rotary_report.hpp"
 
 #include <algorithm>
@@ -15,23 +15,6 @@ namespace {
 
 using core::tidy;
 using json = nlohmann::ordered_json;
-
-/// Soil the tiller loosens over the area worked (once), m³: A·h·(1 − R/(p·h)) (rotary-tiller.md §7.5).
-double loosened_m3(const vehicle::RotaryTiller& t, const run::MethodResult& m) {
-  return (m.area.field_m2 - m.area.unplowed_m2) * t.loosened_m3_per_m2();
-}
-
-/// The soil outcomes of the run's rotary passes (seed 002's empirical defaults).
-soil::PassOutcomes soil_outcomes(const scenario::Scenario& s, const run::MethodResult& m, const vehicle::RotaryTiller& t) {
-  soil::PassSetting p;
-  p.rotor = *soil::rotor_type_from_name(s.implement.rotor_type);  // the loader allows only these names
-  p.soil = *soil::soil_from_name(s.field.soil);
-  p.pitch_m = t.setting.pitch_m;
-  p.depth_m = t.depth_m;
-  p.area_twice_m2 = m.area.plowed_twice_m2;
-  p.area_once_m2 = m.area.field_m2 - m.area.unplowed_m2 - m.area.plowed_twice_m2;
-  return soil::pass_outcomes(p);
-}
 
 /// A 3×3 share matrix in per cent, rows first.
 json percent(const Eigen::Matrix3d& x) {
@@ -120,8 +103,8 @@ std::string soil_text(const soil::PassOutcomes& o) {
 }  // namespace
 
 json rotary_json(const scenario::Scenario& s, const run::MethodResult& m) {
-  if (!vehicle::is_rotary(s.implement)) return nullptr;
-  const auto t = vehicle::rotary_tiller(s.implement, scenario::given_key(s));
+  if (!m.rotary) return nullptr;
+  const auto& t = m.rotary->tiller;
   constexpr double kDeg = 180.0 / 3.14159265358979323846;
   auto opt = [](const std::optional<rotary::Bite>& b, double rotary::Bite::*f) { return b ? json(tidy((*b).*f)) : json(nullptr); };
   json gear = nullptr;
@@ -154,19 +137,19 @@ json rotary_json(const scenario::Scenario& s, const run::MethodResult& m) {
           {"tip_speed_surface_m_s", tidy(t.tip_speed_surface_m_s)},
           {"tip_accel_surface_m_s2", tidy(t.tip_accel_surface_m_s2)},
           {"theta_delta_at_depth_deg", tidy(t.angles_at_depth.delta * kDeg)},
-          {"loosened_soil_m3", tidy(loosened_m3(t, m))},
+          {"loosened_soil_m3", tidy(m.rotary->loosened_m3)},
           {"gear", gear},
           {"checks", checks},
           {"kinematics_note", s.implement.rotor_type == "down_cut" ? json(nullptr)
                                                                      : json("seed 001's kinematics are a down-cut rotor's; this block's "
                                                                             "kinematic numbers do not describe an up-cut rotor")},
           {"manoeuvres", "rotor lifted for every manoeuvre; corners reverse with the rotor lifted"},
-          {"soil_outcomes", soil_json(soil_outcomes(s, m, t))}};
+          {"soil_outcomes", soil_json(m.rotary->soil)}};
 }
 
 std::string rotary_text(const scenario::Scenario& s, const run::MethodResult& m) {
-  if (!vehicle::is_rotary(s.implement)) return {};
-  const auto t = vehicle::rotary_tiller(s.implement, scenario::given_key(s));
+  if (!m.rotary) return {};
+  const auto& t = m.rotary->tiller;
   std::string out = fmt::format(
       "rotary tiller (seed 001): r {:g} m, z {}, {:.4g} rpm, pitch {:.4g} m, {:.4g} m/s, depth {:g} m, width {:g} m\n",
       t.rotor.radius_m, t.rotor.blades_per_plane, t.setting.rpm, t.setting.pitch_m, t.setting.speed_m_s, t.depth_m,
@@ -179,7 +162,7 @@ std::string rotary_text(const scenario::Scenario& s, const run::MethodResult& m)
     out += fmt::format("  bite {:.4g} cm² per blade, uncut ridge {:.4g} cm² ({:.3g} % of p·h, {:.3g} mm high); "
                        "loosened soil {:.5g} m³\n",
                        1e4 * t.bite->area_m2, 1e4 * t.bite->ridge_area_m2, 100 * t.bite->untilled_share,
-                       1e3 * t.bite->ridge_height_m, loosened_m3(t, m));
+                       1e3 * t.bite->ridge_height_m, m.rotary->loosened_m3);
   const auto lines = vehicle::check_lines(t);
   const auto passed = std::count_if(lines.begin(), lines.end(), [](const auto& c) { return c.passed; });
   out += fmt::format("  checks: {} of {} pass\n", passed, lines.size());
@@ -187,7 +170,7 @@ std::string rotary_text(const scenario::Scenario& s, const run::MethodResult& m)
   out += "  rotor lifted for every manoeuvre; corners reverse with the rotor lifted\n";
   if (s.implement.rotor_type != "down_cut")
     out += "  note: seed 001's kinematics are a down-cut rotor's; the numbers above do not describe an up-cut rotor\n";
-  out += soil_text(soil_outcomes(s, m, t));
+  out += soil_text(m.rotary->soil);
   return out;
 }
 
