@@ -43,7 +43,12 @@ class PoseMeasure {
   };
 
   /// Clearance at `pose` and the edge it is measured to.
-  Result operator()(const path::Pose& pose) {
+  Result operator()(const path::Pose& pose) { return field_.convex() ? convex(pose) : general(pose); }
+
+ private:
+  /// A convex field: a vertex is outside iff it is beyond some edge's line, and a part is no
+  /// nearer an edge than its nearest vertex is to the edge's line.
+  Result convex(const path::Pose& pose) {
     const Eigen::Rotation2Dd rot(pose.heading_rad);
     const std::size_t m = field_.size();
     double outside = 0.0;  // furthest vertex outside (> 0), from the edges' outward normals
@@ -77,7 +82,52 @@ class PoseMeasure {
     return inside;
   }
 
- private:
+  /// Any simple polygon: a part vertex outside the field, or a field corner (reflex, pointing into
+  /// the field) inside a part, crosses by its distance to the other's boundary; otherwise the
+  /// nearest part-edge distance of all.
+  Result general(const path::Pose& pose) {
+    const Eigen::Rotation2Dd rot(pose.heading_rad);
+    double outside = 0.0;
+    std::size_t outside_edge = 0;
+    placed_.resize(fp_.parts.size());
+    for (std::size_t i = 0; i < fp_.parts.size(); ++i) {
+      auto& w = placed_[i];
+      w.clear();
+      for (const auto& v : fp_.parts[i]) {
+        w.push_back(pose.p + rot * v);
+        if (field_.contains(w.back())) continue;
+        const auto [d, e] = field_.nearest_edge(w.back());
+        if (d > outside) outside = d, outside_edge = e;
+      }
+      for (std::size_t k = 0; k < field_.size(); ++k) {
+        if (!field_.reflex(k)) continue;
+        const auto [inside_part, depth] = depth_in(w, field_[k]);
+        if (inside_part && depth > outside) outside = depth, outside_edge = k;
+      }
+    }
+    constexpr double kOnTheBund_m = 1e-9;
+    if (outside > kOnTheBund_m) return {-outside, outside_edge};
+    Result inside{std::numeric_limits<double>::infinity(), 0};
+    for (const auto& part : placed_)
+      for (std::size_t e = 0; e < field_.size(); ++e)
+        if (const double d = distance_(part, field_[e], field_[e + 1]); d < inside.clearance_m) inside = {d, e};
+    return inside;
+  }
+
+  /// Whether q lies inside the convex counter-clockwise part, and how far from its sides.
+  static std::pair<bool, double> depth_in(const Polygon& part, const Eigen::Vector2d& q) {
+    if (part.size() < 3) return {false, 0.0};
+    double depth = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < part.size(); ++j) {
+      const Eigen::Vector2d a = part[j], b = part[(j + 1) % part.size()];
+      const Eigen::Vector2d t = (b - a).normalized();
+      const double inward = (q - a).dot(Eigen::Vector2d(-t.y(), t.x()));
+      if (inward <= 0) return {false, 0.0};
+      depth = std::min(depth, inward);
+    }
+    return {true, depth};
+  }
+
   const vehicle::Footprint& fp_;
   const Boundary& field_;
   const PartEdgeDistance& distance_;
@@ -121,7 +171,10 @@ Clearance sweep(const path::Path& p, const vehicle::Footprint& fp, const Boundar
       // sagitta ρ(1 − cos(Δθ/2)), ρ ≤ 1/|κ| + reach. Hence a bound on the minimum inside the step.
       const double k_abs = std::abs(seg.curvature_1_m);
       const double sagitta_m = k_abs > 0 ? (1.0 / k_abs + reach_m) * (1.0 - std::cos(k_abs * (b_m - a_m) / 2)) : 0.0;
-      const double bound_m = std::min(c_prev, c) - sagitta_m;
+      // A field that is not convex has no such lines: the clearance is then only 1-Lipschitz in the
+      // vertices' positions, each of which moves at most (1 + reach·|κ|) per metre of path.
+      const double moved_m = (b_m - a_m) * (1.0 + reach_m * k_abs);
+      const double bound_m = field.convex() ? std::min(c_prev, c) - sagitta_m : (c_prev + c - moved_m) / 2;
       if (contact && bound_m < contact_m) {
         if (c_prev <= 0.0 || c <= 0.0) {
           reaching.push_back({&seg, a_m, b_m, s0_m, bound_m});  // an end on or over the bund: it reaches
@@ -129,7 +182,7 @@ Clearance sweep(const path::Path& p, const vehicle::Footprint& fp, const Boundar
           bool touches = false;  // both ends inside: only the sweep can tell
           for (const auto& part : fp.parts)
             for (std::size_t e = 0; e < field.size() && !touches; ++e)
-              touches = (*contact)(part, seg, a_m, b_m, field[e], field[(e + 1) % field.size()]).has_value();
+              touches = (*contact)(part, seg, a_m, b_m, field[e], field[e + 1]).has_value();
           // It may hide a crossing between its inside ends: always searched.
           if (touches) reaching.push_back({&seg, a_m, b_m, s0_m, -std::numeric_limits<double>::infinity()});
         }

@@ -2,8 +2,23 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
+
+#include <fmt/format.h>
 
 namespace tillsim::field {
+
+namespace {
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+double point_segment(const Eigen::Vector2d& q, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((q - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (q - (a + t * ab)).norm();
+}
+}  // namespace
 
 int strip_count(double extent_m, double strip_m, bool round_up) {
   const double ratio = extent_m / strip_m;
@@ -12,13 +27,62 @@ int strip_count(double extent_m, double strip_m, bool round_up) {
   return std::max(1, static_cast<int>(n));
 }
 
-std::vector<Eigen::Vector2d> bunds(const FieldDef& f) {
-  return {{0.0, 0.0}, {f.width_m, 0.0}, {f.width_m, f.length_m}, {0.0, f.length_m}};
+Boundary::Boundary(std::vector<Eigen::Vector2d> vertices, std::vector<std::string> edge_names)
+    : vertices_(std::move(vertices)), names_(std::move(edge_names)) {
+  const std::size_t n = vertices_.size();
+  double twice_area = 0.0;
+  for (std::size_t k = 0; k < n; ++k) twice_area += cross(vertices_[k], vertices_[(k + 1) % n]);
+  if (twice_area < 0) {  // clockwise: turn it, keeping each edge's name with its edge
+    std::reverse(vertices_.begin(), vertices_.end());
+    std::rotate(vertices_.begin(), vertices_.end() - 1, vertices_.end());
+    if (names_.size() == n) std::reverse(names_.begin(), names_.end());
+  }
+  if (names_.size() != n) {
+    names_.clear();
+    for (std::size_t k = 0; k < n; ++k) names_.push_back(fmt::format("edge {}", k));
+  }
+  reflex_.assign(n, false);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto& prev = vertices_[(k + n - 1) % n];
+    const auto& next = vertices_[(k + 1) % n];
+    reflex_[k] = cross(vertices_[k] - prev, next - vertices_[k]) < 0;
+    convex_ = convex_ && !reflex_[k];
+  }
 }
 
-const char* bund_name(std::size_t edge) {
-  static constexpr const char* kNames[] = {"south", "east", "north", "west"};
-  return edge < 4 ? kNames[edge] : "?";
+bool Boundary::contains(const Eigen::Vector2d& p) const {
+  // Winding number; a point on an edge counts as inside.
+  const std::size_t n = vertices_.size();
+  int winding = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto& a = vertices_[k];
+    const auto& b = vertices_[(k + 1) % n];
+    if (point_segment(p, a, b) <= 1e-12) return true;
+    const double side = cross(b - a, p - a);
+    if (a.y() <= p.y()) {
+      if (b.y() > p.y() && side > 0) ++winding;
+    } else if (b.y() <= p.y() && side < 0) {
+      --winding;
+    }
+  }
+  return winding != 0;
+}
+
+std::pair<double, std::size_t> Boundary::nearest_edge(const Eigen::Vector2d& p) const {
+  std::pair<double, std::size_t> best{std::numeric_limits<double>::infinity(), 0};
+  for (std::size_t k = 0; k < vertices_.size(); ++k)
+    if (const double d = point_segment(p, vertices_[k], (*this)[k + 1]); d < best.first) best = {d, k};
+  return best;
+}
+
+double Boundary::area_m2() const {
+  double twice = 0.0;
+  for (std::size_t k = 0; k < vertices_.size(); ++k) twice += cross(vertices_[k], (*this)[k + 1]);
+  return twice / 2;
+}
+
+Boundary boundary(const FieldDef& f) {
+  return Boundary({{0.0, 0.0}, {f.width_m, 0.0}, {f.width_m, f.length_m}, {0.0, f.length_m}}, {"south", "east", "north", "west"});
 }
 
 }  // namespace tillsim::field

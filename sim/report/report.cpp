@@ -45,7 +45,7 @@ json clearance_json(const run::MethodResult& r) {
   const auto& c = r.clearance;
   if (!c.checked) return nullptr;
   json by_bund;
-  for (std::size_t e = 0; e < c.leaving_by_bund.size(); ++e) by_bund[field::bund_name(e)] = c.leaving_by_bund[e];
+  for (std::size_t e = 0; e < c.leaving_by_bund.size(); ++e) by_bund[c.bunds[e]] = c.leaving_by_bund[e];
   json j{{"manoeuvres_checked", c.manoeuvres}, {"leaving_field", c.leaving}, {"leaving_by_bund", by_bund}};
   if (c.worst_op) {
     const auto& w = c.worst();
@@ -54,7 +54,7 @@ json clearance_json(const run::MethodResult& r) {
                   {"operation", op_label(op)},
                   {"min_clearance_m", tidy(w.min_clearance_m)},
                   {"leaves_field", w.crosses},
-                  {"bund", field::bund_name(w.edge)},
+                  {"bund", c.bunds[w.edge]},
                   {"x_m", tidy(w.worst.p.x())},
                   {"y_m", tidy(w.worst.p.y())},
                   {"heading_rad", tidy(w.worst.heading_rad)},
@@ -145,7 +145,7 @@ std::string clearance_text(const run::MethodResult& m) {
   std::string out = fmt::format("clearance: {} manoeuvres swept with the footprint; {} leave the field", c.manoeuvres, c.leaving);
   std::string by;
   for (std::size_t e = 0; e < c.leaving_by_bund.size(); ++e)
-    if (c.leaving_by_bund[e] > 0) by += fmt::format("{}{} {}", by.empty() ? "" : ", ", field::bund_name(e), c.leaving_by_bund[e]);
+    if (c.leaving_by_bund[e] > 0) by += fmt::format("{}{} {}", by.empty() ? "" : ", ", c.bunds[e], c.leaving_by_bund[e]);
   out += by.empty() ? "\n" : fmt::format(" (over the bund: {})\n", by);
   if (m.plan.accounting == plan::Accounting::fractional)
     out += "  (fractional accounting: each swept operation stands for several, so these count operations, not manoeuvres)\n";
@@ -153,7 +153,7 @@ std::string clearance_text(const run::MethodResult& m) {
     const auto& w = c.worst();
     out += fmt::format("  worst: #{} {}, {} {:.3f} m {} the {} bund, at ({:.2f}, {:.2f}) m\n", *c.worst_op,
                        op_label(m.plan.ops[*c.worst_op]), w.crosses ? "reaching" : "clearing", std::abs(w.min_clearance_m),
-                       w.crosses ? "beyond" : "inside", field::bund_name(w.edge), w.worst.p.x(), w.worst.p.y());
+                       w.crosses ? "beyond" : "inside", c.bunds[w.edge], w.worst.p.x(), w.worst.p.y());
   }
   return out;
 }
@@ -178,7 +178,7 @@ std::string events_csv(const run::MethodResult& r) {
                        i, route::name(op.kind), route::name(op.part), rec.start_s, rec.end_s, rec.duration_s, op.weight,
                        op.paper.length_m, interval_column(op), op.turn_type ? turn::name(*op.turn_type) : "", op.section, op.lap,
                        op.start.x(), op.start.y(), op.end.x(), op.end.y(), op.heading_rad, op.worked_area_m2(),
-                       c ? fmt::format("{:.4f}", c->min_clearance_m) : "", c ? field::bund_name(c->edge) : "");
+                       c ? fmt::format("{:.4f}", c->min_clearance_m) : "", c ? r.clearance.bunds[c->edge] : "");
   }
   return out;
 }

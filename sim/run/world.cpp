@@ -48,7 +48,9 @@ void check_clearance(MethodResult& r, const scenario::Scenario& s, const check::
   c.checked = true;
   c.by_op.assign(r.plan.ops.size(), std::nullopt);
   const auto fp = vehicle::make_footprint(s.tractor, s.implement);
-  const auto bunds = field::bunds(s.field);
+  const field::Boundary bunds = field::boundary(s.field);
+  for (std::size_t e = 0; e < bunds.size(); ++e) c.bunds.push_back(bunds.edge_name(e));
+  c.leaving_by_bund.assign(bunds.size(), 0);
   for (std::size_t i = 0; i < r.plan.ops.size(); ++i) {
     const auto& op = r.plan.ops[i];
     if (op.kind == route::OpKind::work) continue;

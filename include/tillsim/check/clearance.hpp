@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "tillsim/field/field.hpp"
 #include "tillsim/path/path.hpp"
 #include "tillsim/turn/turn_type.hpp"
 #include "tillsim/vehicle/footprint.hpp"
@@ -31,8 +32,8 @@ struct ClearanceDef {
   double step_m = 0.1;
 };
 
-/// A convex boundary polygon, counter-clockwise (the field's bunds), field frame.
-using Boundary = std::vector<Eigen::Vector2d>;
+/// The field's boundary (its bunds), as it is: convex or not.
+using Boundary = field::Boundary;
 
 struct Clearance {
   /// Smallest distance from the footprint to the boundary over the path, m; negative when the

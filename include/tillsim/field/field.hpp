@@ -1,9 +1,10 @@
 #pragma once
-/// The rectangular field: L × W with headlands of width l at both ends (and a ring of width l for
-/// the ring methods). Field frame: origin at the lower-left corner, x across (0…W), y along the
-/// passes (0…L), metres.
+/// The field: its definition (the rectangle L × W with headlands of width l at both ends, and a
+/// ring of width l for the ring methods) and its geometry, a boundary polygon with named edges.
+/// Field frame: origin at the lower-left corner, x across (0…W), y along the passes (0…L), metres.
 
 #include <cstddef>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -32,12 +33,40 @@ struct Rect {
 /// The whole field.
 [[nodiscard]] inline Rect bounds(const FieldDef& f) { return {0.0, 0.0, f.width_m, f.length_m}; }
 
-/// The bunds as a closed counter-clockwise polygon: (0,0), (W,0), (W,L), (0,L). Edge k runs from
-/// corner k to corner k+1: 0 south (y = 0), 1 east (x = W), 2 north (y = L), 3 west (x = 0).
-[[nodiscard]] std::vector<Eigen::Vector2d> bunds(const FieldDef& f);
-/// "south", "east", "north", "west" for edge 0…3 of bunds(); the two ends of the passes are
-/// south and north.
-[[nodiscard]] const char* bund_name(std::size_t edge);
+/// A field's boundary, its bunds: a simple polygon, counter-clockwise in the field frame (given
+/// either way, it is turned), each edge named. Edge k runs from vertex k to vertex k + 1.
+class Boundary {
+ public:
+  Boundary() = default;
+  /// Edges named "edge 0", "edge 1", … unless `edge_names` gives one name per edge.
+  explicit Boundary(std::vector<Eigen::Vector2d> vertices, std::vector<std::string> edge_names = {});
+  Boundary(std::initializer_list<Eigen::Vector2d> vertices) : Boundary(std::vector<Eigen::Vector2d>(vertices)) {}
+
+  [[nodiscard]] const std::vector<Eigen::Vector2d>& vertices() const { return vertices_; }
+  [[nodiscard]] std::size_t size() const { return vertices_.size(); }
+  /// Vertex k (taken modulo the count, so vertex(k + 1) ends edge k).
+  [[nodiscard]] const Eigen::Vector2d& operator[](std::size_t k) const { return vertices_[k % vertices_.size()]; }
+  [[nodiscard]] const std::string& edge_name(std::size_t edge) const { return names_[edge]; }
+  /// No reflex vertex: a point is inside iff it is on the inner side of every edge's line.
+  [[nodiscard]] bool convex() const { return convex_; }
+  /// Vertex k is reflex (an inner corner of a non-convex field).
+  [[nodiscard]] bool reflex(std::size_t k) const { return reflex_[k]; }
+  /// Strictly inside or on the boundary.
+  [[nodiscard]] bool contains(const Eigen::Vector2d& p) const;
+  /// Distance from p to the nearest edge, and that edge.
+  [[nodiscard]] std::pair<double, std::size_t> nearest_edge(const Eigen::Vector2d& p) const;
+  [[nodiscard]] double area_m2() const;
+
+ private:
+  std::vector<Eigen::Vector2d> vertices_;
+  std::vector<std::string> names_;
+  std::vector<bool> reflex_;
+  bool convex_ = true;
+};
+
+/// The field's boundary: the rectangle (0,0), (W,0), (W,L), (0,L), its edges 0 south (y = 0), 1
+/// east (x = W), 2 north (y = L), 3 west (x = 0); the two ends of the passes are south and north.
+[[nodiscard]] Boundary boundary(const FieldDef& f);
 
 /// Number of strips of width `strip_m` that cover `extent_m`: rounded up (`ceil`, the last strip
 /// narrower) or to the nearest whole number (at least 1). Robust to floating-point noise:

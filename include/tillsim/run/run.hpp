@@ -54,7 +54,8 @@ struct ClearanceReport {
   std::vector<std::optional<check::Clearance>> by_op;  ///< one per plan operation; empty for passes
   std::size_t manoeuvres = 0;                          ///< operations checked
   std::size_t leaving = 0;                             ///< of them, those whose footprint leaves the field
-  std::array<std::size_t, 4> leaving_by_bund{};        ///< by the bund of their worst pose (field::bund_name)
+  std::vector<std::string> bunds;                      ///< the field's edges, by name (field::Boundary)
+  std::vector<std::size_t> leaving_by_bund;            ///< per edge: manoeuvres whose worst pose is measured to it
   std::optional<std::size_t> worst_op;                 ///< the operation with the smallest clearance
   [[nodiscard]] const check::Clearance& worst() const { return *by_op[*worst_op]; }
 };

@@ -129,5 +129,65 @@ TEST(Headland, APointFootprintOnAUTurnNeedsExactlyR) {
   EXPECT_FALSE(min_headland_m(*box2d, turn::TurnType::u, r, 1.0, vehicle::point_footprint()));  // outside U's domain
 }
 
+// Fields that are not convex: an L of 20 m with its inner (reflex) corner at (10, 10).
+const Boundary kL{{0, 0}, {20, 0}, {20, 10}, {10, 10}, {10, 20}, {0, 20}};
+
+TEST(NonConvexClearance, ABoundaryKnowsItsReflexCornerAndItsInside) {
+  EXPECT_FALSE(kL.convex());
+  EXPECT_TRUE(kL.reflex(3));
+  EXPECT_FALSE(kL.reflex(0));
+  EXPECT_TRUE(kL.contains({5, 15}));
+  EXPECT_FALSE(kL.contains({15, 15}));  // the missing square
+  EXPECT_DOUBLE_EQ(kL.area_m2(), 300.0);  // hand: 20 × 20 − 10 × 10
+  // Given clockwise it is turned, keeping each edge's name with its edge.
+  const Boundary cw({{0, 0}, {0, 10}, {10, 10}, {10, 0}}, {"west", "north", "east", "south"});
+  EXPECT_DOUBLE_EQ(cw.area_m2(), 100.0);
+  EXPECT_EQ(cw.edge_name(0), "south");  // from (0, 0) to (10, 0)
+  EXPECT_EQ(cw[1], Eigen::Vector2d(10, 0));
+}
+
+TEST(NonConvexClearance, FarFromTheInnerCornerItIsTheConvexFieldsClearance) {
+  // The same east edge and the same footprint: the L's answer equals the square's, by Box2D and
+  // by the oracle, on poses along a turn near the east bund.
+  const Boundary square{{0, 0}, {20, 0}, {20, 10}, {0, 10}};
+  const auto box2d = make_box2d_checker(0.05);
+  const auto turn = *turn::turn_path(turn::TurnType::u, 2.0, {{16, 3}, 0.0}, {{16, 7}, pi});
+  const auto a = box2d->check(turn, unit_square(), square);
+  const auto b = box2d->check(turn, unit_square(), kL);
+  EXPECT_NEAR(a.min_clearance_m, b.min_clearance_m, 1e-6);
+  EXPECT_EQ(a.crosses, b.crosses);
+  EXPECT_NEAR(brute_force_clearance(turn, unit_square(), square, 0.01).min_clearance_m,
+              brute_force_clearance(turn, unit_square(), kL, 0.01).min_clearance_m, 1e-9);
+}
+
+TEST(NonConvexClearance, AnInnerCornerInsideTheFootprintCrossesWithNoVertexOutside) {
+  // Hand: a 2√2 m square turned 45° at (9.5, 9.5) has its vertices at (11.5, 9.5), (9.5, 11.5),
+  // (7.5, 9.5) and (9.5, 7.5), all inside the L; the corner (10, 10) lies inside it, 1/√2 from
+  // its side x + y = 21.
+  const vehicle::Footprint sq{{{{-std::sqrt(2.0), -std::sqrt(2.0)}, {std::sqrt(2.0), -std::sqrt(2.0)},
+                                {std::sqrt(2.0), std::sqrt(2.0)}, {-std::sqrt(2.0), std::sqrt(2.0)}}}};
+  const path::Path at(path::Pose{{9.5, 9.5}, pi / 4});
+  const auto c = brute_force_clearance(at, sq, kL);
+  EXPECT_TRUE(c.crosses);
+  EXPECT_NEAR(c.min_clearance_m, -1 / std::sqrt(2.0), 1e-9);
+  EXPECT_TRUE(make_box2d_checker()->check(at, sq, kL).crosses);
+  // Moved 2 m away along the diagonal it clears the corner by its distance to the nearest side.
+  const path::Path away(path::Pose{{7.5, 7.5}, pi / 4});
+  const auto d = brute_force_clearance(away, sq, kL);
+  EXPECT_FALSE(d.crosses);
+  EXPECT_NEAR(d.min_clearance_m, (20 - 17) / std::sqrt(2.0) - 0.0, 1e-9);  // x + y = 17 to the corner
+}
+
+TEST(NonConvexClearance, AStraightThroughTheMissingSquareIsCaughtBetweenSamples) {
+  // A point driven from (7, 15) to (15, 7) in one step, both ends inside the L, cuts through the
+  // missing square along x + y = 22. Hand: its deepest point is (11, 11), 1 m beyond both inner
+  // edges. Only the bound between samples (20 m apart here) can find it.
+  const path::Path p = path::Path({{7, 15}, -pi / 4}).straight(8 * std::sqrt(2.0));
+  const auto c = make_box2d_checker(20.0)->check(p, vehicle::point_footprint(), kL);
+  EXPECT_TRUE(c.crosses);
+  EXPECT_NEAR(c.min_clearance_m, -1.0, 1e-3);
+  EXPECT_NEAR(c.worst.p.x(), 11.0, 1e-2);
+}
+
 }  // namespace
 }  // namespace tillsim::check

@@ -40,7 +40,7 @@ TEST(RunClearance, OmegaTurnsOverrunTheHeadlandByWhatTheBisectionSays) {
     const auto& c = *r.clearance.by_op[i];
     EXPECT_NEAR(c.min_clearance_m, 7.0 - *need, 2e-3) << "op " << i << " x=" << op.paper.turn_interval_m;
     EXPECT_EQ(c.crosses, *need > 7.0);
-    EXPECT_STREQ(field::bund_name(c.edge), op.start.y() > 100 ? "north" : "south");
+    EXPECT_EQ(r.clearance.bunds[c.edge], op.start.y() > 100 ? "north" : "south");
     ++omegas;
   }
   EXPECT_GT(omegas, 10);
