@@ -78,3 +78,8 @@ add_test(NAME outputs_fixture
          COMMAND bash -c "rm -rf \"$1\" && \"${CMAKE_CURRENT_SOURCE_DIR}/outputs/generate.sh\" \"$0\" \"$1\" && diff -r \"${CMAKE_CURRENT_SOURCE_DIR}/outputs/expected\" \"$1\""
                  $<TARGET_FILE:tillsim> ${CMAKE_CURRENT_BINARY_DIR}/outputs_now)
 set_tests_properties(outputs_fixture PROPERTIES TIMEOUT 300)
+
+# A peripheral method registered from a test file, offered by best, the schema, sweeps and the
+# command line (called in-process): a binary of its own, so the other tests see the built-ins only.
+tillsim_test(registered_method_test unit/plan/registered_method_test.cpp)
+target_link_libraries(registered_method_test PRIVATE tillsim_cli)

@@ -1,6 +1,8 @@
-# CLI glue only: parsing, formatting, files. The model lives in tillsim::core.
-add_executable(tillsim
-  main.cpp
+# The command line: parsing, formatting, files. The model lives in the library; the subcommands
+# are a library of their own (tillsim_cli: tillsim::cli::main) so that tests and other programs run
+# them in-process, and the tillsim program is its main().
+add_library(tillsim_cli
+  cli.cpp
   cli_support.cpp
   cmd_closed_form.cpp
   cmd_run.cpp
@@ -15,4 +17,7 @@ add_executable(tillsim
   cmd_sieve_fit.cpp
   cmd_sampler_bias.cpp
 )
-target_link_libraries(tillsim PRIVATE tillsim::core CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_include_directories(tillsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tillsim_cli PUBLIC tillsim::core PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+add_executable(tillsim main.cpp)
+target_link_libraries(tillsim PRIVATE tillsim_cli)
