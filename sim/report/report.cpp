@@ -168,14 +168,14 @@ std::string scenario_hash(const scenario::Scenario& s) { return fmt::format("{:0
 
 std::string events_csv(const run::MethodResult& r) {
   std::string out =
-      "seq,kind,part,start_s,end_s,duration_s,weight,length_m,interval_m,turn_type,section,lap,x0_m,y0_m,x1_m,y1_m,"
+      "seq,agent,kind,part,start_s,end_s,duration_s,weight,length_m,interval_m,turn_type,section,lap,x0_m,y0_m,x1_m,y1_m,"
       "heading_rad,worked_area_m2,clearance_m,clearance_bund\n";
   for (std::size_t i = 0; i < r.plan.ops.size(); ++i) {
     const auto& op = r.plan.ops[i];
     const auto& rec = r.records[i];
     const auto* c = r.clearance.checked && r.clearance.by_op[i] ? &*r.clearance.by_op[i] : nullptr;
-    out += fmt::format("{},{},{},{:.6f},{:.6f},{:.6f},{:.6g},{:.6f},{:.6f},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.6f},{:.6f},{},{}\n",
-                       i, route::name(op.kind), route::name(op.part), rec.start_s, rec.end_s, rec.duration_s, op.weight,
+    out += fmt::format("{},{},{},{},{:.6f},{:.6f},{:.6f},{:.6g},{:.6f},{:.6f},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.6f},{:.6f},{},{}\n",
+                       i, rec.agent, route::name(op.kind), route::name(op.part), rec.start_s, rec.end_s, rec.duration_s, op.weight,
                        op.paper.length_m, interval_column(op), op.turn_type ? turn::name(*op.turn_type) : "", op.section, op.lap,
                        op.start.x(), op.start.y(), op.end.x(), op.end.y(), op.heading_rad, op.worked_area_m2(),
                        c ? fmt::format("{:.4f}", c->min_clearance_m) : "", c ? r.clearance.bunds[c->edge] : "");

@@ -224,7 +224,7 @@ TEST(CliRun, OutWritesEventsAndSummaryByteIdenticallyTwice) {
     EXPECT_EQ(slurp(a / f), slurp(b / f)) << f;
   }
   const std::string events = slurp(a / "events.csv");
-  EXPECT_EQ(events.rfind("seq,kind,part,start_s,end_s,duration_s,weight,length_m,interval_m,turn_type,section,lap,", 0), 0u);
+  EXPECT_EQ(events.rfind("seq,agent,kind,part,start_s,end_s,duration_s,weight,length_m,interval_m,turn_type,section,lap,", 0), 0u);
   const auto j = nlohmann::json::parse(slurp(a / "summary.json"));
   EXPECT_GT(j["area"]["unplowed_m2"].get<double>(), 0.0);  // nearest rounding leaves a strip
 }

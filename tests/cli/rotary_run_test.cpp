@@ -85,10 +85,10 @@ TEST(CliRotaryRun, ThePapersFieldTilledWithTheBooksStandardCase) {
     std::vector<std::string> f;
     std::stringstream ss(line);
     for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-    if (f[1] != "work") continue;
+    if (f[2] != "work") continue;  // seq, agent, kind, part, start_s, end_s, duration_s, weight, length_m
     ++passes;
-    work_s += std::stod(f[5]);
-    EXPECT_NEAR(std::stod(f[5]), std::stod(f[7]) / 0.5, 1e-6) << line;
+    work_s += std::stod(f[6]);
+    EXPECT_NEAR(std::stod(f[6]), std::stod(f[8]) / 0.5, 1e-6) << line;
   }
   // 23 inner passes across 50 − 2·7 = 36 m at 1.6 m (⌈22.5⌉) and 5 laps of 4 sides in the 7 m ring (⌈4.375⌉).
   EXPECT_EQ(passes, 23 + 20);
