@@ -24,7 +24,8 @@ class World {
   World(World&&) noexcept;
   World& operator=(World&&) noexcept;
 
-  /// Fires the next event; false when none is left, every candidate having run.
+  /// Fires the next event, or, when the method being simulated has none left, finishes it and
+  /// starts the next candidate (its first event not yet fired); false when every candidate has run.
   bool step();
   /// Runs to the end.
   void run();
