@@ -53,6 +53,7 @@ add_library(tillsim_core
   scenario/check.cpp
   run/run.cpp
   run/world.cpp
+  facade/tillsim.cpp
   report/report.cpp
   report/rotary_report.cpp
   report/svg_plot.cpp

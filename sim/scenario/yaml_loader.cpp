@@ -112,12 +112,12 @@ struct Key {
   bool (*applies)(const Scenario&) = nullptr;
   /// A key in other units (speed_km_h) sets the SI key named here; the scenario records that key
   /// as given and echoes only it.
-  std::string si_path;
+  std::string si_path{};
   [[nodiscard]] const std::string& given_path() const { return si_path.empty() ? path : si_path; }
   /// The member the key sets, in a given Scenario (its Subject is found from it).
-  std::function<const void*(const Scenario&)> address;
+  std::function<const void*(const Scenario&)> address{};
   /// The rule as it stands now, for a key whose allowed values can grow (registered names).
-  std::function<std::string()> expect_now;
+  std::function<std::string()> expect_now{};
 };
 
 /// The rule and the rejected value, "must be a finite number > 0 (got -3)"; the caller prefixes the
@@ -698,7 +698,7 @@ class FileReader {
  private:
   void add(Pos p, std::string message) { diagnostics_.push_back({file_, p.line, p.col, std::move(message)}); }
   void add(Pos p, const std::string& path, const std::string& message) {
-    add(p, path.empty() ? message : fmt::format("{}: {}", path, message));
+    diagnostics_.push_back({file_, p.line, p.col, path.empty() ? message : fmt::format("{}: {}", path, message), path});
     bad_.insert(path);
   }
 
@@ -835,8 +835,8 @@ Scenario load(std::string_view yaml, const std::string& file_name, const std::ve
       if (reader.reported("implement.kind") && std::find(rotary_keys.begin(), rotary_keys.end(), p.key_path) != rotary_keys.end())
         continue;
       const Pos at = reader.position_of(p.key_path);
-      in_file.push_back(
-          {file_name, at.line, at.col, p.key_path.empty() ? p.message : fmt::format("{}: {}", p.key_path, p.message)});
+      in_file.push_back({file_name, at.line, at.col,
+                         p.key_path.empty() ? p.message : fmt::format("{}: {}", p.key_path, p.message), p.key_path});
     }
   }
   if (!in_file.empty()) {

@@ -13,6 +13,9 @@ struct Diagnostic {
   int line = 0;
   int col = 0;
   std::string message;
+  /// The scenario key the problem is about ("field.width_m"; empty when it is not one key's). The
+  /// message names it too.
+  std::string key{};
   /// "file:line:col: message" (or "file: message" without a position).
   [[nodiscard]] std::string str() const;
 };

@@ -17,6 +17,13 @@
 namespace tillsim::timing {
 namespace {
 
+/// The kinematic model's section (every coefficient at its default).
+TimeModelDef kinematic_def() {
+  TimeModelDef d;
+  d.kind = "kinematic";
+  return d;
+}
+
 /// The plan of the named built-in method (the test fails when there is none).
 plan::Plan build_method(const plan::PlanInput& in, std::string_view method, const TimeModel& model) {
   auto o = plan::build_plan(in, *plan::find_method(method), model);
@@ -60,7 +67,7 @@ TEST(Calibrate, JointFitRecoversKnownParametersFromSyntheticTimes) {
   vehicle::TractorDef truth;
   truth.travel_speed_m_s = 1.1, truth.turn_speed_m_s = 0.9, truth.reverse_speed_m_s = 0.7;
   truth.cusp_s = 2.5, truth.lift_lower_s = 1.8;
-  const auto model = make_time_model({.kind = "kinematic"}, truth, {});
+  const auto model = make_time_model(kinematic_def(), truth, {});
   std::vector<Measurement> synthetic;
   auto by = appendix();
   for (const auto& s : turn_series())
@@ -113,7 +120,7 @@ TEST(Calibrate, BadMeasurementFilesReportEveryRow) {
 
 TEST(KinematicModel, PricesEveryTurnFromItsPath) {
   vehicle::TractorDef t;  // defaults
-  const auto model = make_time_model({.kind = "kinematic"}, t, {});
+  const auto model = make_time_model(kinematic_def(), t, {});
   // Hand: a U turn at 5.6 m, r = 2.65: two quarter arcs (πr at the turn speed), a straight of
   // 5.6 − 5.3 = 0.3 m at the travel speed, lift and lower.
   EXPECT_NEAR(*model->turn_s(turn::TurnType::u, 5.6), pi * 2.65 / t.turn_speed_m_s + 0.3 / t.travel_speed_m_s + t.lift_lower_s,
@@ -130,7 +137,7 @@ TEST(KinematicModel, CountsTheChangesOfDirectionWhereOperationsMeet) {
   // twice: into reverse at its start and back; a semi-continuous corner ends reversing to the bund,
   // so the next pass starts with a change of direction too (hand count).
   vehicle::TractorDef t;
-  const auto model = make_time_model({.kind = "kinematic"}, t, {});
+  const auto model = make_time_model(kinematic_def(), t, {});
   plan::PlanInput in;
   in.field = {.length_m = 100, .width_m = 35, .headland_m = 7};
   const auto mixed = build_method(in, "mixed", *model);
