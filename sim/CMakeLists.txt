@@ -47,6 +47,8 @@ add_library(tillsim_core
   report/figures.cpp
   scenario/yaml_loader.cpp
   sweep/sweep.cpp
+  sweep/part_files.cpp
+  sweep/progress.cpp
   rotary/kinematics.cpp
   timing/calibrate.cpp
   soil/movement.cpp

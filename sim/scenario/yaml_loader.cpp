@@ -8,7 +8,10 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -747,7 +750,12 @@ class SweepReader {
       add({1, 1}, "schema_version: required key is missing");
     else if (!v->second.first.IsScalar() || v->second.first.Scalar() != "1")
       add(v->second.second, fmt::format("schema_version: must be 1 (got {})", describe(v->second.first)));
-    if (const auto v = top.find("name"); v != top.end()) d.name = scalar_or_report(v->second, "name");
+    if (const auto v = top.find("name"); v != top.end()) {
+      d.name = scalar_or_report(v->second, "name");
+      // The name goes into every part's meta.json, which is read back within a limit.
+      if (constexpr std::size_t kMaxNameBytes = 1000; d.name.size() > kMaxNameBytes)
+        add(v->second.second, fmt::format("name: must be at most {} bytes (got {})", kMaxNameBytes, d.name.size()));
+    }
     if (const auto v = top.find("scenario"); v != top.end()) read_base(d, v->second);
     if (const auto v = top.find("set"); v != top.end()) read_set(d, v->second);
     if (const auto v = top.find("axes"); v != top.end())
@@ -755,7 +763,8 @@ class SweepReader {
     else
       add({1, 1}, "axes: required key is missing");
     read_outputs(d, top.count("outputs") ? &top.at("outputs") : nullptr);
-    if (const auto v = top.find("axes"); v != top.end() && base_diagnostics_.empty()) check_conflicts(d, v->second.second);
+    if (const auto v = top.find("axes"); v != top.end() && base_diagnostics_.empty() && !base_unread_)
+      check_conflicts(d, v->second.second);
     return d;
   }
 
@@ -788,8 +797,27 @@ class SweepReader {
       d.base = load_file(d.scenario_path);
       d.base.clearance.mode = mode;
     } catch (const core::InputError& err) {
-      base_diagnostics_ = err.diagnostics();
+      // A base that cannot be read at all is this file's error, at the `scenario:` value.
+      for (const auto& diag : err.diagnostics())
+        if (diag.line == 0 && diag.file == d.scenario_path)
+          base_unread_ = true, add(pos_of(e.first.Mark()), fmt::format("scenario: {}: {}{}", d.scenario_path, diag.message, open_reason(d.scenario_path, diag.message)));
+        else
+          base_diagnostics_.push_back(diag);
     }
+  }
+
+  /// Why the system cannot open `path` (": No such file or directory"), unless `message` says it.
+  static std::string open_reason(const std::string& path, const std::string& message) {
+    std::string why;
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+      why = "is a directory";
+    } else if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
+      std::fclose(f);
+    } else {
+      why = std::strerror(errno);
+    }
+    return why.empty() || message.find(why) != std::string::npos ? std::string() : ": " + why;
   }
 
   /// Keys that clash whatever their values (a rotary setting over-determined by the base, `set`
@@ -837,10 +865,15 @@ class SweepReader {
   std::string check_value(const std::string& key, const std::string& text) {
     // A value is a CSV field of every row: one line each, so part files can be read back.
     if (text.find_first_of("\r\n") != std::string::npos) return "must not hold a line break";
-    if (key == kRatioAxis || key == kAreaAxis) {
+    // Rows stay short enough to be read back (resume, merge).
+    if (constexpr std::size_t kMaxValueBytes = 200; text.size() > kMaxValueBytes)
+      return fmt::format("must be at most {} bytes (got {})", kMaxValueBytes, text.size());
+    if (key == kRatioAxis || key == kAreaAxis || key == kAreaHaAxis) {
       const auto v = parse_number(text);
-      return v && std::isfinite(*v) && *v > 0 && *v <= 1e8 ? std::string()
-                                                            : fmt::format("must be a finite number > 0 (got {})", shown(text));
+      const double max = key == kAreaHaAxis ? 1e4 : 1e8;  // 10⁸ m² either way
+      return v && std::isfinite(*v) && *v > 0 && *v <= max
+                 ? std::string()
+                 : fmt::format("must be a finite number > 0 and ≤ {:g} (got {})", max, shown(text));
     }
     Scenario scratch;
     const Key& k = *Schema::get().leaf(key);
@@ -857,11 +890,11 @@ class SweepReader {
     for (const auto& entry : e.first) {
       const Pos at = pos_of(entry.first.Mark());
       const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string();
-      const bool special = key == kRatioAxis || key == kAreaAxis;
+      const bool special = key == kRatioAxis || key == kAreaAxis || key == kAreaHaAxis;
       const Key* k = special ? nullptr : Schema::get().leaf(key);
       if (!special && !k) {
         auto names = leaf_paths();
-        names.insert(names.begin(), {kRatioAxis, kAreaAxis});
+        names.insert(names.begin(), {kRatioAxis, kAreaAxis, kAreaHaAxis});
         add(at, fmt::format("axes: {}", unknown_key(key, names)));
         continue;
       }
@@ -895,10 +928,16 @@ class SweepReader {
       points *= static_cast<double>(axis.values.size());
       d.axes.push_back(std::move(axis));
     }
-    const bool shape = seen.count(kRatioAxis) || seen.count(kAreaAxis);
+    const bool shape = seen.count(kRatioAxis) || seen.count(kAreaAxis) || seen.count(kAreaHaAxis);
     for (const char* side : {"field.width_m", "field.length_m"})
       if (shape && seen.count(side))
-        add(seen.at(side), fmt::format("axes.{}: cannot be varied with ratio or area_m2, which set it", side));
+        add(seen.at(side), fmt::format("axes.{}: cannot be varied with ratio, area_m2 or area_ha, which set it", side));
+    if (seen.count(kAreaAxis) && seen.count(kAreaHaAxis)) {
+      const bool ha_later = seen.at(kAreaAxis).line < seen.at(kAreaHaAxis).line;
+      const char* later = ha_later ? kAreaHaAxis : kAreaAxis;
+      add(seen.at(later), fmt::format("axes.{}: the area is given once, in m² or in ha (also {} at line {})", later,
+                                      ha_later ? kAreaAxis : kAreaHaAxis, seen.at(ha_later ? kAreaAxis : kAreaHaAxis).line));
+    }
     constexpr double kMaxPoints = 1e8;
     if (points > kMaxPoints) add(e.second, fmt::format("axes: {:.4g} points; a sweep holds at most {:g}", points, kMaxPoints));
   }
@@ -1010,6 +1049,7 @@ class SweepReader {
   const std::string& file_;
   std::vector<core::Diagnostic> diagnostics_;
   std::vector<core::Diagnostic> base_diagnostics_;  ///< the base scenario's own, in its file order
+  bool base_unread_ = false;                        ///< the base scenario could not be read
 };
 
 }  // namespace

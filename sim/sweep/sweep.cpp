@@ -1,5 +1,7 @@
 #include "tillsim/sweep/sweep.hpp"
 
+#include "tillsim/sweep/part_files.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -35,19 +37,11 @@ bool has(const scenario::SweepDef& d, std::string_view group) {
   return std::find(d.outputs.begin(), d.outputs.end(), group) != d.outputs.end();
 }
 
-/// A CSV field: quoted when it holds a comma, a quote or a line break.
-std::string csv_field(std::string_view t) {
-  if (t.find_first_of(",\"\n\r") == std::string_view::npos) return std::string(t);
-  std::string out = "\"";
-  for (char c : t) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
 /// The columns of the output groups, after `reason` (one list, so the header and the empty
 /// cells of a skipped row cannot disagree).
 std::vector<std::string> result_columns(const scenario::SweepDef& d) {
   std::vector<std::string> c;
-  if (has(d, "totals")) c.insert(c.end(), {"method", "total_s"});
+  if (has(d, "totals")) c.insert(c.end(), {"method", "total_s", "total_h", "h_per_ha"});
   if (has(d, "breakdown")) {
     for (int k = 0; k < plan::kOpKinds; ++k) c.push_back(fmt::format("{}_s", plan::name(static_cast<OpKind>(k))));
     c.emplace_back("turns");
@@ -60,12 +54,18 @@ std::vector<std::string> result_columns(const scenario::SweepDef& d) {
   return c;
 }
 
-std::string columns(const scenario::SweepDef& d) {
-  std::string h = "point";
-  for (const auto& a : d.axes) h += fmt::format(",{}", csv_field(a.key));
-  h += ",width_m,length_m,status,reason";
-  for (const auto& c : result_columns(d)) h += fmt::format(",{}", c);
-  return h + "\n";
+/// The reason of a skipped row as one CSV line's field: line breaks become spaces, and a reason
+/// longer than kMaxReasonBytes is cut at a character boundary with "…" (rows stay short enough
+/// to be read back).
+std::string reason_field(std::string why) {
+  for (char& c : why)
+    if (c == '\n' || c == '\r') c = ' ';
+  if (why.size() > kMaxReasonBytes) {
+    std::size_t cut = kMaxReasonBytes - 3;
+    while (cut > 0 && (static_cast<unsigned char>(why[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 sequence
+    why = why.substr(0, cut) + "…";
+  }
+  return csv_field(why);
 }
 
 /// Why a point cannot run, or empty: the geometry first (cheap), then what building and timing
@@ -95,6 +95,30 @@ std::string simulate_point(const scenario::Scenario& s, run::RunResult& out) {
 
 }  // namespace
 
+std::optional<Shard> parse_shard(std::string_view t) {
+  const auto slash = t.find('/');
+  if (slash == std::string_view::npos) return std::nullopt;
+  std::uint64_t k = 0, n = 0;
+  const auto a = std::from_chars(t.data(), t.data() + slash, k);
+  const auto b = std::from_chars(t.data() + slash + 1, t.data() + t.size(), n);
+  if (a.ec != std::errc() || a.ptr != t.data() + slash || b.ec != std::errc() || b.ptr != t.data() + t.size() || n < 1 || k >= n ||
+      n > kMaxShards)
+    return std::nullopt;
+  return Shard{k, n};
+}
+
+std::filesystem::path part_path(const std::filesystem::path& out, const Shard& s) {
+  if (s.whole()) return out;
+  return out.parent_path() / fmt::format("{}.part-{}-of-{}{}", out.stem().string(), s.k, s.n, out.extension().string());
+}
+
+std::string csv_field(std::string_view t) {
+  if (t.find_first_of(",\"\n\r") == std::string_view::npos) return std::string(t);
+  std::string out = "\"";
+  for (char c : t) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
 std::vector<std::string_view> values_at(const scenario::SweepDef& d, std::uint64_t point) {
   std::vector<std::string_view> out(d.axes.size());
   for (std::size_t i = d.axes.size(); i-- > 0;) {
@@ -112,8 +136,9 @@ scenario::Scenario scenario_at(const scenario::SweepDef& d, std::uint64_t point,
   bool shaped = false;
   for (std::size_t i = 0; i < d.axes.size(); ++i) {
     const std::string& key = d.axes[i].key;
-    if (key == scenario::kRatioAxis || key == scenario::kAreaAxis) {
-      (key == scenario::kRatioAxis ? ratio : area) = *core::parse_number<double>(values[i]);
+    if (key == scenario::kRatioAxis || key == scenario::kAreaAxis || key == scenario::kAreaHaAxis) {
+      const double x = *core::parse_number<double>(values[i]);
+      (key == scenario::kRatioAxis ? ratio : area) = key == scenario::kAreaHaAxis ? x * 1e4 : x;
       shaped = true;
     } else if (const std::string why = scenario::set_key(s, key, values[i]); !why.empty()) {
       throw std::logic_error("sweep value not checked on loading: " + key + ": " + why);
@@ -144,19 +169,13 @@ std::string sweep_id(const scenario::SweepDef& d) {
   return fmt::format("{:016x}", report::fnv1a64(text));
 }
 
-namespace {
-/// The first line of every sweep file and part; read_part parses it. The name (free text) comes
-/// last, on one line.
-std::string id_line(std::string_view id, std::uint64_t points, const Shard& shard, std::string_view name) {
-  std::string one_line;
-  for (char c : name) one_line += c == '\n' || c == '\r' ? ' ' : c;
-  return fmt::format("# tillsim sweep id={} points={}{} name={}\n", id, points,
-                     shard.whole() ? std::string() : fmt::format(" shard={}/{}", shard.k, shard.n), one_line);
-}
-}  // namespace
-
-std::string file_header(const scenario::SweepDef& d, const Shard& shard) {
-  return id_line(sweep_id(d), d.points(), shard, d.name) + columns(d);
+std::vector<std::string> column_names(const scenario::SweepDef& d) {
+  std::vector<std::string> c{"point"};
+  for (const auto& a : d.axes) c.push_back(a.key);
+  c.insert(c.end(), {"width_m", "length_m", "status", "reason"});
+  const auto results = result_columns(d);
+  c.insert(c.end(), results.begin(), results.end());
+  return c;
 }
 
 std::string row(const scenario::SweepDef& d, std::uint64_t point) {
@@ -170,13 +189,17 @@ std::string row(const scenario::SweepDef& d, std::uint64_t point) {
   for (const auto& v : values_at(d, point)) fmt::format_to(to, ",{}", csv_field(v));
   put(s.field.width_m), put(s.field.length_m);
   run::RunResult r;
-  if (const std::string why = problems.empty() ? simulate_point(s, r) : problem_text(problems); !why.empty()) {
-    fmt::format_to(to, ",skipped,{}{}\n", csv_field(why), std::string(result_columns(d).size(), ','));
+  if (std::string why = problems.empty() ? simulate_point(s, r) : problem_text(problems); !why.empty()) {
+    fmt::format_to(to, ",skipped,{}{}\n", reason_field(std::move(why)), std::string(result_columns(d).size(), ','));
     return out;
   }
   const auto& m = r.result();
   out += ",ok,";
-  if (has(d, "totals")) fmt::format_to(to, ",{}", plan::name(m.plan.method)), put(m.total_s);
+  if (has(d, "totals")) {
+    // Hours, and hours per hectare of the whole field (W · L), beside the seconds.
+    const double area_ha = s.field.width_m * s.field.length_m / 1e4;
+    fmt::format_to(to, ",{}", plan::name(m.plan.method)), put(m.total_s), put(m.total_s / 3600), put(m.total_s / 3600 / area_ha);
+  }
   if (has(d, "breakdown")) {
     for (int k = 0; k < plan::kOpKinds; ++k) put(m.time_by_kind_s[k]);
     put(m.count_by_kind[static_cast<int>(OpKind::turn)]);
@@ -278,111 +301,6 @@ std::uint64_t run(const scenario::SweepDef& d, const RunOptions& o, const std::f
   for (auto& t : pool) t.join();
   if (!failure.empty()) throw std::runtime_error("sweep: " + failure);
   return handed;
-}
-
-// ---------------------------------------------------------------------------------------------
-// Reading parts back.
-
-namespace {
-
-[[noreturn]] void bad_part(const std::string& path, int line, std::string message) {
-  throw core::InputError({{path, line, line > 0 ? 1 : 0, std::move(message)}});
-}
-
-/// The value of "key=" in the id line, or empty.
-std::string field_of(std::string_view line, std::string_view key) {
-  // The name is free text and comes last: other fields are looked for before it.
-  if (key != "name") line = line.substr(0, line.find(" name="));
-  const std::string k = fmt::format(" {}=", key);
-  const auto at = line.find(k);
-  if (at == std::string_view::npos) return {};
-  const auto from = at + k.size();
-  const auto end = key == "name" ? line.size() : line.find(' ', from);
-  return std::string(line.substr(from, end == std::string_view::npos ? std::string_view::npos : end - from));
-}
-
-}  // namespace
-
-Part read_part(const std::string& path) { return parse_part(path, core::read_input_file(path)); }
-
-Part parse_part(const std::string& path, std::string text) {
-  Part p;
-  p.path = path;
-  p.text = std::move(text);
-  const std::string_view t = p.text;
-  const auto first_end = t.find('\n');
-  const auto second_end = first_end == std::string_view::npos ? first_end : t.find('\n', first_end + 1);
-  if (second_end == std::string_view::npos || t.rfind("# tillsim sweep id=", 0) != 0)
-    bad_part(path, 1, "not a tillsim sweep file (expected '# tillsim sweep id=…' and a header line)");
-  const std::string_view id_line = t.substr(0, first_end);
-  p.id = field_of(id_line, "id");
-  p.name = field_of(id_line, "name");
-  const auto points = core::parse_number<double>(field_of(id_line, "points"));
-  if (p.id.size() != 16 || !points || *points < 0 || *points != std::floor(*points))
-    bad_part(path, 1, "the id line has no valid id= and points=");
-  p.points = static_cast<std::uint64_t>(*points);
-  if (const std::string shard = field_of(id_line, "shard"); !shard.empty()) {
-    const auto slash = shard.find('/');
-    const auto k = core::parse_number<double>(shard.substr(0, slash)), n = core::parse_number<double>(shard.substr(slash + 1));
-    if (slash == std::string::npos || !k || !n || *n < 1 || *k < 0 || *k >= *n)
-      bad_part(path, 1, fmt::format("the id line has a bad shard= '{}'", shard));
-    p.shard = {static_cast<std::uint64_t>(*k), static_cast<std::uint64_t>(*n)};
-  }
-  p.header_end = second_end + 1;
-  // Rows: complete lines only, each the next point of the shard.
-  const std::uint64_t expected = p.shard.size(p.points);
-  std::size_t at = p.header_end;
-  int line = 3;
-  while (at < t.size()) {
-    const auto end = t.find('\n', at);
-    if (end == std::string_view::npos) break;  // a torn last line: dropped, recomputed on resume
-    const std::uint64_t i = p.row_ends.size();
-    const std::string want = fmt::format("{},", p.shard.point(i));
-    if (i >= expected || t.compare(at, want.size(), want) != 0)
-      bad_part(path, line,
-               i >= expected ? fmt::format("more rows than the {} of this shard", expected)
-                             : fmt::format("expected the row of point {} here", p.shard.point(i)));
-    p.row_ends.push_back(end + 1);
-    at = end + 1;
-    ++line;
-  }
-  return p;
-}
-
-std::string merge(const std::vector<Part>& parts) {
-  if (parts.empty()) throw core::InputError({{"merge", 0, 0, "no parts given"}});
-  const Part& a = parts.front();
-  std::vector<const Part*> by_k(a.shard.n, nullptr);
-  std::vector<core::Diagnostic> problems;
-  auto problem = [&](const Part& p, std::string m) { problems.push_back({p.path, 0, 0, std::move(m)}); };
-  for (const Part& p : parts) {
-    if (p.id != a.id || p.points != a.points || p.header().substr(p.header().find('\n')) != a.header().substr(a.header().find('\n'))) {
-      problem(p, fmt::format("a part of another sweep (id {}, {} points) than {} (id {}, {} points)", p.id, p.points, a.path,
-                             a.id, a.points));
-      continue;
-    }
-    if (p.shard.n != a.shard.n) {
-      problem(p, fmt::format("shard {}/{}, but {} is shard {}/{}", p.shard.k, p.shard.n, a.path, a.shard.k, a.shard.n));
-      continue;
-    }
-    if (by_k[p.shard.k]) {
-      problem(p, fmt::format("shard {}/{} again (also {})", p.shard.k, p.shard.n, by_k[p.shard.k]->path));
-      continue;
-    }
-    by_k[p.shard.k] = &p;
-    if (p.row_ends.size() != p.shard.size(p.points))
-      problem(p, fmt::format("incomplete: {} of the {} rows of shard {}/{}", p.row_ends.size(), p.shard.size(p.points),
-                             p.shard.k, p.shard.n));
-  }
-  std::string missing;
-  for (std::uint64_t k = 0; k < a.shard.n; ++k)
-    if (!by_k[k]) missing += fmt::format("{}{}/{}", missing.empty() ? "" : ", ", k, a.shard.n);
-  if (!missing.empty()) problems.push_back({"merge", 0, 0, fmt::format("missing shard {}", missing)});
-  if (!problems.empty()) throw core::InputError(std::move(problems));
-  // The whole file's id line is the part's without its shard.
-  std::string out = id_line(a.id, a.points, Shard{}, a.name) + std::string(a.header().substr(a.header().find('\n') + 1));
-  for (std::uint64_t p = 0; p < a.points; ++p) out += by_k[p % a.shard.n]->row(p / a.shard.n);
-  return out;
 }
 
 }  // namespace tillsim::sweep

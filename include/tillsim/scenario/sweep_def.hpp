@@ -11,10 +11,11 @@
 
 namespace tillsim::scenario {
 
-/// The two axes that are not scenario keys: the field's L/W ratio and its area, from which
-/// field.width_m = √(A / ratio) and field.length_m = ratio · W follow.
+/// The axes that are not scenario keys: the field's L/W ratio and its area (in m² or in ha, one
+/// of the two), from which field.width_m = √(A / ratio) and field.length_m = ratio · W follow.
 inline constexpr const char* kRatioAxis = "ratio";
 inline constexpr const char* kAreaAxis = "area_m2";
+inline constexpr const char* kAreaHaAxis = "area_ha";
 
 /// One axis: a key (a scenario key path, `ratio` or `area_m2`) and its values as the scenario
 /// would read them (ranges are expanded to the shortest text that reads back the same number).
