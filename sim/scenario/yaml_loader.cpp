@@ -873,7 +873,7 @@ class SweepReader {
       const double max = key == kAreaHaAxis ? 1e4 : 1e8;  // 10⁸ m² either way
       return v && std::isfinite(*v) && *v > 0 && *v <= max
                  ? std::string()
-                 : fmt::format("must be a finite number > 0 and ≤ {:g} (got {})", max, shown(text));
+                 : fmt::format("must be a finite number > 0 and ≤ {} (got {})", static_cast<long long>(max), shown(text));
     }
     Scenario scratch;
     const Key& k = *Schema::get().leaf(key);

@@ -48,11 +48,12 @@ std::pair<int, int> position(std::string_view text, std::size_t at) {
   return {line, static_cast<int>(at - start) + 1};
 }
 
-/// A diagnostic at the value of `key` in a meta text (tillsim writes one key a line); at 1:1
-/// when the key is not there.
-core::Diagnostic at_key(const MetaFile& f, std::string_view key, std::string message) {
+/// A diagnostic at the value of `key` in a meta text (tillsim writes one key a line), at its
+/// `nth` appearance; at 1:1 when the key is not there.
+core::Diagnostic at_key(const MetaFile& f, std::string_view key, std::string message, int nth = 1) {
   const std::string quoted = fmt::format("\"{}\":", key);
-  const auto at = f.text.find(quoted);
+  auto at = f.text.find(quoted);
+  while (--nth > 0 && at != std::string::npos) at = f.text.find(quoted, at + 1);
   if (at == std::string::npos) return {f.path, 1, 1, std::move(message)};
   std::size_t v = at + quoted.size();
   while (v < f.text.size() && f.text[v] == ' ') ++v;
@@ -286,7 +287,7 @@ MetaFile parse_meta(const std::string& path, std::string text) {
     throw core::InputError({{path, line, col, "not valid JSON: " + why}});
   }
   if (!j.is_object()) fail(path, 1, "must be a JSON object (the meta.json tillsim writes beside a sweep's CSV)");
-  for (const auto& key : repeated) problems.push_back(at_key(f, key, fmt::format("duplicate key '{}'", key)));
+  for (const auto& key : repeated) problems.push_back(at_key(f, key, fmt::format("duplicate key '{}'", key), 2));
   for (const auto& item : j.items())
     if (std::find(std::begin(kKeys), std::end(kKeys), item.key()) == std::end(kKeys))
       problems.push_back(at_key(f, item.key(), fmt::format("unknown key '{}'", item.key())));
@@ -562,7 +563,7 @@ Output open_output(const fs::path& target, const Meta& meta, bool resume, std::s
   Output out;
   if (fs::exists(partial)) {
     if (!resume)
-      throw core::UsageError(fmt::format("tillsim sweep: --out: {} holds an interrupted run; continue it with --resume, or delete it",
+      throw core::UsageError(fmt::format("--out: {} holds an interrupted run; continue it with --resume, or delete it",
                                          partial.string()));
     restore_sidecars(target, partial);
     const Files files(partial);

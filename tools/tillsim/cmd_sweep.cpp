@@ -53,7 +53,13 @@ int run_sweep(const SweepOptions& o) {
   const fs::path target = sweep::part_path(o.out, shard);
   const sweep::Meta meta = sweep::meta_of(d, shard);
   const std::uint64_t rows = meta.rows();
-  const sweep::Output output = sweep::open_output(target, meta, o.resume, o.sweep_path);
+  sweep::Output output;
+  try {
+    output = sweep::open_output(target, meta, o.resume, o.sweep_path);
+  } catch (const core::UsageError& e) {
+    fmt::print(stderr, "tillsim sweep: {}\n", e.what());
+    return kUsageError;
+  }
   if (!output.writer) {
     fmt::print("{}: already complete ({} points)\n", target.string(), rows);
     return kOk;

@@ -129,8 +129,8 @@ struct Output {
   std::unique_ptr<PartWriter> writer;
 };
 /// A fresh PATH.partial; or with `resume`, the checked prefix of an interrupted one, or nothing
-/// to do for a finished target whose every line checks out. Throws core::UsageError for a
-/// partial file without `resume` (it is never overwritten), core::InputError for a partial or
+/// to do for a finished target whose every line checks out. Throws core::UsageError ("--out: …")
+/// for a partial file without `resume` (it is never overwritten), core::InputError for a partial or
 /// target of another sweep (`whose` names the sweep file) or one that does not check out.
 [[nodiscard]] Output open_output(const std::filesystem::path& target, const Meta& meta, bool resume, std::string_view whose);
 
