@@ -235,7 +235,9 @@ std::string shard_text(const Shard& s) { return fmt::format("{}/{}", s.k, s.n); 
 // The meta.
 
 Meta meta_of(const scenario::SweepDef& d, const Shard& shard) {
-  return {sweep_id(d), d.name, d.points(), shard, column_names(d)};
+  // The name as the meta.json will read back: bytes that are not UTF-8 become U+FFFD.
+  const std::string name = Json::parse(Json(d.name).dump(-1, ' ', false, Json::error_handler_t::replace)).get<std::string>();
+  return {sweep_id(d), name, d.points(), shard, column_names(d)};
 }
 
 std::string meta_json(const Meta& m) {
@@ -250,7 +252,6 @@ std::string meta_json(const Meta& m) {
   j["rows"] = m.rows();
   j["columns"] = m.columns;
   j["checksum"] = kChecksum;
-  // A name that is not UTF-8 is written with U+FFFD rather than failing the run at its end.
   return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
@@ -561,6 +562,8 @@ fs::path partial_path(const fs::path& target) { return target.string() + ".parti
 Output open_output(const fs::path& target, const Meta& meta, bool resume, std::string_view whose) {
   const fs::path partial = partial_path(target);
   Output out;
+  if (fs::is_directory(target) || fs::is_directory(partial))
+    throw core::UsageError(fmt::format("--out: {} is a directory", fs::is_directory(target) ? target.string() : partial.string()));
   if (fs::exists(partial)) {
     if (!resume)
       throw core::UsageError(fmt::format("--out: {} holds an interrupted run; continue it with --resume, or delete it",
@@ -590,6 +593,7 @@ Output open_output(const fs::path& target, const Meta& meta, bool resume, std::s
 
 void merge(const std::vector<std::string>& part_csvs, const fs::path& out) {
   if (part_csvs.empty()) throw core::InputError({{"merge", 0, 0, "no parts given"}});
+  if (fs::is_directory(out)) throw core::UsageError(fmt::format("tillsim merge: --out: {} is a directory", out.string()));
   std::vector<core::Diagnostic> problems;
   auto collect = [&](const auto& f) {
     try {

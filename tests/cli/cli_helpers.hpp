@@ -46,10 +46,8 @@ class ScratchCleanup : public ::testing::Environment {
 };
 inline ::testing::Environment* const kCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
 
-/// Runs tillsim with `args` (shell words), capturing stdout, stderr and the exit code.
-inline Result tillsim(const std::string& args) {
-  const fs::path err = scratch() / "stderr.txt";
-  const std::string cmd = std::string(TILLSIM_EXE) + " " + args + " 2>" + err.string();
+/// Runs a shell command, capturing stdout and the exit code.
+inline Result shell(const std::string& cmd) {
   Result r;
   FILE* p = ::popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -58,6 +56,13 @@ inline Result tillsim(const std::string& args) {
   while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
   const int status = ::pclose(p);
   r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+/// Runs tillsim with `args` (shell words), capturing stdout, stderr and the exit code.
+inline Result tillsim(const std::string& args) {
+  const fs::path err = scratch() / "stderr.txt";
+  Result r = shell(std::string(TILLSIM_EXE) + " " + args + " 2>" + err.string());
   r.err = slurp(err);
   return r;
 }

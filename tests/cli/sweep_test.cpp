@@ -311,19 +311,6 @@ TEST(Sweep, APartialCutInItsHeaderResumesAndANameMayLookLikeAField) {
 // ---------------------------------------------------------------------------------------------
 // The part files: sidecars, checksums, limits.
 
-/// Runs a shell command, capturing stdout and the exit code.
-Result shell(const std::string& cmd) {
-  Result r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = ::pclose(p);
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
 /// Byte offsets where each line of `text` starts, and its end.
 std::vector<std::size_t> line_starts(const std::string& text) {
   std::vector<std::size_t> at{0};
