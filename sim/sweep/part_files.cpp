@@ -427,18 +427,18 @@ class PartReader {
  private:
   [[nodiscard]] std::uint64_t point(std::uint64_t number) const { return meta_.shard.point(number - 2); }
 
-  /// The limits, from the sizes alone: nothing is read of a file that cannot be a part.
+  /// The limits, from the sizes alone: nothing is read of a file too large to be the part.
   void check_sizes(bool complete) {
     const std::uint64_t csv = csv_.source().size(), sums = sums_.source().size();
     if (csv > max_csv_bytes(meta_))
       fail(csv_name_, 0,
            fmt::format("{} bytes, more than a part of {} rows holds ({} at most: {} bytes a line, {} a file)", csv, meta_.rows(),
                        max_csv_bytes(meta_), kMaxLineBytes, kMaxCsvBytes));
-    if (complete ? sums != sums_bytes(meta_) : sums >= sums_bytes(meta_) + kSumLineBytes)
+    // Fewer checksums than lines is a part cut short, which reading names at its first missing line.
+    if (const std::uint64_t most = sums_bytes(meta_) + (complete ? 0 : kSumLineBytes - 1); sums > most)
       fail(sums_name_, 0,
-           fmt::format("{} bytes, but the checksums of a {}part of {} rows take {}{} ({} a line, header included)", sums,
-                       complete ? "" : "partial ", meta_.rows(), complete ? "" : "less than ", sums_bytes(meta_) + (complete ? 0 : kSumLineBytes),
-                       kSumLineBytes));
+           fmt::format("{} bytes, more than the checksums of a part of {} rows take ({}: {} a line, header included)", sums,
+                       meta_.rows(), most, kSumLineBytes));
   }
 
   Meta meta_;

@@ -1,7 +1,5 @@
 #include "tillsim/sweep/sweep.hpp"
 
-#include "tillsim/sweep/part_files.hpp"
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -23,6 +21,7 @@
 #include "tillsim/report/report.hpp"
 #include "tillsim/run/run.hpp"
 #include "tillsim/scenario/load.hpp"
+#include "tillsim/sweep/part_files.hpp"
 
 namespace tillsim::sweep {
 

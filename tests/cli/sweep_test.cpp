@@ -202,6 +202,15 @@ TEST(Sweep, APartialFileIsNeverOverwrittenWithoutResume) {
   EXPECT_EQ(r.rc, 3);  // no sidecar: not a partial file of a sweep
   EXPECT_NE(r.err.find("p.csv.partial.meta.json: cannot open: No such file or directory"), std::string::npos) << r.err;
   EXPECT_EQ(slurp(out.string() + ".partial"), "# not ours\n");
+  // An --out that is a folder is refused before any work.
+  fs::create_directories(scratch() / "dir.csv");
+  r = tillsim("sweep " + sw + " --out " + (scratch() / "dir.csv").string());
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("tillsim sweep: --out: " + (scratch() / "dir.csv").string() + " is a directory"), std::string::npos) << r.err;
+  ASSERT_EQ(tillsim("sweep " + sw + " -q --out " + (scratch() / "pp.csv").string()).rc, 0);
+  r = tillsim("merge " + (scratch() / "pp.csv").string() + " --out " + (scratch() / "dir.csv").string());
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("tillsim merge: --out: " + (scratch() / "dir.csv").string() + " is a directory"), std::string::npos) << r.err;
 }
 
 TEST(Sweep, EveryRowsTotalIsWhatTillsimRunGives) {
@@ -479,7 +488,9 @@ std::vector<Damage> damages() {
        ":101:1: incomplete: 99 of the 100 rows of shard 0/1 (a torn line)"},
       {"bytes after the last row", [](const Set& s) { return Set{s.csv + "0,1", s.meta, s.sums}; }, ":102:1: bytes after the last row of the shard"},
       {"a checksum more", [](const Set& s) { return Set{s.csv, s.meta, s.sums + s.sums.substr(0, 17)}; },
-       ".sums: 1734 bytes, but the checksums of a part of 100 rows take 1717 (17 a line, header included)"},
+       ".sums: 1734 bytes, more than the checksums of a part of 100 rows take (1717: 17 a line, header included)"},
+      {"checksums cut short", [](const Set& s) { return Set{s.csv, s.meta, s.sums.substr(0, 60 * 17)}; },
+       ":61:1: incomplete: 59 of the 100 rows of shard 0/1 (no checksum for it)"},
   };
 }
 
@@ -528,6 +539,11 @@ TEST(SweepFiles, ADamagedPartialFileIsRefusedAndATornOneResumes) {
             std::string::npos)
       << r.err;
   EXPECT_EQ(set_of(partial), bad);
+  // A partial file given to merge is incomplete, said so.
+  write_set(partial, cut);
+  r = tillsim("merge " + partial.string() + " --out " + (scratch() / "pm.csv").string());
+  EXPECT_EQ(r.rc, 3);
+  EXPECT_NE(r.err.find(partial.string() + ":42:1: incomplete: 40 of the 100 rows of shard 0/1"), std::string::npos) << r.err;
   // Rows after the last checksum (written, not yet summed), a torn row, NUL or 0xFF bytes and
   // garbage there are what a kill leaves: recomputed, and the result is the uninterrupted run's.
   for (const std::string& tail : {good.csv.substr(at[41], at[45] - at[41]), good.csv.substr(at[41], 30), std::string(50, '\0'),
