@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <iterator>
 #include <optional>
 #include <set>
 #include <utility>
@@ -81,10 +82,11 @@ std::uint64_t id_value(std::string_view id) {
 class Summer {
  public:
   explicit Summer(const Meta& m) : id_(id_value(m.id)), meta_(meta_json(m)) {}
-  [[nodiscard]] std::string operator()(std::uint64_t number, std::string_view line) const {
-    const std::uint64_t h = number == 1 ? report::fnv1a64(meta_ + std::string(line)) : report::fnv1a64(line);
-    return fmt::format("{:016x}\n", h ^ id_);
+  [[nodiscard]] std::uint64_t operator()(std::uint64_t number, std::string_view line) const {
+    return (number == 1 ? report::fnv1a64(meta_ + std::string(line)) : report::fnv1a64(line)) ^ id_;
   }
+  /// The checksum as its line in PATH.sums.
+  static void put(std::string& to, std::uint64_t sum) { fmt::format_to(std::back_inserter(to), "{:016x}\n", sum); }
 
  private:
   std::uint64_t id_;
@@ -264,7 +266,11 @@ std::string header_line(const Meta& m) {
   return h + "\n";
 }
 
-std::string line_sum(const Meta& meta, std::uint64_t number, std::string_view line) { return Summer(meta)(number, line); }
+std::string line_sum(const Meta& meta, std::uint64_t number, std::string_view line) {
+  std::string out;
+  Summer::put(out, Summer(meta)(number, line));
+  return out;
+}
 
 MetaFile parse_meta(const std::string& path, std::string text) {
   MetaFile f{path, std::move(text), {}};
@@ -389,19 +395,20 @@ class PartReader {
       unsummed_ = true;
       return {};
     }
-    if (got_sum == LineReader::Got::too_long || sum.size() != kSumLineBytes || !is_id(sum.substr(0, 16)))
+    if (got_sum == LineReader::Got::too_long || sum.size() != kSumLineBytes || sum.back() != '\n' || !is_id(sum.substr(0, 16)))
       fail(sums_name_, number, "not a checksum line (16 hex digits)");
-    const std::string what = number == 1 ? std::string("the header line") : fmt::format("the row of point {}", point(number));
-    if (sum != sum_(number, line))
+    if (id_value(sum.substr(0, 16)) != sum_(number, line))
       fail(csv_name_, number,
-           fmt::format("{} does not match its checksum ({} line {}){}: changed after it was written", what, sums_name_, number,
-                       number == 1 ? ", or the meta.json was" : ""));
+           fmt::format("{} does not match its checksum ({} line {}){}: changed after it was written",
+                       number == 1 ? std::string("the header line") : fmt::format("the row of point {}", point(number)), sums_name_,
+                       number, number == 1 ? ", or the meta.json was" : ""));
     if (number == 1 && line != header_) fail(csv_name_, 1, "the header is not the one of the meta.json's columns");
     if (number > 1) {
       if (number - 2 >= meta_.rows())
         fail(csv_name_, number, fmt::format("more rows than the {} of shard {}", meta_.rows(), shard_text(meta_.shard)));
-      const std::string want = fmt::format("{},", point(number));
-      if (line.substr(0, want.size()) != want) fail(csv_name_, number, fmt::format("expected the row of point {} here", point(number)));
+      const fmt::format_int p(point(number));
+      if (line.size() <= p.size() || line.compare(0, p.size(), p.data(), p.size()) != 0 || line[p.size()] != ',')
+        fail(csv_name_, number, fmt::format("expected the row of point {} here", point(number)));
     }
     ++lines_;
     csv_bytes_ += line.size();
@@ -514,7 +521,7 @@ void PartWriter::append(std::string_view text) {
   while (!text.empty()) {
     const auto nl = text.find('\n');
     const std::string_view line = text.substr(0, nl == std::string_view::npos ? text.size() : nl + 1);
-    sums += w.sum(++w.lines, line);
+    Summer::put(sums, w.sum(++w.lines, line));
     text.remove_prefix(line.size());
   }
   w.sums->append(sums);
