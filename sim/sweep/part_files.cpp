@@ -102,10 +102,11 @@ std::string read_bounded(const std::string& path, std::size_t max) {
     ::close(fd);
     fail(path, 0, "cannot open: not a regular file");
   }
-  std::string text(max + 1, '\0');
-  std::size_t got = 0;
-  while (got < text.size()) {
-    const ssize_t n = ::read(fd, text.data() + got, text.size() - got);
+  // Read in chunks: a merge keeps every part's meta text, so none holds more than it needs.
+  std::string text;
+  char chunk[8192];
+  while (text.size() <= max) {
+    const ssize_t n = ::read(fd, chunk, sizeof chunk);
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) {
       const int err = errno;
@@ -113,11 +114,11 @@ std::string read_bounded(const std::string& path, std::size_t max) {
       fail(path, 0, "cannot read: " + why_not(err));
     }
     if (n == 0) break;
-    got += static_cast<std::size_t>(n);
+    text.append(chunk, static_cast<std::size_t>(n));
   }
   ::close(fd);
-  if (got > max) fail(path, 0, fmt::format("more than {} bytes; a sweep's meta.json is far smaller", max));
-  text.resize(got);
+  if (text.size() > max) fail(path, 0, fmt::format("more than {} bytes; a sweep's meta.json is far smaller", max));
+  text.shrink_to_fit();
   return text;
 }
 
@@ -377,7 +378,7 @@ class PartReader {
  public:
   PartReader(std::unique_ptr<Source> csv, std::unique_ptr<Source> sums, const Meta& meta, std::size_t buffer, bool complete)
       : meta_(meta), sum_(meta), header_(header_line(meta)), csv_name_(csv->name()), sums_name_(sums->name()),
-        csv_(std::move(csv), buffer, kMaxLineBytes), sums_(std::move(sums), 4096, 64) {
+        csv_(std::move(csv), buffer, kMaxLineBytes), sums_(std::move(sums), std::max<std::size_t>(4096, buffer / 8), 64) {
     check_sizes(complete);
   }
   PartReader(const Files& f, const Meta& meta, std::size_t buffer, bool complete)
