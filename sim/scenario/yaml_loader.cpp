@@ -798,11 +798,15 @@ class SweepReader {
       d.base.clearance.mode = mode;
     } catch (const core::InputError& err) {
       // A base that cannot be read at all is this file's error, at the `scenario:` value.
-      for (const auto& diag : err.diagnostics())
-        if (diag.line == 0 && diag.file == d.scenario_path)
-          base_unread_ = true, add(pos_of(e.first.Mark()), fmt::format("scenario: {}: {}{}", d.scenario_path, diag.message, open_reason(d.scenario_path, diag.message)));
-        else
+      for (const auto& diag : err.diagnostics()) {
+        if (diag.line != 0 || diag.file != d.scenario_path) {
           base_diagnostics_.push_back(diag);
+          continue;
+        }
+        base_unread_ = true;
+        add(pos_of(e.first.Mark()),
+            fmt::format("scenario: {}: {}{}", d.scenario_path, diag.message, open_reason(d.scenario_path, diag.message)));
+      }
     }
   }
 
@@ -933,12 +937,14 @@ class SweepReader {
       if (shape && seen.count(side))
         add(seen.at(side), fmt::format("axes.{}: cannot be varied with ratio, area_m2 or area_ha, which set it", side));
     if (seen.count(kAreaAxis) && seen.count(kAreaHaAxis)) {
-      const bool ha_later = seen.at(kAreaAxis).line < seen.at(kAreaHaAxis).line;
-      const char* later = ha_later ? kAreaHaAxis : kAreaAxis;
-      add(seen.at(later), fmt::format("axes.{}: the area is given once, in m² or in ha (also {} at line {})", later,
-                                      ha_later ? kAreaAxis : kAreaHaAxis, seen.at(ha_later ? kAreaAxis : kAreaHaAxis).line));
+      // The one given second is the error.
+      const bool ha_second = seen.at(kAreaAxis).line < seen.at(kAreaHaAxis).line;
+      const char* first = ha_second ? kAreaAxis : kAreaHaAxis;
+      const char* second = ha_second ? kAreaHaAxis : kAreaAxis;
+      add(seen.at(second),
+          fmt::format("axes.{}: the area is given once, in m² or in ha (also {} at line {})", second, first, seen.at(first).line));
     }
-    constexpr double kMaxPoints = 1e8;
+    constexpr auto kMaxPoints = static_cast<double>(kMaxSweepPoints);
     if (points > kMaxPoints) add(e.second, fmt::format("axes: {:.4g} points; a sweep holds at most {:g}", points, kMaxPoints));
   }
 

@@ -599,7 +599,7 @@ Output open_output(const fs::path& target, const Meta& meta, bool resume, std::s
 // ---------------------------------------------------------------------------------------------
 // Merging.
 
-void merge(const std::vector<std::string>& part_csvs, const fs::path& out) {
+std::uint64_t merge(const std::vector<std::string>& part_csvs, const fs::path& out) {
   if (part_csvs.empty()) throw core::InputError({{"merge", 0, 0, "no parts given"}});
   if (fs::is_directory(out)) throw core::UsageError(fmt::format("tillsim merge: --out: {} is a directory", out.string()));
   std::vector<core::Diagnostic> problems;
@@ -646,6 +646,7 @@ void merge(const std::vector<std::string>& part_csvs, const fs::path& out) {
 
   Meta whole = a.meta;
   whole.shard = {};
+  if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
   PartWriter w(out, out.string() + fmt::format(".tmp.{}", ::getpid()), whole);
   try {
     // Memory: one buffer a part, smaller the more parts there are, whatever their size.
@@ -674,6 +675,7 @@ void merge(const std::vector<std::string>& part_csvs, const fs::path& out) {
     w.discard();
     throw;
   }
+  return whole.points;
 }
 
 }  // namespace tillsim::sweep

@@ -101,10 +101,8 @@ struct MergeOptions {
 };
 
 int run_merge(const MergeOptions& o) {
-  if (const auto dir = fs::path(o.out).parent_path(); !dir.empty()) fs::create_directories(dir);
-  sweep::merge(o.parts, o.out);
-  const sweep::MetaFile m = sweep::read_meta(sweep::Files(o.out).meta.string());
-  fmt::print("wrote {}: {} points from {} part{}\n", o.out, m.meta.points, o.parts.size(), o.parts.size() == 1 ? "" : "s");
+  const std::uint64_t points = sweep::merge(o.parts, o.out);
+  fmt::print("wrote {}: {} points from {} part{}\n", o.out, points, o.parts.size(), o.parts.size() == 1 ? "" : "s");
   return kOk;
 }
 

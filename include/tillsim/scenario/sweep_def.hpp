@@ -17,7 +17,10 @@ inline constexpr const char* kRatioAxis = "ratio";
 inline constexpr const char* kAreaAxis = "area_m2";
 inline constexpr const char* kAreaHaAxis = "area_ha";
 
-/// One axis: a key (a scenario key path, `ratio` or `area_m2`) and its values as the scenario
+/// The most points a sweep holds (the product of its axes' sizes).
+inline constexpr std::uint64_t kMaxSweepPoints = 100'000'000;
+
+/// One axis: a key (a scenario key path, `ratio`, `area_m2` or `area_ha`) and its values as the scenario
 /// would read them (ranges are expanded to the shortest text that reads back the same number).
 struct Axis {
   std::string key;

@@ -24,7 +24,7 @@
 namespace tillsim::sweep {
 
 /// Limits of what is read back, checked before any row is read (an InputError otherwise).
-inline constexpr std::uint64_t kMaxPoints = 100'000'000;   ///< as a sweep file
+inline constexpr std::uint64_t kMaxPoints = scenario::kMaxSweepPoints;  ///< as a sweep file
 inline constexpr std::uint64_t kMaxShards = 1000;          ///< also the limit of --shard K/N
 inline constexpr std::size_t kMaxLineBytes = 64 * 1024;    ///< a CSV line; rows are far shorter
 inline constexpr std::size_t kMaxMetaBytes = 64 * 1024;    ///< a meta.json file
@@ -141,7 +141,7 @@ void restore_sidecars(const std::filesystem::path& target, const std::filesystem
 /// Joins complete parts (shards k/n of one sweep, any order) into the whole sweep's file set at
 /// `out`, which equals an unsharded run's byte for byte. Every problem of every part (meta,
 /// sizes, the first damaged line of each) is found before anything is written and thrown as one
-/// core::InputError; nothing is written then.
-void merge(const std::vector<std::string>& part_csvs, const std::filesystem::path& out);
+/// core::InputError; nothing is written then. Returns the points merged.
+std::uint64_t merge(const std::vector<std::string>& part_csvs, const std::filesystem::path& out);
 
 }  // namespace tillsim::sweep
