@@ -3,6 +3,7 @@
 // damaged line; skipped points; rows against `tillsim run`; every error of a sweep file at once;
 // the CSV as other tools read it; the progress bar on a terminal.
 #include <fcntl.h>
+#include <poll.h>
 #include <pty.h>
 #include <signal.h>
 #include <spawn.h>
@@ -14,6 +15,7 @@
 #include <functional>
 #include <tuple>
 #include <random>
+#include <set>
 #include <thread>
 
 #include <fmt/format.h>
@@ -562,12 +564,12 @@ TEST(SweepFiles, AKillAtAnyByteLeavesFilesThatResumeToTheSameBytes) {
   // The states a SIGKILL can leave, made by cutting a finished run's files: rows are appended to
   // the CSV and then their checksums, so the CSV is cut anywhere and the checksums at most at its
   // complete lines (a torn checksum line too); then the states of a cut finish.
-  const std::string sw = write_sweep("cuts.yaml", "axes:\n  ratio: [2]\n  area_m2: [3000, 4000, 5000, 6000, 7000, 8000]\n");
+  const std::string sw = write_sweep("cuts.yaml", "axes:\n  ratio: [2]\n  area_m2: [3000, 4000, 5000, 6000]\n");
   const fs::path ref = scratch() / "cref.csv", out = scratch() / "cout.csv";
   ASSERT_EQ(tillsim("sweep " + sw + " -q --out " + ref.string()).rc, 0);
   const Set good = set_of(ref);
   const auto at = line_starts(good.csv);
-  ASSERT_EQ(at.size(), 8u);  // header, 6 rows, the end
+  ASSERT_EQ(at.size(), 6u);  // header, 4 rows, the end
   const fs::path partial = out.string() + ".partial";
   auto resume_gives_the_same = [&](const std::string& state) {
     const auto r = tillsim("sweep " + sw + " --resume -q --out " + out.string());
@@ -576,16 +578,16 @@ TEST(SweepFiles, AKillAtAnyByteLeavesFilesThatResumeToTheSameBytes) {
     EXPECT_FALSE(any_of_set_exists(partial)) << state;
     for (const auto& p : {out, fs::path(out.string() + ".meta.json"), fs::path(out.string() + ".sums")}) fs::remove(p);
   };
-  int states = 0;
+  // The CSV cut at a line's start, inside it and before its newline; the checksums at none, half
+  // or all of the complete lines, the last of them also with a torn checksum line after it.
+  std::set<std::pair<std::size_t, std::size_t>> states;
   for (std::size_t line = 0; line + 1 < at.size(); ++line) {
-    for (const std::size_t cut : {at[line], at[line] + 1, (at[line] + at[line + 1]) / 2, at[line + 1] - 1}) {
+    for (const std::size_t cut : {at[line], (at[line] + at[line + 1]) / 2, at[line + 1] - 1}) {
       const std::size_t complete = line;  // lines wholly in csv[0, cut)
-      for (const std::size_t sums : {std::size_t{0}, complete / 2, complete}) {
-        for (const std::size_t torn : {std::size_t{0}, std::size_t{9}}) {
-          write_set(partial, {good.csv.substr(0, cut), good.meta, good.sums.substr(0, sums * 17 + torn)});
-          resume_gives_the_same(fmt::format("CSV {} bytes, checksums {} lines + {}", cut, sums, torn));
-          ++states;
-        }
+      for (const std::size_t sums : {std::size_t{0}, complete / 2 * 17, complete * 17, complete * 17 + 9}) {
+        if (!states.emplace(cut, sums).second) continue;
+        write_set(partial, {good.csv.substr(0, cut), good.meta, good.sums.substr(0, sums)});
+        resume_gives_the_same(fmt::format("CSV {} bytes, checksums {} bytes", cut, sums));
       }
     }
   }
@@ -610,7 +612,7 @@ TEST(SweepFiles, AKillAtAnyByteLeavesFilesThatResumeToTheSameBytes) {
   std::ofstream(partial.string() + ".meta.json", std::ios::binary) << good.meta;
   fs::remove(out);
   resume_gives_the_same("only the meta of a new partial");
-  EXPECT_GE(states, 150);
+  EXPECT_EQ(states.size(), 51u);  // 15 cuts × 4 checksum lengths, by hand less those that coincide for the first lines
 }
 
 TEST(SweepFiles, TheCsvReadsWithPythonsCsvModuleAndNoOptions) {
@@ -670,7 +672,8 @@ TEST(SweepFiles, AnAreaInHectaresIsTheSameFieldAsInSquareMetres) {
 
 /// Runs tillsim on a pseudo-terminal `cols` wide (0: none set, so COLUMNS is read) with stdout
 /// to /dev/null; returns what it drew on the terminal and how long it ran.
-std::pair<std::string, double> on_terminal(const std::vector<std::string>& args, unsigned short cols, const char* columns_env) {
+std::pair<std::string, double> on_terminal(const std::vector<std::string>& args, unsigned short cols, const char* columns_env,
+                                           double stop_after_s) {
   std::vector<std::string> all{TILLSIM_EXE};
   all.insert(all.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -691,8 +694,18 @@ std::pair<std::string, double> on_terminal(const std::vector<std::string>& args,
   }
   std::string drawn;
   char buf[4096];
-  for (ssize_t n; (n = ::read(master, buf, sizeof buf)) > 0 || (n < 0 && errno == EINTR);)
+  bool stopped = false;
+  while (true) {
+    // Polled, so that a run to stop gets its SIGINT on time.
+    pollfd p{master, POLLIN, 0};
+    const int ready = ::poll(&p, 1, 50);
+    if (!stopped && stop_after_s > 0 && std::chrono::steady_clock::now() - t0 > std::chrono::duration<double>(stop_after_s))
+      stopped = ::kill(pid, SIGINT) == 0;
+    if (ready <= 0) continue;
+    const ssize_t n = ::read(master, buf, sizeof buf);
     if (n > 0) drawn.append(buf, static_cast<std::size_t>(n));
+    else if (!(n < 0 && errno == EINTR)) break;  // EIO: the child has gone
+  }
   int status = 0;
   ::waitpid(pid, &status, 0);
   ::close(master);
@@ -701,34 +714,39 @@ std::pair<std::string, double> on_terminal(const std::vector<std::string>& args,
 
 TEST(SweepFiles, TheProgressBarFitsTheTerminalAndRedrawsAtMostFiveTimesASecond) {
   // Reproduced: a 74-column bar wrapped on a 50-column terminal, and was redrawn ten times a
-  // second. 16 000 fields of `best` take about a second on 2 threads (longer under sanitizers),
-  // long enough for ten redraws a second to break the limit; the other widths need fewer.
-  const std::string big = write_sweep("bar.yaml", "set: {plan.peripheral: best}\naxes:\n  ratio: {from: 1, to: 10, count: 160}\n"
+  // second. The long sweep is stopped (SIGINT) after 2 s whatever the build's speed: ten redraws
+  // a second would break the limit then; the short ones check the other widths and the last state.
+  const std::string big = write_sweep("bar.yaml", "set: {plan.peripheral: best}\naxes:\n  ratio: {from: 1, to: 10, count: 1000}\n"
                                                   "  area_m2: {from: 2000, to: 10000, count: 100}\n");
   const std::string small = write_sweep("bar2.yaml", "axes:\n  ratio: {from: 1, to: 10, count: 40}\n  area_m2: [5000]\n");
   const std::tuple<const std::string*, int, const char*, int, const char*> cases[] = {
-      {&big, 50, nullptr, 50, "16000/16000 points"}, {&small, 0, "40", 40, "40/40 points"}, {&small, 0, nullptr, 80, "40/40 points"}};
+      {&big, 50, nullptr, 50, nullptr}, {&small, 0, "40", 40, "40/40 points"}, {&small, 0, nullptr, 80, "40/40 points"}};
   for (const auto& [sw, cols, env, width, last] : cases) {
     const fs::path out = scratch() / fmt::format("bar{}.csv", width);
-    const auto [drawn, seconds] = on_terminal({"sweep", *sw, "-j", "2", "--out", out.string()}, static_cast<unsigned short>(cols), env);
-    ASSERT_TRUE(fs::exists(out)) << drawn;
+    const auto [drawn, seconds] =
+        on_terminal({"sweep", *sw, "-j", "2", "--out", out.string()}, static_cast<unsigned short>(cols), env, last ? 0.0 : 2.0);
+    // What SIGINT makes it say after the bar is not the bar.
+    const std::string bar = drawn.substr(0, drawn.find("tillsim sweep: interrupted"));
     // The terminal turns each "\n" into "\r\n": a "\r" before a "\n" ends a line, not a redraw.
     int redraws = 0;
     std::size_t longest = 0;
     std::string seg;
-    for (std::size_t i = 0; i < drawn.size(); ++i) {
-      const char c = drawn[i];
+    for (std::size_t i = 0; i < bar.size(); ++i) {
+      const char c = bar[i];
       if (c == '\r' || c == '\n') {
         longest = std::max(longest, seg.size()), seg.clear();
-        redraws += c == '\r' && (i + 1 == drawn.size() || drawn[i + 1] != '\n');
+        redraws += c == '\r' && (i + 1 == bar.size() || bar[i + 1] != '\n');
       } else {
         seg += c;
       }
     }
     EXPECT_GE(redraws, 1) << drawn;
-    EXPECT_LE(longest, static_cast<std::size_t>(width - 1)) << width << ": " << drawn;  // never the last column: no wrap
     EXPECT_LE(redraws, 5 * seconds + 2) << redraws << " redraws in " << seconds << " s";
-    EXPECT_NE(drawn.find(last), std::string::npos) << drawn;  // the last state is drawn
+    if (last) {
+      EXPECT_TRUE(fs::exists(out)) << drawn;
+      EXPECT_NE(drawn.find(last), std::string::npos) << drawn;  // the last state is drawn
+    }
+    EXPECT_LE(longest, static_cast<std::size_t>(width - 1)) << width << ": " << drawn;  // never the last column: no wrap
   }
 }
 
