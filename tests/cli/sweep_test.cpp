@@ -564,7 +564,9 @@ TEST(SweepFiles, AKillAtAnyByteLeavesFilesThatResumeToTheSameBytes) {
   // The states a SIGKILL can leave, made by cutting a finished run's files: rows are appended to
   // the CSV and then their checksums, so the CSV is cut anywhere and the checksums at most at its
   // complete lines (a torn checksum line too); then the states of a cut finish.
-  const std::string sw = write_sweep("cuts.yaml", "axes:\n  ratio: [2]\n  area_m2: [3000, 4000, 5000, 6000]\n");
+  // Fields too narrow to work (W = 7.1…14.1 m < 2l + b = 14.7 m): skipped rows cost next to
+  // nothing to recompute, so the many resumes stay quick under the sanitizers.
+  const std::string sw = write_sweep("cuts.yaml", "axes:\n  ratio: [2]\n  area_m2: [100, 200, 300, 400]\n");
   const fs::path ref = scratch() / "cref.csv", out = scratch() / "cout.csv";
   ASSERT_EQ(tillsim("sweep " + sw + " -q --out " + ref.string()).rc, 0);
   const Set good = set_of(ref);
