@@ -21,6 +21,7 @@ add_library(tillsim_core
   core/io.cpp
   core/memory.cpp
   core/tidy.cpp
+  core/utf8.cpp
   core/version.cpp
   analytic/turn_time.cpp
   analytic/formulas.cpp

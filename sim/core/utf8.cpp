@@ -1,0 +1,35 @@
+#include "tillsim/core/utf8.hpp"
+
+namespace tillsim::core {
+
+std::optional<std::size_t> first_invalid_utf8(std::string_view text) {
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char b = byte(i);
+    if (b < 0x80) {
+      ++i;
+      continue;
+    }
+    // The lead byte fixes the length and the range of the second byte; the rest are 80..BF.
+    // The narrowed second-byte ranges are what exclude overlong forms, surrogates and > U+10FFFF.
+    std::size_t n = 0;
+    unsigned char lo = 0x80, hi = 0xBF;
+    if (b >= 0xC2 && b <= 0xDF) n = 2;
+    else if (b == 0xE0) n = 3, lo = 0xA0;
+    else if (b >= 0xE1 && b <= 0xEC) n = 3;
+    else if (b == 0xED) n = 3, hi = 0x9F;
+    else if (b >= 0xEE && b <= 0xEF) n = 3;
+    else if (b == 0xF0) n = 4, lo = 0x90;
+    else if (b >= 0xF1 && b <= 0xF3) n = 4;
+    else if (b == 0xF4) n = 4, hi = 0x8F;
+    else return i;  // 80..C1 (a stray continuation or an overlong lead) or F5..FF
+    if (i + n > text.size()) return i;
+    if (byte(i + 1) < lo || byte(i + 1) > hi) return i;
+    for (std::size_t k = 2; k < n; ++k)
+      if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return i;
+    i += n;
+  }
+  return std::nullopt;
+}
+
+}  // namespace tillsim::core
