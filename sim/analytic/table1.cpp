@@ -42,18 +42,18 @@ std::vector<PrintedCell> parse_table1_csv(std::string_view text, const std::stri
   std::vector<core::Diagnostic> errors;
   std::vector<PrintedCell> cells;
   std::set<std::pair<int, double>> seen;
-  for (const core::CsvRow& row : core::read_csv(text, kHeader, 4, file_name, errors)) {
+  for (const core::CsvRow& row : core::read_csv(text, kHeader, 4, file_name, errors).rows) {
     const auto& fields = row.fields;
-    auto error = [&](int col, std::string msg) { errors.push_back({file_name, row.line, col, std::move(msg)}); };
+    auto error = [&](int i, std::string msg) { errors.push_back(core::at(file_name, fields[i], std::move(msg))); };
     PrintedCell cell;
     const auto k = to_number(fields[0].text);
     if (!k || *k < 1 || *k > 1000 || *k != std::floor(*k))
-      error(fields[0].col, fmt::format("l_over_w: must be a whole number from 1 to 1000 (got '{}')", fields[0].text));
+      error(0, fmt::format("l_over_w: must be a whole number from 1 to 1000 (got '{}')", fields[0].text));
     else
       cell.l_over_w = static_cast<int>(*k);
     const auto a = to_number(fields[1].text);
     if (!a || *a <= 0 || *a > 1e8)
-      error(fields[1].col, fmt::format("area_m2: must be a number > 0 and ≤ 1e8 (got '{}')", fields[1].text));
+      error(1, fmt::format("area_m2: must be a number > 0 and ≤ 1e8 (got '{}')", fields[1].text));
     else
       cell.area_m2 = *a;
     for (int i = 2; i < 4; ++i) {
@@ -61,13 +61,13 @@ std::vector<PrintedCell> parse_table1_csv(std::string_view text, const std::stri
       const auto v = to_number(fields[i].text);
       const char* key = i == 2 ? "unit_s_per_1000m2" : "total_s";
       if (!v || *v <= 0) {
-        error(fields[i].col, fmt::format("{}: must be empty or a number > 0 (got '{}')", key, fields[i].text));
+        error(i, fmt::format("{}: must be empty or a number > 0 (got '{}')", key, fields[i].text));
         continue;
       }
       (i == 2 ? cell.unit_s_per_1000m2 : cell.total_s) = *v;
     }
     if (k && a && !seen.insert({cell.l_over_w, cell.area_m2}).second)
-      error(1, fmt::format("duplicate cell (L/W = {}, A = {:g} m²)", cell.l_over_w, cell.area_m2));
+      error(0, fmt::format("duplicate cell (L/W = {}, A = {:g} m²)", cell.l_over_w, cell.area_m2));
     cells.push_back(cell);
   }
   core::sort_by_position(errors);

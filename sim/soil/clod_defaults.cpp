@@ -33,9 +33,9 @@ std::vector<ClodRow> parse_clod_table(std::string_view text, const std::string& 
   std::vector<core::Diagnostic> errors;
   std::vector<ClodRow> out;
   const char* header = "id,rotor,soil,layer,pitch_min_mm,pitch_max_mm,m,a_per_mm,b,mean_mm,sd_mm,role,source";
-  for (const core::CsvRow& row : core::read_csv(text, header, 13, file, errors)) {
+  for (const core::CsvRow& row : core::read_csv(text, header, 13, file, errors).rows) {
     const auto& f = row.fields;
-    auto err = [&](int i, std::string msg) { errors.push_back({file, row.line, f[i].col, std::move(msg)}); };
+    auto err = [&](int i, std::string msg) { errors.push_back(core::at(file, f[i], std::move(msg))); };
     auto num = [&](int i, bool required) -> std::optional<double> {
       if (f[i].text.empty()) {
         if (required) err(i, "a number is required");

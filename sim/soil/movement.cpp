@@ -113,9 +113,9 @@ std::vector<Case> parse_movement_csv(std::string_view text, const std::string& f
     int pre_line = 0, post_line = 0, kcl_col = 0, kcl_line = 0;
   };
   std::map<std::pair<std::string, std::string>, Seen> seen;  // (case, plot)
-  for (const core::CsvRow& row : core::read_csv(text, kMovementCsvHeader, 7, file_name, errors)) {
+  for (const core::CsvRow& row : core::read_csv(text, kMovementCsvHeader, 7, file_name, errors).rows) {
     const auto& f = row.fields;
-    auto err = [&](std::size_t i, std::string msg) { errors.push_back({file_name, row.line, f[i].col, std::move(msg)}); };
+    auto err = [&](std::size_t i, std::string msg) { errors.push_back(core::at(file_name, f[i], std::move(msg))); };
     const std::string case_name(f[0].text), plot_name(f[1].text);
     if (case_name.empty()) err(0, "case: must not be empty");
     if (plot_name.empty()) err(1, "plot: must not be empty");
@@ -163,7 +163,6 @@ std::vector<Case> parse_movement_csv(std::string_view text, const std::string& f
     if (s.pre_line == 0 || s.post_line == 0)
       errors.push_back({file_name, s.pre_line ? s.pre_line : s.post_line, 1,
                         fmt::format("plot '{}' of case '{}' has no {} row", key.second, key.first, s.pre_line ? "post" : "pre")});
-  if (errors.empty() && cases.empty()) errors.push_back({file_name, 0, 0, "no plots"});
   core::sort_by_position(errors);
   if (!errors.empty()) throw core::InputError(std::move(errors));
   return cases;

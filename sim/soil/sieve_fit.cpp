@@ -1,7 +1,10 @@
 #include "tillsim/soil/sieve_fit.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -16,55 +19,84 @@ namespace {
 
 constexpr double kLn10 = std::numbers::ln10;
 
-/// Σ_{j ≥ i} w_j / Σ w_j, summed from the top so that empty lower sieves give exactly 1.
-std::vector<double> oversize_of(const std::vector<double>& w, double& total) {
-  std::vector<double> tail(w.size() + 1, 0.0);
+/// The measured shares of a stack, each from its own sum so that neither loses digits to 1 − x:
+/// R₁ = mass on and above sieve i / total (from the top: empty lower sieves give exactly 1) and
+/// U = mass below it / total.
+struct Shares {
+  double total = 0;
+  std::vector<double> R, U;
+  /// A point of the laws on log x (0 < R₁ < 1): mass both above and below the sieve.
+  [[nodiscard]] bool inner(std::size_t i) const { return R[i] > 0 && U[i] > 0; }
+};
+Shares shares_of(const std::vector<double>& w) {
+  Shares s;
+  std::vector<double> tail(w.size() + 1, 0.0), head(w.size() + 1, 0.0);
   for (std::size_t i = w.size(); i-- > 0;) tail[i] = tail[i + 1] + w[i];
-  total = tail[0];
-  std::vector<double> r(w.size());
-  for (std::size_t i = 0; i < w.size(); ++i) r[i] = total > 0 ? tail[i] / total : 0.0;
-  return r;
+  for (std::size_t i = 0; i < w.size(); ++i) head[i + 1] = head[i] + w[i];
+  s.total = tail[0];
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    s.R.push_back(s.total > 0 ? tail[i] / s.total : 0.0);
+    s.U.push_back(s.total > 0 ? head[i] / s.total : 0.0);
+  }
+  return s;
 }
 
-/// The checks that need the whole stack: a positive total, and 3 sieves with 0 < R₁ < 1 so that
-/// every law has at least 3 points (a line through 2 points always has |r| = 1).
+/// −ln R₁, from U where R₁ is near 1 (there −ln R₁ = −ln(1 − U) and R₁ itself has lost the digits).
+double minus_ln_R(const Shares& s, std::size_t i) { return s.U[i] < 0.5 ? -std::log1p(-s.U[i]) : -std::log(s.R[i]); }
+
+core::Diagnostic at(const SieveData& d, SourcePos p, std::string message) { return {d.file, p.line, p.col, std::move(message)}; }
+SourcePos pos_of(const SieveData& d, std::size_t row, int field) {
+  return row < d.at.size() ? d.at[row][static_cast<std::size_t>(field)] : SourcePos{};
+}
+SourcePos whole(const SieveData& d) { return {d.header_line, d.header_line > 0 ? 1 : 0}; }
+
+/// The checks that need the whole stack: a total that is finite (blamed on the row where the sum,
+/// taken in file order, overflows) and positive, and 3 sieves with 0 < R₁ < 1 so that every law has
+/// at least 3 points (a line through 2 points always has |r| = 1).
 void check_whole(const SieveData& d, std::vector<core::Diagnostic>& errors) {
-  double total = 0;
-  const auto r = oversize_of(d.retained_g, total);
-  if (!std::isfinite(total)) {
-    errors.push_back({d.file, 0, 0, "the retained masses sum to more than the largest representable number: scale them down"});
+  const Shares s = shares_of(d.retained_g);
+  if (!std::isfinite(s.total)) {
+    double sum = 0;
+    std::size_t i = 0;
+    while (i + 1 < d.retained_g.size() && std::isfinite(sum + d.retained_g[i])) sum += d.retained_g[i++];
+    errors.push_back(at(d, pos_of(d, i, 1),
+                        "retained_g: the masses up to this row sum to more than the largest representable number: scale "
+                        "them down"));
     return;
   }
-  if (!(total > 0)) {
-    errors.push_back({d.file, 0, 0, "the retained masses sum to 0: nothing to fit"});
+  if (!(s.total > 0)) {
+    errors.push_back(at(d, whole(d), "the retained masses sum to 0: nothing to fit"));
     return;
   }
   int inner = 0;
-  for (std::size_t i = 1; i < r.size(); ++i) inner += r[i] > 0 && r[i] < 1;
+  for (std::size_t i = 1; i < s.R.size(); ++i) inner += s.inner(i);
   if (inner < 3)
-    errors.push_back({d.file, 0, 0,
-                      fmt::format("too few points for a fit: {} sieve(s) have mass both above and below them, at least 3 "
-                                  "are needed",
-                                  inner)});
+    errors.push_back(at(d, whole(d),
+                        fmt::format("too few points for a fit: {} sieve(s) have mass both above and below them, at least 3 "
+                                    "are needed",
+                                    inner)));
 }
 
-/// Per-row checks: the pan first, openings strictly increasing, masses ≥ 0. `first_row`: row i is the
-/// file's first data row; `after_previous`: the file's previous row is d's row i − 1 (false when that
-/// row failed to parse, so there is nothing to compare the order with).
-void check_row(const SieveData& d, std::size_t i, bool first_row, bool after_previous, int opening_col, int mass_col,
-               std::vector<core::Diagnostic>& errors) {
-  const int line = i < d.line.size() ? d.line[i] : 0;
+/// Per-row checks: the pan first, the others within the opening range and strictly increasing,
+/// masses ≥ 0. `first_row`: row i is the file's first data row; `after_previous`: the file's
+/// previous row is d's row i − 1 (false when that row was not read, so there is nothing to compare
+/// the order with).
+void check_row(const SieveData& d, std::size_t i, bool first_row, bool after_previous, std::vector<core::Diagnostic>& errors) {
   const double x = d.opening_mm[i], w = d.retained_g[i];
+  const SourcePos xp = pos_of(d, i, 0), wp = pos_of(d, i, 1);
   if (!std::isfinite(x) || x < 0)
-    errors.push_back({d.file, line, opening_col, "opening_mm: must be a finite number ≥ 0"});
+    errors.push_back(at(d, xp, "opening_mm: must be a finite number ≥ 0"));
   else if (first_row && x != 0)
-    errors.push_back({d.file, line, opening_col, fmt::format("opening_mm: the first row must be the pan, opening 0 (got {})", x)});
+    errors.push_back(at(d, xp, fmt::format("opening_mm: the first row must be the pan, opening 0 (got {})", x)));
+  else if (x != 0 && (x < kMinOpeningMm || x > kMaxOpeningMm))
+    errors.push_back(at(d, xp, fmt::format("opening_mm: a sieve opening must be from {:g} to {:g} mm (got {})", kMinOpeningMm,
+                                           kMaxOpeningMm, x)));
   else if (after_previous && i > 0 && x == d.opening_mm[i - 1])
-    errors.push_back({d.file, line, opening_col, fmt::format("opening_mm: duplicate opening {}", x)});
+    errors.push_back(at(d, xp, fmt::format("opening_mm: duplicate opening {}", x)));
   else if (after_previous && i > 0 && x < d.opening_mm[i - 1])
-    errors.push_back({d.file, line, opening_col,
-                      fmt::format("opening_mm: openings must increase, finest first (got {} after {})", x, d.opening_mm[i - 1])});
-  if (!std::isfinite(w) || w < 0) errors.push_back({d.file, line, mass_col, "retained_g: must be a finite number ≥ 0"});
+    errors.push_back(
+        at(d, xp, fmt::format("opening_mm: openings must increase, finest first (got {} after {})", x, d.opening_mm[i - 1])));
+  if (!std::isfinite(w) || w < 0) errors.push_back(at(d, wp, "retained_g: must be a finite number ≥ 0"));
 }
 
 [[noreturn]] void fail(std::vector<core::Diagnostic> errors) {
@@ -78,29 +110,26 @@ SieveData parse_sieve_csv(std::string_view text, const std::string& file_name) {
   std::vector<core::Diagnostic> errors;
   SieveData d;
   d.file = file_name;
-  const auto rows = core::read_csv(text, "opening_mm,retained_g", 2, file_name, errors);
-  bool row_errors = !errors.empty(), previous_parsed = true;
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    const core::CsvRow& row = rows[k];
+  const core::CsvTable table = core::read_csv(text, "opening_mm,retained_g", 2, file_name, errors);
+  d.header_line = table.header_line;
+  bool previous_read = true;
+  for (std::size_t k = 0; k < table.rows.size(); ++k) {
+    const core::CsvRow& row = table.rows[k];
     const auto x = core::parse_number<double>(row.fields[0].text);
     const auto w = core::parse_number<double>(row.fields[1].text);
-    if (!x) errors.push_back({file_name, row.line, row.fields[0].col, "opening_mm: must be a number"});
-    if (!w) errors.push_back({file_name, row.line, row.fields[1].col, "retained_g: must be a number"});
+    if (!x) errors.push_back(core::at(file_name, row.fields[0], "opening_mm: must be a number"));
+    if (!w) errors.push_back(core::at(file_name, row.fields[1], "retained_g: must be a number"));
     if (!x || !w) {
-      row_errors = true;
-      previous_parsed = false;
+      previous_read = false;
       continue;
     }
     d.opening_mm.push_back(*x);
     d.retained_g.push_back(*w);
-    d.line.push_back(row.line);
-    const std::size_t before = errors.size();
-    check_row(d, d.opening_mm.size() - 1, k == 0, previous_parsed, row.fields[0].col, row.fields[1].col, errors);
-    previous_parsed = true;
-    row_errors |= errors.size() > before;
+    d.at.push_back({SourcePos{row.fields[0].line, row.fields[0].col}, SourcePos{row.fields[1].line, row.fields[1].col}});
+    check_row(d, d.opening_mm.size() - 1, k == 0 && !row.follows_rejected, previous_read && !row.follows_rejected, errors);
+    previous_read = true;
   }
-  if (rows.empty() && errors.empty()) errors.push_back({file_name, 0, 0, "no data rows"});
-  if (!row_errors && !rows.empty()) check_whole(d, errors);
+  if (errors.empty()) check_whole(d, errors);
   if (!errors.empty()) fail(std::move(errors));
   return d;
 }
@@ -109,8 +138,8 @@ void check_sieve_data(const SieveData& d) {
   std::vector<core::Diagnostic> errors;
   if (d.opening_mm.size() != d.retained_g.size())
     throw std::invalid_argument("sieve data: opening_mm and retained_g differ in length");
-  for (std::size_t i = 0; i < d.opening_mm.size(); ++i) check_row(d, i, i == 0, true, 1, 0, errors);
-  if (d.opening_mm.empty()) errors.push_back({d.file, 0, 0, "no data rows"});
+  for (std::size_t i = 0; i < d.opening_mm.size(); ++i) check_row(d, i, i == 0, true, errors);
+  if (d.opening_mm.empty()) errors.push_back(at(d, whole(d), "no data rows"));
   if (errors.empty()) check_whole(d, errors);
   if (!errors.empty()) fail(std::move(errors));
 }
@@ -187,6 +216,8 @@ double normal_quantile(double p) {
         (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
   }
   for (int k = 0; k < 2; ++k) {
+    // Beyond |x| ≈ 37.6 (p below about 1e-308) exp(x²/2) overflows: the start is kept there.
+    if (x * x / 2 > 700) break;
     const double e = normal_cdf(x) - p;
     const double u = e * std::sqrt(2 * std::numbers::pi) * std::exp(x * x / 2);
     x -= u / (1 + x * u / 2);
@@ -197,6 +228,21 @@ double normal_quantile(double p) {
 namespace {
 /// The log-normal heights are measured from the 99.9 % oversize line (§3.1.3; soil-outcomes.md §2.2).
 double ln_baseline() { return normal_quantile(0.001); }
+/// The name of the first number of `f` that is not finite, if any (`openings_mm` name the rows).
+std::optional<std::string> first_non_finite(const LawFit& f, const std::vector<double>& openings_mm) {
+  for (const auto& [name, v] : f.params)
+    if (!std::isfinite(v)) return name;
+  const std::pair<const char*, double> named[] = {{"mean_mm", f.mean_mm}, {"sd_mm", f.sd_mm}, {"x50_mm", f.x50_mm},
+                                                  {"passing_10mm_pct", f.passing_10mm_pct},
+                                                  {"passing_20mm_pct", f.passing_20mm_pct}};
+  for (const auto& [name, v] : named)
+    if (!std::isfinite(v)) return name;
+  for (std::size_t i = 0; i < f.fitted_pct.size(); ++i) {
+    if (!std::isfinite(f.fitted_pct[i])) return fmt::format("fitted_pct at {:g} mm", openings_mm[i]);
+    if (f.deviation_pct[i] && !std::isfinite(*f.deviation_pct[i])) return fmt::format("deviation_pct at {:g} mm", openings_mm[i]);
+  }
+  return std::nullopt;
+}
 double weibull_shape(Law l) { return l == Law::weibull_m0_5 ? 0.5 : l == Law::weibull_m1 ? 1.0 : 2.0; }
 bool is_weibull(Law l) { return l == Law::weibull_m0_5 || l == Law::weibull_m1 || l == Law::weibull_m2; }
 }  // namespace
@@ -223,39 +269,54 @@ const LawFit& SieveFitResult::law(Law l) const { return laws.at(static_cast<std:
 SieveFitResult fit_sieve(const SieveData& data, const FitOptions& options) {
   check_sieve_data(data);
   SieveFitResult res;
-  res.oversize = oversize_of(data.retained_g, res.total_g);
+  const Shares sh = shares_of(data.retained_g);
+  res.total_g = sh.total;
+  res.oversize = sh.R;
   for (double w : data.retained_g) res.fraction.push_back(w / res.total_g);
   const auto& xs = data.opening_mm;
-  const auto& r1 = res.oversize;
 
   for (Law law : kLaws) {
     LawFit f;
     f.law = law;
     std::vector<double> X, Y;
+    std::vector<std::size_t> rows;  // the data row of each point, for messages
     if (is_weibull(law) && options.include_origin) X.push_back(0), Y.push_back(0), f.openings_mm.push_back(0);
     for (std::size_t i = 1; i < xs.size(); ++i) {
       const std::size_t before = X.size();
-      const double R = r1[i], U = 1 - R;
+      const double R = sh.R[i], U = sh.U[i];
       switch (law) {
-        case Law::log_normal:  // probit height of U on log x (eq. 1)
-          if (R > 0 && R < 1) X.push_back(std::log10(xs[i])), Y.push_back(normal_quantile(U) - ln_baseline());
+        case Law::log_normal: {  // probit height of U on log x (eq. 1); −Φ⁻¹(R₁) keeps the digits of a small R₁
+          const double probit = U < 0.5 ? normal_quantile(U) : -normal_quantile(R);
+          if (sh.inner(i)) X.push_back(std::log10(xs[i])), Y.push_back(probit - ln_baseline());
           break;
-        case Law::rosin_rammler:  // eq. (3)–(4): log log(100/R)
-          if (R > 0 && R < 1) X.push_back(std::log10(xs[i])), Y.push_back(std::log10(std::log10(1 / R)));
+        }
+        case Law::rosin_rammler:  // eq. (3)–(4): log log(100/R) = log₁₀(−ln R₁ / ln 10)
+          if (sh.inner(i)) X.push_back(std::log10(xs[i])), Y.push_back(std::log10(minus_ln_R(sh, i) / kLn10));
           break;
         case Law::gaudin_schuhmann:  // eq. (6)–(7): log U, U in %; law (5) holds only for x ≤ k, so a sieve
                                      // that passes everything (U = 100 %) is not a point (as the empty 125 mm
                                      // sieve of the thesis' worked example, "not listed")
-          if (U > 0 && U < 1) X.push_back(std::log10(xs[i])), Y.push_back(std::log10(100 * U));
+          if (sh.inner(i)) X.push_back(std::log10(xs[i])), Y.push_back(std::log10(100 * U));
           break;
         default:  // eq. (10)–(11): (−ln R₁)^{1/m}; R₁ = 1 gives y = 0
-          if (R > 0) X.push_back(xs[i]), Y.push_back(std::pow(-std::log(R), 1 / weibull_shape(law)));
+          if (R > 0) X.push_back(xs[i]), Y.push_back(std::pow(minus_ln_R(sh, i), 1 / weibull_shape(law)));
       }
-      if (X.size() > before) f.openings_mm.push_back(xs[i]);
+      if (X.size() > before) f.openings_mm.push_back(xs[i]), rows.push_back(i);
     }
     f.line = fit_line(X, Y);
-    if (!std::isfinite(f.line.r))
-      fail({{data.file, 0, 0, fmt::format("{}: the transformed points are all equal, no line can be fitted", title(law))}});
+    if (!std::isfinite(f.line.r) || !std::isfinite(f.line.slope)) {
+      // Openings strictly increase, so x is constant only when they are too close to tell apart on a log scale.
+      const bool same_x = std::adjacent_find(X.begin(), X.end(), std::not_equal_to<>()) == X.end();
+      std::string list;
+      for (double x : f.openings_mm) list += fmt::format("{}{:g}", list.empty() ? "" : ", ", x);
+      const std::size_t first = rows.empty() ? 0 : rows.front();
+      fail({at(data, pos_of(data, first, same_x ? 0 : 1),
+               same_x ? fmt::format("{}: the openings of its points ({} mm) are too close together to tell apart on a log "
+                                    "scale: no line can be fitted",
+                                    title(law), list)
+                      : fmt::format("{}: its points (openings {} mm) all have the same R1 = {:.6g}: no line can be fitted",
+                                    title(law), list, sh.R[first]))});
+    }
     const double s = f.line.slope, c = f.line.intercept;
     switch (law) {
       case Law::log_normal: {
@@ -275,16 +336,17 @@ SieveFitResult fit_sieve(const SieveData& data, const FitOptions& options) {
         const double n = s, d = std::pow(10.0, (std::log10(std::log10(std::numbers::e)) - c) / n);
         const double g1 = std::tgamma(1 + 1 / n);
         f.mean_mm = d * g1;
-        f.sd_mm = d * std::sqrt(std::tgamma(1 + 2 / n) - g1 * g1);
+        f.sd_mm = d * std::sqrt(std::max(0.0, std::tgamma(1 + 2 / n) - g1 * g1));  // ≥ 0 but for rounding at large n
         f.x50_mm = std::pow(10.0, (std::log10(std::log10(2.0)) - c) / n);
         f.params = {{"n", n}, {"c", c}, {"d_mm", d}};
         break;
       }
       case Law::gaudin_schuhmann: {
         // eq. (7): c = log(100/kᵐ); Table 3-1-14: mean m·k/(m+1), SD k·√(m/(m+2) − (m/(m+1))²), x₅₀ 10^{(log 50 − c)/m}.
+        // The SD's root is m/((m+2)(m+1)²), written so that it cannot round below 0.
         const double m = s, k = std::pow(10.0, (2 - c) / m);
         f.mean_mm = m * k / (m + 1);
-        f.sd_mm = k * std::sqrt(m / (m + 2) - (m / (m + 1)) * (m / (m + 1)));
+        f.sd_mm = k / (m + 1) * std::sqrt(m / (m + 2));
         f.x50_mm = std::pow(10.0, (std::log10(50.0) - c) / m);
         f.params = {{"m", m}, {"c", c}, {"k_mm", k}};
         break;
@@ -305,6 +367,11 @@ SieveFitResult fit_sieve(const SieveData& data, const FitOptions& options) {
       f.fitted_pct.push_back(100 * W);
       f.deviation_pct.push_back(W > 0 ? std::optional(100 * (res.fraction[i] - W) / W) : std::nullopt);  // eq. (13)
     }
+    if (const auto bad = first_non_finite(f, xs))
+      fail({at(data, whole(data),
+               fmt::format("{}: the fit's {} is not a finite number (slope {:.6g}, intercept {:.6g}): the data are too far "
+                           "from this law to report it, and sieve-fit reports every law or none",
+                           title(law), *bad, s, c))});
     res.laws.push_back(std::move(f));
   }
   auto best_of = [&](auto pick) {

@@ -52,19 +52,19 @@ path::Path turn_path_at(turn::TurnType type, double r, double x) {
 std::vector<Measurement> parse_measurements(std::string_view text, const std::string& file_name) {
   std::vector<core::Diagnostic> errors;
   std::vector<Measurement> out;
-  for (const core::CsvRow& row : core::read_csv(text, "series,x_m,y", 3, file_name, errors)) {
+  for (const core::CsvRow& row : core::read_csv(text, "series,x_m,y", 3, file_name, errors).rows) {
     const auto& f = row.fields;
     Measurement m{std::string(f[0].text), 0, 0};
     if (!kSeries.count(m.series))
-      errors.push_back({file_name, row.line, f[0].col,
+      errors.push_back(core::at(file_name, f[0],
                         fmt::format("series: must be one of omega, v, figure8, u, reverse_run, corner, arc_speed (got '{}')",
-                                    m.series)});
+                                    m.series)));
     const auto x = core::parse_number<double>(f[1].text);
     const auto y = core::parse_number<double>(f[2].text);
     if (!x || !std::isfinite(*x) || *x < 0 || *x > 1e3)
-      errors.push_back({file_name, row.line, f[1].col, "x_m: must be a number from 0 to 1000"});
+      errors.push_back(core::at(file_name, f[1], "x_m: must be a number from 0 to 1000"));
     if (!y || !std::isfinite(*y) || *y <= 0 || *y > 1e4)
-      errors.push_back({file_name, row.line, f[2].col, "y: must be a number > 0 and ≤ 10000"});
+      errors.push_back(core::at(file_name, f[2], "y: must be a number > 0 and ≤ 10000"));
     if (x && y) m.x_m = *x, m.y = *y;
     out.push_back(m);
   }

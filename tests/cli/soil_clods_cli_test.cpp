@@ -74,6 +74,46 @@ TEST(SieveFitCli, BadDataExitsThreeWithPositions) {
   EXPECT_EQ(tillsim("sieve-fit").rc, 2);
 }
 
+TEST(SieveFitCli, AQuotedCrlfFileReadsAsThePlainOne) {
+  // Reproduced: `"opening_mm","retained_g"` (Excel, pandas QUOTE_ALL) was refused on every line. The
+  // worked example with every field quoted and CRLF line ends must print the plain file's JSON.
+  const fs::path q = scratch() / "quoted_sieves.csv";
+  {
+    std::ofstream out(q, std::ios::binary);
+    out << "\xEF\xBB\xBF\"opening_mm\",\"retained_g\"\r\n";
+    const auto plain = json::parse(tillsim("sieve-fit --json " + soil("table_3_1_4.csv")).out);
+    for (const auto& row : plain["sieves"]) out << '"' << row["opening_mm"].dump() << "\",\"" << row["retained_g"].dump() << "\"\r\n";
+  }
+  const auto r = tillsim("sieve-fit --json " + q.string());
+  ASSERT_EQ(r.rc, 0) << r.err;
+  auto got = json::parse(r.out), want = json::parse(tillsim("sieve-fit --json " + soil("table_3_1_4.csv")).out);
+  got.erase("file"), want.erase("file");
+  EXPECT_EQ(got, want);
+}
+
+TEST(SieveFitCli, NoNonFiniteNumberIsEverPrinted) {
+  // Reproduced: openings 0, 1e-308, 2e-308, 1e308 exited 0 printing "sigma_g inf", "-nan" and
+  // "gamma_mm -inf" (null in JSON). Now exit 3, each bad opening at its row, nothing on stdout.
+  const fs::path bad = scratch() / "tiny_openings.csv";
+  std::ofstream(bad) << "opening_mm,retained_g\n0,1\n1e-308,1\n2e-308,1\n1e308,1\n";
+  for (const char* json : {"", " --json"}) {
+    const auto r = tillsim("sieve-fit " + bad.string() + json);
+    EXPECT_EQ(r.rc, 3);
+    EXPECT_EQ(r.out, "");
+    EXPECT_NE(r.err.find(bad.string() + ":3:1: opening_mm: a sieve opening must be from 0.001 to 10000 mm"), std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find(bad.string() + ":5:1: "), std::string::npos) << r.err;
+  }
+}
+
+TEST(SieveFitCli, AHeaderWithoutRowsIsAnErrorAtTheHeader) {
+  const fs::path empty = scratch() / "header_only.csv";
+  std::ofstream(empty) << "opening_mm,retained_g\n";
+  const auto r = tillsim("sieve-fit " + empty.string());
+  EXPECT_EQ(r.rc, 3);
+  EXPECT_EQ(r.err, empty.string() + ":1:1: no data rows after the header\n");
+}
+
 }  // namespace
 
 namespace {

@@ -1,5 +1,6 @@
 #pragma once
-/// Reading the small CSV data files tillsim ships (Table 1, the appendix measurements).
+/// Reading CSV data files (Table 1, the appendix measurements, sieve and soil-movement data) the
+/// way spreadsheets and pandas write them: RFC 4180, plus '#' comment lines.
 
 #include <string>
 #include <string_view>
@@ -9,23 +10,41 @@
 
 namespace tillsim::core {
 
-/// One comma-separated field (no quoting) and its 1-based column.
+/// One field, unquoted, and where its first byte (the opening quote of a quoted field) stands:
+/// 1-based physical line and byte column.
 struct CsvField {
-  std::string_view text;
+  std::string text;
+  int line = 0;
   int col = 1;
 };
 
-/// One data row and its 1-based line number.
+/// One record and the 1-based physical line it starts on.
 struct CsvRow {
   int line = 0;
   std::vector<CsvField> fields;
+  /// A record between the previous row (or the header) and this one was left out for an error, so
+  /// a check against the previous record (order, the first row) would judge the wrong neighbour.
+  bool follows_rejected = false;
 };
 
-/// The data rows of `text`: a leading UTF-8 byte-order mark dropped, blank and '#' comment lines
-/// skipped, '\r' stripped. The first row must
-/// be `header` exactly; a wrong or missing header, or a row with other than `fields` fields, is a
-/// diagnostic appended to `errors` (the row is then left out). Views point into `text`.
-[[nodiscard]] std::vector<CsvRow> read_csv(std::string_view text, std::string_view header, std::size_t fields,
-                                           const std::string& file_name, std::vector<Diagnostic>& errors);
+struct CsvTable {
+  int header_line = 1;  ///< where a problem of the data as a whole is reported
+  std::vector<CsvRow> rows;
+};
+
+/// The records of `text` after its header, read as RFC 4180: fields separated by ',', records
+/// ended by LF or CRLF; a field that starts with '"' is quoted, may hold ',', '"' (doubled) and
+/// line breaks, and must end at its closing quote (a quote inside an unquoted field is an ordinary
+/// character). Also: a leading UTF-8 byte-order mark is dropped (columns count after it); a record
+/// that starts on a blank line or with '#' is skipped. The header's fields must be those of
+/// `header` (comma-separated, in order). Appended to `errors`, each at its line and column, the
+/// record then left out: a wrong header, no header (line 1), no records after it (the header's
+/// line), an unterminated quote (where it opens), text after a closing quote, a record of other
+/// than `fields` fields, a byte that is not UTF-8 in a field (nothing invalid reaches an output).
+[[nodiscard]] CsvTable read_csv(std::string_view text, std::string_view header, std::size_t fields,
+                                const std::string& file_name, std::vector<Diagnostic>& errors);
+
+/// `message` at the field's position.
+[[nodiscard]] Diagnostic at(const std::string& file_name, const CsvField& field, std::string message);
 
 }  // namespace tillsim::core

@@ -12,18 +12,30 @@
 
 namespace tillsim::soil {
 
+/// Where a value stands in its input file (1-based; 0 when built in code).
+struct SourcePos {
+  int line = 0, col = 0;
+};
+
+/// The smallest and largest sieve opening accepted, mm: a sieve is a physical mesh, and openings
+/// far outside this range make the laws' parameters overflow.
+inline constexpr double kMinOpeningMm = 0.001, kMaxOpeningMm = 10000;
+
 /// Masses retained on a sieve stack, finest first: opening 0 is the pan (everything passing the
 /// finest sieve); the last sieve keeps everything above it.
 struct SieveData {
   std::vector<double> opening_mm;
   std::vector<double> retained_g;
-  std::vector<int> line;  ///< input line of each row (0 when built in code), for diagnostics
-  std::string file;       ///< input name, for diagnostics
+  /// Where each row's opening and mass stand (empty when built in code), for diagnostics.
+  std::vector<std::array<SourcePos, 2>> at;
+  std::string file;     ///< input name, for diagnostics
+  int header_line = 0;  ///< where a problem of the data as a whole is reported (0: no file)
 };
 
-/// Parses `opening_mm,retained_g` CSV ('#' comments) and checks it: numbers, openings ≥ 0 strictly
-/// increasing from the pan (0), masses ≥ 0 with a positive total, at least 3 sieves with mass both
-/// above and below them. Throws core::InputError with every problem (FILE:LINE:COL) at once.
+/// Parses `opening_mm,retained_g` CSV (core::read_csv) and checks it: numbers, openings strictly
+/// increasing from the pan (0), each other one from kMinOpeningMm to kMaxOpeningMm, masses finite
+/// and ≥ 0 with a positive total that does not overflow, at least 3 sieves with mass both above
+/// and below them. Throws core::InputError with every problem (FILE:LINE:COL) at once.
 [[nodiscard]] SieveData parse_sieve_csv(std::string_view text, const std::string& file_name);
 
 /// The same checks on data built in code; throws core::InputError.
@@ -87,7 +99,9 @@ struct SieveFitResult {
   [[nodiscard]] const LawFit& law(Law l) const;
 };
 
-/// Fits every law; throws core::InputError for data check_sieve_data rejects or a constant line.
+/// Fits every law; throws core::InputError for data check_sieve_data rejects, for a law whose
+/// points give no line (all of one R₁, or openings too close to tell apart), and for a law whose
+/// parameters, moments or deviations are not finite numbers (every law is reported, or none).
 [[nodiscard]] SieveFitResult fit_sieve(const SieveData& data, const FitOptions& options = {});
 
 /// The standard normal CDF Φ and its inverse (Acklam's rational start, refined by Halley steps).

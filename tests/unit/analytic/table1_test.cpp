@@ -182,13 +182,19 @@ TEST(Table1Parse, ReportsEveryProblemWithLineAndColumn) {
 
 TEST(Table1Parse, RejectsAWrongHeaderAndAnEmptyFile) {
   EXPECT_THROW((void)parse_table1_csv("a,b,c,d\n", "t.csv"), core::InputError);
-  try {
-    (void)parse_table1_csv("# only a comment\n", "t.csv");
-    FAIL() << "no error";
-  } catch (const core::InputError& e) {
-    ASSERT_EQ(e.diagnostics().size(), 1u);
-    EXPECT_EQ(e.diagnostics()[0].str(), "t.csv: no header 'l_over_w,area_m2,unit_s_per_1000m2,total_s' found");
-  }
+  const auto only_error = [](const std::string& text) {
+    try {
+      (void)parse_table1_csv(text, "t.csv");
+    } catch (const core::InputError& e) {
+      return e.diagnostics().size() == 1 ? e.diagnostics()[0].str() : std::string("not one error: ") + e.what();
+    }
+    return std::string("no error");
+  };
+  // Located at line 1 (no line of the file has data), as every input error is.
+  EXPECT_EQ(only_error("# only a comment\n"),
+            "t.csv:1:1: no header 'l_over_w,area_m2,unit_s_per_1000m2,total_s' found: the file has no data");
+  // A header without rows is an error at the header's line (2), not an empty table.
+  EXPECT_EQ(only_error("# a comment\nl_over_w,area_m2,unit_s_per_1000m2,total_s\n"), "t.csv:2:1: no data rows after the header");
 }
 
 }  // namespace

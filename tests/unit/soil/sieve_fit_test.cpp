@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "tillsim/core/diagnostic.hpp"
@@ -158,7 +159,7 @@ TEST(SieveFit, AnEmptyTopSieveLeavesEveryFitUnchanged) {
   // The thesis' worked example (soil-outcomes.md §6.3): its 125 mm sieve "retained nothing and is not
   // listed". Listing it (mass 0) must not change any law's line: the same points, slope, intercept and r.
   SieveData a = load("table_3_1_4.csv"), b = a;
-  b.opening_mm.push_back(125), b.retained_g.push_back(0), b.line.push_back(0);
+  b.opening_mm.push_back(125), b.retained_g.push_back(0), b.at.push_back({});
   const auto fa = fit_sieve(a), fb = fit_sieve(b);
   for (const Law law : kLaws) {
     const auto &la = fa.law(law).line, &lb = fb.law(law).line;
@@ -169,9 +170,10 @@ TEST(SieveFit, AnEmptyTopSieveLeavesEveryFitUnchanged) {
   }
 }
 
+/// Every diagnostic of reading `text` and fitting it, one a line ("" when both succeed).
 std::string errors_of(const std::string& text) {
   try {
-    (void)parse_sieve_csv(text, "in.csv");
+    (void)fit_sieve(parse_sieve_csv(text, "in.csv"));
   } catch (const core::InputError& e) {
     std::string s;
     for (const auto& d : e.diagnostics()) s += d.str() + "\n";
@@ -188,18 +190,85 @@ TEST(SieveFit, BadDataIsReportedWithPositionsAllAtOnce) {
             "in.csv:5:3: retained_g: must be a number\n");
   EXPECT_EQ(errors_of(h + "0,1\n2,3\n2,4\n8,1\n16,1\n"), "in.csv:4:1: opening_mm: duplicate opening 2\n");
   EXPECT_EQ(errors_of(h + "1,1\n2,3\n4,4\n8,1\n"), "in.csv:2:1: opening_mm: the first row must be the pan, opening 0 (got 1)\n");
-  EXPECT_EQ(errors_of(h + "0,0\n2,0\n4,0\n8,0\n"), "in.csv: the retained masses sum to 0: nothing to fit\n");
+  // Problems of the data as a whole are at the header's line, column 1.
+  EXPECT_EQ(errors_of(h + "0,0\n2,0\n4,0\n8,0\n"), "in.csv:1:1: the retained masses sum to 0: nothing to fit\n");
   EXPECT_EQ(errors_of(h + "0,1\n2,3\n4,4\n"),
-            "in.csv: too few points for a fit: 2 sieve(s) have mass both above and below them, at least 3 are needed\n");
+            "in.csv:1:1: too few points for a fit: 2 sieve(s) have mass both above and below them, at least 3 are needed\n");
+  EXPECT_EQ(errors_of("# Table 9\n" + h + "0,1\n2,3\n4,4\n"),
+            "in.csv:2:1: too few points for a fit: 2 sieve(s) have mass both above and below them, at least 3 are needed\n");
   EXPECT_EQ(errors_of("opening,mass\n0,1\n"), "in.csv:1:1: header must be 'opening_mm,retained_g'\n");
-  EXPECT_EQ(errors_of(h), "in.csv: no data rows\n");
+  EXPECT_EQ(errors_of(h), "in.csv:1:1: no data rows after the header\n");
+  EXPECT_EQ(errors_of(""), "in.csv:1:1: no header 'opening_mm,retained_g' found: the file has no data\n");
+}
+
+TEST(SieveFit, OpeningsOutsideTheSieveRangeAreRefusedAtTheirRows) {
+  // Reproduced: 0, 1e-308, 2e-308, 1e308 once printed sigma_g inf, -nan and gamma_mm -inf and exited
+  // 0. Each opening outside 0.001 … 10000 mm is now an error at its own row (lines 3-5, column 1).
+  const std::string h = "opening_mm,retained_g\n";
+  EXPECT_EQ(errors_of(h + "0,1\n1e-308,1\n2e-308,1\n1e308,1\n"),
+            "in.csv:3:1: opening_mm: a sieve opening must be from 0.001 to 10000 mm (got 1e-308)\n"
+            "in.csv:4:1: opening_mm: a sieve opening must be from 0.001 to 10000 mm (got 2e-308)\n"
+            "in.csv:5:1: opening_mm: a sieve opening must be from 0.001 to 10000 mm (got 1e+308)\n");
+  // The ends of the range are sieves.
+  EXPECT_EQ(errors_of(h + "0,1\n0.001,1\n1,1\n10000,1\n20000,0\n"),
+            "in.csv:6:1: opening_mm: a sieve opening must be from 0.001 to 10000 mm (got 20000)\n");
+  EXPECT_EQ(errors_of(h + "0,1\n0.001,1\n1,1\n10000,1\n"), "");
+}
+
+TEST(SieveFit, QuotedAndCrlfFilesAsSpreadsheetsWriteThem) {
+  // Reproduced: a header "opening_mm","retained_g" was refused line by line. The thesis' worked
+  // example saved with every field quoted and CRLF line ends gives the same data and fit.
+  const SieveData plain = load("table_3_1_4.csv");
+  std::string quoted = "\"opening_mm\",\"retained_g\"\r\n";
+  for (std::size_t i = 0; i < plain.opening_mm.size(); ++i)
+    quoted += fmt::format("\"{}\",\"{}\"\r\n", plain.opening_mm[i], plain.retained_g[i]);
+  const SieveData q = parse_sieve_csv(quoted, "q.csv");
+  EXPECT_EQ(q.opening_mm, plain.opening_mm);
+  EXPECT_EQ(q.retained_g, plain.retained_g);
+  EXPECT_EQ(fit_sieve(q).law(Law::weibull_m2).line.slope, fit_sieve(plain).law(Law::weibull_m2).line.slope);
+  // A bad value in a quoted field is at the field's opening quote: "x" at line 3, column 5.
+  EXPECT_EQ(errors_of("\"opening_mm\",\"retained_g\"\r\n\"0\",\"1\"\r\n\"1\",\"x\"\r\n"),
+            "in.csv:3:5: retained_g: must be a number\n");
+}
+
+TEST(SieveFit, PointsAllOfOneShareAreAnErrorAtTheFirstOfThem) {
+  // Hand-made: nothing on the 1 and 2 mm sieves, so R1 = 0.9 at 1, 2 and 4 mm: the log-normal (the
+  // first law) has three equal points; blamed on the mass of the 1 mm row (line 3, column 3).
+  EXPECT_EQ(errors_of("opening_mm,retained_g\n0,10\n1,0\n2,0\n4,90\n"),
+            "in.csv:3:3: log-normal: its points (openings 1, 2, 4 mm) all have the same R1 = 0.9: no line can be fitted\n");
+}
+
+TEST(SieveFit, ALawWhoseResultsOverflowIsAnErrorNotAnInfinity) {
+  // Hand calculation: 1e-13 g on the 0.001 and 0.002 mm sieves, so U = 0.5 − 5e-14, 0.5, 0.5 + 5e-14
+  // at log x = −3, −2.699, 4; the probit heights differ by ±5e-14·√(2π) = ±1.253e-13 and the
+  // log-normal slope is Sxy/Sxx = 8.771e-13/31.32 = 2.80e-14, so σ_g = 10^(1/slope) overflows.
+  // Every number printed must be finite, so the file is refused, at the header (line 1).
+  EXPECT_EQ(errors_of("opening_mm,retained_g\n0,1\n0.001,1e-13\n0.002,1e-13\n10000,1\n"),
+            "in.csv:1:1: log-normal: the fit's sigma_g is not a finite number (slope 2.79875e-14, intercept 3.09023): the "
+            "data are too far from this law to report it, and sieve-fit reports every law or none\n");
+}
+
+TEST(SieveFit, SharesNearZeroAndOneKeepTheirDigits) {
+  // Hand-made: 1e-20 g in the pan and on the top sieve around 1 g on each of the others, total 3 g.
+  // At 8 mm R1 = 1e-20/3: the share below as 1 − R1 is exactly 1, whose probit is infinite; taken
+  // as −Φ⁻¹(R1) it is finite. At 1 mm R1 rounds to 1 but U = 1e-20/3 > 0: −ln R1 is taken as U.
+  // So all four sieves are points of every law (each has mass above and below it), all finite.
+  SieveData d{{0, 1, 2, 4, 8}, {1e-20, 1, 1, 1, 1e-20}, {}, "tails"};
+  const auto res = fit_sieve(d);
+  for (const auto& f : res.laws) {
+    EXPECT_EQ(f.line.points, 4) << key(f.law);
+    EXPECT_TRUE(std::isfinite(f.line.slope) && std::isfinite(f.line.r)) << key(f.law);
+    EXPECT_TRUE(std::isfinite(f.mean_mm) && std::isfinite(f.sd_mm)) << key(f.law);
+  }
 }
 
 TEST(SieveFit, ARowThatFailsToParseIsNotJudgedAgainst) {
   // The second data row follows an unparseable first row: it is not the file's first row (no "pan"
   // complaint) and has nothing to be compared with (no order complaint); only the bad field is reported.
   const std::string h = "opening_mm,retained_g\n";
-  EXPECT_EQ(errors_of(h + "0,\xff\xfe\n1,2\n"), "in.csv:2:3: retained_g: must be a number\n");
+  EXPECT_EQ(errors_of(h + "0,\xff\xfe\n1,2\n"), "in.csv:2:3: retained_g: byte 0xFF is not UTF-8 (tillsim reads CSV files as UTF-8)\n");
+  // The same for a row the reader leaves out (three fields).
+  EXPECT_EQ(errors_of(h + "0,1,2\n1,2\n"), "in.csv:2:1: expected 2 comma-separated fields (opening_mm,retained_g), found 3\n");
   EXPECT_EQ(errors_of(h + "0,1\n4,2\nz,1\n2,3\n"), "in.csv:4:1: opening_mm: must be a number\n");
   // The order is still checked between two rows that parsed.
   EXPECT_EQ(errors_of(h + "0,1\nz,1\n4,2\n2,3\n"),
@@ -208,10 +277,12 @@ TEST(SieveFit, ARowThatFailsToParseIsNotJudgedAgainst) {
 }
 
 TEST(SieveFit, MassesWhoseSumOverflowsAreReportedAsSuch) {
-  // Five finite masses of 1e308 sum to inf (the largest double is about 1.8e308).
+  // Five finite masses of 1e308 sum to inf (the largest double is about 1.8e308); in file order the
+  // sum first overflows at the second row, line 3, its mass at column 3.
   const std::string h = "opening_mm,retained_g\n";
   EXPECT_EQ(errors_of(h + "0,1e308\n1,1e308\n2,1e308\n4,1e308\n8,1e308\n"),
-            "in.csv: the retained masses sum to more than the largest representable number: scale them down\n");
+            "in.csv:3:3: retained_g: the masses up to this row sum to more than the largest representable number: "
+            "scale them down\n");
 }
 
 TEST(SieveFit, AConstantLineIsAnInputError) {
