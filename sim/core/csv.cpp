@@ -112,6 +112,13 @@ std::vector<std::string_view> split(std::string_view s) {
 
 }  // namespace
 
+void limit_rows(CsvTable& table, std::size_t max_rows, std::string_view why, const std::string& file_name,
+                std::vector<Diagnostic>& errors) {
+  if (table.rows.size() <= max_rows) return;
+  errors.push_back({file_name, table.rows[max_rows].line, 1, fmt::format("more than {} data rows: {}", max_rows, why)});
+  table.rows.resize(max_rows);
+}
+
 Diagnostic at(const std::string& file_name, const CsvField& field, std::string message) {
   return {file_name, field.line, field.col, std::move(message)};
 }

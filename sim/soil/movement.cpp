@@ -1,8 +1,10 @@
 #include "tillsim/soil/movement.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -59,6 +61,9 @@ RowBounds estimate_bounds(const Eigen::RowVector3d& pre_uS_cm, const Eigen::RowV
   const double Em = pre_uS_cm(kcl_layer), Ea = pre_uS_cm(la), Eb = pre_uS_cm(lb);
   const double a = Em - Ea, b = Em - Eb;
   const int k1 = kcl_layer + 1;
+  if (a == 0 || b == 0)
+    throw std::invalid_argument(fmt::format("inequality method (24)-(32): E{0}m equals E{0}{1}, so a bound divides by 0", k1,
+                                            (a == 0 ? la : lb) + 1));
   auto fail = [&](std::string s) { rb.conditions_failed.push_back(std::move(s)); };
   if (!(a > 0)) fail(fmt::format("a = E{0}m − E{0}{1} = {2:g} is not > 0", k1, la + 1, a));
   if (!(b > 0)) fail(fmt::format("b = E{0}m − E{0}{1} = {2:g} is not > 0", k1, lb + 1, b));
@@ -109,14 +114,25 @@ std::optional<int> layer_index(std::string_view s) {
 std::vector<Case> parse_movement_csv(std::string_view text, const std::string& file_name) {
   std::vector<core::Diagnostic> errors;
   std::vector<Case> cases;
-  struct Seen {
-    int pre_line = 0, post_line = 0, kcl_col = 0, kcl_line = 0;
+  // Look-ups by name, so that the work stays O(n log n) in the rows however many cases and plots.
+  struct CaseIndex {
+    std::size_t at = 0;
+    std::array<std::optional<std::size_t>, 3> plot_with_kcl;  // the plot with KCl in each layer
   };
+  struct Seen {
+    std::size_t plot = 0;
+    int pre_line = 0, post_line = 0, kcl_line = 0;  // kcl_line: the row that gave the plot its KCl layer
+  };
+  std::map<std::string, CaseIndex> case_index;
   std::map<std::pair<std::string, std::string>, Seen> seen;  // (case, plot)
-  for (const core::CsvRow& row : core::read_csv(text, kMovementCsvHeader, 7, file_name, errors).rows) {
+  core::CsvTable table = core::read_csv(text, kMovementCsvHeader, 7, file_name, errors);
+  core::limit_rows(table, kMaxMovementRows, fmt::format("a movement file holds at most {} plots, two rows each", kMaxMovementRows / 2),
+                   file_name, errors);
+  for (const core::CsvRow& row : table.rows) {
     const auto& f = row.fields;
     auto err = [&](std::size_t i, std::string msg) { errors.push_back(core::at(file_name, f[i], std::move(msg))); };
-    const std::string case_name(f[0].text), plot_name(f[1].text);
+    const std::string& case_name = f[0].text;
+    const std::string& plot_name = f[1].text;
     if (case_name.empty()) err(0, "case: must not be empty");
     if (plot_name.empty()) err(1, "plot: must not be empty");
     const auto kcl = layer_index(f[2].text);
@@ -127,37 +143,50 @@ std::vector<Case> parse_movement_csv(std::string_view text, const std::string& f
     bool ec_ok = true;
     for (std::size_t i = 4; i < 7; ++i) {
       const auto v = core::parse_number<double>(f[i].text);
-      if (!v || !std::isfinite(*v) || *v <= 0 || *v > 1e6) {
-        err(i, fmt::format("{}_uS_cm: must be a number > 0 and ≤ 1000000 (µS/cm)", kLayerNames[i - 4]));
+      if (!v || !std::isfinite(*v) || *v < kMinEc_uS_cm || *v > kMaxEc_uS_cm) {
+        err(i, fmt::format("{}_uS_cm: must be a number from {:g} to {:.0f} (µS/cm)", kLayerNames[i - 4], kMinEc_uS_cm,
+                           kMaxEc_uS_cm));
         ec_ok = false;
       } else {
         ec(static_cast<int>(i - 4)) = *v;
       }
     }
     if (case_name.empty() || plot_name.empty() || !kcl || (!pre && !post)) continue;
-    auto c = std::find_if(cases.begin(), cases.end(), [&](const Case& x) { return x.name == case_name; });
-    if (c == cases.end()) c = cases.insert(cases.end(), Case{case_name, {}});
-    auto p = std::find_if(c->plots.begin(), c->plots.end(), [&](const Plot& x) { return x.name == plot_name; });
-    Seen& s = seen[{case_name, plot_name}];
-    if (p == c->plots.end()) {
-      for (const Plot& other : c->plots)
-        if (other.kcl_layer == *kcl)
-          err(2, fmt::format("kcl_layer: plot '{}' of case '{}' (line {}) already has KCl in the {} layer", other.name,
-                             case_name, other.line, kLayerNames[static_cast<std::size_t>(*kcl)]));
-      p = c->plots.insert(c->plots.end(), Plot{plot_name, *kcl, {}, {}, row.line});
-      s.kcl_line = row.line;
-    } else if (p->kcl_layer != *kcl) {
+    const auto k = static_cast<std::size_t>(*kcl);
+    // The inequality method divides by the KCl layer's pre-tillage EC less each other layer's.
+    if (pre && ec_ok)
+      for (std::size_t other = 0; other < 3; ++other)
+        if (other != k && ec(static_cast<int>(k)) == ec(static_cast<int>(other)))
+          err(4 + k, fmt::format("{}_uS_cm: the KCl layer's pre-tillage EC equals the {} layer's ({:g} µS/cm): the inequality "
+                                 "method (24)-(32) divides by their difference",
+                                 kLayerNames[k], kLayerNames[other], ec(static_cast<int>(k))));
+    auto [ci, new_case] = case_index.try_emplace(case_name, CaseIndex{cases.size(), {}});
+    if (new_case) cases.push_back(Case{case_name, {}});
+    Case& c = cases[ci->second.at];
+    auto [si, new_plot] = seen.try_emplace({case_name, plot_name}, Seen{c.plots.size(), 0, 0, row.line});
+    Seen& s = si->second;
+    if (new_plot) {
+      if (const auto& other = ci->second.plot_with_kcl[k]) {
+        const Plot& o = c.plots[*other];
+        err(2, fmt::format("kcl_layer: plot '{}' of case '{}' (line {}) already has KCl in the {} layer", o.name, case_name,
+                           o.line, kLayerNames[k]));
+      } else {
+        ci->second.plot_with_kcl[k] = c.plots.size();
+      }
+      c.plots.push_back(Plot{plot_name, *kcl, {}, {}, row.line});
+    } else if (c.plots[s.plot].kcl_layer != *kcl) {
       err(2, fmt::format("kcl_layer: plot '{}' of case '{}' has KCl in the {} layer on line {}", plot_name, case_name,
-                         kLayerNames[static_cast<std::size_t>(p->kcl_layer)], s.kcl_line));
+                         kLayerNames[static_cast<std::size_t>(c.plots[s.plot].kcl_layer)], s.kcl_line));
     }
+    Plot& p = c.plots[s.plot];
     int& line = pre ? s.pre_line : s.post_line;
     if (line != 0) {
       err(3, fmt::format("stage: plot '{}' of case '{}' already has a {} row on line {}", plot_name, case_name, f[3].text, line));
       continue;
     }
     line = row.line;
-    if (pre) p->line = row.line;
-    if (ec_ok) (pre ? p->pre_uS_cm : p->post_uS_cm) = ec;
+    if (pre) p.line = row.line;
+    if (ec_ok) (pre ? p.pre_uS_cm : p.post_uS_cm) = ec;
   }
   for (const auto& [key, s] : seen)
     if (s.pre_line == 0 || s.post_line == 0)

@@ -99,18 +99,72 @@ TEST(SoilMovementCli, BadFilesExitThreeWithEveryPosition) {
 }
 
 TEST(SoilMovementCli, SingularPreTillageEcIsAnInputError) {
-  // Three plots with the same pre-tillage EC in every layer: E is singular, (23) has no solution.
+  // Plot Z's pre-tillage EC is the mean of X's and Y's, (300, 300, 200) = ((500, 100, 200) + (100,
+  // 500, 200))/2 exactly: E is singular, (23) has no solution. Each plot's KCl layer differs from its
+  // others, so the inequality method alone would run.
   const auto path = scratch() / "singular_movement.csv";
   {
     std::ofstream f(path);
     f << "case,plot,kcl_layer,stage,upper_uS_cm,middle_uS_cm,lower_uS_cm\n";
-    for (const char* p : {"X,upper", "Y,middle", "Z,lower"})
-      f << "s," << p << ",pre,100,100,100\n"
-        << "s," << p << ",post,100,100,100\n";
+    for (const char* p : {"X,upper,pre,500,100,200", "Y,middle,pre,100,500,200", "Z,lower,pre,300,300,200"})
+      f << "s," << p << "\n" << "s," << std::string(p).substr(0, std::string(p).find(",pre")) << ",post,300,250,200\n";
   }
   const auto r = tillsim("soil-movement " + path.string());
   EXPECT_EQ(r.rc, 3);
   EXPECT_NE(r.err.find(path.string() + ":2:1: case 's': linear method (23)"), std::string::npos) << r.err;
+}
+
+TEST(SoilMovementCli, AKclLayerEcEqualToAnotherIsAnErrorNotAnInfinity) {
+  // Reproduced: pre-tillage EC 300 / 300 / 200 with KCl in the upper layer printed the upper row as
+  // "-inf [-inf, 63.16]" and JSON nulls, exit 0: b = E1m − E12 = 0 divides the bound. Now exit 3 at
+  // the upper EC of the pre row (line 2, column 15: "A,A,upper,pre," is 14 bytes).
+  const auto path = scratch() / "equal_ec_movement.csv";
+  std::ofstream(path) << "case,plot,kcl_layer,stage,upper_uS_cm,middle_uS_cm,lower_uS_cm\n"
+                         "A,A,upper,pre,300,300,200\n"
+                         "A,A,upper,post,250,260,250\n";
+  for (const char* json : {"", " --json"}) {
+    const auto r = tillsim("soil-movement " + path.string() + json);
+    EXPECT_EQ(r.rc, 3);
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(r.err, path.string() + ":2:15: upper_uS_cm: the KCl layer's pre-tillage EC equals the middle layer's (300 µS/cm): "
+                                     "the inequality method (24)-(32) divides by their difference\n");
+  }
+}
+
+TEST(SoilMovementCli, EcValuesNearZeroAreRefused) {
+  // Reproduced: EC 1e-300 µS/cm was accepted and gave bounds from differences of 1e-300. The floor is
+  // 0.001 µS/cm (line 2, column 15 is the upper EC).
+  const auto path = scratch() / "tiny_ec_movement.csv";
+  std::ofstream(path) << "case,plot,kcl_layer,stage,upper_uS_cm,middle_uS_cm,lower_uS_cm\n"
+                         "A,A,upper,pre,1e-300,2,3\n"
+                         "A,A,upper,post,1,2,3\n";
+  const auto r = tillsim("soil-movement " + path.string());
+  EXPECT_EQ(r.rc, 3);
+  EXPECT_EQ(r.err, path.string() + ":2:15: upper_uS_cm: must be a number from 0.001 to 1000000 (µS/cm)\n");
+}
+
+TEST(SoilMovementCli, PlotNamesThatAreNotUtf8AreRefusedBeforeAnyJson) {
+  // A Latin-1 plot name (é = E9) would make the JSON writer throw; it is an input error at the byte:
+  // line 2, "A," then "Caf" puts E9 at column 6.
+  const auto path = scratch() / "latin1_movement.csv";
+  std::ofstream(path) << "case,plot,kcl_layer,stage,upper_uS_cm,middle_uS_cm,lower_uS_cm\n"
+                         "A,Caf\xE9,upper,pre,3000,200,250\n"
+                         "A,Caf\xE9,upper,post,1000,1100,1000\n";
+  const auto r = tillsim("soil-movement --json " + path.string());
+  EXPECT_EQ(r.rc, 3);
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find(path.string() + ":2:6: plot: byte 0xE9 is not UTF-8"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(path.string() + ":3:6: plot: byte 0xE9 is not UTF-8"), std::string::npos) << r.err;
+  // Quoted names with commas are names like any other.
+  const auto quoted = scratch() / "quoted_movement.csv";
+  std::ofstream(quoted) << "case,plot,kcl_layer,stage,upper_uS_cm,middle_uS_cm,lower_uS_cm\n"
+                           "\"b2, 10 cm\",\"X \"\"north\"\"\",upper,pre,3000,200,250\r\n"
+                           "\"b2, 10 cm\",\"X \"\"north\"\"\",upper,post,1000,1100,1000\r\n";
+  const auto q = tillsim("soil-movement --json " + quoted.string());
+  ASSERT_EQ(q.rc, 0) << q.err;
+  const auto j = nlohmann::json::parse(q.out);
+  EXPECT_EQ(j["cases"][0]["case"], "b2, 10 cm");
+  EXPECT_EQ(j["cases"][0]["plots"][0]["plot"], "X \"north\"");
 }
 
 }  // namespace

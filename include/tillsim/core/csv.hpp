@@ -44,6 +44,11 @@ struct CsvTable {
 [[nodiscard]] CsvTable read_csv(std::string_view text, std::string_view header, std::size_t fields,
                                 const std::string& file_name, std::vector<Diagnostic>& errors);
 
+/// A file kind's limit on its rows, checked before the work on them starts: rows beyond the first
+/// `max_rows` are dropped, with one error at the first of them, "more than N data rows: `why`".
+void limit_rows(CsvTable& table, std::size_t max_rows, std::string_view why, const std::string& file_name,
+                std::vector<Diagnostic>& errors);
+
 /// `message` at the field's position.
 [[nodiscard]] Diagnostic at(const std::string& file_name, const CsvField& field, std::string message);
 

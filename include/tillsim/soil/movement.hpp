@@ -60,6 +60,8 @@ struct RowBounds {
   /// the two non-KCl ECs unequal), one sentence each. The bounds are still computed.
   std::vector<std::string> conditions_failed;
 };
+/// Throws std::invalid_argument when a or b is 0 (the KCl layer's EC equals another layer's): the
+/// bounds divide by them.
 [[nodiscard]] RowBounds estimate_bounds(const Eigen::RowVector3d& pre_uS_cm, const Eigen::RowVector3d& post_uS_cm, int kcl_layer);
 
 /// Eq. (36): the width of the estimate of R11 in per cent, for KCl in the upper layer
@@ -90,12 +92,21 @@ struct Case {
   std::vector<Plot> plots;
 };
 
+/// The EC values a movement file may give, µS/cm: from below ultra-pure water (0.055) to far above
+/// any soil; the floor keeps the bounds' divisions (by differences of two ECs) finite.
+inline constexpr double kMinEc_uS_cm = 0.001, kMaxEc_uS_cm = 1e6;
+
+/// The most rows a movement file may have (10000 plots): the JSON output holds about 1.7 kB a plot.
+inline constexpr std::size_t kMaxMovementRows = 20000;
+
 /// The CSV header of a movement file (docs/soil-movement.md): one row per plot and stage.
 inline constexpr std::string_view kMovementCsvHeader = "case,plot,kcl_layer,stage,upper_uS_cm,middle_uS_cm,lower_uS_cm";
 
-/// Parses a movement CSV. Every problem (header, field count, unknown layer or stage, an EC that is
-/// not a finite number > 0, a plot without its pre or post row or with two of one, two plots of a
-/// case with KCl in the same layer) is reported at once as core::InputError, FILE:LINE:COL.
+/// Parses a movement CSV (core::read_csv). Every problem (header, field count, unknown layer or
+/// stage, an EC outside kMinEc_uS_cm…kMaxEc_uS_cm, a pre-tillage KCl-layer EC equal to another
+/// layer's, a plot without its pre or post row or with two of one, two plots of a case with KCl in
+/// the same layer, more than kMaxMovementRows rows) is reported at once as core::InputError,
+/// FILE:LINE:COL.
 /// Cases keep their order of first appearance, plots theirs within a case.
 [[nodiscard]] std::vector<Case> parse_movement_csv(std::string_view text, const std::string& file_name);
 

@@ -1,5 +1,5 @@
 #pragma once
-/// What one rotary pass does to the soil, for a run's summary (issue #9 part 4): the clod-size
+/// What one rotary pass does to the soil, for a run's summary: the clod-size
 /// distribution of each layer (clod_defaults.hpp) and the layer composition after the pass
 /// (transfer.hpp), once over the field and twice where strips were worked twice. EMPIRICAL
 /// DEFAULTS from seed 002's few measurements (docs/soil-clods.md, docs/soil-movement.md), not a

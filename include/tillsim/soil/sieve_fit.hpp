@@ -20,6 +20,8 @@ struct SourcePos {
 /// The smallest and largest sieve opening accepted, mm: a sieve is a physical mesh, and openings
 /// far outside this range make the laws' parameters overflow.
 inline constexpr double kMinOpeningMm = 0.001, kMaxOpeningMm = 10000;
+/// The most rows a sieve file may have (the output grows as rows × laws).
+inline constexpr std::size_t kMaxSieves = 1000;
 
 /// Masses retained on a sieve stack, finest first: opening 0 is the pan (everything passing the
 /// finest sieve); the last sieve keeps everything above it.
@@ -33,7 +35,8 @@ struct SieveData {
 };
 
 /// Parses `opening_mm,retained_g` CSV (core::read_csv) and checks it: numbers, openings strictly
-/// increasing from the pan (0), each other one from kMinOpeningMm to kMaxOpeningMm, masses finite
+/// increasing from the pan (0), each other one from kMinOpeningMm to kMaxOpeningMm, at most
+/// kMaxSieves rows, masses finite
 /// and ≥ 0 with a positive total that does not overflow, at least 3 sieves with mass both above
 /// and below them. Throws core::InputError with every problem (FILE:LINE:COL) at once.
 [[nodiscard]] SieveData parse_sieve_csv(std::string_view text, const std::string& file_name);

@@ -4,8 +4,10 @@
 
 #include <array>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "tillsim/core/diagnostic.hpp"
@@ -243,13 +245,34 @@ TEST(SoilMovement, UpCutPointsReproduceTables427And428) {
   EXPECT_LT(sums(*analyse(cases[0], false).R_linear).rows_pct[0], 97.0);
 }
 
+TEST(SoilMovement, MoreRowsThanTheLimitAreRefusedAtTheFirstBeyondIt) {
+  // 10000 one-plot cases (20000 rows) are the limit; a 20001st row, on line 20002, is refused.
+  std::string text = std::string(kMovementCsvHeader) + "\n";
+  for (int i = 0; i < 10000; ++i)
+    text += fmt::format("c{0},P,upper,pre,3000,200,250\nc{0},P,upper,post,1000,1100,1000\n", i);
+  EXPECT_EQ(parse_movement_csv(text, "m.csv").size(), 10000u);
+  text += "c10000,P,upper,pre,3000,200,250\n";
+  try {
+    (void)parse_movement_csv(text, "m.csv");
+    FAIL() << "no error";
+  } catch (const core::InputError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 1u);
+    EXPECT_EQ(e.diagnostics()[0].str(), "m.csv:20002:1: more than 20000 data rows: a movement file holds at most 10000 plots, two rows each");
+  }
+}
+
+TEST(SoilMovement, AKclLayerEcEqualToAnotherHasNoBounds) {
+  // a = E1m − E13 = 0: the bound (M − E13)/a would be ±inf, so the estimate is refused.
+  EXPECT_THROW((void)estimate_bounds(Row(300, 100, 300), Row(250, 250, 250), 0), std::invalid_argument);
+}
+
 TEST(SoilMovement, ParseReportsEveryProblemWithItsPosition) {
   const std::string text =
       "# test\n"
       "case,plot,kcl_layer,stage,upper_uS_cm,middle_uS_cm,lower_uS_cm\n"
       "p1,X,upper,pre,1000,100,120\n"
       "p1,X,upper,post,400,300,-3\n"     // line 4: negative EC
-      "p1,Y,upper,pre,100,1000,100\n"    // line 5: KCl layer taken by X
+      "p1,Y,upper,pre,100,1000,100\n"    // line 5: KCl layer taken by X; its EC equals the lower's
       "p1,X,upper,pre,1000,100,120\n"    // line 6: a second pre row
       "p1,Z,bottom,pre,1,2,3\n"          // line 7: unknown layer
       "p1,W,lower,during,1,2,3\n"        // line 8: unknown stage
@@ -262,14 +285,16 @@ TEST(SoilMovement, ParseReportsEveryProblemWithItsPosition) {
     std::vector<std::string> got;
     for (const auto& d : e.diagnostics()) got.push_back(d.str());
     const std::vector<std::string> want{
-        "m.csv:4:25: lower_uS_cm: must be a number > 0 and ≤ 1000000 (µS/cm)",
+        "m.csv:4:25: lower_uS_cm: must be a number from 0.001 to 1000000 (µS/cm)",
         "m.csv:5:1: plot 'Y' of case 'p1' has no post row",
         "m.csv:5:6: kcl_layer: plot 'X' of case 'p1' (line 3) already has KCl in the upper layer",
+        "m.csv:5:16: upper_uS_cm: the KCl layer's pre-tillage EC equals the lower layer's (100 µS/cm): the inequality "
+        "method (24)-(32) divides by their difference",
         "m.csv:6:12: stage: plot 'X' of case 'p1' already has a pre row on line 3",
         "m.csv:7:6: kcl_layer: must be upper, middle or lower (got 'bottom')",
         "m.csv:8:12: stage: must be pre or post (got 'during')",
         "m.csv:9:1: plot 'V' of case 'p1' has no pre row",
-        "m.csv:9:21: lower_uS_cm: must be a number > 0 and ≤ 1000000 (µS/cm)",
+        "m.csv:9:21: lower_uS_cm: must be a number from 0.001 to 1000000 (µS/cm)",
         "m.csv:10:1: expected 7 comma-separated fields (case,plot,kcl_layer,stage,upper_uS_cm,middle_uS_cm,lower_uS_cm), found 6",
     };
     EXPECT_EQ(got, want);

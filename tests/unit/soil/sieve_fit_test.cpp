@@ -86,8 +86,9 @@ TEST(SieveFit, RelativeDeviationFollowsEquations12And13) {
       sum += f.fitted_pct[i];
       // Weibull m = 0.5 has b < 0 here: its location γ = 7.7 mm puts nothing in the pan, W = 0, no ε.
       ASSERT_EQ(f.deviation_pct[i].has_value(), f.fitted_pct[i] > 0) << key(f.law) << i;
-      if (f.fitted_pct[i] > 0)
+      if (f.fitted_pct[i] > 0) {
         EXPECT_NEAR(*f.deviation_pct[i], 100 * (100 * res.fraction[i] - f.fitted_pct[i]) / f.fitted_pct[i], 1e-9);
+      }
     }
     EXPECT_NEAR(sum, 100.0, 1e-9) << key(f.law);  // the fitted classes cover all the mass
   }
@@ -213,6 +214,16 @@ TEST(SieveFit, OpeningsOutsideTheSieveRangeAreRefusedAtTheirRows) {
   EXPECT_EQ(errors_of(h + "0,1\n0.001,1\n1,1\n10000,1\n20000,0\n"),
             "in.csv:6:1: opening_mm: a sieve opening must be from 0.001 to 10000 mm (got 20000)\n");
   EXPECT_EQ(errors_of(h + "0,1\n0.001,1\n1,1\n10000,1\n"), "");
+}
+
+TEST(SieveFit, MoreSievesThanTheLimitAreRefusedAtTheFirstBeyondIt) {
+  // 1001 rows (the pan and 1000 sieves of 0.001 … 1 mm): the limit is 1000, so the 1001st row, on
+  // line 1002, is refused, and nothing is fitted.
+  std::string text = "opening_mm,retained_g\n0,1\n";
+  for (int i = 1; i <= 1000; ++i) text += fmt::format("{:g},1\n", i * 0.001);
+  EXPECT_EQ(errors_of(text), "in.csv:1002:1: more than 1000 data rows: a sieve stack has a few dozen sieves\n");
+  text.resize(text.rfind("1,1\n"));  // 1000 rows
+  EXPECT_EQ(errors_of(text), "");
 }
 
 TEST(SieveFit, QuotedAndCrlfFilesAsSpreadsheetsWriteThem) {
