@@ -50,6 +50,8 @@ tillsim_test(cli_test
 add_dependencies(cli_test tillsim)
 tillsim_test(soil_movement_cli_test cli/soil_movement_cli_test.cpp)
 add_dependencies(soil_movement_cli_test tillsim)
+tillsim_test(numeric_input_cli_test cli/numeric_input_cli_test.cpp)
+add_dependencies(numeric_input_cli_test tillsim)
 
 # The MPI runner against the serial sweep, with 2 ranks; outside the sanitizer pass (label mpi).
 if(TARGET tillsim-mpi)

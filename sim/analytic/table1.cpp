@@ -42,7 +42,9 @@ std::vector<PrintedCell> parse_table1_csv(std::string_view text, const std::stri
   std::vector<core::Diagnostic> errors;
   std::vector<PrintedCell> cells;
   std::set<std::pair<int, double>> seen;
-  for (const core::CsvRow& row : core::read_csv(text, kHeader, 4, file_name, errors).rows) {
+  core::CsvTable table = core::read_csv(text, kHeader, 4, file_name, errors);
+  core::limit_rows(table, kMaxTable1Cells, "every cell is simulated three times", file_name, errors);
+  for (const core::CsvRow& row : table.rows) {
     const auto& fields = row.fields;
     auto error = [&](int i, std::string msg) { errors.push_back(core::at(file_name, fields[i], std::move(msg))); };
     PrintedCell cell;
@@ -52,16 +54,18 @@ std::vector<PrintedCell> parse_table1_csv(std::string_view text, const std::stri
     else
       cell.l_over_w = static_cast<int>(*k);
     const auto a = to_number(fields[1].text);
-    if (!a || *a <= 0 || *a > 1e8)
-      error(1, fmt::format("area_m2: must be a number > 0 and ≤ 1e8 (got '{}')", fields[1].text));
+    if (!a || *a < kMinTable1AreaM2 || *a > kMaxTable1AreaM2)
+      error(1, fmt::format("area_m2: must be a number from {:g} to {:g} (got '{}')", kMinTable1AreaM2, kMaxTable1AreaM2,
+                           fields[1].text));
     else
       cell.area_m2 = *a;
     for (int i = 2; i < 4; ++i) {
       if (fields[i].text.empty()) continue;  // a blank cell of the paper
       const auto v = to_number(fields[i].text);
       const char* key = i == 2 ? "unit_s_per_1000m2" : "total_s";
-      if (!v || *v <= 0) {
-        error(i, fmt::format("{}: must be empty or a number > 0 (got '{}')", key, fields[i].text));
+      if (!v || *v < kMinPrintedS || *v > kMaxPrintedS) {
+        error(i, fmt::format("{}: must be empty or a number from {:g} to {:g} (got '{}')", key, kMinPrintedS, kMaxPrintedS,
+                             fields[i].text));
         continue;
       }
       (i == 2 ? cell.unit_s_per_1000m2 : cell.total_s) = *v;

@@ -49,12 +49,15 @@ path::Path turn_path_at(turn::TurnType type, double r, double x) {
 }
 }  // namespace
 
-std::vector<Measurement> parse_measurements(std::string_view text, const std::string& file_name) {
+std::vector<Measurement> parse_measurements(std::string_view text, const std::string& file_name, int* header_line) {
   std::vector<core::Diagnostic> errors;
   std::vector<Measurement> out;
-  for (const core::CsvRow& row : core::read_csv(text, "series,x_m,y", 3, file_name, errors).rows) {
+  core::CsvTable table = core::read_csv(text, "series,x_m,y", 3, file_name, errors);
+  core::limit_rows(table, kMaxMeasurements, "calibrate fits at most this many measurements", file_name, errors);
+  if (header_line) *header_line = table.header_line;
+  for (const core::CsvRow& row : table.rows) {
     const auto& f = row.fields;
-    Measurement m{std::string(f[0].text), 0, 0};
+    Measurement m{f[0].text, 0, 0, row.line};
     if (!kSeries.count(m.series))
       errors.push_back(core::at(file_name, f[0],
                         fmt::format("series: must be one of omega, v, figure8, u, reverse_run, corner, arc_speed (got '{}')",

@@ -11,6 +11,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "tillsim/core/diagnostic.hpp"
 #include "tillsim/core/io.hpp"
 #include "tillsim/core/tidy.hpp"
 #include "tillsim/report/svg_plot.hpp"
@@ -59,21 +60,46 @@ core::LinearFit paper_line(const std::string& s) {
   return {0.0571, 0.590};  // arc_speed: no line printed; the §9 refit
 }
 
+/// Why a fitted time per metre is no tractor's speed (empty when it is one): times that do not grow
+/// with the path length give a slope near 0 or below, a speed of 10¹⁵ m/s or a negative one.
+std::optional<std::string> no_speed(std::string_view name, double s_per_m) {
+  const double v = 1.0 / s_per_m;
+  if (s_per_m > 0 && v >= timing::kMinFittedSpeed_m_s && v <= timing::kMaxFittedSpeed_m_s) return std::nullopt;
+  return fmt::format("the fitted {} of {:.4g} s/m is no speed from {:g} to {:g} m/s (the times do not grow with the path "
+                     "length as a tractor's do)",
+                     name, s_per_m, timing::kMinFittedSpeed_m_s, timing::kMaxFittedSpeed_m_s);
+}
+
+/// "(lines 2, 3, 4)" for the rows of `pts`, the first five.
+std::string lines_of(const std::vector<Measurement>& pts) {
+  std::string s;
+  for (std::size_t i = 0; i < pts.size() && i < 5; ++i) s += fmt::format("{}{}", i ? ", " : "", pts[i].line);
+  return fmt::format("(line{} {}{})", pts.size() > 1 ? "s" : "", s, pts.size() > 5 ? ", …" : "");
+}
+
 int run(const Options& o) {
   const std::string file = o.data_path.empty() ? "<built-in appendix_measurements.csv>" : o.data_path;
   const std::string text = o.data_path.empty() ? std::string(timing::builtin_appendix_csv()) : core::read_input_file(o.data_path);
-  const auto all = timing::parse_measurements(text, file);
+  int header_line = 1;
+  const auto all = timing::parse_measurements(text, file, &header_line);
   std::map<std::string, std::vector<Measurement>> by;
   for (const auto& m : all) by[m.series].push_back(m);
+  // The measurements of one series, none when the file has none (`by` keeps only the series given).
+  const auto points_of = [&by, none = std::vector<Measurement>()](const std::string& s) -> const std::vector<Measurement>& {
+    const auto it = by.find(s);
+    return it == by.end() ? none : it->second;
+  };
   std::vector<Measurement> turns;
   for (const auto& s : timing::turn_series())
-    for (const auto& m : by[s]) turns.push_back(m);
+    for (const auto& m : points_of(s)) turns.push_back(m);
 
   // Every fit stands alone: one that the data cannot support is reported as skipped, with why.
   std::optional<Fit> joint;
   std::string joint_skipped;
   try {
     joint = timing::fit_joint_kinematic(turns, o.radius_m);
+    for (std::size_t i = 1; i <= 3 && joint; ++i)  // s per m on straights, arcs and in reverse
+      if (const auto why = no_speed(joint->names[i], joint->value[i])) joint_skipped = *why, joint.reset();
   } catch (const std::invalid_argument& e) {
     joint_skipped = e.what();
   }
@@ -84,14 +110,22 @@ int run(const Options& o) {
 
   json out;
   out["radius_m"] = o.radius_m;
-  json lines = json::object(), per_type = json::object();
+  json lines = json::object(), per_type = json::object(), lines_skipped = json::object();
   std::string text_out;
-  text_out += fmt::format("Straight-line least-squares fits y = a·x + c of the paper's measurements (plowing-model.md §9)\n");
+  text_out += fmt::format("Straight-line least-squares fits y = a·x + c of {}\n",
+                          o.data_path.empty() ? "the paper's measurements (Appendices 1-4)" : o.data_path);
   text_out += fmt::format("{:<12} {:>3} {:>17} {:>17} {:>8} {:>16} {:>17} {:>17}\n", "series", "n", "slope a (se)",
                           "intercept c (se)", "R²", "paper line", "max|fit−paper|", "max|data−paper|");
   for (const auto& [series, pts] : by) {
-    if (pts.size() < 3) continue;
-    const Fit f = timing::fit_line(pts);
+    Fit f;
+    try {
+      if (pts.size() < 3) throw std::invalid_argument(fmt::format("a straight line needs 3 points, the series has {}", pts.size()));
+      f = timing::fit_line(pts);
+    } catch (const std::invalid_argument& e) {
+      lines_skipped[series] = fmt::format("{} {}", e.what(), lines_of(pts));
+      text_out += fmt::format("{:<12} skipped: {}\n", series, lines_skipped[series].get<std::string>());
+      continue;
+    }
     const auto p = paper_line(series);
     double dev = 0.0, data_dev = 0.0;
     for (const auto& m : pts) {
@@ -105,6 +139,7 @@ int run(const Options& o) {
                             dev, data_dev);
   }
   out["straight_lines"] = lines;
+  out["straight_lines_skipped"] = lines_skipped;
 
   text_out += fmt::format("\nKinematic model per turn type at r = {:g} m: t = t0 + L(x)/v, L the type's path length\n", o.radius_m);
   text_out += fmt::format("{:<8} {:>3} {:>16} {:>18} {:>8} {:>13} {:>13} {:>13}\n", "type", "n", "t0 s (se)", "v m/s (se)", "R²",
@@ -112,11 +147,13 @@ int run(const Options& o) {
   json joint_rms = json::object();
   json skipped = json::object();
   for (const auto& s : timing::turn_series()) {
-    const auto& pts = by[s];
+    const auto& pts = points_of(s);
     const auto type = timing::turn_of_series(s);
     Fit f;
     try {
+      if (pts.empty()) throw std::invalid_argument("no measurements of this series");
       f = timing::fit_turn_kinematic(type, pts, o.radius_m);
+      if (const auto why = no_speed("time per metre", f.value[1])) throw std::invalid_argument(*why + " " + lines_of(pts));
     } catch (const std::invalid_argument& e) {
       skipped[s] = e.what();
       text_out += fmt::format("{:<8} skipped: {}\n", s, e.what());
@@ -157,6 +194,17 @@ int run(const Options& o) {
     text_out += fmt::format("\nKinematic model over all turns at once: skipped: {}\n", joint_skipped);
   }
 
+  // Data that support no fit at all are an error of the file, not a report of empty tables.
+  if (lines.empty() && per_type.empty() && !joint) {
+    std::vector<core::Diagnostic> errors;
+    for (const auto& [series, why] : lines_skipped.items())
+      errors.push_back({file, header_line, 1, fmt::format("no fit can be made: the straight line of {}: {}", series, why.get<std::string>())});
+    for (const auto& [what, why] : skipped.items())
+      errors.push_back({file, header_line, 1, fmt::format("no fit can be made: the kinematic fit of {}: {}", what, why.get<std::string>())});
+    errors.push_back({file, header_line, 1, fmt::format("no fit can be made: the joint kinematic fit: {}", joint_skipped)});
+    throw core::InputError(std::move(errors));
+  }
+
   if (!o.svg_path.empty()) {
     report::Plot plot;
     plot.title = "Turn time against turning interval: Appendix 1, the paper's lines, the kinematic joint fit";
@@ -166,7 +214,7 @@ int run(const Options& o) {
     for (const auto& s : timing::turn_series()) {
       const auto type = timing::turn_of_series(s);
       report::Series pts{s + " measured", colour.at(s), report::Series::Style::markers, {}};
-      for (const auto& m : by[s]) pts.points.emplace_back(m.x_m, m.y);
+      for (const auto& m : points_of(s)) pts.points.emplace_back(m.x_m, m.y);
       report::Series line{s + " paper line", colour.at(s), report::Series::Style::dashed, {}};
       report::Series kin{s + " kinematic (joint)", colour.at(s), report::Series::Style::solid, {}};
       const auto d = turn::domain(type, o.radius_m);

@@ -107,12 +107,13 @@ std::string grid_csv(int z) {
           auto opt = [](const std::optional<rotary::Bite>& b, double rotary::Bite::*m) {
             return b ? fmt::format("{:.12g}", (*b).*m) : std::string();
           };
-          out += fmt::format("{:g},{:g},{:g},{:g},{},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{},{:.12g},{},{},{},{},{},{}\n",
+          out += fmt::format("{:g},{:g},{:g},{:g},{},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{},{},{},{},{},{},{},{}\n",
                              r, p, y, v, z, s.rpm, k.lambda, k.circumferential_speed_m_s, deg(a.alpha),
                              deg(a.alpha_as_printed), deg(a.gamma), deg(a.beta), deg(a.delta), rotary::tip_speed_m_s(rot, s, y),
                              rotary::tip_accel_m_s2(rot, s, y),
                              b12 ? fmt::format("{:.12g}", deg(b12->theta7_rad)) : std::string(),
-                             deg(rotary::theta7_approx_rad(rot, s)), opt(b12, &rotary::Bite::ridge_area_m2),
+                             b12 ? fmt::format("{:.12g}", deg(rotary::theta7_approx_rad(rot, s))) : std::string(),
+                             opt(b12, &rotary::Bite::ridge_area_m2),
                              opt(b10, &rotary::Bite::area_m2), opt(b12, &rotary::Bite::area_m2), opt(b15, &rotary::Bite::area_m2),
                              opt(b12, &rotary::Bite::area_approx_m2), opt(b12, &rotary::Bite::area_as_printed_m2));
         }
@@ -141,6 +142,15 @@ int run(const Options& o) {
     usage_error("rotary", it == kFlag.end() ? problems.front().key_path : it->second, problems.front().message);
     return kUsageError;
   }
+  // The tip never leaves 0 ≤ y ≤ 2r: a depth or a height beyond the rotor's diameter is no setting.
+  const double diameter_m = 2 * o.rotor.radius_m;
+  for (const auto& [name, v] : {std::pair{"--depth-m", std::optional(o.depth_m)}, std::pair{"--y-m", o.y_m}})
+    if (v && *v > diameter_m) {
+      usage_error("rotary", name,
+                  fmt::format("must be at most the rotor's diameter 2r = {:g} m: the blade tip never reaches beyond it (got {:g})",
+                              diameter_m, *v));
+      return kUsageError;
+    }
   const rotary::Setting s = rotary::from_speed_and_rpm(o.rotor, imp.speed_m_s, imp.rotor_rpm);
   auto limits = o.limits;
   limits.relief_angle_rad = o.relief_angle_deg * kPi / 180;
@@ -149,13 +159,20 @@ int run(const Options& o) {
   const auto b = rotary::bite(o.rotor, s, o.depth_m);
   const auto a = rotary::angles_at(o.rotor, s, y);
   const auto reasons = rotary::check(o.rotor, s, o.depth_m, limits);
+  // At λ = 1 exactly the tip stands still at the bottom (a cusp), where (2.12) and (2.8) as printed are 0/0.
+  if (!std::isfinite(rotary::tip_accel_m_s2(o.rotor, s, y)) || !std::isfinite(a.alpha_as_printed)) {
+    usage_error("rotary", "--y-m",
+                fmt::format("at y = {:g} m the tip stands still (λ = v/v_r = {:.6g}, a cusp of its path), where (2.12) and (2.8) "
+                            "as printed are 0/0: give a height above the bottom",
+                            y, k.lambda));
+    return kUsageError;
+  }
   std::vector<std::pair<std::filesystem::path, std::string>> files;
   if (!o.grid_path.empty()) files.emplace_back(o.grid_path, grid_csv(o.rotor.blades_per_plane));
   if (!o.svg_path.empty()) files.emplace_back(o.svg_path, drawing(o.rotor, s, o.depth_m, b));
   core::write_files_atomically(files);
   json reasons_json = json::array();
   for (const auto& r : reasons) reasons_json.push_back({{"code", r.code}, {"message", r.message}});
-  const std::optional<double> t7 = b ? std::optional(deg(b->theta7_rad)) : std::nullopt;
   auto field = [&](double rotary::Bite::*m) { return b ? std::optional((*b).*m) : std::nullopt; };
   json j{{"radius_m", tidy(o.rotor.radius_m)},
          {"blades_per_plane", o.rotor.blades_per_plane},
@@ -166,8 +183,9 @@ int run(const Options& o) {
          {"lambda", tidy(k.lambda)},
          {"omega_rad_s", tidy(k.omega_rad_s)},
          {"circumferential_speed_m_s", tidy(k.circumferential_speed_m_s)},
-         {"theta7_deg", num_or_null(t7)},
-         {"theta7_approx_deg", tidy(deg(rotary::theta7_approx_rad(o.rotor, s)))},
+         // (2.19) approximates θ7 only where the trochoids intersect; elsewhere r − a ≤ 0 or near it.
+         {"theta7_deg", b ? json(tidy(deg(b->theta7_rad))) : json(nullptr)},
+         {"theta7_approx_deg", b ? json(tidy(deg(rotary::theta7_approx_rad(o.rotor, s)))) : json(nullptr)},
          {"ridge_height_m", num_or_null(field(&rotary::Bite::ridge_height_m))},
          {"ridge_area_m2", num_or_null(field(&rotary::Bite::ridge_area_m2))},
          {"bite_area_m2", num_or_null(field(&rotary::Bite::area_m2))},

@@ -37,11 +37,13 @@ std::string csv_field(const std::string& s) {
   return q + "\"";
 }
 
-/// The engine's results for one cell: the paper's setting with `peripheral: best`.
+/// The engine's results for one cell: the paper's setting with `peripheral: best`. Only the totals
+/// are kept, so memory stays a few numbers a cell however large the fields.
 struct Simulated {
-  run::RunResult discrete;      ///< both mixed strips, whole passes
-  run::RunResult fractional;    ///< the closed form's accounting, both strips: equals repaired
-  run::RunResult fractional_1;  ///< the same with the paper's single mixed strip: equals exact
+  plan::Peripheral discrete_method{};  ///< both mixed strips, whole passes
+  double discrete_s = 0;
+  double fractional_s = 0;    ///< the closed form's accounting, both strips: equals repaired
+  double fractional_1_s = 0;  ///< the same with the paper's single mixed strip: equals exact
 };
 
 std::optional<Simulated> simulate(const Table1Row& r) {
@@ -50,11 +52,13 @@ std::optional<Simulated> simulate(const Table1Row& r) {
   s.field = {.length_m = r.length_m, .width_m = r.width_m, .headland_m = 7.0};
   s.plan.peripheral = plan::Peripheral::best;
   s.clearance.mode = check::ClearanceMode::off;  // a bulk comparison of times: no footprint sweeps
-  Simulated out{run::simulate(s), {}, {}};
+  const run::Options totals_only{.summary_only = true};  // the same numbers, without paths
+  const run::RunResult discrete = run::simulate(s, totals_only);
+  Simulated out{discrete.result().plan.method, discrete.result().total_s, 0, 0};
   s.accounting = plan::Accounting::fractional;
-  out.fractional = run::simulate(s);
+  out.fractional_s = run::simulate(s, totals_only).result().total_s;
   s.plan.mixed_headland_strips = 1;
-  out.fractional_1 = run::simulate(s);
+  out.fractional_1_s = run::simulate(s, totals_only).result().total_s;
   return out;
 }
 
@@ -67,7 +71,8 @@ std::optional<std::pair<Method, double>> variant_best(const Table1Row& r, Varian
 }
 
 std::string csv(const std::vector<Table1Row>& rows, const std::vector<std::optional<Simulated>>& sims) {
-  // The first nine columns are fixed (issue #2); later columns are appended, never inserted.
+  // The first nine columns are fixed (scripts read them by position); later columns are appended,
+  // never inserted.
   std::string out =
       "l_over_w,area_m2,width_m,length_m,printed_unit_s_per_1000m2,printed_total_s,formula_method,"
       "formula_unit_s_per_1000m2,formula_total_s,feasible,published_mixed_s,published_semi_continuous_s,"
@@ -98,11 +103,10 @@ std::string csv(const std::vector<Table1Row>& rows, const std::vector<std::optio
       for (Method m : analytic::kAllMethods) out += fmt::format(",{:.6f}", mt[m]);
     }
     if (const auto& sim = sims[i]) {
-      const auto& d = sim->discrete.result();
-      const double frac = sim->fractional.result().total_s, frac1 = sim->fractional_1.result().total_s;
-      out += fmt::format(",{},{:.6f},{:.6f},{},{:.6f},{:.6f},{:.6f},{:.6f}", plan::name(d.plan.method), d.total_s,
-                         d.total_s - r.published.best_s(),
-                         r.printed.total_s ? fmt::format("{:.4f}", (d.total_s / *r.printed.total_s - 1) * 100) : "",
+      const double frac = sim->fractional_s, frac1 = sim->fractional_1_s;
+      out += fmt::format(",{},{:.6f},{:.6f},{},{:.6f},{:.6f},{:.6f},{:.6f}", plan::name(sim->discrete_method), sim->discrete_s,
+                         sim->discrete_s - r.published.best_s(),
+                         r.printed.total_s ? fmt::format("{:.4f}", (sim->discrete_s / *r.printed.total_s - 1) * 100) : "",
                          frac, frac - (*r.repaired)[r.repaired->best], frac1, frac1 - (*r.exact)[r.exact->best]);
     } else {
       out += ",,,,,,,,";
@@ -148,11 +152,10 @@ void print_table(const std::vector<Table1Row>& rows, const std::vector<std::opti
     // and its difference from the repaired closed form (0 up to rounding).
     std::string sim_method, sim_total, sim_diff, sim_frac, frac_diff;
     if (const auto& sim = sims[i]) {
-      const auto& d = sim->discrete.result();
-      const double frac = sim->fractional.result().total_s;
-      sim_method = short_name(plan::name(d.plan.method));
-      sim_total = fmt::format("{:.1f}", d.total_s);
-      sim_diff = fmt::format("{:+.1f}", d.total_s - r.published.best_s());
+      const double frac = sim->fractional_s;
+      sim_method = short_name(plan::name(sim->discrete_method));
+      sim_total = fmt::format("{:.1f}", sim->discrete_s);
+      sim_diff = fmt::format("{:+.1f}", sim->discrete_s - r.published.best_s());
       sim_frac = fmt::format("{:.1f}", frac);
       frac_diff = fmt::format("{:+.1f}", frac - (*r.repaired)[r.repaired->best]);
     }
@@ -192,11 +195,11 @@ void print_table(const std::vector<Table1Row>& rows, const std::vector<std::opti
   for (std::size_t i = 0; i < rows.size(); ++i) {
     if (!sims[i] || !rows[i].printed.total_s) continue;
     ++simulated;
-    const double rel = (sims[i]->discrete.result().total_s / *rows[i].printed.total_s - 1) * 100;
+    const double rel = (sims[i]->discrete_s / *rows[i].printed.total_s - 1) * 100;
     lo = std::min(lo, rel);
     hi = std::max(hi, rel);
     const auto& rep = *rows[i].repaired;
-    frac_dev = std::max(frac_dev, std::abs(sims[i]->fractional.result().total_s - rep[rep.best]));
+    frac_dev = std::max(frac_dev, std::abs(sims[i]->fractional_s - rep[rep.best]));
   }
   if (simulated > 0)
     fmt::print("\nsimulated (paper's setting, peripheral: best, both mixed strips), {} printed cells: discrete {:+.2f} % "

@@ -22,8 +22,17 @@ struct PrintedCell {
 /// The verbatim transcription shipped with tillsim (scenarios/paper/table1_printed.csv, built in).
 [[nodiscard]] std::string_view builtin_table1_csv();
 
-/// Parses a transcription: '#' comments, the header `l_over_w,area_m2,unit_s_per_1000m2,total_s`,
-/// then one row a cell. Throws core::InputError with every problem (FILE:LINE:COL) at once.
+/// The most cells a transcription may have (each is simulated three times), and the areas a cell
+/// may have, m²: 1 m² (an area of 5e-324 m² made W = √(A/K) zero and the formulas inf and nan) to
+/// 100 km².
+inline constexpr std::size_t kMaxTable1Cells = 1000;
+inline constexpr double kMinTable1AreaM2 = 1, kMaxTable1AreaM2 = 1e8;
+/// The printed values a cell may give (s, or s per 10 a): the comparisons divide by them.
+inline constexpr double kMinPrintedS = 0.001, kMaxPrintedS = 1e9;
+
+/// Parses a transcription (core::read_csv): the header `l_over_w,area_m2,unit_s_per_1000m2,total_s`,
+/// then one row a cell, at most kMaxTable1Cells. Throws core::InputError with every problem
+/// (FILE:LINE:COL) at once.
 [[nodiscard]] std::vector<PrintedCell> parse_table1_csv(std::string_view text, const std::string& file_name);
 
 /// Why a printed value differs from the published formula by more than rounding (|Δ| > 0.5).

@@ -58,7 +58,8 @@ struct Angles {
 /// θ7, where two successive trochoids intersect: the root of r sin θ − aθ − p/2 = 0 (2.17) on
 /// [0, acos(a/r)] (bisection, then Newton); empty when they do not intersect.
 [[nodiscard]] std::optional<double> theta7_rad(const Rotor& r, const Setting& s);
-/// (2.19): θ7 ≈ (p/2) / (r − a), always below the exact root.
+/// (2.19): θ7 ≈ (p/2) / (r − a), always below the exact root; an approximation of it only where
+/// the trochoids intersect (a < r; at a = r it divides by 0).
 [[nodiscard]] double theta7_approx_rad(const Rotor& r, const Setting& s);
 
 /// The side-view areas of one bite at depth h, m².

@@ -17,12 +17,22 @@ struct Measurement {
   std::string series;
   double x_m = 0.0;
   double y = 0.0;
+  int line = 0;  ///< its line in the input file (0 when built in code), for messages
 };
 
 /// The transcription shipped with tillsim (scenarios/paper/appendix_measurements.csv, built in).
 [[nodiscard]] std::string_view builtin_appendix_csv();
-/// Parses `series,x_m,y` rows ('#' comments); throws core::InputError with every problem at once.
-[[nodiscard]] std::vector<Measurement> parse_measurements(std::string_view text, const std::string& file_name);
+/// The most rows a measurement file may have (every fit is linear in them; the paper has 61).
+inline constexpr std::size_t kMaxMeasurements = 10000;
+/// Parses `series,x_m,y` rows (core::read_csv, at most kMaxMeasurements); throws core::InputError
+/// with every problem at once. `header_line`, when given, receives the header's line (where a
+/// problem of the data as a whole is reported).
+[[nodiscard]] std::vector<Measurement> parse_measurements(std::string_view text, const std::string& file_name,
+                                                          int* header_line = nullptr);
+
+/// The fitted speeds a kinematic fit may give, m/s (the range of a tractor's speeds elsewhere): a
+/// time that does not grow with the path length gives a speed of 10¹⁵ m/s or below 0.
+inline constexpr double kMinFittedSpeed_m_s = 0.01, kMaxFittedSpeed_m_s = 50;
 
 /// An ordinary least-squares fit with standard errors.
 struct Fit {

@@ -7,6 +7,7 @@
 #include <map>
 #include <utility>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "tillsim/core/diagnostic.hpp"
@@ -155,6 +156,17 @@ TEST(Table1, ExactAndRepairedVariantsSitAboveThePrintedTable) {
   EXPECT_NEAR(rep_hi, 6.01, 0.01);
 }
 
+/// Every diagnostic of parsing `text`, in order (none when it parses).
+std::vector<std::string> errors_of(const std::string& text) {
+  std::vector<std::string> got;
+  try {
+    (void)parse_table1_csv(text, "t.csv");
+  } catch (const core::InputError& e) {
+    for (const auto& d : e.diagnostics()) got.push_back(d.str());
+  }
+  return got;
+}
+
 TEST(Table1Parse, ReportsEveryProblemWithLineAndColumn) {
   const std::string text =
       "# comment\n"
@@ -164,37 +176,48 @@ TEST(Table1Parse, ReportsEveryProblemWithLineAndColumn) {
       "1,1000,,\n"
       "2,3000,-5,abc\n"
       "3,4000\n";
-  try {
-    (void)parse_table1_csv(text, "t.csv");
-    FAIL() << "no error";
-  } catch (const core::InputError& e) {
-    std::vector<std::string> got;
-    for (const auto& d : e.diagnostics()) got.push_back(d.str());
-    EXPECT_EQ(got, (std::vector<std::string>{
-                       "t.csv:4:1: l_over_w: must be a whole number from 1 to 1000 (got 'x')",
-                       "t.csv:5:1: duplicate cell (L/W = 1, A = 1000 m²)",
-                       "t.csv:6:8: unit_s_per_1000m2: must be empty or a number > 0 (got '-5')",
-                       "t.csv:6:11: total_s: must be empty or a number > 0 (got 'abc')",
-                       "t.csv:7:1: expected 4 comma-separated fields (l_over_w,area_m2,unit_s_per_1000m2,total_s), found 2",
-                   }));
-  }
+  EXPECT_EQ(errors_of(text), (std::vector<std::string>{
+                                 "t.csv:4:1: l_over_w: must be a whole number from 1 to 1000 (got 'x')",
+                                 "t.csv:5:1: duplicate cell (L/W = 1, A = 1000 m²)",
+                                 "t.csv:6:8: unit_s_per_1000m2: must be empty or a number from 0.001 to 1e+09 (got '-5')",
+                                 "t.csv:6:11: total_s: must be empty or a number from 0.001 to 1e+09 (got 'abc')",
+                                 "t.csv:7:1: expected 4 comma-separated fields (l_over_w,area_m2,unit_s_per_1000m2,total_s), found 2",
+                             }));
+}
+
+TEST(Table1Parse, ValuesThatMakeNoFiniteNumberAreRefusedAtTheirField) {
+  // Reproduced: area 5e-324 gave W = 0, L = inf and a formula unit of -nan in the table and CSV; a
+  // printed total of 1e-310 would make the relative deviation inf. The ends of each range pass.
+  const std::string h = "l_over_w,area_m2,unit_s_per_1000m2,total_s\n";
+  EXPECT_EQ(errors_of(h + "2,5e-324,,\n1,1000,,1e-310\n3,0.5,,\n4,1e9,,\n"),
+            (std::vector<std::string>{
+                "t.csv:2:3: area_m2: must be a number from 1 to 1e+08 (got '5e-324')",
+                "t.csv:3:9: total_s: must be empty or a number from 0.001 to 1e+09 (got '1e-310')",  // "1,1000,," is 8 bytes
+                "t.csv:4:3: area_m2: must be a number from 1 to 1e+08 (got '0.5')",
+                "t.csv:5:3: area_m2: must be a number from 1 to 1e+08 (got '1e9')",
+            }));
+  EXPECT_EQ(parse_table1_csv(h + "1,1,0.001,1e9\n1000,1e8,,\n", "t.csv").size(), 2u);
+}
+
+TEST(Table1Parse, MoreCellsThanTheLimitAreRefusedBeforeAnySimulation) {
+  // 1001 cells: the limit is 1000 (each is simulated three times); the error is at the 1001st cell,
+  // line 1002 (the header is line 1).
+  std::string text = "l_over_w,area_m2,unit_s_per_1000m2,total_s\n";
+  for (int i = 0; i < 1001; ++i) text += fmt::format("1,{},,\n", 1000 + i);
+  EXPECT_EQ(errors_of(text), (std::vector<std::string>{"t.csv:1002:1: more than 1000 data rows: every cell is simulated three times"}));
+  text.resize(text.rfind("1,2000,,\n"));  // 1000 cells
+  EXPECT_EQ(parse_table1_csv(text, "t.csv").size(), 1000u);
 }
 
 TEST(Table1Parse, RejectsAWrongHeaderAndAnEmptyFile) {
-  EXPECT_THROW((void)parse_table1_csv("a,b,c,d\n", "t.csv"), core::InputError);
-  const auto only_error = [](const std::string& text) {
-    try {
-      (void)parse_table1_csv(text, "t.csv");
-    } catch (const core::InputError& e) {
-      return e.diagnostics().size() == 1 ? e.diagnostics()[0].str() : std::string("not one error: ") + e.what();
-    }
-    return std::string("no error");
-  };
+  EXPECT_EQ(errors_of("a,b,c,d\n1,1000,,\n"),
+            (std::vector<std::string>{"t.csv:1:1: header must be 'l_over_w,area_m2,unit_s_per_1000m2,total_s'"}));
   // Located at line 1 (no line of the file has data), as every input error is.
-  EXPECT_EQ(only_error("# only a comment\n"),
-            "t.csv:1:1: no header 'l_over_w,area_m2,unit_s_per_1000m2,total_s' found: the file has no data");
+  EXPECT_EQ(errors_of("# only a comment\n"),
+            (std::vector<std::string>{"t.csv:1:1: no header 'l_over_w,area_m2,unit_s_per_1000m2,total_s' found: the file has no data"}));
   // A header without rows is an error at the header's line (2), not an empty table.
-  EXPECT_EQ(only_error("# a comment\nl_over_w,area_m2,unit_s_per_1000m2,total_s\n"), "t.csv:2:1: no data rows after the header");
+  EXPECT_EQ(errors_of("# a comment\nl_over_w,area_m2,unit_s_per_1000m2,total_s\n"),
+            (std::vector<std::string>{"t.csv:2:1: no data rows after the header"}));
 }
 
 }  // namespace
