@@ -102,7 +102,8 @@ double sphere_in_cylinder_volume(double r, double R, double d) {
 }
 
 CutEffects sampler_cut(Arrangement arrangement, double pd, double sd, int steps) {
-  if (!(pd > 0 && pd < sd) || steps < 1) throw std::invalid_argument(fmt::format("sampler_cut: need 0 < PD {} < SD {}", pd, sd));
+  if (!(pd > 0 && pd < sd) || steps < 1 || steps > kMaxSamplerSteps)
+    throw std::invalid_argument(fmt::format("sampler_cut: need 0 < PD {} < SD {} and 1 ≤ steps {} ≤ {}", pd, sd, steps, kMaxSamplerSteps));
   if (sd / pd > kMaxSamplerRatio)
     throw std::invalid_argument(fmt::format("sampler_cut: SD/PD {} exceeds {}", sd / pd, kMaxSamplerRatio));
   const double pr = pd / 2, sr = sd / 2, stu = pr / steps, vl = 4.0 / 3 * kPi * pr * pr * pr;
@@ -171,8 +172,9 @@ CutEffects sampler_cut(Arrangement arrangement, double pd, double sd, int steps)
 }
 
 CutEffects separator_cut(Arrangement arrangement, double pd, double spl, int positions) {
-  if (!(pd > 0 && pd < spl) || positions < 1)
-    throw std::invalid_argument(fmt::format("separator_cut: need 0 < PD {} < SPL {}", pd, spl));
+  if (!(pd > 0 && pd < spl) || !(spl / pd <= kMaxSeparatorRatio) || positions < 1 || positions > kMaxSeparatorPositions)
+    throw std::invalid_argument(fmt::format("separator_cut: need 0 < PD {} < SPL {}, SPL/PD ≤ {:g} and 1 ≤ positions {} ≤ {}", pd,
+                                            spl, kMaxSeparatorRatio, positions, kMaxSeparatorPositions));
   const double pr = pd / 2, vl = 4.0 / 3 * kPi * pr * pr * pr;
   // One vertical column of clods: centres PD apart in the lattice, √3·PR in the close packing.
   const double period = arrangement == Arrangement::lattice ? pd : kSqrt3 * pr;

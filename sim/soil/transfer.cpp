@@ -106,7 +106,8 @@ TransferMatrix transfer_matrix(RotorType rotor, double pitch_m) {
 }
 
 LayerComposition layer_composition(const Eigen::Matrix3d& R, int passes) {
-  if (passes < 0) throw std::invalid_argument("layer_composition: passes must be ≥ 0");
+  if (passes < 0 || passes > kMaxPasses)
+    throw std::invalid_argument(fmt::format("layer_composition: passes must be from 0 to {} (got {})", kMaxPasses, passes));
   LayerComposition c;
   c.passes = passes;
   for (int k = 0; k < passes; ++k) c.moved = c.moved * R;  // one pass more: where layer j's soil goes, by R

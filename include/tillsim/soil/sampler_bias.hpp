@@ -29,14 +29,21 @@ using CutEffects = std::array<CutEffect, 3>;
 /// the clods the sampler wall cuts are integrated; those wholly inside are counted column by column),
 /// and the thesis' grid goes to 250. Larger ratios throw std::invalid_argument.
 inline constexpr double kMaxSamplerRatio = 1000;
+/// The largest mesh of sampler positions (steps per clod radius; the thesis: 10) and number of
+/// separator phases (the thesis: 20) accepted, and the largest SPL/PD (the work grows as their
+/// product); beyond, std::invalid_argument before any work.
+inline constexpr int kMaxSamplerSteps = 100, kMaxSeparatorPositions = 1000;
+inline constexpr double kMaxSeparatorRatio = 1e6;
 
 /// Sampler cut only (§3.2.3, SANPCUT1): the sampler centre visits an (steps+1)² mesh over one clod
-/// radius in x and y (the thesis: 10 steps, 121 positions). Requires 0 < PD < SD, SD/PD ≤ kMaxSamplerRatio.
+/// radius in x and y (the thesis: 10 steps, 121 positions). Requires 0 < PD < SD, SD/PD ≤ kMaxSamplerRatio,
+/// 1 ≤ steps ≤ kMaxSamplerSteps.
 [[nodiscard]] CutEffects sampler_cut(Arrangement arrangement, double clod_diameter_mm, double sampler_diameter_mm,
                                      int steps = 10);
 
 /// Separator cut only (SEPACUT2): the layer between two separators SPL apart, the lower separator at
-/// `positions` phases over one row period (the thesis: 20). Requires 0 < PD < SPL.
+/// `positions` phases over one row period (the thesis: 20). Requires 0 < PD < SPL, SPL/PD ≤
+/// kMaxSeparatorRatio, 1 ≤ positions ≤ kMaxSeparatorPositions.
 [[nodiscard]] CutEffects separator_cut(Arrangement arrangement, double clod_diameter_mm, double separator_spacing_mm,
                                        int positions = 20);
 

@@ -68,7 +68,9 @@ struct LayerComposition {
   bool extrapolated = false;
   std::vector<std::string> flags;  ///< the matrix's flags, then the extrapolation flag
 };
-/// Throws std::invalid_argument for passes < 0 (0 passes: the identity, untilled).
+/// Throws std::invalid_argument for passes < 0 (0 passes: the identity, untilled) or above
+/// kMaxPasses (the work is one 3×3 product a pass).
+inline constexpr int kMaxPasses = 100;
 [[nodiscard]] LayerComposition layer_composition(const Eigen::Matrix3d& R, int passes);
 [[nodiscard]] LayerComposition layer_composition(const TransferMatrix& t, int passes);
 

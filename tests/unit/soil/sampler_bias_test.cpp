@@ -70,6 +70,19 @@ TEST(SamplerBias, LargestSamplerRatioIsBoundedAndScalesAsOneOverSd) {
   EXPECT_THROW((void)sampler_cut(Arrangement::close_packed, 0.05, 500), std::invalid_argument);
 }
 
+TEST(SamplerBias, MeshesAndRatiosBeyondTheLimitsAreRefusedBeforeAnyWork) {
+  // The work grows as steps² (sampler) and positions × SPL/PD (separator): a fuzzer's steps of 10⁶
+  // would be 10¹² positions, and SPL/PD of 10¹² would overflow the int count of clods. Refused at once.
+  EXPECT_THROW((void)sampler_cut(Arrangement::lattice, 8, 100, 101), std::invalid_argument);
+  EXPECT_THROW((void)sampler_cut(Arrangement::lattice, 8, 100, 0), std::invalid_argument);
+  EXPECT_THROW((void)separator_cut(Arrangement::lattice, 8, 50, 1001), std::invalid_argument);
+  EXPECT_THROW((void)separator_cut(Arrangement::lattice, 1e-9, 5000), std::invalid_argument);
+  // The edges are allowed: 100 steps (10201 positions), 1000 phases, SPL/PD = 10⁶.
+  EXPECT_NO_THROW((void)sampler_cut(Arrangement::lattice, 8, 16.5, 100));
+  EXPECT_NO_THROW((void)separator_cut(Arrangement::lattice, 8, 50, 1000));
+  EXPECT_NO_THROW((void)separator_cut(Arrangement::lattice, 0.001, 1000, 1));
+}
+
 TEST(SamplerBias, CloseClodsArrangementAgreesLooselyWithTables324And325) {
   // Table 3-2-4, close-packed, SD 100, PD 8: 1.68 / 1.79 / 1.25 (±10 % relative, §7 E).
   const auto s = sampler_cut(Arrangement::close_packed, 8, 100);

@@ -112,6 +112,10 @@ TEST(SoilTransfer, RepeatedPassesApplyRAgainAndAreFlagged) {
   EXPECT_LT((many.moved.row(0) - many.moved.row(2)).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_EQ(layer_composition(t, 0).moved, Eigen::Matrix3d::Identity());
   EXPECT_THROW((void)layer_composition(t.R, -1), std::invalid_argument);
+  // The work is one product a pass: more than 100 passes is refused before it starts (2^31 − 1
+  // passes would be two billion products).
+  EXPECT_NO_THROW((void)layer_composition(t.R, 100));
+  EXPECT_THROW((void)layer_composition(t.R, 101), std::invalid_argument);
 }
 
 TEST(SoilTransfer, DoublyStochasticCompositionIsTheMovedMatrix) {
