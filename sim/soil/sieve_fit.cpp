@@ -96,6 +96,10 @@ void check_row(const SieveData& d, std::size_t i, bool first_row, bool after_pre
   else if (after_previous && i > 0 && x < d.opening_mm[i - 1])
     errors.push_back(
         at(d, xp, fmt::format("opening_mm: openings must increase, finest first (got {} after {})", x, d.opening_mm[i - 1])));
+  else if (after_previous && i > 1 && x < d.opening_mm[i - 1] * kMinOpeningRatio)
+    errors.push_back(at(d, xp, fmt::format("opening_mm: must be at least {:g} % above the previous opening {} (got {}): sieves "
+                                           "closer than that cannot be told apart",
+                                           (kMinOpeningRatio - 1) * 100, d.opening_mm[i - 1], x)));
   if (!std::isfinite(w) || w < 0) errors.push_back(at(d, wp, "retained_g: must be a finite number ≥ 0"));
 }
 
@@ -174,15 +178,21 @@ LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
   double mx = 0, my = 0;
   for (std::size_t i = 0; i < x.size(); ++i) mx += x[i], my += y[i];
   mx /= n, my /= n;
+  // The deviations scaled by powers of two (exactly, so ordinary data give the same bits) keep their
+  // squares from underflowing: heights of 1e-199 apart once gave syy = 0 and "all points equal".
+  double ax = 0, ay = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) ax = std::max(ax, std::abs(x[i] - mx)), ay = std::max(ay, std::abs(y[i] - my));
+  const int ex = ax > 0 ? std::ilogb(ax) : 0, ey = ay > 0 ? std::ilogb(ay) : 0;
   double sxx = 0, syy = 0, sxy = 0;
   for (std::size_t i = 0; i < x.size(); ++i) {
-    sxx += (x[i] - mx) * (x[i] - mx);
-    syy += (y[i] - my) * (y[i] - my);
-    sxy += (x[i] - mx) * (y[i] - my);
+    const double dx = std::ldexp(x[i] - mx, -ex), dy = std::ldexp(y[i] - my, -ey);
+    sxx += dx * dx;
+    syy += dy * dy;
+    sxy += dx * dy;
   }
   LineFit f;
   f.points = static_cast<int>(x.size());
-  f.slope = sxy / sxx;
+  f.slope = std::ldexp(sxy / sxx, ey - ex);
   f.intercept = my - f.slope * mx;
   f.r = syy > 0 ? sxy / std::sqrt(sxx * syy) : std::nan("");
   return f;
@@ -229,19 +239,24 @@ double normal_quantile(double p) {
 namespace {
 /// The log-normal heights are measured from the 99.9 % oversize line (§3.1.3; soil-outcomes.md §2.2).
 double ln_baseline() { return normal_quantile(0.001); }
-/// The name of the first number of `f` that is not finite, if any (`openings_mm` name the rows).
-std::optional<std::string> first_non_finite(const LawFit& f, const std::vector<double>& openings_mm) {
-  for (const auto& [name, v] : f.params)
-    if (!std::isfinite(v)) return name;
-  const std::pair<const char*, double> named[] = {{"mean_mm", f.mean_mm}, {"sd_mm", f.sd_mm}, {"x50_mm", f.x50_mm},
-                                                  {"passing_10mm_pct", f.passing_10mm_pct},
-                                                  {"passing_20mm_pct", f.passing_20mm_pct}};
-  for (const auto& [name, v] : named)
-    if (!std::isfinite(v)) return name;
+/// Why `f` cannot be reported, if it cannot: a number that is not finite, or a size (a parameter
+/// or moment in mm) beyond ±kMaxFittedSizeMm. `openings_mm` name the rows.
+std::optional<std::string> unreportable(const LawFit& f, const std::vector<double>& openings_mm) {
+  const auto judge = [](std::string_view name, double v) -> std::optional<std::string> {
+    if (!std::isfinite(v)) return fmt::format("{} is not a finite number", name);
+    if (name.ends_with("_mm") && std::abs(v) > kMaxFittedSizeMm)
+      return fmt::format("{} is {:.3g} mm, beyond ±{:g} mm", name, v, kMaxFittedSizeMm);
+    return std::nullopt;
+  };
+  std::vector<std::pair<std::string, double>> named = f.params;
+  named.insert(named.end(), {{"mean_mm", f.mean_mm}, {"sd_mm", f.sd_mm}, {"x50_mm", f.x50_mm},
+                             {"passing_10mm_pct", f.passing_10mm_pct}, {"passing_20mm_pct", f.passing_20mm_pct}});
   for (std::size_t i = 0; i < f.fitted_pct.size(); ++i) {
-    if (!std::isfinite(f.fitted_pct[i])) return fmt::format("fitted_pct at {:g} mm", openings_mm[i]);
-    if (f.deviation_pct[i] && !std::isfinite(*f.deviation_pct[i])) return fmt::format("deviation_pct at {:g} mm", openings_mm[i]);
+    named.emplace_back(fmt::format("fitted_pct at {} mm", openings_mm[i]), f.fitted_pct[i]);
+    if (f.deviation_pct[i]) named.emplace_back(fmt::format("deviation_pct at {} mm", openings_mm[i]), *f.deviation_pct[i]);
   }
+  for (const auto& [name, v] : named)
+    if (auto why = judge(name, v)) return why;
   return std::nullopt;
 }
 double weibull_shape(Law l) { return l == Law::weibull_m0_5 ? 0.5 : l == Law::weibull_m1 ? 1.0 : 2.0; }
@@ -309,14 +324,20 @@ SieveFitResult fit_sieve(const SieveData& data, const FitOptions& options) {
       // Openings strictly increase, so x is constant only when they are too close to tell apart on a log scale.
       const bool same_x = std::adjacent_find(X.begin(), X.end(), std::not_equal_to<>()) == X.end();
       std::string list;
-      for (double x : f.openings_mm) list += fmt::format("{}{:g}", list.empty() ? "" : ", ", x);
+      for (double x : f.openings_mm) list += fmt::format("{}{}", list.empty() ? "" : ", ", x);
       const std::size_t first = rows.empty() ? 0 : rows.front();
+      double r_lo = 1, r_hi = 0;
+      for (std::size_t i : rows) r_lo = std::min(r_lo, sh.R[i]), r_hi = std::max(r_hi, sh.R[i]);
       fail({at(data, pos_of(data, first, same_x ? 0 : 1),
                same_x ? fmt::format("{}: the openings of its points ({} mm) are too close together to tell apart on a log "
                                     "scale: no line can be fitted",
                                     title(law), list)
-                      : fmt::format("{}: its points (openings {} mm) all have the same R1 = {:.6g}: no line can be fitted",
-                                    title(law), list, sh.R[first]))});
+               : r_lo == r_hi
+                   ? fmt::format("{}: its points (openings {} mm) all have the same R1 = {:.6g}: no line can be fitted",
+                                 title(law), list, r_lo)
+                   : fmt::format("{}: its points (openings {} mm, R1 from {:.17g} to {:.17g}) are all equal on this law's "
+                                 "scale: no line can be fitted",
+                                 title(law), list, r_lo, r_hi))});
     }
     const double s = f.line.slope, c = f.line.intercept;
     switch (law) {
@@ -368,11 +389,11 @@ SieveFitResult fit_sieve(const SieveData& data, const FitOptions& options) {
       f.fitted_pct.push_back(100 * W);
       f.deviation_pct.push_back(W > 0 ? std::optional(100 * (res.fraction[i] - W) / W) : std::nullopt);  // eq. (13)
     }
-    if (const auto bad = first_non_finite(f, xs))
+    if (const auto why = unreportable(f, xs))
       fail({at(data, whole(data),
-               fmt::format("{}: the fit's {} is not a finite number (slope {:.6g}, intercept {:.6g}): the data are too far "
-                           "from this law to report it, and sieve-fit reports every law or none",
-                           title(law), *bad, s, c))});
+               fmt::format("{}: the fit's {} (slope {:.6g}, intercept {:.6g}): the data are too far from this law to "
+                           "report it, and sieve-fit reports every law or none",
+                           title(law), *why, s, c))});
     res.laws.push_back(std::move(f));
   }
   auto best_of = [&](auto pick) {

@@ -23,6 +23,12 @@ struct Options {
   bool json = false;
 };
 
+/// `v` with `decimals` decimals, or in 3 significant digits when that would take more than a column
+/// (a slope of 1e11, a deviation of 1e20 % where a law fits a class a trillionth of the mass).
+std::string fixed(double v, int decimals) {
+  return std::abs(v) < 1e7 ? fmt::format("{:.{}f}", v, decimals) : fmt::format("{:.3g}", v);
+}
+
 json law_json(const soil::LawFit& f) {
   json j{{"r", tidy(f.line.r)}, {"slope", tidy(f.line.slope)}, {"intercept", tidy(f.line.intercept)}, {"points", f.line.points}};
   json used = json::array();
@@ -78,9 +84,9 @@ int run(const Options& o) {
     std::string params;
     for (const auto& [k, v] : f.params)
       if (k != "x50_mm" && k != "a" && k != "b" && k != "c") params += fmt::format("{}{} {:.4g}", params.empty() ? "" : ", ", k, v);
-    fmt::print("  {:<17} {:>3} {:>7.4f} {:>9.5f} {:>9.5f}  {:<34} {:>8.2f} {:>7.2f} {:>7.2f} {:>7.1f} {:>7.1f}\n",
-               soil::title(f.law), f.line.points, f.line.r, f.line.slope, f.line.intercept, params, f.mean_mm, f.sd_mm,
-               f.x50_mm, f.passing_10mm_pct, f.passing_20mm_pct);
+    fmt::print("  {:<17} {:>3} {:>7.4f} {:>9} {:>9}  {:<34} {:>8.2f} {:>7.2f} {:>7.2f} {:>7.1f} {:>7.1f}\n",
+               soil::title(f.law), f.line.points, f.line.r, fixed(f.line.slope, 5), fixed(f.line.intercept, 5), params,
+               f.mean_mm, f.sd_mm, f.x50_mm, f.passing_10mm_pct, f.passing_20mm_pct);
   }
   fmt::print("\n  relative deviation ε = (measured − fitted)/fitted (eqs 12–13), %, per sieve\n  {:>10}", "opening mm");
   for (const auto& f : res.laws) fmt::print(" {:>17}", soil::title(f.law));
@@ -88,7 +94,7 @@ int run(const Options& o) {
   for (std::size_t i = 0; i < data.opening_mm.size(); ++i) {
     fmt::print("  {:>10g}", data.opening_mm[i]);
     for (const auto& f : res.laws)
-      fmt::print(" {:>17}", f.deviation_pct[i] ? fmt::format("{:.1f}", *f.deviation_pct[i]) : std::string("—"));
+      fmt::print(" {:>17}", f.deviation_pct[i] ? fixed(*f.deviation_pct[i], 1) : std::string("—"));
     fmt::print("\n");
   }
   fmt::print("\n  points each line used (openings, mm; 0 with --include-origin is the origin point):\n");

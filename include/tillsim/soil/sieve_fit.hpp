@@ -20,6 +20,12 @@ struct SourcePos {
 /// The smallest and largest sieve opening accepted, mm: a sieve is a physical mesh, and openings
 /// far outside this range make the laws' parameters overflow.
 inline constexpr double kMinOpeningMm = 0.001, kMaxOpeningMm = 10000;
+/// Each sieve's opening is at least this times the one below it (0.1 % more; real series step by
+/// 2 % or more): closer openings make the lines' slopes arbitrary.
+inline constexpr double kMinOpeningRatio = 1.001;
+/// The largest size (parameter, mean, SD, x₅₀, in mm) a fitted law may report: 100 times the
+/// largest opening; beyond, the data are too far from the law for its numbers to mean anything.
+inline constexpr double kMaxFittedSizeMm = 1e6;
 /// The most rows a sieve file may have (the output grows as rows × laws).
 inline constexpr std::size_t kMaxSieves = 1000;
 
@@ -35,7 +41,8 @@ struct SieveData {
 };
 
 /// Parses `opening_mm,retained_g` CSV (core::read_csv) and checks it: numbers, openings strictly
-/// increasing from the pan (0), each other one from kMinOpeningMm to kMaxOpeningMm, at most
+/// increasing from the pan (0), each other one from kMinOpeningMm to kMaxOpeningMm and at least
+/// kMinOpeningRatio times the one before (the pan aside), at most
 /// kMaxSieves rows, masses finite
 /// and ≥ 0 with a positive total that does not overflow, at least 3 sieves with mass both above
 /// and below them. Throws core::InputError with every problem (FILE:LINE:COL) at once.
@@ -57,7 +64,8 @@ struct LineFit {
   double r = 0, slope = 0, intercept = 0;
   int points = 0;
 };
-/// Needs ≥ 2 points with distinct x; r is NaN when y is constant.
+/// Needs ≥ 2 points with distinct x; r is NaN when y is constant. Points far below or above 1 lose
+/// nothing to underflow or overflow (the sums are taken on deviations scaled by powers of two).
 [[nodiscard]] LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y);
 
 /// One law fitted. The line's variables (§2.2–2.3):
@@ -104,7 +112,8 @@ struct SieveFitResult {
 
 /// Fits every law; throws core::InputError for data check_sieve_data rejects, for a law whose
 /// points give no line (all of one R₁, or openings too close to tell apart), and for a law whose
-/// parameters, moments or deviations are not finite numbers (every law is reported, or none).
+/// parameters, moments or deviations are not finite numbers or whose sizes exceed
+/// kMaxFittedSizeMm (every law is reported, or none).
 [[nodiscard]] SieveFitResult fit_sieve(const SieveData& data, const FitOptions& options = {});
 
 /// The standard normal CDF Φ and its inverse (Acklam's rational start, refined by Halley steps).

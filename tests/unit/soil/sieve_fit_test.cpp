@@ -213,7 +213,29 @@ TEST(SieveFit, OpeningsOutsideTheSieveRangeAreRefusedAtTheirRows) {
   // The ends of the range are sieves.
   EXPECT_EQ(errors_of(h + "0,1\n0.001,1\n1,1\n10000,1\n20000,0\n"),
             "in.csv:6:1: opening_mm: a sieve opening must be from 0.001 to 10000 mm (got 20000)\n");
-  EXPECT_EQ(errors_of(h + "0,1\n0.001,1\n1,1\n10000,1\n"), "");
+  EXPECT_EQ(errors_of(h + "0,1\n0.001,1\n0.002,1\n0.004,1\n10000,0\n"), "");
+}
+
+TEST(SieveFit, OpeningsCloserThanATenthOfAPercentAreRefused) {
+  // Reproduced: 954.5, 954.6 and 955.4 mm under 1e100 g fitted Weibull m = 0.5 with η = 1.3e196 mm
+  // and printed a mean of 200 digits. 954.6/954.5 = 1.000105 and 955.4/954.6 = 1.00084, both below
+  // 1.001: each is refused at its row (lines 4 and 5); the pan's step (from 0) is not judged.
+  const std::string h = "opening_mm,retained_g\n";
+  EXPECT_EQ(errors_of(h + "0,2\n954.5,2\n954.6,76\n955.4,1e100\n"),
+            "in.csv:4:1: opening_mm: must be at least 0.1 % above the previous opening 954.5 (got 954.6): sieves closer than "
+            "that cannot be told apart\n"
+            "in.csv:5:1: opening_mm: must be at least 0.1 % above the previous opening 954.6 (got 955.4): sieves closer than "
+            "that cannot be told apart\n");
+  EXPECT_EQ(errors_of(h + "0,1\n1,1\n1.001,1\n1.002002,1\n"), "");  // exactly 0.1 % apart (1.001 · 1.001 = 1.002001)
+}
+
+TEST(SieveFit, ALawWhoseSizesAreBeyondAKilometreIsRefused) {
+  // Hand calculation: equal masses on 0.001, 1 and 10000 mm give the log-normal a σ of log₁₀ x of
+  // 1/0.1914 = 5.22 decades, so its mean x₅₀·exp((ln 10 · 5.22)²/2) is about 6e31 mm (5.72e31 as
+  // computed): finite, but no clod. Refused at the header, as every law is reported or none.
+  EXPECT_EQ(errors_of("opening_mm,retained_g\n0,1\n0.001,1\n1,1\n10000,1\n"),
+            "in.csv:1:1: log-normal: the fit's mean_mm is 5.72e+31 mm, beyond ±1e+06 mm (slope 0.191409, intercept 3.02643): "
+            "the data are too far from this law to report it, and sieve-fit reports every law or none\n");
 }
 
 TEST(SieveFit, MoreSievesThanTheLimitAreRefusedAtTheFirstBeyondIt) {
