@@ -153,13 +153,16 @@ std::vector<Case> parse_movement_csv(std::string_view text, const std::string& f
     }
     if (case_name.empty() || plot_name.empty() || !kcl || (!pre && !post)) continue;
     const auto k = static_cast<std::size_t>(*kcl);
-    // The inequality method divides by the KCl layer's pre-tillage EC less each other layer's.
+    // The inequality method divides by the KCl layer's pre-tillage EC less each other layer's: equal
+    // ones gave ±inf, nearly equal ones bounds of 1e27 %.
     if (pre && ec_ok)
-      for (std::size_t other = 0; other < 3; ++other)
-        if (other != k && ec(static_cast<int>(k)) == ec(static_cast<int>(other)))
-          err(4 + k, fmt::format("{}_uS_cm: the KCl layer's pre-tillage EC equals the {} layer's ({:g} µS/cm): the inequality "
-                                 "method (24)-(32) divides by their difference",
-                                 kLayerNames[k], kLayerNames[other], ec(static_cast<int>(k))));
+      for (std::size_t other = 0; other < 3; ++other) {
+        const double ek = ec(static_cast<int>(k)), eo = ec(static_cast<int>(other));
+        if (other != k && std::abs(ek - eo) < kMinKclContrast * std::max(ek, eo))
+          err(4 + k, fmt::format("{}_uS_cm: the KCl layer's pre-tillage EC {:g} is within {:g} % of the {} layer's {:g} µS/cm: "
+                                 "the inequality method (24)-(32) divides by their difference",
+                                 kLayerNames[k], ek, 100 * kMinKclContrast, kLayerNames[other], eo));
+      }
     auto [ci, new_case] = case_index.try_emplace(case_name, CaseIndex{cases.size(), {}});
     if (new_case) cases.push_back(Case{case_name, {}});
     Case& c = cases[ci->second.at];

@@ -126,9 +126,19 @@ TEST(SoilMovementCli, AKclLayerEcEqualToAnotherIsAnErrorNotAnInfinity) {
     const auto r = tillsim("soil-movement " + path.string() + json);
     EXPECT_EQ(r.rc, 3);
     EXPECT_EQ(r.out, "");
-    EXPECT_EQ(r.err, path.string() + ":2:15: upper_uS_cm: the KCl layer's pre-tillage EC equals the middle layer's (300 µS/cm): "
-                                     "the inequality method (24)-(32) divides by their difference\n");
+    EXPECT_EQ(r.err, path.string() + ":2:15: upper_uS_cm: the KCl layer's pre-tillage EC 300 is within 0.1 % of the middle "
+                                     "layer's 300 µS/cm: the inequality method (24)-(32) divides by their difference\n");
   }
+  // Nearly equal (300.0000001) gave bounds of 10⁹ % and more; 300.4 is 0.13 % above 300 and allowed
+  // (300.3 is 0.0999 % of itself above it, refused).
+  std::ofstream(path) << "case,plot,kcl_layer,stage,upper_uS_cm,middle_uS_cm,lower_uS_cm\n"
+                         "A,A,upper,pre,300.0000001,300,200\n"
+                         "A,A,upper,post,250,260,250\n";
+  EXPECT_EQ(tillsim("soil-movement " + path.string()).rc, 3);
+  std::ofstream(path) << "case,plot,kcl_layer,stage,upper_uS_cm,middle_uS_cm,lower_uS_cm\n"
+                         "A,A,upper,pre,300.4,300,200\n"
+                         "A,A,upper,post,250,260,250\n";
+  EXPECT_EQ(tillsim("soil-movement " + path.string()).rc, 0);
 }
 
 TEST(SoilMovementCli, EcValuesNearZeroAreRefused) {

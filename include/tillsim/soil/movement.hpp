@@ -95,6 +95,9 @@ struct Case {
 /// The EC values a movement file may give, µS/cm: from below ultra-pure water (0.055) to far above
 /// any soil; the floor keeps the bounds' divisions (by differences of two ECs) finite.
 inline constexpr double kMinEc_uS_cm = 0.001, kMaxEc_uS_cm = 1e6;
+/// How far, relatively, a plot's KCl layer's pre-tillage EC must stand from each other layer's
+/// (the thesis' stand 10 times apart): the bounds divide by the difference.
+inline constexpr double kMinKclContrast = 0.001;
 
 /// The most rows a movement file may have (10000 plots): the JSON output holds about 1.7 kB a plot.
 inline constexpr std::size_t kMaxMovementRows = 20000;
@@ -103,8 +106,8 @@ inline constexpr std::size_t kMaxMovementRows = 20000;
 inline constexpr std::string_view kMovementCsvHeader = "case,plot,kcl_layer,stage,upper_uS_cm,middle_uS_cm,lower_uS_cm";
 
 /// Parses a movement CSV (core::read_csv). Every problem (header, field count, unknown layer or
-/// stage, an EC outside kMinEc_uS_cm…kMaxEc_uS_cm, a pre-tillage KCl-layer EC equal to another
-/// layer's, a plot without its pre or post row or with two of one, two plots of a case with KCl in
+/// stage, an EC outside kMinEc_uS_cm…kMaxEc_uS_cm, a pre-tillage KCl-layer EC within
+/// kMinKclContrast of another layer's, a plot without its pre or post row or with two of one, two plots of a case with KCl in
 /// the same layer, more than kMaxMovementRows rows) is reported at once as core::InputError,
 /// FILE:LINE:COL.
 /// Cases keep their order of first appearance, plots theirs within a case.

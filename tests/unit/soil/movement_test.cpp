@@ -288,8 +288,8 @@ TEST(SoilMovement, ParseReportsEveryProblemWithItsPosition) {
         "m.csv:4:25: lower_uS_cm: must be a number from 0.001 to 1000000 (µS/cm)",
         "m.csv:5:1: plot 'Y' of case 'p1' has no post row",
         "m.csv:5:6: kcl_layer: plot 'X' of case 'p1' (line 3) already has KCl in the upper layer",
-        "m.csv:5:16: upper_uS_cm: the KCl layer's pre-tillage EC equals the lower layer's (100 µS/cm): the inequality "
-        "method (24)-(32) divides by their difference",
+        "m.csv:5:16: upper_uS_cm: the KCl layer's pre-tillage EC 100 is within 0.1 % of the lower layer's 100 µS/cm: the "
+        "inequality method (24)-(32) divides by their difference",
         "m.csv:6:12: stage: plot 'X' of case 'p1' already has a pre row on line 3",
         "m.csv:7:6: kcl_layer: must be upper, middle or lower (got 'bottom')",
         "m.csv:8:12: stage: must be pre or post (got 'during')",
