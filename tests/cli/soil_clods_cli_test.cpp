@@ -106,6 +106,19 @@ TEST(SieveFitCli, NoNonFiniteNumberIsEverPrinted) {
   }
 }
 
+TEST(SieveFitCli, APathThatIsNotUtf8IsAUsageErrorWithJson) {
+  // Reproduced: a file named "caf\xE9.csv" (Latin-1) made the JSON writer throw: "error:
+  // [json.exception.type_error.316] ...", exit 1. The path is an argument: exit 2 naming FILE. Text
+  // output prints the path as it is.
+  const fs::path latin1 = scratch() / "caf\xE9.csv";
+  fs::copy_file(soil("table_3_1_4.csv"), latin1, fs::copy_options::overwrite_existing);
+  const auto r = tillsim("sieve-fit --json '" + latin1.string() + "'");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err, "tillsim sieve-fit: FILE: byte 0xE9 of the path is not UTF-8, which --json cannot print\n");
+  EXPECT_EQ(tillsim("sieve-fit '" + latin1.string() + "'").rc, 0);
+}
+
 TEST(SieveFitCli, AHeaderWithoutRowsIsAnErrorAtTheHeader) {
   const fs::path empty = scratch() / "header_only.csv";
   std::ofstream(empty) << "opening_mm,retained_g\n";

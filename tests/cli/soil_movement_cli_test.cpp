@@ -130,7 +130,7 @@ TEST(SoilMovementCli, AKclLayerEcEqualToAnotherIsAnErrorNotAnInfinity) {
                                      "layer's 300 µS/cm: the inequality method (24)-(32) divides by their difference\n");
   }
   // Nearly equal (300.0000001) gave bounds of 10⁹ % and more; 300.4 is 0.13 % above 300 and allowed
-  // (300.3 is 0.0999 % of itself above it, refused).
+  // (300.3 differs from 300 by 0.0999 % of 300.3, refused).
   std::ofstream(path) << "case,plot,kcl_layer,stage,upper_uS_cm,middle_uS_cm,lower_uS_cm\n"
                          "A,A,upper,pre,300.0000001,300,200\n"
                          "A,A,upper,post,250,260,250\n";
@@ -139,6 +139,16 @@ TEST(SoilMovementCli, AKclLayerEcEqualToAnotherIsAnErrorNotAnInfinity) {
                          "A,A,upper,pre,300.4,300,200\n"
                          "A,A,upper,post,250,260,250\n";
   EXPECT_EQ(tillsim("soil-movement " + path.string()).rc, 0);
+}
+
+TEST(SoilMovementCli, APathThatIsNotUtf8IsAUsageErrorWithJson) {
+  // Reproduced: "m\xE9.csv" made the JSON writer throw (exit 1); now exit 2 naming FILE.
+  const fs::path latin1 = scratch() / "m\xE9.csv";
+  fs::copy_file(scenario_path("soil/movement_upcut.csv"), latin1, fs::copy_options::overwrite_existing);
+  const auto r = tillsim("soil-movement --json '" + latin1.string() + "'");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_EQ(r.err, "tillsim soil-movement: FILE: byte 0xE9 of the path is not UTF-8, which --json cannot print\n");
+  EXPECT_EQ(tillsim("soil-movement '" + latin1.string() + "'").rc, 0);
 }
 
 TEST(SoilMovementCli, EcValuesNearZeroAreRefused) {

@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "tillsim/core/io.hpp"
 #include "tillsim/core/tidy.hpp"
+#include "tillsim/core/utf8.hpp"
 #include "tillsim/soil/sieve_fit.hpp"
 
 namespace tillsim::cli {
@@ -51,6 +52,12 @@ json law_json(const soil::LawFit& f) {
 }
 
 int run(const Options& o) {
+  // The JSON echoes the path, and a JSON writer takes UTF-8 only.
+  if (const auto bad = core::first_invalid_utf8(o.file); bad && o.json) {
+    usage_error("sieve-fit", "FILE", fmt::format("byte 0x{:02X} of the path is not UTF-8, which --json cannot print",
+                                                 static_cast<unsigned char>(o.file[*bad])));
+    return kUsageError;
+  }
   const auto data = soil::parse_sieve_csv(core::read_input_file(o.file), o.file);
   const auto res = soil::fit_sieve(data, {.include_origin = o.include_origin});
   if (o.json) {

@@ -18,6 +18,7 @@
 #include "tillsim/core/diagnostic.hpp"
 #include "tillsim/core/io.hpp"
 #include "tillsim/core/tidy.hpp"
+#include "tillsim/core/utf8.hpp"
 #include "tillsim/soil/movement.hpp"
 
 namespace tillsim::cli {
@@ -121,6 +122,12 @@ std::optional<double> max_difference_pct(const std::optional<Eigen::Matrix3d>& l
 }
 
 int run(const Options& o) {
+  // The JSON echoes the path, and a JSON writer takes UTF-8 only.
+  if (const auto bad = core::first_invalid_utf8(o.path); bad && o.json) {
+    usage_error("soil-movement", "FILE", fmt::format("byte 0x{:02X} of the path is not UTF-8, which --json cannot print",
+                                                     static_cast<unsigned char>(o.path[*bad])));
+    return kUsageError;
+  }
   const auto cases = soil::parse_movement_csv(core::read_input_file(o.path), o.path);
   std::vector<soil::CaseResult> results;
   std::vector<core::Diagnostic> errors;
