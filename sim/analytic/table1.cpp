@@ -42,9 +42,8 @@ std::vector<PrintedCell> parse_table1_csv(std::string_view text, const std::stri
   std::vector<core::Diagnostic> errors;
   std::vector<PrintedCell> cells;
   std::set<std::pair<int, double>> seen;
-  core::CsvTable table = core::read_csv(text, kHeader, 4, file_name, errors);
-  core::limit_rows(table, kMaxTable1Cells, "every cell is simulated three times", file_name, errors);
-  for (const core::CsvRow& row : table.rows) {
+  const core::CsvRowLimit limit{kMaxTable1Cells, "every cell is simulated three times"};
+  for (const core::CsvRow& row : core::read_csv(text, kHeader, 4, file_name, errors, limit).rows) {
     const auto& fields = row.fields;
     auto error = [&](int i, std::string msg) { errors.push_back(core::at(file_name, fields[i], std::move(msg))); };
     PrintedCell cell;

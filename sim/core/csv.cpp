@@ -45,19 +45,26 @@ struct RawField {
   std::size_t begin = 0, end = 0;
 };
 
-/// A record's fields, or nothing when it is malformed (the error appended, the cursor past it).
-/// `name(i)` prefixes messages about field i.
-template <class Name>
-std::optional<std::vector<RawField>> read_record(Cursor& c, const std::string& file, Name name, std::vector<Diagnostic>& errors) {
+/// One record: its first `keep` fields and how many it has (a line of a million commas is counted,
+/// not stored).
+struct Record {
   std::vector<RawField> fields;
-  for (;;) {
+  std::size_t count = 0;
+};
+
+/// A record, or nothing when it is malformed (the error appended, the cursor past it). `name(i)`
+/// prefixes messages about field i.
+template <class Name>
+std::optional<Record> read_record(Cursor& c, std::size_t keep, const std::string& file, Name name, std::vector<Diagnostic>& errors) {
+  Record r;
+  for (;; ++r.count) {
     RawField f{{{}, c.line(), c.col()}, c.pos(), c.pos()};
     if (c.at('"')) {
       c.advance();
       for (;;) {
         if (c.done()) {
           errors.push_back(at(file, f.field, fmt::format("{}unterminated quoted field: no closing '\"' before the end of the file",
-                                                         name(fields.size()))));
+                                                         name(r.count))));
           return std::nullopt;
         }
         if (c.at('"')) {
@@ -71,7 +78,7 @@ std::optional<std::vector<RawField>> read_record(Cursor& c, const std::string& f
         const auto b = static_cast<unsigned char>(c.peek());
         errors.push_back({file, c.line(), c.col(),
                           fmt::format("{}after a quoted field's closing '\"' must come ',' or the end of the line (got {})",
-                                      name(fields.size()), b >= 0x20 && b < 0x7F ? fmt::format("'{}'", c.peek())
+                                      name(r.count), b >= 0x20 && b < 0x7F ? fmt::format("'{}'", c.peek())
                                                                                   : fmt::format("byte 0x{:02X}", b))});
         c.skip_line();
         return std::nullopt;
@@ -80,13 +87,14 @@ std::optional<std::vector<RawField>> read_record(Cursor& c, const std::string& f
       while (!c.at(',') && !c.at_line_end()) f.field.text += c.peek(), c.advance();
     }
     f.end = c.pos();
-    fields.push_back(std::move(f));
+    if (r.fields.size() < keep) r.fields.push_back(std::move(f));
     if (c.at(',')) {
       c.advance();
       continue;
     }
     c.skip_line();  // the CR, if any, and the LF
-    return fields;
+    ++r.count;
+    return r;
   }
 }
 
@@ -112,19 +120,12 @@ std::vector<std::string_view> split(std::string_view s) {
 
 }  // namespace
 
-void limit_rows(CsvTable& table, std::size_t max_rows, std::string_view why, const std::string& file_name,
-                std::vector<Diagnostic>& errors) {
-  if (table.rows.size() <= max_rows) return;
-  errors.push_back({file_name, table.rows[max_rows].line, 1, fmt::format("more than {} data rows: {}", max_rows, why)});
-  table.rows.resize(max_rows);
-}
-
 Diagnostic at(const std::string& file_name, const CsvField& field, std::string message) {
   return {file_name, field.line, field.col, std::move(message)};
 }
 
 CsvTable read_csv(std::string_view text, std::string_view header, std::size_t fields, const std::string& file_name,
-                  std::vector<Diagnostic>& errors) {
+                  std::vector<Diagnostic>& errors, const CsvRowLimit& limit) {
   CsvTable table;
   // A UTF-8 byte-order mark (Excel's "CSV UTF-8") is not part of the header; columns count after it.
   if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
@@ -135,7 +136,7 @@ CsvTable read_csv(std::string_view text, std::string_view header, std::size_t fi
   };
   bool header_seen = false;
   bool rejected = false;  // a record was left out since the last row taken
-  int records = 0;
+  std::size_t records = 0;
   Cursor c(text);
   while (!c.done()) {
     if (c.at('#') || c.at_line_end()) {  // a comment or a blank line
@@ -146,23 +147,26 @@ CsvTable read_csv(std::string_view text, std::string_view header, std::size_t fi
     if (!header_seen) {
       header_seen = true;
       table.header_line = line;
-      const auto got = read_record(c, file_name, header_name, errors);
-      bool same = got && got->size() == names.size();
-      for (std::size_t i = 0; same && i < names.size(); ++i) same = (*got)[i].field.text == names[i];
+      const auto got = read_record(c, names.size(), file_name, header_name, errors);
+      bool same = got && got->count == names.size();
+      for (std::size_t i = 0; same && i < names.size(); ++i) same = got->fields[i].field.text == names[i];
       if (got && !same) errors.push_back({file_name, line, 1, fmt::format("header must be '{}'", header)});
       continue;
     }
-    ++records;
-    auto got = read_record(c, file_name, field_name, errors);
-    if (got && got->size() != fields) {
+    if (++records > limit.max_rows) {  // before the rows beyond are read, let alone worked on
+      errors.push_back({file_name, line, 1, fmt::format("more than {} data rows: {}", limit.max_rows, limit.why)});
+      break;
+    }
+    auto got = read_record(c, fields, file_name, field_name, errors);
+    if (got && got->count != fields) {
       errors.push_back({file_name, line, 1,
-                        fmt::format("expected {} comma-separated fields ({}), found {}", fields, header, got->size())});
+                        fmt::format("expected {} comma-separated fields ({}), found {}", fields, header, got->count)});
       got.reset();
     }
     // Every field's bytes are UTF-8, so no text a row gives can make an output writer fail later.
     bool valid = got.has_value();
-    for (std::size_t i = 0; got && i < got->size(); ++i) {
-      const RawField& f = (*got)[i];
+    for (std::size_t i = 0; got && i < got->fields.size(); ++i) {
+      const RawField& f = got->fields[i];
       if (const auto bad = first_invalid_utf8(text.substr(f.begin, f.end - f.begin))) {
         const auto [l, col] = position_in(text, f, f.begin + *bad);
         errors.push_back({file_name, l, col,
@@ -176,7 +180,7 @@ CsvTable read_csv(std::string_view text, std::string_view header, std::size_t fi
       continue;
     }
     CsvRow row{line, {}, rejected};
-    for (RawField& f : *got) row.fields.push_back(std::move(f.field));
+    for (RawField& f : got->fields) row.fields.push_back(std::move(f.field));
     table.rows.push_back(std::move(row));
     rejected = false;
   }

@@ -125,10 +125,8 @@ std::vector<Case> parse_movement_csv(std::string_view text, const std::string& f
   };
   std::map<std::string, CaseIndex> case_index;
   std::map<std::pair<std::string, std::string>, Seen> seen;  // (case, plot)
-  core::CsvTable table = core::read_csv(text, kMovementCsvHeader, 7, file_name, errors);
-  core::limit_rows(table, kMaxMovementRows, fmt::format("a movement file holds at most {} plots, two rows each", kMaxMovementRows / 2),
-                   file_name, errors);
-  for (const core::CsvRow& row : table.rows) {
+  const std::string why = fmt::format("a movement file holds at most {} plots, two rows each", kMaxMovementRows / 2);
+  for (const core::CsvRow& row : core::read_csv(text, kMovementCsvHeader, 7, file_name, errors, {kMaxMovementRows, why}).rows) {
     const auto& f = row.fields;
     auto err = [&](std::size_t i, std::string msg) { errors.push_back(core::at(file_name, f[i], std::move(msg))); };
     const std::string& case_name = f[0].text;

@@ -114,8 +114,8 @@ SieveData parse_sieve_csv(std::string_view text, const std::string& file_name) {
   std::vector<core::Diagnostic> errors;
   SieveData d;
   d.file = file_name;
-  core::CsvTable table = core::read_csv(text, "opening_mm,retained_g", 2, file_name, errors);
-  core::limit_rows(table, kMaxSieves, "a sieve stack has a few dozen sieves", file_name, errors);
+  const core::CsvTable table =
+      core::read_csv(text, "opening_mm,retained_g", 2, file_name, errors, {kMaxSieves, "a sieve stack has a few dozen sieves"});
   d.header_line = table.header_line;
   bool previous_read = true;
   for (std::size_t k = 0; k < table.rows.size(); ++k) {

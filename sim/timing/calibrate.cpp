@@ -52,8 +52,8 @@ path::Path turn_path_at(turn::TurnType type, double r, double x) {
 std::vector<Measurement> parse_measurements(std::string_view text, const std::string& file_name, int* header_line) {
   std::vector<core::Diagnostic> errors;
   std::vector<Measurement> out;
-  core::CsvTable table = core::read_csv(text, "series,x_m,y", 3, file_name, errors);
-  core::limit_rows(table, kMaxMeasurements, "calibrate fits at most this many measurements", file_name, errors);
+  const core::CsvTable table =
+      core::read_csv(text, "series,x_m,y", 3, file_name, errors, {kMaxMeasurements, "calibrate fits at most this many measurements"});
   if (header_line) *header_line = table.header_line;
   for (const core::CsvRow& row : table.rows) {
     const auto& f = row.fields;

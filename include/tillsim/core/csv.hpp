@@ -2,6 +2,8 @@
 /// Reading CSV data files (Table 1, the appendix measurements, sieve and soil-movement data) the
 /// way spreadsheets and pandas write them: RFC 4180, plus '#' comment lines.
 
+#include <cstddef>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -32,6 +34,14 @@ struct CsvTable {
   std::vector<CsvRow> rows;
 };
 
+/// A file kind's limit on its data rows, checked as they are read (before any work on them): the
+/// first record beyond `max_rows` is an error, "more than N data rows: `why`", and reading stops,
+/// so neither the rows kept nor the errors grow past the limit.
+struct CsvRowLimit {
+  std::size_t max_rows = std::numeric_limits<std::size_t>::max();
+  std::string_view why;
+};
+
 /// The records of `text` after its header, read as RFC 4180: fields separated by ',', records
 /// ended by LF or CRLF; a field that starts with '"' is quoted, may hold ',', '"' (doubled) and
 /// line breaks, and must end at its closing quote (a quote inside an unquoted field is an ordinary
@@ -40,14 +50,10 @@ struct CsvTable {
 /// `header` (comma-separated, in order). Appended to `errors`, each at its line and column, the
 /// record then left out: a wrong header, no header (line 1), no records after it (the header's
 /// line), an unterminated quote (where it opens), text after a closing quote, a record of other
-/// than `fields` fields, a byte that is not UTF-8 in a field (nothing invalid reaches an output).
+/// than `fields` fields, a byte that is not UTF-8 in a field (nothing invalid reaches an output),
+/// a record beyond `limit`.
 [[nodiscard]] CsvTable read_csv(std::string_view text, std::string_view header, std::size_t fields,
-                                const std::string& file_name, std::vector<Diagnostic>& errors);
-
-/// A file kind's limit on its rows, checked before the work on them starts: rows beyond the first
-/// `max_rows` are dropped, with one error at the first of them, "more than N data rows: `why`".
-void limit_rows(CsvTable& table, std::size_t max_rows, std::string_view why, const std::string& file_name,
-                std::vector<Diagnostic>& errors);
+                                const std::string& file_name, std::vector<Diagnostic>& errors, const CsvRowLimit& limit = {});
 
 /// `message` at the field's position.
 [[nodiscard]] Diagnostic at(const std::string& file_name, const CsvField& field, std::string message);

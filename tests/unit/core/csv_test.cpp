@@ -162,5 +162,29 @@ TEST(Csv, ARowAfterALeftOutRecordSaysSo) {
   EXPECT_FALSE(t.rows[2].follows_rejected);
 }
 
+TEST(Csv, ARowLimitStopsTheReadingAtTheFirstRecordBeyondIt) {
+  // Limit 2: records on lines 2 (bad: one field) and 3 count, line 4 is the first beyond; the bad
+  // record on line 5 is never read, so the errors cannot grow past the limit either.
+  std::vector<Diagnostic> errors;
+  const auto t = read_csv("a,b\n1\n2,3\n4,5\n6\n", "a,b", 2, "f.csv", errors, {2, "two at most"});
+  ASSERT_EQ(t.rows.size(), 1u);
+  EXPECT_EQ(t.rows[0].line, 3);
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_EQ(errors[0].str(), "f.csv:2:1: expected 2 comma-separated fields (a,b), found 1");
+  EXPECT_EQ(errors[1].str(), "f.csv:4:1: more than 2 data rows: two at most");
+  errors.clear();
+  EXPECT_EQ(read_csv("a,b\n1,2\n3,4\n", "a,b", 2, "f.csv", errors, {2, "two at most"}).rows.size(), 2u);
+  EXPECT_TRUE(errors.empty());
+}
+
+TEST(Csv, ALineOfManyFieldsIsCountedNotStored) {
+  // 100001 fields on one line: the count in the message is exact (the fields beyond the two
+  // expected are not kept).
+  std::vector<Diagnostic> errors;
+  (void)read_csv("a,b\n" + std::string(100000, ',') + "\n", "a,b", 2, "f.csv", errors);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].str(), "f.csv:2:1: expected 2 comma-separated fields (a,b), found 100001");
+}
+
 }  // namespace
 }  // namespace tillsim::core
