@@ -133,7 +133,7 @@ TEST(Csv, AWrongFieldCountIsReportedAtTheRecord) {
             "f.csv:3:1: expected 2 comma-separated fields (a,b), found 1\n");
 }
 
-TEST(Csv, ABytesThatIsNotUtf8IsAnErrorAtItsPosition) {
+TEST(Csv, AByteThatIsNotUtf8IsAnErrorAtItsPosition) {
   // "Ca" then Latin-1 é (E9) at column 3 of line 2, in field a; a JSON writer would throw on it later.
   EXPECT_EQ(errors_of("a,b\nCa\xE9n,2\n"), "f.csv:2:3: a: byte 0xE9 is not UTF-8 (tillsim reads CSV files as UTF-8)\n");
   // Inside quotes, after a quoted newline: the bad byte is on line 3, column 2.
