@@ -12,18 +12,40 @@
 
 namespace tillsim::soil {
 
+/// Where a value stands in its input file (1-based; 0 when built in code).
+struct SourcePos {
+  int line = 0, col = 0;
+};
+
+/// The smallest and largest sieve opening accepted, mm: a sieve is a physical mesh, and openings
+/// far outside this range make the laws' parameters overflow.
+inline constexpr double kMinOpeningMm = 0.001, kMaxOpeningMm = 10000;
+/// Each sieve's opening is at least this times the one below it (0.1 % more; real series step by
+/// 2 % or more): closer openings make the lines' slopes arbitrary.
+inline constexpr double kMinOpeningRatio = 1.001;
+/// The largest size (parameter, mean, SD, x₅₀, in mm) a fitted law may report: 100 times the
+/// largest opening; beyond, the data are too far from the law for its numbers to mean anything.
+inline constexpr double kMaxFittedSizeMm = 1e6;
+/// The most rows a sieve file may have (the output grows as rows × laws).
+inline constexpr std::size_t kMaxSieves = 1000;
+
 /// Masses retained on a sieve stack, finest first: opening 0 is the pan (everything passing the
 /// finest sieve); the last sieve keeps everything above it.
 struct SieveData {
   std::vector<double> opening_mm;
   std::vector<double> retained_g;
-  std::vector<int> line;  ///< input line of each row (0 when built in code), for diagnostics
-  std::string file;       ///< input name, for diagnostics
+  /// Where each row's opening and mass stand (empty when built in code), for diagnostics.
+  std::vector<std::array<SourcePos, 2>> at;
+  std::string file;     ///< input name, for diagnostics
+  int header_line = 0;  ///< where a problem of the data as a whole is reported (0: no file)
 };
 
-/// Parses `opening_mm,retained_g` CSV ('#' comments) and checks it: numbers, openings ≥ 0 strictly
-/// increasing from the pan (0), masses ≥ 0 with a positive total, at least 3 sieves with mass both
-/// above and below them. Throws core::InputError with every problem (FILE:LINE:COL) at once.
+/// Parses `opening_mm,retained_g` CSV (core::read_csv) and checks it: numbers, openings strictly
+/// increasing from the pan (0), each other one from kMinOpeningMm to kMaxOpeningMm and at least
+/// kMinOpeningRatio times the one before (the pan aside), at most
+/// kMaxSieves rows, masses finite
+/// and ≥ 0 with a positive total that does not overflow, at least 3 sieves with mass both above
+/// and below them. Throws core::InputError with every problem (FILE:LINE:COL) at once.
 [[nodiscard]] SieveData parse_sieve_csv(std::string_view text, const std::string& file_name);
 
 /// The same checks on data built in code; throws core::InputError.
@@ -42,7 +64,8 @@ struct LineFit {
   double r = 0, slope = 0, intercept = 0;
   int points = 0;
 };
-/// Needs ≥ 2 points with distinct x; r is NaN when y is constant.
+/// Needs ≥ 2 points with distinct x; r is NaN when y is constant. Points far below or above 1 lose
+/// nothing to underflow or overflow (the sums are taken on deviations scaled by powers of two).
 [[nodiscard]] LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y);
 
 /// One law fitted. The line's variables (§2.2–2.3):
@@ -87,7 +110,10 @@ struct SieveFitResult {
   [[nodiscard]] const LawFit& law(Law l) const;
 };
 
-/// Fits every law; throws core::InputError for data check_sieve_data rejects or a constant line.
+/// Fits every law; throws core::InputError for data check_sieve_data rejects, for a law whose
+/// points give no line (all of one R₁, or openings too close to tell apart), and for a law whose
+/// parameters, moments or deviations are not finite numbers or whose sizes exceed
+/// kMaxFittedSizeMm (every law is reported, or none).
 [[nodiscard]] SieveFitResult fit_sieve(const SieveData& data, const FitOptions& options = {});
 
 /// The standard normal CDF Φ and its inverse (Acklam's rational start, refined by Halley steps).
