@@ -13,6 +13,7 @@ option(TILLSIM_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(TILLSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TILLSIM_REQUIRE_MPI "Fail unless OpenMPI is found and tillsim-mpi is built" OFF)
 option(TILLSIM_BUILD_BENCHMARKS "Build the Google Benchmark suite (tillsim_bench)" ${PROJECT_IS_TOP_LEVEL})
+option(TILLSIM_FUZZ "Build the libFuzzer harnesses tillsim_fuzz_* (clang only; docs/reliability.md)" OFF)
 
 # Every dependency is a Debian 12 package (see tools/setup.sh); nothing is downloaded.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -36,6 +37,14 @@ add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 if(TILLSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(TILLSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TILLSIM_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage for libFuzzer in every object; only the harness executables link libFuzzer itself.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  add_link_options(-fsanitize=fuzzer-no-link)
 endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -51,6 +51,9 @@ add_dependencies(cli_test tillsim)
 tillsim_test(soil_movement_cli_test cli/soil_movement_cli_test.cpp)
 add_dependencies(soil_movement_cli_test tillsim)
 
+# The fuzz harnesses' corpora, replayed (tests/fuzz; docs/reliability.md).
+add_subdirectory(fuzz)
+
 # The MPI runner against the serial sweep, with 2 ranks; outside the sanitizer pass (label mpi).
 if(TARGET tillsim-mpi)
   add_test(NAME sweep_mpi

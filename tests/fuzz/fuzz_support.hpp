@@ -1,0 +1,110 @@
+#pragma once
+/// What every harness shares: the input as text, the documented errors taken as the normal answer
+/// to bad input (anything else escapes and is a finding), and a scenario run as `tillsim run` does
+/// it, within a work budget.
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "tillsim/core/diagnostic.hpp"
+#include "tillsim/report/field_map.hpp"
+#include "tillsim/report/report.hpp"
+#include "tillsim/run/run.hpp"
+#include "tillsim/scenario/load.hpp"
+#include "tillsim/vehicle/footprint.hpp"
+
+namespace tillsim::fuzz {
+
+/// Inputs longer than this are skipped: the shipped files are a few KiB, and a longer input only
+/// slows each run without reaching code a shorter one cannot.
+inline constexpr std::size_t kMaxInputBytes = 64 * 1024;
+
+inline std::string_view text_of(const std::uint8_t* data, std::size_t size) {
+  return {reinterpret_cast<const char*>(data), size};
+}
+
+/// Fields of one CSV line (up to its newline); a quoted field's commas and newlines are its own.
+inline std::size_t csv_fields(std::string_view line) {
+  std::size_t n = 1;
+  bool quoted = false;
+  for (const char c : line) {
+    if (c == '"')
+      quoted = !quoted;
+    else if (c == ',' && !quoted)
+      ++n;
+    else if (c == '\n' && !quoted)
+      break;
+  }
+  return n;
+}
+
+/// A broken promise of the library. Thrown past the harness, as any undocumented exception is: the
+/// replay names it and goes on to the next input, libFuzzer stops on it (an uncaught exception).
+class Broken : public std::logic_error {
+ public:
+  explicit Broken(const char* what) : std::logic_error(std::string("broken promise: ") + what) {}
+};
+
+inline void require(bool ok, const char* what) {
+  if (!ok) throw Broken(what);
+}
+
+/// An input error must say where and what: at least one diagnostic, none with an empty message.
+inline void check_diagnostics(const core::InputError& e) {
+  require(!e.diagnostics().empty(), "InputError without a diagnostic");
+  for (const auto& d : e.diagnostics()) {
+    require(!d.message.empty(), "a diagnostic without a message");
+    require(d.line >= 0 && d.col >= 0, "a diagnostic at a negative position");
+  }
+}
+
+/// Runs `f`; core::InputError (exit 3) and core::UsageError (exit 2) are the documented answers to
+/// bad input. Any other exception leaves the harness: libFuzzer and the replay report it.
+template <class F>
+void expect_documented_errors(F&& f) {
+  try {
+    f();
+  } catch (const core::InputError& e) {
+    check_diagnostics(e);
+  } catch (const core::UsageError& e) {
+    require(*e.what() != '\0', "UsageError without a message");
+  }
+}
+
+/// Whether a scenario is small enough to simulate inside a fuzz run (milliseconds, not minutes).
+/// The loader's ranges admit a 10 km square worked 1 cm at a time; such inputs test the planner's
+/// speed, not its correctness, and are left to the loader's own limits.
+inline bool within_budget(const scenario::Scenario& s, bool clearance) {
+  const double passes = (s.field.length_m + s.field.width_m) / s.implement.width_m;
+  if (!(passes <= 2000)) return false;
+  if (!clearance) return true;
+  // Every manoeuvre is swept at step_m: about a turn's length per pass, the turn's size set by the
+  // radius, the vehicle and the headland.
+  const double turn_m = 8 * (s.tractor.min_turn_radius_m + s.tractor.length_m + s.implement.length_m +
+                             s.implement.hitch_offset_m + s.field.headland_m);
+  return passes * turn_m / s.clearance.step_m <= 2e5;
+}
+
+/// Simulates `s` as `tillsim run` does and renders every output it writes: with the clearance off,
+/// then with it on (report: every manoeuvre measured, none failing the run).
+inline void run_scenario(scenario::Scenario s, const std::string& file) {
+  for (const auto mode : {check::ClearanceMode::off, check::ClearanceMode::report}) {
+    s.clearance.mode = mode;
+    if (!scenario::check(s).empty() || !within_budget(s, mode != check::ClearanceMode::off)) continue;
+    const run::RunResult r = run::simulate(s);
+    require(!r.methods.empty() && r.chosen < r.methods.size(), "a run without a chosen method");
+    const report::Provenance prov{file, report::scenario_hash(s)};
+    (void)report::summary_json(s, r, prov);
+    (void)report::summary_text(s, r);
+    (void)report::events_csv(r.result());
+    if (mode != check::ClearanceMode::off)
+      (void)report::field_map_svg(s.field, r.result(), vehicle::make_footprint(s.tractor, s.implement),
+                                  s.name.empty() ? file : s.name);
+  }
+}
+
+}  // namespace tillsim::fuzz
