@@ -45,6 +45,11 @@ if(TILLSIM_FUZZ)
   # Coverage for libFuzzer in every object; only the harness executables link libFuzzer itself.
   add_compile_options(-fsanitize=fuzzer-no-link)
   add_link_options(-fsanitize=fuzzer-no-link)
+  # Eigen and Box2D at -O0 under the sanitizers run the 1 ha scenario in 10 s, not 0.1 s: a Debug
+  # fuzz build is optimised a little, its assertions kept.
+  if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+    add_compile_options(-O1)
+  endif()
 endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

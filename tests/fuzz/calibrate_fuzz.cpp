@@ -24,8 +24,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       } catch (const std::invalid_argument&) {
       }
     };
-    for (const auto& [series, pts] : by)
-      if (pts.size() >= 3) skippable([&] { (void)timing::fit_line(pts); });
+    for (const auto& series : by)  // a lambda cannot capture a structured binding in clang 14
+      if (series.second.size() >= 3) skippable([&] { (void)timing::fit_line(series.second); });
     for (const double radius_m : {2.65, 0.5}) {
       for (const auto& s : timing::turn_series())
         skippable([&] { (void)timing::fit_turn_kinematic(timing::turn_of_series(s), by[s], radius_m); });

@@ -86,7 +86,7 @@ inline bool within_budget(const scenario::Scenario& s, bool clearance) {
   // radius, the vehicle and the headland.
   const double turn_m = 8 * (s.tractor.min_turn_radius_m + s.tractor.length_m + s.implement.length_m +
                              s.implement.hitch_offset_m + s.field.headland_m);
-  return passes * turn_m / s.clearance.step_m <= 2e5;
+  return passes * turn_m / s.clearance.step_m <= 1e6;  // the 1 ha default: 4·10⁵, 0.05 s in Release
 }
 
 /// Simulates `s` as `tillsim run` does and renders every output it writes: with the clearance off,

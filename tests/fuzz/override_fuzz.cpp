@@ -5,7 +5,7 @@
 #include "fuzz_support.hpp"
 
 namespace {
-/// The paper's default setting, given in full (scenarios/paper/default.yaml's keys).
+/// The paper's setting on a small field; the overrides change any key of it.
 constexpr std::string_view kBase = R"(schema_version: 1
 name: override base
 field: {length_m: 100, width_m: 50, headland_m: 7}

@@ -23,12 +23,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
 namespace {
 
-// What a harness may allocate, at once and in all: libFuzzer's default -malloc_limit_mb and
-// -rss_limit_mb, so an input that asks for gigabytes, or whose memory grows without end (a hang
-// that allocates), fails here as it does under libFuzzer, and soon.
-constexpr std::size_t kMaxAllocationBytes = std::size_t{2048} << 20;
-constexpr std::size_t kMaxHeapBytes = std::size_t{2048} << 20;
-
 #if defined(__has_feature)
 #if __has_feature(address_sanitizer)
 #define TILLSIM_REPLAY_ASAN 1
@@ -71,8 +65,13 @@ extern "C" const char* __asan_default_options() {
 }
 #else
 namespace {
+// What a harness may allocate, at once and in all: libFuzzer's default -malloc_limit_mb and
+// -rss_limit_mb, so an input that asks for gigabytes, or whose memory grows without end (a hang
+// that allocates), fails here as it does under libFuzzer, and soon.
+constexpr std::size_t kMaxAllocationBytes = std::size_t{2048} << 20;
+constexpr std::size_t kMaxHeapBytes = std::size_t{2048} << 20;
 std::atomic<std::size_t> g_heap_bytes{0};
-}
+}  // namespace
 void* operator new(std::size_t n) {
   if (n <= kMaxAllocationBytes && g_heap_bytes.load() + n <= kMaxHeapBytes)
     if (void* p = std::malloc(n ? n : 1)) {

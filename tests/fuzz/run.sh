@@ -16,7 +16,7 @@ if [ "${1:-}" = "--one" ]; then  # one harness; the parallel loop below calls th
   # In scenarios/sweeps a sweep seed's relative `scenario:` resolves as it does beside its file.
   cd "$root/scenarios/sweeps"
   rc=0
-  "$build/tests/fuzz/tillsim_fuzz_$h" "$out/corpus/$h" "$here/corpus/$h" "${dict[@]}" \
+  "$build/bin/tillsim_fuzz_$h" "$out/corpus/$h" "$here/corpus/$h" "${dict[@]}" \
       -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -malloc_limit_mb=2048 \
       -artifact_prefix="$out/findings/$h/" -print_final_stats=1 >"$out/$h.log" 2>&1 || rc=$?
   stats="$(grep -E '^stat::number_of_executed_units' "$out/$h.log" | awk '{print $2}')"
@@ -42,9 +42,11 @@ out="$(cd "$out" && pwd)"
 rm -rf "$out/findings" "$out"/*.rc
 
 # Two at a time: the machines have 2 cores.
+t0=$SECONDS
 status=0
 printf '%s\n' "${harnesses[@]}" | xargs -P 2 -I{} "$0" --one "$build" "$seconds" "$out" {} || status=$?
 passed=0
 for h in "${harnesses[@]}"; do [ "$(cat "$out/$h.rc" 2>/dev/null)" = 0 ] && passed=$((passed + 1)); done
+echo "fuzz: ${#harnesses[@]} harnesses, $seconds s each, in $((SECONDS - t0)) s" >&2
 echo "fuzz: $passed passed, $((${#harnesses[@]} - passed)) failed"
 [ "$status" -eq 0 ]
