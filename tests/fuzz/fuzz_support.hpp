@@ -98,12 +98,12 @@ inline void run_scenario(scenario::Scenario s, const std::string& file) {
     const run::RunResult r = run::simulate(s);
     require(!r.methods.empty() && r.chosen < r.methods.size(), "a run without a chosen method");
     const report::Provenance prov{file, report::scenario_hash(s)};
+    const std::string title = report::title(s, file);
     (void)report::summary_json(s, r, prov);
-    (void)report::summary_text(s, r);
+    (void)report::summary_text(s, r, title);
     (void)report::events_csv(r.result());
     if (mode != check::ClearanceMode::off)
-      (void)report::field_map_svg(s.field, r.result(), vehicle::make_footprint(s.tractor, s.implement),
-                                  s.name.empty() ? file : s.name);
+      (void)report::field_map_svg(s.field, r.result(), vehicle::make_footprint(s.tractor, s.implement), title);
   }
 }
 
