@@ -17,7 +17,7 @@ if [ "${1:-}" = "--one" ]; then  # one harness; the parallel loop below calls th
   cd "$root/scenarios/sweeps"
   rc=0
   "$build/bin/tillsim_fuzz_$h" "$out/corpus/$h" "$here/corpus/$h" "${dict[@]}" \
-      -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -malloc_limit_mb=2048 \
+      -max_total_time="$seconds" -timeout=20 -report_slow_units=20 -rss_limit_mb=2048 -malloc_limit_mb=2048 \
       -artifact_prefix="$out/findings/$h/" -print_final_stats=1 >"$out/$h.log" 2>&1 || rc=$?
   stats="$(grep -E '^stat::number_of_executed_units' "$out/$h.log" | awk '{print $2}')"
   cov="$(grep -oE 'cov: [0-9]+' "$out/$h.log" | tail -1)"
