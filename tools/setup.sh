@@ -12,6 +12,8 @@ packages=(cmake g++ make libeigen3-dev libbox2d-dev libyaml-cpp-dev libgtest-dev
           libcli11-dev libfmt-dev nlohmann-json3-dev
           libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
           openmpi-bin libopenmpi-dev libbenchmark-dev)
+# Packages only CI needs (.ci/run: clang for the fuzz harnesses), so that a user installs none of them.
+packages+=(${TILLSIM_EXTRA_PACKAGES:-})
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
