@@ -2,6 +2,28 @@
 // and last points, each a scenario run.
 #include "fuzz_support.hpp"
 #include "tillsim/sweep/sweep.hpp"
+#if __has_include("tillsim/sweep/part_files.hpp")
+#include "tillsim/sweep/part_files.hpp"
+#define TILLSIM_FUZZ_PART_FILES 1
+#endif
+
+namespace {
+using namespace tillsim;
+
+/// The CSV's column line; the other header text a run writes (the meta.json where the part files
+/// have one, else the id line) is made for the whole sweep and for shard `last`.
+std::string columns_line(const scenario::SweepDef& d, const sweep::Shard& last) {
+#ifdef TILLSIM_FUZZ_PART_FILES
+  (void)sweep::meta_json(sweep::meta_of(d, last));
+  return sweep::header_line(sweep::meta_of(d, sweep::Shard{}));
+#else
+  (void)sweep::file_header(d, last);
+  const std::string header = sweep::file_header(d, sweep::Shard{});
+  return header.substr(header.find('\n') + 1);
+#endif
+}
+
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace tillsim;
@@ -11,9 +33,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const scenario::SweepDef d = scenario::load_sweep_string(fuzz::text_of(data, size), "fuzz-sweep.yaml");
     const std::uint64_t points = d.points();
     fuzz::require(points >= 1, "a loaded sweep without points");
-    (void)sweep::file_header(d, sweep::Shard{points - 1, points});
-    const std::string header = sweep::file_header(d, sweep::Shard{});
-    const std::size_t columns = fuzz::csv_fields(header.substr(header.find('\n') + 1));
+    const std::size_t columns = fuzz::csv_fields(columns_line(d, sweep::Shard{points - 1, points}));
     for (const std::uint64_t p : {std::uint64_t{0}, points - 1}) {
       // A point with problems is a skipped row, cheap; one without is run if it is small enough.
       std::vector<core::KeyProblem> problems;
