@@ -29,12 +29,15 @@ struct Node {
   [[nodiscard]] bool is_sequence() const { return kind == Kind::sequence; }
   [[nodiscard]] bool is_map() const { return kind == Kind::map; }
   /// Items of a sequence or entries of a map.
-  [[nodiscard]] std::size_t size() const { return is_map() ? entries.size() : items.size(); }
+  [[nodiscard]] std::size_t size() const;
 };
 
 struct MapEntry {
   Node key;
   Node value;
 };
+
+// Here, where MapEntry is complete (clang needs it for entries.size()).
+inline std::size_t Node::size() const { return is_map() ? entries.size() : items.size(); }
 
 }  // namespace tillsim::scenario
