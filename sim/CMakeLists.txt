@@ -15,71 +15,82 @@ tillsim_embed(${PROJECT_SOURCE_DIR}/scenarios/soil/movement_pitch_series.csv soi
 tillsim_embed(${PROJECT_SOURCE_DIR}/scenarios/soil/clod_defaults.csv soil/clod_defaults_data.cpp.in
               ${CMAKE_CURRENT_BINARY_DIR}/clod_defaults_data.cpp)
 
-add_library(tillsim_core
-  core/csv.cpp
-  core/diagnostic.cpp
-  core/io.cpp
-  core/memory.cpp
-  core/tidy.cpp
-  core/utf8.cpp
-  core/version.cpp
-  analytic/turn_time.cpp
-  analytic/formulas.cpp
-  analytic/table1.cpp
-  des/simulation.cpp
-  field/field.cpp
-  path/path.cpp
-  turn/turn_type.cpp
-  turn/turn_path.cpp
-  vehicle/footprint.cpp
-  vehicle/rotary_tiller.cpp
-  check/clearance.cpp
-  check/box2d_clearance.cpp
-  route/operation.cpp
-  plan/plan_def.cpp
-  plan/plan.cpp
-  plan/planner_base.cpp
-  plan/discrete_planner.cpp
-  plan/fractional_planner.cpp
-  plan/registry.cpp
-  plan/methods/mixed.cpp
-  plan/methods/back.cpp
-  plan/methods/semi_continuous.cpp
-  plan/methods/continuous.cpp
-  plan/patterns/gathering.cpp
-  plan/patterns/casting.cpp
-  timing/paper_time_model.cpp
-  timing/kinematic_time_model.cpp
-  scenario/check.cpp
-  run/run.cpp
-  run/world.cpp
-  facade/tillsim.cpp
-  report/report.cpp
-  report/rotary_report.cpp
-  report/svg_plot.cpp
-  report/field_map.cpp
-  report/figures.cpp
-  scenario/yaml_document.cpp
-  scenario/yaml_loader.cpp
-  sweep/sweep.cpp
-  sweep/part_files.cpp
-  sweep/progress.cpp
-  rotary/kinematics.cpp
-  timing/calibrate.cpp
-  soil/movement.cpp
-  soil/transfer.cpp
-  soil/weibull.cpp
-  soil/sieve_fit.cpp
-  soil/clod_defaults.cpp
-  soil/pass_outcomes.cpp
-  soil/sampler_bias.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/clod_defaults_data.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/table1_data.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/appendix_data.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/pitch_series_data.cpp
-)
-add_library(tillsim::core ALIAS tillsim_core)
-target_include_directories(tillsim_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
+# One library per module, each linking only the modules below it: the graph below is the design's
+# (docs/design.md), and the include-graph test checks every #include of the sources against it.
+# tillsim_module(NAME SOURCES … [DEPENDS module …] [THIRD_PARTY target …]): the module's own
+# dependencies are PUBLIC (its headers include theirs); third-party libraries are PRIVATE unless
+# the module's public headers need them (only Eigen and Threads).
+set(TILLSIM_MODULE_GRAPH "")
+function(tillsim_module name)
+  cmake_parse_arguments(M "" "" "SOURCES;DEPENDS;THIRD_PARTY;PUBLIC_THIRD_PARTY" ${ARGN})
+  add_library(tillsim_${name} ${M_SOURCES})
+  add_library(tillsim::${name} ALIAS tillsim_${name})
+  set_target_properties(tillsim_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(tillsim_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  foreach(dep IN LISTS M_DEPENDS)
+    target_link_libraries(tillsim_${name} PUBLIC tillsim_${dep})
+  endforeach()
+  target_link_libraries(tillsim_${name} PUBLIC ${M_PUBLIC_THIRD_PARTY} PRIVATE ${M_THIRD_PARTY})
+  set_property(GLOBAL APPEND PROPERTY TILLSIM_MODULES ${name})
+  string(JOIN ";" deps ${M_DEPENDS})
+  set(TILLSIM_MODULE_GRAPH "${TILLSIM_MODULE_GRAPH}set(TILLSIM_DEPENDS_${name} \"${deps}\")\n" PARENT_SCOPE)
+endfunction()
+
+find_package(Threads REQUIRED)
+include(GNUInstallDirs)
+
+tillsim_module(core SOURCES core/csv.cpp core/hash.cpp core/diagnostic.cpp core/io.cpp core/memory.cpp core/tidy.cpp
+                            core/utf8.cpp core/version.cpp
+               PUBLIC_THIRD_PARTY Eigen3::Eigen Threads::Threads THIRD_PARTY fmt::fmt)
+tillsim_module(des SOURCES des/simulation.cpp)
+tillsim_module(path SOURCES path/path.cpp DEPENDS core)
+tillsim_module(field SOURCES field/field.cpp DEPENDS core THIRD_PARTY fmt::fmt)
+tillsim_module(rotary SOURCES rotary/kinematics.cpp DEPENDS core THIRD_PARTY fmt::fmt)
+tillsim_module(analytic SOURCES analytic/turn_time.cpp analytic/formulas.cpp analytic/table1.cpp
+                                ${CMAKE_CURRENT_BINARY_DIR}/table1_data.cpp
+               DEPENDS core THIRD_PARTY fmt::fmt)
+tillsim_module(soil SOURCES soil/movement.cpp soil/transfer.cpp soil/weibull.cpp soil/sieve_fit.cpp soil/clod_defaults.cpp
+                            soil/pass_outcomes.cpp soil/sampler_bias.cpp ${CMAKE_CURRENT_BINARY_DIR}/clod_defaults_data.cpp
+                            ${CMAKE_CURRENT_BINARY_DIR}/pitch_series_data.cpp
+               DEPENDS core THIRD_PARTY fmt::fmt)
+tillsim_module(turn SOURCES turn/turn_type.cpp turn/turn_path.cpp DEPENDS path THIRD_PARTY fmt::fmt)
+tillsim_module(vehicle SOURCES vehicle/footprint.cpp vehicle/rotary_tiller.cpp DEPENDS core rotary THIRD_PARTY fmt::fmt)
+tillsim_module(route SOURCES route/operation.cpp DEPENDS path turn)
+tillsim_module(timing SOURCES timing/paper_time_model.cpp timing/kinematic_time_model.cpp timing/calibrate.cpp
+                              ${CMAKE_CURRENT_BINARY_DIR}/appendix_data.cpp
+               DEPENDS core path turn vehicle route analytic THIRD_PARTY fmt::fmt)
+tillsim_module(check SOURCES check/clearance.cpp check/box2d_clearance.cpp DEPENDS core field path turn vehicle
+               THIRD_PARTY box2d::box2d)
+tillsim_module(plan SOURCES plan/plan_def.cpp plan/plan.cpp plan/planner_base.cpp plan/discrete_planner.cpp
+                            plan/fractional_planner.cpp plan/registry.cpp plan/methods/mixed.cpp plan/methods/back.cpp
+                            plan/methods/semi_continuous.cpp plan/methods/continuous.cpp plan/patterns/gathering.cpp
+                            plan/patterns/casting.cpp
+               DEPENDS core field vehicle path turn route timing THIRD_PARTY fmt::fmt)
+tillsim_module(scenario SOURCES scenario/check.cpp scenario/echo.cpp scenario/yaml_document.cpp scenario/yaml_loader.cpp
+               DEPENDS core field vehicle turn plan timing check soil
+               THIRD_PARTY fmt::fmt nlohmann_json::nlohmann_json yaml-cpp::yaml-cpp)
+tillsim_module(run SOURCES run/run.cpp run/world.cpp DEPENDS scenario plan route timing des analytic check vehicle soil field
+               THIRD_PARTY fmt::fmt)
+tillsim_module(report SOURCES report/report.cpp report/rotary_report.cpp report/svg_plot.cpp report/field_map.cpp
+                              report/figures.cpp
+               DEPENDS run scenario analytic timing vehicle soil plan field route core
+               THIRD_PARTY fmt::fmt nlohmann_json::nlohmann_json)
+tillsim_module(sweep SOURCES sweep/sweep.cpp sweep/part_files.cpp sweep/progress.cpp DEPENDS run scenario plan core
+               THIRD_PARTY fmt::fmt nlohmann_json::nlohmann_json)
+tillsim_module(facade SOURCES facade/tillsim.cpp DEPENDS scenario run)
+
+# The whole library: what a program links (tillsim::tillsim).
+add_library(tillsim_lib INTERFACE)
+add_library(tillsim::tillsim ALIAS tillsim_lib)
+set_target_properties(tillsim_lib PROPERTIES EXPORT_NAME tillsim)
+get_property(modules GLOBAL PROPERTY TILLSIM_MODULES)
+foreach(m IN LISTS modules)
+  target_link_libraries(tillsim_lib INTERFACE tillsim_${m})
+endforeach()
+set_property(GLOBAL PROPERTY TILLSIM_MODULE_TARGETS ${modules})
+file(WRITE ${PROJECT_BINARY_DIR}/module_graph.cmake "set(TILLSIM_MODULES \"${modules}\")\n${TILLSIM_MODULE_GRAPH}")
+
 # The commit the build was configured from (re-read when CMake reruns; "unknown" without git).
 execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short=12 HEAD OUTPUT_VARIABLE TILLSIM_SOURCE_REVISION
                 OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_rc)
@@ -89,7 +100,6 @@ endif()
 if(EXISTS ${PROJECT_SOURCE_DIR}/.git/logs/HEAD)  # written on every commit and checkout
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/.git/logs/HEAD)
 endif()
-target_compile_definitions(tillsim_core PRIVATE TILLSIM_VERSION="${PROJECT_VERSION}"
-                                               TILLSIM_SOURCE_REVISION="${TILLSIM_SOURCE_REVISION}")
-find_package(Threads REQUIRED)
-target_link_libraries(tillsim_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE fmt::fmt nlohmann_json::nlohmann_json yaml-cpp::yaml-cpp box2d::box2d)
+# Only version.cpp reads these, so a new commit rebuilds one file.
+set_source_files_properties(core/version.cpp PROPERTIES COMPILE_DEFINITIONS
+                            "TILLSIM_VERSION=\"${PROJECT_VERSION}\";TILLSIM_SOURCE_REVISION=\"${TILLSIM_SOURCE_REVISION}\"")

@@ -4,7 +4,7 @@ include(GoogleTest)
 # One binary per area; test names read as the behaviour they pin down.
 function(tillsim_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE tillsim::core GTest::gtest_main fmt::fmt nlohmann_json::nlohmann_json)
+  target_link_libraries(${name} PRIVATE tillsim::tillsim GTest::gtest_main fmt::fmt nlohmann_json::nlohmann_json)
   target_compile_definitions(${name} PRIVATE
     TILLSIM_EXE="$<TARGET_FILE:tillsim>"
     TILLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -75,7 +75,7 @@ endif()
 if(TILLSIM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(tillsim_bench bench/bench.cpp)
-  target_link_libraries(tillsim_bench PRIVATE tillsim::core benchmark::benchmark)
+  target_link_libraries(tillsim_bench PRIVATE tillsim::tillsim benchmark::benchmark)
 endif()
 
 # The outputs of every shipped scenario, Table 1, the figures and the closed forms against the
@@ -90,3 +90,15 @@ set_tests_properties(outputs_fixture PROPERTIES TIMEOUT 300)
 tillsim_test(registered_method_test unit/plan/registered_method_test.cpp)
 target_link_libraries(registered_method_test PRIVATE tillsim_cli)
 tillsim_test(facade_test unit/facade/facade_test.cpp)
+
+# The module graph enforced: every #include against the graph the build declares. The second test
+# runs it on a tree with an include upwards (tests/data/include_graph) and must fail.
+add_test(NAME include_graph
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DGRAPH=${PROJECT_BINARY_DIR}/module_graph.cmake
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/include_graph.cmake)
+add_test(NAME include_graph_catches_an_upward_include
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/include_graph
+                 -DGRAPH=${PROJECT_BINARY_DIR}/module_graph.cmake -P ${CMAKE_CURRENT_SOURCE_DIR}/include_graph.cmake)
+# Passes only on this exact complaint (the script's own errors would fail it too).
+set_tests_properties(include_graph_catches_an_upward_include PROPERTIES PASS_REGULAR_EXPRESSION
+  "sim/plan/upward.cpp: includes tillsim/run/run.hpp, of module 'run', which module 'plan' does not depend on")

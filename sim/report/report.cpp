@@ -9,6 +9,7 @@
 
 #include "tillsim/core/tidy.hpp"
 #include "tillsim/core/version.hpp"
+#include "tillsim/scenario/echo.hpp"
 #include "tillsim/scenario/load.hpp"
 #include "rotary_report.hpp"
 
@@ -19,18 +20,8 @@ using json = nlohmann::ordered_json;
 using core::tidy;
 using route::OpKind;
 
-json scenario_json(const scenario::Scenario& s) {
-  json j = json::object();
-  for (const auto& kv : scenario::flatten(s)) {
-    // Nest dotted keys: "field.width_m" → {"field": {"width_m": …}}.
-    json* node = &j;
-    std::size_t start = 0;
-    for (std::size_t dot; (dot = kv.key_path.find('.', start)) != std::string::npos; start = dot + 1)
-      node = &(*node)[kv.key_path.substr(start, dot - start)];
-    std::visit([&](const auto& v) { (*node)[kv.key_path.substr(start)] = v; }, kv.value);
-  }
-  return j;
-}
+/// The scenario's echo, as an object of the summary.
+json scenario_json(const scenario::Scenario& s) { return json::parse(scenario::echo_json(s)); }
 
 json relative(double sim, const std::optional<double>& ref) {
   return ref ? json(tidy((sim - *ref) / *ref)) : json(nullptr);
@@ -158,13 +149,7 @@ std::string clearance_text(const run::MethodResult& m) {
   return out;
 }
 
-std::uint64_t fnv1a64(std::string_view text) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char ch : text) h = (h ^ ch) * 0x100000001b3ULL;
-  return h;
-}
 
-std::string scenario_hash(const scenario::Scenario& s) { return fmt::format("{:016x}", fnv1a64(scenario_json(s).dump())); }
 
 std::string events_csv(const run::MethodResult& r) {
   std::string out =

@@ -1,4 +1,5 @@
 #include "tillsim/sweep/part_files.hpp"
+#include "tillsim/core/hash.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -17,7 +18,6 @@
 
 #include "tillsim/core/diagnostic.hpp"
 #include "tillsim/core/io.hpp"
-#include "tillsim/report/report.hpp"
 
 namespace tillsim::sweep {
 
@@ -83,7 +83,7 @@ class Summer {
  public:
   explicit Summer(const Meta& m) : id_(id_value(m.id)), meta_(meta_json(m)) {}
   [[nodiscard]] std::uint64_t operator()(std::uint64_t number, std::string_view line) const {
-    return (number == 1 ? report::fnv1a64(meta_ + std::string(line)) : report::fnv1a64(line)) ^ id_;
+    return (number == 1 ? core::fnv1a64(meta_ + std::string(line)) : core::fnv1a64(line)) ^ id_;
   }
   /// The checksum as its line in PATH.sums.
   static void put(std::string& to, std::uint64_t sum) { fmt::format_to(std::back_inserter(to), "{:016x}\n", sum); }

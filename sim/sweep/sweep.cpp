@@ -1,4 +1,6 @@
 #include "tillsim/sweep/sweep.hpp"
+#include "tillsim/core/hash.hpp"
+#include "tillsim/scenario/echo.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -19,7 +21,6 @@
 #include "tillsim/core/version.hpp"
 #include "tillsim/plan/method.hpp"
 #include "tillsim/plan/plan.hpp"
-#include "tillsim/report/report.hpp"
 #include "tillsim/run/run.hpp"
 #include "tillsim/scenario/load.hpp"
 #include "tillsim/sweep/part_files.hpp"
@@ -152,7 +153,7 @@ scenario::Scenario scenario_at(const scenario::SweepDef& d, std::uint64_t point,
 
 std::string sweep_id(const scenario::SweepDef& d) {
   std::string text =
-      fmt::format("tillsim {} {}\nbase {}\n", core::version(), core::source_revision(), report::scenario_hash(d.base));
+      fmt::format("tillsim {} {}\nbase {}\n", core::version(), core::source_revision(), scenario::scenario_hash(d.base));
   // Which keys were given decides what is derived (scenario::derive), beyond the values.
   text += "given";
   for (const auto& k : d.base.given) text += " " + k;
@@ -163,7 +164,7 @@ std::string sweep_id(const scenario::SweepDef& d) {
     text += "\n";
   }
   for (const auto& o : d.outputs) text += fmt::format("output {}\n", o);
-  return fmt::format("{:016x}", report::fnv1a64(text));
+  return fmt::format("{:016x}", core::fnv1a64(text));
 }
 
 std::vector<std::string> column_names(const scenario::SweepDef& d) {

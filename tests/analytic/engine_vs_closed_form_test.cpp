@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "tillsim/analytic/table1.hpp"
+#include "tillsim/core/hash.hpp"
+#include "tillsim/scenario/echo.hpp"
 #include "tillsim/report/report.hpp"
 #include "tillsim/run/run.hpp"
 
@@ -152,7 +154,7 @@ TEST(Best, SimulatesEveryMethodAndKeepsTheFastest) {
 TEST(Determinism, TwoRunsWriteTheSameBytes) {
   const auto s = paper(44.5, 160, "best");
   const auto a = run::simulate(s), b = run::simulate(s);
-  const report::Provenance p{"x.yaml", report::scenario_hash(s)};
+  const report::Provenance p{"x.yaml", scenario::scenario_hash(s)};
   EXPECT_EQ(report::events_csv(a.result()), report::events_csv(b.result()));
   EXPECT_EQ(report::summary_json(s, a, p), report::summary_json(s, b, p));
 }
@@ -184,7 +186,7 @@ TEST(Determinism, EventsOfTheDefaultScenarioArePinned) {
   auto s = paper(50, 200, "semi_continuous");
   s.clearance.mode = check::ClearanceMode::report;  // the clearance columns are pinned too
   const std::string csv = report::events_csv(run::simulate(s).result());
-  const std::uint64_t h = report::fnv1a64(csv);
+  const std::uint64_t h = core::fnv1a64(csv);
   EXPECT_EQ(h, 0x71fb9cb2e9ac0718ULL) << "events.csv hash " << std::hex << h << "\n" << csv.substr(0, 400);
 }
 

@@ -10,7 +10,7 @@ set(TILLSIM_FUZZ_INPUT_TIMEOUT_S 20)
 
 foreach(h IN LISTS TILLSIM_FUZZ_HARNESSES)
   add_executable(fuzz_replay_${h} ${h}_fuzz.cpp replay_main.cpp)
-  target_link_libraries(fuzz_replay_${h} PRIVATE tillsim::core)
+  target_link_libraries(fuzz_replay_${h} PRIVATE tillsim::tillsim)
   # In scenarios/sweeps a sweep seed's relative `scenario:` resolves as it does beside its file.
   add_test(NAME fuzz_replay_${h}
            COMMAND fuzz_replay_${h} ${TILLSIM_FUZZ_INPUT_TIMEOUT_S} ${TILLSIM_FUZZ_CORPUS}/${h}
@@ -18,7 +18,7 @@ foreach(h IN LISTS TILLSIM_FUZZ_HARNESSES)
   set_tests_properties(fuzz_replay_${h} PROPERTIES LABELS fuzz TIMEOUT 300)
   if(TILLSIM_FUZZ)
     add_executable(tillsim_fuzz_${h} ${h}_fuzz.cpp)
-    target_link_libraries(tillsim_fuzz_${h} PRIVATE tillsim::core)
+    target_link_libraries(tillsim_fuzz_${h} PRIVATE tillsim::tillsim)
     target_link_options(tillsim_fuzz_${h} PRIVATE -fsanitize=fuzzer)
   endif()
 endforeach()

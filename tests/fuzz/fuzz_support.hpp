@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "tillsim/core/diagnostic.hpp"
+#include "tillsim/scenario/echo.hpp"
 #include "tillsim/report/field_map.hpp"
 #include "tillsim/report/report.hpp"
 #include "tillsim/run/run.hpp"
@@ -97,7 +98,7 @@ inline void run_scenario(scenario::Scenario s, const std::string& file) {
     if (!scenario::check(s).empty() || !within_budget(s, mode != check::ClearanceMode::off)) continue;
     const run::RunResult r = run::simulate(s);
     require(!r.methods.empty() && r.chosen < r.methods.size(), "a run without a chosen method");
-    const report::Provenance prov{file, report::scenario_hash(s)};
+    const report::Provenance prov{file, scenario::scenario_hash(s)};
     const std::string title = report::title(s, file);
     (void)report::summary_json(s, r, prov);
     (void)report::summary_text(s, r, title);

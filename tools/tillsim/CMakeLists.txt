@@ -18,6 +18,6 @@ add_library(tillsim_cli
   cmd_sampler_bias.cpp
 )
 target_include_directories(tillsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tillsim_cli PUBLIC tillsim::core PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(tillsim_cli PUBLIC tillsim::tillsim PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 add_executable(tillsim main.cpp)
 target_link_libraries(tillsim PRIVATE tillsim_cli)

@@ -9,6 +9,7 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "tillsim/core/io.hpp"
+#include "tillsim/scenario/echo.hpp"
 #include "tillsim/report/field_map.hpp"
 #include "tillsim/report/report.hpp"
 #include "tillsim/run/run.hpp"
@@ -67,7 +68,7 @@ int run(const RunOptions& o) {
     if (ec) throw std::runtime_error(fmt::format("--out {}: cannot create the directory: {}", o.out_dir, ec.message()));
   }
   const run::RunResult result = run::simulate(s);
-  const report::Provenance prov{o.scenario_path, report::scenario_hash(s)};
+  const report::Provenance prov{o.scenario_path, scenario::scenario_hash(s)};
   const std::string summary = report::summary_json(s, result, prov);
   const std::string title = report::title(s, o.scenario_path);
   // Every output file is written to a temporary first; none is replaced unless all could be written.

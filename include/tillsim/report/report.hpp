@@ -17,12 +17,6 @@ struct Provenance {
   std::string scenario_hash;  ///< FNV-1a 64 of the resolved scenario, hex
 };
 
-/// FNV-1a 64-bit hash of `text`: deterministic and dependency-free; an identifier, not security.
-[[nodiscard]] std::uint64_t fnv1a64(std::string_view text);
-
-/// FNV-1a 64-bit hash (hex) of the scenario as run, defaults and overrides applied.
-[[nodiscard]] std::string scenario_hash(const scenario::Scenario& s);
-
 /// events.csv of one method: seq,agent,kind,part,start_s,end_s,duration_s,weight,length_m,interval_m,
 /// turn_type,section,lap,x0_m,y0_m,x1_m,y1_m,heading_rad,worked_area_m2,clearance_m,clearance_bund
 /// (the last two empty for passes and when clearance is not checked).

@@ -9,6 +9,7 @@
 
 #include "diagnostics_of.hpp"
 #include "tillsim/core/io.hpp"
+#include "tillsim/scenario/echo.hpp"
 #include "tillsim/plan/plan.hpp"
 #include "tillsim/report/report.hpp"
 #include "tillsim/scenario/load.hpp"
@@ -149,7 +150,7 @@ TEST(Units, ASpeedInKmHIsTheSameScenarioAsInMS) {
   EXPECT_DOUBLE_EQ(in_km_h.implement.speed_m_s, 0.7);
   EXPECT_DOUBLE_EQ(in_km_h.tractor.turn_speed_m_s, 1.5);
   EXPECT_TRUE(in_km_h.given.count("implement.speed_m_s"));
-  EXPECT_EQ(report::scenario_hash(in_km_h), report::scenario_hash(in_m_s));
+  EXPECT_EQ(scenario::scenario_hash(in_km_h), scenario::scenario_hash(in_m_s));
   // A list of gears too: 1.08 km/h = 0.3 m/s, 1.62 km/h = 0.45 m/s.
   const Scenario gears = load_string(kField + "implement: {kind: rotary_tiller, width_m: 1.6, body_width_m: 1.6, "
                                               "gears_km_h: [1.08, 1.62]}\n",

@@ -1,0 +1,28 @@
+#include "tillsim/scenario/echo.hpp"
+
+#include <variant>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "tillsim/core/hash.hpp"
+#include "tillsim/scenario/load.hpp"
+
+namespace tillsim::scenario {
+
+std::string echo_json(const Scenario& s) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const auto& kv : flatten(s)) {
+    // Nest dotted keys: "field.width_m" → {"field": {"width_m": …}}.
+    nlohmann::ordered_json* node = &j;
+    std::size_t start = 0;
+    for (std::size_t dot; (dot = kv.key_path.find('.', start)) != std::string::npos; start = dot + 1)
+      node = &(*node)[kv.key_path.substr(start, dot - start)];
+    std::visit([&](const auto& v) { (*node)[kv.key_path.substr(start)] = v; }, kv.value);
+  }
+  return j.dump();
+}
+
+std::string scenario_hash(const Scenario& s) { return fmt::format("{:016x}", core::fnv1a64(echo_json(s))); }
+
+}  // namespace tillsim::scenario
