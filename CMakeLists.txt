@@ -53,9 +53,52 @@ if(TILLSIM_FUZZ)
 endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+include(GNUInstallDirs)
+# Installed programs find tillsim's own shared libraries (-DBUILD_SHARED_LIBS=ON) beside them.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 add_subdirectory(sim)
 add_subdirectory(tools)
+
+# Install: the programs, the headers, every module library and the CMake package, so that an outside
+# project's find_package(tillsim CONFIG REQUIRED) and target_link_libraries(app PRIVATE
+# tillsim::tillsim) build (docs/design.md, "Using tillsim from another program").
+include(CMakePackageConfigHelpers)
+get_property(tillsim_modules GLOBAL PROPERTY TILLSIM_MODULE_TARGETS)
+list(TRANSFORM tillsim_modules PREPEND tillsim_)
+set(tillsim_programs tillsim)
+if(TARGET tillsim-mpi)
+  list(APPEND tillsim_programs tillsim-mpi)
+endif()
+install(TARGETS ${tillsim_programs} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+install(TARGETS tillsim_lib ${tillsim_modules} EXPORT tillsimTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/tillsim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT development)
+install(EXPORT tillsimTargets NAMESPACE tillsim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tillsim COMPONENT development)
+configure_package_config_file(cmake/tillsimConfig.cmake.in ${PROJECT_BINARY_DIR}/tillsimConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tillsim)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/tillsimConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/tillsimConfig.cmake ${PROJECT_BINARY_DIR}/tillsimConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tillsim COMPONENT development)
+install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
+
+# A Debian package (cpack -G DEB in the build folder): the programs, and what building against
+# tillsim needs. Its dependencies are Debian's packages, named by dpkg-shlibdeps for the programs
+# and listed for the headers and the static libraries.
+set(CPACK_PACKAGE_NAME tillsim)
+set(CPACK_PACKAGE_VENDOR "tillsim")
+set(CPACK_PACKAGE_CONTACT "tillsim maintainers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_GENERATOR DEB)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libeigen3-dev (>= 3.4), libfmt-dev (>= 9), nlohmann-json3-dev (>= 3.11), libbox2d-dev (>= 2.4), libyaml-cpp-dev (>= 0.7)")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+include(CPack)
+
 if(TILLSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
