@@ -67,7 +67,8 @@ tillsim_module(plan SOURCES plan/plan_def.cpp plan/plan.cpp plan/planner_base.cp
                             plan/methods/semi_continuous.cpp plan/methods/continuous.cpp plan/patterns/gathering.cpp
                             plan/patterns/casting.cpp
                DEPENDS core field vehicle path turn route timing THIRD_PARTY fmt::fmt)
-tillsim_module(scenario SOURCES scenario/check.cpp scenario/echo.cpp scenario/yaml_document.cpp scenario/yaml_loader.cpp
+tillsim_module(scenario SOURCES scenario/check.cpp scenario/echo.cpp scenario/yaml_document.cpp scenario/schema.cpp
+                                scenario/walk.cpp scenario/scenario_reader.cpp scenario/sweep_reader.cpp
                DEPENDS core field vehicle turn plan timing check soil
                THIRD_PARTY fmt::fmt nlohmann_json::nlohmann_json yaml-cpp::yaml-cpp)
 tillsim_module(run SOURCES run/run.cpp run/world.cpp DEPENDS scenario plan route timing des analytic check vehicle soil field

@@ -20,6 +20,8 @@ class World {
   /// Throws Unworkable when no method can work the field (known only once every candidate has
   /// been planned, so the first method that can is simulated at once).
   explicit World(const scenario::Scenario& s, const Options& options = {});
+  /// The world reads the scenario as it goes: it must outlive the world, so a temporary cannot.
+  World(scenario::Scenario&&, const Options& = {}) = delete;
   ~World();
   World(World&&) noexcept;
   World& operator=(World&&) noexcept;

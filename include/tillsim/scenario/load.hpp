@@ -1,6 +1,7 @@
 #pragma once
-/// Loading scenarios from YAML. The only module that sees YAML (sim/scenario/yaml_document.cpp is
-/// the one file that includes yaml-cpp). Every problem of a file is reported at once, each as
+/// Loading scenarios and sweeps. The YAML reader (sim/scenario/yaml_document.cpp, the one file that
+/// includes yaml-cpp) makes a document tree; the schema (sim/scenario/schema.cpp) and the readers of
+/// scenarios and sweeps walk it. Every problem of a file is reported at once, each as
 /// FILE:LINE:COL: message naming the key.
 
 #include <string>
@@ -10,6 +11,7 @@
 
 #include "tillsim/core/diagnostic.hpp"
 #include "tillsim/core/subject.hpp"
+#include "tillsim/scenario/document.hpp"
 #include "tillsim/scenario/scenario.hpp"
 #include "tillsim/scenario/sweep_def.hpp"
 
@@ -33,6 +35,9 @@ struct Override {
 /// The same from text; `file_name` is used in diagnostics.
 [[nodiscard]] Scenario load_string(std::string_view yaml, const std::string& file_name,
                                    const std::vector<Override>& overrides = {});
+/// The same from a document tree that another front end made (a dict of a scripting language):
+/// the same schema, checks and messages; `name` stands for the file in diagnostics.
+[[nodiscard]] Scenario load_document(const Node& root, const std::string& name, const std::vector<Override>& overrides = {});
 
 /// Sets what follows from the keys given: a rotary tiller's speed, pitch or rotor speed
 /// (vehicle::resolve_rotary), and the time model when none is given (paper for a plow; kinematic

@@ -57,7 +57,8 @@ TEST(World, TheResultIsWhatSimulateGives) {
 }
 
 TEST(World, BestRunsEveryCandidateOnAClockOfItsOwn) {
-  World w(paper("best"));
+  const auto s = paper("best");
+  World w(s);
   EXPECT_EQ(w.method(), "mixed");  // the registry's first
   while (w.method() == "mixed" && w.step()) {
   }

@@ -1,0 +1,267 @@
+// Reading a scenario: a document tree walked against the schema, every problem at once, then the
+// checks across keys, then the command line's overrides.
+#include <algorithm>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "schema.hpp"
+#include "tillsim/core/io.hpp"
+#include "tillsim/scenario/load.hpp"
+#include "tillsim/vehicle/rotary_tiller.hpp"
+#include "walk.hpp"
+#include "yaml_document.hpp"
+
+namespace tillsim::scenario {
+namespace {
+
+using namespace detail;
+
+class FileReader {
+ public:
+  explicit FileReader(const std::string& file) : file_(file) {}
+
+  /// Reads the document into scenario_, collecting diagnostics.
+  void read(std::string_view yaml) {
+    const auto root = document_root(yaml, "scenario", [this](Pos p, std::string m) { add(p, std::move(m)); });
+    if (root) read(*root);
+  }
+
+  /// Reads a document tree (from YAML or any other front end) into scenario_.
+  void read(const Node& root) {
+    if (const auto why = not_a_map(root)) {
+      add(root.mark.line > 0 ? root.mark : Pos{1, 1}, *why);
+      return;
+    }
+    if (const std::string other = other_kind_of_file(root, false); !other.empty()) {
+      add({1, 1}, other);
+      return;
+    }
+    structured_ = true;
+    walk(root, "");
+    report_missing_required();
+  }
+
+  [[nodiscard]] std::vector<core::Diagnostic> diagnostics() const {
+    auto ds = diagnostics_;
+    core::sort_by_position(ds);
+    return ds;
+  }
+  [[nodiscard]] const Scenario& scenario() const { return scenario_; }
+  /// True when the file was a map whose required keys are all there, so the scenario read from it
+  /// (defaults standing in for values that were rejected) is worth checking across keys.
+  [[nodiscard]] bool checkable() const { return structured_ && !missing_required_; }
+  /// Whether `path` already has a diagnostic of its own.
+  [[nodiscard]] bool reported(const std::string& path) const { return bad_.count(path) != 0; }
+
+  /// Where `path` (a key or section) is best pointed at: its key in the file, else the nearest
+  /// enclosing section's key, else 1:1.
+  [[nodiscard]] Pos position_of(std::string path) const {
+    while (!path.empty()) {
+      if (const auto it = marks_.find(path); it != marks_.end()) return it->second;
+      path = parent_of(path);
+    }
+    return {1, 1};
+  }
+
+ private:
+  void add(Pos p, std::string message) { diagnostics_.push_back({file_, p.line, p.col, std::move(message)}); }
+  void add(Pos p, const std::string& path, const std::string& message) {
+    diagnostics_.push_back({file_, p.line, p.col, path.empty() ? message : fmt::format("{}: {}", path, message), path});
+    bad_.insert(path);
+  }
+
+  void walk(const Node& map, const std::string& section) {
+    const Schema& schema = Schema::get();
+    std::map<std::string, int> first_line;
+    // The range-for keeps each entry alive; `it->first` would be a member of a temporary proxy.
+    for (const auto& entry : map.entries) {
+      const Node key = entry.key;
+      const Node value = entry.value;
+      const Pos at = key.mark;
+      if (!key.is_scalar()) {
+        add(at, section, fmt::format("a key must be a name (got {})", describe(key)));
+        continue;
+      }
+      const std::string& name = key.scalar;
+      const std::string path = child_path(section, name);
+      if (const auto [seen, fresh] = first_line.emplace(name, at.line); !fresh) {
+        add(at, path, fmt::format("duplicate key '{}' (first at line {})", name, seen->second));
+        continue;
+      }
+      if (const Key* k = schema.leaf(path)) {
+        // A value in other units names the same SI key: only one of the two may be given.
+        if (const auto other = given_as_.find(k->given_path()); other != given_as_.end()) {
+          add(at, path, fmt::format("gives the same value as {} (line {}): give only one of them", other->second.first,
+                                    other->second.second.line));
+          continue;
+        }
+        given_as_.emplace(k->given_path(), std::pair{path, at});
+        marks_.emplace(path, at);
+        marks_.emplace(k->given_path(), at);
+        scenario_.given.insert(k->given_path());
+        if (k->list && value.is_sequence()) {
+          if (const auto t = joined(value); !t || !k->set(scenario_, *t)) add(at, path, rejection(*k, list_shown(t)));
+        } else if (value.is_map() || value.is_sequence()) {
+          add(at, path, rejection(*k, describe(value)));
+        } else if (const std::string t = value.is_scalar() ? value.scalar : std::string(); !k->set(scenario_, t)) {
+          add(at, path, rejection(*k, shown(t)));
+        }
+      } else if (schema.is_section(path)) {
+        marks_.emplace(path, at);
+        if (value.is_map()) {
+          walk(value, path);
+        } else {
+          add(at, path, fmt::format("must be a map of keys (got {})", describe(value)));
+          broken_sections_.insert(path);
+        }
+      } else {
+        add(at, path, unknown_key(name, schema.children(section)));
+      }
+    }
+  }
+
+  /// A required key absent from the file, at its section's key (1:1 for a top-level key or a
+  /// missing section). Nothing is said under a section already reported as not a map.
+  void report_missing_required() {
+    for (const Key& k : Schema::get().keys()) {
+      if (!k.required || marks_.count(k.path) != 0) continue;
+      bool under_broken = false;
+      for (std::string p = parent_of(k.path); !p.empty(); p = parent_of(p)) under_broken |= broken_sections_.count(p) != 0;
+      if (under_broken) continue;
+      add(position_of(k.path), k.path, "required key is missing");
+      missing_required_ = true;
+    }
+  }
+
+  const std::string& file_;
+  Scenario scenario_;
+  std::vector<core::Diagnostic> diagnostics_;
+  std::map<std::string, Pos> marks_;  ///< every key of the file (first occurrence), by path
+  std::map<std::string, std::pair<std::string, Pos>> given_as_;  ///< SI key path -> the key that gave it
+  std::set<std::string> broken_sections_;
+  std::set<std::string> bad_;  // key paths with a diagnostic
+  bool structured_ = false;    // the document was a map of keys
+  bool missing_required_ = false;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Overrides: applied after the file is found valid; what they break is theirs.
+
+[[noreturn]] void bad_override(const Override& o, std::string_view message) {
+  throw core::UsageError(fmt::format("--set {}: {}", shown(o.text), message));
+}
+
+/// The leaf key an override names; a UsageError naming the override otherwise.
+const Key& resolve(const Override& o) {
+  const Schema& schema = Schema::get();
+  std::string section;
+  std::string_view rest = o.key_path;
+  while (true) {
+    const auto dot = rest.find('.');
+    const std::string_view name = rest.substr(0, dot);
+    const std::string path = child_path(section, name);
+    const auto& names = schema.children(section);
+    if (std::find(names.begin(), names.end(), name) == names.end()) bad_override(o, unknown_key(name, names));
+    const bool last = dot == std::string_view::npos;
+    if (const Key* k = schema.leaf(path)) {
+      if (!last) bad_override(o, fmt::format("'{}' is a key, not a section", path));
+      return *k;
+    }
+    if (last)
+      bad_override(o, fmt::format("'{}' is a section, not a key (its keys: {})", path, join(schema.children(path), ", ")));
+    section = path;
+    rest.remove_prefix(dot + 1);
+  }
+}
+
+void apply(Scenario& s, const Override& o) {
+  const Key& k = resolve(o);
+  if (!k.set(s, o.value)) bad_override(o, rejection(k, shown(o.value)));
+  s.given.insert(k.given_path());
+}
+
+/// derive() then check(): every problem of the scenario as it would run.
+std::vector<core::KeyProblem> derive_and_check(Scenario& s) {
+  auto problems = derive(s);
+  for (auto& p : check(s)) problems.push_back(std::move(p));
+  return problems;
+}
+
+/// The scenario a reader read, checked across keys, with the overrides applied.
+Scenario finish(const FileReader& reader, const std::string& file_name, const std::vector<Override>& overrides) {
+  std::vector<core::Diagnostic> in_file = reader.diagnostics();
+
+  // The file must stand on its own: its problems are the file's (exit 3), all of them at once, so
+  // the checks across keys run too (skipping keys already reported, whose defaults stand in) ...
+  Scenario s = reader.scenario();
+  if (in_file.empty() || reader.checkable()) {
+    const auto& rotary_keys = vehicle::rotary_only_keys();
+    for (const core::KeyProblem& p : derive_and_check(s)) {
+      if (reader.reported(p.key_path)) continue;
+      // A rejected kind leaves the tiller's keys unjudged (not "a rotary tiller's key" each).
+      if (reader.reported("implement.kind") && std::find(rotary_keys.begin(), rotary_keys.end(), p.key_path) != rotary_keys.end())
+        continue;
+      const Pos at = reader.position_of(p.key_path);
+      in_file.push_back({file_name, at.line, at.col,
+                         p.key_path.empty() ? p.message : fmt::format("{}: {}", p.key_path, p.message), p.key_path});
+    }
+  }
+  if (!in_file.empty()) {
+    core::sort_by_position(in_file);
+    throw core::InputError(std::move(in_file));
+  }
+  if (overrides.empty()) return s;
+
+  // ... and whatever the overrides break is theirs (exit 2).
+  for (const Override& o : overrides) apply(s, o);
+  const auto problems = derive_and_check(s);
+  if (problems.empty()) return s;
+  std::vector<std::string> all_texts;
+  for (const Override& o : overrides) all_texts.push_back("--set " + shown(o.text));
+  std::vector<std::string> lines;
+  for (const core::KeyProblem& p : problems) {
+    // The last override that set this key (or a key under this section) is the one to blame;
+    // a problem in a key no override touched is the combination's.
+    const Override* by = nullptr;
+    for (const Override& o : overrides) {
+      const std::string& set = resolve(o).given_path();
+      if (!p.key_path.empty() && (set == p.key_path || set.rfind(p.key_path + ".", 0) == 0)) by = &o;
+    }
+    if (by)
+      lines.push_back(fmt::format("--set {}: {}", shown(by->text), p.message));
+    else
+      lines.push_back(fmt::format("{}: {}: {}", join(all_texts, " "), p.key_path, p.message));
+  }
+  throw core::UsageError(join(lines, "\n"));
+}
+
+}  // namespace
+
+Override parse_override(std::string_view text) {
+  const auto eq = text.find('=');
+  if (eq == std::string_view::npos || eq == 0)
+    throw core::UsageError(fmt::format("--set {}: expected key.path=value", text.empty() ? std::string() : shown(text)));
+  return {std::string(text.substr(0, eq)), std::string(text.substr(eq + 1)), std::string(text)};
+}
+
+Scenario load_string(std::string_view yaml, const std::string& file_name, const std::vector<Override>& overrides) {
+  FileReader reader(file_name);
+  reader.read(yaml);
+  return finish(reader, file_name, overrides);
+}
+
+Scenario load_file(const std::string& path, const std::vector<Override>& overrides) {
+  return load_string(core::read_input_file(path, kMaxYamlBytes), path, overrides);
+}
+
+Scenario load_document(const Node& root, const std::string& name, const std::vector<Override>& overrides) {
+  FileReader reader(name);
+  reader.read(root);
+  return finish(reader, name, overrides);
+}
+
+}  // namespace tillsim::scenario

@@ -1,0 +1,483 @@
+// The schema: every key of a scenario, its rule, how it is set from text and read back.
+#include "schema.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "tillsim/core/parse.hpp"
+#include "tillsim/core/tidy.hpp"
+#include "tillsim/core/utf8.hpp"
+#include "tillsim/plan/method.hpp"
+#include "tillsim/scenario/load.hpp"
+#include "tillsim/soil/clod_defaults.hpp"
+#include "tillsim/timing/time_model.hpp"
+#include "tillsim/turn/turn_type.hpp"
+#include "tillsim/vehicle/rotary_tiller.hpp"
+
+namespace tillsim::scenario {
+namespace detail {
+// ---------------------------------------------------------------------------------------------
+// Value parsers. Each accepts the value's text (a YAML scalar, or the text after '=' of --set);
+// empty text is "no value" (a YAML null such as `width_m:` reads as empty text).
+
+/// A decimal number as YAML writes it ("3", "-0.6", "+1.5", "1e3"); nullopt for anything else.
+std::optional<double> parse_number(std::string_view t) { return core::parse_number<double>(t); }
+
+std::optional<int> parse_int(std::string_view t) { return core::parse_number<int>(t); }
+
+std::string join(const std::vector<std::string>& items, std::string_view sep) {
+  std::string s;
+  for (const auto& item : items) {
+    if (!s.empty()) s += sep;
+    s += item;
+  }
+  return s;
+}
+
+/// "must be X" for one allowed value, "must be one of X, Y, Z" for several.
+std::string must_be_one_of(const std::vector<std::string>& allowed) {
+  if (allowed.size() == 1) return "must be " + allowed.front();
+  return "must be one of " + join(allowed, ", ");
+}
+
+/// What a rejected value was, for "(got ...)"; line breaks are shown as \n to keep messages one line.
+std::string shown(std::string_view text) {
+  if (text.empty()) return "no value";
+  // Messages quote at most this much of a value, and never a byte that is not UTF-8.
+  constexpr std::size_t kShownBytes = 80;
+  const bool utf8 = !core::first_invalid_utf8(text);
+  std::size_t n = std::min(text.size(), kShownBytes);
+  while (utf8 && n < text.size() && n > 0 && (static_cast<unsigned char>(text[n]) & 0xC0) == 0x80) --n;  // whole characters
+  std::string s;
+  for (const char ch : text.substr(0, n)) {
+    const auto byte = static_cast<unsigned char>(ch);
+    if (ch == '\n')
+      s += "\\n";
+    else if (byte < 0x20 || (!utf8 && byte >= 0x80))
+      s += fmt::format("\\x{:02x}", byte);
+    else
+      s += ch;
+  }
+  if (n < text.size()) s += fmt::format("… ({} bytes)", text.size());
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The schema.
+
+
+/// The rule and the rejected value, "must be a finite number > 0 (got -3)"; the caller prefixes the
+/// key path (file) or the override ("--set field.width_m=-3: ...").
+std::string rejection(const Key& k, std::string_view got) {
+  if (const auto v = parse_number(got); v && std::isfinite(*v) && *v > k.max)
+    return fmt::format("must be ≤ {:g} (got {})", k.max, got);
+  if (const auto v = parse_number(got); v && *v > 0.0 && *v < k.min) return fmt::format("must be ≥ {:g} (got {})", k.min, got);
+  return fmt::format("{} (got {})", k.expect_now ? k.expect_now() : k.expect, got);
+}
+
+enum class Bound { positive, non_negative, any };
+
+/// A finite number; `ref` maps a Scenario (const or not) to the member.
+template <class Ref>
+Key number(std::string path, Ref ref, Bound bound, double max, bool required = false, double min = 0.0) {
+  static constexpr std::array<const char*, 3> kExpect{"must be a finite number > 0", "must be a finite number ≥ 0",
+                                                      "must be a finite number"};
+  Key k{std::move(path), required, kExpect[static_cast<std::size_t>(bound)], {}, {}, max, min};
+  k.set = [ref, bound, max, min](Scenario& s, std::string_view t) {
+    const auto v = parse_number(t);
+    if (!v || !std::isfinite(*v) || *v > max || (bound == Bound::any && *v < -max)) return false;
+    if (*v > 0.0 && *v < min) return false;
+    if (bound == Bound::positive && !(*v > 0.0)) return false;
+    if (bound == Bound::non_negative && !(*v >= 0.0)) return false;
+    ref(s) = *v == 0.0 ? 0.0 : *v;  // -0 reads as 0
+    return true;
+  };
+  k.get = [ref](const Scenario& s) { return Value{ref(s)}; };
+  k.address = [ref](const Scenario& s) -> const void* { return &ref(s); };
+  return k;
+}
+
+/// An integer in [lo, hi].
+template <class Ref>
+Key integer(std::string path, Ref ref, int lo, int hi, std::string expect, bool required = false) {
+  Key k{std::move(path), required, std::move(expect), {}, {}};
+  k.set = [ref, lo, hi](Scenario& s, std::string_view t) {
+    const auto v = parse_int(t);
+    if (!v || *v < lo || *v > hi) return false;
+    ref(s) = *v;
+    return true;
+  };
+  k.get = [ref](const Scenario& s) { return Value{ref(s)}; };
+  k.address = [ref](const Scenario& s) -> const void* { return &ref(s); };
+  return k;
+}
+
+/// A non-empty list of finite numbers > 0, at most `max` each and `max_items` in all.
+template <class Ref>
+Key positive_list(std::string path, Ref ref, double max, std::size_t max_items) {
+  Key k{std::move(path), false, fmt::format("must be a list of 1 to {} finite numbers > 0 and ≤ {:g}", max_items, max), {}, {}};
+  k.list = true;
+  k.set = [ref, max, max_items](Scenario& s, std::string_view t) {
+    std::vector<double> items;
+    while (!t.empty()) {
+      const auto comma = t.find(',');
+      std::string_view item = t.substr(0, comma);
+      while (!item.empty() && item.front() == ' ') item.remove_prefix(1);
+      while (!item.empty() && item.back() == ' ') item.remove_suffix(1);
+      const auto v = parse_number(item);
+      if (!v || !std::isfinite(*v) || !(*v > 0.0) || *v > max) return false;
+      items.push_back(*v);
+      t = comma == std::string_view::npos ? std::string_view() : t.substr(comma + 1);
+      if (comma != std::string_view::npos && t.empty()) return false;  // a trailing comma
+    }
+    if (items.empty() || items.size() > max_items) return false;
+    ref(s) = std::move(items);
+    return true;
+  };
+  k.get = [ref](const Scenario& s) {
+    std::string text;
+    for (double v : ref(s)) text += fmt::format("{}{:g}", text.empty() ? "" : ",", v);
+    return Value{text};
+  };
+  k.address = [ref](const Scenario& s) -> const void* { return &ref(s); };
+  return k;
+}
+
+/// The longest text a name key takes: names head outputs and are echoed in every summary.
+constexpr std::size_t kMaxTextBytes = 1000;
+
+/// Any UTF-8 text of at most kMaxTextBytes bytes.
+template <class Ref>
+Key text(std::string path, Ref ref) {
+  Key k{std::move(path), false, fmt::format("must be UTF-8 text of at most {} bytes", kMaxTextBytes), {}, {}};
+  k.set = [ref](Scenario& s, std::string_view t) {
+    if (t.size() > kMaxTextBytes || core::first_invalid_utf8(t)) return false;
+    ref(s) = std::string(t);
+    return true;
+  };
+  k.get = [ref](const Scenario& s) { return Value{ref(s)}; };
+  k.address = [ref](const Scenario& s) -> const void* { return &ref(s); };
+  return k;
+}
+
+/// A string that `accepts` allows; `allowed` names the accepted values for the message.
+template <class Ref>
+Key choice(std::string path, Ref ref, const std::vector<std::string>& allowed,
+           std::function<bool(std::string_view)> accepts) {
+  Key k{std::move(path), false, must_be_one_of(allowed), {}, {}};
+  k.set = [ref, accepts = std::move(accepts)](Scenario& s, std::string_view t) {
+    if (!accepts(t)) return false;
+    ref(s) = std::string(t);
+    return true;
+  };
+  k.get = [ref](const Scenario& s) { return Value{ref(s)}; };
+  k.address = [ref](const Scenario& s) -> const void* { return &ref(s); };
+  return k;
+}
+
+template <class Ref>
+Key choice(std::string path, Ref ref, const std::vector<std::string>& allowed) {
+  return choice(std::move(path), ref, allowed,
+                [allowed](std::string_view t) { return std::find(allowed.begin(), allowed.end(), t) != allowed.end(); });
+}
+
+/// A name from a registry that can grow at run time (peripheral methods, inner patterns): the
+/// allowed names are asked for at every check.
+template <class Ref>
+Key registered_name(std::string path, Ref ref, std::function<std::vector<std::string>()> names) {
+  Key k = choice(std::move(path), ref, names(), [names](std::string_view t) {
+    const auto all = names();
+    return std::find(all.begin(), all.end(), t) != all.end();
+  });
+  k.expect_now = [names] { return must_be_one_of(names()); };
+  return k;
+}
+
+/// The names of a registry's entries, in its order.
+template <class T>
+std::vector<std::string> names_in(const std::vector<const T*>& entries) {
+  std::vector<std::string> out;
+  for (const T* e : entries) out.emplace_back(e->name());
+  return out;
+}
+
+/// The scenario names of some enumerators, by their name() overloads (plan::name, soil::name, ...)
+/// found by ADL.
+template <class E, std::size_t N>
+std::vector<std::string> names_of(const std::array<E, N>& values) {
+  std::vector<std::string> out;
+  for (E v : values) out.emplace_back(name(v));
+  return out;
+}
+
+/// An enumerator named by its name() overload.
+template <class E, std::size_t N, class Ref>
+Key enumeration(std::string path, Ref ref, const std::array<E, N>& values) {
+  Key k{std::move(path), false, must_be_one_of(names_of(values)), {}, {}};
+  k.set = [ref, values](Scenario& s, std::string_view t) {
+    for (E v : values)
+      if (t == name(v)) {
+        ref(s) = v;
+        return true;
+      }
+    return false;
+  };
+  k.get = [ref](const Scenario& s) { return Value{std::string(name(ref(s)))}; };
+  k.address = [ref](const Scenario& s) -> const void* { return &ref(s); };
+  return k;
+}
+
+/// A fitted line y = slope·x + intercept: two keys, PATH.slope_s_per_m and PATH.intercept_s.
+template <class Ref>
+void fit(std::vector<Key>& keys, const std::string& path, Ref ref) {
+  keys.push_back(number(path + ".slope_s_per_m", [ref](auto& s) -> auto& { return ref(s).slope; }, Bound::any, 1e4));
+  keys.push_back(number(path + ".intercept_s", [ref](auto& s) -> auto& { return ref(s).intercept; }, Bound::any, 1e4));
+}
+
+/// The same speed (or list of speeds) in km/h: "tractor.turn_speed_km_h" beside
+/// "tractor.turn_speed_m_s". It converts to m/s and lets the m/s key judge the value, so both
+/// spellings accept the same speeds.
+Key in_km_h(const Key& m_s) {
+  constexpr double kKmH = 3.6;  // km/h per m/s
+  Key k = m_s;
+  k.path = m_s.path.substr(0, m_s.path.size() - 4) + "_km_h";
+  k.si_path = m_s.path;
+  k.required = false;
+  k.applies = [](const Scenario&) { return false; };
+  k.max = m_s.max * kKmH;
+  k.min = m_s.min * kKmH;
+  const auto to_m_s = [](std::string_view t) -> std::optional<std::string> {
+    std::string out;
+    while (true) {
+      const auto comma = t.find(',');
+      std::string_view item = t.substr(0, comma);
+      while (!item.empty() && item.front() == ' ') item.remove_prefix(1);
+      while (!item.empty() && item.back() == ' ') item.remove_suffix(1);
+      const auto v = parse_number(item);
+      if (!v || !std::isfinite(*v)) return std::nullopt;
+      out += fmt::format("{}{}", out.empty() ? "" : ",", *v / kKmH);
+      if (comma == std::string_view::npos) return out;
+      t.remove_prefix(comma + 1);
+    }
+  };
+  k.expect = m_s.expect;
+  if (const auto at = k.expect.find("≤ "); at != std::string::npos) k.expect = fmt::format("{}≤ {:g}", k.expect.substr(0, at), k.max);
+  k.set = [set = m_s.set, to_m_s](Scenario& s, std::string_view t) {
+    const auto v = to_m_s(t);
+    return v && set(s, *v);
+  };
+  return k;
+}
+
+// The key path is the member path, written once: KEY(field.width_m) gives "field.width_m" and an
+// accessor of s.field.width_m usable on a const or a mutable Scenario.
+#define TILLSIM_KEY(member) #member, [](auto& s) -> auto& { return s.member; }
+
+std::vector<Key> make_keys() {
+  using namespace plan;
+  std::vector<Key> k;
+  k.push_back(integer(TILLSIM_KEY(schema_version), 1, 1, "must be 1", true));
+  k.push_back(text(TILLSIM_KEY(name)));
+
+  k.push_back(number(TILLSIM_KEY(field.length_m), Bound::positive, 1e4, true));
+  k.push_back(number(TILLSIM_KEY(field.width_m), Bound::positive, 1e4, true));
+  k.push_back(number(TILLSIM_KEY(field.headland_m), Bound::positive, 1e3));
+  k.push_back(choice(TILLSIM_KEY(field.soil), names_of(std::array{soil::Soil::alluvial_paddy, soil::Soil::diluvial_upland})));
+
+  k.push_back(text(TILLSIM_KEY(tractor.name)));
+  k.push_back(number(TILLSIM_KEY(tractor.min_turn_radius_m), Bound::positive, 100));
+  k.push_back(number(TILLSIM_KEY(tractor.travel_speed_m_s), Bound::positive, 50, false, 0.01));
+  k.push_back(number(TILLSIM_KEY(tractor.turn_speed_m_s), Bound::positive, 50, false, 0.01));
+  k.push_back(number(TILLSIM_KEY(tractor.reverse_speed_m_s), Bound::positive, 50, false, 0.01));
+  k.push_back(number(TILLSIM_KEY(tractor.reverse_turn_speed_m_s), Bound::positive, 50, false, 0.01));
+  k.push_back(number(TILLSIM_KEY(tractor.cusp_s), Bound::non_negative, 1e3));
+  k.push_back(number(TILLSIM_KEY(tractor.lift_lower_s), Bound::non_negative, 1e3));
+  k.push_back(number(TILLSIM_KEY(tractor.working_arc_speed_m_s), Bound::positive, 50, false, 0.01));
+  k.push_back(number(TILLSIM_KEY(tractor.length_m), Bound::positive, 30, false, 0.01));
+  k.push_back(number(TILLSIM_KEY(tractor.width_m), Bound::positive, 30, false, 0.01));
+  k.push_back(number(TILLSIM_KEY(tractor.rear_overhang_m), Bound::non_negative, 30));
+
+  k.push_back(choice(TILLSIM_KEY(implement.kind), {"moldboard_plow", "rotary_tiller"}));
+  k.push_back(number(TILLSIM_KEY(implement.width_m), Bound::positive, 50, false, 0.01));
+  k.push_back(number(TILLSIM_KEY(implement.speed_m_s), Bound::positive, 50, false, 0.01));
+  k.push_back(number(TILLSIM_KEY(implement.hitch_offset_m), Bound::non_negative, 30));
+  k.push_back(number(TILLSIM_KEY(implement.length_m), Bound::non_negative, 30));
+  k.push_back(number(TILLSIM_KEY(implement.body_width_m), Bound::non_negative, 30));
+  // Rotary tiller only (vehicle::rotary_only_keys; refused for a plow, and left out of its flatten).
+  k.push_back(number(TILLSIM_KEY(implement.radius_m), Bound::positive, 2, false, 0.01));
+  k.push_back(integer(TILLSIM_KEY(implement.blades_per_plane), 1, 12, "must be an integer from 1 to 12"));
+  k.push_back(number(TILLSIM_KEY(implement.rotor_rpm), Bound::positive, 2000, false, 1));
+  k.push_back(number(TILLSIM_KEY(implement.pto_rpm), Bound::positive, 3000, false, 1));
+  k.push_back(number(TILLSIM_KEY(implement.reduction_ratio), Bound::positive, 100, false, 0.01));
+  k.push_back(number(TILLSIM_KEY(implement.depth_m), Bound::positive, 1));
+  k.push_back(number(TILLSIM_KEY(implement.pitch_m), Bound::positive, 2, false, 0.001));
+  k.push_back(positive_list(TILLSIM_KEY(implement.gears_m_s), 50, 32));
+  k.push_back(number(TILLSIM_KEY(implement.max_untilled_share), Bound::positive, 1));
+  k.push_back(number(TILLSIM_KEY(implement.relief_angle_deg), Bound::positive, 90));
+  k.push_back(number(TILLSIM_KEY(implement.min_pitch_m), Bound::non_negative, 2));
+  k.push_back(number(TILLSIM_KEY(implement.max_pitch_m), Bound::positive, 2));
+  k.push_back(choice(TILLSIM_KEY(implement.rotor_type), names_of(std::array{soil::RotorType::down_cut, soil::RotorType::up_cut})));
+  for (Key& key : k)
+    if (const auto& only = vehicle::rotary_only_keys(); std::find(only.begin(), only.end(), key.path) != only.end())
+      key.applies = [](const Scenario& s) { return vehicle::is_rotary(s.implement); };
+  // The scenario as run: the PTO pair only when it set the rotor speed, the gears only when given.
+  for (Key& key : k) {
+    if (key.path == "implement.pto_rpm" || key.path == "implement.reduction_ratio")
+      key.applies = [](const Scenario& s) { return vehicle::is_rotary(s.implement) && s.given.count("implement.pto_rpm") != 0; };
+    if (key.path == "implement.gears_m_s")
+      key.applies = [](const Scenario& s) { return vehicle::is_rotary(s.implement) && !s.implement.gears_m_s.empty(); };
+  }
+
+  k.push_back(registered_name(TILLSIM_KEY(plan.inner_pattern), [] { return names_in(plan::inner_patterns()); }));
+  k.push_back(number(TILLSIM_KEY(plan.section_m), Bound::positive, 1e4));
+  k.push_back(enumeration(TILLSIM_KEY(plan.pass_rounding), std::array{PassRounding::ceil, PassRounding::nearest}));
+  k.push_back(registered_name(TILLSIM_KEY(plan.peripheral), [] {
+    auto names = names_in(plan::methods());
+    names.emplace_back(plan::kBest);
+    return names;
+  }));
+  k.push_back(choice(TILLSIM_KEY(plan.turn_policy), turn::TurnPolicy::names(),
+                     [](std::string_view t) { return turn::TurnPolicy::from_name(t).has_value(); }));
+  k.push_back(integer(TILLSIM_KEY(plan.mixed_headland_strips), 1, 2, "must be 1 or 2"));
+  k.push_back(enumeration(TILLSIM_KEY(plan.corner_distance),
+                          std::array{CornerDistance::headland, CornerDistance::physical}));
+  k.push_back(number(TILLSIM_KEY(plan.arc_radius_m), Bound::positive, 100));
+
+  k.push_back(choice(TILLSIM_KEY(time_model.kind), timing::time_model_kinds()));
+  fit(k, TILLSIM_KEY(time_model.turn_u));
+  fit(k, TILLSIM_KEY(time_model.turn_omega));
+  fit(k, TILLSIM_KEY(time_model.turn_figure8));
+  fit(k, TILLSIM_KEY(time_model.turn_v));
+  fit(k, TILLSIM_KEY(time_model.reverse_run));
+  fit(k, TILLSIM_KEY(time_model.corner));
+  k.push_back(number(TILLSIM_KEY(time_model.arc_speed_m_s), Bound::positive, 50, false, 0.01));
+  k.push_back(number(TILLSIM_KEY(time_model.transfer_speed_m_s), Bound::non_negative, 50, false, 0.01));
+
+  k.push_back(enumeration(TILLSIM_KEY(accounting), std::array{Accounting::discrete, Accounting::fractional}));
+
+  using check::ClearanceMode;
+  k.push_back(enumeration(TILLSIM_KEY(clearance.mode),
+                          std::array{ClearanceMode::off, ClearanceMode::report, ClearanceMode::error}));
+  k.push_back(number(TILLSIM_KEY(clearance.step_m), Bound::positive, 10, false, 0.001));
+
+  // Every speed also in km/h, right after its m/s key.
+  for (std::size_t i = 0; i < k.size(); ++i) {
+    const std::string& path = k[i].path;
+    if (path.size() <= 4 || path.compare(path.size() - 4, 4, "_m_s") != 0) continue;
+    Key twin = in_km_h(k[i]);
+    k.insert(k.begin() + static_cast<std::ptrdiff_t>(i + 1), std::move(twin));
+    ++i;
+  }
+  return k;
+}
+
+#undef TILLSIM_KEY
+
+std::string parent_of(std::string_view path) {
+  const auto dot = path.rfind('.');
+  return dot == std::string_view::npos ? std::string() : std::string(path.substr(0, dot));
+}
+
+std::string child_path(std::string_view section, std::string_view name) {
+  return section.empty() ? std::string(name) : fmt::format("{}.{}", section, name);
+}
+
+
+// ---------------------------------------------------------------------------------------------
+// "Did you mean": optimal string alignment distance (Levenshtein plus adjacent transpositions, so
+// "widht" is one edit from "width").
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  const std::size_t n = a.size(), m = b.size();
+  std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1));
+  for (std::size_t i = 0; i <= n; ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= n; ++i)
+    for (std::size_t j = 1; j <= m; ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[n][m];
+}
+
+/// The closest candidate when it is close: at most max(1, len/3) edits (len of the candidate);
+/// ties go to the earlier candidate.
+std::optional<std::string> closest(std::string_view name, const std::vector<std::string>& candidates) {
+  std::optional<std::string> best;
+  constexpr std::size_t kLongest = 64;  // no key is longer; the distance table grows as the product
+  if (name.size() > kLongest) return best;
+  std::size_t best_d = 0;
+  for (const auto& c : candidates) {
+    const std::size_t d = edit_distance(name, c);
+    if (d > std::max<std::size_t>(1, c.size() / 3)) continue;
+    if (!best || d < best_d) {
+      best = c;
+      best_d = d;
+    }
+  }
+  return best;
+}
+
+/// A key without its unit: "speed" for speed_m_s and speed_km_h, so a key written without its
+/// unit (or with another) finds the keys it meant.
+std::string_view stem(std::string_view key) {
+  static constexpr std::array<std::string_view, 10> kUnits{"_s_per_m", "_km_h", "_m_s", "_deg", "_rpm",
+                                                           "_m2",      "_ha",   "_mm",  "_m",   "_s"};
+  for (const std::string_view u : kUnits)
+    if (key.size() > u.size() && key.ends_with(u)) return key.substr(0, key.size() - u.size());
+  return key;
+}
+
+/// "unknown key 'widht_m' (did you mean 'width_m'?)", "unknown key 'speed' (did you mean
+/// 'speed_m_s' or 'speed_km_h'?)"
+std::string unknown_key(std::string_view name, const std::vector<std::string>& candidates) {
+  std::vector<std::string> same_stem;
+  for (const auto& c : candidates)
+    if (stem(c) == stem(name)) same_stem.push_back("'" + c + "'");
+  if (!same_stem.empty()) return fmt::format("unknown key '{}' (did you mean {}?)", shown(name), join(same_stem, " or "));
+  if (const auto c = closest(name, candidates)) return fmt::format("unknown key '{}' (did you mean '{}'?)", shown(name), *c);
+  return fmt::format("unknown key '{}'", shown(name));
+}
+
+/// Every leaf key path of the schema, for "did you mean".
+std::vector<std::string> leaf_paths() {
+  std::vector<std::string> out;
+  for (const Key& k : Schema::get().keys()) out.push_back(k.path);
+  return out;
+}
+
+/// Whether the key holds a number (ranges need one); integers also.
+bool numeric(const Key& k) { return !std::holds_alternative<std::string>(k.get(Scenario{})); }
+bool integral(const Key& k) { return std::holds_alternative<int>(k.get(Scenario{})); }
+
+}  // namespace detail
+
+std::string set_key(Scenario& s, std::string_view key_path, std::string_view text) {
+  const detail::Key* k = detail::Schema::get().leaf(key_path);
+  if (!k) return detail::unknown_key(key_path, detail::leaf_paths());
+  if (!k->set(s, text)) return detail::rejection(*k, detail::shown(std::string(text)));
+  s.given.insert(k->given_path());
+  return {};
+}
+
+std::string key_path(const core::Subject& subject) { return detail::Schema::get().path_of(subject); }
+
+std::vector<core::KeyProblem> key_problems(const std::vector<core::Problem>& problems) {
+  std::vector<core::KeyProblem> out;
+  for (const auto& p : problems) out.push_back({key_path(p.subject), p.message});
+  return out;
+}
+
+std::vector<KeyValue> flatten(const Scenario& s) {
+  std::vector<KeyValue> out;
+  for (const detail::Key& k : detail::Schema::get().keys())
+    if (!k.applies || k.applies(s)) out.push_back({k.path, k.get(s)});
+  return out;
+}
+
+}  // namespace tillsim::scenario

@@ -1,0 +1,95 @@
+#include "walk.hpp"
+
+#include <algorithm>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "schema.hpp"
+#include "yaml_document.hpp"
+
+namespace tillsim::scenario::detail {
+
+/// How a node that is not the expected kind is shown in "(got ...)".
+std::string describe(const Node& n) {
+  switch (n.kind) {
+    case Node::Kind::map: return "a map";
+    case Node::Kind::sequence: return "a sequence";
+    case Node::Kind::scalar: return shown(n.scalar);
+    default: return "no value";
+  }
+}
+
+/// The one document of a file, when it is a map of keys; otherwise nothing, and `add` has
+/// been told why (a syntax error, an empty file, a scalar, a second document). `what` names the
+/// kind of file in messages ("scenario", "sweep").
+std::optional<Node> document_root(std::string_view yaml, const char* what,
+                                  const std::function<void(Pos, std::string)>& add) {
+  bool failed = false;
+  // Two documents with content are enough to know that there is a second one.
+  std::vector<Node> docs = read_yaml(yaml, 2, [&](Pos p, std::string m) {
+    failed = true;
+    add(p, std::move(m));
+  });
+  if (failed) return std::nullopt;
+  if (docs.empty() || docs.front().is_null()) {
+    add({}, fmt::format("empty {}: expected a map of keys starting with 'schema_version: 1'", what));
+    return std::nullopt;
+  }
+  Node& root = docs.front();
+  if (const auto why = not_a_map(root)) {
+    Pos p = root.mark;
+    if (p.line == 0) p = {1, 1};
+    add(p, *why);
+    return std::nullopt;
+  }
+  // A later document with content is an error; empty ones (a trailing `---`) are harmless.
+  if (const auto more = std::find_if(docs.begin() + 1, docs.end(), [](const Node& d) { return !d.is_null(); });
+      more != docs.end()) {
+    Pos p = more->mark;
+    if (p.line == 0) p = {1, 1};
+    add(p, fmt::format("a {} file holds one YAML document (found a second one)", what));
+  }
+  return std::move(root);
+}
+
+/// The top-level key of `root` named `name`, or null.
+static const MapEntry* top_key(const Node& root, std::string_view name) {
+  for (const MapEntry& e : root.entries)
+    if (e.key.is_scalar() && e.key.scalar == name) return &e;
+  return nullptr;
+}
+
+/// A sweep file given where a scenario is read, or the other way round, is one error that says
+/// which command reads it (rather than a dozen unknown and missing keys); empty otherwise.
+std::string other_kind_of_file(const Node& root, bool want_sweep) {
+  if (!want_sweep && top_key(root, "axes") && !top_key(root, "field"))
+    return "this is a sweep file (it has 'axes'), not a scenario: run it with 'tillsim sweep FILE --out RESULT.csv'";
+  if (want_sweep && !top_key(root, "axes") && top_key(root, "field"))
+    return "this is a scenario file (it has 'field'), not a sweep: run it with 'tillsim run FILE'; a sweep names it "
+           "with 'scenario: FILE' and varies keys under 'axes'";
+  return {};
+}
+
+std::optional<std::string> not_a_map(const Node& root) {
+  if (root.is_map()) return std::nullopt;
+  return fmt::format("the top level must be a map of keys (got {})", describe(root));
+}
+
+/// A sequence of scalars as a list key's text, the items joined with commas; nothing when an item
+/// is not a scalar (or holds a comma itself).
+std::optional<std::string> joined(const Node& seq) {
+  std::string t;
+  for (const auto& item : seq.items) {
+    if (!item.is_scalar() || item.scalar.find(',') != std::string::npos) return std::nullopt;
+    t += (t.empty() ? "" : ",") + item.scalar;
+  }
+  return t;
+}
+
+/// A list key's rejected sequence in "(got ...)".
+std::string list_shown(const std::optional<std::string>& joined_text) {
+  return joined_text ? "[" + *joined_text + "]" : "a list with an item that is not a number";
+}
+
+}  // namespace tillsim::scenario::detail
