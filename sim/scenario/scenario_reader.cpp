@@ -102,7 +102,7 @@ class FileReader {
         given_as_.emplace(k->given_path(), std::pair{path, at});
         marks_.emplace(path, at);
         marks_.emplace(k->given_path(), at);
-        scenario_.given.insert(k->given_path());
+        scenario_.given.insert(k->subject);
         if (k->list && value.is_sequence()) {
           if (const auto t = joined(value); !t || !k->set(scenario_, *t)) add(at, path, rejection(*k, list_shown(t)));
         } else if (value.is_map() || value.is_sequence()) {
@@ -181,7 +181,7 @@ const Key& resolve(const Override& o) {
 void apply(Scenario& s, const Override& o) {
   const Key& k = resolve(o);
   if (!k.set(s, o.value)) bad_override(o, rejection(k, shown(o.value)));
-  s.given.insert(k.given_path());
+  s.given.insert(k.subject);
 }
 
 /// derive() then check(): every problem of the scenario as it would run.
@@ -199,12 +199,14 @@ Scenario finish(const FileReader& reader, const std::string& file_name, const st
   // the checks across keys run too (skipping keys already reported, whose defaults stand in) ...
   Scenario s = reader.scenario();
   if (in_file.empty() || reader.checkable()) {
-    const auto& rotary_keys = vehicle::rotary_only_keys();
+    const auto& rotary_only = rotary_only_subjects();
+    const auto rotary_key = [&](const std::string& path) {
+      return std::any_of(rotary_only.begin(), rotary_only.end(), [&](const core::Subject& m) { return key_path(m) == path; });
+    };
     for (const core::KeyProblem& p : derive_and_check(s)) {
       if (reader.reported(p.key_path)) continue;
       // A rejected kind leaves the tiller's keys unjudged (not "a rotary tiller's key" each).
-      if (reader.reported("implement.kind") && std::find(rotary_keys.begin(), rotary_keys.end(), p.key_path) != rotary_keys.end())
-        continue;
+      if (reader.reported(key_path(core::Subject::of(&vehicle::ImplementDef::kind))) && rotary_key(p.key_path)) continue;
       const Pos at = reader.position_of(p.key_path);
       in_file.push_back({file_name, at.line, at.col,
                          p.key_path.empty() ? p.message : fmt::format("{}: {}", p.key_path, p.message), p.key_path});

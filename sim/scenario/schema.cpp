@@ -241,6 +241,35 @@ void fit(std::vector<Key>& keys, const std::string& path, Ref ref) {
 /// The same speed (or list of speeds) in km/h: "tractor.turn_speed_km_h" beside
 /// "tractor.turn_speed_m_s". It converts to m/s and lets the m/s key judge the value, so both
 /// spellings accept the same speeds.
+core::Subject subject_at(const Scenario& s, const void* address) {
+  const auto* at = static_cast<const char*>(address);
+  struct Section {
+    const void* begin;
+    std::size_t size;
+    const std::type_info& type;
+  };
+  const Section sections[] = {{&s.field, sizeof s.field, typeid(s.field)},
+                              {&s.tractor, sizeof s.tractor, typeid(s.tractor)},
+                              {&s.implement, sizeof s.implement, typeid(s.implement)},
+                              {&s.plan, sizeof s.plan, typeid(s.plan)},
+                              {&s.time_model, sizeof s.time_model, typeid(s.time_model)},
+                              {&s.clearance, sizeof s.clearance, typeid(s.clearance)}};
+  for (const Section& sec : sections) {
+    const auto* b = static_cast<const char*>(sec.begin);
+    if (at >= b && at < b + sec.size) return core::Subject::at(sec.type, static_cast<std::size_t>(at - b));
+  }
+  return core::Subject::at(typeid(Scenario), static_cast<std::size_t>(at - reinterpret_cast<const char*>(&s)));
+}
+
+const std::vector<core::Subject>& rotary_only_subjects() {
+  static const std::vector<core::Subject> members = [] {
+    auto m = vehicle::rotary_only_members();
+    m.push_back(core::Subject::of(&field::FieldDef::soil));
+    return m;
+  }();
+  return members;
+}
+
 Key in_km_h(const Key& m_s) {
   constexpr double kKmH = 3.6;  // km/h per m/s
   Key k = m_s;
@@ -321,16 +350,6 @@ std::vector<Key> make_keys() {
   k.push_back(number(TILLSIM_KEY(implement.min_pitch_m), Bound::non_negative, 2));
   k.push_back(number(TILLSIM_KEY(implement.max_pitch_m), Bound::positive, 2));
   k.push_back(choice(TILLSIM_KEY(implement.rotor_type), names_of(std::array{soil::RotorType::down_cut, soil::RotorType::up_cut})));
-  for (Key& key : k)
-    if (const auto& only = vehicle::rotary_only_keys(); std::find(only.begin(), only.end(), key.path) != only.end())
-      key.applies = [](const Scenario& s) { return vehicle::is_rotary(s.implement); };
-  // The scenario as run: the PTO pair only when it set the rotor speed, the gears only when given.
-  for (Key& key : k) {
-    if (key.path == "implement.pto_rpm" || key.path == "implement.reduction_ratio")
-      key.applies = [](const Scenario& s) { return vehicle::is_rotary(s.implement) && s.given.count("implement.pto_rpm") != 0; };
-    if (key.path == "implement.gears_m_s")
-      key.applies = [](const Scenario& s) { return vehicle::is_rotary(s.implement) && !s.implement.gears_m_s.empty(); };
-  }
 
   k.push_back(registered_name(TILLSIM_KEY(plan.inner_pattern), [] { return names_in(plan::inner_patterns()); }));
   k.push_back(number(TILLSIM_KEY(plan.section_m), Bound::positive, 1e4));
@@ -363,6 +382,21 @@ std::vector<Key> make_keys() {
   k.push_back(enumeration(TILLSIM_KEY(clearance.mode),
                           std::array{ClearanceMode::off, ClearanceMode::report, ClearanceMode::error}));
   k.push_back(number(TILLSIM_KEY(clearance.step_m), Bound::positive, 10, false, 0.001));
+
+  const Scenario probe;
+  for (Key& key : k) key.subject = subject_at(probe, key.address(probe));
+  const auto is = [](const Key& key, auto member) { return key.subject == core::Subject::of(member); };
+  using vehicle::ImplementDef;
+  for (Key& key : k) {
+    const auto& only = rotary_only_subjects();
+    if (std::find(only.begin(), only.end(), key.subject) != only.end())
+      key.applies = [](const Scenario& s) { return vehicle::is_rotary(s.implement); };
+    // The scenario as run: the PTO pair only when it set the rotor speed, the gears only when given.
+    if (is(key, &ImplementDef::pto_rpm) || is(key, &ImplementDef::reduction_ratio))
+      key.applies = [](const Scenario& s) { return vehicle::is_rotary(s.implement) && was_given(s, &ImplementDef::pto_rpm); };
+    if (is(key, &ImplementDef::gears_m_s))
+      key.applies = [](const Scenario& s) { return vehicle::is_rotary(s.implement) && !s.implement.gears_m_s.empty(); };
+  }
 
   // Every speed also in km/h, right after its m/s key.
   for (std::size_t i = 0; i < k.size(); ++i) {
@@ -461,11 +495,18 @@ std::string set_key(Scenario& s, std::string_view key_path, std::string_view tex
   const detail::Key* k = detail::Schema::get().leaf(key_path);
   if (!k) return detail::unknown_key(key_path, detail::leaf_paths());
   if (!k->set(s, text)) return detail::rejection(*k, detail::shown(std::string(text)));
-  s.given.insert(k->given_path());
+  s.given.insert(k->subject);
   return {};
 }
 
 std::string key_path(const core::Subject& subject) { return detail::Schema::get().path_of(subject); }
+
+std::vector<std::string> given_paths(const Scenario& s) {
+  std::vector<std::string> out;
+  for (const core::Subject& m : s.given) out.push_back(detail::Schema::get().leaf_path_of(m));
+  std::sort(out.begin(), out.end());
+  return out;
+}
 
 std::vector<core::KeyProblem> key_problems(const std::vector<core::Problem>& problems) {
   std::vector<core::KeyProblem> out;

@@ -53,6 +53,8 @@ struct Key {
   [[nodiscard]] const std::string& given_path() const { return si_path.empty() ? path : si_path; }
   /// The member the key sets, in a given Scenario (its Subject is found from it).
   std::function<const void*(const Scenario&)> address{};
+  /// That member (a twin in other units: its SI key's member); what Scenario::given holds.
+  core::Subject subject{};
   /// The rule as it stands now, for a key whose allowed values can grow (registered names).
   std::function<std::string()> expect_now{};
 };
@@ -63,6 +65,12 @@ struct Key {
 
 /// Every leaf key of the schema, in its order.
 [[nodiscard]] std::vector<Key> make_keys();
+/// The member at `address` of `s` as a Subject: a member of the section struct that holds it, else
+/// of the Scenario itself.
+[[nodiscard]] core::Subject subject_at(const Scenario& s, const void* address);
+/// The members only a rotary tiller reads: the implement's (vehicle::rotary_only_members) and the
+/// field's soil, which only its soil outcomes read.
+[[nodiscard]] const std::vector<core::Subject>& rotary_only_subjects();
 [[nodiscard]] std::string parent_of(std::string_view path);
 [[nodiscard]] std::string child_path(std::string_view section, std::string_view name);
 
@@ -91,39 +99,22 @@ class Schema {
     const auto it = paths_.find(subject);
     return it == paths_.end() ? std::string() : it->second;
   }
-
- private:
-  /// The member at `address` of a Scenario as a Subject: a member of the section struct that holds
-  /// it, else of the Scenario itself.
-  static core::Subject subject_at(const Scenario& s, const void* address) {
-    const auto* at = static_cast<const char*>(address);
-    struct Section {
-      const void* begin;
-      std::size_t size;
-      const std::type_info& type;
-    };
-    const Section sections[] = {{&s.field, sizeof s.field, typeid(s.field)},
-                                {&s.tractor, sizeof s.tractor, typeid(s.tractor)},
-                                {&s.implement, sizeof s.implement, typeid(s.implement)},
-                                {&s.plan, sizeof s.plan, typeid(s.plan)},
-                                {&s.time_model, sizeof s.time_model, typeid(s.time_model)},
-                                {&s.clearance, sizeof s.clearance, typeid(s.clearance)}};
-    for (const Section& sec : sections) {
-      const auto* b = static_cast<const char*>(sec.begin);
-      if (at >= b && at < b + sec.size) return core::Subject::at(sec.type, static_cast<std::size_t>(at - b));
-    }
-    return core::Subject::at(typeid(Scenario), static_cast<std::size_t>(at - reinterpret_cast<const char*>(&s)));
+  /// The SI leaf key that sets a member ("time_model.turn_u.intercept_s"), or empty.
+  [[nodiscard]] std::string leaf_path_of(const core::Subject& subject) const {
+    const auto it = leaf_paths_.find(subject);
+    return it == leaf_paths_.end() ? std::string() : it->second;
   }
 
+ private:
   Schema() : keys_(make_keys()) {
     children_[""];
-    const Scenario probe;
     for (const Key& k : keys_) {
-      if (!k.si_path.empty() || !k.address) continue;  // a twin in other units names its SI key's member
+      if (!k.si_path.empty()) continue;  // a twin in other units names its SI key's member
       // A fit's slope sits where the fit does: the fit (its section) is what a problem names.
       const std::string_view slope = ".slope_s_per_m";
       const bool fit_slope = k.path.size() > slope.size() && k.path.ends_with(slope);
-      paths_.emplace(subject_at(probe, k.address(probe)), fit_slope ? parent_of(k.path) : k.path);
+      paths_.emplace(k.subject, fit_slope ? parent_of(k.path) : k.path);
+      leaf_paths_.emplace(k.subject, k.path);
     }
     for (std::size_t i = 0; i < keys_.size(); ++i) {
       const std::string& path = keys_[i].path;
@@ -144,7 +135,7 @@ class Schema {
   std::vector<Key> keys_;
   std::unordered_map<std::string, std::size_t> leaves_;
   std::map<std::string, std::vector<std::string>> children_;
-  std::map<core::Subject, std::string> paths_;
+  std::map<core::Subject, std::string> paths_, leaf_paths_;
 };
 
 /// "unknown key 'widht_m' (did you mean 'width_m'?)"; suggestions by unit-less stem, then by edits.

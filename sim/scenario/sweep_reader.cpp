@@ -150,9 +150,10 @@ class SweepReader {
   /// and the axes together) would skip every point: an error of the sweep file instead.
   void check_conflicts(const SweepDef& d, Pos axes_at) {
     Scenario probe = d.base;
-    for (const auto& a : d.axes) probe.given.insert(Schema::get().leaf(a.key) ? Schema::get().leaf(a.key)->given_path() : a.key);
+    for (const auto& a : d.axes)
+      if (const Key* k = Schema::get().leaf(a.key)) probe.given.insert(k->subject);  // the others are no rotary keys
     if (!vehicle::is_rotary(probe.implement)) return;
-    for (const auto& p : vehicle::setting_conflicts(probe.implement, given_key(probe)))
+    for (const auto& p : key_problems(vehicle::setting_conflicts(probe.implement, given_key(probe))))
       add(axes_at, fmt::format("{}: {} (the scenario, set and axes give these keys at every point)", p.key_path, p.message));
   }
 
@@ -183,7 +184,7 @@ class SweepReader {
         add(entry.value.mark, fmt::format("set.{}: {}", key, rejection(*k, describe(entry.value))));
       else if (!k->set(d.base, text))
         add(entry.value.mark, fmt::format("set.{}: {}", key, rejection(*k, shown(text))));
-      d.base.given.insert(k->given_path());
+      d.base.given.insert(k->subject);
     }
   }
 

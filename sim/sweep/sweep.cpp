@@ -156,7 +156,7 @@ std::string sweep_id(const scenario::SweepDef& d) {
       fmt::format("tillsim {} {}\nbase {}\n", core::version(), core::source_revision(), scenario::scenario_hash(d.base));
   // Which keys were given decides what is derived (scenario::derive), beyond the values.
   text += "given";
-  for (const auto& k : d.base.given) text += " " + k;
+  for (const auto& k : scenario::given_paths(d.base)) text += " " + k;
   text += "\n";
   for (const auto& a : d.axes) {
     text += fmt::format("axis {}", a.key);

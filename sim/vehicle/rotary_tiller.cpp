@@ -22,37 +22,60 @@ rotary::Limits limits_of(const ImplementDef& i) {
 
 rotary::Rotor rotor_of(const ImplementDef& i) { return {i.radius_m, i.blades_per_plane}; }
 
+/// The members a problem or a question names; the scenario layer knows their keys.
+struct Members {
+  core::Subject rotor_rpm = of(&ImplementDef::rotor_rpm), pto_rpm = of(&ImplementDef::pto_rpm),
+                reduction_ratio = of(&ImplementDef::reduction_ratio), speed_m_s = of(&ImplementDef::speed_m_s),
+                gears_m_s = of(&ImplementDef::gears_m_s), pitch_m = of(&ImplementDef::pitch_m),
+                depth_m = of(&ImplementDef::depth_m), max_untilled_share = of(&ImplementDef::max_untilled_share),
+                relief_angle_deg = of(&ImplementDef::relief_angle_deg), min_pitch_m = of(&ImplementDef::min_pitch_m),
+                max_pitch_m = of(&ImplementDef::max_pitch_m), body_width_m = of(&ImplementDef::body_width_m);
+  template <class T>
+  static core::Subject of(T ImplementDef::*m) {
+    return core::Subject::of(m);
+  }
+};
+const Members& members() {
+  static const Members m;
+  return m;
+}
+
 /// Which of the setting's three quantities the scenario gave, and by which keys.
 struct Roles {
   bool rotor_rpm = false, pto = false, ratio = false, speed = false, gears = false, pitch = false;
   explicit Roles(const ImplementDef& i, const GivenKey& given)
-      : rotor_rpm(given("implement.rotor_rpm")),
-        pto(given("implement.pto_rpm")),
-        ratio(given("implement.reduction_ratio")),
-        speed(given("implement.speed_m_s")),
-        gears(given("implement.gears_m_s") && !i.gears_m_s.empty()),
-        pitch(given("implement.pitch_m")) {}
+      : rotor_rpm(given(members().rotor_rpm)),
+        pto(given(members().pto_rpm)),
+        ratio(given(members().reduction_ratio)),
+        speed(given(members().speed_m_s)),
+        gears(given(members().gears_m_s) && !i.gears_m_s.empty()),
+        pitch(given(members().pitch_m)) {}
   [[nodiscard]] bool rotor() const { return rotor_rpm || (pto && ratio); }
   /// The given key a problem of the setting itself is blamed on: the pitch, else the forward
   /// speed, else the rotor speed (λ, the bite and the checks follow from p and v/n).
-  [[nodiscard]] std::string setting_key() const {
-    if (pitch) return "implement.pitch_m";
-    if (gears) return "implement.gears_m_s";
-    if (speed) return "implement.speed_m_s";
-    if (rotor_rpm) return "implement.rotor_rpm";
-    if (pto) return "implement.pto_rpm";
-    return "implement.pitch_m";
+  [[nodiscard]] core::Subject setting_member() const {
+    const Members& m = members();
+    if (pitch) return m.pitch_m;
+    if (gears) return m.gears_m_s;
+    if (speed) return m.speed_m_s;
+    if (rotor_rpm) return m.rotor_rpm;
+    if (pto) return m.pto_rpm;
+    return m.pitch_m;
   }
+  /// The PTO pair's member that was given.
+  [[nodiscard]] core::Subject pto_member() const { return pto ? members().pto_rpm : members().reduction_ratio; }
 };
 
-/// The key a failed check is blamed on: its own limit when the scenario set it, else the setting.
-std::string key_of(const std::string& code, double pitch_m, const ImplementDef& i, const Roles& roles, const GivenKey& given) {
-  auto own = [&](const char* key) { return given(key) ? std::string(key) : roles.setting_key(); };
-  if (code == "depth_above_rolling_line") return own("implement.depth_m");
-  if (code == "untilled_share") return own("implement.max_untilled_share");
-  if (code == "blade_back") return own("implement.relief_angle_deg");
-  if (code == "pitch_window") return own(pitch_m < i.min_pitch_m ? "implement.min_pitch_m" : "implement.max_pitch_m");
-  return roles.setting_key();  // lambda_not_below_1, no_intersection
+/// The member a failed check is blamed on: its own limit when the scenario set it, else the setting.
+core::Subject member_of(const std::string& code, double pitch_m, const ImplementDef& i, const Roles& roles,
+                        const GivenKey& given) {
+  const Members& m = members();
+  auto own = [&](const core::Subject& limit) { return given(limit) ? limit : roles.setting_member(); };
+  if (code == "depth_above_rolling_line") return own(m.depth_m);
+  if (code == "untilled_share") return own(m.max_untilled_share);
+  if (code == "blade_back") return own(m.relief_angle_deg);
+  if (code == "pitch_window") return own(pitch_m < i.min_pitch_m ? m.min_pitch_m : m.max_pitch_m);
+  return roles.setting_member();  // lambda_not_below_1, no_intersection
 }
 
 std::string codes(const std::vector<rotary::Reason>& rs) {
@@ -91,37 +114,39 @@ constexpr double kMinSpeed = 0.01, kMaxSpeed = 50.0, kMinRpm = 1.0, kMaxRpm = 20
 
 }  // namespace
 
-const std::vector<std::string_view>& rotary_only_keys() {
-  static const std::vector<std::string_view> keys{
-      "implement.radius_m",  "implement.blades_per_plane", "implement.rotor_rpm",          "implement.pto_rpm",
-      "implement.reduction_ratio", "implement.depth_m",    "implement.pitch_m",            "implement.gears_m_s",
-      "implement.max_untilled_share", "implement.relief_angle_deg", "implement.min_pitch_m", "implement.max_pitch_m",
-      "implement.rotor_type", "field.soil"};
+const std::vector<core::Subject>& rotary_only_members() {
+  using I = ImplementDef;
+  static const std::vector<core::Subject> keys{
+      Members::of(&I::radius_m),           Members::of(&I::blades_per_plane), Members::of(&I::rotor_rpm),
+      Members::of(&I::pto_rpm),            Members::of(&I::reduction_ratio),  Members::of(&I::depth_m),
+      Members::of(&I::pitch_m),            Members::of(&I::gears_m_s),        Members::of(&I::max_untilled_share),
+      Members::of(&I::relief_angle_deg),   Members::of(&I::min_pitch_m),      Members::of(&I::max_pitch_m),
+      Members::of(&I::rotor_type)};
   return keys;
 }
 
 double RotaryTiller::loosened_m3_per_m2() const { return bite ? depth_m * (1.0 - bite->untilled_share) : 0.0; }
 
-std::vector<core::KeyProblem> setting_conflicts(const ImplementDef& i, const GivenKey& given) {
+std::vector<core::Problem> setting_conflicts(const ImplementDef& i, const GivenKey& given) {
   const Roles roles(i, given);
-  std::vector<core::KeyProblem> out;
+  std::vector<core::Problem> out;
   if (roles.rotor_rpm && (roles.pto || roles.ratio))
-    out.push_back({roles.pto ? "implement.pto_rpm" : "implement.reduction_ratio",
+    out.push_back({roles.pto_member(),
                    "the rotor speed is given twice: use implement.rotor_rpm or implement.pto_rpm with implement.reduction_ratio"});
   else if (roles.pto != roles.ratio)
-    out.push_back({roles.pto ? "implement.pto_rpm" : "implement.reduction_ratio",
+    out.push_back({roles.pto_member(),
                    fmt::format("needs {} too (the rotor turns at pto_rpm / reduction_ratio)",
                                roles.pto ? "implement.reduction_ratio" : "implement.pto_rpm")});
   if (roles.speed && roles.gears)
-    out.push_back({"implement.gears_m_s", "give the forward speed once: implement.speed_m_s or implement.gears_m_s"});
+    out.push_back({members().gears_m_s, "give the forward speed once: implement.speed_m_s or implement.gears_m_s"});
   else if (roles.rotor() && roles.speed && roles.pitch)
-    out.push_back({"implement.pitch_m",
+    out.push_back({members().pitch_m,
                    "over-determined: rotor speed, forward speed and pitch are tied by p = 60 v / (z n); give two of them"});
   return out;
 }
 
-std::vector<core::KeyProblem> resolve_setting(ImplementDef& i, const GivenKey& given) {
-  std::vector<core::KeyProblem> out = setting_conflicts(i, given);
+std::vector<core::Problem> resolve_setting(ImplementDef& i, const GivenKey& given) {
+  std::vector<core::Problem> out = setting_conflicts(i, given);
   if (!out.empty()) return out;
   const Roles roles(i, given);
   if (roles.pto) i.rotor_rpm = i.pto_rpm / i.reduction_ratio;
@@ -134,7 +159,7 @@ std::vector<core::KeyProblem> resolve_setting(ImplementDef& i, const GivenKey& g
       std::string why;
       for (const auto& g : trials)
         why += fmt::format("{}{:g} m/s (p = {:.4g} m): {}", why.empty() ? "" : "; ", g.speed_m_s, g.pitch_m, codes(g.failed));
-      return {{"implement.gears_m_s", fmt::format("no gear passes the rotary checks at {:.4g} rpm: {}", i.rotor_rpm, why)}};
+      return {{members().gears_m_s, fmt::format("no gear passes the rotary checks at {:.4g} rpm: {}", i.rotor_rpm, why)}};
     }
     s = rotary::from_speed_and_rpm(rotor, trials[*k].speed_m_s, i.rotor_rpm);
   } else if (roles.speed && roles.pitch) {
@@ -148,29 +173,29 @@ std::vector<core::KeyProblem> resolve_setting(ImplementDef& i, const GivenKey& g
   i.speed_m_s = s.speed_m_s;
   if (!(roles.gears && roles.pitch)) i.pitch_m = s.pitch_m;  // with gears a given pitch stays the target
   if (!(s.speed_m_s >= kMinSpeed && s.speed_m_s <= kMaxSpeed))
-    out.push_back({roles.setting_key(), fmt::format("gives a working speed of {:.4g} m/s ({:.4g} rpm, pitch {:.4g} m); it must "
+    out.push_back({roles.setting_member(), fmt::format("gives a working speed of {:.4g} m/s ({:.4g} rpm, pitch {:.4g} m); it must "
                                                     "be within {:g}…{:g} m/s",
                                                     s.speed_m_s, s.rpm, s.pitch_m, kMinSpeed, kMaxSpeed)});
   if (!(s.rpm >= kMinRpm && s.rpm <= kMaxRpm))
-    out.push_back({roles.pto ? "implement.pto_rpm" : roles.setting_key(),
+    out.push_back({roles.pto ? members().pto_rpm : roles.setting_member(),
                    fmt::format("gives a rotor speed of {:.4g} rpm; it must be within {:g}…{:g} rpm", s.rpm, kMinRpm, kMaxRpm)});
   return out;
 }
 
-std::vector<core::KeyProblem> resolve_rotary(ImplementDef& i, const GivenKey& given) {
-  std::vector<core::KeyProblem> out;
+std::vector<core::Problem> resolve_rotary(ImplementDef& i, const GivenKey& given) {
+  std::vector<core::Problem> out;
   if (!is_rotary(i)) {
-    for (std::string_view k : rotary_only_keys())
-      if (given(k)) out.push_back({std::string(k), "is read only for a rotary tiller (implement.kind: rotary_tiller)"});
+    for (const core::Subject& k : rotary_only_members())
+      if (given(k)) out.push_back({k, "is read only for a rotary tiller (implement.kind: rotary_tiller)"});
     return out;
   }
   if (i.min_pitch_m > i.max_pitch_m)
-    out.push_back({"implement.min_pitch_m", fmt::format("must be ≤ implement.max_pitch_m = {:g} m (got {:g})", i.max_pitch_m,
+    out.push_back({members().min_pitch_m, fmt::format("must be ≤ implement.max_pitch_m = {:g} m (got {:g})", i.max_pitch_m,
                                                         i.min_pitch_m)});
   if (i.body_width_m < i.width_m)
-    out.push_back({"implement.body_width_m",
+    out.push_back({members().body_width_m,
                    fmt::format("must be ≥ implement.width_m = {:g} m: the rotor's cover spans its cut (got {:g}{})", i.width_m,
-                               i.body_width_m, given("implement.body_width_m") ? "" : ", the plow's default: give the tiller's overall width")});
+                               i.body_width_m, given(members().body_width_m) ? "" : ", the plow's default: give the tiller's overall width")});
   auto setting = resolve_setting(i, given);
   if (!setting.empty()) {
     out.insert(out.end(), setting.begin(), setting.end());
@@ -179,7 +204,7 @@ std::vector<core::KeyProblem> resolve_rotary(ImplementDef& i, const GivenKey& gi
   const Roles roles(i, given);
   const rotary::Setting s = rotary::from_speed_and_rpm(rotor_of(i), i.speed_m_s, i.rotor_rpm);
   for (const auto& r : rotary::check(rotor_of(i), s, i.depth_m, limits_of(i)))
-    out.push_back({key_of(r.code, s.pitch_m, i, roles, given),
+    out.push_back({member_of(r.code, s.pitch_m, i, roles, given),
                    fmt::format("the rotary setting ({:.4g} rpm, {:.4g} m/s, pitch {:.4g} m, depth {:g} m) fails the check {}: {}",
                                s.rpm, s.speed_m_s, s.pitch_m, i.depth_m, r.code, r.message)});
   return out;
@@ -218,7 +243,7 @@ RotaryTiller rotary_tiller(const ImplementDef& i, const GivenKey& given) {
   t.tip_speed_surface_m_s = rotary::tip_speed_m_s(t.rotor, t.setting, i.depth_m);
   t.tip_accel_surface_m_s2 = rotary::tip_accel_m_s2(t.rotor, t.setting, i.depth_m);
   if (!i.gears_m_s.empty()) {
-    t.gears = try_gears(i, given("implement.pitch_m") ? std::optional(i.pitch_m) : std::nullopt);
+    t.gears = try_gears(i, given(members().pitch_m) ? std::optional(i.pitch_m) : std::nullopt);
     t.gear = fastest_passing(t.gears);
   }
   t.failed = rotary::check(t.rotor, t.setting, i.depth_m, t.limits);

@@ -1,10 +1,13 @@
 // `tillsim rotary`: the rotary tiller of seed 001 for one setting: kinematics, bite, checks.
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <memory>
 #include <numbers>
 #include <optional>
 #include <string>
+#include <tuple>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -132,14 +135,18 @@ int run(const Options& o) {
   if (o.speed_m_s) imp.speed_m_s = *o.speed_m_s;
   if (o.rpm) imp.rotor_rpm = *o.rpm;
   if (o.pitch_m) imp.pitch_m = *o.pitch_m;
-  static const std::map<std::string, std::string, std::less<>> kFlag{
-      {"implement.speed_m_s", "--speed-m-s"}, {"implement.rotor_rpm", "--rpm"}, {"implement.pitch_m", "--pitch-m"}};
-  const auto given = [&o](std::string_view k) {
-    return (k == "implement.speed_m_s" && o.speed_m_s) || (k == "implement.rotor_rpm" && o.rpm) || (k == "implement.pitch_m" && o.pitch_m);
+  using vehicle::ImplementDef;
+  // The three options of the setting, each as the member it sets.
+  const std::array<std::tuple<core::Subject, const char*, bool>, 3> flags{
+      std::tuple{core::Subject::of(&ImplementDef::speed_m_s), "--speed-m-s", o.speed_m_s.has_value()},
+      std::tuple{core::Subject::of(&ImplementDef::rotor_rpm), "--rpm", o.rpm.has_value()},
+      std::tuple{core::Subject::of(&ImplementDef::pitch_m), "--pitch-m", o.pitch_m.has_value()}};
+  const auto given = [&flags](const core::Subject& m) {
+    return std::any_of(flags.begin(), flags.end(), [&](const auto& f) { return std::get<0>(f) == m && std::get<2>(f); });
   };
   if (const auto problems = vehicle::resolve_setting(imp, given); !problems.empty()) {
-    const auto it = kFlag.find(problems.front().key_path);
-    usage_error("rotary", it == kFlag.end() ? problems.front().key_path : it->second, problems.front().message);
+    const auto it = std::find_if(flags.begin(), flags.end(), [&](const auto& f) { return std::get<0>(f) == problems.front().subject; });
+    usage_error("rotary", it == flags.end() ? "the setting" : std::get<1>(*it), problems.front().message);
     return kUsageError;
   }
   // The tip never leaves 0 ≤ y ≤ 2r: a depth or a height beyond the rotor's diameter is no setting.

@@ -65,6 +65,8 @@ struct Override {
 [[nodiscard]] std::string key_path(const core::Subject& subject);
 /// Problems by member as problems by key path.
 [[nodiscard]] std::vector<core::KeyProblem> key_problems(const std::vector<core::Problem>& problems);
+/// The SI key paths of the members `s` gave, sorted.
+[[nodiscard]] std::vector<std::string> given_paths(const Scenario& s);
 
 /// One key of the schema with its value: the scenario as run, in schema order.
 struct KeyValue {

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "tillsim/check/clearance.hpp"
+#include "tillsim/core/subject.hpp"
 #include "tillsim/field/field.hpp"
 #include "tillsim/plan/plan_def.hpp"
 #include "tillsim/timing/time_model.hpp"
@@ -25,14 +26,20 @@ struct Scenario {
   timing::TimeModelDef time_model;
   plan::Accounting accounting = plan::Accounting::discrete;
   check::ClearanceDef clearance;
-  /// The key paths the file or an override gave; every other key holds its default. scenario::derive
-  /// reads it (what a rotary tiller's setting follows from; the time model a rotary defaults to).
-  std::set<std::string, std::less<>> given;
+  /// The members the file or an override gave (a key in other units gives its SI member); every
+  /// other member holds its default. scenario::derive reads it (what a rotary tiller's setting
+  /// follows from; the time model a rotary defaults to).
+  std::set<core::Subject> given;
 };
 
-/// Whether `s` gave a key, as vehicle::GivenKey asks it.
+/// Whether `s` gave a member, as vehicle::GivenKey asks it.
 [[nodiscard]] inline auto given_key(const Scenario& s) {
-  return [&s](std::string_view key_path) { return s.given.count(key_path) != 0; };
+  return [&s](const core::Subject& member) { return s.given.count(member) != 0; };
+}
+/// Whether `s` gave the member `m`: was_given(s, &vehicle::ImplementDef::pitch_m).
+template <class Owner, class T>
+[[nodiscard]] bool was_given(const Scenario& s, T Owner::*m) {
+  return s.given.count(core::Subject::of(m)) != 0;
 }
 
 }  // namespace tillsim::scenario

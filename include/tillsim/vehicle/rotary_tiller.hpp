@@ -9,17 +9,18 @@
 #include <string_view>
 #include <vector>
 
-#include "tillsim/core/diagnostic.hpp"
+#include "tillsim/core/subject.hpp"
 #include "tillsim/rotary/kinematics.hpp"
 #include "tillsim/vehicle/vehicle.hpp"
 
 namespace tillsim::vehicle {
 
-/// Whether the scenario gave a key (file or override); the others hold their defaults.
-using GivenKey = std::function<bool(std::string_view key_path)>;
+/// Whether the scenario gave a member of ImplementDef (in its file or an override); the others hold
+/// their defaults.
+using GivenKey = std::function<bool(const core::Subject& member)>;
 
-/// The keys only a rotary tiller reads ("implement.radius_m", ..., "field.soil" for its soil outcomes).
-[[nodiscard]] const std::vector<std::string_view>& rotary_only_keys();
+/// The members of ImplementDef only a rotary tiller reads (radius_m, ..., rotor_type).
+[[nodiscard]] const std::vector<core::Subject>& rotary_only_members();
 
 /// One gear of implement.gears_m_s, tried.
 struct GearTrial {
@@ -59,7 +60,7 @@ struct CheckLine {
 
 /// Which keys of a rotary setting clash, whatever their values: the rotor or forward speed given
 /// twice, half of the PTO pair, all three of rotor speed, forward speed and pitch.
-[[nodiscard]] std::vector<core::KeyProblem> setting_conflicts(const ImplementDef& implement, const GivenKey& given);
+[[nodiscard]] std::vector<core::Problem> setting_conflicts(const ImplementDef& implement, const GivenKey& given);
 
 /// The setting of a rotary implement, in place: of rotor speed (rotor_rpm, or pto_rpm /
 /// reduction_ratio), forward speed (speed_m_s, or the fastest passing gear of gears_m_s, a given
@@ -68,13 +69,13 @@ struct CheckLine {
 /// and (unless it is a gear's target) pitch_m. The problems by key: the rotor or forward speed given
 /// twice, half of the PTO pair, an over-determined setting, no passing gear, or a derived speed or
 /// rotor speed out of range (0.01…50 m/s, 1…2000 rpm). `tillsim rotary` resolves its options so too.
-[[nodiscard]] std::vector<core::KeyProblem> resolve_setting(ImplementDef& implement, const GivenKey& given);
+[[nodiscard]] std::vector<core::Problem> resolve_setting(ImplementDef& implement, const GivenKey& given);
 
 /// resolve_setting, and every other problem of a rotary implement: the cover narrower than the cut,
 /// a pitch window upside down, each failed feasibility check (named by its reason code, at the key
 /// it is most about that the scenario gave: its own limit, else the pitch, the speed or the rotor
 /// speed). For a plow: any rotary key given.
-[[nodiscard]] std::vector<core::KeyProblem> resolve_rotary(ImplementDef& implement, const GivenKey& given);
+[[nodiscard]] std::vector<core::Problem> resolve_rotary(ImplementDef& implement, const GivenKey& given);
 
 /// The tiller a resolved implement describes (kind rotary_tiller); `given` tells a gear's target pitch.
 [[nodiscard]] RotaryTiller rotary_tiller(const ImplementDef& implement, const GivenKey& given);

@@ -149,7 +149,7 @@ TEST(Units, ASpeedInKmHIsTheSameScenarioAsInMS) {
   const Scenario in_km_h = load_string(kField + "implement: {speed_km_h: 2.52}\ntractor: {turn_speed_km_h: 5.4}\n", "s.yaml");
   EXPECT_DOUBLE_EQ(in_km_h.implement.speed_m_s, 0.7);
   EXPECT_DOUBLE_EQ(in_km_h.tractor.turn_speed_m_s, 1.5);
-  EXPECT_TRUE(in_km_h.given.count("implement.speed_m_s"));
+  EXPECT_TRUE(was_given(in_km_h, &vehicle::ImplementDef::speed_m_s));
   EXPECT_EQ(scenario::scenario_hash(in_km_h), scenario::scenario_hash(in_m_s));
   // A list of gears too: 1.08 km/h = 0.3 m/s, 1.62 km/h = 0.45 m/s.
   const Scenario gears = load_string(kField + "implement: {kind: rotary_tiller, width_m: 1.6, body_width_m: 1.6, "

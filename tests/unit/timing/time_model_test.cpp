@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tillsim/core/diagnostic.hpp"
 #include "tillsim/path/path.hpp"
 #include "tillsim/plan/method.hpp"
 #include "tillsim/plan/plan.hpp"
