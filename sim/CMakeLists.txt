@@ -57,7 +57,7 @@ tillsim_module(soil SOURCES soil/movement.cpp soil/transfer.cpp soil/weibull.cpp
 tillsim_module(turn SOURCES turn/turn_type.cpp turn/turn_path.cpp DEPENDS path THIRD_PARTY fmt::fmt)
 tillsim_module(vehicle SOURCES vehicle/footprint.cpp vehicle/rotary_tiller.cpp DEPENDS core rotary THIRD_PARTY fmt::fmt)
 tillsim_module(route SOURCES route/operation.cpp DEPENDS path turn)
-tillsim_module(timing SOURCES timing/paper_time_model.cpp timing/kinematic_time_model.cpp timing/calibrate.cpp
+tillsim_module(timing SOURCES timing/paper_time_model.cpp timing/kinematic_time_model.cpp timing/registry.cpp timing/calibrate.cpp
                               ${CMAKE_CURRENT_BINARY_DIR}/appendix_data.cpp
                DEPENDS core path turn vehicle route analytic THIRD_PARTY fmt::fmt)
 tillsim_module(check SOURCES check/clearance.cpp check/box2d_clearance.cpp DEPENDS core field path turn vehicle

@@ -89,6 +89,8 @@ set_tests_properties(outputs_fixture PROPERTIES TIMEOUT 300)
 # command line (called in-process): a binary of its own, so the other tests see the built-ins only.
 tillsim_test(registered_method_test unit/plan/registered_method_test.cpp)
 target_link_libraries(registered_method_test PRIVATE tillsim_cli)
+tillsim_test(registered_time_model_test unit/timing/registered_time_model_test.cpp)
+target_link_libraries(registered_time_model_test PRIVATE tillsim_cli)
 tillsim_test(facade_test unit/facade/facade_test.cpp)
 
 # The module graph enforced: every #include against the graph the build declares. The second test

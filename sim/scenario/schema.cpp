@@ -366,7 +366,7 @@ std::vector<Key> make_keys() {
                           std::array{CornerDistance::headland, CornerDistance::physical}));
   k.push_back(number(TILLSIM_KEY(plan.arc_radius_m), Bound::positive, 100));
 
-  k.push_back(choice(TILLSIM_KEY(time_model.kind), timing::time_model_kinds()));
+  k.push_back(registered_name(TILLSIM_KEY(time_model.kind), timing::time_model_kinds));
   fit(k, TILLSIM_KEY(time_model.turn_u));
   fit(k, TILLSIM_KEY(time_model.turn_omega));
   fit(k, TILLSIM_KEY(time_model.turn_figure8));

@@ -10,8 +10,6 @@
 
 namespace tillsim::timing {
 
-std::unique_ptr<TimeModel> make_paper_time_model(const TimeModelDef& def, double work_speed_m_s);
-
 namespace {
 
 class KinematicTimeModel final : public TimeModel {
@@ -61,13 +59,11 @@ class KinematicTimeModel final : public TimeModel {
 
 }  // namespace
 
-std::unique_ptr<TimeModel> make_time_model(const TimeModelDef& def, const vehicle::TractorDef& tractor,
-                                           const vehicle::ImplementDef& implement) {
-  if (def.kind == "paper") return make_paper_time_model(def, implement.speed_m_s);
-  if (def.kind == "kinematic") return std::make_unique<KinematicTimeModel>(tractor, implement);
-  throw std::invalid_argument(fmt::format("unknown time model '{}'", def.kind));
+namespace detail {
+std::unique_ptr<TimeModel> make_kinematic(const TimeModelDef&, const vehicle::TractorDef& tractor,
+                                          const vehicle::ImplementDef& implement) {
+  return std::make_unique<KinematicTimeModel>(tractor, implement);
 }
-
-std::vector<std::string> time_model_kinds() { return {"paper", "kinematic"}; }
+}  // namespace detail
 
 }  // namespace tillsim::timing

@@ -52,8 +52,10 @@ class PaperTimeModel final : public TimeModel {
 
 }  // namespace
 
-std::unique_ptr<TimeModel> make_paper_time_model(const TimeModelDef& def, double work_speed_m_s) {
-  return std::make_unique<PaperTimeModel>(def, work_speed_m_s);
+namespace detail {
+std::unique_ptr<TimeModel> make_paper(const TimeModelDef& def, const vehicle::TractorDef&, const vehicle::ImplementDef& implement) {
+  return std::make_unique<PaperTimeModel>(def, implement.speed_m_s);
 }
+}  // namespace detail
 
 }  // namespace tillsim::timing

@@ -106,7 +106,9 @@ int run(const Options& o) {
   vehicle::TractorDef fitted;
   fitted.min_turn_radius_m = o.radius_m;
   if (joint) fitted = timing::tractor_from(*joint, fitted);
-  const auto model = timing::make_time_model({.kind = "kinematic"}, fitted, {});
+  timing::TimeModelDef kinematic;
+  kinematic.kind = "kinematic";
+  const auto model = timing::make_time_model(kinematic, fitted, {});
 
   json out;
   out["radius_m"] = o.radius_m;

@@ -3,6 +3,7 @@
 /// knows no times of its own, so a kinematic model (durations from path geometry and speeds)
 /// plugs in beside the paper's measured regressions.
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -42,13 +43,22 @@ class TimeModel {
   [[nodiscard]] virtual bool reads_transfer_length() const = 0;
 };
 
-/// The model the definition names: `paper` (the measured regressions, seed 000) or `kinematic`
-/// (times from each operation's path and the tractor's speeds). Throws std::invalid_argument for
-/// an unknown kind.
+/// Makes a time model for one scenario's machine.
+using TimeModelFactory = std::function<std::unique_ptr<TimeModel>(const TimeModelDef& def, const vehicle::TractorDef& tractor,
+                                                                  const vehicle::ImplementDef& implement)>;
+
+/// Registers a time model under `kind` (lower-case letters, digits and '_'): `time_model.kind`
+/// then accepts it everywhere (files, --set, sweep axes). The built-ins, `paper` (the paper's
+/// measured regressions) and `kinematic` (times from each operation's path and the tractor's
+/// speeds), are registered in sim/timing/registry.cpp. Throws std::invalid_argument for a bad or
+/// taken name; call it before the scenarios that use it are loaded.
+void register_time_model(const std::string& kind, TimeModelFactory make);
+
+/// The model the definition names. Throws std::invalid_argument for a kind not registered.
 [[nodiscard]] std::unique_ptr<TimeModel> make_time_model(const TimeModelDef& def, const vehicle::TractorDef& tractor,
                                                          const vehicle::ImplementDef& implement);
 
-/// Kinds make_time_model accepts.
+/// The registered kinds, in registration order.
 [[nodiscard]] std::vector<std::string> time_model_kinds();
 
 }  // namespace tillsim::timing
