@@ -37,9 +37,11 @@ class Subject {
   [[nodiscard]] bool empty() const { return owner_ == std::type_index(typeid(void)); }
   [[nodiscard]] std::type_index owner() const { return owner_; }
   [[nodiscard]] std::size_t offset() const { return offset_; }
-  friend bool operator==(const Subject& a, const Subject& b) { return a.owner_ == b.owner_ && a.offset_ == b.offset_; }
+  // The offset first: it is an integer compare, and subjects that share one are few, so the
+  // comparison of types (which may compare their names) is rarely reached.
+  friend bool operator==(const Subject& a, const Subject& b) { return a.offset_ == b.offset_ && a.owner_ == b.owner_; }
   friend bool operator<(const Subject& a, const Subject& b) {
-    return a.owner_ != b.owner_ ? a.owner_ < b.owner_ : a.offset_ < b.offset_;
+    return a.offset_ != b.offset_ ? a.offset_ < b.offset_ : a.owner_ < b.owner_;
   }
 
  private:
