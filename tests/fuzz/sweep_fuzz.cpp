@@ -1,26 +1,17 @@
 // Harness: a sweep file, read as `tillsim sweep` reads it; then its header and the rows of its first
 // and last points, each a scenario run.
 #include "fuzz_support.hpp"
-#include "tillsim/sweep/sweep.hpp"
-#if __has_include("tillsim/sweep/part_files.hpp")
 #include "tillsim/sweep/part_files.hpp"
-#define TILLSIM_FUZZ_PART_FILES 1
-#endif
+#include "tillsim/sweep/sweep.hpp"
 
 namespace {
 using namespace tillsim;
 
-/// The CSV's column line; the other header text a run writes (the meta.json where the part files
-/// have one, else the id line) is made for the whole sweep and for shard `last`.
+/// The CSV's column line; the meta.json a run writes beside it is made for the whole sweep and for
+/// shard `last`.
 std::string columns_line(const scenario::SweepDef& d, const sweep::Shard& last) {
-#ifdef TILLSIM_FUZZ_PART_FILES
   (void)sweep::meta_json(sweep::meta_of(d, last));
   return sweep::header_line(sweep::meta_of(d, sweep::Shard{}));
-#else
-  (void)sweep::file_header(d, last);
-  const std::string header = sweep::file_header(d, sweep::Shard{});
-  return header.substr(header.find('\n') + 1);
-#endif
 }
 
 }  // namespace
