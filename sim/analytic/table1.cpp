@@ -134,7 +134,8 @@ std::vector<Table1Row> regenerate_table1(const std::vector<PrintedCell>& printed
   for (const PrintedCell& cell : printed) {
     Table1Row r;
     r.printed = cell;
-    // The author used exact W = √(A/K), L = A/W (§7: rounded W and L match worse).
+    // The author used exact W = √(A/K), L = A/W: they reproduce 83 of the 88 printed totals
+    // (docs/validation.md §1).
     r.width_m = std::sqrt(cell.area_m2 / cell.l_over_w);
     r.length_m = cell.area_m2 / r.width_m;
     const Layout f{.width_m = r.width_m, .length_m = r.length_m, .headland_m = 7.0, .section_m = 7.0};

@@ -120,7 +120,7 @@ Figure fig16(const EngineGrid& engine) {
   auto& p = f.plot;
   Series published{"(15) published: W = 35.84 - 0.0345 L", "#000000", Series::Style::solid, {}};
   for (int i = 0; i <= 70; ++i) published.points.emplace_back(5.0 * i, analytic::crossover_width_published_m(5.0 * i));
-  // The exact variant's crossover has no L term (plowing-model.md §6): found numerically here.
+  // The exact variant's crossover has no L term (docs/formulas.md §6.3): found numerically here.
   Series exact{"exact arithmetic: W = 35.76 (no L term)", "#555555", Series::Style::dashed, {}};
   for (int i = 0; i <= 70; ++i) {
     const double len = 5.0 * i;

@@ -237,7 +237,7 @@ double normal_quantile(double p) {
 }
 
 namespace {
-/// The log-normal heights are measured from the 99.9 % oversize line (§3.1.3; soil-outcomes.md §2.2).
+/// The log-normal heights are measured from the 99.9 % oversize line (the thesis' §3.1.3; docs/soil-clods.md).
 double ln_baseline() { return normal_quantile(0.001); }
 /// Why `f` cannot be reported, if it cannot: a number that is not finite, or a size (a parameter
 /// or moment in mm) beyond ±kMaxFittedSizeMm. `openings_mm` name the rows.

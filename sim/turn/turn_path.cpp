@@ -26,26 +26,26 @@ std::optional<Path> local_turn_path(TurnType type, double r, double x, std::stri
   x = std::clamp(x, d.min_m, d.max_m);  // absorb the domain tolerance
   Path p;
   switch (type) {
-    case TurnType::u:  // T1: quarter arc, straight x − 2r, quarter arc (LSL)
+    case TurnType::u:  // quarter arc, straight x − 2r, quarter arc (LSL)
       p.arc(r, kPi / 2).straight(x - 2 * r).arc(r, kPi / 2);
       break;
-    case TurnType::omega: {  // T2: away α, toward π + 2α, away α (RLR), cos α = (2r + x)/(4r)
+    case TurnType::omega: {  // away α, toward π + 2α, away α (RLR), cos α = (2r + x)/(4r)
       const double a = std::acos(std::clamp((2 * r + x) / (4 * r), -1.0, 1.0));
       p.arc(r, -a).arc(r, kPi + 2 * a).arc(r, -a);
       break;
     }
-    case TurnType::figure8: {  // T3: toward θ, away π + 2θ, toward θ (LRL), cos θ = (2r − x)/(4r)
+    case TurnType::figure8: {  // toward θ, away π + 2θ, toward θ (LRL), cos θ = (2r − x)/(4r)
       const double t = std::acos(std::clamp((2 * r - x) / (4 * r), -1.0, 1.0));
       p.arc(r, t).arc(r, -(kPi + 2 * t)).arc(r, t);
       break;
     }
-    case TurnType::v:  // T5, the paper's ▽: forward ¼ arc away, reverse x + 2r, forward ¼ arc
+    case TurnType::v:  // the paper's ▽, a T-turn away: forward ¼ arc away, reverse x + 2r, forward ¼ arc
       p.arc(r, -kPi / 2).straight(x + 2 * r, Drive::reverse).arc(r, -kPi / 2);
       break;
-    case TurnType::fishtail:  // T4, K-turn: forward ¼ arc toward, reverse 2r − x, forward ¼ arc
+    case TurnType::fishtail:  // a K-turn: forward ¼ arc toward, reverse 2r − x, forward ¼ arc
       p.arc(r, kPi / 2).straight(2 * r - x, Drive::reverse).arc(r, kPi / 2);
       break;
-    case TurnType::rs_ccc: {  // T6: forward α toward, reverse π − 2α, forward α; cos α = (2r − x)/(4r)
+    case TurnType::rs_ccc: {  // forward α toward, reverse π − 2α, forward α; cos α = (2r − x)/(4r)
       const double a = std::acos(std::clamp((2 * r - x) / (4 * r), -1.0, 1.0));
       p.arc(r, a).arc(r, kPi - 2 * a, Drive::reverse).arc(r, a);
       break;

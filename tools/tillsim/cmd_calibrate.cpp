@@ -48,7 +48,7 @@ double rms_of(const std::vector<Measurement>& pts, const core::LinearFit& line) 
   return std::sqrt(ss / pts.size());
 }
 
-/// The paper's printed line of a series (plowing-model.md §9, "paper" column).
+/// The paper's printed line of a series (the "paper line" column of docs/validation.md §4).
 core::LinearFit paper_line(const std::string& s) {
   const timing::TimeModelDef d;
   if (s == "u") return d.turn_u;
@@ -57,7 +57,7 @@ core::LinearFit paper_line(const std::string& s) {
   if (s == "v") return d.turn_v;
   if (s == "reverse_run") return d.reverse_run;
   if (s == "corner") return d.corner;
-  return {0.0571, 0.590};  // arc_speed: no line printed; the §9 refit
+  return {0.0571, 0.590};  // arc_speed: no line printed; the least-squares refit (docs/validation.md §4)
 }
 
 /// Why a fitted time per metre is no tractor's speed (empty when it is one): times that do not grow

@@ -23,7 +23,7 @@ struct MeasuredTimes {
   double arc_speed_m_s = 0.8;          ///< V3, plowing speed on r1 (the text misprints 8.8, E15), Appendix 4
 };
 
-/// Measured and design constants of the paper (its §1 and Appendices 1-4).
+/// Measured and design constants of the paper (docs/formulas.md §1; its Appendices 1-4).
 struct Coefficients : MeasuredTimes {
   double plow_width_m = 0.7;          ///< b, working width of the two-bottom 14" plow
   double work_speed_m_s = 1.0;        ///< V1, straight plowing speed

@@ -1,7 +1,7 @@
 #pragma once
 /// The closed-form plowing-time model of Ong & Lee (seed 000, formulas (1)-(15)) as pure functions.
 ///
-/// Three accounting variants (plowing-model.md, "About this document"):
+/// Three accounting variants (docs/formulas.md §7):
 ///  - published: the printed formulas with their rounded coefficients (1.4 for 1/b, 23.9, ...);
 ///    they build in b = 0.7 m, V1 = 1 m/s and w = 7 m. Functions suffixed `_published`.
 ///  - exact: the same model in exact arithmetic from Coefficients, for any l and w.
@@ -18,7 +18,7 @@
 
 namespace tillsim::analytic {
 
-/// How the periphery (headlands) is plowed (§5).
+/// How the periphery (headlands) is plowed (the paper's III.2; docs/formulas.md §5).
 enum class Method { mixed, back, semi_continuous, continuous };
 inline constexpr std::array<Method, 4> kAllMethods{Method::mixed, Method::back,
                                                    Method::semi_continuous, Method::continuous};
@@ -67,7 +67,7 @@ enum class Variant { published, exact, repaired };
 
 // ---- Totals, exact and repaired (13)-(15) ---------------------------------------------------
 
-/// Whole-field time of one method: inner block + periphery (§6, §10.4). Throws
+/// Whole-field time of one method: inner block + periphery (docs/formulas.md §6.2). Throws
 /// std::invalid_argument for Variant::published (use published_totals); repaired differs from
 /// exact only for mixed.
 [[nodiscard]] double total_time_s(const Coefficients& c, const Layout& f, Method method, Variant variant);

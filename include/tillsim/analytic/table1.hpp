@@ -1,6 +1,6 @@
 #pragma once
 /// Table 1 of Ong & Lee: the printed grid (L/W = 1…10 × A = 1000…10000 m²), its regeneration
-/// from the closed forms, and a judgement of every printed value (plowing-model.md §7).
+/// from the closed forms, and a judgement of every printed value (docs/formulas.md §9, docs/errata.md).
 
 #include <optional>
 #include <string>

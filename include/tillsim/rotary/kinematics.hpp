@@ -1,7 +1,7 @@
 #pragma once
-/// The rotary tiller of seed 001 (Nagahiro, ch. 2; rotary-tiller.md): blade-tip kinematics, the
+/// The rotary tiller of seed 001 (Nagahiro, ch. 2, eqs. (2.1)-(2.20)): blade-tip kinematics, the
 /// trochoid, the angles between path, blade and soil, the uncut ridge and the bite, with the
-/// spec's corrections (§4) next to the formulas as printed. SI units throughout (the book mixes
+/// corrections of docs/errata.md R1-R8 next to the formulas as printed. SI units throughout (the book mixes
 /// m/s with cm, erratum R5). Pure functions.
 
 #include <optional>
@@ -28,7 +28,7 @@ struct Setting {
 [[nodiscard]] Setting from_speed_and_pitch(const Rotor& r, double speed_m_s, double pitch_m);
 [[nodiscard]] Setting from_rpm_and_pitch(const Rotor& r, double rpm, double pitch_m);
 
-/// Derived rates (§3.1, generalised to z blades).
+/// Derived rates (the book's ch. 2 relations, generalised to z blades, docs/errata.md R6).
 struct Kinematics {
   double a_m = 0.0;            ///< radius of the rolling circle a = v/ω = z p / 2π, (2.2)
   double omega_rad_s = 0.0;    ///< ω = π n / 30, (2.6)
@@ -76,8 +76,8 @@ struct Bite {
 /// Empty when the trochoids do not intersect.
 [[nodiscard]] std::optional<Bite> bite(const Rotor& r, const Setting& s, double depth_m);
 
-/// Limits of the feasibility checks (§7.4). The blade-back condition and the limits are design
-/// choices, not the seed's (it gives no numbers for them).
+/// Limits of the feasibility checks (docs/validation.md §8). The blade-back condition and the limits
+/// are design choices, not the book's (it gives no numbers for them).
 struct Limits {
   double max_untilled_share = 0.10;
   double relief_angle_rad = 0.17453292519943295;  ///< ε = 10°: the blade's back must clear θδ(h)

@@ -1,11 +1,11 @@
 #pragma once
 /// Per-layer clod-size distributions of one rotary pass from a shipped table of Weibull rows built
-/// from the values Moriizumi (seed 002) reports (Tables 3-1-5, 3-3-9, 3-3-10; soil-outcomes.md §7 A).
+/// from the values Moriizumi (seed 002) reports (Tables 3-1-5, 3-3-9, 3-3-10; docs/soil-clods.md).
 /// EMPIRICAL DEFAULTS: the thesis has no model from tillage settings to clods, only these few
 /// measured distributions; every result says so and names its source row (docs/soil-clods.md).
 ///
 /// Lookup keys: rotor type, soil, layer (the thesis' three 5 cm layers) and tilling pitch — the
-/// settings §8 of the spec links to clod size. Moisture is not a key: the thesis gives no numbers.
+/// settings the thesis links to clod size (§3.3.3). Moisture is not a key: the thesis gives no numbers.
 
 #include <optional>
 #include <string>

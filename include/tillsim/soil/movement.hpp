@@ -1,6 +1,6 @@
 #pragma once
-/// Vertical soil movement by the KCl/EC tracer method of seed 002 (Moriizumi 1990, Ch. 4;
-/// soil-outcomes.md §5.3): the EC mixing law (19), the forward model M = E·R (23), the linear
+/// Vertical soil movement by the KCl/EC tracer method of seed 002 (Moriizumi 1990, Ch. 4,
+/// §4.1.3.2): the EC mixing law (19), the forward model M = E·R (23), the linear
 /// estimator over three plots (20)–(23), the inequality estimator for one plot (24)–(36), the
 /// proportional EC-sum correction, and the consistency figures. docs/soil-movement.md.
 ///

@@ -1,6 +1,6 @@
 #pragma once
 /// How much a cylindrical sampler and the layer separators lower the measured mass-mean clod
-/// diameter: the equal-sphere model of Moriizumi §3.2 (soil-outcomes.md §3), in exact geometry
+/// diameter: the equal-sphere model of Moriizumi §3.2 (docs/soil-clods.md), in exact geometry
 /// (sphere ∩ cylinder volumes by integration over slices, spherical caps), not a port of the BASIC.
 /// Sizes in mm, as the thesis' tables.
 

@@ -1,5 +1,5 @@
 #pragma once
-/// Fitting sieve data to the clod-size laws of Moriizumi §3.1 (soil-outcomes.md §2) by their
+/// Fitting sieve data to the clod-size laws of Moriizumi §3.1 (docs/soil-clods.md) by their
 /// linearisations: log-normal, Rosin–Rammler, Gaudin–Schuhmann and Weibull with m = 0.5, 1, 2.
 
 #include <array>
@@ -59,7 +59,8 @@ inline constexpr std::array<Law, 6> kLaws{Law::log_normal,   Law::rosin_rammler,
 /// "log-normal", "Rosin–Rammler", ... for text output.
 [[nodiscard]] std::string_view title(Law law);
 
-/// Ordinary least squares of y on x and Pearson r (§3.1.3: slope, intercept and r from one computation).
+/// Ordinary least squares of y on x and Pearson r (the thesis' §3.1.3: slope, intercept and r from one
+/// computation).
 struct LineFit {
   double r = 0, slope = 0, intercept = 0;
   int points = 0;
@@ -68,7 +69,7 @@ struct LineFit {
 /// nothing to underflow or overflow (the sums are taken on deviations scaled by powers of two).
 [[nodiscard]] LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y);
 
-/// One law fitted. The line's variables (§2.2–2.3):
+/// One law fitted. The line's variables (docs/soil-clods.md):
 ///   log-normal      height Φ⁻¹(U) − Φ⁻¹(0.001) (from the 99.9 % oversize line) on log₁₀ x
 ///   Rosin–Rammler   log₁₀ log₁₀(100/R) on log₁₀ x, eq. (3)–(4)
 ///   Gaudin–Schuhmann log₁₀ U on log₁₀ x, U in %, eq. (6)–(7)
@@ -95,7 +96,7 @@ struct LawFit {
 };
 
 struct FitOptions {
-  /// Adds the point (x = 0, R₁ = 1) to the Weibull lines (Tables 3-3-8/3-3-9 need it; §2.3). The
+  /// Adds the point (x = 0, R₁ = 1) to the Weibull lines (Tables 3-3-8/3-3-9 need it; erratum S4). The
   /// other laws are on log x, where x = 0 has no place.
   bool include_origin = false;
 };
@@ -106,7 +107,7 @@ struct SieveFitResult {
   std::vector<double> oversize;  ///< measured R₁ at each opening (1 at the pan)
   std::vector<LawFit> laws;      ///< in kLaws order
   Law best{};                    ///< highest r (the first in kLaws order on a tie)
-  Law best_weibull{};            ///< the m ∈ {0.5, 1, 2} with the highest r (§5.3.1)
+  Law best_weibull{};            ///< the m ∈ {0.5, 1, 2} with the highest r (the thesis' §5.3.1)
   [[nodiscard]] const LawFit& law(Law l) const;
 };
 

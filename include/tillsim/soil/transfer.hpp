@@ -1,6 +1,6 @@
 #pragma once
 /// The layer-to-layer transfer matrix of one rotary pass by rotor type and pitch: empirical defaults
-/// from seed 002 (Moriizumi 1990, Ch. 4; soil-outcomes.md §7 C), and the layer composition after one
+/// from seed 002 (Moriizumi 1990, Ch. 4, Tables 4-2-7 and 4-3-3/4-3-4), and the layer composition after one
 /// or more passes. The thesis has no physics that maps a rotor to soil movement, only four single-pass
 /// experiments on one field; everything here is flagged as an empirical default. docs/soil-movement.md.
 

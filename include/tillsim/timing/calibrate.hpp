@@ -45,7 +45,7 @@ struct Fit {
   int n = 0;
 };
 
-/// y = slope·x + intercept over one series (names "slope", "intercept"), plowing-model.md §9.
+/// y = slope·x + intercept over one series (names "slope", "intercept"), docs/validation.md §4.
 [[nodiscard]] Fit fit_line(const std::vector<Measurement>& points);
 
 /// The series names of the four measured turn types, in the order of turn::kTurnTypes.

@@ -1,5 +1,5 @@
 #pragma once
-/// Paths of the 180° headland turns (turns.md §2) and their measures. Local frame of turns.md: the
+/// Paths of the 180° headland turns (docs/formulas.md §2.4) and their measures. Local frame: the
 /// pass ends at (0, 0) heading 0 (+x runs into the headland), the next pass starts at (0, x)
 /// heading π, x metres to the left. turn_path() places that in the field frame.
 
@@ -21,7 +21,7 @@ namespace tillsim::turn {
 [[nodiscard]] std::optional<path::Path> turn_path(TurnType type, double radius_m, const path::Pose& exit,
                                                   const path::Pose& entry, std::string* why = nullptr);
 
-/// The 90° corner turns for ring work (turns.md §4).
+/// The 90° corner turns for ring work (docs/formulas.md §2.5).
 enum class CornerTurn {
   round,    ///< a quarter arc inside the corner, πr/2 (leaves an unworked patch)
   reverse,  ///< three-point: overshoot r, reverse quarter arc, run in r: 2r + πr/2
@@ -32,7 +32,7 @@ inline constexpr std::array<CornerTurn, 3> kCornerTurns{CornerTurn::round, Corne
 [[nodiscard]] std::string_view name(CornerTurn c);
 [[nodiscard]] std::optional<CornerTurn> corner_turn_from_name(std::string_view s);
 
-/// A corner turn in the frame of turns.md §4: the side ends going +x; the next side starts at the
+/// A corner turn in its local frame: the side ends going +x; the next side starts at the
 /// corner point (0, 0) heading +y (the round corner starts r before it, at (−r, 0)).
 [[nodiscard]] path::Path corner_turn_path(CornerTurn c, double radius_m);
 

@@ -13,8 +13,8 @@
 namespace tillsim::turn {
 
 /// u, omega, figure8 and v are the paper's four measured types (tillsim's `v` is its ▽ turn, the
-/// T-turn away, T5 of turns.md); fishtail is the K-turn toward the next pass (T4) and rs_ccc the
-/// symmetric Reeds-Shepp C|C|C turn (T6).
+/// T-turn away); fishtail is the K-turn toward the next pass and rs_ccc the symmetric Reeds-Shepp
+/// C|C|C turn (docs/formulas.md §2.4).
 enum class TurnType { u, omega, figure8, v, fishtail, rs_ccc };
 inline constexpr std::array<TurnType, 6> kTurnTypes{TurnType::u, TurnType::omega,    TurnType::figure8,
                                                     TurnType::v, TurnType::fishtail, TurnType::rs_ccc};

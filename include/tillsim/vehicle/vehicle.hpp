@@ -15,7 +15,7 @@ namespace tillsim::vehicle {
 /// (`tillsim calibrate`, docs/validation.md §4), rounded.
 struct TractorDef {
   std::string name = "Ford NAA";
-  double min_turn_radius_m = 2.65;     ///< r; the paper implies 2r = 5.3 m (plowing-model.md §1)
+  double min_turn_radius_m = 2.65;     ///< r; the paper implies 2r = 5.3 m (docs/formulas.md §1)
   double travel_speed_m_s = 0.79;      ///< forward on straights, implement lifted (fit: 0.790)
   double turn_speed_m_s = 2.37;        ///< forward on arcs, implement lifted (fit: 2.370)
   double reverse_speed_m_s = 3.15;     ///< in reverse on straights (fit: 3.146)
@@ -42,7 +42,7 @@ struct ImplementDef {
   double length_m = 1.5;         ///< along the tractor, hitch frame to the rear bottom's tail
   double body_width_m = 0.9;     ///< overall width across (the cut is width_m; moldboards and frame reach wider)
 
-  // kind: rotary_tiller only (rotary-tiller.md §7). The defaults are the book's standard case
+  // kind: rotary_tiller only (docs/scenario-schema.md). The defaults are the book's standard case
   // (r = 25 cm, z = 1, n = 375 rpm, p = 8 cm, hence 0.5 m/s; h = 12 cm). Of rotor speed, forward
   // speed and pitch, two are given and the third follows (vehicle::resolve_rotary).
   double radius_m = 0.25;         ///< r, blade-tip radius
@@ -56,7 +56,7 @@ struct ImplementDef {
   /// down_cut (正転, turning as the wheels do: seed 001's rotor) or up_cut (逆転, with rake); the
   /// soil outcomes of seed 002 depend on it, seed 001's kinematics are a down-cut rotor's.
   std::string rotor_type = "down_cut";
-  // Limits of the feasibility checks (design choices, rotary-tiller.md §7.4; not the seed's),
+  // Limits of the feasibility checks (design choices, not the book's: docs/validation.md §8),
   // rotary::Limits' defaults.
   double max_untilled_share = rotary::Limits{}.max_untilled_share;  ///< of R / (p h)
   double relief_angle_deg = rotary::Limits{}.relief_angle_rad * 180.0 / std::numbers::pi;  ///< ε: the blade back must clear θδ(h)
