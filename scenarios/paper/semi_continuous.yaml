@@ -1,5 +1,5 @@
 # The paper's setting on its default 1 ha field (L/W = 4), periphery plowed by the semi_continuous method
-# (seed 000 §III.2; plowing-model.md §5 and §10.3).
+# (seed 000 §III.2; docs/formulas.md §5, docs/validation.md §2).
 schema_version: 1
 name: paper, semi_continuous
 field:      {length_m: 200, width_m: 50, headland_m: 7}
