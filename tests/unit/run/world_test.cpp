@@ -23,7 +23,9 @@ TEST(World, SteppingByHandEqualsRunningToTheEnd) {
     while (stepped.step()) {
       ++events;
       ASSERT_GE(stepped.now_s(), 0.0);
-      if (m != "best") ASSERT_GE(stepped.now_s(), last);  // one kernel: the clock never goes back
+      if (m != "best") {
+        ASSERT_GE(stepped.now_s(), last);  // one kernel: the clock never goes back
+      }
       last = stepped.now_s();
     }
     EXPECT_TRUE(stepped.done());
