@@ -1,6 +1,7 @@
 // The discrete-event engine against the paper's closed forms and Table 1.
-// Expected values: the golden vectors of plowing-model.md §10.4, the acceptance tests of §11 and
-// the spreads the engine issue states; the closed forms themselves come from analytic/.
+// Expected values: the golden vectors and the operation sequences behind them (docs/validation.md
+// §2, computed independently of the engine), the spreads against Table 1 that the closed form's
+// approximations predict, and the closed forms themselves from analytic/.
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -31,7 +32,7 @@ struct Golden {
   double total_s;
 };
 
-TEST(GoldenVectors, DiscreteTotalsMatchSpec10_4) {
+TEST(GoldenVectors, DiscreteTotalsAndInnerTurnIntervals) {
   const Golden rows[] = {
       {"semi_continuous", 28, 100, 20, 19, 4741.96}, {"semi_continuous", 35, 150, 30, 29, 8353.19},
       {"semi_continuous", 49, 200, 50, 49, 15075.65}, {"mixed", 35, 100, 50, 49, 6169.91},
@@ -81,9 +82,12 @@ TEST(Fractional, EqualsTheExactAndRepairedClosedFormsOnAll88Table1Fields) {
 }
 
 TEST(Discrete, BestMethodLandsWithinTheStatedSpreadOfTable1) {
-  // Engine issue: with `best`, discrete totals are −0.5 % … +6.5 % from the printed totals on all
-  // 88 cells; mixed alone sits up to about 11.5 % above the 58 cells the formulas give to mixed,
-  // because the paper counts one headland strip where a field has two (E9).
+  // With `best`, discrete totals are −0.5 % … +6.5 % from the printed totals on all 88 cells: the
+  // paper's rounded coefficients, whole passes, the end effects and the missing mixed strip, added
+  // up from the closed forms before the engine existed, predicted −0.46 … +6.31 % (docs/validation.md
+  // §2, "Discrete totals against the printed Table 1"). Mixed alone sits up to about 11.5 % above the
+  // 58 cells the formulas give to mixed, because the paper counts one headland strip where a field
+  // has two (E9).
   const auto rows = analytic::regenerate_table1(analytic::parse_table1_csv(analytic::builtin_table1_csv(), "table1"));
   double lo = 1e9, hi = -1e9, mixed_hi = -1e9;
   int mixed_cells = 0;

@@ -38,14 +38,14 @@ TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(tillsim("table1 --variant wrong").rc, 2);
 }
 
-TEST(Cli, ClosedFormJsonHasTheIssuesKeysAndValues) {
-  // Done-when of issue #2 (values: plowing-model.md §6 and §10.4).
+TEST(Cli, ClosedFormJsonHasItsKeysAndValues) {
+  // Values: docs/formulas.md §10, computed from (13), (14) and their exact and repaired forms.
   const auto r = tillsim("closed-form --width-m 35 --length-m 100 --json");
   ASSERT_EQ(r.rc, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);  // exactly one object: parse rejects trailing text
   for (const char* k : {"width_m", "length_m", "headland_m", "section_m", "published", "exact", "repaired"})
     EXPECT_TRUE(j.contains(k)) << k;
-  // "to 0.01 s" as the issue states them.
+  // To 0.01 s, the digits docs/formulas.md gives.
   EXPECT_NEAR(j["published"]["mixed_s"].get<double>(), 5796.42, 0.01);
   EXPECT_NEAR(j["published"]["semi_continuous_s"].get<double>(), 5822.88, 0.01);
   EXPECT_EQ(j["published"]["best"], "mixed");
@@ -154,7 +154,7 @@ TEST(Cli, Table1UnwritableCsvIsARuntimeErrorAndLeavesNoFile) {
   EXPECT_TRUE(r.out.empty());
 }
 
-// ---- run and validate (engine issue) ----
+// ---- run and validate ----
 
 
 TEST(CliRun, DefaultScenarioPrintsTotalsAndBreakdown) {
@@ -165,7 +165,7 @@ TEST(CliRun, DefaultScenarioPrintsTotalsAndBreakdown) {
 }
 
 TEST(CliRun, SemiContinuousGoldenVectorThroughOverridesAndJsonOnStdout) {
-  // Done-when of the engine issue: spec §10.4 golden vector (semi, 28 × 100) = 4741.96 s.
+  // The first golden vector (semi, 28 × 100; docs/validation.md §2) = 4741.96 s.
   const auto r = tillsim("run " + scenario_path("paper/semi_continuous.yaml") +
                          " --set field.width_m=28 --set field.length_m=100 --summary-json -");
   ASSERT_EQ(r.rc, 0) << r.err;
@@ -336,10 +336,10 @@ TEST(Cli, UnknownSubcommandIsNamed) {
   EXPECT_EQ(r.err.rfind("tillsim: unknown subcommand 'bogus' (subcommands: run, ", 0), 0u) << r.err;
 }
 
-// ---- turn and calibrate (turn-path issue) ----
+// ---- turn and calibrate ----
 
-TEST(CliTurn, JsonHasTheIssuesKeys) {
-  // turns.md §2: Ω at r = 2.8, x = 0.7 is 19.6984 m long and reaches 7.43 m into the headland.
+TEST(CliTurn, JsonHasItsKeys) {
+  // docs/formulas.md §2.4: Ω at r = 2.8, x = 0.7 is 19.6984 m long and reaches 7.43 m into the headland.
   const auto r = tillsim("turn --type omega --radius-m 2.8 --interval-m 0.7 --json");
   ASSERT_EQ(r.rc, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
@@ -348,7 +348,7 @@ TEST(CliTurn, JsonHasTheIssuesKeys) {
   EXPECT_NEAR(j["depth_m"].get<double>(), 7.43, 0.005);
   EXPECT_EQ(j["cusps"], 0);
   const auto v = nlohmann::json::parse(tillsim("turn --type v --radius-m 2.8 --interval-m 0.7 --json").out);
-  EXPECT_NEAR(v["reverse_m"].get<double>(), 5.6 + 0.7, 1e-9);  // T5: reverse 2r + x
+  EXPECT_NEAR(v["reverse_m"].get<double>(), 5.6 + 0.7, 1e-9);  // the T-turn away: reverse 2r + x
   EXPECT_EQ(v["cusps"], 2);
   EXPECT_EQ(tillsim("turn --type corner_loop --radius-m 2.8").rc, 0);
 }
@@ -365,7 +365,8 @@ TEST(CliCalibrate, ReportsTheRefitsAndTheJointFit) {
   const auto r = tillsim("calibrate --json");
   ASSERT_EQ(r.rc, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  EXPECT_NEAR(j["straight_lines"]["u"]["parameters"]["slope"]["value"].get<double>(), 1.0758, 5e-5);  // spec §9
+  // The refit U line (docs/validation.md §4).
+  EXPECT_NEAR(j["straight_lines"]["u"]["parameters"]["slope"]["value"].get<double>(), 1.0758, 5e-5);
   for (const char* t : {"u", "omega", "figure8", "v"}) EXPECT_TRUE(j["per_type"].contains(t)) << t;
   EXPECT_TRUE(j["joint"]["tractor"].contains("travel_speed_m_s"));
 }
@@ -393,13 +394,13 @@ TEST(CliRun, SvgMapHasOneGroupPerOperation) {
   EXPECT_NE(svg.find("</svg>"), std::string::npos);
 }
 
-TEST(CliHeadland, JsonHasTheIssuesKeysAndThePointAnswerIsTheDepth) {
+TEST(CliHeadland, JsonHasItsKeysAndThePointAnswerIsTheDepth) {
   auto r = tillsim("headland --type omega --radius-m 2.65 --interval-m 0.7 --json");
   ASSERT_EQ(r.rc, 0) << r.err;
   auto j = nlohmann::json::parse(r.out);
   for (const char* k : {"type", "min_headland_m", "footprint"}) EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_GT(j["min_headland_m"].get<double>(), 7.02);  // the footprint reaches beyond the path
-  // A point footprint needs the Ω depth r + √(4r² − (r + x/2)²) = 7.019 m (turns.md §3).
+  // A point footprint needs the Ω depth r + √(4r² − (r + x/2)²) = 7.019 m (docs/formulas.md §2.4).
   r = tillsim("headland --type omega --radius-m 2.65 --interval-m 0.7 --point --json");
   j = nlohmann::json::parse(r.out);
   EXPECT_NEAR(j["min_headland_m"].get<double>(), 2.65 + std::sqrt(4 * 2.65 * 2.65 - std::pow(2.65 + 0.35, 2)), 2e-3);
@@ -451,7 +452,7 @@ TEST(CliHeadland, AUTurnNeedsTheReachOfTheTractorsFrontCornerAndBadFootprintsExi
   // of the footprint reaches as far (the plow trails inside the turn).
   EXPECT_NEAR(need(""), std::hypot(3.02 - 0.6, 2.65 + 0.82), 2e-3);
   EXPECT_NEAR(need(" --tractor-length-m 4 --tractor-width-m 2"), std::hypot(4 - 0.6, 2.65 + 1), 2e-3);
-  EXPECT_NEAR(need(" --point"), 2.65, 2e-3);  // a point on a U turn needs r (turns.md §3)
+  EXPECT_NEAR(need(" --point"), 2.65, 2e-3);  // a point on a U turn needs r (docs/formulas.md §2.4)
   const auto r = tillsim("headland --rear-overhang-m 3.1");
   EXPECT_EQ(r.rc, 2);
   EXPECT_NE(r.err.find("--rear-overhang-m: must be less than --tractor-length-m"), std::string::npos) << r.err;
@@ -468,8 +469,8 @@ TEST(CliFigures, WritesTheFiveFiguresAndTheDocsHoldTheCurrentOnes) {
   }
 }
 
-TEST(CliRotary, JsonHasTheIssuesKeysAndTheSpecsAnchors) {
-  // rotary-tiller.md §6.1, the book's standard case: r = 25 cm, z = 1, v = 0.5 m/s, p = 8 cm, h = 12 cm.
+TEST(CliRotary, JsonHasItsKeysAndTheReferenceValues) {
+  // docs/validation.md §8, the book's standard case: r = 25 cm, z = 1, v = 0.5 m/s, p = 8 cm, h = 12 cm.
   const auto r = tillsim("rotary --radius-m 0.25 --blades-per-plane 1 --speed-m-s 0.5 --pitch-m 0.08 --depth-m 0.12 --json");
   ASSERT_EQ(r.rc, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
@@ -500,7 +501,7 @@ TEST(CliRotary, GridAndDrawing) {
   const fs::path grid = scratch() / "grid.csv", svg = scratch() / "bite.svg";
   ASSERT_EQ(tillsim("rotary --grid " + grid.string() + " --svg " + svg.string()).rc, 0);
   const std::string g = slurp(grid);
-  EXPECT_EQ(std::count(g.begin(), g.end(), '\n'), 2101);  // header + 5 r × 6 p × 10 y × 7 v (§2.3)
+  EXPECT_EQ(std::count(g.begin(), g.end(), '\n'), 2101);  // header + 5 r × 6 p × 10 y × 7 v (the book's §2.3)
   const std::string d = slurp(svg);
   EXPECT_EQ(d.rfind("<svg xmlns=", 0), 0u);
   EXPECT_NE(d.find("bite, A = 95.05 cm²"), std::string::npos);

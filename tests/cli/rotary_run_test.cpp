@@ -1,6 +1,6 @@
-// A rotary tiller end to end (issue #8 part 4): scenarios/paper/rotary.yaml through `tillsim run`.
-// Expected values: the spec's anchors for the standard case (rotary-tiller.md §6.1: θ7 9.70814°,
-// ridge 0.95175 cm², bite 95.0482 cm² at h = 12 cm) and hand calculations noted at each check.
+// A rotary tiller end to end: scenarios/paper/rotary.yaml through `tillsim run`.
+// Expected values: the reference values of the book's standard case (docs/validation.md §8: θ7
+// 9.70814°, ridge 0.95175 cm², bite 95.0482 cm² at h = 12 cm) and hand calculations noted at each check.
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -42,13 +42,14 @@ TEST(CliRotaryRun, ThePapersFieldTilledWithTheBooksStandardCase) {
   for (const auto& c : t["checks"]) EXPECT_TRUE(c["passed"].get<bool>()) << c["code"];
   EXPECT_EQ(t["checks"].size(), 6u);
 
-  // The soil outcomes (issue #9 part 4), seed 002's defaults, flagged.
+  // The soil outcomes: seed 002's defaults, flagged.
   const auto& o = t["soil_outcomes"];
   EXPECT_TRUE(o["empirical_default"].get<bool>());
   EXPECT_EQ(o["rotor_type"], "down_cut");
   EXPECT_EQ(o["soil"], "alluvial_paddy");
   // 80 mm is beyond the down-cut pitch series (20.8-72.8 mm): clamped to 72.8 mm, whose upper row
-  // is (55.9, 27.6, 16.5) % (soil-outcomes.md §6.6); rows 2 and 3 completed, and flagged.
+  // is (55.9, 27.6, 16.5) % (docs/validation.md §10, recomputed from the printed means); rows 2 and 3
+  // completed, and flagged.
   EXPECT_TRUE(o["transfer"]["pitch_clamped"].get<bool>());
   EXPECT_DOUBLE_EQ(o["transfer"]["pitch_used_mm"].get<double>(), 72.8);
   const std::vector<double> upper{55.9, 27.6, 16.5};
@@ -100,7 +101,7 @@ TEST(CliRotaryRun, AnUpCutRotorOnTheUplandUsesTable427AndSaysWhatEachLayerIsMade
                          " --set implement.rotor_type=up_cut --set field.soil=diluvial_upland --summary-json -");
   ASSERT_EQ(r.rc, 0) << r.err;
   const auto o = nlohmann::json::parse(r.out)["rotary_tiller"]["soil_outcomes"];
-  // Table 4-2-7's mean, pre-upper row 40.9 / 36.8 / 22.3 % and pre-lower to upper 28.8 % (spec §8).
+  // Table 4-2-7's mean as printed: pre-upper row 40.9 / 36.8 / 22.3 % and pre-lower to upper 28.8 %.
   const auto& R = o["transfer"]["R_pct"];
   EXPECT_NEAR(R[0][0].get<double>(), 40.9, 0.1);
   EXPECT_NEAR(R[0][1].get<double>(), 36.8, 0.1);

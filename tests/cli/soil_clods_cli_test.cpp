@@ -23,14 +23,15 @@ TEST(SieveFitCli, WorkedExampleReproducesTable315) {
   for (const char* k : {"weibull_m0_5", "weibull_m1", "weibull_m2"})
     for (const char* p : {"r", "a", "b", "mean_mm", "sd_mm", "x50_mm"}) EXPECT_TRUE(j["models"][k].contains(p)) << k << p;
   const auto& w = j["models"]["weibull_m2"];
-  // soil-outcomes.md §6.3 recomputation: r 0.9994, a 0.02173, b 0.06619, mean 37.7, SD 21.3, x50 35.3.
+  // The independent recomputation (docs/validation.md §9): r 0.9994, a 0.02173, b 0.06619, mean 37.7,
+  // SD 21.3, x50 35.3.
   EXPECT_NEAR(w["r"].get<double>(), 0.9994, 5e-5);
   EXPECT_NEAR(w["a"].get<double>(), 0.02173, 5e-6);
   EXPECT_NEAR(w["b"].get<double>(), 0.06619, 5e-6);
   EXPECT_NEAR(w["mean_mm"].get<double>(), 37.7, 0.05);
   EXPECT_NEAR(w["sd_mm"].get<double>(), 21.3, 0.05);
   EXPECT_NEAR(w["x50_mm"].get<double>(), 35.3, 0.05);
-  // RR r 0.998, n 1.490; GS r 0.9989, m 1.327 (§6.3).
+  // RR r 0.998, n 1.490; GS r 0.9989, m 1.327 (the same recomputation).
   EXPECT_NEAR(j["models"]["rosin_rammler"]["r"].get<double>(), 0.998, 5e-4);
   EXPECT_NEAR(j["models"]["rosin_rammler"]["n"].get<double>(), 1.490, 5e-4);
   EXPECT_TRUE(j["models"]["rosin_rammler"].contains("d_mm"));
@@ -137,7 +138,8 @@ TEST(SamplerBiasCli, JsonReportsBothCutsAndTheirSum) {
   const auto r = tillsim("sampler-bias --clod-mm 8 --sampler-mm 100 --separator-mm 50 --json");
   ASSERT_EQ(r.rc, 0) << r.err;
   const auto j = json::parse(r.out);
-  // Table 3-2-5 lattice SPL 50 PD 8: 3-axis 1.71 %; Table 3-2-3 SD 100 PD 8: 1.69 % (±0.02, §3.8).
+  // Table 3-2-5 lattice SPL 50 PD 8: 3-axis 1.71 %; Table 3-2-3 SD 100 PD 8: 1.69 % (±0.02,
+  // docs/validation.md §9).
   EXPECT_NEAR(j["separator"]["three_axis"]["effect_pct"].get<double>(), 1.71, 0.01);
   EXPECT_NEAR(j["sampler"]["three_axis"]["effect_pct"].get<double>(), 1.69, 0.02);
   EXPECT_NEAR(j["both_sum"]["three_axis"]["effect_pct"].get<double>(),

@@ -30,7 +30,7 @@ TEST(SoilMovementCli, UpCutReproducesTable427AndItsMean) {
   // Table 4-2-9, b2: EC-sum deviations X −4.0, Y 8.4, Z −14.5 %.
   EXPECT_NEAR(c["plots"][0]["ec_sum_deviation_pct"].get<double>(), -4.0, 0.05);
   EXPECT_NEAR(c["plots"][2]["ec_sum_deviation_pct"].get<double>(), -14.5, 0.05);
-  // Table 4-2-7 mean and spec §5.3's column sums 105.0 / 99.9 / 95.1 % (±0.3: sums of three ±0.1 values).
+  // Table 4-2-7's mean and its column sums by hand, 105.0 / 99.9 / 95.1 % (±0.3: sums of three ±0.1 values).
   const double mean[3][3] = {{40.9, 36.8, 22.3}, {35.3, 33.4, 31.3}, {28.8, 29.7, 41.5}};
   const auto& m = j["mean"];
   ASSERT_TRUE(m.is_object());

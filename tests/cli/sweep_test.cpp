@@ -100,7 +100,7 @@ TEST(Sweep, OneThreadIsSingular) {
 }
 
 TEST(Sweep, SkippedPointsAreRowsWithTheirReason) {
-  // Table 1's blank cells: W = √(A/ratio) < 2l + b = 14.7 m, 7 of the 100 fields (plowing-model.md §9).
+  // Table 1's blank cells: W = √(A/ratio) < 2l + b = 14.7 m, 7 of the 100 fields (docs/errata.md, Blank cells).
   const fs::path a = scratch() / "t1.csv";
   ASSERT_EQ(tillsim("sweep " + sweep_file("table1-grid.yaml") + " --out " + a.string()).rc, 0);
   int skipped = 0;

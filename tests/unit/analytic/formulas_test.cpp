@@ -1,6 +1,7 @@
 // The closed forms (1)-(15) of seed 000 in the published, exact and repaired variants.
-// Expected values: plowing-model.md §4-§6, §8 and the golden vectors of §10.4, or hand
-// calculation from the printed formulas (noted beside each).
+// Expected values: the reference values of docs/formulas.md §4-§6 and docs/errata.md (computed from
+// the paper's formulas), the closed-form columns of the golden vectors (docs/validation.md §2), or
+// hand calculation from the printed formulas (noted beside each).
 #include "tillsim/analytic/formulas.hpp"
 
 #include <cmath>
@@ -45,7 +46,7 @@ TEST(Peripheral, MixedExpansionTruncates8point248To8point24) {
     for (double l : {3.0, 7.0, 10.0})
       EXPECT_NEAR(mixed_headlands_factored_published_s(w, l) - mixed_headlands_published_s(w, l), 0.008 * l * l,
                   1e-9);
-  // Ta1 exact at l = 7: 40 reverse runs of 17.6 s + 10(W − 14) + C(7)/b (spec §5.1, hand).
+  // Ta1 exact at l = 7: 40 reverse runs of 17.6 s + 10(W − 14) + C(7)/b (docs/formulas.md §5.1; hand).
   EXPECT_NEAR(mixed_headlands_time_s(paper, field(50, 200), 1), 704 + 360 + 112.5336, 1e-3);
   EXPECT_NEAR(mixed_headlands_time_s(paper, field(50, 200), 2), 704 + 2 * (360 + 112.5336), 1e-3);
 }
@@ -80,7 +81,7 @@ TEST(Peripheral, SemiContinuousRing) {
 }
 
 TEST(Peripheral, ContinuousIsAlways96sSlowerThanSemiContinuousAtL7) {
-  // §5.4: exact Ta4 − Ta3 = 96.3 s for every field (86.4 s from the printed Ta's).
+  // docs/formulas.md §5.4: exact Ta4 − Ta3 = 96.3 s for every field (86.4 s from the printed Ta's).
   for (double w : {20.0, 31.6, 60.0})
     for (double len : {50.0, 126.5, 300.0}) {
       const Layout f = field(w, len);
@@ -89,15 +90,15 @@ TEST(Peripheral, ContinuousIsAlways96sSlowerThanSemiContinuousAtL7) {
     }
   // (12)'' at l = 7: 1.42 + 45/(W + L − 14).
   EXPECT_NEAR(continuous_ring_unit_time_published_s_m2(35, 100, 7), 1.42 + 45.0 / 121, 1e-12);
-  // Residue: r1√2/b = 7.07 runs of 9.90 m, 22.82 s each, at each of 4 corners (§5.4).
+  // Residue: r1√2/b = 7.07 runs of 9.90 m, 22.82 s each, at each of 4 corners (docs/formulas.md §5.4; hand).
   const double runs = 3.5 * std::numbers::sqrt2 / 0.7;
   EXPECT_NEAR(runs, 7.07, 5e-3);
   EXPECT_NEAR(paper.reverse_run(7 * std::numbers::sqrt2), 22.82, 5e-3);
 }
 
 TEST(Peripheral, SmallestPlowingRadiusIsBestForTheContinuousMethod) {
-  // §5.4: with the App. 4 fit v = 0.0571·r1 + 0.590, Ta4 rises from 3526 s to 4057 s as r1 goes
-  // from 3.5 to 7 m (W = 31.6, L = 126.5).
+  // docs/formulas.md §5.4 (hand calculation with (11)): with the App. 4 fit v = 0.0571·r1 + 0.590,
+  // Ta4 rises from 3525.8 s to 4057.2 s as r1 goes from 3.5 to 7 m (W = 31.6, L = 126.5).
   auto ta4 = [](double r1) {
     Coefficients c;
     c.arc_radius_m = r1;
@@ -144,8 +145,9 @@ TEST(Totals, CrossoverLine15) {
   EXPECT_FALSE(crossover_width_m(paper, field(30, 100), Variant::repaired));
 }
 
-TEST(Totals, DoneWhenValuesOfTheFoundationIssue) {
-  // W = 35, L = 100: published mixed 5796.42, semi 5822.88; exact semi 5881.60; repaired mixed 6211.74.
+TEST(Totals, AllThreeVariantsOfA35By100mField) {
+  // W = 35, L = 100: published mixed 5796.42, semi 5822.88; exact semi 5881.60; repaired mixed 6211.74
+  // (docs/formulas.md §10, computed from (13), (14) and their exact forms).
   const Layout f = field(35, 100);
   const auto pub = published_totals(paper, f);
   ASSERT_TRUE(pub);
@@ -161,8 +163,9 @@ struct Golden {
   double w, len, exact_s, printed_s;
 };
 
-TEST(Totals, GoldenVectorsOfSpec10_4) {
-  // Closed-form columns of §10.4: exact (semi: Tt2_exact; mixed: Tt1_repaired) and printed.
+TEST(Totals, ClosedFormColumnsOfTheGoldenVectors) {
+  // Closed-form columns of the golden vectors (docs/validation.md §2): exact (semi: Tt2_exact; mixed:
+  // Tt1_repaired) and printed.
   const Golden rows[] = {
       {Method::semi_continuous, 28, 100, 4769.07, 4727.80}, {Method::semi_continuous, 35, 150, 8381.60, 8290.38},
       {Method::semi_continuous, 49, 200, 15106.67, 14908.04}, {Method::mixed, 35, 100, 6211.74, 5796.42},
@@ -177,8 +180,8 @@ TEST(Totals, GoldenVectorsOfSpec10_4) {
   }
 }
 
-TEST(Totals, ExactTotalsHaveTheSpecsCoefficients) {
-  // §6: Tt1_exact = WL/b + 6.0762W + 676.53; Tt2_exact = WL/b + 16.0762W + 318.93.
+TEST(Totals, ExactTotalsAreWLOverBPlusALineInW) {
+  // docs/formulas.md §6.2: Tt1_exact = WL/b + 6.0762W + 676.53; Tt2_exact = WL/b + 16.0762W + 318.93.
   for (double w : {20.0, 50.0})
     for (double len : {60.0, 250.0}) {
       const Layout f = field(w, len);

@@ -1,5 +1,6 @@
 // Table 1 of seed 000: the transcription, its regeneration and the judgement of every printed cell.
-// Expected values: plowing-model.md §7 (the Table 1 analysis) and §8 (E1, E9, E23).
+// Expected values: Table 1 as printed, regenerated independently from (13)' and (14)' (docs/validation.md
+// §1, docs/errata.md: E1, E9, E23 and the flagged cells).
 #include "tillsim/analytic/table1.hpp"
 
 #include <algorithm>
@@ -53,9 +54,10 @@ TEST(Table1, PublishedFormulasReproduce83Of88TotalsAnd83Of88Units) {
 }
 
 TEST(Table1, FlagsExactlyTheKnownSlipsWithTheirReasons) {
-  // §7: totals (3,5000), (3,10000), (4,8000) are rounding slips of under 1 s; (4,4000) prints (14)'
-  // instead of the minimum (13)'; (9,7000) transposes digits. Units (3,6000), (6,5000), (7,5000),
-  // (10,5000) are rounding slips under 0.7; (7,7000) prints 1521 for 1525 (its total is 7 × 1525).
+  // docs/errata.md, flagged cells: totals (3,5000), (3,10000), (4,8000) are rounding slips of under
+  // 1 s; (4,4000) prints (14)' instead of the minimum (13)'; (9,7000) transposes digits. Units
+  // (3,6000), (6,5000), (7,5000), (10,5000) are rounding slips under 0.7; (7,7000) prints 1521 for
+  // 1525 (its total is 7 × 1525).
   const std::map<Key, Flag> totals{{{3, 5000}, Flag::rounding_slip},
                                    {{3, 10000}, Flag::rounding_slip},
                                    {{4, 8000}, Flag::rounding_slip},
@@ -82,7 +84,7 @@ TEST(Table1, FlagsExactlyTheKnownSlipsWithTheirReasons) {
   }
 }
 
-TEST(Table1, FlaggedCellsCarryTheSpecsNumbers) {
+TEST(Table1, FlaggedCellsCarryTheirFormulaValues) {
   for (const auto& r : rows()) {
     if (key(r) == Key{4, 4000}) {
       EXPECT_NEAR(r.published.mixed_s, 6475.2, 0.05);            // the minimum
@@ -133,8 +135,8 @@ TEST(Table1, CorrectedJt1ConstantReproduces56Of58MixedUnits) {
 }
 
 TEST(Table1, ExactAndRepairedVariantsSitAboveThePrintedTable) {
-  // §7: exact is 0.45-1.86 % above the printed table; repaired picks semi-continuous in all 88
-  // cells and is 0.45-6.01 % above it (min over all four methods in both).
+  // docs/validation.md §1: exact is 0.45-1.86 % above the published formula values; repaired picks
+  // semi-continuous in all 88 cells and is 0.45-6.01 % above them (min over all four methods in both).
   double exact_lo = 1e9, exact_hi = -1e9, rep_lo = 1e9, rep_hi = -1e9;
   int changed = 0;
   for (const auto& r : rows()) {
@@ -149,7 +151,7 @@ TEST(Table1, ExactAndRepairedVariantsSitAboveThePrintedTable) {
     EXPECT_EQ(r.repaired->best, Method::semi_continuous);
     changed += r.exact->best != r.published.best;
   }
-  EXPECT_EQ(changed, 20);  // §7: exact arithmetic changes the chosen method in 20 cells
+  EXPECT_EQ(changed, 20);  // docs/validation.md §1: exact arithmetic changes the chosen method in 20 cells
   EXPECT_NEAR(exact_lo, 0.45, 0.01);
   EXPECT_NEAR(exact_hi, 1.86, 0.01);
   EXPECT_NEAR(rep_lo, 0.45, 0.01);

@@ -1,6 +1,6 @@
 // Turn-time regressions, turn distances and the section optimum of seed 000 §III.1.
-// Expected values: plowing-model.md §2-§3 (worked from the paper's printed regressions) or hand
-// calculation noted beside each.
+// Expected values: the reference values of docs/formulas.md §2-§3 (worked from the paper's printed
+// regressions) or hand calculation noted beside each.
 #include "tillsim/analytic/turn_time.hpp"
 
 #include <cmath>
@@ -15,15 +15,15 @@ constexpr double pi = std::numbers::pi;
 const Coefficients paper{};
 
 TEST(TurnTime, RegressionsGiveThePrintedLines) {
-  // Appendix 1 lines at x = b = 0.7 m (spec §2: figure-8 12.546 s, Ω 12.580 s).
+  // Appendix 1 lines at x = b = 0.7 m (by hand: figure-8 0.78·0.7 + 12 = 12.546 s, Ω 12.580 s).
   EXPECT_NEAR(turn_time_s(paper, PaperTurn::figure8, 0.7), 12.546, 1e-12);
   EXPECT_NEAR(turn_time_s(paper, PaperTurn::omega, 0.7), 12.58, 1e-12);
   EXPECT_NEAR(turn_time_s(paper, PaperTurn::v, 0.7), 0.32 * 0.7 + 16, 1e-12);
   EXPECT_NEAR(turn_time_s(paper, PaperTurn::u, 7.0), 11.7, 1e-12);
 }
 
-TEST(TurnTime, Fig6LinesCrossWhereTheSpecSays) {
-  // Spec §2 / §12: 0.725, 5.294 (= 9/1.7), 8.70 and 15.4 m.
+TEST(TurnTime, Fig6LinesCrossAtTheHandComputedIntervals) {
+  // docs/formulas.md §2.1 (by hand from the lines): 0.725, 5.294 (= 9/1.7), 8.70 and 15.4 m.
   EXPECT_NEAR(crossing_m(paper.turn_figure8, paper.turn_omega), 0.725, 5e-4);
   EXPECT_NEAR(crossing_m(paper.turn_omega, paper.turn_u), 9.0 / 1.7, 1e-12);
   EXPECT_NEAR(paper.turn_u(9.0 / 1.7), 9.82, 5e-3);
@@ -33,7 +33,7 @@ TEST(TurnTime, Fig6LinesCrossWhereTheSpecSays) {
 
 TEST(TurnTime, ChoiceRuleIsFeasibilityNotTheLowerLine) {
   // Ω below 2r = 5.3 m, U at and above it, although the extrapolated Ω line is lower at 7 m
-  // (8.8 s against 11.7 s) and the U line is lower below 5.294 m (spec §2, E26).
+  // (8.8 s against 11.7 s) and the U line is lower below 5.294 m (docs/formulas.md §2.2, E26).
   EXPECT_EQ(paper_turn_choice(paper, 4.9), PaperTurn::omega);
   EXPECT_EQ(paper_turn_choice(paper, 5.29), PaperTurn::omega);
   EXPECT_EQ(paper_turn_choice(paper, 5.3), PaperTurn::u);
@@ -44,14 +44,14 @@ TEST(TurnTime, ChoiceRuleIsFeasibilityNotTheLowerLine) {
 
 TEST(TurnDistance, OmegaAndFigure8MatchTheGeometricReconstruction) {
   const double r = 2.65;
-  // Spec §2: SΩ(0) = S8(0) = (7/3)πr, SΩ(2r) = πr = SU(2r), S8(2r) = 3πr.
+  // docs/formulas.md §2.3: SΩ(0) = S8(0) = (7/3)πr, SΩ(2r) = πr = SU(2r), S8(2r) = 3πr.
   EXPECT_NEAR(*turn_distance_m(PaperTurn::omega, r, 0.0), 7.0 / 3.0 * pi * r, 1e-12);
   EXPECT_NEAR(*turn_distance_m(PaperTurn::omega, r, 2 * r), pi * r, 1e-12);
   EXPECT_NEAR(*turn_distance_m(PaperTurn::u, r, 2 * r), pi * r, 1e-12);
   EXPECT_NEAR(*turn_distance_m(PaperTurn::figure8, r, 0.0), 7.0 / 3.0 * pi * r, 1e-12);
   EXPECT_NEAR(*turn_distance_m(PaperTurn::figure8, r, 2 * r), 3.0 * pi * r, 1e-12);
   EXPECT_NEAR(*turn_distance_m(PaperTurn::v, r, 1.0), pi * r + 2 * r + 1.0, 1e-12);
-  // §10.1: Ω covers 19.4 m at x = 0 and 8.3 m at x = 2r (r = 2.65).
+  // By hand at r = 2.65: Ω covers (7/3)πr = 19.43 m at x = 0 and πr = 8.33 m at x = 2r.
   EXPECT_NEAR(*turn_distance_m(PaperTurn::omega, r, 0.0), 19.43, 0.01);
   EXPECT_NEAR(*turn_distance_m(PaperTurn::omega, r, 2 * r), 8.33, 0.01);
 }
@@ -88,7 +88,8 @@ TEST(TurnIntegral, A1AndA2GiveTheCorrectedConstant) {
 }
 
 TEST(SectionOptimum, IntegralOptimumIs6point58m) {
-  // t'(x) = 0.55 − 23.8235/x² = 0 at x = √43.315 = 6.581 m (spec §3; printed √43.5 ≒ 6.6, E5).
+  // t'(x) = 0.55 − 23.8235/x² = 0 at x = √43.315 = 6.581 m (docs/formulas.md §3.2; printed √43.5 ≒ 6.6,
+  // E5).
   EXPECT_NEAR(optimum_section_integral_m(paper), std::sqrt(23.8235 / 0.55), 1e-9);
   EXPECT_NEAR(optimum_section_integral_m(paper), 6.581, 5e-4);
   // Among multiples of b the integral prefers 6.3 m: 11.2465 against 11.2534 s per turn.
@@ -97,26 +98,27 @@ TEST(SectionOptimum, IntegralOptimumIs6point58m) {
 }
 
 TEST(SectionOptimum, DiscreteGatheringSumPrefersTenPasses) {
-  // Spec §3, s per metre of width: n = 8 16.171, 9 15.921, 10 15.890, 11 15.910, 12 16.069.
+  // docs/formulas.md §3.3, s per metre of width: n = 8 16.171, 9 15.921, 10 15.890, 11 15.910, 12 16.069.
   EXPECT_NEAR(discrete_turn_time_s_per_m(paper, 8), 16.171, 5e-4);
   EXPECT_NEAR(discrete_turn_time_s_per_m(paper, 9), 15.921, 5e-4);
   EXPECT_NEAR(discrete_turn_time_s_per_m(paper, 10), 15.890, 5e-4);
   EXPECT_NEAR(discrete_turn_time_s_per_m(paper, 11), 15.910, 5e-4);
   EXPECT_NEAR(discrete_turn_time_s_per_m(paper, 12), 16.069, 5e-4);
   EXPECT_EQ(optimum_section_discrete_passes(paper), 10);
-  // §11: one full 7 m section sums to 100.33 (9 turns) + 10.90 (transition) = 111.23 s.
+  // docs/formulas.md §3.3: one full 7 m section sums to 100.33 (9 turns) + 10.90 (transition) = 111.23 s.
   EXPECT_NEAR(discrete_turn_time_s_per_m(paper, 10) * 7.0, 111.23, 0.005);
 }
 
 TEST(SectionOptimum, RefittedAppendixLinesKeepTheOptimumNear6point6m) {
-  // §9: with the least-squares Ω and U lines the switch is 5.230 m, x* = 6.55 m, C(7)/b = 112.20 s.
+  // docs/validation.md §4: with the least-squares Ω and U lines the switch is 5.231 m, x* = 6.553 m,
+  // C(7)/b = 112.21 s (hand calculation from the fitted lines).
   Coefficients fit;
   fit.turn_omega = {-0.6122, 12.986};
   fit.turn_u = {1.0758, 4.156};
   fit.min_turn_radius_m = crossing_m(fit.turn_omega, fit.turn_u) / 2.0;
-  EXPECT_NEAR(2 * fit.min_turn_radius_m, 5.230, 2e-3);  // the spec rounds the refit lines
-  EXPECT_NEAR(optimum_section_integral_m(fit), 6.55, 5e-3);
-  EXPECT_NEAR(section_turn_time_s(fit, 7.0), 112.20, 0.01);
+  EXPECT_NEAR(2 * fit.min_turn_radius_m, 5.231, 5e-4);
+  EXPECT_NEAR(optimum_section_integral_m(fit), 6.553, 5e-4);
+  EXPECT_NEAR(section_turn_time_s(fit, 7.0), 112.21, 5e-3);
 }
 
 }  // namespace

@@ -71,7 +71,7 @@ TEST(Clearance, Box2dAgreesWithTheBruteForceOnRandomTurns) {
 }
 
 TEST(Clearance, TheContinuousSweepFindsACrossingBetweenSamples) {
-  // The Ω turn's apex, r + √(4r² − (r + x/2)²) beyond the pass end (turns.md §3), lies inside its
+  // The Ω turn's apex, r + √(4r² − (r + x/2)²) beyond the pass end (docs/formulas.md §2.4), lies inside its
   // big arc. With samples 100 m apart only the segments' ends are checked; a bund 0.1 m short of
   // the apex is crossed between them. Box2D's time of impact must see it, the sampler cannot.
   const double r = 2.65, x = 0.7;
@@ -121,7 +121,7 @@ TEST(Headland, APointFootprintOnAUTurnNeedsExactlyR) {
     ASSERT_TRUE(l);
     EXPECT_NEAR(*l, r, 2e-4) << r;  // the sampled apex lies within the step of the true one
   }
-  // Ω reaches r + √(4r² − (r + x/2)²) (turns.md §3).
+  // Ω reaches r + √(4r² − (r + x/2)²) (docs/formulas.md §2.4).
   const double r = 2.65, x = 0.7;
   const auto l = min_headland_m(*box2d, turn::TurnType::omega, r, x, vehicle::point_footprint(), 1e-4);
   ASSERT_TRUE(l);

@@ -1,5 +1,5 @@
 // Plans built from field geometry: pass counts, land order, turn intervals, peripheral sequences.
-// Expected values: plowing-model.md §10.2-§10.3 (the normative operation sequences) and hand counts.
+// Expected values: the operation sequences of docs/validation.md §2 ("What the engine plans") and hand counts.
 #include "tillsim/plan/plan.hpp"
 
 #include <algorithm>
@@ -62,7 +62,7 @@ TEST(StripCount, IsRobustToFloatingPointNoise) {
 }
 
 TEST(PassOrder, GatheringStartsAtTheCentreAndAlternates) {
-  // §10.2: c = ⌊(n − 1)/2⌋, then c+1, c−1, c+2, …; an even land ends at its high edge.
+  // docs/validation.md §2: c = ⌊(n − 1)/2⌋, then c+1, c−1, c+2, …; an even land ends at its high edge.
   EXPECT_EQ(pass_order(10, 10, "gathering"), (std::vector<int>{4, 5, 3, 6, 2, 7, 1, 8, 0, 9}));
   // Two full lands: the second starts at its own centre (slot 14), 3.5 m = 5 slots from slot 9.
   const auto two = pass_order(20, 10, "gathering");
@@ -90,7 +90,8 @@ TEST(PassOrder, EveryOrderVisitsEverySlotOnce) {
 }
 
 TEST(InnerBlock, IntervalsOfTwoFullLands) {
-  // §10.4 golden vector (semi, 28 × 100): 20 passes, 19 turns: b…9b twice and the 3.5 m transition.
+  // The first golden vector (semi, 28 × 100; docs/validation.md §2): 20 passes, 19 turns: b…9b twice
+  // and the 3.5 m transition.
   const Plan p = build(paper_field(28, 100), "semi_continuous");
   auto got = intervals(p, Part::inner);
   std::sort(got.begin(), got.end());
@@ -146,7 +147,8 @@ TEST(InnerBlock, NearestRoundingLeavesTheRestUnplowed) {
 }
 
 TEST(Peripheral, MixedPlowsBothStripsAndFourCorners) {
-  // §10.3: per headland a land of l/b = 10 passes of W − 2l with 9 turns at b…9b; 4 corners × 10 runs.
+  // docs/validation.md §2: per headland a land of l/b = 10 passes of W − 2l with 9 turns at b…9b;
+  // 4 corners × 10 runs.
   const Plan p = build(paper_field(35, 100), "mixed");
   EXPECT_EQ(intervals(p, Part::headland_strip).size(), 18u);
   EXPECT_EQ(count(p, OpKind::reverse), 40);
@@ -179,7 +181,8 @@ TEST(Peripheral, SemiContinuousHas39CornersAndPinwheelRuns) {
 }
 
 TEST(Peripheral, PhysicalCornerDistanceGrowsWithTheLap) {
-  // §10.3: corner time at d_k + r with d_k = (k − ½)b; at (K = 5, A = 5000) 39 corners take 506.4 s.
+  // Corner time at d_k + r with d_k = (k − ½)b; at (K = 5, A = 5000) the 39 corners take
+  // 3·yc(d_1 + r) + 4·Σ_{k=2..10} yc(d_k + r) = 31.2 + 475.2 = 506.4 s (hand calculation).
   PlanInput in = paper_field(std::sqrt(1000.0), std::sqrt(1000.0) * 5);
   in.plan.corner_distance = CornerDistance::physical;
   const Plan p = build(in, "semi_continuous");
@@ -199,7 +202,8 @@ TEST(Peripheral, BackPlowingRunsHalfTheWidth) {
 }
 
 TEST(Peripheral, ContinuousLapsArcsAndCornerResidue) {
-  // §10.3: 10 laps × 4 arcs of r1 = 3.5 m; 4 corners × ⌈7.07⌉ = 8 reverse runs of l√2 = 9.90 m.
+  // docs/validation.md §2: 10 laps × 4 arcs of r1 = 3.5 m; 4 corners × ⌈7.07⌉ = 8 reverse runs of
+  // l√2 = 9.90 m.
   const Plan p = build(paper_field(35, 100), "continuous");
   EXPECT_EQ(count(p, OpKind::arc), 40);
   EXPECT_EQ(count(p, OpKind::reverse), 32);
@@ -301,7 +305,7 @@ TEST(TurnPolicy, EachFixedTypeIsRefusedOutsideItsDomainWithTheReason) {
 }
 
 TEST(TurnPolicy, FastestPicksTheLowestMeasuredLine) {
-  // At x = b = 0.7 m the figure-8 line (12.546 s) is below Ω (12.58 s), spec §2 / E26; at 1.4 m Ω
+  // At x = b = 0.7 m the figure-8 line (12.546 s) is below Ω (12.58 s), E26; at 1.4 m Ω
   // (12.16 s) beats figure-8 (13.092 s); at 5.6 m Ω is out of its domain and U (10.16 s) is fastest.
   PlanInput in = paper_field(35, 100);
   in.plan.turn_policy = "fastest";

@@ -1,5 +1,5 @@
-// The regenerated figures: their data reproduce the paper's known points (plowing-model.md §2,
-// §6, §7, §12) and every SVG parses as XML.
+// The regenerated figures: their data reproduce the paper's known points (docs/formulas.md §2.1,
+// §6.3, docs/validation.md §1, §6-§7) and every SVG parses as XML.
 #include "tillsim/report/figures.hpp"
 
 #include <cmath>
@@ -46,8 +46,9 @@ double crossing(const Plot& p, const std::string& a, const std::string& b) {
   return (ib - ia) / (sa - sb);
 }
 
-TEST(Figures, Fig6LinesCrossWhereTheSpecSays) {
-  // plowing-model.md §2: y8 = yΩ at 0.725 m, yΩ = yU at 9/1.7 = 5.294 m, y8 = yV at 8.70 m, yV = yU at 15.4 m.
+TEST(Figures, Fig6LinesCrossAtTheHandComputedIntervals) {
+  // By hand from the lines (docs/formulas.md §2.1): y8 = yΩ at 0.725 m, yΩ = yU at 9/1.7 = 5.294 m,
+  // y8 = yV at 8.70 m, yV = yU at 15.4 m.
   const Plot& p = plot("fig06.svg");
   EXPECT_NEAR(crossing(p, "y_figure8", "y_omega") , 1.0 / 1.38, 1e-9);  // 0.7246
   EXPECT_NEAR(crossing(p, "y_omega", "y_u"), 9.0 / 1.7, 1e-9);
@@ -61,13 +62,14 @@ TEST(Figures, Fig6LinesCrossWhereTheSpecSays) {
 
 TEST(Figures, Fig16PublishedLineIsEquation15) {
   for (const auto& [len, w] : points(plot("fig16.svg"), "(15) published")) EXPECT_NEAR(w, 35.84 - 0.0345 * len, 1e-9) << len;
-  for (const auto& [len, w] : points(plot("fig16.svg"), "exact arithmetic")) EXPECT_NEAR(w, 35.76, 0.01) << len;  // §6
+  // The exact line has no L term (docs/formulas.md §6.3).
+  for (const auto& [len, w] : points(plot("fig16.svg"), "exact arithmetic")) EXPECT_NEAR(w, 35.76, 0.01) << len;
 }
 
 TEST(Figures, Table1CellsSitOnTheFig17And18Curves) {
   // Each printed Table 1 unit time (s/10 a) lies on its curve: the curve at x = L/W (Fig. 17) or
   // x = A (Fig. 18) is the regenerated cell, which matches the printed value after rounding in
-  // 83 of 88 cells (§7).
+  // 83 of 88 cells (docs/validation.md §1).
   const auto rows = analytic::regenerate_table1(analytic::parse_table1_csv(analytic::builtin_table1_csv(), "t"));
   int on17 = 0, on18 = 0, printed = 0;
   for (const auto& r : rows) {
@@ -92,7 +94,7 @@ TEST(Figures, Table1CellsSitOnTheFig17And18Curves) {
 }
 
 TEST(Figures, PublishedTimeFallsStrictlyWithLOverWAndWithArea) {
-  // Summary 2.1–2.2 (plowing-model.md §12): the formula T per 10 a decreases strictly in L/W and in A.
+  // Summary 2.1–2.2 (docs/validation.md §7): the formula T per 10 a decreases strictly in L/W and in A.
   for (const char* file : {"fig17.svg", "fig18.svg"})
     for (const auto& s : plot(file).series) {
       if (s.style != Series::Style::solid) continue;

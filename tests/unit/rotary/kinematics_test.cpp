@@ -1,4 +1,5 @@
-// The rotary-tiller kinematics against the anchors and invariants of rotary-tiller.md §6.
+// The rotary-tiller kinematics against the reference values and invariants of docs/validation.md §8:
+// values computed from the book's (2.1)-(2.20), corrected (docs/errata.md R1-R8), independently of tillsim.
 #include "tillsim/rotary/kinematics.hpp"
 
 #include <cmath>
@@ -14,7 +15,7 @@ double deg(double rad) { return rad * 180 / pi; }
 const Rotor standard{.radius_m = 0.25, .blades_per_plane = 1};
 
 TEST(Rotary, KinematicsOfTheStandardCase) {
-  // §6.1 T1: r = 25 cm, p = 8 cm, v = 0.5 m/s: n = 375 rpm, ω = 39.270 s⁻¹, v_r = 9.8175 m/s, λ = 0.05093.
+  // r = 25 cm, p = 8 cm, v = 0.5 m/s: n = 375 rpm, ω = 39.270 s⁻¹, v_r = 9.8175 m/s, λ = 0.05093.
   const auto s = from_speed_and_pitch(standard, 0.5, 0.08);
   EXPECT_NEAR(s.rpm, 375.0, 1e-9);
   const auto k = kinematics(standard, s);
@@ -28,7 +29,7 @@ TEST(Rotary, KinematicsOfTheStandardCase) {
 }
 
 TEST(Rotary, Theta7RidgeAndBiteAnchors) {
-  // §6.1 T2–T4, to half a unit in the last printed digit.
+  // θ7, ridge and bite, to half a unit in the last digit of the reference values.
   struct Anchor { double p, theta7_deg, ridge_cm2, ridge_approx_cm2, bite_cm2; };
   for (const Anchor a : {Anchor{0.08, 9.70814, 0.95175, 1.28830, 95.0482}, Anchor{0.14, 17.93241, 5.60393, 7.00000, 162.3961}}) {
     const auto s = from_speed_and_pitch(standard, 0.5, a.p);
@@ -44,7 +45,7 @@ TEST(Rotary, Theta7RidgeAndBiteAnchors) {
 }
 
 TEST(Rotary, AngleAndSpeedAnchors) {
-  // §6.1 T5, T6: r = 25 cm, p = 8 cm, v = 0.5 m/s, y = 12 cm.
+  // Angles, tip speed and acceleration: r = 25 cm, p = 8 cm, v = 0.5 m/s, y = 12 cm.
   const auto s = from_speed_and_pitch(standard, 0.5, 0.08);
   const auto a = angles_at(standard, s, 0.12);
   EXPECT_NEAR(deg(a.alpha), 118.774, 5e-4);
@@ -57,7 +58,7 @@ TEST(Rotary, AngleAndSpeedAnchors) {
 }
 
 TEST(Rotary, InvariantsOverTheBooksGrid) {
-  // §6.2 over r × p × y of §2.3 (z = 1, 2, 3), h = 12 cm.
+  // Over the r × p × y grid of the book's §2.3 (z = 1, 2, 3), h = 12 cm.
   for (int z : {1, 2, 3})
     for (double r : {0.20, 0.225, 0.25, 0.275, 0.30})
       for (double p : {0.05, 0.08, 0.11, 0.14, 0.17, 0.20}) {
@@ -100,7 +101,7 @@ TEST(Rotary, SpeedAndAccelerationAgreeWithTheTrochoidDifferentiated) {
   const auto s = from_speed_and_pitch(standard, 0.5, 0.08);
   const auto k = kinematics(standard, s);
   for (double y : {0.03, 0.06, 0.12, 0.18}) {
-    // A step of 1e-3 rad of rotor turn, as in the spec's §5.2 check.
+    // A step of 1e-3 rad of rotor turn: small against the curvature, large against rounding.
     const double theta = std::acos(1 - y / 0.25), t = theta / k.omega_rad_s, dt = 1e-3 / k.omega_rad_s;
     auto pos = [&](double time) { return trochoid(standard, s, k.omega_rad_s * time); };
     auto speed = [&](double time) { return ((pos(time + dt) - pos(time - dt)) / (2 * dt)).norm(); };

@@ -81,7 +81,7 @@ TEST(RunClearance, CountsAndTheWorstAgreeWithThePerOperationResults) {
 
 TEST(RunClearance, AWideHeadlandHoldsEveryTurnAndReverseRunsOverhangByTheRearOverhang) {
   // A near-point tractor (2 cm, rear overhang 1 cm, no implement body) with a 12 m headland: U and
-  // Ω turns at r = 2.65 reach at most 7.02 m beyond the pass end (turns.md §3), so nothing crosses
+  // Ω turns at r = 2.65 reach at most 7.02 m beyond the pass end (docs/formulas.md §2.4), so nothing crosses
   // the end bunds. The headland corners' reverse runs back the axle exactly to the side bund, so
   // each overhangs it by the rear overhang, 0.01 m (hand).
   auto s = paper("mixed");

@@ -1,6 +1,6 @@
-// A rotary tiller as a scenario implement (issue #8 part 4): the setting resolved from the keys
-// given, its checks as scenario errors, the methods refused for a rotary, and the defaults.
-// Expected speeds and pitches are hand calculations of p = 60 v / (z n) (rotary-tiller.md §7.3);
+// A rotary tiller as a scenario implement: the setting resolved from the keys given, its checks as
+// scenario errors, the methods refused for a rotary (it never works in reverse), and the defaults.
+// Expected speeds and pitches are hand calculations of p = 60 v / (z n) (docs/scenario-schema.md);
 // lines and columns are counted 1-based in the inline YAML.
 #include <algorithm>
 #include <string>
@@ -100,7 +100,8 @@ TEST(RotaryScenario, TheRotorSpeedIsGivenOnceAndThePtoPairWhole) {
 }
 
 TEST(RotaryScenario, EachFailedCheckIsAnErrorNamingItsReasonCode) {
-  // One case built to fail each check (hand reasoning, rotary-tiller.md §7.4, values of T1-T9):
+  // One case built to fail each check (hand reasoning on the checks of docs/validation.md §8, with
+  // the standard case's reference values there):
   struct Case {
     std::string keys, at, code;
   };

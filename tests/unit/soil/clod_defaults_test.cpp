@@ -1,4 +1,4 @@
-// The clod-size defaults of seed 002 (soil-outcomes.md §7 A): the Weibull identities of Tables
+// The clod-size defaults of seed 002 (docs/soil-clods.md): the Weibull identities of Tables
 // 3-1-13/3-1-14, the shipped rows against the thesis' printed values, and the lookup's flags.
 #include "tillsim/soil/clod_defaults.hpp"
 
@@ -48,7 +48,7 @@ TEST(Weibull, Table3114ClosedForms) {
 }
 
 TEST(Weibull, ForwardFromTable315AndTable339) {
-  // §7 A tests: Table 3-1-5's a 0.0217, b 0.0660 give mean 37.8 ± 0.1, SD 21.4 ± 0.2 (the thesis' numbers).
+  // Table 3-1-5's a 0.0217, b 0.0660 give the thesis' mean 37.8 ± 0.1 and SD 21.4 ± 0.2 (erratum S3).
   const Weibull t315{2, 0.0217, 0.0660};
   EXPECT_NEAR(t315.mean_mm(), 37.8, 0.1);
   EXPECT_NEAR(t315.sd_mm(), 21.4, 0.2);

@@ -1,5 +1,5 @@
 // The KCl/EC soil-movement estimators of seed 002 (Moriizumi 1990, Ch. 4) against the thesis'
-// tables, transcribed here with their sources (soil-outcomes.md §5.3 and §6.6).
+// tables, transcribed here with their sources (docs/soil-movement.md, docs/validation.md §10).
 #include "tillsim/soil/movement.hpp"
 
 #include <array>
@@ -34,15 +34,16 @@ const Eigen::Matrix3d kR428 = pct({{{41.3, 36.8, 21.9}, {35.7, 33.4, 30.9}, {29.
 
 TEST(SoilMixing, Table413ExperimentI) {
   // Table 4-1-2(1)/4-1-3: 500 g original soil (EC 116) + 100…500 g KCl soil (EC 6445). Calculated EC
-  // as printed (whole µS/cm) and recomputed (spec §6.6: 1170.8 / 1924.3 / 2489.4 / 2928.9 / 3280.5);
+  // as printed (whole µS/cm) and recomputed by (19) by hand (e.g. (500·116 + 100·6445)/600 = 1170.8;
+  // 1170.8 / 1924.3 / 2489.4 / 2928.9 / 3280.5);
   // deviation (meas − calc)/calc × 100 as printed.
-  struct R { double kcl_g, measured, calc_printed, calc_spec, dev_pct; };
+  struct R { double kcl_g, measured, calc_printed, calc_exact, dev_pct; };
   for (const R r : {R{100, 1131, 1171, 1170.8, -3.4}, R{200, 1922, 1924, 1924.3, -0.1}, R{300, 2410, 2489, 2489.4, -3.2},
                     R{400, 2870, 2929, 2928.9, -2.0}, R{500, 3189, 3281, 3280.5, -2.8}}) {
     const std::array<double, 2> ec{116, 6445}, w{500, r.kcl_g};
     const double calc = ec_mix(ec, w);
     EXPECT_NEAR(calc, r.calc_printed, 0.5) << r.kcl_g;
-    EXPECT_NEAR(calc, r.calc_spec, 0.05) << r.kcl_g;
+    EXPECT_NEAR(calc, r.calc_exact, 0.05) << r.kcl_g;
     EXPECT_NEAR((r.measured - calc) / calc * 100, r.dev_pct, 0.05) << r.kcl_g;
   }
 }
@@ -86,12 +87,12 @@ TEST(SoilMovement, Table416WidthsOfTheEstimate) {
 }
 
 TEST(SoilMovement, ForwardModelThenBothEstimatorsReturnR) {
-  // Spec §7 C: M = E·R with Table 4-2-6's E and Table 4-2-7's R; the linear method returns R.
+  // M = E·R with Table 4-2-6's E and Table 4-2-7's R; the linear method returns R.
   const Eigen::Matrix3d M = forward(kE426, kR427);
   EXPECT_LT((estimate_linear(kE426, M) - kR427).cwiseAbs().maxCoeff(), 1e-12);
   // The bounds bracket a row only if R's columns sum to 1: (33)–(35) make post-layer j of R_kj KCl
   // soil and 1 − R_kj other soil. Table 4-2-7's columns sum to 105.0 / 99.9 / 95.1 %, and its R11 =
-  // 40.9 % lies outside the bounds from its own M (erratum M2: spec §7 C's bracket test needs a
+  // 40.9 % lies outside the bounds from its own M (erratum M2: a bracket test needs a
   // column-stochastic R) ...
   const auto b0 = estimate_bounds(kE426.row(0), M.row(0), 0);
   EXPECT_GT(b0.lower[0], kR427(0, 0));
@@ -117,9 +118,9 @@ TEST(SoilMovement, ForwardModelThenBothEstimatorsReturnR) {
 }
 
 TEST(SoilMovement, RoundTripTable428MidpointsToTable427) {
-  // Spec §6.6 [reproduced]: the mean-case M recovered from Table 4-2-8's midpoints (spec: X 1230.2,
-  // 1118.5, 748.7; Y 1138.7, 1080.3, 1016.9; Z 980.2, 996.5, 1309.4 µS/cm), solved by (23), gives
-  // Table 4-2-7 to ±0.1 %.
+  // The mean-case M recovered from Table 4-2-8's midpoints by inverting the midpoint formula
+  // (docs/soil-movement.md §5; docs/validation.md §10: X 1230.2, 1118.5, 748.7; Y 1138.7, 1080.3,
+  // 1016.9; Z 980.2, 996.5, 1309.4 µS/cm), solved by (23), gives Table 4-2-7 to ±0.1 %.
   Eigen::Matrix3d M;
   M << 1230.2, 1118.5, 748.7, 1138.7, 1080.3, 1016.9, 980.2, 996.5, 1309.4;
   const Eigen::Matrix3d R = estimate_linear(kE426, M);
@@ -130,7 +131,7 @@ TEST(SoilMovement, RoundTripTable428MidpointsToTable427) {
     const auto b = estimate_bounds(kE426.row(k), M.row(k), k);
     for (int j = 0; j < 3; ++j) EXPECT_NEAR(b.midpoint[static_cast<std::size_t>(j)] * 100, kR428(k, j) * 100, 0.05) << k << j;
   }
-  // Column sums: spec §5.3, 105.0 / 99.9 / 95.1 % for the up-cut matrix; rows 100 (corrected M).
+  // Column sums of the printed Table 4-2-7, by hand: 105.0 / 99.9 / 95.1 %; rows 100 (corrected M).
   const Sums s = sums(kR427);
   EXPECT_NEAR(s.columns_pct[0], 105.0, 1e-9);
   EXPECT_NEAR(s.columns_pct[1], 99.9, 1e-9);
@@ -169,7 +170,7 @@ TEST(SoilMovement, FailedConditionsAreNamed) {
 }
 
 TEST(SoilMovement, EcSumCorrectionAndDeviation) {
-  // Pitch series plot A (Tables 4-3-3, 4-3-4): ΣE = 3537.1, ΣM = 3195.4; spec §6.6: −9.7 %.
+  // Pitch series plot A (Tables 4-3-3, 4-3-4): ΣE = 3537.1, ΣM = 3195.4, so −9.7 % (hand calculation).
   const Row pre(3065.4, 226.6, 245.1), post(1085.4, 1100.6, 1009.4);
   EXPECT_NEAR(ec_sum_deviation_pct(post, pre), -9.7, 0.05);
   const Row c = correct_ec_sum(post, pre);
@@ -178,21 +179,21 @@ TEST(SoilMovement, EcSumCorrectionAndDeviation) {
 }
 
 TEST(SoilMovement, PitchSeriesUpperRowsFromTheShippedTables) {
-  // scenarios/soil/movement_pitch_series.csv = Tables 4-3-3/4-3-4. Expected: the spec's derived rows
-  // (§6.6, 0.1 % rounding, so ±0.05) and the thesis' text on Fig. 4-3-3 (±0.5 %: it averaged
-  // pointwise ratios, erratum M4).
+  // scenarios/soil/movement_pitch_series.csv = Tables 4-3-3/4-3-4. Expected: the rows recomputed
+  // independently from the printed means (docs/validation.md §10, 0.1 % rounding, so ±0.05) and the
+  // thesis' text on Fig. 4-3-3 (±0.5 %: it averaged pointwise ratios, erratum M4).
   const std::string path = std::string(TILLSIM_SOURCE_DIR) + "/scenarios/soil/movement_pitch_series.csv";
   const auto cases = parse_movement_csv(core::read_input_file(path), path);
   ASSERT_EQ(cases.size(), 5u);
-  const double spec[5][3] = {{34.1, 34.7, 31.2}, {32.9, 37.7, 29.4}, {38.7, 39.1, 22.2}, {39.7, 38.5, 21.8}, {55.9, 27.6, 16.5}};
-  const double dev[5] = {-9.7, 1.9, -11.3, -13.4, 0.6};  // spec §6.6, raw EC-sum deviations
+  const double recomputed[5][3] = {{34.1, 34.7, 31.2}, {32.9, 37.7, 29.4}, {38.7, 39.1, 22.2}, {39.7, 38.5, 21.8}, {55.9, 27.6, 16.5}};
+  const double dev[5] = {-9.7, 1.9, -11.3, -13.4, 0.6};  // raw EC-sum deviations of the printed means, by hand
   std::array<CaseResult, 5> r;
   for (std::size_t c = 0; c < 5; ++c) {
     r[c] = analyse(cases[c]);
     ASSERT_EQ(r[c].plots.size(), 1u);
     EXPECT_FALSE(r[c].R_linear);
     EXPECT_NEAR(r[c].plots[0].ec_sum_deviation_pct, dev[c], 0.05) << c;
-    for (std::size_t j = 0; j < 3; ++j) EXPECT_NEAR((*r[c].R_midpoint[0])[j] * 100, spec[c][j], 0.05) << c << j;
+    for (std::size_t j = 0; j < 3; ++j) EXPECT_NEAR((*r[c].R_midpoint[0])[j] * 100, recomputed[c][j], 0.05) << c << j;
     // §4.3.3: intervals ≤ ±0.7 %.
     for (double w : r[c].plots[0].bounds.width_pct) EXPECT_LE(w / 2, 0.7) << c;
   }

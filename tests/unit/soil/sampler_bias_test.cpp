@@ -1,5 +1,5 @@
-// The equal-sphere cutting model of seed 002 §3.2 against Tables 3-2-3 and 3-2-5 (soil-outcomes.md
-// §3.8, §6.4) and exact geometry.
+// The equal-sphere cutting model of seed 002 §3.2 against the thesis' Tables 3-2-3 to 3-2-6
+// (docs/validation.md §9, docs/errata.md S6) and exact geometry.
 #include "tillsim/soil/sampler_bias.hpp"
 
 #include <cmath>
@@ -36,7 +36,7 @@ TEST(SamplerBias, SeparatorCutLatticeReproducesTable325) {
   EXPECT_NEAR(e[0].effect_pct, 8.93, 0.01);
   EXPECT_NEAR(e[1].effect_pct, 9.27, 0.01);
   EXPECT_NEAR(e[2].effect_pct, 6.13, 0.01);
-  // Scale invariance (§3.8): only PD/SPL matters.
+  // Scale invariance (the geometry scales with the clod): only PD/SPL matters.
   const auto a = separator_cut(Arrangement::lattice, 8, 100), b = separator_cut(Arrangement::lattice, 4, 50);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(a[k].effect_pct, b[k].effect_pct, 1e-9);
 }
@@ -48,10 +48,11 @@ TEST(SamplerBias, SamplerCutLatticeReproducesTable323ForSmallClods) {
     const auto e = sampler_cut(Arrangement::lattice, std::pow(2.0, j + 1), 100);
     for (int k = 0; k < 3; ++k) {
       EXPECT_NEAR(e[k].effect_pct, sd100[k][j], 0.1) << "PD " << std::pow(2, j + 1) << " def " << k;
-      EXPECT_NEAR(e[k].effect_pct, sd100[k][j], j < 3 ? 0.02 : 0.1);  // §3.8: 0.02 up to PD/SD = 0.08
+      // docs/validation.md §9: 0.02 up to PD/SD = 0.08.
+      EXPECT_NEAR(e[k].effect_pct, sd100[k][j], j < 3 ? 0.02 : 0.1);
     }
   }
-  // Doubling SD halves the effect (§3.2.4): SD 200 at PD 8 ≈ SD 100 at PD 4.
+  // Doubling SD halves the effect (the thesis' §3.2.4): SD 200 at PD 8 ≈ SD 100 at PD 4.
   const auto a = sampler_cut(Arrangement::lattice, 8, 200), b = sampler_cut(Arrangement::lattice, 4, 100);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(a[k].effect_pct, b[k].effect_pct, 1e-9);
   // Mean of the positions' mass-mean diameters below PD, and they vary over the positions.
@@ -60,7 +61,7 @@ TEST(SamplerBias, SamplerCutLatticeReproducesTable323ForSmallClods) {
 }
 
 TEST(SamplerBias, LargestSamplerRatioIsBoundedAndScalesAsOneOverSd) {
-  // §3.2.4: the effect is inversely proportional to SD at fixed PD, so at SD/PD = 1000 (the limit) it is
+  // The thesis' §3.2.4: the effect is inversely proportional to SD at fixed PD, so at SD/PD = 1000 (the limit) it is
   // 1/20 of Table 3-2-3's SD 100, PD 2 (SD/PD = 50): 0.43/20 ≈ 0.0215 % (3-axis), 0.30/20 = 0.015 % (sieve).
   // The largest allowed ratio must finish (only the cut clods are integrated) and one more is refused.
   const auto e = sampler_cut(Arrangement::lattice, 0.1, 100);
@@ -84,13 +85,14 @@ TEST(SamplerBias, MeshesAndRatiosBeyondTheLimitsAreRefusedBeforeAnyWork) {
 }
 
 TEST(SamplerBias, CloseClodsArrangementAgreesLooselyWithTables324And325) {
-  // Table 3-2-4, close-packed, SD 100, PD 8: 1.68 / 1.79 / 1.25 (±10 % relative, §7 E).
+  // Table 3-2-4, close-packed, SD 100, PD 8: 1.68 / 1.79 / 1.25 (±10 % relative: the thesis' close
+  // packing is not recoverable, erratum S6).
   const auto s = sampler_cut(Arrangement::close_packed, 8, 100);
   EXPECT_NEAR(s[0].effect_pct, 1.68, 0.17);
   EXPECT_NEAR(s[1].effect_pct, 1.79, 0.18);
   EXPECT_NEAR(s[2].effect_pct, 1.25, 0.13);
-  // Table 3-2-5 close-packed SPL 50, PD 16: 3.57 / 3.78 / 2.52; the uniform-phase column gives 3.45 /
-  // 3.59 / 2.37 (§3.8: the thesis' counting logic differs; errata S5).
+  // Table 3-2-5 close-packed SPL 50, PD 16: 3.57 / 3.78 / 2.52; a uniform-phase column, computed
+  // independently, gives 3.45 / 3.59 / 2.37 (the thesis' counting logic differs; erratum S6).
   const auto p = separator_cut(Arrangement::close_packed, 16, 50);
   EXPECT_NEAR(p[0].effect_pct, 3.45, 0.01);
   EXPECT_NEAR(p[1].effect_pct, 3.59, 0.01);
@@ -98,7 +100,7 @@ TEST(SamplerBias, CloseClodsArrangementAgreesLooselyWithTables324And325) {
 }
 
 TEST(SamplerBias, FivePercentDesignRule) {
-  // §3.2.5: with SPL 50 and 5 % tolerated, SD 100 is valid to 8 mm, SD 200 to 16 mm (sum of the effects,
+  // The thesis' §3.2.5: with SPL 50 and 5 % tolerated, SD 100 is valid to 8 mm, SD 200 to 16 mm (sum of the effects,
   // 3-axis diameter; Table 3-2-6 gives 3.39 and 5.08 %).
   auto both = [](double pd, double sd) {
     return sampler_cut(Arrangement::lattice, pd, sd)[0].effect_pct + separator_cut(Arrangement::lattice, pd, 50)[0].effect_pct;

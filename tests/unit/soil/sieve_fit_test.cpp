@@ -1,5 +1,6 @@
 // Sieve-data fitting against the thesis' worked example (Tables 3-1-4/3-1-5) and the sieve-removal
-// cases (Tables 3-3-8/3-3-9) of seed 002; expected values from the thesis or soil-outcomes.md §6.3.
+// cases (Tables 3-3-8/3-3-9) of seed 002; expected values from the thesis or from an independent
+// recomputation of its fits (docs/validation.md §9).
 #include "tillsim/soil/sieve_fit.hpp"
 
 #include <cmath>
@@ -34,8 +35,8 @@ TEST(SieveFit, WorkedExampleTable315Rayleigh) {
   // 267.8/2101.4 = 0.12744.
   for (int i = 0; i < 8; ++i) EXPECT_NEAR(res.oversize[i], r1[i], 1e-4) << i;
   const auto& w = res.law(Law::weibull_m2);
-  // soil-outcomes.md §6.3 recomputation of Table 3-1-5 (7 points, no origin): r 0.9994, a 0.02173,
-  // b 0.06619, mean 37.7, SD 21.3, x50 35.3, 22.2 % passing 20 mm. The thesis rounds to 0.999,
+  // The independent recomputation of Table 3-1-5 (7 points, no origin; docs/validation.md §9): r 0.9994,
+  // a 0.02173, b 0.06619, mean 37.7, SD 21.3, x50 35.3, 22.2 % passing 20 mm. The thesis rounds to 0.999,
   // 0.0217, 0.0660, 37.8, 21.4 (errata S3).
   EXPECT_EQ(w.line.points, 7);
   EXPECT_NEAR(w.line.r, 0.9994, 5e-5);
@@ -54,7 +55,7 @@ TEST(SieveFit, WorkedExampleTable315Rayleigh) {
 
 TEST(SieveFit, WorkedExampleOtherLaws) {
   const auto res = fit_sieve(load("table_3_1_4.csv"));
-  // soil-outcomes.md §6.3 multi-model table [derived]: RR r 0.998, n 1.490, c −2.824, d 44.9 mm;
+  // The same recomputation for the other laws (not in the thesis): RR r 0.998, n 1.490, c −2.824, d 44.9 mm;
   // GS r 0.9989, m 1.327, c −0.393, k 63.6 mm, mean 36.3, SD 17.3; W0.5 r 0.909; W1 r 0.971; LN r 0.967.
   const auto& rr = res.law(Law::rosin_rammler);
   EXPECT_NEAR(rr.line.r, 0.998, 5e-4);
@@ -102,7 +103,7 @@ struct Case {
   const char* file;
   double r, mean, sd, a, b;
 };
-// Table 3-3-9 as printed (seed lines 1327-1339), one row per Table 3-3-8 case.
+// Table 3-3-9 as printed, one row per Table 3-3-8 case.
 const Case kTable339[] = {
     {"table_3_3_8_base.csv", 0.991, 33.8, 19.5, 0.0237, 0.0861},
     {"table_3_3_8_no63.csv", 0.996, 28.8, 15.8, 0.0293, 0.0412},
@@ -132,7 +133,7 @@ TEST(SieveFit, SieveRemovalCasesOfTable339WithTheOrigin) {
 }
 
 TEST(SieveFit, WithoutTheOriginTable339IsNotReproduced) {
-  // soil-outcomes.md §2.3: the base case without the origin gives a 0.0230, b 0.1142, not 0.0237, 0.0861.
+  // docs/validation.md §9: the base case without the origin gives a 0.0230, b 0.1142, not 0.0237, 0.0861.
   const auto w = fit_sieve(load("table_3_3_8_base.csv")).law(Law::weibull_m2);
   EXPECT_NEAR(w.param("b"), 0.1142, 1e-4);
   EXPECT_GT(std::abs(w.param("b") - 0.0861), 0.02);
@@ -157,7 +158,7 @@ TEST(SieveFit, EmptyTopAndBottomClassesAreDroppedPerLaw) {
 }
 
 TEST(SieveFit, AnEmptyTopSieveLeavesEveryFitUnchanged) {
-  // The thesis' worked example (soil-outcomes.md §6.3): its 125 mm sieve "retained nothing and is not
+  // The thesis' worked example (Table 3-1-4): its 125 mm sieve "retained nothing and is not
   // listed". Listing it (mass 0) must not change any law's line: the same points, slope, intercept and r.
   SieveData a = load("table_3_1_4.csv"), b = a;
   b.opening_mm.push_back(125), b.retained_g.push_back(0), b.at.push_back({});

@@ -1,5 +1,5 @@
 // The transfer matrix by rotor type and pitch and the layer composition after repeated passes
-// (seed 002 defaults, soil-outcomes.md §7 C).
+// (seed 002 defaults, docs/soil-movement.md §6).
 #include "tillsim/soil/transfer.hpp"
 
 #include <cmath>
@@ -37,8 +37,9 @@ TEST(SoilTransfer, UpCutIsTheMeanMatrixOfTable427) {
 }
 
 TEST(SoilTransfer, DownCutUpperRowFollowsThePitchSeries) {
-  // The derived rows of spec §6.6 (Tables 4-3-3 + 4-3-4), per cent, at the five pitches of
-  // Table 4-3-2; ±1 % as issue #9 asks (they agree to the printed 0.1 %).
+  // The upper rows recomputed independently from the means of Tables 4-3-3 + 4-3-4 (docs/validation.md
+  // §10), per cent, at the five pitches of Table 4-3-2; ±1 %, the looseness the thesis' own text values
+  // need (within 0.4 % of these rows, erratum M4), and in fact to the recomputation's 0.1 %.
   struct P { double pitch_mm, up, mid, low; };
   for (const P p : {P{20.8, 34.1, 34.7, 31.2}, P{31.3, 32.9, 37.7, 29.4}, P{41.6, 38.7, 39.1, 22.2}, P{52.1, 39.7, 38.5, 21.8},
                     P{72.8, 55.9, 27.6, 16.5}}) {
@@ -47,7 +48,7 @@ TEST(SoilTransfer, DownCutUpperRowFollowsThePitchSeries) {
     EXPECT_NEAR(t.R(0, 0) * 100, p.up, 1.0) << p.pitch_mm;
     EXPECT_NEAR(t.R(0, 1) * 100, p.mid, 1.0) << p.pitch_mm;
     EXPECT_NEAR(t.R(0, 2) * 100, p.low, 1.0) << p.pitch_mm;
-    EXPECT_NEAR(t.R(0, 2) * 100, p.low, 0.1) << p.pitch_mm;  // and in fact to the printed digit
+    EXPECT_NEAR(t.R(0, 2) * 100, p.low, 0.1) << p.pitch_mm;  // and in fact to the recomputation's digit
   }
   // Between two plots: linear in pitch (hand calculation: halfway between C and D).
   const auto c = transfer_matrix(RotorType::down_cut, 0.0416), d = transfer_matrix(RotorType::down_cut, 0.0521);

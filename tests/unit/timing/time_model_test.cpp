@@ -1,5 +1,6 @@
-// The time models and the calibration. Expected values: plowing-model.md §9 (the refitted
-// appendix lines) and §10.1 (the paper model), turns.md §2 (path lengths), hand calculation.
+// The time models and the calibration. Expected values: an independent least-squares refit of the
+// appendix tables (docs/validation.md §4), the paper's regressions (docs/formulas.md §2.1, §5), the
+// path lengths of docs/formulas.md §2.4, hand calculation.
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -39,13 +40,13 @@ std::map<std::string, std::vector<Measurement>> appendix() {
   return by;
 }
 
-TEST(Calibrate, StraightLineFitsReproduceSpecSection9) {
+TEST(Calibrate, StraightLineFitsReproduceTheIndependentRefit) {
   struct Row {
     const char* series;
     int n;
     double a, se_a, c, se_c, r2;
   };
-  // plowing-model.md §9: OLS y = a·x + c on the appendix tables.
+  // docs/validation.md §4: OLS y = a·x + c on the appendix tables, fitted independently of tillsim.
   const Row rows[] = {{"figure8", 13, 0.7805, 0.0042, 11.958, 0.021, 0.9997}, {"omega", 7, -0.6122, 0.0129, 12.986, 0.040, 0.9978},
                       {"v", 6, 0.3179, 0.0080, 15.968, 0.030, 0.9975},         {"u", 10, 1.0758, 0.0041, 4.156, 0.040, 0.9999},
                       {"reverse_run", 7, 1.7940, 0.0154, 5.023, 0.049, 0.9996}, {"corner", 12, 0.8055, 0.0063, 7.939, 0.034, 0.9994},

@@ -1,5 +1,5 @@
-// Turn paths against the closed forms of turns.md §2-§3 (lengths, reverse shares, cusps, depths),
-// and the shortest types against OMPL's exact Dubins and Reeds-Shepp distances (turns.md §6).
+// Turn paths against the closed forms of docs/formulas.md §2.4-§2.5 (lengths, reverse shares, cusps,
+// depths), and the shortest types against OMPL's exact Dubins and Reeds-Shepp distances.
 #include "tillsim/turn/turn_path.hpp"
 
 #include <algorithm>
@@ -24,7 +24,8 @@ struct Closed {
 double clamp1(double v) { return std::clamp(v, -1.0, 1.0); }
 double root(double v) { return std::sqrt(std::max(0.0, v)); }
 
-/// turns.md §2/§3 closed forms for interval x and radius r (cusps: 2 wherever a reverse leg exists).
+/// The closed forms of docs/formulas.md §2.4 for interval x and radius r (cusps: 2 wherever a reverse
+/// leg exists).
 Closed closed_form(TurnType t, double r, double x) {
   switch (t) {
     case TurnType::u: return {pi * r + x - 2 * r, 0, r, 0};
@@ -69,7 +70,7 @@ TEST(TurnPath, LengthsReverseCuspsAndDepthsEqualTheClosedFormsAcrossEachDomain) 
 }
 
 TEST(TurnPath, OmegaBulgesSidewaysByRMinusHalfTheInterval) {
-  // turns.md §3: lateral bulge r − x/2 beyond the outer pass; depth 7.43 m at r = 2.8, x = 0.7.
+  // docs/formulas.md §2.4: lateral bulge r − x/2 beyond the outer pass; depth 7.43 m at r = 2.8, x = 0.7.
   const auto m = measure(*local_turn_path(TurnType::omega, 2.8, 0.7), 0.7);
   EXPECT_NEAR(m.bulge_m, 2.8 - 0.35, 1e-9);
   EXPECT_NEAR(m.depth_m, 7.43, 0.005);
@@ -112,7 +113,8 @@ double ompl_distance(ob::SE2StateSpace& space, double x0, double y0, double h0, 
 }
 
 TEST(TurnPath, ShortestForwardTypeEqualsOmplDubinsAndRsCccEqualsReedsShepp) {
-  // turns.md §6: Dubins shortest = Ω for x ≤ 2r, U above; Reeds-Shepp shortest = πr (rs_ccc) for x ≤ 2r.
+  // docs/formulas.md §2.4: Dubins shortest = Ω for x ≤ 2r, U above; Reeds-Shepp shortest = πr (rs_ccc)
+  // for x ≤ 2r.
   for (double r : {1.0, 2.8}) {
     ob::DubinsStateSpace dubins(r);
     ob::ReedsSheppStateSpace rs(r);
@@ -142,7 +144,8 @@ TEST(Dubins, TransfersEqualOmplAndEndAtTheTargetPose) {
     EXPECT_LT((p.end().p - b.p).norm(), 1e-9);
     EXPECT_NEAR(std::abs(path::angle_diff(p.end().heading_rad, b.heading_rad)), 0.0, 1e-9);
   }
-  // turns.md §4: to the same point turned 90°, Dubins 17.9438 m at r = 2.8 (LRL).
+  // docs/formulas.md §2.5: to the same point turned 90°, Dubins r(5π/2 − 4·asin(√2/4)) = 17.9438 m at
+  // r = 2.8 (LRL).
   EXPECT_NEAR(path::dubins({{0, 0}, 0}, {{0, 0}, pi / 2}, 2.8).length_m(), 17.9438, 1e-4);
 }
 
@@ -152,8 +155,9 @@ TEST(Dubins, TransfersEqualOmplAndEndAtTheTargetPose) {
 namespace tillsim::turn {
 namespace {
 
-TEST(CornerTurn, LengthsAndEndPosesOfTurnsMd4) {
-  // turns.md §4 at r = 2.8: round πr/2 = 4.3982, reverse 2r + πr/2 = 9.9982, loop 3πr/2 + 2r = 18.7947.
+TEST(CornerTurn, LengthsAndEndPoses) {
+  // docs/formulas.md §2.5 at r = 2.8, by hand: round πr/2 = 4.3982, reverse 2r + πr/2 = 9.9982,
+  // loop 3πr/2 + 2r = 18.7947.
   const double r = 2.8;
   const double want[] = {4.3982, 9.9982, 18.7947};
   for (CornerTurn c : kCornerTurns) {
@@ -161,7 +165,7 @@ TEST(CornerTurn, LengthsAndEndPosesOfTurnsMd4) {
     EXPECT_NEAR(p.length_m(), want[static_cast<int>(c)], 1e-4) << name(c);
     EXPECT_LT(std::abs(path::angle_diff(p.end().heading_rad, pi / 2)), 1e-9) << name(c);  // the next side's heading
   }
-  // The reverse corner drives forward, back and forward again: turns.md counts 1 cusp, the path has
+  // The reverse corner drives forward, back and forward again: a three-point turn, whose path has
   // two changes of direction (into reverse and out of it).
   EXPECT_EQ(corner_turn_path(CornerTurn::reverse, r).cusps(), 2);
   EXPECT_NEAR(corner_turn_path(CornerTurn::reverse, r).reverse_m(), pi * r / 2, 1e-12);
