@@ -85,7 +85,7 @@ std::string codes(const std::vector<rotary::Reason>& rs) {
 }
 
 /// Every gear at the rotor speed, slowest first; with a target pitch, a gear whose pitch exceeds
-/// it fails too (the target is an upper limit: rotary-tiller.md §7.5, v = min(v_p, v_gear)).
+/// it fails too (the target is an upper limit, v = min(v_p, v_gear): docs/scenario-schema.md, "A rotary tiller's setting").
 std::vector<GearTrial> try_gears(const ImplementDef& i, std::optional<double> target_pitch_m) {
   std::vector<double> speeds = i.gears_m_s;
   std::sort(speeds.begin(), speeds.end());

@@ -1,5 +1,5 @@
 #pragma once
-/// A rotary tiller as a scenario implement (rotary-tiller.md §7): its setting resolved from the
+/// A rotary tiller as a scenario implement (docs/scenario-schema.md): its setting resolved from the
 /// keys a scenario gives, the feasibility checks as scenario problems, and what a run reports.
 /// The kinematics are seed 001's (rotary/kinematics.hpp); this file only joins them to ImplementDef.
 
@@ -44,7 +44,7 @@ struct RotaryTiller {
   std::vector<GearTrial> gears;        ///< every gear when implement.gears_m_s is given, slowest first
   std::optional<std::size_t> gear;     ///< the gear used (index into gears)
   std::vector<rotary::Reason> failed;  ///< checks the setting fails (empty for a valid scenario)
-  /// Loosened soil per square metre worked, m³/m²: h·(1 − R/(p·h)) (§7.5: B·v·h·(1 − R/(p·h)) per second).
+  /// Loosened soil per square metre worked, m³/m²: h·(1 − R/(p·h)) (B·v·h·(1 − R/(p·h)) per second: docs/validation.md §8.1).
   [[nodiscard]] double loosened_m3_per_m2() const;
 };
 
@@ -55,7 +55,7 @@ struct CheckLine {
   std::string what;
   bool passed = true;
 };
-/// The six checks of rotary::check in its order (rotary-tiller.md §7.4).
+/// The six checks of rotary::check in its order (docs/validation.md §8).
 [[nodiscard]] std::vector<CheckLine> check_lines(const RotaryTiller& t);
 
 /// Which keys of a rotary setting clash, whatever their values: the rotor or forward speed given
