@@ -128,6 +128,15 @@ json method_json(const run::MethodResult& r) {
   return j;
 }
 
+/// A method's line in the table of methods: how many of its manoeuvres leave the field and how far
+/// the worst reaches beyond it; nothing when clearance is off.
+std::string leaving_text(const run::ClearanceReport& c) {
+  if (!c.checked) return "";
+  if (c.leaving == 0) return fmt::format("  {} manoeuvres, none leaves the field", c.manoeuvres);
+  return fmt::format("  {} of {} manoeuvres leave the field, the worst by {:.2f} m", c.leaving, c.manoeuvres,
+                     -c.worst().min_clearance_m);
+}
+
 }  // namespace
 
 std::string clearance_text(const run::MethodResult& m) {
@@ -208,8 +217,8 @@ std::string summary_text(const scenario::Scenario& s, const run::RunResult& r, s
   if (s.plan.peripheral == plan::kBest) {
     out += "methods simulated (peripheral: best):\n";
     for (const auto& x : r.methods)
-      out += fmt::format("  {:<16} {:>10.2f} s  ({}){}{}\n", x.plan.method_name(), x.total_s,
-                         hours_text(x.total_s, x.area.field_m2), &x == &m ? "  <- chosen" : "",
+      out += fmt::format("  {:<16} {:>10.2f} s  ({}){}{}{}\n", x.plan.method_name(), x.total_s,
+                         hours_text(x.total_s, x.area.field_m2), leaving_text(x.clearance), &x == &m ? "  <- chosen" : "",
                          x.plan.incomplete.empty() ? "" : "  (not eligible: " + x.plan.incomplete + ")");
     for (const auto& sk : r.skipped) out += fmt::format("  {:<16} skipped: {}\n", sk.method, sk.why.reason);
   }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "tillsim/plan/plan.hpp"
 #include "tillsim/timing/time_model.hpp"
 #include "tillsim/vehicle/rotary_tiller.hpp"
@@ -18,6 +20,8 @@ std::vector<core::KeyProblem> derive(Scenario& s) {
   if (!was_given(s, &ImplementDef::pitch_m)) s.implement.pitch_m = defaults.pitch_m;
   if (!was_given(s, &timing::TimeModelDef::kind))
     s.time_model.kind = vehicle::is_rotary(s.implement) ? "kinematic" : timing::TimeModelDef{}.kind;
+  // A speed that defaults to another follows it unless given.
+  if (!was_given(s, &vehicle::TractorDef::reverse_turn_speed_m_s)) s.tractor.reverse_turn_speed_m_s = s.tractor.reverse_speed_m_s;
   auto problems = vehicle::resolve_rotary(s.implement, given_key(s));
   // The soil is read only by a rotary tiller's soil outcomes.
   if (!vehicle::is_rotary(s.implement) && was_given(s, &field::FieldDef::soil))
@@ -32,6 +36,14 @@ std::vector<core::KeyProblem> check(const Scenario& s) {
   } catch (const std::invalid_argument& e) {
     return key_problems({{core::Subject::of(&timing::TimeModelDef::kind), e.what()}});
   }
+  // The physical corner distance is a paper measure: a model that prices corners by their paths
+  // would silently give the same times both ways.
+  if (s.plan.corner_distance == plan::CornerDistance::physical && !model->reads_paper_measures())
+    return key_problems({{core::Subject::of(&plan::PlanDef::corner_distance),
+                          fmt::format("physical sets the corner distance the paper's regressions read (yc = d_k + r); the {} "
+                                      "time model prices each corner by its path, which is the same either way: use "
+                                      "time_model.kind: paper, or leave corner_distance at headland",
+                                      s.time_model.kind)}});
   const plan::PlanInput in{s.field, s.tractor, s.implement, s.plan, s.accounting};
   if (auto geometry = plan::check_geometry(in); !geometry.empty()) return key_problems(geometry);
   auto problems = key_problems(plan::check_methods(in, *model));
@@ -42,6 +54,37 @@ std::vector<core::KeyProblem> check(const Scenario& s) {
                    problems.end());
   }
   return problems;
+}
+
+std::string unread_keys_warning(const Scenario& s, const std::vector<std::string>& more_keys) {
+  // What only one built-in model reads; a registered model's keys are its own business.
+  const auto read_by = [](const std::string& key) -> std::string_view {
+    if (key.rfind("time_model.", 0) == 0 && key != "time_model.kind") return "paper";
+    static const std::vector<std::string_view> kinematic{
+        "tractor.travel_speed_m_s", "tractor.turn_speed_m_s", "tractor.reverse_speed_m_s", "tractor.reverse_turn_speed_m_s",
+        "tractor.cusp_s",           "tractor.lift_lower_s",   "tractor.working_arc_speed_m_s"};
+    return std::find(kinematic.begin(), kinematic.end(), key) != kinematic.end() ? "kinematic" : "";
+  };
+  const std::string& kind = s.time_model.kind;
+  if (kind != "paper" && kind != "kinematic") return {};
+  auto keys = given_paths(s);
+  for (const auto& k : more_keys) {
+    if (k == "time_model.kind") return {};
+    keys.push_back(k);
+  }
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  std::string unread;
+  std::string_view other;
+  for (const auto& k : keys)
+    if (const auto by = read_by(k); !by.empty() && by != kind) {
+      unread += (unread.empty() ? "" : ", ") + k;
+      other = by;
+    }
+  if (unread.empty()) return {};
+  return fmt::format("warning: {} {} read only by the {} time model; this scenario's is {} (time_model.kind), so {} nothing",
+                     unread, unread.find(',') == std::string::npos ? "is" : "are", other, kind,
+                     unread.find(',') == std::string::npos ? "it changes" : "they change");
 }
 
 }  // namespace tillsim::scenario

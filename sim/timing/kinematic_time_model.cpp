@@ -20,6 +20,7 @@ class KinematicTimeModel final : public TimeModel {
 
   bool needs_paths() const override { return true; }
   bool reads_transfer_length() const override { return true; }
+  bool reads_paper_measures() const override { return false; }
   std::optional<double> turn_s(turn::TurnType type, double x) const override {
     const auto p = turn::local_turn_path(type, t_.min_turn_radius_m, x);
     if (!p) return std::nullopt;

@@ -78,7 +78,57 @@ TEST(CliRunSummary, HoursAndHoursPerHectareBesideSeconds) {
   const auto r = tillsim("run " + kDefault);
   ASSERT_EQ(r.rc, 0);
   EXPECT_NE(r.out.find("method semi_continuous: total 15493.05 s (4.30 h, 4.30 h/ha)"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("  semi_continuous    15493.05 s  (4.30 h, 4.30 h/ha)  <- chosen"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  semi_continuous    15493.05 s  (4.30 h, 4.30 h/ha)  71 of 91 manoeuvres"), std::string::npos) << r.out;
+}
+
+TEST(CliRunSummary, TheMethodTableSaysPerMethodHowManyManoeuvresLeaveTheFieldAndByHowMuch) {
+  // Measured on the paper's field with its tractor and plow (the plan's reference point is the rear
+  // axle, so the implement trails over the bund at every corner and reverse run).
+  const auto r = tillsim("run " + kDefault);
+  ASSERT_EQ(r.rc, 0);
+  EXPECT_NE(r.out.find("  mixed              15809.77 s  (4.39 h, 4.39 h/ha)  119 of 171 manoeuvres leave the field, the worst by 3.73 m\n"),
+            std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("71 of 91 manoeuvres leave the field, the worst by 4.23 m  <- chosen\n"), std::string::npos) << r.out;
+  // Off, nothing is said per method.
+  const auto off = tillsim("run " + kDefault + " --set clearance.mode=off");
+  EXPECT_NE(off.out.find("  semi_continuous    15493.05 s  (4.30 h, 4.30 h/ha)  <- chosen\n"), std::string::npos) << off.out;
+}
+
+TEST(CliRunSummary, KeysTheTimeModelDoesNotReadAreNamedInOneWarningOnStandardError) {
+  const fs::path dir = scratch() / "unread";
+  fs::create_directories(dir);
+  std::ofstream(dir / "w.yaml") << "schema_version: 1\nfield: {length_m: 100, width_m: 30}\n"
+                                   "tractor: {travel_speed_m_s: 1.2, cusp_s: 3}\n";
+  const auto r = tillsim("run " + (dir / "w.yaml").string() + " --summary-json -");
+  ASSERT_EQ(r.rc, 0);
+  EXPECT_NE(r.err.find("tillsim run: warning: tractor.cusp_s, tractor.travel_speed_m_s are read only by the kinematic time "
+                       "model; this scenario's is paper (time_model.kind), so they change nothing\n"),
+            std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("warning"), std::string::npos);  // stdout holds the JSON only
+  EXPECT_EQ(r.out.front(), '{');
+  // Under the model that reads them, nothing is said; the paper's regressions under kinematic are.
+  const auto k = tillsim("run " + (dir / "w.yaml").string() + " --set time_model.kind=kinematic");
+  EXPECT_EQ(k.err.find("warning"), std::string::npos) << k.err;
+  const auto p = tillsim("run " + (dir / "w.yaml").string() + " --set time_model.kind=kinematic --set time_model.arc_speed_m_s=0.9");
+  EXPECT_NE(p.err.find("warning: time_model.arc_speed_m_s is read only by the paper time model"), std::string::npos) << p.err;
+}
+
+TEST(CliRunSummary, ThePhysicalCornerDistanceIsRefusedWhereNoModelReadsIt) {
+  const fs::path dir = scratch() / "corner";
+  fs::create_directories(dir);
+  const std::string plan = "plan: {peripheral: semi_continuous, corner_distance: physical}\n";
+  std::ofstream(dir / "c.yaml") << "schema_version: 1\nfield: {length_m: 100, width_m: 30}\n" << plan << "time_model: {kind: kinematic}\n";
+  const auto r = tillsim("validate " + (dir / "c.yaml").string());
+  EXPECT_EQ(r.rc, 3);
+  // Line 3, column 37: where the key corner_distance stands in the flow map.
+  EXPECT_NE(r.err.find("c.yaml:3:37: plan.corner_distance: physical sets the corner distance the paper's regressions read"),
+            std::string::npos) << r.err;
+  // Under the paper model it acts (yc = d_k + r), so it is accepted; an override to kinematic is refused.
+  std::ofstream(dir / "p.yaml") << "schema_version: 1\nfield: {length_m: 100, width_m: 30}\n" << plan;
+  EXPECT_EQ(tillsim("validate " + (dir / "p.yaml").string()).rc, 0);
+  const auto k = tillsim("validate " + (dir / "p.yaml").string() + " --set time_model.kind=kinematic");
+  EXPECT_EQ(k.rc, 2);
+  EXPECT_NE(k.err.find("--set time_model.kind=kinematic: plan.corner_distance: physical sets the corner distance"), std::string::npos) << k.err;
 }
 
 TEST(CliRunSummary, ARunWithoutANameIsTitledByItsFileName) {

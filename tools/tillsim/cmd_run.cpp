@@ -62,6 +62,7 @@ void check_outputs(const RunOptions& o) {
 int run(const RunOptions& o) {
   check_outputs(o);
   const scenario::Scenario s = scenario::load_file(o.scenario_path, overrides(o.sets));
+  if (const auto w = scenario::unread_keys_warning(s); !w.empty()) fmt::print(stderr, "tillsim run: {}\n", w);
   if (!o.out_dir.empty()) {
     std::error_code ec;
     fs::create_directories(o.out_dir, ec);
@@ -113,8 +114,9 @@ int validate(const ValidateOptions& o) {
   int rc = kOk;
   for (const auto& p : o.paths) {
     try {
-      (void)scenario::load_file(p, ov);
+      const auto s = scenario::load_file(p, ov);
       fmt::print("{}: ok\n", p);
+      if (const auto w = scenario::unread_keys_warning(s); !w.empty()) fmt::print(stderr, "{}: {}\n", p, w);
     } catch (const core::InputError& e) {
       for (const auto& d : e.diagnostics()) fmt::print(stderr, "{}\n", d.str());
       rc = kInputError;

@@ -41,6 +41,9 @@ class TimeModel {
   [[nodiscard]] virtual bool needs_paths() const = 0;
   /// Whether a transfer's time depends on its length (plans for it must find transfer paths).
   [[nodiscard]] virtual bool reads_transfer_length() const = 0;
+  /// Whether duration_s reads an operation's paper measures (route::PaperMeasure: the distances
+  /// the paper's regressions take), so that the plan's choice of those distances matters.
+  [[nodiscard]] virtual bool reads_paper_measures() const { return true; }
 };
 
 /// Makes a time model for one scenario's machine.

@@ -544,3 +544,22 @@ TEST(Check, ProblemsAnOverrideCausesInOtherKeysAreTheOverrides) {
 
 }  // namespace
 }  // namespace tillsim::scenario
+
+namespace tillsim::scenario {
+namespace {
+
+TEST(Defaults, TheReverseTurnSpeedFollowsTheReverseSpeedUnlessGiven) {
+  // Its default is the reverse speed (no turn was measured reversing on an arc), so it follows a
+  // reverse speed the file or an override gives.
+  const std::string base = "schema_version: 1\nfield: {length_m: 100, width_m: 30}\n";
+  const auto s = load_string(base + "tractor: {reverse_speed_m_s: 1.5}\n", "s.yaml");
+  EXPECT_EQ(s.tractor.reverse_turn_speed_m_s, 1.5);
+  const auto both = load_string(base + "tractor: {reverse_speed_m_s: 1.5, reverse_turn_speed_m_s: 0.9}\n", "s.yaml");
+  EXPECT_EQ(both.tractor.reverse_turn_speed_m_s, 0.9);
+  const auto over = load_string(base, "s.yaml", {parse_override("tractor.reverse_speed_km_h=3.6")});
+  EXPECT_EQ(over.tractor.reverse_turn_speed_m_s, 1.0);
+  EXPECT_EQ(load_string(base, "s.yaml").tractor.reverse_turn_speed_m_s, 3.15);
+}
+
+}  // namespace
+}  // namespace tillsim::scenario
