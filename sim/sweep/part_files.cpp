@@ -293,6 +293,14 @@ MetaFile parse_meta(const std::string& path, std::string text) {
     std::string why = e.what();
     if (const auto at = why.find(": ", why.find("column")); at != std::string::npos) why = why.substr(at + 2);
     throw core::InputError({{path, line, col, "not valid JSON: " + why}});
+  } catch (const Json::out_of_range& e) {
+    // A number beyond a double (1e+393): the parser names the text but not where it stands.
+    const std::string why = e.what();
+    const auto open = why.find('\''), close = why.rfind('\'');
+    const std::string number = open != std::string::npos && close > open ? why.substr(open + 1, close - open - 1) : "";
+    const auto at = number.empty() ? std::string::npos : f.text.find(number);
+    const auto [line, col] = position(f.text, at == std::string::npos ? 0 : at);
+    throw core::InputError({{path, line, col, fmt::format("not valid JSON: the number {} is beyond the range of a double", number)}});
   }
   if (!j.is_object()) fail(path, 1, "must be a JSON object (the meta.json tillsim writes beside a sweep's CSV)");
   for (const auto& key : repeated) problems.push_back(at_key(f, key, fmt::format("duplicate key '{}'", key), 2));

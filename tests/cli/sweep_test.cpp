@@ -357,6 +357,8 @@ TEST(SweepFiles, HugeNumbersInAMetaAreLocatedErrorsCheckedBeforeAnyWork) {
       {"\"shard_count\": 2", "\"shard_count\": 1000000000000000000",
        ":8:18: shard_count: must be a whole number from 1 to 1000 (got 1000000000000000000)"},
       {"\"rows\": 50", "\"rows\": 51", ":9:11: rows: must be the 50 rows of shard 0/2 of 100 points (got 51)"},
+      // Found by fuzzing: a number beyond a double escaped the JSON parser as an exception (abort).
+      {"\"shard_count\": 2", "\"shard_count\": 1e+393", ":8:18: not valid JSON: the number 1e+393 is beyond the range of a double"},
   };
   for (const auto& c : cases) {
     const Set bad{good.csv, replaced(good.meta, c.from, c.to), good.sums};
