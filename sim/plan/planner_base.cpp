@@ -38,6 +38,7 @@ constexpr double kPi = std::numbers::pi;
 
 PlannerBase::PlannerBase(const PlanInput& in, Plan& plan, const timing::TimeModel& model, const InnerPattern& pattern)
     : Planner(in, plan),
+      model_(model),
       pattern_(pattern),
       pricer_{std::string(model.name()), [&model](turn::TurnType t, double x) { return model.turn_s(t, x); }},
       b_(in.implement.width_m),

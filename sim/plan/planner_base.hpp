@@ -12,6 +12,7 @@
 #include "tillsim/plan/method.hpp"
 #include "tillsim/plan/planner.hpp"
 #include "tillsim/path/path.hpp"
+#include "tillsim/timing/time_model.hpp"
 #include "tillsim/turn/turn_type.hpp"
 
 namespace tillsim::timing {
@@ -31,6 +32,8 @@ class PlannerBase : public Planner {
 
   /// The inner block: `area` in lands of n = round(w/b) passes (plan.section_m).
   virtual void inner_block(const field::Rect& area) = 0;
+  [[nodiscard]] bool model_prices_paths() const override { return model_.needs_paths(); }
+  [[nodiscard]] std::string_view model_name() const override { return model_.name(); }
 
  protected:
   /// An operation with the fields every kind has.
@@ -63,6 +66,7 @@ class PlannerBase : public Planner {
   /// Records (and returns) the area that `strips` passes of b leave of a band `extent` wide.
   double note_gap(double extent, int strips, double along, std::string_view what);
 
+  const timing::TimeModel& model_;
   const InnerPattern& pattern_;
   turn::TurnPricer pricer_;
   turn::TurnPolicy policy_;

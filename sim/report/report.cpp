@@ -96,6 +96,7 @@ json method_json(const run::MethodResult& r) {
     j["closed_form"] = nullptr;  // the paper has no formula for this method
   }
   j["incomplete"] = r.plan.incomplete.empty() ? json(nullptr) : json(r.plan.incomplete);
+  j["flags"] = r.plan.flags;
   j["theoretical_time_s"] = tidy(r.theoretical_time_s);
   j["field_efficiency"] = tidy(r.field_efficiency());
   j["effective_field_capacity_ha_h"] = tidy(r.capacity_ha_h());
@@ -135,6 +136,13 @@ std::string leaving_text(const run::ClearanceReport& c) {
   if (c.leaving == 0) return fmt::format("  {} manoeuvres, none leaves the field", c.manoeuvres);
   return fmt::format("  {} of {} manoeuvres leave the field, the worst by {:.2f} m", c.leaving, c.manoeuvres,
                      -c.worst().min_clearance_m);
+}
+
+/// A method's flags in the table of methods (plan::Plan::flags).
+std::string flags_text(const plan::Plan& p) {
+  std::string out;
+  for (const auto& f : p.flags) out += "  [does not fit: " + f + "]";
+  return out;
 }
 
 }  // namespace
@@ -217,13 +225,14 @@ std::string summary_text(const scenario::Scenario& s, const run::RunResult& r, s
   if (s.plan.peripheral == plan::kBest) {
     out += "methods simulated (peripheral: best):\n";
     for (const auto& x : r.methods)
-      out += fmt::format("  {:<16} {:>10.2f} s  ({}){}{}{}\n", x.plan.method_name(), x.total_s,
-                         hours_text(x.total_s, x.area.field_m2), leaving_text(x.clearance), &x == &m ? "  <- chosen" : "",
-                         x.plan.incomplete.empty() ? "" : "  (not eligible: " + x.plan.incomplete + ")");
+      out += fmt::format("  {:<16} {:>10.2f} s  ({}){}{}{}{}\n", x.plan.method_name(), x.total_s,
+                         hours_text(x.total_s, x.area.field_m2), leaving_text(x.clearance), flags_text(x.plan),
+                         &x == &m ? "  <- chosen" : "", x.plan.incomplete.empty() ? "" : "  (not eligible: " + x.plan.incomplete + ")");
     for (const auto& sk : r.skipped) out += fmt::format("  {:<16} skipped: {}\n", sk.method, sk.why.reason);
   }
   out += fmt::format("method {}: total {:.2f} s ({})\n", m.plan.method_name(), m.total_s,
                      hours_text(m.total_s, m.area.field_m2));
+  for (const auto& f : m.plan.flags) out += fmt::format("  does not fit: {} (priced by the paper's accounting all the same)\n", f);
   for (int k = 0; k < route::kOpKinds; ++k)
     if (m.count_by_kind[k] > 0)
       out += fmt::format("  {:<9} {:>10.2f} s  {:>9.6g} ops\n", route::name(static_cast<OpKind>(k)), m.time_by_kind_s[k],

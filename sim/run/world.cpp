@@ -221,7 +221,8 @@ struct World::Impl {
     const bool must_stay_inside = s.clearance.mode == check::ClearanceMode::error;
     auto rank = [&](std::size_t i) {
       const auto& m = out.methods[i];
-      return std::tuple(!m.plan.incomplete.empty(), must_stay_inside && m.clearance.leaving > 0, m.total_s);
+      return std::tuple(!m.plan.incomplete.empty(), must_stay_inside && (m.clearance.leaving > 0 || !m.plan.flags.empty()),
+                        m.total_s);
     };
     out.chosen = 0;
     for (std::size_t i = 1; i < out.methods.size(); ++i)

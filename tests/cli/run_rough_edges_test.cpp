@@ -140,3 +140,32 @@ TEST(CliRunSummary, ARunWithoutANameIsTitledByItsFileName) {
 }
 
 }  // namespace
+
+TEST(CliRunSummary, AnArcTighterThanTheTractorCanTurnIsFlaggedUnderPaperAndAnErrorUnderKinematic) {
+  // r1 = 2 m < r = 2.65 m (the paper's Ford NAA): the continuous method's arcs cannot be driven.
+  const std::string tight = " --set plan.arc_radius_m=2 --set clearance.mode=off";
+  const auto r = tillsim("run " + kDefault + tight);
+  ASSERT_EQ(r.rc, 0);
+  const std::string why = "arc tighter than the tractor can turn: plan.arc_radius_m = 2 m < tractor.min_turn_radius_m = 2.65 m";
+  EXPECT_NE(r.out.find("  continuous         15416.11 s  (4.28 h, 4.28 h/ha)  [does not fit: " + why + "]"), std::string::npos)
+      << r.out;
+  const auto j = nlohmann::json::parse(tillsim("run " + kDefault + tight + " --summary-json -").out);
+  bool found = false;
+  for (const auto& m : j.at("methods"))
+    if (m.at("method") == "continuous") {
+      found = true;
+      EXPECT_EQ(m.at("flags"), nlohmann::json::array({why}));
+    } else {
+      EXPECT_TRUE(m.at("flags").empty());
+    }
+  EXPECT_TRUE(found);
+  // Under kinematic the arcs are priced as driven, so the method cannot work the field: a located
+  // error when it is asked for (the override's), and skipped with the reason under best.
+  const auto k = tillsim("run " + kDefault + tight + " --set time_model.kind=kinematic --set plan.peripheral=continuous");
+  EXPECT_EQ(k.rc, 2);
+  EXPECT_NE(k.err.find("--set plan.arc_radius_m=2: " + why + "; the kinematic time model prices the arcs as driven"),
+            std::string::npos) << k.err;
+  const auto b = tillsim("run " + kDefault + tight + " --set time_model.kind=kinematic");
+  EXPECT_EQ(b.rc, 0);
+  EXPECT_NE(b.out.find("  continuous       skipped: " + why), std::string::npos) << b.out;
+}

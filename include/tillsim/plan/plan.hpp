@@ -43,6 +43,10 @@ struct Plan {
   /// Why the plan does not work the whole field by design (mixed with one headland strip), empty
   /// when it does; `best` never picks such a plan.
   std::string incomplete;
+  /// What the plan asks of the machine that it cannot do as planned (an arc tighter than its
+  /// turning radius): the paper's accounting prices it all the same, but it does not fit, so
+  /// `best` with clearance.mode: error passes it over.
+  std::vector<std::string> flags;
   int inner_passes = 0;       ///< passes of the inner block (discrete accounting)
   int passes_per_section = 0; ///< n = round(w/b)
   /// The method's name ("semi_continuous", ...).

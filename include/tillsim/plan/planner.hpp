@@ -109,6 +109,12 @@ class Planner {
   void plowed_twice(double area_m2, std::string reason) { plan_.plowed_twice.push_back({area_m2, std::move(reason)}); }
   /// The plan leaves part of the field by design (`best` does not choose it).
   void incomplete(std::string why) { plan_.incomplete = std::move(why); }
+  /// The plan asks what the machine cannot do as planned (Plan::flags).
+  void flag(std::string why) { plan_.flags.push_back(std::move(why)); }
+  /// Whether the time model prices operations by their paths (so a path the machine cannot drive
+  /// cannot be priced), and its name.
+  [[nodiscard]] virtual bool model_prices_paths() const = 0;
+  [[nodiscard]] virtual std::string_view model_name() const = 0;
   /// The method cannot work this field: planning stops, and build_plan says why.
   [[noreturn]] void infeasible(core::Subject subject, std::string reason) const;
 

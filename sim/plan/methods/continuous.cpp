@@ -30,6 +30,16 @@ class Continuous final : public PeripheralMethod {
       p.infeasible(core::Subject::of(&PlanDef::arc_radius_m),
                    fmt::format("continuous laps need 2·r1 + 2·(l − b/2) ≤ min(W, L) = {:g} m; r1 = {:g} m is too large",
                                std::min(W, L), r1));
+    // The arcs are driven at r1: one tighter than the tractor can turn is priced by the paper's
+    // regressions all the same (its accounting), but no model of the driven path can price it.
+    if (const double r = p.turn_radius_m(); r1 < r - 1e-9) {
+      const std::string why = fmt::format("arc tighter than the tractor can turn: plan.arc_radius_m = {:g} m < "
+                                          "tractor.min_turn_radius_m = {:g} m", r1, r);
+      if (p.model_prices_paths())
+        p.infeasible(core::Subject::of(&PlanDef::arc_radius_m),
+                     fmt::format("{}; the {} time model prices the arcs as driven", why, p.model_name()));
+      p.flag(why);
+    }
     const std::size_t first_op = p.mark();
     Ring ring;
     ring.band_m = l;
