@@ -2,6 +2,7 @@
 // transfer wherever an operation does not start where the last one ended, as a tractor drives.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -91,9 +92,18 @@ class DiscretePlanner final : public PlannerBase {
     const double gap = note_gap(ring.band_m, laps, ring.gap_along_m, ring.gap_what);
     bool first = true;
     std::vector<RingPiece> pieces;
+    std::size_t start = 0;  // the piece each lap begins with
     for (int k = 1; k <= laps; ++k) {
       const double d = strip_centre(k - 1, ring.band_m), width = std::min(b_, ring.band_m - (k - 1) * b_);
       ring.lap(d, pieces);
+      // A driver starts the ring at the straight nearest to where the inner block ended (the laps
+      // are the same whichever corner they begin at; only the way there is shorter).
+      if (k == 1 && has_pos_) {
+        double best = std::numeric_limits<double>::infinity();
+        for (std::size_t j = 0; j < pieces.size(); ++j)
+          if (const double gap = (pieces[j].from - pos_.p).norm(); !pieces[j].arc && gap < best - 1e-9) best = gap, start = j;
+      }
+      std::rotate(pieces.begin(), pieces.begin() + static_cast<std::ptrdiff_t>(start), pieces.end());
       for (const RingPiece& piece : pieces) {
         if (piece.arc) {
           add_arc(piece.from, piece.to, piece.heading_rad, piece.radius_m, width, k, 1.0);

@@ -191,7 +191,7 @@ TEST(Determinism, EventsOfTheDefaultScenarioArePinned) {
   s.clearance.mode = check::ClearanceMode::report;  // the clearance columns are pinned too
   const std::string csv = report::events_csv(run::simulate(s).result());
   const std::uint64_t h = core::fnv1a64(csv);
-  EXPECT_EQ(h, 0x71fb9cb2e9ac0718ULL) << "events.csv hash " << std::hex << h << "\n" << csv.substr(0, 400);
+  EXPECT_EQ(h, 0xd20c62087adf7bf0ULL) << "events.csv hash " << std::hex << h << "\n" << csv.substr(0, 400);
 }
 
 TEST(SummaryOnly, PlansWithoutPathsGiveTheSameNumbersBitForBit) {

@@ -338,3 +338,27 @@ TEST(InnerBlock, CastingAndGatheringDifferOnlyInTransitionsIntoAPartialLand) {
 
 }  // namespace
 }  // namespace tillsim::plan
+
+namespace tillsim::plan {
+namespace {
+
+TEST(Ring, StartsAtTheStraightNearestToWhereTheInnerBlockEnded) {
+  // Hand: 50 m × 200 m, l = 7 m, b = 1.6 m: the inner block is 36 m wide, 23 passes (an odd count),
+  // so it ends at its far end (y = 193 m). The ring's straights begin at the four corners of the
+  // lap; the nearest to the end of the last pass is within the headland's reach of it, where the
+  // fixed first corner (by the south bund) lay about 190 m away.
+  auto in = paper_field(50, 200);
+  in.implement.width_m = 1.6;
+  for (const std::string_view method : {"semi_continuous", "continuous"}) {
+    const Plan p = build(in, method);
+    const auto first_ring = std::find_if(p.ops.begin(), p.ops.end(), [](const Operation& o) { return o.part == Part::ring; });
+    ASSERT_NE(first_ring, p.ops.end()) << method;
+    const Operation& last_inner = *std::find_if(std::make_reverse_iterator(first_ring), p.ops.rend(),
+                                                [](const Operation& o) { return o.part == Part::inner && o.kind == OpKind::work; });
+    EXPECT_NEAR(last_inner.end.y(), 193.0, 1e-9) << method;
+    EXPECT_LT((first_ring->start - last_inner.end).norm(), 15.0) << method;
+  }
+}
+
+}  // namespace
+}  // namespace tillsim::plan
