@@ -52,6 +52,7 @@ class World {
  public:
   explicit World(const Scenario& s, const run::Options& options = {});
   World(Scenario&&, const run::Options& = {}) = delete;  // the scenario must outlive the world
+  World(const Scenario&&, const run::Options& = {}) = delete;
   /// Fires the next event (see run::World::step); false when the run is over.
   bool step();
   void run();

@@ -101,9 +101,11 @@ class DiscretePlanner final : public PlannerBase {
       if (k == 1 && has_pos_) {
         double best = std::numeric_limits<double>::infinity();
         for (std::size_t j = 0; j < pieces.size(); ++j)
-          if (const double gap = (pieces[j].from - pos_.p).norm(); !pieces[j].arc && gap < best - 1e-9) best = gap, start = j;
+          if (const double away = (pieces[j].from - pos_.p).norm(); !pieces[j].arc && away < best - 1e-9) best = away, start = j;
       }
-      std::rotate(pieces.begin(), pieces.begin() + static_cast<std::ptrdiff_t>(start), pieces.end());
+      // Every lap begins at the same place (a method's laps may differ in their number of pieces).
+      if (!pieces.empty())
+        std::rotate(pieces.begin(), pieces.begin() + static_cast<std::ptrdiff_t>(start % pieces.size()), pieces.end());
       for (const RingPiece& piece : pieces) {
         if (piece.arc) {
           add_arc(piece.from, piece.to, piece.heading_rad, piece.radius_m, width, k, 1.0);

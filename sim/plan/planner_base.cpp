@@ -48,8 +48,10 @@ PlannerBase::PlannerBase(const PlanInput& in, Plan& plan, const timing::TimeMode
   const auto policy = turn::TurnPolicy::from_name(in.plan.turn_policy);
   if (!policy) infeasible(core::Subject::of(&PlanDef::turn_policy), fmt::format("unknown turn policy '{}'", in.plan.turn_policy));
   policy_ = *policy;
-  // One allocation for the whole plan: the bound that check_geometry holds plans to.
-  plan.ops.reserve(static_cast<std::size_t>(std::min(estimated_operations(in), static_cast<double>(kMaxOperations))));
+  // One allocation for the whole plan: the bound that check_geometry holds discrete plans to (a
+  // fractional plan is a few dozen weighted operations whatever the field).
+  if (in.accounting == Accounting::discrete)
+    plan.ops.reserve(static_cast<std::size_t>(std::min(estimated_operations(in), static_cast<double>(kMaxOperations))));
 }
 
 

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "schema.hpp"
 #include "tillsim/plan/plan.hpp"
 #include "tillsim/timing/time_model.hpp"
 #include "tillsim/vehicle/rotary_tiller.hpp"
@@ -57,9 +58,11 @@ std::vector<core::KeyProblem> check(const Scenario& s) {
 }
 
 std::string unread_keys_warning(const Scenario& s, const std::vector<std::string>& more_keys) {
-  // What only one built-in model reads; a registered model's keys are its own business.
+  // What only one built-in model reads; a registered model's keys are its own business. The
+  // measured regressions and V3 also set the closed form printed beside a run of either model, so
+  // they are read under kinematic too; only the transfer speed is the paper model's alone.
   const auto read_by = [](const std::string& key) -> std::string_view {
-    if (key.rfind("time_model.", 0) == 0 && key != "time_model.kind") return "paper";
+    if (key == "time_model.transfer_speed_m_s") return "paper";
     static const std::vector<std::string_view> kinematic{
         "tractor.travel_speed_m_s", "tractor.turn_speed_m_s", "tractor.reverse_speed_m_s", "tractor.reverse_turn_speed_m_s",
         "tractor.cusp_s",           "tractor.lift_lower_s",   "tractor.working_arc_speed_m_s"};
@@ -69,8 +72,11 @@ std::string unread_keys_warning(const Scenario& s, const std::vector<std::string
   if (kind != "paper" && kind != "kinematic") return {};
   auto keys = given_paths(s);
   for (const auto& k : more_keys) {
-    if (k == "time_model.kind") return {};
-    keys.push_back(k);
+    // An axis of the kind (or of the implement, whose kind decides the default model) makes every
+    // such key read at some point.
+    if (k == "time_model.kind" || (k == "implement.kind" && !was_given(s, &timing::TimeModelDef::kind))) return {};
+    const detail::Key* leaf = detail::Schema::get().leaf(k);
+    keys.push_back(leaf ? leaf->given_path() : k);  // a key in km/h stands for its m/s key
   }
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());

@@ -4,6 +4,7 @@
 // any other front end (a dict of a scripting language) all read it, so a key added to make_keys()
 // is known to every one. Nothing here sees YAML.
 
+#include <algorithm>
 #include <functional>
 #include <limits>
 #include <map>

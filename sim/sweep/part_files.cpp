@@ -298,7 +298,9 @@ MetaFile parse_meta(const std::string& path, std::string text) {
     const std::string why = e.what();
     const auto open = why.find('\''), close = why.rfind('\'');
     const std::string number = open != std::string::npos && close > open ? why.substr(open + 1, close - open - 1) : "";
-    const auto at = number.empty() ? std::string::npos : f.text.find(number);
+    // Where it stands as a value (after a colon), not inside a string that holds the same digits.
+    auto at = number.empty() ? std::string::npos : f.text.find(": " + number);
+    at = at != std::string::npos ? at + 2 : number.empty() ? std::string::npos : f.text.find(number);
     const auto [line, col] = position(f.text, at == std::string::npos ? 0 : at);
     throw core::InputError({{path, line, col, fmt::format("not valid JSON: the number {} is beyond the range of a double", number)}});
   }

@@ -106,11 +106,12 @@ TEST(CliRunSummary, KeysTheTimeModelDoesNotReadAreNamedInOneWarningOnStandardErr
             std::string::npos) << r.err;
   EXPECT_EQ(r.out.find("warning"), std::string::npos);  // stdout holds the JSON only
   EXPECT_EQ(r.out.front(), '{');
-  // Under the model that reads them, nothing is said; the paper's regressions under kinematic are.
-  const auto k = tillsim("run " + (dir / "w.yaml").string() + " --set time_model.kind=kinematic");
+  // Under the model that reads them, nothing is said; the paper model's transfer speed under
+  // kinematic is. The regressions are not: the closed form beside a kinematic run reads them.
+  const auto k = tillsim("run " + (dir / "w.yaml").string() + " --set time_model.kind=kinematic --set time_model.arc_speed_m_s=0.9");
   EXPECT_EQ(k.err.find("warning"), std::string::npos) << k.err;
-  const auto p = tillsim("run " + (dir / "w.yaml").string() + " --set time_model.kind=kinematic --set time_model.arc_speed_m_s=0.9");
-  EXPECT_NE(p.err.find("warning: time_model.arc_speed_m_s is read only by the paper time model"), std::string::npos) << p.err;
+  const auto p = tillsim("run " + (dir / "w.yaml").string() + " --set time_model.kind=kinematic --set time_model.transfer_speed_m_s=1");
+  EXPECT_NE(p.err.find("warning: time_model.transfer_speed_m_s is read only by the paper time model"), std::string::npos) << p.err;
 }
 
 TEST(CliRunSummary, ThePhysicalCornerDistanceIsRefusedWhereNoModelReadsIt) {

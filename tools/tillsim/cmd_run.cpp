@@ -101,6 +101,11 @@ int run(const RunOptions& o) {
                c.leaving, c.manoeuvres, result.result().plan.method_name(), report::clearance_text(result.result()));
     return kCheckFailed;
   }
+  if (const auto& flags = result.result().plan.flags; s.clearance.mode == check::ClearanceMode::error && !flags.empty()) {
+    fmt::print(stderr, "tillsim run: the {} plan does not fit (clearance.mode: error): {}\n", result.result().plan.method_name(),
+               flags.front());
+    return kCheckFailed;
+  }
   return kOk;
 }
 

@@ -22,6 +22,7 @@ class World {
   explicit World(const scenario::Scenario& s, const Options& options = {});
   /// The world reads the scenario as it goes: it must outlive the world, so a temporary cannot.
   World(scenario::Scenario&&, const Options& = {}) = delete;
+  World(const scenario::Scenario&&, const Options& = {}) = delete;
   ~World();
   World(World&&) noexcept;
   World& operator=(World&&) noexcept;

@@ -69,10 +69,11 @@ struct Override {
 [[nodiscard]] std::vector<std::string> given_paths(const Scenario& s);
 
 /// One line when `s` gives keys that its time model does not read but the other built-in model
-/// does (the tractor's speeds and times under `paper`, the measured regressions under
-/// `kinematic`): it names them and the model that reads them. Empty otherwise. `more_keys` are
-/// key paths given besides the scenario's own (a sweep's axes); an axis of time_model.kind itself
-/// makes every such key read at some point, so nothing is said.
+/// does (the tractor's speeds and times under `paper`, time_model.transfer_speed_m_s under
+/// `kinematic`; the measured regressions also set the closed form beside either): it names them
+/// and the model that reads them. Empty otherwise. `more_keys` are key paths given besides the
+/// scenario's own (a sweep's axes); an axis of time_model.kind, or of implement.kind when the kind
+/// of model is not given, makes every such key read at some point, so nothing is said.
 [[nodiscard]] std::string unread_keys_warning(const Scenario& s, const std::vector<std::string>& more_keys = {});
 
 /// One key of the schema with its value: the scenario as run, in schema order.

@@ -36,7 +36,9 @@ struct Scenario {
 [[nodiscard]] inline auto given_key(const Scenario& s) {
   return [&s](const core::Subject& member) { return s.given.count(member) != 0; };
 }
-/// Whether `s` gave the member `m`: was_given(s, &vehicle::ImplementDef::pitch_m).
+/// Whether `s` gave the member `m`: was_given(s, &vehicle::ImplementDef::pitch_m). The member must
+/// be declared in its section's struct itself: a member of a base (TimeModelDef's measured times)
+/// names the base, so ask `s.given.count(core::Subject::member<Section>(m))` for those.
 template <class Owner, class T>
 [[nodiscard]] bool was_given(const Scenario& s, T Owner::*m) {
   return s.given.count(core::Subject::of(m)) != 0;

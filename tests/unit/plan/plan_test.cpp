@@ -351,7 +351,9 @@ TEST(Ring, StartsAtTheStraightNearestToWhereTheInnerBlockEnded) {
   in.implement.width_m = 1.6;
   for (const std::string_view method : {"semi_continuous", "continuous"}) {
     const Plan p = build(in, method);
-    const auto first_ring = std::find_if(p.ops.begin(), p.ops.end(), [](const Operation& o) { return o.part == Part::ring; });
+    // The ring's first run (the transfer before it starts where the inner block ended, whatever the ring).
+    const auto first_ring = std::find_if(p.ops.begin(), p.ops.end(),
+                                         [](const Operation& o) { return o.part == Part::ring && o.kind == OpKind::work; });
     ASSERT_NE(first_ring, p.ops.end()) << method;
     const Operation& last_inner = *std::find_if(std::make_reverse_iterator(first_ring), p.ops.rend(),
                                                 [](const Operation& o) { return o.part == Part::inner && o.kind == OpKind::work; });
