@@ -150,25 +150,10 @@ Key positive_list(std::string path, Ref ref, double max, std::size_t max_items) 
 /// The longest text a name key takes: names head outputs and are echoed in every summary.
 constexpr std::size_t kMaxTextBytes = 1000;
 
-/// Any UTF-8 text of at most kMaxTextBytes bytes.
+/// A string key that `accepts` allows; `expect` is the rule messages state.
 template <class Ref>
-Key text(std::string path, Ref ref) {
-  Key k{std::move(path), false, fmt::format("must be UTF-8 text of at most {} bytes", kMaxTextBytes), {}, {}};
-  k.set = [ref](Scenario& s, std::string_view t) {
-    if (t.size() > kMaxTextBytes || core::first_invalid_utf8(t)) return false;
-    ref(s) = std::string(t);
-    return true;
-  };
-  k.get = [ref](const Scenario& s) { return Value{ref(s)}; };
-  k.address = [ref](const Scenario& s) -> const void* { return &ref(s); };
-  return k;
-}
-
-/// A string that `accepts` allows; `allowed` names the accepted values for the message.
-template <class Ref>
-Key choice(std::string path, Ref ref, const std::vector<std::string>& allowed,
-           std::function<bool(std::string_view)> accepts) {
-  Key k{std::move(path), false, must_be_one_of(allowed), {}, {}};
+Key string_key(std::string path, Ref ref, std::string expect, std::function<bool(std::string_view)> accepts) {
+  Key k{std::move(path), false, std::move(expect), {}, {}};
   k.set = [ref, accepts = std::move(accepts)](Scenario& s, std::string_view t) {
     if (!accepts(t)) return false;
     ref(s) = std::string(t);
@@ -177,6 +162,20 @@ Key choice(std::string path, Ref ref, const std::vector<std::string>& allowed,
   k.get = [ref](const Scenario& s) { return Value{ref(s)}; };
   k.address = [ref](const Scenario& s) -> const void* { return &ref(s); };
   return k;
+}
+
+/// Any UTF-8 text of at most kMaxTextBytes bytes.
+template <class Ref>
+Key text(std::string path, Ref ref) {
+  return string_key(std::move(path), ref, fmt::format("must be UTF-8 text of at most {} bytes", kMaxTextBytes),
+                    [](std::string_view t) { return t.size() <= kMaxTextBytes && !core::first_invalid_utf8(t); });
+}
+
+/// A string that `accepts` allows; `allowed` names the accepted values for the message.
+template <class Ref>
+Key choice(std::string path, Ref ref, const std::vector<std::string>& allowed,
+           std::function<bool(std::string_view)> accepts) {
+  return string_key(std::move(path), ref, must_be_one_of(allowed), std::move(accepts));
 }
 
 template <class Ref>
