@@ -161,7 +161,11 @@ Clearance sweep(const path::Path& p, const vehicle::Footprint& fp, const Boundar
   double c_prev = take(p.start(), 0.0);  // each segment starts where the previous one ended
   double s0_m = 0.0;                      // path length before the segment
   for (const auto& seg : p.segments()) {
-    const int n = std::max(1, static_cast<int>(std::ceil(seg.length_m / step_m)));
+    // In a convex field the clearance along a straight is the least of linear functions of the
+    // distance driven (each vertex against each bund's line), so its minimum is at an end: the ends
+    // are all the samples it needs.
+    const bool straight_in_convex = field.convex() && !seg.is_arc();
+    const int n = straight_in_convex ? 1 : std::max(1, static_cast<int>(std::ceil(seg.length_m / step_m)));
     for (int k = 1; k <= n; ++k) {
       const double a_m = seg.length_m * (k - 1) / n, b_m = seg.length_m * k / n;
       const double c = take(seg.at(b_m), s0_m + b_m);
@@ -240,12 +244,20 @@ Clearance brute_force_clearance(const path::Path& p, const vehicle::Footprint& f
 }
 
 std::optional<double> min_headland_m(const ClearanceChecker& checker, turn::TurnType type, double r, double x,
-                                     const vehicle::Footprint& fp, double tol) {
-  const auto local = turn::local_turn_path(type, r, x);
+                                     const vehicle::Footprint& fp, double lift_ahead_m, double tol) {
+  auto local = turn::local_turn_path(type, r, x);
   if (!local) return std::nullopt;
-  // Local turn frame: the pass ends at x = 0 (the headland's inner edge), the bund at x = l; the
-  // field reaches far behind and to both sides, so only the bund can be hit.
-  const double far = 100.0 + 10.0 * r + x;
+  // Local turn frame: the turn starts lift_ahead_m past x = 0 (the headland's inner edge), the bund
+  // at x = l; the field reaches far behind and to both sides, so only the bund can be hit.
+  if (lift_ahead_m != 0.0) {
+    path::Path shifted({{lift_ahead_m, 0.0}, 0.0});
+    for (const auto& seg : local->segments()) {
+      if (seg.is_arc()) shifted.arc(1.0 / std::abs(seg.curvature_1_m), seg.curvature_1_m * seg.length_m, seg.drive, seg.working);
+      else shifted.straight(seg.length_m, seg.drive, seg.working);
+    }
+    local = shifted;
+  }
+  const double far = 100.0 + 10.0 * r + x + std::abs(lift_ahead_m);
   auto fits = [&](double l) {
     const Boundary field{{-far, -far}, {l, -far}, {l, x + far}, {-far, x + far}};
     return !checker.check(*local, fp, field).crosses;

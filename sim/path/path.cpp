@@ -200,6 +200,39 @@ std::optional<Path> sideways_shift(const Pose& from, const Pose& to, double r) {
   return p;
 }
 
+std::optional<Path> quarter_turn(const Pose& from, const Pose& to, double r) {
+  const double turn = angle_diff(to.heading_rad, from.heading_rad);
+  if (std::abs(std::abs(turn) - kPi / 2) > 1e-9) return std::nullopt;
+  const double s = turn > 0 ? 1.0 : -1.0;  // left, right
+  const Eigen::Vector2d u(std::cos(from.heading_rad), std::sin(from.heading_rad)), v(-u.y(), u.x());
+  const Eigen::Vector2d d = to.p - from.p;
+  const double ahead = d.dot(u) - r, along = s * d.dot(v) - r;  // before the arc; after it, along the new heading
+  Path p(from);
+  p.straight(std::abs(ahead), ahead >= 0 ? Drive::forward : Drive::reverse)
+      .arc(r, s * kPi / 2)
+      .straight(std::abs(along), along >= 0 ? Drive::forward : Drive::reverse);
+  return p;
+}
+
+std::optional<Path> lane_change(const Pose& from, const Pose& to, double r, double max_angle) {
+  if (std::abs(angle_diff(from.heading_rad, to.heading_rad)) > 1e-9) return std::nullopt;
+  const Eigen::Vector2d u(std::cos(from.heading_rad), std::sin(from.heading_rad)), v(-u.y(), u.x());
+  const Eigen::Vector2d d = to.p - from.p;
+  const double side = d.dot(v);
+  Path p(from);
+  if (std::abs(side) > 1e-12) {
+    // Two arcs of θ and radius R shift sideways by 2R(1 − cos θ): the widest θ allowed, unless R
+    // would then be tighter than r.
+    double theta = std::max(1e-6, max_angle), R = std::abs(side) / (2 * (1 - std::cos(theta)));
+    if (R < r) R = r, theta = std::acos(std::clamp(1.0 - std::abs(side) / (2 * r), -1.0, 1.0));
+    const double s = side > 0 ? 1.0 : -1.0;
+    p.arc(R, s * theta).arc(R, -s * theta);
+  }
+  const double rest = (to.p - p.end().p).dot(u);
+  p.straight(std::abs(rest), rest >= 0 ? Drive::forward : Drive::reverse);
+  return p;
+}
+
 Path transfer(const Pose& from, const Pose& to, double r) {
   if (auto p = sideways_shift(from, to, r)) return *std::move(p);
   return dubins(from, to, r);

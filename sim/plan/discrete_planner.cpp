@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -13,6 +15,7 @@ namespace {
 
 using Eigen::Vector2d;
 using route::Part;
+constexpr double kHalfPi = std::numbers::pi / 2;
 
 class DiscretePlanner final : public PlannerBase {
  public:
@@ -41,30 +44,44 @@ class DiscretePlanner final : public PlannerBase {
       const double c = (j + 0.5) * b_;
       return lo_across + ((j + 1) * b_ <= across + 1e-9 ? c : std::max(across - b_ / 2, across / 2));
     };
-    for (std::size_t i = 0; i < order.size(); ++i) {
-      const int slot = order[i].first;
-      const int section = blk.first_section + (blk.one_section ? 0 : order[i].second);
-      const double c = centre(slot);
+    // Pass i of the order: its slot's strip, the way it runs (alternating), its land.
+    struct Slot {
+      int slot, section;
+      double c, strip, width;
+      bool against_edge, forward;
+    };
+    auto slot_of = [&](std::size_t i) {
+      Slot q{order[i].first, blk.first_section + (blk.one_section ? 0 : order[i].second), 0, 0, 0, false, i % 2 == 0};
+      q.c = centre(q.slot);
       // A clipped last strip is plowed with the whole plow against the edge: it works b, b − w of
       // it over the strip before (a block narrower than b is worked only where it lies).
-      const double strip = std::min(b_, across - slot * b_);
-      const bool against_edge = strip < b_ - 1e-9 && across >= b_ - 1e-9;
-      const double width = against_edge ? b_ : strip;
-      if (against_edge)
-        plowed_twice((b_ - strip) * (hi - lo),
+      q.strip = std::min(b_, across - q.slot * b_);
+      q.against_edge = q.strip < b_ - 1e-9 && across >= b_ - 1e-9;
+      q.width = q.against_edge ? b_ : q.strip;
+      return q;
+    };
+    auto pass_of = [&](const Slot& q) {
+      return work(point(q.c, q.forward ? lo : hi), point(q.c, q.forward ? hi : lo), q.width, blk.part, q.section, 0);
+    };
+    std::optional<Pass> next_pass;  // made before the turn to it, so that the turn is driven to where it starts
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      const Slot q = slot_of(i);
+      if (q.against_edge)
+        plowed_twice((b_ - q.strip) * (hi - lo),
                      fmt::format("{}: the last strip, {:.3f} m wide, is worked with the whole {:g} m implement against the "
                                  "edge, over {:.3f} m of the strip before it",
-                                 what, strip, b_, b_ - strip));
-      const bool forward = i % 2 == 0;
-      const Vector2d from = point(c, forward ? lo : hi), to = point(c, forward ? hi : lo);
-      add(work(from, to, width, blk.part, section, 0));
+                                 what, q.strip, b_, b_ - q.strip));
+      Pass pass = next_pass ? std::move(*next_pass) : pass_of(q);
+      const Vector2d to = pass.op.end;
+      const double heading = pass.op.heading_rad;
+      add(std::move(pass));
       if (i + 1 == order.size()) break;
-      const int next = order[i + 1].first;
-      const double c_next = centre(next);
+      const Slot n = slot_of(i + 1);
+      next_pass = pass_of(n);
       // Whole slots: |Δj|·b exactly (the turn-type rule compares intervals with 2r).
-      const bool whole = (std::max(slot, next) + 1) * b_ <= across + 1e-9;
-      add_turn(to, point(c_next, forward ? hi : lo), plan_.ops.back().heading_rad,
-               whole ? std::abs(next - slot) * b_ : std::abs(c_next - c), blk.part, section, 1.0);
+      const bool whole = (std::max(q.slot, n.slot) + 1) * b_ <= across + 1e-9;
+      add_turn(to, next_pass->op.start, heading, whole ? std::abs(n.slot - q.slot) * b_ : std::abs(n.c - q.c), blk.part,
+               q.section, 1.0, next_pass->driven.start);
     }
   }
 
@@ -91,11 +108,21 @@ class DiscretePlanner final : public PlannerBase {
     const int laps = strips(ring.band_m);
     const double gap = note_gap(ring.band_m, laps, ring.gap_along_m, ring.gap_what);
     bool first = true;
-    std::vector<RingPiece> pieces;
+    const bool cornered = static_cast<bool>(ring.corner_reverse_m);
+    std::vector<RingPiece> pieces, driven;
     std::size_t start = 0;  // the piece each lap begins with
     for (int k = 1; k <= laps; ++k) {
       const double d = strip_centre(k - 1, ring.band_m), width = std::min(b_, ring.band_m - (k - 1) * b_);
       ring.lap(d, pieces);
+      // A ring joined by corners places each run as driven (work does); one joined by working arcs
+      // is driven as a whole, further in where the machine needs it, with the implement taken to
+      // follow the tractor round the arcs. The paper's pieces stay where the paper has them.
+      driven.clear();
+      if (!cornered) {
+        double lap_m = 0.0;
+        for (const auto& piece : pieces) lap_m += piece.arc ? kHalfPi * piece.radius_m : (piece.to - piece.from).norm();
+        ring.lap(driven_lap_m(d, lap_m * width / b_), driven);
+      }
       // A driver starts the ring at the straight nearest to where the inner block ended (the laps
       // are the same whichever corner they begin at; only the way there is shorter).
       if (k == 1 && has_pos_) {
@@ -104,16 +131,27 @@ class DiscretePlanner final : public PlannerBase {
           if (const double away = (pieces[j].from - pos_.p).norm(); !pieces[j].arc && away < best - 1e-9) best = away, start = j;
       }
       // Every lap begins at the same place (a method's laps may differ in their number of pieces).
-      if (!pieces.empty())
-        std::rotate(pieces.begin(), pieces.begin() + static_cast<std::ptrdiff_t>(start % pieces.size()), pieces.end());
-      for (const RingPiece& piece : pieces) {
+      for (auto* v : {&pieces, &driven})
+        if (!v->empty()) std::rotate(v->begin(), v->begin() + static_cast<std::ptrdiff_t>(start % v->size()), v->end());
+      for (std::size_t j = 0; j < pieces.size(); ++j) {
+        const RingPiece& piece = pieces[j];
         if (piece.arc) {
-          add_arc(piece.from, piece.to, piece.heading_rad, piece.radius_m, width, k, 1.0);
+          add_arc(piece.from, piece.to, piece.heading_rad, piece.radius_m, width, k, 1.0,
+                  driven.empty() ? std::nullopt : std::optional(driven[j].from));
           continue;
         }
-        if (ring.corner_reverse_m && !first) add_corner(pos_.p, piece.from, pos_.heading_rad, ring.corner_reverse_m(d), k, 1.0);
+        Pass run = work(piece.from, piece.to, width, Part::ring, 0, k, 1.0, cornered);
+        if (!driven.empty()) {
+          const double h = run.op.heading_rad;
+          run.driven = {axle_at(driven[j].from, h), axle_at(driven[j].to, h)};
+          if (paths_)
+            run.op.path = path::Path(run.driven.start)
+                              .straight((driven[j].to - driven[j].from).norm(), path::Drive::forward, true);
+        }
+        if (cornered && !first)
+          add_corner(pos_.p, piece.from, pos_.heading_rad, ring.corner_reverse_m(d), k, 1.0, run.driven.start);
         first = false;
-        add(work(piece.from, piece.to, width, Part::ring, 0, k));
+        add(std::move(run));
       }
     }
     return gap;

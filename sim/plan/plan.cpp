@@ -86,6 +86,7 @@ Outcome build_plan(const PlanInput& in, const PeripheralMethod& method, const ti
     const bool ring = method.inner_block() == InnerBlock::inside_ring;
     planner->inner_block(ring ? field::Rect{l, l, W - l, L - l} : field::Rect{0, l, W, L - l});
     method.plan_periphery(*planner);
+    planner->finish();
   } catch (const detail::PlanStop& stop) {
     out.why = stop.why;
     return out;

@@ -1,9 +1,12 @@
 #include "planner_base.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
+#include <Eigen/Geometry>
 #include <fmt/format.h>
 
 #include "tillsim/timing/time_model.hpp"
@@ -22,7 +25,11 @@ int Planner::strips(double extent_m) const {
 
 double Planner::worked_since(std::size_t mark) const {
   double a = 0.0;
-  for (std::size_t i = mark; i < plan_.ops.size(); ++i) a += plan_.ops[i].worked_area_m2();
+  // The paper's worked area: what placing the machine leaves unworked is noted apart.
+  for (std::size_t i = mark; i < plan_.ops.size(); ++i) {
+    const auto& op = plan_.ops[i];
+    a += op.weight * op.worked_width_m * op.paper.length_m;
+  }
   return a;
 }
 
@@ -44,10 +51,38 @@ PlannerBase::PlannerBase(const PlanInput& in, Plan& plan, const timing::TimeMode
       b_(in.implement.width_m),
       r_(in.tractor.min_turn_radius_m),
       n_(passes_per_section(in)),
-      paths_(in.paths) {
+      paths_(in.paths),
+      reach_(vehicle::reach(in.tractor, in.implement)),
+      footprint_(vehicle::make_footprint(in.tractor, in.implement)),
+      margin_m_(in.margin_m),
+      placing_(in.accounting == Accounting::discrete) {
   const auto policy = turn::TurnPolicy::from_name(in.plan.turn_policy);
   if (!policy) infeasible(core::Subject::of(&PlanDef::turn_policy), fmt::format("unknown turn policy '{}'", in.plan.turn_policy));
   policy_ = *policy;
+  // The swing of a quarter arc turning left, on the right side; mirrored, on the left.
+  const auto& fp = footprint_;
+  for (const double mirror : {1.0, -1.0}) {
+    double stand = 0.0, swing;
+    for (const auto& part : fp.parts)
+      for (const auto& v0 : part) stand = std::max(stand, -mirror * v0.y()), ends_m_ = std::max(ends_m_, std::abs(v0.x()));
+    const Vector2d c(0, r_);
+    // Between samples 1° apart a vertex at ρ from the centre strays at most ρ(1 − cos ½°) further.
+    double rho = 0.0;
+    for (const auto& part : fp.parts)
+      for (const auto& v0 : part) rho = std::max(rho, (Vector2d(v0.x(), mirror * v0.y()) - c).norm());
+    const double stray = rho * (1 - std::cos(kPi / 360));
+    swing = 0.0;
+    for (int k = 0; k <= 90; ++k) {
+      const Eigen::Rotation2Dd rot(kPi / 2 * k / 90);
+      for (const auto& part : fp.parts)
+        for (const auto& v0 : part) {
+          const Vector2d w = c + rot * (Vector2d(v0.x(), mirror * v0.y()) - c);
+          // Beyond the start line (to the right of it), and beyond the end line (past x = r).
+          swing = std::max({swing, -w.y() - stand + stray, w.x() - r_ - stand + stray});
+        }
+    }
+    (mirror > 0 ? swing_right_m_ : swing_left_m_) = swing;
+  }
   // One allocation for the whole plan: the bound that check_geometry holds discrete plans to (a
   // fractional plan is a few dozen weighted operations whatever the field).
   if (in.accounting == Accounting::discrete)
@@ -56,18 +91,167 @@ PlannerBase::PlannerBase(const PlanInput& in, Plan& plan, const timing::TimeMode
 
 
 
-void PlannerBase::add(Operation op, std::optional<double> end_heading) {
+double PlannerBase::to_bund(Vector2d p, Vector2d d) const {
+  double t = std::numeric_limits<double>::infinity();
+  const double W = in_.field.width_m, L = in_.field.length_m;
+  if (d.x() > 1e-12) t = std::min(t, (W - p.x()) / d.x());
+  if (d.x() < -1e-12) t = std::min(t, -p.x() / d.x());
+  if (d.y() > 1e-12) t = std::min(t, (L - p.y()) / d.y());
+  if (d.y() < -1e-12) t = std::min(t, -p.y() / d.y());
+  return t;
+}
+
+PlannerBase::Driven PlannerBase::place(Vector2d from, Vector2d to, double width, double weight, bool turns_at_ends) {
+  const double len = (to - from).norm();
+  const double h = direction_of(from, to);
+  const Vector2d u(std::cos(h), std::sin(h)), right(u.y(), -u.x());
+  // Beside a bund: the machine reaches further from the cut's centre than half the cut, and swings
+  // wider still when it turns at the pass's end, so the cut moves in until the machine keeps the
+  // margin (a field too narrow for it either way stays put, and the clearance check says so).
+  const double d_right = std::min(to_bund(from, right), to_bund(to, right));
+  const double d_left = std::min(to_bund(from, -right), to_bund(to, -right));
+  const double need_r = reach_.right_of_cut_m + (turns_at_ends ? swing_right_m_ : 0.0) + margin_m_;
+  const double need_l = reach_.left_of_cut_m + (turns_at_ends ? swing_left_m_ : 0.0) + margin_m_;
+  double shift = 0.0;  // of the cut, to the right
+  const bool along_a_bund = std::abs(u.x()) < 1e-9 || std::abs(u.y()) < 1e-9;  // a diagonal run meets the bunds ahead and behind
+  if (!along_a_bund) {
+    // no shift: the stops ahead and behind keep such a run inside
+  } else if (d_right < need_r - 1e-12 && d_left - (need_r - d_right) >= need_l - 1e-12) shift = -(need_r - d_right);
+  else if (d_left < need_l - 1e-12 && d_right - (need_l - d_left) >= need_r - 1e-12) shift = need_l - d_left;
+  if (shift != 0.0) beside_m2_ += std::abs(shift) * len * weight, ++beside_;
+  from += shift * right, to += shift * right;
+  // A line that reaches past the field (the paper's diagonal corner runs) is worked where it lies
+  // in it.
+  from = to - std::min(len, std::max(0.0, to_bund(to, -u))) * u;
+  const double in_field = (to - from).norm();
+  // Ahead: the implement lifts with its front on the end line, unless some part of the machine
+  // would then come closer to a bund than the margin; behind: the implement's rear starts on the
+  // start line, unless some part would. Each vertex against each bund is linear in the distance
+  // driven, so the nearest allowed stops are found exactly.
+  const Vector2d axle = -reach_.cut_offset_m * right;  // from the cut's centre to the axle
+  const Eigen::Rotation2Dd rot(h);
+  const double W = in_.field.width_m, L = in_.field.length_m, m = margin_m_;
+  const std::array<std::pair<Vector2d, double>, 4> bunds{{{{-1, 0}, -m}, {{1, 0}, W - m}, {{0, -1}, -m}, {{0, 1}, L - m}}};
+  double end_m = reach_.implement_front_m, start_m = reach_.implement_rear_m;
+  const double end_wanted = end_m, start_wanted = start_m;
+  for (const auto& part : footprint_.parts)
+    for (const auto& v : part)
+      for (const auto& [n, c] : bunds) {
+        const double un = u.dot(n);
+        if (un > 1e-12) end_m = std::min(end_m, (c - (to + axle + rot * v).dot(n)) / un);
+        if (un < -1e-12) start_m = std::max(start_m, ((from + axle + rot * v).dot(n) - c) / -un);
+      }
+  // Too short for the machine to drive it between those stops: it is not worked at all.
+  const bool drives = in_field + end_m - start_m > 1e-12;
+  const double short_m = drives ? std::max(0.0, end_wanted - end_m) : in_field, behind_m = drives ? std::max(0.0, start_m - start_wanted) : 0.0;
+  if (short_m > 1e-12) short_m2_ += short_m * width * weight, ++short_;
+  if (behind_m > 1e-12) behind_m2_ += behind_m * width * weight, ++behind_;
+  const Vector2d a = from + start_m * u + axle;
+  const Vector2d b = drives ? to + end_m * u + axle : a;
+  return {{a, h}, {b, h}};
+}
+
+double PlannerBase::driven_lap_m(double d, double lap_length_m) {
+  if (!placing_) return d;
+  const double need = reach_.right_of_cut_m + swing_right_m_ + margin_m_;
+  if (d >= need - 1e-12) return d;
+  beside_m2_ += (need - d) * lap_length_m, ++beside_;
+  return need;
+}
+
+PlannerBase::Pass PlannerBase::work(Vector2d from, Vector2d to, double width, Part part, int section, int lap, double weight,
+                                    bool placed) {
+  Pass p{make(OpKind::work, part, from, to, direction_of(from, to), weight, section, lap), {}};
+  Operation& w = p.op;
+  w.paper.length_m = (to - from).norm();
+  w.worked_width_m = width;
+  if (placed && placing_) {
+    const double lost_before = short_m2_ + behind_m2_;
+    p.driven = place(from, to, width, weight);
+    if (width > 0) w.unworked_m = (short_m2_ + behind_m2_ - lost_before) / (width * weight);
+  } else {
+    p.driven = {{from, w.heading_rad}, {to, w.heading_rad}};
+  }
+  if (paths_)
+    w.path = path::Path(p.driven.start).straight((p.driven.end.p - p.driven.start.p).norm(), path::Drive::forward, true);
+  return p;
+}
+
+void PlannerBase::reverse_run(Vector2d at, double heading, double length, double width, Part part, int section, double weight,
+                              bool placed) {
+  Operation r = make(OpKind::reverse, part, at, at, heading, weight, section);
+  r.paper.length_m = length;
+  r.worked_width_m = width;
+  // Reverse to where the implement is lowered, lifted, then plow back out: the run starts and ends
+  // where it is lifted.
+  Driven d{{at, heading}, {at, heading}};
+  double axle_m = length;
+  if (placed && placing_) {
+    const double lost_before = short_m2_ + behind_m2_;
+    const Driven run = place(at - length * Vector2d(std::cos(heading), std::sin(heading)), at, width, weight, false);
+    if (width > 0) r.unworked_m = (short_m2_ + behind_m2_ - lost_before) / (width * weight);
+    d = {run.end, run.end};
+    axle_m = (run.end.p - run.start.p).norm();
+  }
+  if (paths_) r.path = path::Path(d.start).straight(axle_m, path::Drive::reverse).straight(axle_m, path::Drive::forward, true);
+  add(std::move(r), std::nullopt, d);
+}
+
+void PlannerBase::add_corner(Vector2d from, Vector2d to, double heading, double reverse_m, int lap, double weight,
+                             std::optional<path::Pose> entry) {
+  Operation c = make(OpKind::corner, Part::ring_corner, from, to, heading, weight, 0, lap);
+  c.paper.corner_reverse_m = reverse_m;
+  // Lift, drive on (or back) to where a left quarter arc of r lands on the next side's line,
+  // the arc, then reverse to where the next side starts; lower.
+  const path::Pose exit = entry ? at_ : path::Pose{from, heading};
+  const path::Pose next = entry.value_or(path::Pose{to, heading + kPi / 2});
+  if (paths_) c.path = *path::quarter_turn(exit, next, r_);
+  add(std::move(c), heading + kPi / 2, Driven{exit, next});
+}
+
+path::Path PlannerBase::driven_transfer(const path::Pose& from, const path::Pose& to) const {
+  // The first of these whose reference point stays in the field: a quarter turn, a lane change
+  // (whose arcs turn θ, swinging the machine's ends sideways by ends·sin θ: within half the lane
+  // when sin θ ≤ s / (2·ends)); else the shortest forward path.
+  auto inside = [&](const path::Path& p) {
+    const auto e = turn::extent(p);
+    return e.min_x >= -1e-9 && e.min_y >= -1e-9 && e.max_x <= in_.field.width_m + 1e-9 && e.max_y <= in_.field.length_m + 1e-9;
+  };
+  if (auto p = path::quarter_turn(from, to, r_); p && inside(*p)) return *std::move(p);
+  const double side = std::abs((to.p - from.p).dot(Vector2d(-std::sin(from.heading_rad), std::cos(from.heading_rad))));
+  if (auto p = path::lane_change(from, to, r_, std::asin(std::min(1.0, side / (2 * std::max(ends_m_, 1e-9)))));
+      p && inside(*p))
+    return *std::move(p);
+  // Turning about: a quarter arc either way, then a quarter turn onto `to`; the shorter that stays.
+  std::optional<path::Path> about;
+  for (const double s : {1.0, -1.0}) {
+    path::Path p(from);
+    p.arc(r_, s * kPi / 2);
+    if (auto rest = path::quarter_turn(p.end(), to, r_)) {
+      p.append(*rest);
+      if (inside(p) && (!about || p.length_m() < about->length_m())) about = std::move(p);
+    }
+  }
+  if (about) return *std::move(about);
+  return path::transfer(from, to, r_);
+}
+
+void PlannerBase::add(Operation op, std::optional<double> end_heading, std::optional<Driven> driven) {
   const path::Pose start{op.start, op.heading_rad};
+  const Driven d = driven.value_or(Driven{start, {op.end, end_heading.value_or(op.heading_rad)}});
   if (has_pos_ && joined_ &&
       ((start.p - pos_.p).norm() > 1e-9 || std::abs(path::angle_diff(start.heading_rad, pos_.heading_rad)) > 1e-9)) {
     Operation t = make(OpKind::transfer, op.part, pos_.p, start.p, pos_.heading_rad);
     if (paths_ || in_.transfer_lengths) {
+      // The paper length is the nominal transfer's; the path is the one driven.
       t.path = path::transfer(pos_, start, r_);
       t.paper.length_m = t.path.length_m();
+      if (paths_ && placing_) t.path = driven_transfer(at_, d.start);
     }
     plan_.ops.push_back(std::move(t));
   }
   pos_ = {op.end, end_heading.value_or(op.heading_rad)};
+  at_ = d.end;
   has_pos_ = true;
   // check_geometry's estimate keeps plans far below this; the cap is what bounds memory regardless.
   if (plan_.ops.size() + 1 >= kMaxOperations)
@@ -75,7 +259,8 @@ void PlannerBase::add(Operation op, std::optional<double> end_heading) {
   plan_.ops.push_back(std::move(op));
 }
 
-void PlannerBase::add_turn(Vector2d from, Vector2d to, double heading, double interval, Part part, int section, double weight) {
+void PlannerBase::add_turn(Vector2d from, Vector2d to, double heading, double interval, Part part, int section, double weight,
+                           std::optional<path::Pose> entry) {
   std::string why;
   const auto type = policy_.choose(interval, r_, pricer_, &why);
   if (!type)
@@ -87,16 +272,50 @@ void PlannerBase::add_turn(Vector2d from, Vector2d to, double heading, double in
   // The next pass starts `interval` to the side where `to` lies (a fractional plan's nodes sit in place).
   const Vector2d left(-std::sin(heading), std::cos(heading));
   const double side = (to - from).dot(left) < 0 ? -1.0 : 1.0;
-  const path::Pose exit{from, heading}, entry{from + side * interval * left, heading + kPi};
-  if (paths_) t.path = *turn::turn_path(*type, r_, exit, entry);  // the policy checked the domain
-  t.end = entry.p;
-  add(std::move(t), entry.heading_rad);
+  const path::Pose exit{from, heading}, nominal_entry{from + side * interval * left, heading + kPi};
+  t.end = nominal_entry.p;
+  if (!entry) {
+    if (paths_) t.path = *turn::turn_path(*type, r_, exit, nominal_entry);  // the policy checked the domain
+    add(std::move(t), nominal_entry.heading_rad);
+    return;
+  }
+  // As driven: the turn begins where the implement was lifted and ends where it is lowered, the
+  // implement's length and twice its offset behind the axle further back along the next pass:
+  // the turn, then on to that point with the implement lifted.
+  const path::Pose out = at_;
+  if (paths_) {
+    const Vector2d u(std::cos(out.heading_rad), std::sin(out.heading_rad));
+    const double k = (out.p - entry->p).dot(u);
+    const path::Pose back{entry->p + k * u, entry->heading_rad};
+    const double x = std::abs((back.p - out.p).dot(Vector2d(-u.y(), u.x())));
+    // The paper's type at the paper's interval; where the driven interval is outside its domain,
+    // the policy's type for the driven one.
+    auto p = turn::turn_path(*type, r_, out, back);
+    if (!p)
+      if (const auto driven_type = policy_.choose(x, r_, pricer_, &why)) p = turn::turn_path(*driven_type, r_, out, back);
+    t.path = p ? *p : path::transfer(out, back, r_);
+    t.path.straight(std::abs(k), k >= 0 ? path::Drive::forward : path::Drive::reverse);
+  }
+  add(std::move(t), nominal_entry.heading_rad, Driven{out, *entry});
 }
 
-
-
-
-
+void PlannerBase::finish() {
+  if (beside_m2_ > 1e-9) {
+    const std::string what = fmt::format(
+        "{} passes beside a bund are moved in: the machine reaches {:.2f} m right and {:.2f} m left of the cut's centre, "
+        "more than half the {:g} m cut (tractor wider than the cut on this side), and keeps clearance.margin_m = {:g} m",
+        beside_, reach_.right_of_cut_m, reach_.left_of_cut_m, b_, margin_m_);
+    unplowed(beside_m2_, what + ", so the strip between the cut and the bund is left unplowed");
+    plowed_twice(beside_m2_, what + ", so each overlaps the pass beside it");
+  }
+  if (short_m2_ > 1e-9)
+    unplowed(short_m2_, fmt::format("{} passes end short of a bund: the tractor's front stops clearance.margin_m = {:g} m "
+                                    "from it, {:.2f} m ahead of the implement's working section",
+                                    short_, margin_m_, reach_.front_m + reach_.implement_front_m));
+  if (behind_m2_ > 1e-9)
+    unplowed(behind_m2_, fmt::format("{} passes start short of the bund behind them: the machine's rear keeps "
+                                     "clearance.margin_m = {:g} m from it", behind_, margin_m_));
+}
 
 double PlannerBase::note_gap(double extent, int strips, double along, std::string_view what) {
   const double gap = (extent - strips * b_) * along;

@@ -14,6 +14,7 @@
 #include "tillsim/path/path.hpp"
 #include "tillsim/timing/time_model.hpp"
 #include "tillsim/turn/turn_type.hpp"
+#include "tillsim/vehicle/footprint.hpp"
 
 namespace tillsim::timing {
 class TimeModel;
@@ -34,6 +35,8 @@ class PlannerBase : public Planner {
   virtual void inner_block(const field::Rect& area) = 0;
   [[nodiscard]] bool model_prices_paths() const override { return model_.needs_paths(); }
   [[nodiscard]] std::string_view model_name() const override { return model_.name(); }
+  /// Emits the area notes of placing the machine (called once the method is planned).
+  void finish();
 
  protected:
   /// An operation with the fields every kind has.
@@ -41,25 +44,48 @@ class PlannerBase : public Planner {
                                double weight = 1.0, int section = 0, int lap = 0);
   static double direction_of(Eigen::Vector2d from, Eigen::Vector2d to);
 
-  /// Appends an operation; when `joined` (the discrete planner), a transfer (the shortest forward
-  /// path, plow lifted) first joins it to where the tractor is, in position and heading. The
-  /// tractor is tracked by the operations' nominal poses (start and heading, end and
-  /// `end_heading`, by default the heading), not by their paths, so a plan without paths is the
-  /// same plan.
-  void add(route::Operation op, std::optional<double> end_heading = std::nullopt);
-  void add_turn(Eigen::Vector2d from, Eigen::Vector2d to, double heading, double interval, route::Part part, int section,
-                double weight);
-  route::Operation work(Eigen::Vector2d from, Eigen::Vector2d to, double width, route::Part part, int section, int lap,
-                        double weight = 1.0) const;
-  /// A reverse-plowing run at `at`, facing `heading` away from the bund: reverse `length`, plow back.
-  void reverse_run(Eigen::Vector2d at, double heading, double length, double width, route::Part part, int section,
-                   double weight);
-  /// A semi-continuous corner from `from` (heading `heading`) to `to`, reversing `reverse_m`.
-  void add_corner(Eigen::Vector2d from, Eigen::Vector2d to, double heading, double reverse_m, int lap, double weight);
-  /// A working arc of radius r turning left by 90° from `from` at `heading`.
-  void add_arc(Eigen::Vector2d from, Eigen::Vector2d to, double heading, double radius_m, double width, int lap,
-               double weight);
+  /// Where the reference point starts and ends an operation as driven.
+  struct Driven {
+    path::Pose start, end;
+  };
 
+  /// Appends an operation; when `joined` (the discrete planner), a transfer (the shortest forward
+  /// path, plow lifted) first joins it to where the tractor is. Whether there is a transfer, and
+  /// its paper length, follow the operations' nominal poses (start and heading, end and
+  /// `end_heading`, by default the heading), so the paper's count is kept; its path joins the
+  /// poses as driven (`driven`, by default the nominal ones).
+  void add(route::Operation op, std::optional<double> end_heading = std::nullopt, std::optional<Driven> driven = std::nullopt);
+  /// A 180° turn from where the tractor is to `entry` (the next pass as driven); `to` is the next
+  /// pass's nominal start and `interval` the paper's x, which chooses the type.
+  void add_turn(Eigen::Vector2d from, Eigen::Vector2d to, double heading, double interval, route::Part part, int section,
+                double weight, std::optional<path::Pose> entry = std::nullopt);
+  /// A working straight along the cut's centre line from `from` to `to`, and the poses it is driven
+  /// between (placed by the vehicle's reach when `placed`; nominal, the axle on the line, when not).
+  struct Pass {
+    route::Operation op;
+    Driven driven;
+  };
+  Pass work(Eigen::Vector2d from, Eigen::Vector2d to, double width, route::Part part, int section, int lap,
+            double weight = 1.0, bool placed = true);
+  void add(Pass p) { add(std::move(p.op), std::nullopt, p.driven); }
+  /// A reverse-plowing run at `at`, facing `heading` away from the bund: reverse `length`, plow back
+  /// (placed by the vehicle's reach when `placed`).
+  void reverse_run(Eigen::Vector2d at, double heading, double length, double width, route::Part part, int section,
+                   double weight, bool placed = true);
+  /// A semi-continuous corner from `from` (heading `heading`) to `to`, reversing `reverse_m`; driven
+  /// from where the tractor is to `entry`.
+  void add_corner(Eigen::Vector2d from, Eigen::Vector2d to, double heading, double reverse_m, int lap, double weight,
+                  std::optional<path::Pose> entry = std::nullopt);
+  /// A working arc of radius r turning left by 90° from `from` at `heading`; driven, when given, with
+  /// the cut on the arc from `driven_from` (the reference point on the arc the offset inside it).
+  void add_arc(Eigen::Vector2d from, Eigen::Vector2d to, double heading, double radius_m, double width, int lap,
+               double weight, std::optional<Eigen::Vector2d> driven_from = std::nullopt);
+  /// The distance from the bunds at which to drive a lap whose cut is `d` from them, bund on the
+  /// right, so that the machine keeps its reach, its swing and the margin; the strip it leaves
+  /// (lap_length_m long) is noted. `d` itself when placing is off or it fits.
+  double driven_lap_m(double d, double lap_length_m);
+  /// The reference point's pose when the cut's centre is at `cut` heading `heading`.
+  [[nodiscard]] path::Pose axle_at(Eigen::Vector2d cut, double heading) const;
   /// Centre of strip j (0-based) of a band `extent` wide cut in strips of b from its outer edge:
   /// (j + ½)b, or the middle of the last strip where it is clipped to the band.
   [[nodiscard]] double strip_centre(int j, double extent) const;
@@ -74,8 +100,35 @@ class PlannerBase : public Planner {
   int n_;
   bool paths_;
   bool joined_ = true;  ///< transfers join consecutive operations
-  path::Pose pos_;
+  vehicle::Reach reach_;
+  vehicle::Footprint footprint_;
+  path::Pose pos_;      ///< where the tractor is, nominally
+  path::Pose at_;       ///< where it is as driven
   bool has_pos_ = false;
+
+ private:
+  /// The distance from `p` along unit `d` to the field's boundary (the rectangle 0..W × 0..L).
+  [[nodiscard]] double to_bund(Eigen::Vector2d p, Eigen::Vector2d d) const;
+  /// Places a pass: the machine keeps the margin from the bunds beside it (the cut moves in and
+  /// leaves the strip beside the bund) and ahead (the front stops there and the implement short of
+  /// the end), and the implement's rear keeps it behind. Sums what that leaves unworked.
+  /// `turns_at_ends`: the pass is left and joined by turns, so beside a bund it also keeps the
+  /// room the machine swings into (a reverse run is joined by straight moves).
+  Driven place(Eigen::Vector2d from, Eigen::Vector2d to, double width, double weight, bool turns_at_ends = true);
+  /// A transfer between two poses as driven inside the field: a quarter turn where the heading
+  /// changes by 90°, a lane change that swings no wider than its lane where it stays, else the
+  /// shortest forward path.
+  [[nodiscard]] path::Path driven_transfer(const path::Pose& from, const path::Pose& to) const;
+
+  /// How much wider than it stands the machine swings, on its right and its left, in a quarter arc
+  /// of r turning away from that side (the rear swings out), m; a pass beside a bund keeps this room.
+  double swing_right_m_ = 0.0, swing_left_m_ = 0.0;
+  double ends_m_ = 0.0;  ///< the farthest a footprint vertex lies ahead of or behind the axle
+  double margin_m_;
+  bool placing_;  ///< the discrete planner places the machine; the fractional one counts as the paper does
+  // Areas the placing leaves unworked (beside a bund, short of one) and works twice.
+  double beside_m2_ = 0.0, short_m2_ = 0.0, behind_m2_ = 0.0;
+  int beside_ = 0, short_ = 0, behind_ = 0;
 };
 
 // The small builders, here so that both planners inline them.
@@ -97,44 +150,23 @@ inline route::Operation PlannerBase::make(route::OpKind kind, route::Part part, 
 inline double PlannerBase::direction_of(Eigen::Vector2d from, Eigen::Vector2d to) { return std::atan2(to.y() - from.y(), to.x() - from.x()); }
 
 
-inline route::Operation PlannerBase::work(Eigen::Vector2d from, Eigen::Vector2d to, double width, route::Part part, int section, int lap, double weight) const {
-  route::Operation w = make(route::OpKind::work, part, from, to, direction_of(from, to), weight, section, lap);
-  w.paper.length_m = (to - from).norm();
-  w.worked_width_m = width;
-  if (paths_) w.path = path::Path({from, w.heading_rad}).straight(w.paper.length_m, path::Drive::forward, true);
-  return w;
-}
-
-inline void PlannerBase::reverse_run(Eigen::Vector2d at, double heading, double length, double width, route::Part part, int section, double weight) {
-  route::Operation r = make(route::OpKind::reverse, part, at, at, heading, weight, section);
-  r.paper.length_m = length;
-  r.worked_width_m = width;
-  if (paths_)
-    r.path = path::Path({at, heading}).straight(length, path::Drive::reverse).straight(length, path::Drive::forward, true);
-  add(std::move(r));
-}
-
-inline void PlannerBase::add_corner(Eigen::Vector2d from, Eigen::Vector2d to, double heading, double reverse_m, int lap, double weight) {
-  route::Operation c = make(route::OpKind::corner, route::Part::ring_corner, from, to, heading, weight, 0, lap);
-  c.paper.corner_reverse_m = reverse_m;
-  // Lift, drive on (or back) to where a left quarter arc of r lands on the next side's line,
-  // the arc, then reverse to the bund where the next side starts; lower.
-  const Eigen::Vector2d u(std::cos(heading), std::sin(heading)), v(-std::sin(heading), std::cos(heading));
-  const double ahead = (to - from).dot(u) - r_, back = r_ - (to - from).dot(v);
-  if (paths_)
-    c.path = path::Path({from, heading})
-                 .straight(std::abs(ahead), ahead >= 0 ? path::Drive::forward : path::Drive::reverse)
-                 .arc(r_, std::numbers::pi / 2)
-                 .straight(std::abs(back), back >= 0 ? path::Drive::reverse : path::Drive::forward);
-  add(std::move(c), heading + std::numbers::pi / 2);
-}
-
-inline void PlannerBase::add_arc(Eigen::Vector2d from, Eigen::Vector2d to, double heading, double radius_m, double width, int lap, double weight) {
+inline void PlannerBase::add_arc(Eigen::Vector2d from, Eigen::Vector2d to, double heading, double radius_m, double width, int lap, double weight,
+                                  std::optional<Eigen::Vector2d> driven_from) {
   route::Operation a = make(route::OpKind::arc, route::Part::ring, from, to, heading, weight, 0, lap);
   a.paper.length_m = std::numbers::pi * radius_m / 2;
   a.worked_width_m = width;
-  if (paths_) a.path = path::Path({a.start, a.heading_rad}).arc(radius_m, std::numbers::pi / 2, path::Drive::forward, true);
-  add(std::move(a), heading + std::numbers::pi / 2);
+  // The cut is offset to the right, outside a left arc: the reference point runs on the radius less it.
+  const path::Pose start = driven_from ? axle_at(*driven_from, heading) : path::Pose{from, heading};
+  const double axle_radius_m = driven_from ? radius_m - reach_.cut_offset_m : radius_m;
+  path::Path p(start);
+  p.arc(axle_radius_m, std::numbers::pi / 2, path::Drive::forward, true);
+  const Driven d{start, p.end()};
+  if (paths_) a.path = std::move(p);
+  add(std::move(a), heading + std::numbers::pi / 2, d);
+}
+
+inline path::Pose PlannerBase::axle_at(Eigen::Vector2d cut, double heading) const {
+  return {cut - reach_.cut_offset_m * Eigen::Vector2d(std::sin(heading), -std::cos(heading)), heading};
 }
 
 inline double PlannerBase::strip_centre(int j, double extent) const {

@@ -118,7 +118,7 @@ std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, 
   // at the worst pose of all.
   if (c.checked) {
     for (std::size_t i = 0; i < c.by_op.size(); ++i)
-      if (c.by_op[i] && c.by_op[i]->crosses) {
+      if (c.by_op[i] && c.leaves(*c.by_op[i])) {
         const auto p = c.by_op[i]->worst.p;
         s += fmt::format("<path class=\"leaves\" data-seq=\"{}\" d=\"M{:.2f},{:.2f}l6,6m0,-6l-6,6\" stroke=\"#d7191c\" "
                          "stroke-width=\"1.5\"/>\n",
@@ -137,7 +137,7 @@ std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, 
       s += "</g>\n";
       legend.emplace(fmt::format("footprint at worst clearance {:+.2f} m", w.min_clearance_m),
                      "#d7191c");
-      if (c.leaving > 0) legend.emplace(fmt::format("× leaves the field ({} of {})", c.leaving, c.manoeuvres), "#d7191c");
+      if (c.leaving > 0) legend.emplace(fmt::format("× leaves the field ({} of {})", c.leaving, c.checked_ops), "#d7191c");
     }
   }
   s += "</g>\n";

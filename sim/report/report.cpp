@@ -37,7 +37,7 @@ json clearance_json(const run::MethodResult& r) {
   if (!c.checked) return nullptr;
   json by_bund;
   for (std::size_t e = 0; e < c.leaving_by_bund.size(); ++e) by_bund[c.bunds[e]] = c.leaving_by_bund[e];
-  json j{{"manoeuvres_checked", c.manoeuvres}, {"leaving_field", c.leaving}, {"leaving_by_bund", by_bund}};
+  json j{{"operations_checked", c.checked_ops}, {"leaving_field", c.leaving}, {"leaving_by_bund", by_bund}};
   if (c.worst_op) {
     const auto& w = c.worst();
     const auto& op = r.plan.ops[*c.worst_op];
@@ -129,13 +129,18 @@ json method_json(const run::MethodResult& r) {
   return j;
 }
 
-/// A method's line in the table of methods: how many of its manoeuvres leave the field and how far
+/// What leaving means: the field, or the margin when there is one.
+std::string leave_what(const run::ClearanceReport& c) {
+  return c.margin_m > 0 ? fmt::format("the field's {:g} m margin", c.margin_m) : std::string("the field");
+}
+
+/// A method's line in the table of methods: how many of its operations leave the field and how far
 /// the worst reaches beyond it; nothing when clearance is off.
 std::string leaving_text(const run::ClearanceReport& c) {
   if (!c.checked) return "";
-  if (c.leaving == 0) return fmt::format("  {} manoeuvres, none leaves the field", c.manoeuvres);
-  return fmt::format("  {} of {} manoeuvres leave the field, the worst by {:.2f} m", c.leaving, c.manoeuvres,
-                     -c.worst().min_clearance_m);
+  if (c.leaving == 0) return fmt::format("  {} operations, none leaves {}", c.checked_ops, leave_what(c));
+  return fmt::format("  {} of {} operations leave {}, the worst by {:.2f} m", c.leaving, c.checked_ops, leave_what(c),
+                     c.margin_m - c.worst().min_clearance_m);
 }
 
 /// A method's flags in the table of methods (plan::Plan::flags).
@@ -150,13 +155,14 @@ std::string flags_text(const plan::Plan& p) {
 std::string clearance_text(const run::MethodResult& m) {
   const auto& c = m.clearance;
   if (!c.checked) return "clearance: not checked (clearance.mode: off)\n";
-  std::string out = fmt::format("clearance: {} manoeuvres swept with the footprint; {} leave the field", c.manoeuvres, c.leaving);
+  std::string out = fmt::format("clearance: {} operations swept with the footprint; {} leave {}", c.checked_ops, c.leaving,
+                                leave_what(c));
   std::string by;
   for (std::size_t e = 0; e < c.leaving_by_bund.size(); ++e)
     if (c.leaving_by_bund[e] > 0) by += fmt::format("{}{} {}", by.empty() ? "" : ", ", c.bunds[e], c.leaving_by_bund[e]);
   out += by.empty() ? "\n" : fmt::format(" (over the bund: {})\n", by);
   if (m.plan.accounting == plan::Accounting::fractional)
-    out += "  (fractional accounting: each swept operation stands for several, so these count operations, not manoeuvres)\n";
+    out += "  (fractional accounting: each swept operation stands for several, so these count operations, not passes and manoeuvres)\n";
   if (c.worst_op) {
     const auto& w = c.worst();
     out += fmt::format("  worst: #{} {}, {} {:.3f} m {} the {} bund, at ({:.2f}, {:.2f}) m\n", *c.worst_op,

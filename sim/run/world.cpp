@@ -42,10 +42,11 @@ void account(MethodResult& r) {
     r.area.plowed_twice.push_back({rest, "not explained by the plan (overlaps or gaps the planner does not know of)"});
 }
 
-/// Sweeps the footprint along every manoeuvre against the bunds.
-void check_clearance(MethodResult& r, const scenario::Scenario& s, const check::ClearanceChecker& checker) {
+/// Sweeps the footprint along every operation against the bunds.
+void check_clearance(MethodResult& r, const scenario::Scenario& s, const check::ClearanceChecker& checker, bool first_only) {
   auto& c = r.clearance;
   c.checked = true;
+  c.margin_m = s.clearance.margin_m;
   c.by_op.assign(r.plan.ops.size(), std::nullopt);
   const auto fp = vehicle::make_footprint(s.tractor, s.implement);
   const field::Boundary bunds = field::boundary(s.field);
@@ -53,11 +54,14 @@ void check_clearance(MethodResult& r, const scenario::Scenario& s, const check::
   c.leaving_by_bund.assign(bunds.size(), 0);
   for (std::size_t i = 0; i < r.plan.ops.size(); ++i) {
     const auto& op = r.plan.ops[i];
-    if (op.kind == route::OpKind::work) continue;
     const auto& m = c.by_op[i] = checker.check(op.path, fp, bunds);
-    ++c.manoeuvres;
-    if (m->crosses) ++c.leaving, ++c.leaving_by_bund[m->edge];
+    ++c.checked_ops;
+    if (c.leaves(*m)) ++c.leaving, ++c.leaving_by_bund[m->edge];
     if (!c.worst_op || m->min_clearance_m < c.worst().min_clearance_m) c.worst_op = i;
+    if (first_only && c.leaving > 0) {
+      c.worst_op = i;
+      break;
+    }
   }
 }
 
@@ -129,7 +133,9 @@ struct World::Impl {
   des::Simulation sim;
   double last_s = 0.0;
 
-  Impl(const scenario::Scenario& scenario, const Options& options) : s(scenario) {
+  bool first_leaving_only = false;
+
+  Impl(const scenario::Scenario& scenario, const Options& options) : s(scenario), first_leaving_only(options.first_leaving_only) {
     model = timing::make_time_model(s.time_model, s.tractor, s.implement);
     in = plan_input(s);
     in.paths = !options.summary_only || model->needs_paths() || s.clearance.mode != check::ClearanceMode::off;
@@ -209,7 +215,7 @@ struct World::Impl {
     r.total_s = r.plan.ops.empty() ? 0.0 : r.records.back().end_s;
     account(r);
     r.closed_form = closed_form(s, r.plan);
-    if (checker) check_clearance(r, s, *checker);
+    if (checker) check_clearance(r, s, *checker, first_leaving_only);
     r.theoretical_time_s = (r.area.field_m2 - r.area.unplowed_m2) / (s.implement.width_m * s.implement.speed_m_s);
     if (vehicle::is_rotary(s.implement)) r.rotary = rotary_outcome(s, r);
   }

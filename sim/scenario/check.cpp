@@ -45,7 +45,7 @@ std::vector<core::KeyProblem> check(const Scenario& s) {
                                       "time model prices each corner by its path, which is the same either way: use "
                                       "time_model.kind: paper, or leave corner_distance at headland",
                                       s.time_model.kind)}});
-  const plan::PlanInput in{s.field, s.tractor, s.implement, s.plan, s.accounting};
+  const plan::PlanInput in{s.field, s.tractor, s.implement, s.plan, s.accounting, s.clearance.margin_m};
   if (auto geometry = plan::check_geometry(in); !geometry.empty()) return key_problems(geometry);
   auto problems = key_problems(plan::check_methods(in, *model));
   // Several methods that cannot work the field (`best`): by key, each message once.

@@ -335,6 +335,7 @@ std::vector<Key> make_keys() {
   k.push_back(number(TILLSIM_KEY(implement.hitch_offset_m), Bound::non_negative, 30));
   k.push_back(number(TILLSIM_KEY(implement.length_m), Bound::non_negative, 30));
   k.push_back(number(TILLSIM_KEY(implement.body_width_m), Bound::non_negative, 30));
+  k.push_back(number(TILLSIM_KEY(implement.lateral_offset_m), Bound::any, 30));
   // Rotary tiller only (vehicle::rotary_only_keys; refused for a plow, and left out of its flatten).
   k.push_back(number(TILLSIM_KEY(implement.radius_m), Bound::positive, 2, false, 0.01));
   k.push_back(integer(TILLSIM_KEY(implement.blades_per_plane), 1, 12, "must be an integer from 1 to 12"));
@@ -381,6 +382,7 @@ std::vector<Key> make_keys() {
   k.push_back(enumeration(TILLSIM_KEY(clearance.mode),
                           std::array{ClearanceMode::off, ClearanceMode::report, ClearanceMode::error}));
   k.push_back(number(TILLSIM_KEY(clearance.step_m), Bound::positive, 10, false, 0.001));
+  k.push_back(number(TILLSIM_KEY(clearance.margin_m), Bound::non_negative, 100));
 
   const Scenario probe;
   for (Key& key : k) key.subject = subject_at(probe, key.address(probe));

@@ -112,7 +112,7 @@ TEST(Discrete, BestMethodLandsWithinTheStatedSpreadOfTable1) {
   EXPECT_NEAR(mixed_hi, 11.5, 0.1);  // measured 11.51 %
 }
 
-TEST(Checks, DurationsAddUpTimeNeverDecreasesAndNothingIsLeftUnplowed) {
+TEST(Checks, DurationsAddUpTimeNeverDecreasesAndOnlyPlacingTheMachineLeavesAnythingUnplowed) {
   for (std::string m : {"mixed", "back", "semi_continuous", "continuous"}) {
     const auto r = run::simulate(paper(50, 200, m)).result();
     double sum = 0.0, last_end = 0.0;
@@ -125,27 +125,36 @@ TEST(Checks, DurationsAddUpTimeNeverDecreasesAndNothingIsLeftUnplowed) {
     EXPECT_NEAR(sum, r.total_s, 1e-9 * r.total_s) << m;
     EXPECT_TRUE(r.time_monotonic);
     EXPECT_EQ(r.events, 2 * r.plan.ops.size());
-    // ceil rounding and two strips: the whole field is plowed. The inner block's last strip is
-    // 0.3 m wide (50 m or 36 m across at 0.7 m), plowed with the whole plow against the edge over
-    // 0.4 m of the strip before, along the block's L − 2l = 186 m: 74.4 m² twice (hand). The
-    // continuous method also plows its arcs inside the re-plowed corners.
-    EXPECT_NEAR(r.area.unplowed_m2, 0.0, 1e-9) << m;
+    // ceil rounding and two strips: the method plows the whole field, but for what placing the
+    // machine leaves (the strips beside the bunds that the tractor's width and swing keep it from,
+    // each pass moved in over its neighbour). The inner block's last strip is 0.3 m wide (50 m or
+    // 36 m across at 0.7 m), plowed with the whole plow against the edge over 0.4 m of the strip
+    // before, along the block's L − 2l = 186 m: 74.4 m² twice (hand). The continuous method also
+    // plows its arcs inside the re-plowed corners.
+    double placing_unplowed = 0.0, placing_twice = 0.0;
+    for (const auto& n : r.area.unplowed) placing_unplowed += n.reason.find("passes") != std::string::npos ? n.area_m2 : 0.0;
+    for (const auto& n : r.area.plowed_twice) placing_twice += n.reason.find("passes beside") != std::string::npos ? n.area_m2 : 0.0;
+    EXPECT_NEAR(r.area.unplowed_m2, placing_unplowed, 1e-9) << m;
+    EXPECT_GT(placing_unplowed, 0.0) << m;
     const double overlap_m2 = 0.4 * 186;
     if (m == "continuous") {
-      EXPECT_GT(r.area.plowed_twice_m2, overlap_m2 + 1.0);
+      EXPECT_GT(r.area.plowed_twice_m2, overlap_m2 + placing_twice + 1.0);
     } else {
-      EXPECT_NEAR(r.area.plowed_twice_m2, overlap_m2, 1e-6) << m;
-      EXPECT_NEAR(r.area.worked_m2, r.area.field_m2 + overlap_m2, 1e-6) << m;
+      EXPECT_NEAR(r.area.plowed_twice_m2, overlap_m2 + placing_twice, 1e-6) << m;
     }
+    // worked + unplowed − plowed twice = the field, within 0.01 %.
+    EXPECT_NEAR(r.area.worked_m2 + r.area.unplowed_m2 - r.area.plowed_twice_m2, r.area.field_m2, 1e-4 * r.area.field_m2) << m;
   }
 }
 
 TEST(Checks, FieldEfficiencyAndCapacityFollowEP496) {
   const auto r = run::simulate(paper(28, 100, "semi_continuous")).result();
   // Theoretical time = A/(b·V1) = 2800/0.7 = 4000 s; total 4741.96 s (hand).
-  EXPECT_NEAR(r.theoretical_time_s, 4000.0, 1e-9);
-  EXPECT_NEAR(r.field_efficiency(), 4000.0 / 4741.96, 1e-9);
-  EXPECT_NEAR(r.capacity_ha_h(), 0.28 / (4741.96 / 3600), 1e-9);
+  // The theoretical time is that of the area plowed: the field less what placing the machine leaves.
+  EXPECT_NEAR(r.theoretical_time_s, (2800.0 - r.area.unplowed_m2) / 0.7, 1e-9);
+  EXPECT_NEAR(r.field_efficiency(), (2800.0 - r.area.unplowed_m2) / 0.7 / 4741.96, 1e-9);
+  EXPECT_NEAR(r.capacity_ha_h(), (2800.0 - r.area.unplowed_m2) / 1e4 / (4741.96 / 3600), 1e-9);
+  EXPECT_GT(r.area.unplowed_m2, 0.0);
 }
 
 TEST(Best, SimulatesEveryMethodAndKeepsTheFastest) {
@@ -191,7 +200,7 @@ TEST(Determinism, EventsOfTheDefaultScenarioArePinned) {
   s.clearance.mode = check::ClearanceMode::report;  // the clearance columns are pinned too
   const std::string csv = report::events_csv(run::simulate(s).result());
   const std::uint64_t h = core::fnv1a64(csv);
-  EXPECT_EQ(h, 0xd20c62087adf7bf0ULL) << "events.csv hash " << std::hex << h << "\n" << csv.substr(0, 400);
+  EXPECT_EQ(h, 0x6b9d720cec1f7850ULL) << "events.csv hash " << std::hex << h << "\n" << csv.substr(0, 400);
 }
 
 TEST(SummaryOnly, PlansWithoutPathsGiveTheSameNumbersBitForBit) {

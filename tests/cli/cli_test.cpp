@@ -178,7 +178,11 @@ TEST(CliRun, SemiContinuousGoldenVectorThroughOverridesAndJsonOnStdout) {
   EXPECT_NEAR(j["closed_form"]["published_s"].get<double>(), 4727.80, 0.005);
   EXPECT_NEAR(j["closed_form"]["exact_s"].get<double>(), 4769.07, 0.005);
   EXPECT_TRUE(j["closed_form"].contains("rel_diff_exact"));
-  EXPECT_NEAR(j["field_efficiency"].get<double>(), 4000 / 4741.96, 1e-9);
+  // The theoretical time is that of the area plowed: 2800 m² less the strips beside the bunds that
+  // the tractor's width and swing keep it from (hand: A/(b·V1)).
+  const double unplowed_m2 = j["area"]["unplowed_m2"].get<double>();
+  EXPECT_GT(unplowed_m2, 0.0);
+  EXPECT_NEAR(j["field_efficiency"].get<double>(), (2800 - unplowed_m2) / 0.7 / 4741.96, 1e-9);
   EXPECT_TRUE(j.contains("effective_field_capacity_ha_h"));
   EXPECT_EQ(j["scenario"]["field"]["width_m"].get<double>(), 28.0);  // the scenario as run
   EXPECT_EQ(j["provenance"]["tillsim_version"], "0.1.0");
@@ -208,8 +212,11 @@ TEST(CliRun, OneMixedStripReportsTheStripLeftUnplowed) {
   const auto r = tillsim("run " + scenario_path("paper/mixed.yaml") + " --set plan.mixed_headland_strips=1 --summary-json -");
   ASSERT_EQ(r.rc, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  EXPECT_NEAR(j["area"]["unplowed_m2"].get<double>(), 7 * 36, 1e-9);  // l × (W − 2l) at W = 50
-  EXPECT_NE(j["area"]["unplowed"][0]["reason"].get<std::string>().find("E9"), std::string::npos);
+  // l × (W − 2l) at W = 50, besides what placing the machine leaves beside the bunds.
+  double e9 = 0.0;
+  for (const auto& n : j["area"]["unplowed"])
+    if (n["reason"].get<std::string>().find("E9") != std::string::npos) e9 += n["area_m2"].get<double>();
+  EXPECT_NEAR(e9, 7 * 36, 1e-9);
 }
 
 TEST(CliRun, OutWritesEventsAndSummaryByteIdenticallyTwice) {
@@ -417,7 +424,7 @@ TEST(CliRun, ClearanceIsReportedAndErrorModeExitsFourWithTheOutputsWritten) {
   ASSERT_EQ(r.rc, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   const auto& c = j["clearance"];
-  EXPECT_GT(c["manoeuvres_checked"].get<int>(), 50);
+  EXPECT_GT(c["operations_checked"].get<int>(), 50);
   EXPECT_GT(c["leaving_field"].get<int>(), 0);
   EXPECT_LT(c["worst"]["min_clearance_m"].get<double>(), 0.0);
   EXPECT_TRUE(c["worst"]["leaves_field"].get<bool>());
@@ -426,7 +433,7 @@ TEST(CliRun, ClearanceIsReportedAndErrorModeExitsFourWithTheOutputsWritten) {
   fs::remove_all(out);
   r = tillsim("run " + scenario_path("paper/default.yaml") + " --set clearance.mode=error --out " + out.string());
   EXPECT_EQ(r.rc, 4);
-  EXPECT_NE(r.err.find("manoeuvres of the semi_continuous plan leave the field (clearance.mode: error)"), std::string::npos)
+  EXPECT_NE(r.err.find("operations of the semi_continuous plan leave the field or its margin (clearance.mode: error)"), std::string::npos)
       << r.err;
   EXPECT_TRUE(fs::exists(out / "events.csv") && fs::exists(out / "summary.json") && fs::exists(out / "path.svg"));
   r = tillsim("run " + scenario_path("paper/default.yaml") + " --set clearance.mode=off");
@@ -446,12 +453,13 @@ TEST(CliHeadland, AUTurnNeedsTheReachOfTheTractorsFrontCornerAndBadFootprintsExi
     EXPECT_EQ(r.rc, 0) << r.err;
     return nlohmann::json::parse(r.out)["min_headland_m"].get<double>();
   };
-  // Hand: the U turn's first quarter arc turns about (0, r) in the vehicle frame; the tractor's
-  // outer front corner, (length − rear overhang, −width/2), is √((3.02 − 0.6)² + (2.65 + 0.82)²)
-  // = 4.231 m from that centre and swings straight out towards the bund on the way; nothing else
-  // of the footprint reaches as far (the plow trails inside the turn).
-  EXPECT_NEAR(need(""), std::hypot(3.02 - 0.6, 2.65 + 0.82), 2e-3);
-  EXPECT_NEAR(need(" --tractor-length-m 4 --tractor-width-m 2"), std::hypot(4 - 0.6, 2.65 + 1), 2e-3);
+  // Hand: the turn starts where the implement lifts with its front on the headland's edge, the
+  // hitch offset (0.75 m) past it. The U turn's first quarter arc turns about (0, r) in the vehicle
+  // frame; the tractor's outer front corner, (length − rear overhang, −width/2), is
+  // √((3.02 − 0.6)² + (2.65 + 0.82)²) = 4.231 m from that centre and swings straight out towards
+  // the bund on the way; nothing else of the footprint reaches as far (the plow trails inside).
+  EXPECT_NEAR(need(""), 0.75 + std::hypot(3.02 - 0.6, 2.65 + 0.82), 2e-3);
+  EXPECT_NEAR(need(" --tractor-length-m 4 --tractor-width-m 2"), 0.75 + std::hypot(4 - 0.6, 2.65 + 1), 2e-3);
   EXPECT_NEAR(need(" --point"), 2.65, 2e-3);  // a point on a U turn needs r (docs/formulas.md §2.4)
   const auto r = tillsim("headland --rear-overhang-m 3.1");
   EXPECT_EQ(r.rc, 2);

@@ -37,8 +37,11 @@ TEST(CliRotaryRun, ThePapersFieldTilledWithTheBooksStandardCase) {
   EXPECT_NEAR(t["bite_area_m2"].get<double>() * 1e4, 95.0482, 5e-5);
   // v_r − v = 0.25 · 375π/30 − 0.5 = 9.31748 m/s at the bottom of the path, (2.11) at y = 0.
   EXPECT_NEAR(t["tip_speed_bottom_m_s"].get<double>(), 0.25 * 375 * M_PI / 30 - 0.5, 1e-9);
-  // The field loosened once: 10 000 m² · 0.12 m · (1 − 0.95175 / (8 · 12)).
-  EXPECT_NEAR(t["loosened_soil_m3"].get<double>(), 1e4 * 0.12 * (1 - 0.95175 / 96), 0.01);
+  // The field loosened once, but for the strips beside the bunds that placing the machine leaves:
+  // (10 000 m² − unplowed) · 0.12 m · (1 − 0.95175 / (8 · 12)).
+  const double unplowed_m2 = j["area"]["unplowed_m2"].get<double>();
+  EXPECT_GT(unplowed_m2, 0.0);
+  EXPECT_NEAR(t["loosened_soil_m3"].get<double>(), (1e4 - unplowed_m2) * 0.12 * (1 - 0.95175 / 96), 0.01);
   for (const auto& c : t["checks"]) EXPECT_TRUE(c["passed"].get<bool>()) << c["code"];
   EXPECT_EQ(t["checks"].size(), 6u);
 
@@ -63,8 +66,9 @@ TEST(CliRotaryRun, ThePapersFieldTilledWithTheBooksStandardCase) {
   // The movement data are the upland Andosol's, so a paddy is flagged.
   EXPECT_TRUE(std::any_of(o["transfer"]["flags"].begin(), o["transfer"]["flags"].end(),
                           [](const auto& f) { return f.template get<std::string>().rfind("soil_not_in_data", 0) == 0; }));
-  // The clipped last inner strip is worked twice: 0.8 m × (200 − 2·7) m = 148.8 m², R applied twice.
-  EXPECT_NEAR(o["worked_twice"]["area_m2"].get<double>(), 148.8, 1e-6);
+  // The clipped last inner strip is worked twice: 0.8 m × (200 − 2·7) m = 148.8 m², R applied
+  // twice; and each ring pass moved in from a bund overlaps its neighbour by what it leaves.
+  EXPECT_NEAR(o["worked_twice"]["area_m2"].get<double>(), 148.8 + unplowed_m2, 1e-6);
   EXPECT_TRUE(o["worked_twice"]["extrapolated"].get<bool>());
   // Clods: the paddy row nearest 80 mm is Table 3-3-9's base (46-50 mm): a 0.0237, b 0.0861, so
   // the mean is (Γ(1.5) − 0.0861)/0.0237 = 33.76 mm; an up-cut row for a down-cut rotor, flagged.
@@ -76,7 +80,9 @@ TEST(CliRotaryRun, ThePapersFieldTilledWithTheBooksStandardCase) {
   }
   EXPECT_NE(r.out.find("soil outcomes (seed 002, EMPIRICAL DEFAULTS, not a model)"), std::string::npos);
 
-  // Every working pass runs at the tilling speed: duration = length / 0.5 m/s.
+  // Every working pass runs at the tilling speed: an inner pass's tiller is lowered with its rear on
+  // the headland's edge and lifted with its front on the other, so the tractor drives the length
+  // less the tiller's 1.0 m: duration = (length − 1.0) / 0.5 m/s; a ring pass no more than that.
   std::istringstream events(slurp(dir / "events.csv"));
   std::string line;
   std::getline(events, line);
@@ -89,7 +95,8 @@ TEST(CliRotaryRun, ThePapersFieldTilledWithTheBooksStandardCase) {
     if (f[2] != "work") continue;  // seq, agent, kind, part, start_s, end_s, duration_s, weight, length_m
     ++passes;
     work_s += std::stod(f[6]);
-    EXPECT_NEAR(std::stod(f[6]), std::stod(f[8]) / 0.5, 1e-6) << line;
+    if (f[3] == "inner") EXPECT_NEAR(std::stod(f[6]), (std::stod(f[8]) - 1.0) / 0.5, 1e-6) << line;
+    else EXPECT_LE(std::stod(f[6]), (std::stod(f[8]) - 1.0) / 0.5 + 1e-6) << line;
   }
   // 23 inner passes across 50 − 2·7 = 36 m at 1.6 m (⌈22.5⌉) and 5 laps of 4 sides in the 7 m ring (⌈4.375⌉).
   EXPECT_EQ(passes, 23 + 20);

@@ -78,17 +78,17 @@ TEST(CliRunSummary, HoursAndHoursPerHectareBesideSeconds) {
   const auto r = tillsim("run " + kDefault);
   ASSERT_EQ(r.rc, 0);
   EXPECT_NE(r.out.find("method semi_continuous: total 15493.05 s (4.30 h, 4.30 h/ha)"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("  semi_continuous    15493.05 s  (4.30 h, 4.30 h/ha)  71 of 91 manoeuvres"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  semi_continuous    15493.05 s  (4.30 h, 4.30 h/ha)  36 of 183 operations"), std::string::npos) << r.out;
 }
 
-TEST(CliRunSummary, TheMethodTableSaysPerMethodHowManyManoeuvresLeaveTheFieldAndByHowMuch) {
-  // Measured on the paper's field with its tractor and plow (the plan's reference point is the rear
-  // axle, so the implement trails over the bund at every corner and reverse run).
+TEST(CliRunSummary, TheMethodTableSaysPerMethodHowManyOperationsLeaveTheFieldAndByHowMuch) {
+  // Measured on the paper's field with its tractor and plow: at the paper's 7 m headland the inner
+  // block's Ω turns, which start where the plow lifts, swing the tractor over the end bunds.
   const auto r = tillsim("run " + kDefault);
   ASSERT_EQ(r.rc, 0);
-  EXPECT_NE(r.out.find("  mixed              15809.77 s  (4.39 h, 4.39 h/ha)  119 of 171 manoeuvres leave the field, the worst by 3.73 m\n"),
+  EXPECT_NE(r.out.find("  mixed              15809.77 s  (4.39 h, 4.39 h/ha)  75 of 263 operations leave the field, the worst by 2.65 m\n"),
             std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("71 of 91 manoeuvres leave the field, the worst by 4.23 m  <- chosen\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("36 of 183 operations leave the field, the worst by 2.44 m  <- chosen\n"), std::string::npos) << r.out;
   // Off, nothing is said per method.
   const auto off = tillsim("run " + kDefault + " --set clearance.mode=off");
   EXPECT_NE(off.out.find("  semi_continuous    15493.05 s  (4.30 h, 4.30 h/ha)  <- chosen\n"), std::string::npos) << off.out;

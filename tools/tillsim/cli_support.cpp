@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "tillsim/core/parse.hpp"
+#include "tillsim/scenario/load.hpp"
 
 namespace tillsim::cli {
 
@@ -42,5 +43,19 @@ std::string option_name(std::string_view member) {
   return s;
 }
 
+
+std::vector<scenario::Override> overrides(const std::vector<std::string>& sets) {
+  std::vector<scenario::Override> out;
+  for (const auto& s : sets) out.push_back(scenario::parse_override(s));
+  return out;
+}
+
+/// The repeatable `--set KEY=VALUE`; one value per use, so `run --set k=v SCENARIO` leaves SCENARIO alone.
+void add_set_option(CLI::App* sub, std::vector<std::string>& sets) {
+  sub->add_option("--set", sets, "Override one scenario key, e.g. --set field.width_m=28 (repeatable)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false)
+      ->take_all();
+}
 
 }  // namespace tillsim::cli

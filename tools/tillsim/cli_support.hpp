@@ -3,8 +3,13 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <CLI/CLI.hpp>
+
+namespace tillsim::scenario {
+struct Override;
+}
 
 namespace tillsim::cli {
 
@@ -25,6 +30,11 @@ enum ExitCode : int {
 
 /// Prints "tillsim <sub>: <option>: <message>" to stderr.
 void usage_error(std::string_view subcommand, std::string_view option, std::string_view message);
+
+/// The `--set KEY=VALUE` overrides, parsed (a usage error names a malformed one).
+[[nodiscard]] std::vector<scenario::Override> overrides(const std::vector<std::string>& sets);
+/// The repeatable `--set KEY=VALUE`; one value per use, so `run --set k=v SCENARIO` leaves SCENARIO alone.
+void add_set_option(CLI::App* sub, std::vector<std::string>& sets);
 
 /// "--width-m" for the model member "width_m".
 [[nodiscard]] std::string option_name(std::string_view member);

@@ -1,4 +1,5 @@
-// `tillsim headland`: the smallest headland in which a turn fits, by bisection on the clearance check.
+// `tillsim headland`: the headland a scenario's machine needs, per method, by simulating the plans;
+// or, without a scenario, the smallest headland in which one turn fits, by bisection.
 #include <memory>
 #include <string>
 
@@ -9,6 +10,10 @@
 #include "commands.hpp"
 #include "tillsim/check/clearance.hpp"
 #include "tillsim/core/tidy.hpp"
+#include "tillsim/plan/method.hpp"
+#include "tillsim/run/headland.hpp"
+#include "tillsim/scenario/load.hpp"
+#include "tillsim/vehicle/footprint.hpp"
 
 namespace tillsim::cli {
 namespace {
@@ -24,9 +29,65 @@ struct Options {
   vehicle::TractorDef tractor;
   vehicle::ImplementDef implement;
   bool json = false;
+  std::string scenario_path;
+  std::vector<std::string> sets;
+  std::string method;
 };
 
+/// The scenario form: every method's narrowest headland, by simulating the whole plan.
+int run_scenario(const Options& o) {
+  const scenario::Scenario s = scenario::load_file(o.scenario_path, overrides(o.sets));
+  std::optional<std::string> method;
+  if (!o.method.empty()) {
+    if (!plan::find_method(o.method)) {
+      std::string names;
+      for (const auto* m : plan::methods()) names += (names.empty() ? "" : ", ") + std::string(m->name());
+      usage_error("headland", "--method", fmt::format("unknown method '{}' (one of {})", o.method, names));
+      return kUsageError;
+    }
+    method = o.method;
+  }
+  const auto found = run::find_min_headland(s, method);
+  json methods = json::object();
+  std::string text = fmt::format(
+      "narrowest headland on a 1 cm grid at which no operation of the plan leaves the field{} ({} × {} m field; widths "
+      "{:.2f} to {:.2f} m simulated, {} per method):\n",
+      s.clearance.margin_m > 0 ? fmt::format(" or comes within {:g} m of a bund", s.clearance.margin_m) : "", s.field.width_m,
+      s.field.length_m, found.from_m, found.to_m, found.widths);
+  for (const auto& a : found.methods) {
+    json m;
+    m["min_headland_m"] = a.min_headland_m ? json(tidy(*a.min_headland_m)) : json(nullptr);
+    if (a.min_headland_m) {
+      m["total_s_at_min"] = tidy(a.total_s_at_min);
+      m["limiting_operation"] = a.limiting_operation;
+      json again = json::array();
+      for (double w : a.fails_again_at_m) again.push_back(tidy(w));
+      m["fails_again_at_m"] = again;
+      text += fmt::format("  {:<16} {:.2f} m  (total {:.2f} s there; 1 cm less: {}){}\n", a.method, *a.min_headland_m,
+                          a.total_s_at_min, a.limiting_operation,
+                          a.fails_again_at_m.empty() ? ""
+                                                     : fmt::format("; leaves again at {} wider widths, the first {:.2f} m",
+                                                                   a.fails_again_at_m.size(), a.fails_again_at_m.front()));
+    } else {
+      m["reason"] = a.reason;
+      text += fmt::format("  {:<16} none: {}\n", a.method, a.reason);
+    }
+    methods[a.method] = m;
+  }
+  text += fmt::format("below {:.2f} m no plan fits: {}\n", found.from_m, found.bound_why);
+  text += "the plan's turns start where the implement lifts (its front on the headland's edge)\n";
+  if (o.json) {
+    json j{{"methods", methods},
+           {"searched", {{"from_m", tidy(found.from_m)}, {"to_m", tidy(found.to_m)}, {"step_m", 0.01}, {"bound", found.bound_why}}}};
+    fmt::print("{}\n", j.dump(2));
+  } else {
+    fmt::print("{}", text);
+  }
+  return kOk;
+}
+
 int run(const Options& o) {
+  if (!o.scenario_path.empty()) return run_scenario(o);
   if (!o.point && o.tractor.rear_overhang_m >= o.tractor.length_m) {
     usage_error("headland", "--rear-overhang-m", "must be less than --tractor-length-m");
     return kUsageError;
@@ -35,11 +96,14 @@ int run(const Options& o) {
   const auto fp = o.point ? vehicle::point_footprint() : vehicle::make_footprint(o.tractor, o.implement);
   json types = json::object();
   std::string text = fmt::format("smallest headland at r = {:g} m, interval {:g} m, {}:\n", o.radius_m, o.interval_m,
-                                 o.point ? "a point footprint (the path itself)" : "the tractor and implement footprint");
+                                 o.point ? "a point footprint (the path itself)"
+                                         : "the tractor and implement footprint, the turn starting where the implement lifts "
+                                           "with its front on the headland's edge");
   bool any = false;
   for (auto t : turn::kTurnTypes) {
     if (o.type != "all" && o.type != turn::name(t)) continue;
-    const auto l = check::min_headland_m(*checker, t, o.radius_m, o.interval_m, fp);
+    const auto l = check::min_headland_m(*checker, t, o.radius_m, o.interval_m, fp,
+                                         o.point ? 0.0 : vehicle::reach(o.tractor, o.implement).implement_front_m);
     any |= l.has_value();
     types[std::string(turn::name(t))] = l ? json(tidy(*l)) : json(nullptr);
     text += fmt::format("  {:<9} {}\n", turn::name(t),
@@ -76,7 +140,12 @@ int run(const Options& o) {
 
 Runner add_headland(CLI::App& app) {
   auto o = std::make_shared<Options>();
-  CLI::App* sub = app.add_subcommand("headland", "Smallest headland in which a turn fits (Box2D clearance, bisection)");
+  CLI::App* sub = app.add_subcommand(
+      "headland", "Narrowest headland a scenario's machine needs, per method (simulating the plans); or, without a "
+                  "scenario, the smallest headland in which one turn fits (Box2D clearance, bisection)");
+  sub->add_option("scenario", o->scenario_path, "Scenario file (YAML): search every method's plan")->type_name("SCENARIO");
+  add_set_option(sub, o->sets);
+  sub->add_option("--method", o->method, "With a scenario: only this peripheral method");
   std::vector<std::string> types{"all"};
   for (auto t : turn::kTurnTypes) types.emplace_back(turn::name(t));
   sub->add_option("--type", o->type, "Turn type, or all")->check(CLI::IsMember(types))->capture_default_str();

@@ -26,12 +26,6 @@ struct RunOptions {
   std::string svg_path;
 };
 
-std::vector<scenario::Override> overrides(const std::vector<std::string>& sets) {
-  std::vector<scenario::Override> out;
-  for (const auto& s : sets) out.push_back(scenario::parse_override(s));
-  return out;
-}
-
 namespace fs = std::filesystem;
 
 /// The files the options ask for, each with the option that asks: two options on one file, or an
@@ -97,8 +91,8 @@ int run(const RunOptions& o) {
   // The outputs are written either way: they show where the footprint leaves the field.
   const auto& c = result.result().clearance;
   if (s.clearance.mode == check::ClearanceMode::error && c.leaving > 0) {
-    fmt::print(stderr, "tillsim run: {} of {} manoeuvres of the {} plan leave the field (clearance.mode: error); {}",
-               c.leaving, c.manoeuvres, result.result().plan.method_name(), report::clearance_text(result.result()));
+    fmt::print(stderr, "tillsim run: {} of {} operations of the {} plan leave the field or its margin (clearance.mode: error); {}",
+               c.leaving, c.checked_ops, result.result().plan.method_name(), report::clearance_text(result.result()));
     return kCheckFailed;
   }
   if (const auto& flags = result.result().plan.flags; s.clearance.mode == check::ClearanceMode::error && !flags.empty()) {
@@ -128,14 +122,6 @@ int validate(const ValidateOptions& o) {
     }
   }
   return rc;
-}
-
-/// The repeatable `--set KEY=VALUE`; one value per use, so `run --set k=v SCENARIO` leaves SCENARIO alone.
-void add_set_option(CLI::App* sub, std::vector<std::string>& sets) {
-  sub->add_option("--set", sets, "Override one scenario key, e.g. --set field.width_m=28 (repeatable)")
-      ->type_name("KEY=VALUE")
-      ->allow_extra_args(false)
-      ->take_all();
 }
 
 }  // namespace

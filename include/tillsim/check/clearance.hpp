@@ -30,6 +30,9 @@ struct ClearanceDef {
   /// that comes within 5 mm of a bund, and such a step is searched to 0.1 mm; elsewhere the
   /// spacing bounds how far a reported minimum can sit above the true one.
   double step_m = 0.1;
+  /// How close to a bund any part of the tractor or implement may come, m. The planners place the
+  /// machine so that it keeps this distance where it can; an operation that comes closer does not fit.
+  double margin_m = 0.0;
 };
 
 /// The field's boundary (its bunds), as it is: convex or not.
@@ -71,10 +74,13 @@ class ClearanceChecker {
 [[nodiscard]] Clearance brute_force_clearance(const path::Path& p, const vehicle::Footprint& fp, const Boundary& field,
                                               double step_m = 0.05);
 
-/// The smallest headland width in which a 180° turn of `type` at interval x stays inside the field
-/// (bisection on the checker, to `tol_m`), for a field that is wide enough on both sides. The turn
-/// starts where the pass ends, on the headland's inner edge. Empty outside the type's domain.
+/// The smallest headland width in which a 180° turn of `type` at interval x (between the reference
+/// point's lines) stays inside the field (bisection on the checker, to `tol_m`), for a field that is
+/// wide enough on both sides. The turn starts `lift_ahead_m` past the headland's inner edge (where
+/// the implement lifts with its front on the edge: its offset behind the axle). Empty outside the
+/// type's domain.
 [[nodiscard]] std::optional<double> min_headland_m(const ClearanceChecker& checker, turn::TurnType type, double radius_m,
-                                                   double interval_m, const vehicle::Footprint& fp, double tol_m = 1e-3);
+                                                   double interval_m, const vehicle::Footprint& fp,
+                                                   double lift_ahead_m = 0.0, double tol_m = 1e-3);
 
 }  // namespace tillsim::check

@@ -88,6 +88,15 @@ struct Breakdown {
 /// to the next; a forward-only path would loop.
 [[nodiscard]] std::optional<Path> sideways_shift(const Pose& from, const Pose& to, double radius_m);
 
+/// A 90° change of heading as a driver makes it beside a bund: on (or back) along the heading to
+/// where a quarter arc of r lands on `to`'s line, the arc, then along that line (reversing where
+/// `to` lies behind) to `to`. Empty unless the headings differ by ±90°.
+[[nodiscard]] std::optional<Path> quarter_turn(const Pose& from, const Pose& to, double radius_m);
+/// A lane change to a pose with the same heading: forward on two opposite arcs, each turning at
+/// most `max_angle_rad` (of radius r or more), onto `to`'s line, then straight along it to `to`.
+/// A small angle keeps the machine's ends from swinging wider than the lane it moves into. Empty
+/// unless the headings are the same.
+[[nodiscard]] std::optional<Path> lane_change(const Pose& from, const Pose& to, double radius_m, double max_angle_rad);
 /// The transfer between two poses: a sideways shift where one applies, else the Dubins path.
 [[nodiscard]] Path transfer(const Pose& from, const Pose& to, double radius_m);
 

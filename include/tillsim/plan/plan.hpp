@@ -60,6 +60,8 @@ struct PlanInput {
   vehicle::ImplementDef implement;
   PlanDef plan;
   Accounting accounting = Accounting::discrete;
+  /// clearance.margin_m: how close to a bund the machine may come; a discrete plan places it so.
+  double margin_m = 0.0;
   /// Give every operation its path. Without, only transfers have one: the plan, its times under
   /// a model that does not read paths, and its totals are the same, several times faster (sweeps).
   bool paths = true;

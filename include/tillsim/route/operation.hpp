@@ -55,6 +55,9 @@ struct Operation {
   std::optional<turn::TurnType> turn_type;  ///< turns only
   PaperMeasure paper;
   double worked_width_m = 0.0;  ///< width plowed (the last strip may be clipped); 0 when not working
+  /// Of the paper's length, what the implement does not reach as the machine is driven (it stops
+  /// short of a bund, or keeps the margin behind); worked area leaves it out.
+  double unworked_m = 0.0;
   /// How many such operations this one stands for: 1, except in fractional accounting, where one
   /// operation is priced for a real number of them (the closed form's counts).
   double weight = 1.0;
@@ -63,7 +66,7 @@ struct Operation {
   /// transfers when the plan was built without paths.
   path::Path path;
   /// Worked area of this operation, weight included, m².
-  [[nodiscard]] double worked_area_m2() const { return weight * worked_width_m * paper.length_m; }
+  [[nodiscard]] double worked_area_m2() const { return weight * worked_width_m * (paper.length_m - unworked_m); }
 };
 
 }  // namespace tillsim::route

@@ -47,15 +47,19 @@ struct ClosedForm {
   std::string note;
 };
 
-/// The footprint swept along every manoeuvre (every operation but a straight working pass) against
-/// the bunds, when the scenario's clearance.mode is not off.
+/// The footprint swept along every operation, working passes included, against the bunds, when the
+/// scenario's clearance.mode is not off.
 struct ClearanceReport {
   bool checked = false;
-  std::vector<std::optional<check::Clearance>> by_op;  ///< one per plan operation; empty for passes
-  std::size_t manoeuvres = 0;                          ///< operations checked
-  std::size_t leaving = 0;                             ///< of them, those whose footprint leaves the field
+  std::vector<std::optional<check::Clearance>> by_op;  ///< one per plan operation
+  std::size_t checked_ops = 0;                         ///< operations checked
+  std::size_t leaving = 0;                             ///< of them, those that come closer to a bund than the margin
+  double margin_m = 0.0;                               ///< clearance.margin_m
   std::vector<std::string> bunds;                      ///< the field's edges, by name (field::Boundary)
-  std::vector<std::size_t> leaving_by_bund;            ///< per edge: manoeuvres whose worst pose is measured to it
+  std::vector<std::size_t> leaving_by_bund;            ///< per edge: leaving operations whose worst pose is measured to it
+  /// Whether an operation's clearance leaves the field or comes closer than the margin (by more than
+  /// 0.1 mm, the resolution of the checker's single-precision distances).
+  [[nodiscard]] bool leaves(const check::Clearance& m) const { return m.crosses || m.min_clearance_m < margin_m - 1e-4; }
   std::optional<std::size_t> worst_op;                 ///< the operation with the smallest clearance
   [[nodiscard]] const check::Clearance& worst() const { return *by_op[*worst_op]; }
 };
@@ -112,6 +116,9 @@ struct Options {
   /// Only the totals, breakdowns and accounting matter (sweeps): operations get no paths when the
   /// time model does not read them and clearance is off. The numbers are the same either way.
   bool summary_only = false;
+  /// Whether a plan fits is all that matters (the headland search): the clearance check stops at
+  /// the first operation that leaves, so `leaving` is 0 or 1 and the worst is that one.
+  bool first_leaving_only = false;
 };
 
 /// Why a scenario cannot be run: no method can work its field (the method asked for, or every

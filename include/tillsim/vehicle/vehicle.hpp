@@ -41,6 +41,11 @@ struct ImplementDef {
   double hitch_offset_m = 0.75;  ///< from the rear axle back to the implement's front (the lower-link hitch points)
   double length_m = 1.5;         ///< along the tractor, hitch frame to the rear bottom's tail
   double body_width_m = 0.9;     ///< overall width across (the cut is width_m; moldboards and frame reach wider)
+  /// The cut's centre, to the right of the tractor's centre line (negative: to the left); the
+  /// implement's body is centred on the cut. For a mounted plow the right rear tyre runs in the last
+  /// furrow, so the cut's right edge lies at that tyre's inner face: with the NAA's narrowest rear
+  /// tread, 48 in (1.22 m), and 10-28 tyres (0.25 m wide), 0.61 − 0.13 − b/2 = 0.13 m for b = 0.7 m.
+  double lateral_offset_m = 0.13;
 
   // kind: rotary_tiller only (docs/scenario-schema.md). The defaults are the book's standard case
   // (r = 25 cm, z = 1, n = 375 rpm, p = 8 cm, hence 0.5 m/s; h = 12 cm). Of rotor speed, forward

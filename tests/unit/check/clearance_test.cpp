@@ -117,13 +117,13 @@ TEST(Clearance, AnExcursionBetweenTwoSamplesOnTheBundIsFound) {
 TEST(Headland, APointFootprintOnAUTurnNeedsExactlyR) {
   const auto box2d = make_box2d_checker(0.005);
   for (double r : {2.65, 4.0}) {
-    const auto l = min_headland_m(*box2d, turn::TurnType::u, r, 2.5 * r, vehicle::point_footprint(), 1e-4);
+    const auto l = min_headland_m(*box2d, turn::TurnType::u, r, 2.5 * r, vehicle::point_footprint(), 0.0, 1e-4);
     ASSERT_TRUE(l);
     EXPECT_NEAR(*l, r, 2e-4) << r;  // the sampled apex lies within the step of the true one
   }
   // Ω reaches r + √(4r² − (r + x/2)²) (docs/formulas.md §2.4).
   const double r = 2.65, x = 0.7;
-  const auto l = min_headland_m(*box2d, turn::TurnType::omega, r, x, vehicle::point_footprint(), 1e-4);
+  const auto l = min_headland_m(*box2d, turn::TurnType::omega, r, x, vehicle::point_footprint(), 0.0, 1e-4);
   ASSERT_TRUE(l);
   EXPECT_NEAR(*l, r + std::sqrt(4 * r * r - std::pow(r + x / 2, 2)), 2e-4);
   EXPECT_FALSE(min_headland_m(*box2d, turn::TurnType::u, r, 1.0, vehicle::point_footprint()));  // outside U's domain

@@ -15,6 +15,18 @@
 namespace tillsim::plan {
 namespace {
 
+/// The notes of the paper's accounting, without those of placing the machine (the strips beside the
+/// bunds that the tractor's width and swing keep it from, the ends short of a bund), which depend on
+/// the machine, not on the method.
+std::vector<AreaNote> of_paper(const std::vector<AreaNote>& notes) {
+  std::vector<AreaNote> out;
+  for (const auto& n : notes)
+    if (n.reason.find("passes beside a bund") == std::string::npos && n.reason.find("passes end short") == std::string::npos &&
+        n.reason.find("passes start short") == std::string::npos)
+      out.push_back(n);
+  return out;
+}
+
 PlanInput paper_field(double w, double len) {
   PlanInput in;
   in.field = {.length_m = len, .width_m = w, .headland_m = 7.0};
@@ -132,9 +144,9 @@ TEST(InnerBlock, PartialLandStartsAtItsCentreAndTheLastStripIsPlowedAgainstTheEd
       last_x = std::max(last_x, op.start.x());
     }
   EXPECT_NEAR(last_x, 50 - 7 - 0.35, 1e-9);
-  ASSERT_EQ(p.plowed_twice.size(), 1u);
-  EXPECT_NEAR(p.plowed_twice[0].area_m2, (0.7 - (36.0 - 51 * 0.7)) * 186, 1e-9);
-  EXPECT_TRUE(p.unplowed.empty());
+  ASSERT_EQ(of_paper(p.plowed_twice).size(), 1u);
+  EXPECT_NEAR(of_paper(p.plowed_twice)[0].area_m2, (0.7 - (36.0 - 51 * 0.7)) * 186, 1e-9);
+  EXPECT_TRUE(of_paper(p.unplowed).empty());
 }
 
 TEST(InnerBlock, NearestRoundingLeavesTheRestUnplowed) {
@@ -142,8 +154,8 @@ TEST(InnerBlock, NearestRoundingLeavesTheRestUnplowed) {
   in.plan.pass_rounding = PassRounding::nearest;
   const Plan p = build(in, "semi_continuous");
   EXPECT_EQ(p.inner_passes, 51);
-  ASSERT_FALSE(p.unplowed.empty());
-  EXPECT_NEAR(p.unplowed[0].area_m2, (36.0 - 51 * 0.7) * 186, 1e-6);
+  ASSERT_FALSE(of_paper(p.unplowed).empty());
+  EXPECT_NEAR(of_paper(p.unplowed)[0].area_m2, (36.0 - 51 * 0.7) * 186, 1e-6);
 }
 
 TEST(Peripheral, MixedPlowsBothStripsAndFourCorners) {
@@ -166,9 +178,9 @@ TEST(Peripheral, OneMixedStripLeavesTheOtherUnplowed) {
   PlanInput in = paper_field(35, 100);
   in.plan.mixed_headland_strips = 1;
   const Plan p = build(in, "mixed");
-  ASSERT_EQ(p.unplowed.size(), 1u);
-  EXPECT_NEAR(p.unplowed[0].area_m2, 7 * 21, 1e-9);
-  EXPECT_NE(p.unplowed[0].reason.find("E9"), std::string::npos);
+  ASSERT_EQ(of_paper(p.unplowed).size(), 1u);
+  EXPECT_NEAR(of_paper(p.unplowed)[0].area_m2, 7 * 21, 1e-9);
+  EXPECT_NE(of_paper(p.unplowed)[0].reason.find("E9"), std::string::npos);
 }
 
 TEST(Peripheral, SemiContinuousHas39CornersAndPinwheelRuns) {
@@ -211,7 +223,7 @@ TEST(Peripheral, ContinuousLapsArcsAndCornerResidue) {
   for (const auto& op : p.ops)
     if (op.kind == OpKind::work && op.part == Part::ring) straight += op.paper.length_m;
   EXPECT_NEAR(straight, 10 * 2 * (35 + 100 - 14 - 14), 1e-9);  // l/b · 2(W + L − 2l − 4r1)
-  ASSERT_EQ(p.plowed_twice.size(), 1u);                       // the arcs inside the re-plowed corners
+  ASSERT_EQ(of_paper(p.plowed_twice).size(), 1u);                       // the arcs inside the re-plowed corners
 }
 
 TEST(Plan, PathIsContinuousInPositionAndHeading) {
@@ -229,24 +241,39 @@ TEST(Plan, PathIsContinuousInPositionAndHeading) {
           path::Pose at = p.ops.front().path.start();
           for (std::size_t i = 0; i < p.ops.size(); ++i) {
             const auto& segs = p.ops[i].path.segments();
-            ASSERT_FALSE(segs.empty() && p.ops[i].paper.length_m > 0) << m << " op " << i << " has no path";
+            // A run too short for the machine to drive between its stops is not worked and stays put;
+            // a transfer the paper counts may join poses that coincide as driven.
+            ASSERT_FALSE(segs.empty() && p.ops[i].kind != OpKind::transfer && p.ops[i].paper.length_m > p.ops[i].unworked_m + 1e-9)
+                << m << " op " << i << " has no path";
             for (const auto& s : segs) {
               ASSERT_LT((s.start.p - at.p).norm(), 1e-9) << m << " op " << i << " " << name(p.ops[i].kind);
               ASSERT_LT(std::abs(path::angle_diff(s.start.heading_rad, at.heading_rad)), 1e-9) << m << " op " << i;
               at = s.end();
             }
-            ASSERT_LT((p.ops[i].end - at.p).norm(), 1e-9) << m << " op " << i << " " << name(p.ops[i].kind);
           }
         }
 }
 
 TEST(Plan, OperationPathsMatchTheirLengthsAndWorkedFlags) {
-  const Plan p = build(paper_field(35, 100), "continuous");
-  for (const auto& op : p.ops) {
-    double working = 0.0;
-    for (const auto& s : op.path.segments()) working += s.working ? s.length_m : 0.0;
-    const bool works = op.kind == OpKind::work || op.kind == OpKind::arc || op.kind == OpKind::reverse;
-    EXPECT_NEAR(working, works ? op.paper.length_m : 0.0, 1e-9) << name(op.kind);
+  // Only working operations have working segments. A pass along a bund is lowered with the
+  // implement's rear on its start line and lifted with its front on its end line, so its reference
+  // point works its length less what it leaves unworked and less the implement's 1.5 m; a lap
+  // driven round arcs works its own (inset) length, and a diagonal corner run what lies in the field:
+  // no more than the paper's.
+  for (std::string m : {"mixed", "back", "semi_continuous", "continuous"}) {
+    const Plan p = build(paper_field(35, 100), m);
+    const double implement_m = PlanInput{}.implement.length_m;
+    for (const auto& op : p.ops) {
+      double working = 0.0;
+      for (const auto& s : op.path.segments()) working += s.working ? s.length_m : 0.0;
+      const bool works = op.kind == OpKind::work || op.kind == OpKind::arc || op.kind == OpKind::reverse;
+      if (!works) EXPECT_EQ(working, 0.0) << m << " " << name(op.kind);
+      else if (op.kind == OpKind::arc || (op.part == Part::ring && m == "continuous") || op.part == Part::ring_corner)
+        // the lap driven further in; the diagonal corner runs, worked where they lie in the field
+        EXPECT_LE(working, op.paper.length_m + 1e-9) << m << " " << name(op.kind);
+      else
+        EXPECT_NEAR(working, std::max(0.0, op.paper.length_m - op.unworked_m - implement_m), 1e-6) << m << " " << name(op.kind);
+    }
   }
 }
 

@@ -58,9 +58,19 @@ TEST(RegisteredMethod, BestSimulatesItAndItsPlanWorksTheWholeField) {
   const auto& m = r.methods[4];
   EXPECT_EQ(m.plan.method_name(), "end_lands");
   // Hand: inner 50 × 186 m plus two 50 × 7 m headlands, 10 strips of 0.7 m each: the whole 1 ha,
-  // with the inner block's clipped last strip (0.3 m) plowed twice over 0.4 m × 186 m = 74.4 m².
-  EXPECT_NEAR(m.area.unplowed_m2, 0.0, 1e-9);
-  EXPECT_NEAR(m.area.plowed_twice_m2, 74.4, 1e-6);
+  // with the inner block's clipped last strip (0.3 m) plowed twice over 0.4 m × 186 m = 74.4 m²,
+  // but for what placing the machine leaves: the strips beside the bunds (each such pass moved in
+  // over its neighbour: as much plowed twice) and the ends of the headland passes, where the
+  // tractor's front stops at the side bund.
+  double beside_m2 = 0.0, placing_m2 = 0.0;
+  for (const auto& n : m.area.unplowed) {
+    EXPECT_NE(n.reason.find("passes"), std::string::npos) << n.reason;
+    placing_m2 += n.area_m2;
+    if (n.reason.find("passes beside a bund") != std::string::npos) beside_m2 += n.area_m2;
+  }
+  EXPECT_GT(placing_m2, beside_m2);  // the headland passes end short of the side bunds
+  EXPECT_NEAR(m.area.unplowed_m2, placing_m2, 1e-9);
+  EXPECT_NEAR(m.area.plowed_twice_m2, 74.4 + beside_m2, 1e-6);
   EXPECT_FALSE(m.closed_form.has_value());  // the paper has no formula for it
   EXPECT_GT(m.total_s, 0.0);
 }

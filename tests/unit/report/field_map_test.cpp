@@ -2,6 +2,7 @@
 // worst pose, and arcs that bend into the headland, not into the field (the classic SVG mistake).
 #include "tillsim/report/field_map.hpp"
 
+#include <algorithm>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -46,8 +47,9 @@ TEST(FieldMap, ParsesAsXmlWithOneGroupPerPassAndPerManoeuvre) {
 }
 
 TEST(FieldMap, TurnsBulgeIntoTheHeadlandTheyTurnIn) {
-  // SVG y points down: a turn at the north end (field y = L − l) must be drawn above its start
-  // (smaller SVG y), one at the south end below it.
+  // SVG y points down: a turn at the north end (field y = L − l) must reach above its start
+  // (smaller SVG y), one at the south end below it (it then drives back into the block to lower
+  // the implement, so it reaches the other way too).
   scenario::Scenario s;
   s.plan.peripheral = "semi_continuous";
   const auto r = run::simulate(s).result();
@@ -64,7 +66,8 @@ TEST(FieldMap, TurnsBulgeIntoTheHeadlandTheyTurnIn) {
     ASSERT_FALSE(ys.empty());
     const double y0 = ys.front();
     const bool north = op.start.y() > s.field.length_m / 2;
-    for (double y : ys) EXPECT_TRUE(north ? y <= y0 + 1e-9 : y >= y0 - 1e-9) << "turn " << g.attribute("data-seq").value();
+    const auto [lo, hi] = std::minmax_element(ys.begin(), ys.end());
+    EXPECT_GT(north ? y0 - *lo : *hi - y0, 1.0) << "turn " << g.attribute("data-seq").value();
     ++checked;
   }
   EXPECT_GT(checked, 40);

@@ -1,6 +1,7 @@
-// Clearance inside a run: every manoeuvre of a plan swept with the footprint against the bunds.
+// Clearance inside a run: every operation of a plan swept with the footprint against the bunds.
 // Expected values: hand calculation from the footprint's dimensions, and the headland bisection
 // (check::min_headland_m) as an independent path to the same number.
+#include <cmath>
 #include <map>
 #include <optional>
 
@@ -21,42 +22,53 @@ scenario::Scenario paper(std::string m) {
 }
 
 TEST(RunClearance, OmegaTurnsOverrunTheHeadlandByWhatTheBisectionSays) {
-  // The 7 m headland against the smallest one in which an Ω turn at x fits (bisection in the
-  // turn's own frame): the run must report 7 − min_headland_m(x) for every inner Ω turn.
+  // The 7 m headland against the smallest one in which an Ω turn at the driven interval fits, the
+  // turn starting where the implement lifts (0.75 m past the headland's edge; bisection in the
+  // turn's own frame): the run must report 7 − min_headland_m for every inner Ω turn.
   const auto s = paper("semi_continuous");
   const auto r = run::simulate(s).result();
   ASSERT_TRUE(r.clearance.checked);
   const auto checker = check::make_box2d_checker(0.01);
   const auto fp = vehicle::make_footprint(s.tractor, s.implement);
   int omegas = 0;
-  std::map<double, std::optional<double>> need_by_interval;
+  std::map<long, std::optional<double>> need_by_interval;
   for (std::size_t i = 0; i < r.plan.ops.size(); ++i) {
     const auto& op = r.plan.ops[i];
     if (op.kind != OpKind::turn || op.turn_type != turn::TurnType::omega) continue;
-    auto [it, fresh] = need_by_interval.try_emplace(op.paper.turn_interval_m);
-    if (fresh) it->second = check::min_headland_m(*checker, turn::TurnType::omega, 2.65, op.paper.turn_interval_m, fp, 1e-4);
+    const auto a = op.path.start();
+    const Eigen::Vector2d left(-std::sin(a.heading_rad), std::cos(a.heading_rad));
+    const double x = std::abs((op.path.end().p - a.p).dot(left));
+    auto [it, fresh] = need_by_interval.try_emplace(std::lround(x * 1e6));
+    if (fresh) it->second = check::min_headland_m(*checker, turn::TurnType::omega, 2.65, x, fp, 0.75, 1e-4);
     const auto& need = it->second;
     ASSERT_TRUE(need);
     const auto& c = *r.clearance.by_op[i];
-    EXPECT_NEAR(c.min_clearance_m, 7.0 - *need, 2e-3) << "op " << i << " x=" << op.paper.turn_interval_m;
-    EXPECT_EQ(c.crosses, *need > 7.0);
+    EXPECT_NEAR(c.min_clearance_m, 7.0 - *need, 2e-3) << "op " << i << " x=" << x;
+    EXPECT_EQ(c.crosses, *need > 7.0 + 1e-3);
     EXPECT_EQ(r.clearance.bunds[c.edge], op.start.y() > 100 ? "north" : "south");
     ++omegas;
   }
   EXPECT_GT(omegas, 10);
 }
 
-TEST(RunClearance, CornersThatReverseTheAxleToTheBundPutTheImplementBeyondIt) {
-  // corner_distance: headland reverses the reference point (the rear axle) to the bund, so the
-  // implement's tail, hitch_offset + length = 0.75 + 1.5 m behind the axle, is 2.25 m over (hand).
-  const auto r = run::simulate(paper("semi_continuous")).result();
-  int corners = 0;
-  for (std::size_t i = 0; i < r.plan.ops.size(); ++i)
-    if (r.plan.ops[i].kind == OpKind::corner) {
-      EXPECT_NEAR(r.clearance.by_op[i]->min_clearance_m, -2.25, 1e-4) << i;
-      ++corners;
-    }
-  EXPECT_EQ(corners, 39);  // 10 laps × 4 corners, less the first: the transfer from the inner block ends there
+TEST(RunClearance, CornersReverseTheImplementToTheMarginAndStayInside) {
+  // A semi-continuous corner reverses until the implement's rear reaches the margin: its clearance
+  // is exactly the margin (hand: the reverse ends there, and the outer laps are moved in so that
+  // the quarter arc keeps it too).
+  for (const double margin : {0.0, 0.3}) {
+    auto s = paper("semi_continuous");
+    s.field.headland_m = 15.0;
+    s.clearance.margin_m = margin;
+    const auto r = run::simulate(s).result();
+    int corners = 0;
+    for (std::size_t i = 0; i < r.plan.ops.size(); ++i)
+      if (r.plan.ops[i].kind == OpKind::corner) {
+        EXPECT_NEAR(r.clearance.by_op[i]->min_clearance_m, margin, 1e-4) << i;
+        ++corners;
+      }
+    EXPECT_EQ(corners, 4 * 22 - 1);  // 22 laps × 4 corners, less the first: the transfer from the inner block ends there
+    EXPECT_EQ(r.clearance.leaving, 0u) << margin;
+  }
 }
 
 TEST(RunClearance, CountsAndTheWorstAgreeWithThePerOperationResults) {
@@ -65,13 +77,13 @@ TEST(RunClearance, CountsAndTheWorstAgreeWithThePerOperationResults) {
     const auto& c = r.clearance;
     std::size_t checked = 0, leaving = 0;
     for (std::size_t i = 0; i < r.plan.ops.size(); ++i) {
-      EXPECT_EQ(c.by_op[i].has_value(), r.plan.ops[i].kind != OpKind::work) << i;
+      EXPECT_TRUE(c.by_op[i].has_value()) << i;  // every operation, working passes included
       if (!c.by_op[i]) continue;
       ++checked;
-      leaving += c.by_op[i]->crosses;
+      leaving += c.leaves(*c.by_op[i]);
       EXPECT_LE(c.worst().min_clearance_m, c.by_op[i]->min_clearance_m);
     }
-    EXPECT_EQ(c.manoeuvres, checked) << m;
+    EXPECT_EQ(c.checked_ops, checked) << m;
     EXPECT_EQ(c.leaving, leaving) << m;
     std::size_t by_bund = 0;
     for (auto n : c.leaving_by_bund) by_bund += n;
@@ -79,45 +91,51 @@ TEST(RunClearance, CountsAndTheWorstAgreeWithThePerOperationResults) {
   }
 }
 
-TEST(RunClearance, AWideHeadlandHoldsEveryTurnAndReverseRunsOverhangByTheRearOverhang) {
-  // A near-point tractor (2 cm, rear overhang 1 cm, no implement body) with a 12 m headland: U and
-  // Ω turns at r = 2.65 reach at most 7.02 m beyond the pass end (docs/formulas.md §2.4), so nothing crosses
-  // the end bunds. The headland corners' reverse runs back the axle exactly to the side bund, so
-  // each overhangs it by the rear overhang, 0.01 m (hand).
+TEST(RunClearance, ANearPointTractorReverseRunsStopWithTheImplementAtTheBund) {
+  // A near-point tractor (2 cm, rear overhang 1 cm, no implement body, the cut centred) with a 12 m
+  // headland: a headland corner's reverse run stops with the implement (a point 0.75 m behind the
+  // axle) on the side bund, so the tractor's rear is 0.74 m from it; the run beside the south bund
+  // has its cut's centre b/2 = 0.35 m from it, so the tractor's side is 0.34 m from it (hand).
   auto s = paper("mixed");
   s.field.headland_m = 12.0;
   s.tractor.length_m = 0.02, s.tractor.width_m = 0.02, s.tractor.rear_overhang_m = 0.01;
   s.implement.length_m = 0.0;
+  s.implement.lateral_offset_m = 0.0;
   const auto r = run::simulate(s).result();
-  EXPECT_EQ(r.clearance.leaving_by_bund[0], 0u);  // south
-  EXPECT_EQ(r.clearance.leaving_by_bund[2], 0u);  // north
   int runs = 0;
+  double least = 1e9;
   for (std::size_t i = 0; i < r.plan.ops.size(); ++i)
     if (r.plan.ops[i].kind == OpKind::reverse) {
-      EXPECT_NEAR(r.clearance.by_op[i]->min_clearance_m, -0.01, 1e-6) << i;
+      const double c = r.clearance.by_op[i]->min_clearance_m;
+      EXPECT_GE(c, 0.34 - 1e-4) << i;
+      least = std::min(least, c);
+      if (r.plan.ops[i].start.y() > 1 && r.plan.ops[i].start.y() < 11) EXPECT_NEAR(c, 0.74, 1e-5) << i;
       ++runs;
     }
+  EXPECT_NEAR(least, 0.34, 1e-4);  // Box2D measures in single precision
   EXPECT_GT(runs, 0);
 }
 
-TEST(RunClearance, ModeOffChecksNothingAndErrorModeMakesBestPreferAPlanThatStaysInside) {
+TEST(RunClearance, ModeOffChecksNothingAndErrorModeMakesBestPreferTheFastestPlanThatFits) {
   auto s = paper("best");
   s.clearance.mode = check::ClearanceMode::off;
   for (const auto& m : run::simulate(s).methods) EXPECT_FALSE(m.clearance.checked);
-  // A near-point tractor without rear overhang, a 12 m headland and W = 49 m (lands of 7 m, so no
-  // Ω turn near a side bund): mixed and back stay inside; the semi-continuous transfer and the
-  // continuous corner runs of l√2 leave it, and both of those are faster.
-  s.field = {.length_m = 200, .width_m = 49, .headland_m = 12};
-  s.tractor.length_m = 0.02, s.tractor.width_m = 0.02, s.tractor.rear_overhang_m = 0.0;
-  s.implement.length_m = 0.0;
+  // At 15 m the semi-continuous and continuous plans fit, mixed and back do not (their Ω turns
+  // beside the side bunds swing over them): error mode picks the faster of the two that fit.
+  s.field.headland_m = 15.0;
   s.clearance.mode = check::ClearanceMode::report;
-  const auto fastest = run::simulate(s);
-  EXPECT_EQ(fastest.result().plan.method_name(), "continuous");
-  EXPECT_GT(fastest.result().clearance.leaving, 0u);
+  const auto all = run::simulate(s);
+  std::optional<std::size_t> fastest_fitting;
+  for (std::size_t i = 0; i < all.methods.size(); ++i) {
+    const auto& m = all.methods[i];
+    if (m.clearance.leaving == 0 && (!fastest_fitting || m.total_s < all.methods[*fastest_fitting].total_s)) fastest_fitting = i;
+  }
+  ASSERT_TRUE(fastest_fitting);
   s.clearance.mode = check::ClearanceMode::error;
   const auto inside = run::simulate(s);
-  EXPECT_EQ(inside.result().plan.method_name(), "mixed");
+  EXPECT_EQ(inside.result().plan.method_name(), all.methods[*fastest_fitting].plan.method_name());
   EXPECT_EQ(inside.result().clearance.leaving, 0u);
+  EXPECT_GT(all.methods[0].clearance.leaving, 0u);  // mixed
 }
 
 }  // namespace

@@ -247,6 +247,7 @@ TEST(LoadString, DefaultsFillEveryKeyTheFileLeavesOut) {
       {"implement.hitch_offset_m", 0.75},
       {"implement.length_m", 1.5},
       {"implement.body_width_m", 0.9},
+      {"implement.lateral_offset_m", 0.13},
       {"plan.inner_pattern", std::string("gathering")},
       {"plan.section_m", 7.0},
       {"plan.pass_rounding", std::string("ceil")},
@@ -273,6 +274,7 @@ TEST(LoadString, DefaultsFillEveryKeyTheFileLeavesOut) {
       {"accounting", std::string("discrete")},
       {"clearance.mode", std::string("report")},
       {"clearance.step_m", 0.1},
+      {"clearance.margin_m", 0.0},
   };
   const auto got = flatten(s);
   ASSERT_EQ(got.size(), expected.size());
@@ -309,6 +311,7 @@ implement:
   hitch_offset_m: 0.7
   length_m: 1.2
   body_width_m: 0.8
+  lateral_offset_m: -0.1
 plan:
   inner_pattern: casting
   section_m: 6
@@ -331,7 +334,7 @@ time_model:
   arc_speed_m_s: 0.9
   transfer_speed_m_s: 1.5e0
 accounting: fractional
-clearance: {mode: error, step_m: 0.02}
+clearance: {mode: error, step_m: 0.02, margin_m: 0.25}
 )";
 
 TEST(LoadString, FullScenarioRoundTripsThroughFlatten) {
@@ -362,6 +365,7 @@ TEST(LoadString, FullScenarioRoundTripsThroughFlatten) {
       {"implement.hitch_offset_m", 0.7},
       {"implement.length_m", 1.2},
       {"implement.body_width_m", 0.8},
+      {"implement.lateral_offset_m", -0.1},
       {"plan.inner_pattern", std::string("casting")},
       {"plan.section_m", 6.0},
       {"plan.pass_rounding", std::string("nearest")},
@@ -388,6 +392,7 @@ TEST(LoadString, FullScenarioRoundTripsThroughFlatten) {
       {"accounting", std::string("fractional")},
       {"clearance.mode", std::string("error")},
       {"clearance.step_m", 0.02},
+      {"clearance.margin_m", 0.25},
   };
   const auto got = flatten(s);
   ASSERT_EQ(got.size(), expected.size());

@@ -135,9 +135,11 @@ TEST(KinematicModel, PricesEveryTurnFromItsPath) {
 }
 
 TEST(KinematicModel, CountsTheChangesOfDirectionWhereOperationsMeet) {
-  // Operations meet driving forward. A reverse run (reverse l, plow forward l) changes direction
-  // twice: into reverse at its start and back; a semi-continuous corner ends reversing to the bund,
-  // so the next pass starts with a change of direction too (hand count).
+  // Operations meet driving forward. A reverse run changes direction twice: into reverse at its
+  // start and back; its reference point reverses and plows l less the implement's 1.5 m (the
+  // implement is lowered with its rear on the bund and lifted with its front on the run's end). A
+  // semi-continuous corner ends reversing to the bund, so the next pass starts with a change of
+  // direction too (hand count).
   vehicle::TractorDef t;
   const auto model = make_time_model(kinematic_def(), t, {});
   plan::PlanInput in;
@@ -145,7 +147,7 @@ TEST(KinematicModel, CountsTheChangesOfDirectionWhereOperationsMeet) {
   const auto mixed = build_method(in, "mixed", *model);
   for (const auto& op : mixed.ops)
     if (op.kind == route::OpKind::reverse) {
-      EXPECT_NEAR(model->duration_s(op), 7 / t.reverse_speed_m_s + 7 / 1.0 + 2 * t.cusp_s + t.lift_lower_s, 1e-9);
+      EXPECT_NEAR(model->duration_s(op), 5.5 / t.reverse_speed_m_s + 5.5 / 1.0 + 2 * t.cusp_s + t.lift_lower_s, 1e-9);
       break;
     }
   const auto semi = build_method(in, "semi_continuous", *model);
@@ -174,8 +176,10 @@ TEST(KinematicModel, RunsAPaperScenarioEndToEnd) {
     sum += r.records[i].duration_s;
   }
   EXPECT_NEAR(r.total_s, sum, 1e-9);
-  // Working passes still take length / V1: 2800 m² / 0.7 m of work at 1 m/s (ring and block).
-  EXPECT_NEAR(r.time_by_kind_s[static_cast<int>(route::OpKind::work)], 4000.0, 1e-6);
+  // Working passes take the reference point's working length / V1: 2800 m² / 0.7 m of work at 1 m/s
+  // (ring and block), less the implement's 1.5 m per pass, which it covers standing (hand).
+  EXPECT_NEAR(r.time_by_kind_s[static_cast<int>(route::OpKind::work)],
+              4000.0 - 1.5 * r.count_by_kind[static_cast<int>(route::OpKind::work)], 1e-6);
   EXPECT_FALSE(r.closed_form->note.empty());  // the closed form assumes the paper's model
 }
 
