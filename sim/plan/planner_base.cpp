@@ -59,28 +59,22 @@ PlannerBase::PlannerBase(const PlanInput& in, Plan& plan, const timing::TimeMode
   const auto policy = turn::TurnPolicy::from_name(in.plan.turn_policy);
   if (!policy) infeasible(core::Subject::of(&PlanDef::turn_policy), fmt::format("unknown turn policy '{}'", in.plan.turn_policy));
   policy_ = *policy;
-  // The swing of a quarter arc turning left, on the right side; mirrored, on the left.
-  const auto& fp = footprint_;
+  // The swing of a quarter arc turning left, on the right side; mirrored, on the left. A vertex at
+  // d from the turn centre c = (0, r) is at c + R(θ)d: its y is c.y + dx sin θ + dy cos θ and its x
+  // c.x + dx cos θ − dy sin θ, each extreme over [0, π/2] at an end or where its derivative is 0.
   for (const double mirror : {1.0, -1.0}) {
-    double stand = 0.0, swing;
-    for (const auto& part : fp.parts)
-      for (const auto& v0 : part) stand = std::max(stand, -mirror * v0.y()), ends_m_ = std::max(ends_m_, std::abs(v0.x()));
-    const Vector2d c(0, r_);
-    // Between samples 1° apart a vertex at ρ from the centre strays at most ρ(1 − cos ½°) further.
-    double rho = 0.0;
-    for (const auto& part : fp.parts)
-      for (const auto& v0 : part) rho = std::max(rho, (Vector2d(v0.x(), mirror * v0.y()) - c).norm());
-    const double stray = rho * (1 - std::cos(kPi / 360));
-    swing = 0.0;
-    for (int k = 0; k <= 90; ++k) {
-      const Eigen::Rotation2Dd rot(kPi / 2 * k / 90);
-      for (const auto& part : fp.parts)
-        for (const auto& v0 : part) {
-          const Vector2d w = c + rot * (Vector2d(v0.x(), mirror * v0.y()) - c);
+    double stand = 0.0, swing = 0.0;
+    for (const auto& part : footprint_.parts)
+      for (const auto& v : part) stand = std::max(stand, -mirror * v.y()), ends_m_ = std::max(ends_m_, std::abs(v.x()));
+    for (const auto& part : footprint_.parts)
+      for (const auto& v : part) {
+        const double dx = v.x(), dy = mirror * v.y() - r_;
+        for (const double t : {0.0, kPi / 2, std::atan2(dx, dy), std::atan2(-dx, -dy), std::atan2(-dy, dx), std::atan2(dy, -dx)}) {
+          if (t < 0.0 || t > kPi / 2) continue;
           // Beyond the start line (to the right of it), and beyond the end line (past x = r).
-          swing = std::max({swing, -w.y() - stand + stray, w.x() - r_ - stand + stray});
+          swing = std::max({swing, -(r_ + dx * std::sin(t) + dy * std::cos(t)) - stand, dx * std::cos(t) - dy * std::sin(t) - r_ - stand});
         }
-    }
+      }
     (mirror > 0 ? swing_right_m_ : swing_left_m_) = swing;
   }
   // One allocation for the whole plan: the bound that check_geometry holds discrete plans to (a

@@ -46,7 +46,7 @@ std::string legend_name(const route::Operation& op) {
 }  // namespace
 
 std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, const vehicle::Footprint& fp,
-                          const std::string& title) {
+                          const vehicle::Reach& reach, const std::string& title) {
   // Room for turns that reach beyond the field (shown, not hidden) and for the legend.
   double min_x = 0, max_x = f.width_m, min_y = 0, max_y = f.length_m;
   for (const auto& op : r.plan.ops)
@@ -103,8 +103,17 @@ std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, 
     for (const auto& seg : op.path.segments()) {
       const int n = seg.is_arc() ? std::max(2, static_cast<int>(std::ceil(seg.length_m / 0.25))) : 1;
       std::string pts;
+      // A working segment is drawn where the cut passes: beside the reference point by the cut's
+      // offset, and, on a straight, from the implement's rear at its start to its front at its end.
+      const bool cut = seg.working && seg.drive == path::Drive::forward;
       for (int k = 0; k <= n; ++k) {
-        const auto p = seg.at(seg.length_m * k / n).p;
+        const auto pose = seg.at(seg.length_m * k / n);
+        Eigen::Vector2d p = pose.p;
+        if (cut) {
+          const Eigen::Vector2d u(std::cos(pose.heading_rad), std::sin(pose.heading_rad));
+          p += reach.cut_offset_m * Eigen::Vector2d(u.y(), -u.x());
+          if (!seg.is_arc()) p -= (k == 0 ? reach.implement_rear_m : reach.implement_front_m) * u;
+        }
         pts += fmt::format("{:.2f},{:.2f} ", X(p.x()), Y(p.y()));
       }
       const bool rev = seg.drive == path::Drive::reverse;

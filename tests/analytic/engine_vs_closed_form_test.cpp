@@ -200,7 +200,7 @@ TEST(Determinism, EventsOfTheDefaultScenarioArePinned) {
   s.clearance.mode = check::ClearanceMode::report;  // the clearance columns are pinned too
   const std::string csv = report::events_csv(run::simulate(s).result());
   const std::uint64_t h = core::fnv1a64(csv);
-  EXPECT_EQ(h, 0x6b9d720cec1f7850ULL) << "events.csv hash " << std::hex << h << "\n" << csv.substr(0, 400);
+  EXPECT_EQ(h, 0x22202f4be6c5dd7cULL) << "events.csv hash " << std::hex << h << "\n" << csv.substr(0, 400);
 }
 
 TEST(SummaryOnly, PlansWithoutPathsGiveTheSameNumbersBitForBit) {

@@ -94,6 +94,21 @@ TEST(CliRunSummary, TheMethodTableSaysPerMethodHowManyOperationsLeaveTheFieldAnd
   EXPECT_NE(off.out.find("  semi_continuous    15493.05 s  (4.30 h, 4.30 h/ha)  <- chosen\n"), std::string::npos) << off.out;
 }
 
+TEST(CliRunSummary, BestWithNoPlanThatFitsExitsFourNamingTheHeadlandEachMethodNeeds) {
+  // A 24 m × 40 m field with a 5 m headland: no plan fits the paper's machine. The headland each
+  // method needs is the search's (HeadlandSearch.* hold it to the bisection of each turn): the
+  // semi-continuous plan's inner Ω turns need 9.26 m, as on the paper's field (the same turns).
+  const fs::path dir = scratch() / "none_fits";
+  fs::create_directories(dir);
+  std::ofstream(dir / "s.yaml") << "schema_version: 1\nfield: {length_m: 40, width_m: 24, headland_m: 5}\n"
+                                   "plan: {peripheral: best}\nclearance: {mode: error}\n";
+  const auto r = tillsim("run " + (dir / "s.yaml").string());
+  EXPECT_EQ(r.rc, 4) << r.err;
+  EXPECT_NE(r.err.find("no method's plan fits; the headland each would need (tillsim headland):"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("    semi_continuous  9.26 m\n"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("    mixed            none: "), std::string::npos) << r.err;
+}
+
 TEST(CliRunSummary, KeysTheTimeModelDoesNotReadAreNamedInOneWarningOnStandardError) {
   const fs::path dir = scratch() / "unread";
   fs::create_directories(dir);

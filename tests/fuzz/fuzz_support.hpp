@@ -104,7 +104,8 @@ inline void run_scenario(scenario::Scenario s, const std::string& file) {
     (void)report::summary_text(s, r, title);
     (void)report::events_csv(r.result());
     if (mode != check::ClearanceMode::off)
-      (void)report::field_map_svg(s.field, r.result(), vehicle::make_footprint(s.tractor, s.implement), title);
+      (void)report::field_map_svg(s.field, r.result(), vehicle::make_footprint(s.tractor, s.implement),
+                                  vehicle::reach(s.tractor, s.implement), title);
   }
 }
 

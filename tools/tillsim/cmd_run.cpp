@@ -9,10 +9,12 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "tillsim/core/io.hpp"
-#include "tillsim/scenario/echo.hpp"
+#include "tillsim/plan/method.hpp"
 #include "tillsim/report/field_map.hpp"
 #include "tillsim/report/report.hpp"
+#include "tillsim/run/headland.hpp"
 #include "tillsim/run/run.hpp"
+#include "tillsim/scenario/echo.hpp"
 #include "tillsim/scenario/load.hpp"
 
 namespace tillsim::cli {
@@ -53,6 +55,20 @@ void check_outputs(const RunOptions& o) {
   }
 }
 
+/// With `best` and no plan that fits: the headland each method would need, when the search is
+/// small enough to run here (it simulates every 1 cm of headland), else the command that finds it.
+std::string needed_headlands(const scenario::Scenario& s, const std::string& path) {
+  const double widths = (std::min(s.field.width_m, s.field.length_m) - s.implement.width_m) / 2 / 0.01;
+  constexpr double kBudget = 2e7;  // widths × operations per plan: about a minute
+  if (widths * plan::estimated_operations(run::plan_input(s)) * static_cast<double>(plan::methods().size()) > kBudget)
+    return fmt::format("  no method's plan fits; `tillsim headland {}` finds the headland each would need\n", path);
+  std::string out = "  no method's plan fits; the headland each would need (tillsim headland):\n";
+  for (const auto& a : run::find_min_headland(s, std::nullopt).methods)
+    out += a.min_headland_m ? fmt::format("    {:<16} {:.2f} m\n", a.method, *a.min_headland_m)
+                            : fmt::format("    {:<16} none: {}\n", a.method, a.reason);
+  return out;
+}
+
 int run(const RunOptions& o) {
   check_outputs(o);
   const scenario::Scenario s = scenario::load_file(o.scenario_path, overrides(o.sets));
@@ -74,7 +90,7 @@ int run(const RunOptions& o) {
   }
   if (!o.out_dir.empty() || !o.svg_path.empty()) {
     const std::string map = report::field_map_svg(s.field, result.result(), vehicle::make_footprint(s.tractor, s.implement),
-                                                  title);
+                                                  vehicle::reach(s.tractor, s.implement), title);
     if (!o.out_dir.empty()) files.emplace_back(std::filesystem::path(o.out_dir) / "path.svg", map);
     if (!o.svg_path.empty()) files.emplace_back(o.svg_path, map);
   }
@@ -93,6 +109,7 @@ int run(const RunOptions& o) {
   if (s.clearance.mode == check::ClearanceMode::error && c.leaving > 0) {
     fmt::print(stderr, "tillsim run: {} of {} operations of the {} plan leave the field or its margin (clearance.mode: error); {}",
                c.leaving, c.checked_ops, result.result().plan.method_name(), report::clearance_text(result.result()));
+    if (s.plan.peripheral == plan::kBest) fmt::print(stderr, "{}", needed_headlands(s, o.scenario_path));
     return kCheckFailed;
   }
   if (const auto& flags = result.result().plan.flags; s.clearance.mode == check::ClearanceMode::error && !flags.empty()) {

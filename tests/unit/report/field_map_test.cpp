@@ -29,7 +29,8 @@ TEST(FieldMap, ParsesAsXmlWithOneGroupPerPassAndPerManoeuvre) {
     scenario::Scenario s;
     s.plan.peripheral = m;
     const auto r = run::simulate(s).result();
-    const std::string svg = report::field_map_svg(s.field, r, vehicle::make_footprint(s.tractor, s.implement), "t");
+    const std::string svg = report::field_map_svg(s.field, r, vehicle::make_footprint(s.tractor, s.implement),
+                                               vehicle::reach(s.tractor, s.implement), "t");
     pugi::xml_document doc;
     const auto parsed = doc.load_string(svg.c_str());
     ASSERT_TRUE(parsed) << parsed.description() << " at offset " << parsed.offset;
@@ -55,7 +56,8 @@ TEST(FieldMap, TurnsBulgeIntoTheHeadlandTheyTurnIn) {
   const auto r = run::simulate(s).result();
   pugi::xml_document doc;
   ASSERT_TRUE(doc.load_string(
-      report::field_map_svg(s.field, r, vehicle::make_footprint(s.tractor, s.implement), "t").c_str()));
+      report::field_map_svg(s.field, r, vehicle::make_footprint(s.tractor, s.implement),
+                                               vehicle::reach(s.tractor, s.implement), "t").c_str()));
   int checked = 0;
   for (const auto& x : doc.select_nodes("/svg/g[@id='map']/g[@class='op'][@data-kind='turn']")) {
     const auto g = x.node();

@@ -1,0 +1,120 @@
+// The headland search: its answer against the single-turn bisection of every turn the plan makes
+// (an independent path to the same number), the runs on either side of it, and random machines.
+#include "tillsim/run/headland.hpp"
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "tillsim/check/clearance.hpp"
+#include "tillsim/run/run.hpp"
+#include "tillsim/vehicle/footprint.hpp"
+
+namespace tillsim {
+namespace {
+
+using route::OpKind;
+
+/// A small field, so that the search (every 1 cm from the bound up) stays quick.
+scenario::Scenario small_field(const std::string& method) {
+  scenario::Scenario s;
+  s.field = {.length_m = 60, .width_m = 30, .headland_m = 7};
+  s.plan.peripheral = method;
+  return s;
+}
+
+std::size_t leaving_at(scenario::Scenario s, double headland_m) {
+  s.field.headland_m = headland_m;
+  return run::simulate(s).result().clearance.leaving;
+}
+
+TEST(HeadlandSearch, TheAnswerIsTheDeepestTurnsNeedAndTheRunsOnEitherSideAgree) {
+  // Semi-continuous: every corner and transfer stays inside (the outer laps are moved in), so the
+  // plan needs what its deepest inner turn needs. The bisection of each turn alone, started where
+  // the implement lifts (the hitch offset, 0.75 m, past the headland's edge), at the interval the
+  // reference point drives, gives that need; the search must land on it rounded up to 1 cm.
+  auto s = small_field("semi_continuous");
+  const auto found = run::find_min_headland(s, std::string("semi_continuous"));
+  ASSERT_EQ(found.methods.size(), 1u);
+  const auto& a = found.methods[0];
+  ASSERT_TRUE(a.min_headland_m) << a.reason;
+  EXPECT_TRUE(a.fails_again_at_m.empty());
+
+  s.field.headland_m = *a.min_headland_m;
+  const auto r = run::simulate(s).result();
+  EXPECT_EQ(r.clearance.leaving, 0u);
+  EXPECT_NEAR(r.total_s, a.total_s_at_min, 1e-9);
+  EXPECT_GT(leaving_at(s, *a.min_headland_m - 0.01), 0u);
+
+  const auto checker = check::make_box2d_checker(0.01);
+  const auto fp = vehicle::make_footprint(s.tractor, s.implement);
+  double deepest = 0.0;
+  for (const auto& op : r.plan.ops) {
+    if (op.kind != OpKind::turn || op.part != route::Part::inner) continue;
+    const auto start = op.path.start();
+    const Eigen::Vector2d left(-std::sin(start.heading_rad), std::cos(start.heading_rad));
+    const double x = std::abs((op.path.end().p - start.p).dot(left));
+    const auto need = check::min_headland_m(*checker, *op.turn_type, s.tractor.min_turn_radius_m, x, fp,
+                                            s.implement.hitch_offset_m, 1e-4);
+    ASSERT_TRUE(need);
+    deepest = std::max(deepest, *need);
+  }
+  EXPECT_NEAR(*a.min_headland_m, std::ceil(deepest * 100 - 1e-3) / 100, 0.011);
+}
+
+TEST(HeadlandSearch, NoWidthBelowTheBoundAndEveryWidthBelowTheAnswerLeaves) {
+  // The bound: the tractor's front when the implement lifts at the headland's edge, hitch offset
+  // 0.75 m + (3.02 − 0.6) m = 3.17 m (hand).
+  auto s = small_field("continuous");
+  const auto found = run::find_min_headland(s, std::string("continuous"));
+  EXPECT_NEAR(found.from_m, 3.17, 1e-9);
+  EXPECT_NEAR(found.to_m, (30 - 0.7) / 2, 1e-9);  // the widest the field admits: W − 2l ≥ b
+  const auto& a = found.methods[0];
+  ASSERT_TRUE(a.min_headland_m) << a.reason;
+  for (double w = *a.min_headland_m - 0.01; w >= found.from_m - 1e-9; w -= 0.37)  // a sample of the widths below
+    EXPECT_GT(leaving_at(s, w), 0u) << w;
+}
+
+TEST(HeadlandSearch, AMethodThatNeverFitsSaysWhy) {
+  // Mixed: the inner block spans the field's width, and its Ω turns beside the side bunds swing
+  // the tractor over them at any headland.
+  const auto found = run::find_min_headland(small_field("mixed"), std::string("mixed"));
+  const auto& a = found.methods[0];
+  EXPECT_FALSE(a.min_headland_m);
+  EXPECT_NE(a.reason.find("turn omega"), std::string::npos) << a.reason;
+  EXPECT_NE(a.reason.find("bund"), std::string::npos) << a.reason;
+}
+
+TEST(HeadlandSearch, RandomMachinesFitAtTheAnswerAndNotACentimetreBelowIt) {
+  // Random tractors and implements on a small field: at the answer nothing leaves, 1 cm less
+  // something does; worked + unplowed − plowed twice is the field, within 0.01 %.
+  std::mt19937 rng(16);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  int answered = 0;
+  for (int k = 0; k < 3; ++k) {
+    auto s = small_field("semi_continuous");
+    s.tractor.min_turn_radius_m = 2.0 + 1.5 * u01(rng);
+    s.tractor.length_m = 2.5 + 1.5 * u01(rng);
+    s.tractor.width_m = 1.2 + 0.8 * u01(rng);
+    s.tractor.rear_overhang_m = 0.4 + 0.4 * u01(rng);
+    s.implement.width_m = 0.6 + 0.8 * u01(rng);
+    s.implement.body_width_m = s.implement.width_m + 0.2;
+    s.implement.hitch_offset_m = 0.4 + 0.6 * u01(rng);
+    s.implement.length_m = 0.8 + 1.0 * u01(rng);
+    s.implement.lateral_offset_m = -0.2 + 0.4 * u01(rng);
+    const auto found = run::find_min_headland(s, std::string("semi_continuous"));
+    const auto& a = found.methods[0];
+    if (!a.min_headland_m) continue;
+    ++answered;
+    EXPECT_EQ(leaving_at(s, *a.min_headland_m), 0u) << k;
+    if (*a.min_headland_m - 0.01 >= found.from_m - 1e-9) EXPECT_GT(leaving_at(s, *a.min_headland_m - 0.01), 0u) << k;
+    s.field.headland_m = *a.min_headland_m;
+    const auto r = run::simulate(s).result();
+    EXPECT_NEAR(r.area.worked_m2 + r.area.unplowed_m2 - r.area.plowed_twice_m2, r.area.field_m2, 1e-4 * r.area.field_m2) << k;
+  }
+  EXPECT_GT(answered, 0);
+}
+
+}  // namespace
+}  // namespace tillsim
