@@ -41,7 +41,47 @@ namespace detail {
 
 namespace {
 constexpr double kPi = std::numbers::pi;
+
+/// The machine's footprint and how wide it swings in a quarter arc of its radius, for the last
+/// tractor and implement this thread planned with (a sweep plans field after field with one).
+struct Machine {
+  std::array<double, 9> key{};
+  vehicle::Footprint footprint;
+  double swing_right_m = 0.0, swing_left_m = 0.0, ends_m = 0.0;
+};
+
+const Machine& machine(const vehicle::TractorDef& t, const vehicle::ImplementDef& i) {
+  thread_local Machine m;
+  thread_local bool known = false;
+  const std::array<double, 9> key{t.length_m,       t.width_m,   t.rear_overhang_m, t.min_turn_radius_m, i.hitch_offset_m,
+                                  i.length_m,       i.body_width_m, i.lateral_offset_m, i.width_m};
+  if (known && key == m.key) return m;
+  m.key = key;
+  m.footprint = vehicle::make_footprint(t, i);
+  m.ends_m = 0.0;
+  const double r = t.min_turn_radius_m;
+  // The swing of a quarter arc turning left, on the right side; mirrored, on the left. A vertex at
+  // d from the turn centre c = (0, r) is at c + R(θ)d: its y is c.y + dx sin θ + dy cos θ and its x
+  // c.x + dx cos θ − dy sin θ, each extreme over [0, π/2] at an end or where its derivative is 0.
+  for (const double mirror : {1.0, -1.0}) {
+    double stand = 0.0, swing = 0.0;
+    for (const auto& part : m.footprint.parts)
+      for (const auto& v : part) stand = std::max(stand, -mirror * v.y()), m.ends_m = std::max(m.ends_m, std::abs(v.x()));
+    for (const auto& part : m.footprint.parts)
+      for (const auto& v : part) {
+        const double dx = v.x(), dy = mirror * v.y() - r;
+        for (const double a : {0.0, kPi / 2, std::atan2(dx, dy), std::atan2(-dx, -dy), std::atan2(-dy, dx), std::atan2(dy, -dx)}) {
+          if (a < 0.0 || a > kPi / 2) continue;
+          // Beyond the start line (to the right of it), and beyond the end line (past x = r).
+          swing = std::max({swing, -(r + dx * std::sin(a) + dy * std::cos(a)) - stand, dx * std::cos(a) - dy * std::sin(a) - r - stand});
+        }
+      }
+    (mirror > 0 ? m.swing_right_m : m.swing_left_m) = swing;
+  }
+  known = true;
+  return m;
 }
+}  // namespace
 
 PlannerBase::PlannerBase(const PlanInput& in, Plan& plan, const timing::TimeModel& model, const InnerPattern& pattern)
     : Planner(in, plan),
@@ -53,30 +93,14 @@ PlannerBase::PlannerBase(const PlanInput& in, Plan& plan, const timing::TimeMode
       n_(passes_per_section(in)),
       paths_(in.paths),
       reach_(vehicle::reach(in.tractor, in.implement)),
-      footprint_(vehicle::make_footprint(in.tractor, in.implement)),
       margin_m_(in.margin_m),
       placing_(in.accounting == Accounting::discrete) {
   const auto policy = turn::TurnPolicy::from_name(in.plan.turn_policy);
   if (!policy) infeasible(core::Subject::of(&PlanDef::turn_policy), fmt::format("unknown turn policy '{}'", in.plan.turn_policy));
   policy_ = *policy;
-  // The swing of a quarter arc turning left, on the right side; mirrored, on the left. A vertex at
-  // d from the turn centre c = (0, r) is at c + R(θ)d: its y is c.y + dx sin θ + dy cos θ and its x
-  // c.x + dx cos θ − dy sin θ, each extreme over [0, π/2] at an end or where its derivative is 0.
-  for (const double mirror : {1.0, -1.0}) {
-    double stand = 0.0, swing = 0.0;
-    for (const auto& part : footprint_.parts)
-      for (const auto& v : part) stand = std::max(stand, -mirror * v.y()), ends_m_ = std::max(ends_m_, std::abs(v.x()));
-    for (const auto& part : footprint_.parts)
-      for (const auto& v : part) {
-        const double dx = v.x(), dy = mirror * v.y() - r_;
-        for (const double t : {0.0, kPi / 2, std::atan2(dx, dy), std::atan2(-dx, -dy), std::atan2(-dy, dx), std::atan2(dy, -dx)}) {
-          if (t < 0.0 || t > kPi / 2) continue;
-          // Beyond the start line (to the right of it), and beyond the end line (past x = r).
-          swing = std::max({swing, -(r_ + dx * std::sin(t) + dy * std::cos(t)) - stand, dx * std::cos(t) - dy * std::sin(t) - r_ - stand});
-        }
-      }
-    (mirror > 0 ? swing_right_m_ : swing_left_m_) = swing;
-  }
+  const auto& m = machine(in.tractor, in.implement);
+  footprint_ = m.footprint;
+  swing_right_m_ = m.swing_right_m, swing_left_m_ = m.swing_left_m, ends_m_ = m.ends_m;
   // One allocation for the whole plan: the bound that check_geometry holds discrete plans to (a
   // fractional plan is a few dozen weighted operations whatever the field).
   if (in.accounting == Accounting::discrete)
@@ -95,23 +119,21 @@ double PlannerBase::to_bund(Vector2d p, Vector2d d) const {
   return t;
 }
 
-PlannerBase::Driven PlannerBase::place(Vector2d from, Vector2d to, double width, double weight, bool turns_at_ends) {
+PlannerBase::Driven PlannerBase::place(Vector2d from, Vector2d to, double h, double width, double weight, bool turns_at_ends) {
   const double len = (to - from).norm();
-  const double h = direction_of(from, to);
-  const Vector2d u(std::cos(h), std::sin(h)), right(u.y(), -u.x());
+  const Vector2d u = len > 0 ? Vector2d((to - from) / len) : Vector2d(std::cos(h), std::sin(h)), right(u.y(), -u.x());
   // Beside a bund: the machine reaches further from the cut's centre than half the cut, and swings
   // wider still when it turns at the pass's end, so the cut moves in until the machine keeps the
-  // margin (a field too narrow for it either way stays put, and the clearance check says so).
-  const double d_right = std::min(to_bund(from, right), to_bund(to, right));
-  const double d_left = std::min(to_bund(from, -right), to_bund(to, -right));
-  const double need_r = reach_.right_of_cut_m + (turns_at_ends ? swing_right_m_ : 0.0) + margin_m_;
-  const double need_l = reach_.left_of_cut_m + (turns_at_ends ? swing_left_m_ : 0.0) + margin_m_;
+  // margin (a field too narrow for it either way stays put, and the clearance check says so). A
+  // diagonal run is not moved: the stops ahead and behind keep it inside.
   double shift = 0.0;  // of the cut, to the right
-  const bool along_a_bund = std::abs(u.x()) < 1e-9 || std::abs(u.y()) < 1e-9;  // a diagonal run meets the bunds ahead and behind
-  if (!along_a_bund) {
-    // no shift: the stops ahead and behind keep such a run inside
-  } else if (d_right < need_r - 1e-12 && d_left - (need_r - d_right) >= need_l - 1e-12) shift = -(need_r - d_right);
-  else if (d_left < need_l - 1e-12 && d_right - (need_l - d_left) >= need_r - 1e-12) shift = need_l - d_left;
+  if (std::abs(u.x()) < 1e-9 || std::abs(u.y()) < 1e-9) {  // along a bund: the same distances at both ends
+    const double d_right = to_bund(from, right), d_left = to_bund(from, -right);
+    const double need_r = reach_.right_of_cut_m + (turns_at_ends ? swing_right_m_ : 0.0) + margin_m_;
+    const double need_l = reach_.left_of_cut_m + (turns_at_ends ? swing_left_m_ : 0.0) + margin_m_;
+    if (d_right < need_r - 1e-12 && d_left - (need_r - d_right) >= need_l - 1e-12) shift = -(need_r - d_right);
+    else if (d_left < need_l - 1e-12 && d_right - (need_l - d_left) >= need_r - 1e-12) shift = need_l - d_left;
+  }
   if (shift != 0.0) beside_m2_ += std::abs(shift) * len * weight, ++beside_;
   from += shift * right, to += shift * right;
   // A line that reaches past the field (the paper's diagonal corner runs) is worked where it lies
@@ -123,18 +145,26 @@ PlannerBase::Driven PlannerBase::place(Vector2d from, Vector2d to, double width,
   // start line, unless some part would. Each vertex against each bund is linear in the distance
   // driven, so the nearest allowed stops are found exactly.
   const Vector2d axle = -reach_.cut_offset_m * right;  // from the cut's centre to the axle
-  const Eigen::Rotation2Dd rot(h);
   const double W = in_.field.width_m, L = in_.field.length_m, m = margin_m_;
   const std::array<std::pair<Vector2d, double>, 4> bunds{{{{-1, 0}, -m}, {{1, 0}, W - m}, {{0, -1}, -m}, {{0, 1}, L - m}}};
   double end_m = reach_.implement_front_m, start_m = reach_.implement_rear_m;
   const double end_wanted = end_m, start_wanted = start_m;
-  for (const auto& part : footprint_.parts)
-    for (const auto& v : part)
-      for (const auto& [n, c] : bunds) {
-        const double un = u.dot(n);
-        if (un > 1e-12) end_m = std::min(end_m, (c - (to + axle + rot * v).dot(n)) / un);
-        if (un < -1e-12) start_m = std::max(start_m, ((from + axle + rot * v).dot(n) - c) / -un);
-      }
+  for (const auto& [n, c] : bunds) {
+    const double un = u.dot(n);
+    if (std::abs(un) <= 1e-12) continue;  // a bund beside the pass: the shift above keeps it
+    // The footprint's furthest reach towards this bund: its vertices against n turned into the
+    // vehicle frame (straight ahead or behind: its front or its rear).
+    const Vector2d towards(un, n.y() * u.x() - n.x() * u.y());
+    double most = -std::numeric_limits<double>::infinity();
+    if (std::abs(towards.y()) < 1e-12) {
+      most = un > 0 ? reach_.front_m : reach_.rear_m;
+    } else {
+      for (const auto& part : footprint_.parts)
+        for (const auto& v : part) most = std::max(most, v.dot(towards));
+    }
+    if (un > 0) end_m = std::min(end_m, (c - (to + axle).dot(n) - most) / un);
+    else start_m = std::max(start_m, ((from + axle).dot(n) + most - c) / -un);
+  }
   // Too short for the machine to drive it between those stops: it is not worked at all.
   const bool drives = in_field + end_m - start_m > 1e-12;
   const double short_m = drives ? std::max(0.0, end_wanted - end_m) : in_field, behind_m = drives ? std::max(0.0, start_m - start_wanted) : 0.0;
@@ -161,7 +191,7 @@ PlannerBase::Pass PlannerBase::work(Vector2d from, Vector2d to, double width, Pa
   w.worked_width_m = width;
   if (placed && placing_) {
     const double lost_before = short_m2_ + behind_m2_;
-    p.driven = place(from, to, width, weight);
+    p.driven = place(from, to, w.heading_rad, width, weight);
     if (width > 0) w.unworked_m = (short_m2_ + behind_m2_ - lost_before) / (width * weight);
   } else {
     p.driven = {{from, w.heading_rad}, {to, w.heading_rad}};
@@ -182,7 +212,7 @@ void PlannerBase::reverse_run(Vector2d at, double heading, double length, double
   double axle_m = length;
   if (placed && placing_) {
     const double lost_before = short_m2_ + behind_m2_;
-    const Driven run = place(at - length * Vector2d(std::cos(heading), std::sin(heading)), at, width, weight, false);
+    const Driven run = place(at - length * Vector2d(std::cos(heading), std::sin(heading)), at, heading, width, weight, false);
     if (width > 0) r.unworked_m = (short_m2_ + behind_m2_ - lost_before) / (width * weight);
     d = {run.end, run.end};
     axle_m = (run.end.p - run.start.p).norm();

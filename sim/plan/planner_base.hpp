@@ -114,7 +114,8 @@ class PlannerBase : public Planner {
   /// the end), and the implement's rear keeps it behind. Sums what that leaves unworked.
   /// `turns_at_ends`: the pass is left and joined by turns, so beside a bund it also keeps the
   /// room the machine swings into (a reverse run is joined by straight moves).
-  Driven place(Eigen::Vector2d from, Eigen::Vector2d to, double width, double weight, bool turns_at_ends = true);
+  Driven place(Eigen::Vector2d from, Eigen::Vector2d to, double heading_rad, double width, double weight,
+               bool turns_at_ends = true);
   /// A transfer between two poses as driven inside the field: a quarter turn where the heading
   /// changes by 90°, a lane change that swings no wider than its lane where it stays, else the
   /// shortest forward path.
