@@ -391,3 +391,64 @@ TEST(Ring, StartsAtTheStraightNearestToWhereTheInnerBlockEnded) {
 
 }  // namespace
 }  // namespace tillsim::plan
+
+namespace tillsim::plan {
+namespace {
+
+TEST(Placing, APassEndsWithTheTractorsFrontAtTheMarginAndLeavesWhatTheImplementCannotReach) {
+  // Semi-continuous with a 3 m headland: each ring run ends l = 3 m short of the next bund. The
+  // implement would lift with its front on the end line, the axle 0.75 m past it and the tractor's
+  // front (3.02 − 0.6 =) 2.42 m further: 3.17 m, past the bund by 0.17 m. So the front stops at
+  // the bund (at the margin: 0.2 m short of it) and the implement 0.17 m (0.37 m) short of the
+  // line, unworked; a run starts at the bund behind it, where the implement's rear keeps the margin
+  // too (0.2 m more unworked) (hand).
+  for (const double margin : {0.0, 0.2}) {
+    PlanInput in = paper_field(50, 200);
+    in.field.headland_m = 3.0;
+    in.margin_m = margin;
+    const Plan p = build(in, "semi_continuous");
+    int runs = 0;
+    for (const auto& op : p.ops) {
+      if (op.kind != OpKind::work || op.part != Part::ring) continue;
+      EXPECT_NEAR(op.unworked_m, 0.17 + 2 * margin, 1e-9);
+      const auto end = op.path.end();
+      const Eigen::Vector2d u(std::cos(end.heading_rad), std::sin(end.heading_rad));
+      const Eigen::Vector2d front = end.p + 2.42 * u;
+      // The bund ahead is 3 m beyond the run's nominal end.
+      EXPECT_NEAR((front - op.end).dot(u), 3.0 - margin, 1e-9);
+      ++runs;
+    }
+    EXPECT_EQ(runs, 5 * 4);  // ⌈3/0.7⌉ = 5 laps of 4 runs
+    double short_m2 = 0.0;
+    for (const auto& n : p.unplowed)
+      if (n.reason.find("passes end short") != std::string::npos) short_m2 += n.area_m2;
+    // The ring's runs (4 laps of 0.7 m and one of 3 − 4·0.7 = 0.2 m) lose (0.17 + margin) m each;
+    // the inner block's passes, which also end 3 m short of a bund, add theirs to the same note.
+    const double ring_m = 4 * 4 * 0.7 + 4 * 0.2;
+    EXPECT_GE(short_m2, (0.17 + margin) * ring_m - 1e-9);
+  }
+}
+
+TEST(Placing, APassBesideABundKeepsTheWiderTractorInsideOnEitherSide) {
+  // Back: the headland's first strip of reverse runs is beside the south bund, its cut's centre
+  // b/2 = 0.35 m from it. The machine reaches 0.82 − 0.13 = 0.69 m right of the cut's centre and
+  // 0.82 + 0.13 = 0.95 m left of it (the implement's 0.45 m less): facing east the bund is on the
+  // right and the cut moves in 0.34 m, facing west it is on the left and the cut moves in 0.60 m.
+  // Either way the axle runs 0.82 m from the bund, the tractor's side on it (hand).
+  const Plan p = build(paper_field(50, 200), "back");
+  int east = 0, west = 0;
+  for (const auto& op : p.ops) {
+    if (op.kind != OpKind::reverse || std::abs(op.start.y() - 0.35) > 1e-9) continue;
+    EXPECT_NEAR(op.path.start().p.y(), 0.82, 1e-9);
+    (std::cos(op.heading_rad) > 0 ? east : west) += 1;
+  }
+  EXPECT_EQ(east, 1);
+  EXPECT_EQ(west, 1);
+  double beside_m2 = 0.0;
+  for (const auto& n : p.unplowed)
+    if (n.reason.find("passes beside a bund") != std::string::npos) beside_m2 += n.area_m2;
+  EXPECT_GE(beside_m2, (0.34 + 0.60) * 25 - 1e-9);  // the two runs of W/2 = 25 m
+}
+
+}  // namespace
+}  // namespace tillsim::plan
