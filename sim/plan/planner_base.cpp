@@ -6,7 +6,6 @@
 #include <limits>
 #include <numbers>
 
-#include <Eigen/Geometry>
 #include <fmt/format.h>
 
 #include "tillsim/timing/time_model.hpp"
@@ -129,8 +128,7 @@ PlannerBase::Driven PlannerBase::place(Vector2d from, Vector2d to, double h, dou
   double shift = 0.0;  // of the cut, to the right
   if (std::abs(u.x()) < 1e-9 || std::abs(u.y()) < 1e-9) {  // along a bund: the same distances at both ends
     const double d_right = to_bund(from, right), d_left = to_bund(from, -right);
-    const double need_r = reach_.right_of_cut_m + (turns_at_ends ? swing_right_m_ : 0.0) + margin_m_;
-    const double need_l = reach_.left_of_cut_m + (turns_at_ends ? swing_left_m_ : 0.0) + margin_m_;
+    const double need_r = room_m(true, turns_at_ends), need_l = room_m(false, turns_at_ends);
     if (d_right < need_r - 1e-12 && d_left - (need_r - d_right) >= need_l - 1e-12) shift = -(need_r - d_right);
     else if (d_left < need_l - 1e-12 && d_right - (need_l - d_left) >= need_r - 1e-12) shift = need_l - d_left;
   }
@@ -175,9 +173,15 @@ PlannerBase::Driven PlannerBase::place(Vector2d from, Vector2d to, double h, dou
   return {{a, h}, {b, h}};
 }
 
+double PlannerBase::room_m(bool right, bool turns_at_ends) const {
+  const double reach = right ? reach_.right_of_cut_m : reach_.left_of_cut_m;
+  const double swing = turns_at_ends ? (right ? swing_right_m_ : swing_left_m_) : 0.0;
+  return reach + swing + margin_m_;
+}
+
 double PlannerBase::driven_lap_m(double d, double lap_length_m) {
   if (!placing_) return d;
-  const double need = reach_.right_of_cut_m + swing_right_m_ + margin_m_;
+  const double need = room_m(true, true);
   if (d >= need - 1e-12) return d;
   beside_m2_ += (need - d) * lap_length_m, ++beside_;
   return need;

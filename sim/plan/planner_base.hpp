@@ -116,6 +116,9 @@ class PlannerBase : public Planner {
   /// room the machine swings into (a reverse run is joined by straight moves).
   Driven place(Eigen::Vector2d from, Eigen::Vector2d to, double heading_rad, double width, double weight,
                bool turns_at_ends = true);
+  /// How far from a bund, on its right or left, the cut's centre of a pass must keep: the machine's
+  /// reach beyond the cut, its swing when the pass turns at its ends, and the margin.
+  [[nodiscard]] double room_m(bool right, bool turns_at_ends) const;
   /// A transfer between two poses as driven inside the field: a quarter turn where the heading
   /// changes by 90°, a lane change that swings no wider than its lane where it stays, else the
   /// shortest forward path.

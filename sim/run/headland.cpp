@@ -28,9 +28,10 @@ std::string describe(const MethodResult& m) {
   const auto& w = c.worst();
   std::string what = route::name(op.kind);
   if (op.turn_type) what += std::string(" ") + std::string(turn::name(*op.turn_type));
+  // Over the bund, by how far; or inside it but within the margin, by how much it misses the margin.
+  const bool over = w.min_clearance_m < 0;
   return fmt::format("{} ({}, operation #{}), {:.3f} m {} the {} bund", what, route::name(op.part), *c.worst_op,
-                     std::abs(w.min_clearance_m - c.margin_m),
-                     w.min_clearance_m < c.margin_m ? (c.margin_m > 0 ? "inside the margin of" : "beyond") : "inside the margin of",
+                     over ? -w.min_clearance_m : c.margin_m - w.min_clearance_m, over ? "beyond" : "inside the margin of",
                      c.bunds[w.edge]);
 }
 
