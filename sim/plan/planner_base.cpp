@@ -46,6 +46,7 @@ constexpr double kPi = std::numbers::pi;
 struct Machine {
   std::array<double, 9> key{};
   vehicle::Footprint footprint;
+  std::vector<Vector2d> vertices;  ///< of every part
   double swing_right_m = 0.0, swing_left_m = 0.0, ends_m = 0.0;
 };
 
@@ -57,6 +58,8 @@ const Machine& machine(const vehicle::TractorDef& t, const vehicle::ImplementDef
   if (known && key == m.key) return m;
   m.key = key;
   m.footprint = vehicle::make_footprint(t, i);
+  m.vertices.clear();
+  for (const auto& part : m.footprint.parts) m.vertices.insert(m.vertices.end(), part.begin(), part.end());
   m.ends_m = 0.0;
   const double r = t.min_turn_radius_m;
   // The swing of a quarter arc turning left, on the right side; mirrored, on the left. A vertex at
@@ -99,6 +102,7 @@ PlannerBase::PlannerBase(const PlanInput& in, Plan& plan, const timing::TimeMode
   policy_ = *policy;
   const auto& m = machine(in.tractor, in.implement);
   footprint_ = m.footprint;
+  vertices_ = m.vertices;
   swing_right_m_ = m.swing_right_m, swing_left_m_ = m.swing_left_m, ends_m_ = m.ends_m;
   // One allocation for the whole plan: the bound that check_geometry holds discrete plans to (a
   // fractional plan is a few dozen weighted operations whatever the field).
@@ -173,6 +177,13 @@ PlannerBase::Driven PlannerBase::place(Vector2d from, Vector2d to, double h, dou
   return {{a, h}, {b, h}};
 }
 
+PlannerBase::Over PlannerBase::over(const path::Path& p) const {
+  // The footprint's parts are convex and the field a rectangle: the vertices' extent decides.
+  const auto e = turn::extent(p, vertices_);
+  const double m = margin_m_;
+  return {std::max(m - e.min_x, e.max_x - (in_.field.width_m - m)), std::max(m - e.min_y, e.max_y - (in_.field.length_m - m))};
+}
+
 double PlannerBase::room_m(bool right, bool turns_at_ends) const {
   const double reach = right ? reach_.right_of_cut_m : reach_.left_of_cut_m;
   const double swing = turns_at_ends ? (right ? swing_right_m_ : swing_left_m_) : 0.0;
@@ -216,7 +227,7 @@ void PlannerBase::reverse_run(Vector2d at, double heading, double length, double
   double axle_m = length;
   if (placed && placing_) {
     const double lost_before = short_m2_ + behind_m2_;
-    const Driven run = place(at - length * Vector2d(std::cos(heading), std::sin(heading)), at, heading, width, weight, false);
+    const Driven run = place(at - length * Vector2d(std::cos(heading), std::sin(heading)), at, heading, width, weight);
     if (width > 0) r.unworked_m = (short_m2_ + behind_m2_ - lost_before) / (width * weight);
     d = {run.end, run.end};
     axle_m = (run.end.p - run.start.p).norm();
@@ -238,13 +249,10 @@ void PlannerBase::add_corner(Vector2d from, Vector2d to, double heading, double 
 }
 
 path::Path PlannerBase::driven_transfer(const path::Pose& from, const path::Pose& to) const {
-  // The first of these whose reference point stays in the field: a quarter turn, a lane change
+  // The first of these that keeps the machine in the field: a quarter turn, a lane change
   // (whose arcs turn θ, swinging the machine's ends sideways by ends·sin θ: within half the lane
   // when sin θ ≤ s / (2·ends)); else the shortest forward path.
-  auto inside = [&](const path::Path& p) {
-    const auto e = turn::extent(p);
-    return e.min_x >= -1e-9 && e.min_y >= -1e-9 && e.max_x <= in_.field.width_m + 1e-9 && e.max_y <= in_.field.length_m + 1e-9;
-  };
+  auto inside = [&](const path::Path& p) { return over(p).fits(); };
   if (auto p = path::quarter_turn(from, to, r_); p && inside(*p)) return *std::move(p);
   const double side = std::abs((to.p - from.p).dot(Vector2d(-std::sin(from.heading_rad), std::cos(from.heading_rad))));
   if (auto p = path::lane_change(from, to, r_, std::asin(std::min(1.0, side / (2 * std::max(ends_m_, 1e-9)))));
@@ -316,18 +324,69 @@ void PlannerBase::add_turn(Vector2d from, Vector2d to, double heading, double in
     const double k = (out.p - entry->p).dot(u);
     const path::Pose back{entry->p + k * u, entry->heading_rad};
     const double x = std::abs((back.p - out.p).dot(Vector2d(-u.y(), u.x())));
+    auto driven = [&](turn::TurnType ty) {
+      auto p = turn::turn_path(ty, r_, out, back, nullptr, side);
+      if (p) p->straight(std::abs(k), k >= 0 ? path::Drive::forward : path::Drive::reverse);
+      return p;
+    };
     // The paper's type at the paper's interval; where the driven interval is outside its domain,
-    // the policy's type for the driven one.
-    auto p = turn::turn_path(*type, r_, out, back);
+    // the policy's type for the driven one; where that swings the machine over a bund beside the
+    // passes (an Ω beside a side bund does, whatever the headland), the first type that keeps it
+    // in: forward-only ones first. One that leaves over the headland's bund alone stays: the
+    // headland is too narrow for the policy's turn, which the clearance check and the search report.
+    turn::TurnType p_type = *type;
+    bool for_bund = false;
+    auto p = driven(p_type);
     if (!p)
-      if (const auto driven_type = policy_.choose(x, r_, pricer_, &why)) p = turn::turn_path(*driven_type, r_, out, back);
-    t.path = p ? *p : path::transfer(out, back, r_);
-    t.path.straight(std::abs(k), k >= 0 ? path::Drive::forward : path::Drive::reverse);
+      if (const auto driven_type = policy_.choose(x, r_, pricer_, &why)) p_type = *driven_type, p = driven(p_type);
+    // Beside: over the bunds the passes run along (x = 0 and W for passes along y); ahead: over
+    // the headland's.
+    const bool along_y = std::abs(u.x()) < std::abs(u.y());
+    auto beside = [&](const Over& o) { return along_y ? o.x_m : o.y_m; };
+    if (p && placing_) {
+      const Over o = over(*p);
+      if (beside(o) > 1e-6) {
+        // The first that fits; where none does, the one that leaves least, if less.
+        static constexpr std::array kInOrder{turn::TurnType::u,        turn::TurnType::omega,  turn::TurnType::figure8,
+                                             turn::TurnType::fishtail, turn::TurnType::rs_ccc, turn::TurnType::v,
+                                             turn::TurnType::hook_away, turn::TurnType::hook_toward};
+        const turn::TurnType policy_type = p_type;
+        double least = std::max(o.x_m, o.y_m);
+        for (const auto alt : kInOrder) {
+          if (alt == policy_type) continue;
+          auto q = driven(alt);
+          if (!q) continue;
+          const Over oq = over(*q);
+          const double by = std::max(oq.x_m, oq.y_m);
+          if (by < least - 1e-9) least = by, p_type = alt, p = std::move(q), for_bund = true;
+          if (by <= 1e-6) break;
+        }
+      }
+    }
+    if (p && p_type != *type) {
+      t.driven_type = p_type;
+      ++driven_as_[for_bund][static_cast<int>(*type)][static_cast<int>(p_type)];
+    }
+    if (!p) {
+      p = path::transfer(out, back, r_);
+      p->straight(std::abs(k), k >= 0 ? path::Drive::forward : path::Drive::reverse);
+    }
+    t.path = *std::move(p);
   }
   add(std::move(t), nominal_entry.heading_rad, Driven{out, *entry});
 }
 
 void PlannerBase::finish() {
+  for (const bool for_bund : {false, true})
+    for (const auto from : turn::kTurnTypes)
+      for (const auto to : turn::kTurnTypes)
+        if (const int n = driven_as_[for_bund][static_cast<int>(from)][static_cast<int>(to)])
+          plan_.driven.push_back(fmt::format(
+              "{} {} turn{} driven as {}: {} (the paper's accounting prices {} as {})", n, turn::name(from),
+              n == 1 ? " is" : "s are", turn::name(to),
+              for_bund ? fmt::format("the {} would take the machine over the bund beside the passes", turn::name(from))
+                       : fmt::format("the interval between the passes as driven is outside the {}'s domain", turn::name(from)),
+              n == 1 ? "it" : "them", turn::name(from)));
   if (beside_m2_ > 1e-9) {
     const std::string what = fmt::format(
         "{} passes beside a bund are moved in: the machine reaches {:.2f} m right and {:.2f} m left of the cut's centre, "

@@ -3,6 +3,7 @@
 // the turn policy, the area notes. Private to the plan module.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -102,6 +103,7 @@ class PlannerBase : public Planner {
   bool joined_ = true;  ///< transfers join consecutive operations
   vehicle::Reach reach_;
   vehicle::Footprint footprint_;
+  std::vector<Eigen::Vector2d> vertices_;  ///< every part's
   path::Pose pos_;      ///< where the tractor is, nominally
   path::Pose at_;       ///< where it is as driven
   bool has_pos_ = false;
@@ -119,6 +121,13 @@ class PlannerBase : public Planner {
   /// How far from a bund, on its right or left, the cut's centre of a pass must keep: the machine's
   /// reach beyond the cut, its swing when the pass turns at its ends, and the margin.
   [[nodiscard]] double room_m(bool right, bool turns_at_ends) const;
+  /// How far the machine driven along `p` comes past clearance.margin_m from the bunds across x
+  /// (x = 0 or W) and across y (y = 0 or L), m: positive where it does.
+  struct Over {
+    double x_m, y_m;
+    [[nodiscard]] bool fits() const { return x_m <= 1e-6 && y_m <= 1e-6; }
+  };
+  [[nodiscard]] Over over(const path::Path& p) const;
   /// A transfer between two poses as driven inside the field: a quarter turn where the heading
   /// changes by 90°, a lane change that swings no wider than its lane where it stays, else the
   /// shortest forward path.
@@ -133,6 +142,9 @@ class PlannerBase : public Planner {
   // Areas the placing leaves unworked (beside a bund, short of one) and works twice.
   double beside_m2_ = 0.0, short_m2_ = 0.0, behind_m2_ = 0.0;
   int beside_ = 0, short_ = 0, behind_ = 0;
+  /// Turns driven as another type than the paper's, by [to keep inside the bund beside the passes,
+  /// else for the driven interval][paper's type][type driven].
+  std::array<std::array<std::array<int, turn::kTurnTypes.size()>, turn::kTurnTypes.size()>, 2> driven_as_{};
 };
 
 // The small builders, here so that both planners inline them.

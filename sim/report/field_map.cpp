@@ -17,13 +17,15 @@ using route::OpKind;
 
 const char* colour_of(const route::Operation& op) {
   if (op.kind == OpKind::turn && op.turn_type) {
-    switch (*op.turn_type) {
+    switch (op.driven_type.value_or(*op.turn_type)) {
       case turn::TurnType::u: return "#1b9e77";
       case turn::TurnType::omega: return "#d95f02";
       case turn::TurnType::figure8: return "#7570b3";
       case turn::TurnType::v: return "#e7298a";
       case turn::TurnType::fishtail: return "#a6761d";
       case turn::TurnType::rs_ccc: return "#1f78b4";
+      case turn::TurnType::hook_away: return "#e6ab02";
+      case turn::TurnType::hook_toward: return "#b8860b";
     }
   }
   switch (op.kind) {
@@ -38,7 +40,9 @@ const char* colour_of(const route::Operation& op) {
 }
 
 std::string legend_name(const route::Operation& op) {
-  if (op.kind == OpKind::turn && op.turn_type) return fmt::format("turn: {}", turn::name(*op.turn_type));
+  if (op.kind == OpKind::turn && op.turn_type)
+    return op.driven_type ? fmt::format("turn: {} driven as {}", turn::name(*op.turn_type), turn::name(*op.driven_type))
+                          : fmt::format("turn: {}", turn::name(*op.turn_type));
   if (op.kind == OpKind::work) return "working pass";
   return route::name(op.kind);
 }

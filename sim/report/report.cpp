@@ -28,10 +28,6 @@ json relative(double sim, const std::optional<double>& ref) {
 }
 
 /// "turn omega", "corner", …
-std::string op_label(const route::Operation& op) {
-  return op.turn_type ? fmt::format("{} {}", route::name(op.kind), turn::name(*op.turn_type)) : route::name(op.kind);
-}
-
 json clearance_json(const run::MethodResult& r) {
   const auto& c = r.clearance;
   if (!c.checked) return nullptr;
@@ -42,7 +38,7 @@ json clearance_json(const run::MethodResult& r) {
     const auto& w = c.worst();
     const auto& op = r.plan.ops[*c.worst_op];
     j["worst"] = {{"seq", *c.worst_op},
-                  {"operation", op_label(op)},
+                  {"operation", route::label(op)},
                   {"min_clearance_m", tidy(w.min_clearance_m)},
                   {"leaves_field", w.crosses},
                   {"bund", c.bunds[w.edge]},
@@ -97,6 +93,7 @@ json method_json(const run::MethodResult& r) {
   }
   j["incomplete"] = r.plan.incomplete.empty() ? json(nullptr) : json(r.plan.incomplete);
   j["flags"] = r.plan.flags;
+  j["driven"] = r.plan.driven;
   j["theoretical_time_s"] = tidy(r.theoretical_time_s);
   j["field_efficiency"] = tidy(r.field_efficiency());
   j["effective_field_capacity_ha_h"] = tidy(r.capacity_ha_h());
@@ -166,7 +163,7 @@ std::string clearance_text(const run::MethodResult& m) {
   if (c.worst_op) {
     const auto& w = c.worst();
     out += fmt::format("  worst: #{} {}, {} {:.3f} m {} the {} bund, at ({:.2f}, {:.2f}) m\n", *c.worst_op,
-                       op_label(m.plan.ops[*c.worst_op]), w.crosses ? "reaching" : "clearing", std::abs(w.min_clearance_m),
+                       route::label(m.plan.ops[*c.worst_op]), w.crosses ? "reaching" : "clearing", std::abs(w.min_clearance_m),
                        w.crosses ? "beyond" : "inside", c.bunds[w.edge], w.worst.p.x(), w.worst.p.y());
   }
   return out;
@@ -239,6 +236,7 @@ std::string summary_text(const scenario::Scenario& s, const run::RunResult& r, s
   out += fmt::format("method {}: total {:.2f} s ({})\n", m.plan.method_name(), m.total_s,
                      hours_text(m.total_s, m.area.field_m2));
   for (const auto& f : m.plan.flags) out += fmt::format("  does not fit: {} (priced by the paper's accounting all the same)\n", f);
+  for (const auto& d : m.plan.driven) out += fmt::format("  driven: {}\n", d);
   for (int k = 0; k < route::kOpKinds; ++k)
     if (m.count_by_kind[k] > 0)
       out += fmt::format("  {:<9} {:>10.2f} s  {:>9.6g} ops\n", route::name(static_cast<OpKind>(k)), m.time_by_kind_s[k],

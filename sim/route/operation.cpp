@@ -22,3 +22,14 @@ const char* name(Part p) {
 }
 
 }  // namespace tillsim::route
+
+namespace tillsim::route {
+
+std::string label(const Operation& op) {
+  std::string out = name(op.kind);
+  if (op.turn_type) (out += ' ') += turn::name(*op.turn_type);
+  if (op.driven_type) (out += " driven as ") += turn::name(*op.driven_type);
+  return out;
+}
+
+}  // namespace tillsim::route

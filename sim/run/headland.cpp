@@ -26,8 +26,7 @@ std::string describe(const MethodResult& m) {
   if (!c.worst_op) return "";
   const auto& op = m.plan.ops[*c.worst_op];
   const auto& w = c.worst();
-  std::string what = route::name(op.kind);
-  if (op.turn_type) what += std::string(" ") + std::string(turn::name(*op.turn_type));
+  const std::string what = route::label(op);
   // Over the bund, by how far; or inside it but within the margin, by how much it misses the margin.
   const bool over = w.min_clearance_m < 0;
   return fmt::format("{} ({}, operation #{}), {:.3f} m {} the {} bund", what, route::name(op.part), *c.worst_op,

@@ -24,7 +24,9 @@ class PaperTimeModel final : public TimeModel {
       case turn::TurnType::figure8: return def_.turn_figure8(x);
       case turn::TurnType::v: return def_.turn_v(x);
       case turn::TurnType::fishtail:
-      case turn::TurnType::rs_ccc: return std::nullopt;  // never measured by the paper
+      case turn::TurnType::rs_ccc:
+      case turn::TurnType::hook_away:
+      case turn::TurnType::hook_toward: return std::nullopt;  // never measured by the paper
     }
     return std::nullopt;
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -50,16 +51,23 @@ std::optional<Path> local_turn_path(TurnType type, double r, double x, std::stri
       p.arc(r, a).arc(r, kPi - 2 * a, Drive::reverse).arc(r, a);
       break;
     }
+    case TurnType::hook_away:  // forward ¼ arc away, reverse x, reverse ¼ arc, forward 2r
+      p.arc(r, -kPi / 2).straight(x, Drive::reverse).arc(r, -kPi / 2, Drive::reverse).straight(2 * r);
+      break;
+    case TurnType::hook_toward:  // forward ¼ arc toward, forward x, reverse ¼ arc, forward 2r
+      p.arc(r, kPi / 2).straight(x).arc(r, kPi / 2, Drive::reverse).straight(2 * r);
+      break;
   }
   return p;
 }
 
-std::optional<Path> turn_path(TurnType type, double r, const Pose& exit, const Pose& entry, std::string* why) {
+std::optional<Path> turn_path(TurnType type, double r, const Pose& exit, const Pose& entry, std::string* why, double on_line) {
   const double h = exit.heading_rad;
   const Eigen::Vector2d left(-std::sin(h), std::cos(h));
   const Eigen::Vector2d d = entry.p - exit.p;
   const double lateral = d.dot(left);
-  const double side = lateral >= 0 ? 1.0 : -1.0;  // the next pass on the left (+1) or right (−1)
+  // The next pass on the left (+1) or right (−1).
+  const double side = std::abs(lateral) <= 1e-9 ? (on_line < 0 ? -1.0 : 1.0) : lateral > 0 ? 1.0 : -1.0;
   const auto local = local_turn_path(type, r, std::abs(lateral), why);
   if (!local) return std::nullopt;
   // Rotate by the exit heading; mirror for a right turn (which flips every curvature).
@@ -100,22 +108,40 @@ Path corner_turn_path(CornerTurn c, double r) {
 }
 
 Extent extent(const Path& p) {
-  const Pose s = p.start();
-  Extent e{s.p.x(), s.p.x(), s.p.y(), s.p.y()};
+  const Eigen::Vector2d reference[1] = {Eigen::Vector2d::Zero()};
+  return extent(p, reference);
+}
+
+Extent extent(const Path& p, std::span<const Eigen::Vector2d> body) {
+  Extent e{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+           std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
   auto take = [&](const Eigen::Vector2d& q) {
     e.min_x = std::min(e.min_x, q.x());
     e.max_x = std::max(e.max_x, q.x());
     e.min_y = std::min(e.min_y, q.y());
     e.max_y = std::max(e.max_y, q.y());
   };
+  auto place = [](const Pose& at, const Eigen::Vector2d& v) {
+    const double c = std::cos(at.heading_rad), s = std::sin(at.heading_rad);
+    return Eigen::Vector2d(at.p.x() + c * v.x() - s * v.y(), at.p.y() + s * v.x() + c * v.y());
+  };
+  for (const auto& v : body) take(place(p.start(), v));
   for (const auto& g : p.segments()) {
-    take(g.end().p);
-    if (!g.is_arc()) continue;
-    // An arc's x or y is extreme where its heading is a multiple of π/2: visit each inside it.
-    const double h0 = g.start.heading_rad, h1 = h0 + g.curvature_1_m * g.length_m;
-    const double lo = std::min(h0, h1), hi = std::max(h0, h1);
-    for (double k = std::ceil(lo / (kPi / 2)); k * (kPi / 2) <= hi; k += 1.0)
-      take(g.at((k * (kPi / 2) - h0) / g.curvature_1_m).p);
+    const Pose end = g.end();
+    for (const auto& v : body) take(place(end, v));
+    if (!g.is_arc()) continue;  // on a straight each point moves on a line: its ends bound it
+    // On an arc the whole body turns rigidly about the arc's centre: each point on a circle, whose x
+    // or y is extreme where the point's bearing from the centre is a multiple of π/2.
+    const double dir = g.drive == Drive::forward ? 1.0 : -1.0, k = g.curvature_1_m, turn = k * g.length_m;
+    const double h0 = g.start.heading_rad;
+    const Eigen::Vector2d centre = g.start.p + dir / k * Eigen::Vector2d(-std::sin(h0), std::cos(h0));
+    for (const auto& v : body) {
+      const Eigen::Vector2d d = place(g.start, v) - centre;
+      const double rho = d.norm(), a0 = std::atan2(d.y(), d.x());
+      const double lo = std::min(a0, a0 + turn), hi = std::max(a0, a0 + turn);
+      for (double q = std::ceil(lo / (kPi / 2)); q * (kPi / 2) <= hi; q += 1.0)
+        take(centre + rho * Eigen::Vector2d(std::cos(q * kPi / 2), std::sin(q * kPi / 2)));
+    }
   }
   return e;
 }

@@ -17,6 +17,8 @@ std::string_view name(TurnType t) {
     case TurnType::v: return "v";
     case TurnType::fishtail: return "fishtail";
     case TurnType::rs_ccc: return "rs_ccc";
+    case TurnType::hook_away: return "hook_away";
+    case TurnType::hook_toward: return "hook_toward";
   }
   return "?";
 }
@@ -41,6 +43,8 @@ Domain domain(TurnType t, double r) {
     case TurnType::v: return {0.0, inf};
     case TurnType::fishtail: return {0.0, 2.0 * r};
     case TurnType::rs_ccc: return {0.0, 2.0 * r};
+    case TurnType::hook_away:
+    case TurnType::hook_toward: return {0.0, inf};
   }
   return {0.0, 0.0};
 }

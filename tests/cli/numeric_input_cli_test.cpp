@@ -203,7 +203,7 @@ TEST(Table1Input, AQuotedTranscriptionWithCrlfReadsAsThePlainOne) {
 TEST(NumericInput, TurnAndClosedFormAtTheEndsOfTheirRangesPrintOnlyFiniteNumbers) {
   // The smallest and largest values each option accepts (a regression guard: these printed finite
   // numbers when audited).
-  for (const char* type : {"u", "omega", "figure8", "v", "fishtail", "rs_ccc", "corner_round", "corner_reverse", "corner_loop"})
+  for (const char* type : {"u", "omega", "figure8", "v", "fishtail", "rs_ccc", "hook_away", "hook_toward", "corner_round", "corner_reverse", "corner_loop"})
     for (const char* radius : {"1e-300", "2.65", "10000"})
       for (const char* x : {"0", "1e-300", "10000"}) {
         const auto r = tillsim(std::string("turn --json --type ") + type + " --radius-m " + radius + " --interval-m " + x);

@@ -86,7 +86,7 @@ TEST(CliRunSummary, TheMethodTableSaysPerMethodHowManyOperationsLeaveTheFieldAnd
   // block's Ω turns, which start where the plow lifts, swing the tractor over the end bunds.
   const auto r = tillsim("run " + kDefault);
   ASSERT_EQ(r.rc, 0);
-  EXPECT_NE(r.out.find("  mixed              15809.77 s  (4.39 h, 4.39 h/ha)  75 of 263 operations leave the field, the worst by 2.65 m\n"),
+  EXPECT_NE(r.out.find("  mixed              15809.77 s  (4.39 h, 4.39 h/ha)  48 of 263 operations leave the field, the worst by 2.26 m\n"),
             std::string::npos) << r.out;
   EXPECT_NE(r.out.find("36 of 183 operations leave the field, the worst by 2.44 m  <- chosen\n"), std::string::npos) << r.out;
   // Off, nothing is said per method.
@@ -97,7 +97,9 @@ TEST(CliRunSummary, TheMethodTableSaysPerMethodHowManyOperationsLeaveTheFieldAnd
 TEST(CliRunSummary, BestWithNoPlanThatFitsExitsFourNamingTheHeadlandEachMethodNeeds) {
   // A 24 m × 40 m field with a 5 m headland: no plan fits the paper's machine. The headland each
   // method needs is the search's (HeadlandSearch.* hold it to the bisection of each turn): the
-  // semi-continuous plan's inner Ω turns need 9.26 m, as on the paper's field (the same turns).
+  // semi-continuous plan's inner Ω turns need 9.26 m, and the mixed plan's headland strips 9.44 m,
+  // as on the paper's field (the same turns); the continuous plan has no ring above 8.60 m here and
+  // leaves below it.
   const fs::path dir = scratch() / "none_fits";
   fs::create_directories(dir);
   std::ofstream(dir / "s.yaml") << "schema_version: 1\nfield: {length_m: 40, width_m: 24, headland_m: 5}\n"
@@ -106,7 +108,8 @@ TEST(CliRunSummary, BestWithNoPlanThatFitsExitsFourNamingTheHeadlandEachMethodNe
   EXPECT_EQ(r.rc, 4) << r.err;
   EXPECT_NE(r.err.find("no method's plan fits; the headland each would need (tillsim headland):"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("    semi_continuous  9.26 m\n"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("    mixed            none: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("    mixed            9.44 m\n"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("    continuous       none: "), std::string::npos) << r.err;
 }
 
 TEST(CliRunSummary, KeysTheTimeModelDoesNotReadAreNamedInOneWarningOnStandardError) {

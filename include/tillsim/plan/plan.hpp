@@ -47,6 +47,9 @@ struct Plan {
   /// turning radius): the paper's accounting prices it all the same, but it does not fit, so
   /// `best` with clearance.mode: error passes it over.
   std::vector<std::string> flags;
+  /// Where the plan is driven otherwise than the paper's operations say, to keep the machine in
+  /// the field (turns driven as another type); the paper's accounting prices them as the paper's.
+  std::vector<std::string> driven;
   int inner_passes = 0;       ///< passes of the inner block (discrete accounting)
   int passes_per_section = 0; ///< n = round(w/b)
   /// The method's name ("semi_continuous", ...).

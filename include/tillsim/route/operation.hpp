@@ -4,6 +4,7 @@
 /// paper's time model reads), what it works (its worked width), and how it is driven (its path).
 
 #include <optional>
+#include <string>
 
 #include <Eigen/Core>
 
@@ -52,7 +53,9 @@ struct Operation {
   Eigen::Vector2d start{0, 0};
   Eigen::Vector2d end{0, 0};
   double heading_rad = 0.0;     ///< driving heading at the start (0 = +x, π/2 = +y)
-  std::optional<turn::TurnType> turn_type;  ///< turns only
+  std::optional<turn::TurnType> turn_type;  ///< turns only: the type the paper's accounting prices
+  /// A turn driven as another type, to keep the machine inside a bund beside the passes.
+  std::optional<turn::TurnType> driven_type;
   PaperMeasure paper;
   double worked_width_m = 0.0;  ///< width plowed (the last strip may be clipped); 0 when not working
   /// Of the paper's length, what the implement does not reach as the machine is driven (it stops
@@ -68,5 +71,8 @@ struct Operation {
   /// Worked area of this operation, weight included, m².
   [[nodiscard]] double worked_area_m2() const { return weight * worked_width_m * (paper.length_m - unworked_m); }
 };
+
+/// "work", "turn omega", "turn omega driven as hook", …: the kind, and a turn's types.
+[[nodiscard]] std::string label(const Operation& op);
 
 }  // namespace tillsim::route

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "tillsim/path/path.hpp"
@@ -17,9 +18,10 @@ namespace tillsim::turn {
                                                         std::string* why = nullptr);
 
 /// The turn in the field frame from `exit` (end of the finished pass) to `entry` (start of the next
-/// pass, heading opposite to exit's). The interval and the side (left or right) come from the poses.
+/// pass, heading opposite to exit's). The interval and the side (left or right) come from the poses;
+/// where the next pass lies on the same line, from `side` (+1 left, −1 right).
 [[nodiscard]] std::optional<path::Path> turn_path(TurnType type, double radius_m, const path::Pose& exit,
-                                                  const path::Pose& entry, std::string* why = nullptr);
+                                                  const path::Pose& entry, std::string* why = nullptr, double side = 1.0);
 
 /// The 90° corner turns for ring work (docs/formulas.md §2.5).
 enum class CornerTurn {
@@ -52,5 +54,9 @@ struct Extent {
   double min_x, max_x, min_y, max_y;
 };
 [[nodiscard]] Extent extent(const path::Path& p);
+/// Exact extent of points fixed to the vehicle (its frame: x ahead of the reference point, y to its
+/// left) carried along the path. A convex part stays inside a convex field when its vertices do,
+/// so for a rectangular field this box decides whether the machine leaves it.
+[[nodiscard]] Extent extent(const path::Path& p, std::span<const Eigen::Vector2d> body);
 
 }  // namespace tillsim::turn

@@ -14,12 +14,15 @@ namespace tillsim::turn {
 
 /// u, omega, figure8 and v are the paper's four measured types (tillsim's `v` is its ▽ turn, the
 /// T-turn away); fishtail is the K-turn toward the next pass and rs_ccc the symmetric Reeds-Shepp
-/// C|C|C turn (docs/formulas.md §2.4).
-enum class TurnType { u, omega, figure8, v, fishtail, rs_ccc };
-inline constexpr std::array<TurnType, 6> kTurnTypes{TurnType::u, TurnType::omega,    TurnType::figure8,
-                                                    TurnType::v, TurnType::fishtail, TurnType::rs_ccc};
+/// C|C|C turn; the hooks back round into the next pass, so that one side stays clear: hook_away
+/// (first arc away) reaches nothing beyond the next pass, hook_toward (first arc toward) nothing
+/// beyond the finished one. They are the turns beside a side bund (docs/formulas.md §2.4).
+enum class TurnType { u, omega, figure8, v, fishtail, rs_ccc, hook_away, hook_toward };
+inline constexpr std::array<TurnType, 8> kTurnTypes{TurnType::u,        TurnType::omega,     TurnType::figure8,
+                                                    TurnType::v,        TurnType::fishtail,  TurnType::rs_ccc,
+                                                    TurnType::hook_away, TurnType::hook_toward};
 
-/// "u", "omega", "figure8", "v", "fishtail", "rs_ccc".
+/// "u", "omega", "figure8", "v", "fishtail", "rs_ccc", "hook_away", "hook_toward".
 [[nodiscard]] std::string_view name(TurnType t);
 /// The type with this name, if any.
 [[nodiscard]] std::optional<TurnType> turn_type_from_name(std::string_view s);
@@ -30,7 +33,7 @@ struct Domain {
   double max_m = 0.0;
   [[nodiscard]] bool contains(double x) const;
 };
-/// U: x ≥ 2r; Ω, fishtail, rs_ccc: x ≤ 2r; figure-8: x ≤ 6r; V: any x ≥ 0.
+/// U: x ≥ 2r; Ω, fishtail, rs_ccc: x ≤ 2r; figure-8: x ≤ 6r; V, hooks: any x ≥ 0.
 [[nodiscard]] Domain domain(TurnType t, double radius_m);
 
 /// What a policy may ask of a time model: the time of a type at an interval, or empty when the

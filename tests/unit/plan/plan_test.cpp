@@ -433,13 +433,16 @@ TEST(Placing, APassBesideABundKeepsTheWiderTractorInsideOnEitherSide) {
   // Back: the headland's first strip of reverse runs is beside the south bund, its cut's centre
   // b/2 = 0.35 m from it. The machine reaches 0.82 − 0.13 = 0.69 m right of the cut's centre and
   // 0.82 + 0.13 = 0.95 m left of it (the implement's 0.45 m less): facing east the bund is on the
-  // right and the cut moves in 0.34 m, facing west it is on the left and the cut moves in 0.60 m.
-  // Either way the axle runs 0.82 m from the bund, the tractor's side on it (hand).
+  // right, facing west on the left. A run is joined by transfers that turn onto and off its line,
+  // so it also keeps the room the machine swings into in a quarter arc of r = 2.65 m: the front
+  // corner on the bund's side, 2.42 m ahead and 0.82 m out, swings √(2.42² + 3.47²) − 3.47 =
+  // 0.7605 m wider. Either way the axle runs 0.82 + 0.7605 = 1.5805 m from the bund (hand), and the
+  // cut moves in 0.34 + 0.7605 m facing east, 0.60 + 0.7605 m facing west.
   const Plan p = build(paper_field(50, 200), "back");
   int east = 0, west = 0;
   for (const auto& op : p.ops) {
     if (op.kind != OpKind::reverse || std::abs(op.start.y() - 0.35) > 1e-9) continue;
-    EXPECT_NEAR(op.path.start().p.y(), 0.82, 1e-9);
+    EXPECT_NEAR(op.path.start().p.y(), 0.82 + std::hypot(2.42, 3.47) - 3.47, 1e-9);
     (std::cos(op.heading_rad) > 0 ? east : west) += 1;
   }
   EXPECT_EQ(east, 1);
@@ -447,7 +450,7 @@ TEST(Placing, APassBesideABundKeepsTheWiderTractorInsideOnEitherSide) {
   double beside_m2 = 0.0;
   for (const auto& n : p.unplowed)
     if (n.reason.find("passes beside a bund") != std::string::npos) beside_m2 += n.area_m2;
-  EXPECT_GE(beside_m2, (0.34 + 0.60) * 25 - 1e-9);  // the two runs of W/2 = 25 m
+  EXPECT_GE(beside_m2, (0.34 + 0.60 + 2 * (std::hypot(2.42, 3.47) - 3.47)) * 25 - 1e-9);  // two runs of W/2 = 25 m
 }
 
 }  // namespace

@@ -120,9 +120,9 @@ TEST(RunClearance, ModeOffChecksNothingAndErrorModeMakesBestPreferTheFastestPlan
   auto s = paper("best");
   s.clearance.mode = check::ClearanceMode::off;
   for (const auto& m : run::simulate(s).methods) EXPECT_FALSE(m.clearance.checked);
-  // At 15 m the semi-continuous and continuous plans fit, mixed and back do not (their Ω turns
-  // beside the side bunds swing over them): error mode picks the faster of the two that fit.
-  s.field.headland_m = 15.0;
+  // At 9.30 m back, semi-continuous and continuous fit (each needs 9.26 m) and mixed does not (it
+  // needs 9.44 m, for the turns of its headland strips): error mode picks the fastest that fits.
+  s.field.headland_m = 9.30;
   s.clearance.mode = check::ClearanceMode::report;
   const auto all = run::simulate(s);
   std::optional<std::size_t> fastest_fitting;

@@ -77,9 +77,12 @@ TEST(HeadlandSearch, NoWidthBelowTheBoundAndEveryWidthBelowTheAnswerLeaves) {
 }
 
 TEST(HeadlandSearch, AMethodThatNeverFitsSaysWhy) {
-  // Mixed: the inner block spans the field's width, and its Ω turns beside the side bunds swing
-  // the tractor over them at any headland.
-  const auto found = run::find_min_headland(small_field("mixed"), std::string("mixed"));
+  // A tractor that turns in 8 m: the Ω between two passes 0.7 m apart reaches r + √(4r² − (r +
+  // x/2)²) = 8 + √(256 − 69.72) = 21.65 m beyond where it starts (formulas §2.4, the path alone),
+  // more than the widest headland the 60 m field admits (14.65 m).
+  auto s = small_field("mixed");
+  s.tractor.min_turn_radius_m = 8.0;
+  const auto found = run::find_min_headland(s, std::string("mixed"));
   const auto& a = found.methods[0];
   EXPECT_FALSE(a.min_headland_m);
   EXPECT_NE(a.reason.find("turn omega"), std::string::npos) << a.reason;

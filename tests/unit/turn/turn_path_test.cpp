@@ -39,6 +39,10 @@ Closed closed_form(TurnType t, double r, double x) {
       const double a = std::acos(clamp1((2 * r - x) / (4 * r)));
       return {pi * r, r * (pi - 2 * a), r * std::sin(a), x < 2 * r ? 2 : 0};
     }
+    // Two quarter arcs and x + 2r of straights; the reverse: x and the second arc (away), the
+    // second arc (toward); the reference point reaches 2r into the headland, where it backs round.
+    case TurnType::hook_away: return {pi * r + x + 2 * r, x + pi * r / 2, 2 * r, 2};
+    case TurnType::hook_toward: return {pi * r + x + 2 * r, pi * r / 2, 2 * r, 2};
   }
   return {};
 }
@@ -77,6 +81,21 @@ TEST(TurnPath, OmegaBulgesSidewaysByRMinusHalfTheInterval) {
   EXPECT_NEAR(measure(*local_turn_path(TurnType::u, 2.8, 7.0), 7.0).bulge_m, 0.0, 1e-12);
 }
 
+TEST(TurnPath, EachHookKeepsOneSideClear) {
+  // hook_away bulges r on the side away from the next pass and not at all beyond it: the reference
+  // point's lateral extent is [−r, x] (hand: the away arc ends at (r, −r), the reverse arc at
+  // (2r, x)); hook_toward reaches nothing beyond the finished pass: [0, x + r] (the toward arc ends
+  // at (r, r), the straight at (r, r + x), the reverse arc at (2r, x)).
+  for (const double x : {0.0, 0.7, 1.4, 6.0}) {
+    const auto away = extent(*local_turn_path(TurnType::hook_away, 2.65, x));
+    EXPECT_NEAR(away.min_y, -2.65, 1e-9) << x;
+    EXPECT_NEAR(away.max_y, x, 1e-9) << x;
+    const auto toward = extent(*local_turn_path(TurnType::hook_toward, 2.65, x));
+    EXPECT_NEAR(toward.min_y, 0.0, 1e-9) << x;
+    EXPECT_NEAR(toward.max_y, x + 2.65, 1e-9) << x;
+  }
+}
+
 TEST(TurnPath, RefusesIntervalsOutsideTheDomain) {
   std::string why;
   EXPECT_FALSE(local_turn_path(TurnType::u, 2.8, 5.0, &why));
@@ -90,7 +109,8 @@ TEST(TurnPath, RefusesIntervalsOutsideTheDomain) {
 TEST(TurnPath, FieldFramePathsJoinTheTwoPasses) {
   // A pass heading +y ends at (10, 100); the next starts 2.1 m to its right, heading −y.
   const path::Pose exit{{10.0, 100.0}, pi / 2}, entry{{12.1, 100.0}, -pi / 2};
-  for (TurnType t : {TurnType::omega, TurnType::figure8, TurnType::v, TurnType::fishtail, TurnType::rs_ccc}) {
+  for (TurnType t : {TurnType::omega, TurnType::figure8, TurnType::v, TurnType::fishtail, TurnType::rs_ccc, TurnType::hook_away,
+                     TurnType::hook_toward}) {
     const auto p = turn_path(t, 2.65, exit, entry);
     ASSERT_TRUE(p) << name(t);
     EXPECT_LT((p->end().p - entry.p).norm(), 1e-9) << name(t);
