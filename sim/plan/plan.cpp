@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <utility>
 
 #include <fmt/format.h>
@@ -66,6 +67,23 @@ Subject duration_subject(const Operation& op) {
   return time_model(&TimeModelDef::kind);
 }
 
+/// An operation's mirror image in the line x = W/2: headings h → π − h, every turn the other way.
+void mirror_x(Operation& op, double W) {
+  auto heading = [](double h) { return std::remainder(std::numbers::pi - h, 2 * std::numbers::pi); };
+  auto point = [W](Eigen::Vector2d p) { return Eigen::Vector2d(W - p.x(), p.y()); };
+  op.start = point(op.start);
+  op.end = point(op.end);
+  op.heading_rad = heading(op.heading_rad);
+  if (op.path.segments().empty() && op.path.start().p == Eigen::Vector2d::Zero()) return;  // no path
+  const path::Pose s = op.path.start();
+  path::Path p({point(s.p), heading(s.heading_rad)});
+  for (const auto& g : op.path.segments()) {
+    if (g.is_arc()) p.arc(1.0 / std::abs(g.curvature_1_m), -g.curvature_1_m * g.length_m, g.drive, g.working);
+    else p.straight(g.length_m, g.drive, g.working);
+  }
+  op.path = std::move(p);
+}
+
 }  // namespace
 
 Outcome build_plan(const PlanInput& in, const PeripheralMethod& method, const timing::TimeModel& model) {
@@ -75,13 +93,21 @@ Outcome build_plan(const PlanInput& in, const PeripheralMethod& method, const ti
     out.why = {Subject::of(&PlanDef::inner_pattern), fmt::format("unknown inner pattern '{}'", in.plan.inner_pattern)};
     return out;
   }
+  // A cut offset to the left is the mirror image of one offset to the right: the mirrored machine
+  // is planned (its ring worked with the bund on the cut's side, so that the implement reaches
+  // it, and the tractor's wider side away from it) and its plan mirrored back in x = W/2.
+  const bool mirror = in.accounting == Accounting::discrete && in.implement.lateral_offset_m < 0;
+  PlanInput mirrored_in;
+  if (mirror) mirrored_in = in, mirrored_in.implement.lateral_offset_m = -in.implement.lateral_offset_m;
+  const PlanInput& use = mirror ? mirrored_in : in;
   Plan plan;
   plan.method = &method;
   plan.accounting = in.accounting;
   plan.field_area_m2 = in.field.width_m * in.field.length_m;
   plan.passes_per_section = passes_per_section(in);
   try {
-    const auto planner = detail::make_planner(in, plan, model, *pattern);
+    const auto planner = detail::make_planner(use, plan, model, *pattern);
+    if (mirror) planner->plan_mirrored();
     const double W = in.field.width_m, L = in.field.length_m, l = in.field.headland_m;
     const bool ring = method.inner_block() == InnerBlock::inside_ring;
     planner->inner_block(ring ? field::Rect{l, l, W - l, L - l} : field::Rect{0, l, W, L - l});
@@ -91,6 +117,8 @@ Outcome build_plan(const PlanInput& in, const PeripheralMethod& method, const ti
     out.why = stop.why;
     return out;
   }
+  if (mirror)
+    for (Operation& op : plan.ops) mirror_x(op, in.field.width_m);
   if (auto why = rotary_rule(in, plan)) {
     out.why = std::move(*why);
     return out;

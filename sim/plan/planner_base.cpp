@@ -248,7 +248,7 @@ void PlannerBase::add_corner(Vector2d from, Vector2d to, double heading, double 
   add(std::move(c), heading + kPi / 2, Driven{exit, next});
 }
 
-path::Path PlannerBase::driven_transfer(const path::Pose& from, const path::Pose& to) const {
+path::Path PlannerBase::driven_transfer(const path::Pose& from, const path::Pose& to) {
   // The first of these that keeps the machine in the field: a quarter turn, a lane change
   // (whose arcs turn θ, swinging the machine's ends sideways by ends·sin θ: within half the lane
   // when sin θ ≤ s / (2·ends)); else the shortest forward path.
@@ -269,7 +269,9 @@ path::Path PlannerBase::driven_transfer(const path::Pose& from, const path::Pose
     }
   }
   if (about) return *std::move(about);
-  return path::transfer(from, to, r_);
+  auto shortest = path::transfer(from, to, r_);
+  if (!inside(shortest)) ++transfers_leaving_;
+  return shortest;
 }
 
 void PlannerBase::add(Operation op, std::optional<double> end_heading, std::optional<Driven> driven) {
@@ -377,6 +379,11 @@ void PlannerBase::add_turn(Vector2d from, Vector2d to, double heading, double in
 }
 
 void PlannerBase::finish() {
+  if (transfers_leaving_)
+    plan_.driven.push_back(fmt::format(
+        "{} transfer{} found no path that keeps the machine in the field (a quarter turn, a lane change, a turn-about): "
+        "driven as the shortest forward path, which leaves it",
+        transfers_leaving_, transfers_leaving_ == 1 ? "" : "s"));
   for (const bool for_bund : {false, true})
     for (const auto from : turn::kTurnTypes)
       for (const auto to : turn::kTurnTypes)
@@ -391,7 +398,8 @@ void PlannerBase::finish() {
     const std::string what = fmt::format(
         "{} passes beside a bund are moved in: the machine reaches {:.2f} m right and {:.2f} m left of the cut's centre, "
         "more than half the {:g} m cut (tractor wider than the cut on this side), and keeps clearance.margin_m = {:g} m",
-        beside_, reach_.right_of_cut_m, reach_.left_of_cut_m, b_, margin_m_);
+        beside_, mirrored_ ? reach_.left_of_cut_m : reach_.right_of_cut_m,
+        mirrored_ ? reach_.right_of_cut_m : reach_.left_of_cut_m, b_, margin_m_);
     unplowed(beside_m2_, what + ", so the strip between the cut and the bund is left unplowed");
     plowed_twice(beside_m2_, what + ", so each overlaps the pass beside it");
   }

@@ -38,6 +38,9 @@ class PlannerBase : public Planner {
   [[nodiscard]] std::string_view model_name() const override { return model_.name(); }
   /// Emits the area notes of placing the machine (called once the method is planned).
   void finish();
+  /// The plan is of the machine's mirror image, to be mirrored back: the notes name its sides as
+  /// the real machine has them.
+  void plan_mirrored() { mirrored_ = true; }
 
  protected:
   /// An operation with the fields every kind has.
@@ -131,13 +134,16 @@ class PlannerBase : public Planner {
   /// A transfer between two poses as driven inside the field: a quarter turn where the heading
   /// changes by 90°, a lane change that swings no wider than its lane where it stays, else the
   /// shortest forward path.
-  [[nodiscard]] path::Path driven_transfer(const path::Pose& from, const path::Pose& to) const;
+  /// One that cannot stay inside is counted, and the plan says so.
+  [[nodiscard]] path::Path driven_transfer(const path::Pose& from, const path::Pose& to);
 
   /// How much wider than it stands the machine swings, on its right and its left, in a quarter arc
   /// of r turning away from that side (the rear swings out), m; a pass beside a bund keeps this room.
   double swing_right_m_ = 0.0, swing_left_m_ = 0.0;
   double ends_m_ = 0.0;  ///< the farthest a footprint vertex lies ahead of or behind the axle
   double margin_m_;
+  bool mirrored_ = false;
+  int transfers_leaving_ = 0;
   bool placing_;  ///< the discrete planner places the machine; the fractional one counts as the paper does
   // Areas the placing leaves unworked (beside a bund, short of one) and works twice.
   double beside_m2_ = 0.0, short_m2_ = 0.0, behind_m2_ = 0.0;

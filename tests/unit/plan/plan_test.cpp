@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <map>
 
 #include <gtest/gtest.h>
@@ -427,6 +428,39 @@ TEST(Placing, APassEndsWithTheTractorsFrontAtTheMarginAndLeavesWhatTheImplementC
     const double ring_m = 4 * 4 * 0.7 + 4 * 0.2;
     EXPECT_GE(short_m2, (0.17 + margin) * ring_m - 1e-9);
   }
+}
+
+TEST(Placing, ACutOffsetToTheLeftWorksTheMirrorImage) {
+  // With the cut 0.13 m left of the tractor's centre line instead of right, the ring is worked the
+  // other way round (the bund on the cut's side) and the plan is the mirror image in x = W/2: each
+  // operation's start at W − x, its heading π − h, its path's end mirrored, and the same strip
+  // beside the bunds left unplowed (the tractor's wider side away from the bund either way).
+  for (const char* method : {"semi_continuous", "continuous", "mixed", "back"}) {
+    PlanInput right = paper_field(50, 200), left = right;
+    left.implement.lateral_offset_m = -right.implement.lateral_offset_m;
+    const Plan a = build(right, method), b = build(left, method);
+    ASSERT_EQ(a.ops.size(), b.ops.size()) << method;
+    for (std::size_t i = 0; i < a.ops.size(); ++i) {
+      const auto &x = a.ops[i], &y = b.ops[i];
+      EXPECT_NEAR(y.start.x(), 50 - x.start.x(), 1e-9) << method << " #" << i;
+      EXPECT_NEAR(y.start.y(), x.start.y(), 1e-9) << method << " #" << i;
+      EXPECT_NEAR(std::abs(path::angle_diff(y.heading_rad, std::numbers::pi - x.heading_rad)), 0.0, 1e-9) << method << " #" << i;
+      EXPECT_NEAR(y.path.end().p.x(), 50 - x.path.end().p.x(), 1e-6) << method << " #" << i;
+      EXPECT_NEAR(y.path.end().p.y(), x.path.end().p.y(), 1e-6) << method << " #" << i;
+      EXPECT_NEAR(y.path.length_m(), x.path.length_m(), 1e-9) << method << " #" << i;
+    }
+    double ua = 0, ub = 0;
+    for (const auto& n : a.unplowed) ua += n.area_m2;
+    for (const auto& n : b.unplowed) ub += n.area_m2;
+    EXPECT_NEAR(ub, ua, 1e-9) << method;
+  }
+  // The note names the real machine's sides.
+  PlanInput left = paper_field(50, 200);
+  left.implement.lateral_offset_m = -left.implement.lateral_offset_m;
+  bool named = false;
+  for (const auto& n : build(left, "semi_continuous").unplowed)
+    named = named || n.reason.find("reaches 0.95 m right and 0.69 m left") != std::string::npos;
+  EXPECT_TRUE(named);
 }
 
 TEST(Placing, APassBesideABundKeepsTheWiderTractorInsideOnEitherSide) {
