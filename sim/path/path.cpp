@@ -16,6 +16,17 @@ double mod2pi(double a) {
 }
 }  // namespace
 
+Path replayed(const Path& p, const Pose& start, bool mirrored) {
+  Path out(start);
+  for (const auto& g : p.segments()) {
+    if (g.is_arc())
+      out.arc(1.0 / std::abs(g.curvature_1_m), (mirrored ? -1.0 : 1.0) * g.curvature_1_m * g.length_m, g.drive, g.working);
+    else
+      out.straight(g.length_m, g.drive, g.working);
+  }
+  return out;
+}
+
 double angle_diff(double a, double b) {
   double d = std::fmod(a - b, 2 * kPi);
   if (d <= -kPi) d += 2 * kPi;

@@ -74,14 +74,8 @@ void mirror_x(Operation& op, double W) {
   op.start = point(op.start);
   op.end = point(op.end);
   op.heading_rad = heading(op.heading_rad);
-  if (op.path.segments().empty() && op.path.start().p == Eigen::Vector2d::Zero()) return;  // no path
   const path::Pose s = op.path.start();
-  path::Path p({point(s.p), heading(s.heading_rad)});
-  for (const auto& g : op.path.segments()) {
-    if (g.is_arc()) p.arc(1.0 / std::abs(g.curvature_1_m), -g.curvature_1_m * g.length_m, g.drive, g.working);
-    else p.straight(g.length_m, g.drive, g.working);
-  }
-  op.path = std::move(p);
+  op.path = path::replayed(op.path, {point(s.p), heading(s.heading_rad)}, true);
 }
 
 }  // namespace

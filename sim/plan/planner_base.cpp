@@ -103,6 +103,7 @@ PlannerBase::PlannerBase(const PlanInput& in, Plan& plan, const timing::TimeMode
   const auto& m = machine(in.tractor, in.implement);
   footprint_ = m.footprint;
   vertices_ = m.vertices;
+  for (const auto& v : vertices_) body_m_ = std::max(body_m_, v.norm());
   swing_right_m_ = m.swing_right_m, swing_left_m_ = m.swing_left_m, ends_m_ = m.ends_m;
   // One allocation for the whole plan: the bound that check_geometry holds discrete plans to (a
   // fractional plan is a few dozen weighted operations whatever the field).
@@ -122,7 +123,7 @@ double PlannerBase::to_bund(Vector2d p, Vector2d d) const {
   return t;
 }
 
-PlannerBase::Driven PlannerBase::place(Vector2d from, Vector2d to, double h, double width, double weight, bool turns_at_ends) {
+PlannerBase::Driven PlannerBase::place(Vector2d from, Vector2d to, double h, double width, double weight) {
   const double len = (to - from).norm();
   const Vector2d u = len > 0 ? Vector2d((to - from) / len) : Vector2d(std::cos(h), std::sin(h)), right(u.y(), -u.x());
   // Beside a bund: the machine reaches further from the cut's centre than half the cut, and swings
@@ -132,7 +133,7 @@ PlannerBase::Driven PlannerBase::place(Vector2d from, Vector2d to, double h, dou
   double shift = 0.0;  // of the cut, to the right
   if (std::abs(u.x()) < 1e-9 || std::abs(u.y()) < 1e-9) {  // along a bund: the same distances at both ends
     const double d_right = to_bund(from, right), d_left = to_bund(from, -right);
-    const double need_r = room_m(true, turns_at_ends), need_l = room_m(false, turns_at_ends);
+    const double need_r = room_m(true), need_l = room_m(false);
     if (d_right < need_r - 1e-12 && d_left - (need_r - d_right) >= need_l - 1e-12) shift = -(need_r - d_right);
     else if (d_left < need_l - 1e-12 && d_right - (need_l - d_left) >= need_r - 1e-12) shift = need_l - d_left;
   }
@@ -178,21 +179,37 @@ PlannerBase::Driven PlannerBase::place(Vector2d from, Vector2d to, double h, dou
 }
 
 PlannerBase::Over PlannerBase::over(const path::Path& p) const {
-  // The footprint's parts are convex and the field a rectangle: the vertices' extent decides.
-  const auto e = turn::extent(p, vertices_);
-  const double m = margin_m_;
-  return {std::max(m - e.min_x, e.max_x - (in_.field.width_m - m)), std::max(m - e.min_y, e.max_y - (in_.field.length_m - m))};
+  // The footprint's parts are convex and the field a rectangle: how far its vertices reach toward
+  // each bund decides. First a bound, the reference point's reach grown by the furthest vertex
+  // from it; only toward the bunds the bound does not clear is the footprint followed.
+  static const std::array<Vector2d, 4> kToward{Vector2d(-1, 0), Vector2d(1, 0), Vector2d(0, -1), Vector2d(0, 1)};
+  const double m = margin_m_, W = in_.field.width_m, L = in_.field.length_m;
+  const std::array<double, 4> limit{-m, W - m, -m, L - m};  // of n·q, toward each bund
+  const turn::Extent e = turn::extent(p);
+  std::array<double, 4> past{-e.min_x + body_m_ - limit[0], e.max_x + body_m_ - limit[1], -e.min_y + body_m_ - limit[2],
+                             e.max_y + body_m_ - limit[3]};
+  std::array<Vector2d, 4> toward;
+  std::array<int, 4> which{};
+  std::size_t n = 0;
+  for (int i = 0; i < 4; ++i)
+    if (past[i] > 1e-6) toward[n] = kToward[i], which[n++] = i;
+  if (n > 0) {
+    std::array<turn::Furthest, 4> f;
+    turn::furthest(p, vertices_, std::span(toward.data(), n), std::span(f.data(), n));
+    for (std::size_t j = 0; j < n; ++j) past[which[j]] = f[j].along_m - limit[which[j]];
+  }
+  return {std::max(past[0], past[1]), std::max(past[2], past[3])};
 }
 
-double PlannerBase::room_m(bool right, bool turns_at_ends) const {
+double PlannerBase::room_m(bool right) const {
   const double reach = right ? reach_.right_of_cut_m : reach_.left_of_cut_m;
-  const double swing = turns_at_ends ? (right ? swing_right_m_ : swing_left_m_) : 0.0;
+  const double swing = right ? swing_right_m_ : swing_left_m_;
   return reach + swing + margin_m_;
 }
 
 double PlannerBase::driven_lap_m(double d, double lap_length_m) {
   if (!placing_) return d;
-  const double need = room_m(true, true);
+  const double need = room_m(true);
   if (d >= need - 1e-12) return d;
   beside_m2_ += (need - d) * lap_length_m, ++beside_;
   return need;
@@ -337,30 +354,29 @@ void PlannerBase::add_turn(Vector2d from, Vector2d to, double heading, double in
     // in: forward-only ones first. One that leaves over the headland's bund alone stays: the
     // headland is too narrow for the policy's turn, which the clearance check and the search report.
     turn::TurnType p_type = *type;
-    bool for_bund = false;
     auto p = driven(p_type);
     if (!p)
       if (const auto driven_type = policy_.choose(x, r_, pricer_, &why)) p_type = *driven_type, p = driven(p_type);
-    // Beside: over the bunds the passes run along (x = 0 and W for passes along y); ahead: over
-    // the headland's.
+    // Beside: over the bunds the passes run along (x = 0 and W for passes along y). A turn that no
+    // type of the policy can make at the driven interval looks for one as well.
     const bool along_y = std::abs(u.x()) < std::abs(u.y());
-    auto beside = [&](const Over& o) { return along_y ? o.x_m : o.y_m; };
-    if (p && placing_) {
-      const Over o = over(*p);
-      if (beside(o) > 1e-6) {
-        // The first that fits; where none does, the one that leaves least, if less.
-        static constexpr std::array kInOrder{turn::TurnType::u,        turn::TurnType::omega,  turn::TurnType::figure8,
-                                             turn::TurnType::fishtail, turn::TurnType::rs_ccc, turn::TurnType::v,
-                                             turn::TurnType::hook_away, turn::TurnType::hook_toward};
-        const turn::TurnType policy_type = p_type;
-        double least = std::max(o.x_m, o.y_m);
-        for (const auto alt : kInOrder) {
-          if (alt == policy_type) continue;
-          auto q = driven(alt);
-          if (!q) continue;
-          const Over oq = over(*q);
-          const double by = std::max(oq.x_m, oq.y_m);
-          if (by < least - 1e-9) least = by, p_type = alt, p = std::move(q), for_bund = true;
+    const std::optional<Over> o = p ? std::optional(over(*p)) : std::nullopt;
+    bool for_bund = false;
+    if (placing_ && (!o || (along_y ? o->x_m : o->y_m) > 1e-6)) {
+      // The first that fits; where none does, the one that leaves least, if less.
+      static constexpr std::array kInOrder{turn::TurnType::u,         turn::TurnType::omega,      turn::TurnType::figure8,
+                                           turn::TurnType::fishtail,  turn::TurnType::rs_ccc,     turn::TurnType::v,
+                                           turn::TurnType::hook_away, turn::TurnType::hook_toward};
+      const std::optional<turn::TurnType> tried = p ? std::optional(p_type) : std::nullopt;
+      double least = o ? std::max(o->x_m, o->y_m) : std::numeric_limits<double>::infinity();
+      for (const auto alt : kInOrder) {
+        if (alt == tried) continue;
+        auto q = driven(alt);
+        if (!q) continue;
+        const Over oq = over(*q);
+        const double by = std::max(oq.x_m, oq.y_m);
+        if (by < least - 1e-9) {
+          least = by, p_type = alt, p = std::move(q), for_bund = o.has_value();
           if (by <= 1e-6) break;
         }
       }
@@ -382,7 +398,7 @@ void PlannerBase::finish() {
   if (transfers_leaving_)
     plan_.driven.push_back(fmt::format(
         "{} transfer{} found no path that keeps the machine in the field (a quarter turn, a lane change, a turn-about): "
-        "driven as the shortest forward path, which leaves it",
+        "driven as the shortest path, which leaves it",
         transfers_leaving_, transfers_leaving_ == 1 ? "" : "s"));
   for (const bool for_bund : {false, true})
     for (const auto from : turn::kTurnTypes)
@@ -391,7 +407,7 @@ void PlannerBase::finish() {
           plan_.driven.push_back(fmt::format(
               "{} {} turn{} driven as {}: {} (the paper's accounting prices {} as {})", n, turn::name(from),
               n == 1 ? " is" : "s are", turn::name(to),
-              for_bund ? fmt::format("the {} would take the machine over the bund beside the passes", turn::name(from))
+              for_bund ? std::string("the policy's turn would take the machine over the bund beside the passes")
                        : fmt::format("the interval between the passes as driven is outside the {}'s domain", turn::name(from)),
               n == 1 ? "it" : "them", turn::name(from)));
   if (beside_m2_ > 1e-9) {

@@ -107,6 +107,7 @@ class PlannerBase : public Planner {
   vehicle::Reach reach_;
   vehicle::Footprint footprint_;
   std::vector<Eigen::Vector2d> vertices_;  ///< every part's
+  double body_m_ = 0.0;                     ///< the furthest vertex from the reference point
   path::Pose pos_;      ///< where the tractor is, nominally
   path::Pose at_;       ///< where it is as driven
   bool has_pos_ = false;
@@ -116,16 +117,16 @@ class PlannerBase : public Planner {
   [[nodiscard]] double to_bund(Eigen::Vector2d p, Eigen::Vector2d d) const;
   /// Places a pass: the machine keeps the margin from the bunds beside it (the cut moves in and
   /// leaves the strip beside the bund) and ahead (the front stops there and the implement short of
-  /// the end), and the implement's rear keeps it behind. Sums what that leaves unworked.
-  /// `turns_at_ends`: the pass is left and joined by turns, so beside a bund it also keeps the
-  /// room the machine swings into (a reverse run is joined by straight moves).
-  Driven place(Eigen::Vector2d from, Eigen::Vector2d to, double heading_rad, double width, double weight,
-               bool turns_at_ends = true);
+  /// the end), and the implement's rear keeps it behind. Sums what that leaves unworked. Beside a
+  /// bund it also keeps the room the machine swings into: passes and reverse runs alike are left
+  /// and joined by turns or transfers that turn onto and off their line.
+  Driven place(Eigen::Vector2d from, Eigen::Vector2d to, double heading_rad, double width, double weight);
   /// How far from a bund, on its right or left, the cut's centre of a pass must keep: the machine's
-  /// reach beyond the cut, its swing when the pass turns at its ends, and the margin.
-  [[nodiscard]] double room_m(bool right, bool turns_at_ends) const;
+  /// reach beyond the cut, its swing in a quarter arc at the pass's ends, and the margin.
+  [[nodiscard]] double room_m(bool right) const;
   /// How far the machine driven along `p` comes past clearance.margin_m from the bunds across x
-  /// (x = 0 or W) and across y (y = 0 or L), m: positive where it does.
+  /// (x = 0 or W) and across y (y = 0 or L), m: positive where it does (exact then; where it does
+  /// not, a bound at or above the exact value).
   struct Over {
     double x_m, y_m;
     [[nodiscard]] bool fits() const { return x_m <= 1e-6 && y_m <= 1e-6; }

@@ -40,11 +40,7 @@ const char* colour_of(const route::Operation& op) {
 }
 
 std::string legend_name(const route::Operation& op) {
-  if (op.kind == OpKind::turn && op.turn_type)
-    return op.driven_type ? fmt::format("turn: {} driven as {}", turn::name(*op.turn_type), turn::name(*op.driven_type))
-                          : fmt::format("turn: {}", turn::name(*op.turn_type));
-  if (op.kind == OpKind::work) return "working pass";
-  return route::name(op.kind);
+  return op.kind == OpKind::work ? std::string("working pass") : route::label(op);
 }
 
 }  // namespace

@@ -27,7 +27,6 @@ json relative(double sim, const std::optional<double>& ref) {
   return ref ? json(tidy((sim - *ref) / *ref)) : json(nullptr);
 }
 
-/// "turn omega", "corner", …
 json clearance_json(const run::MethodResult& r) {
   const auto& c = r.clearance;
   if (!c.checked) return nullptr;

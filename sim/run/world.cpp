@@ -140,7 +140,7 @@ struct World::Impl {
     in = plan_input(s);
     in.paths = !options.summary_only || model->needs_paths() || s.clearance.mode != check::ClearanceMode::off;
     in.transfer_lengths = in.paths || model->reads_transfer_length();
-    if (s.clearance.mode != check::ClearanceMode::off) checker = check::make_box2d_checker(s.clearance.step_m);
+    if (s.clearance.mode != check::ClearanceMode::off) checker = check::make_checker(s.clearance.step_m);
     if (s.plan.peripheral == plan::kBest) {
       candidates = plan::methods();
     } else if (const auto* m = plan::find_method(s.plan.peripheral)) {

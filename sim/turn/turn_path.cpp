@@ -1,6 +1,7 @@
 #include "tillsim/turn/turn_path.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -70,16 +71,8 @@ std::optional<Path> turn_path(TurnType type, double r, const Pose& exit, const P
   const double side = std::abs(lateral) <= 1e-9 ? (on_line < 0 ? -1.0 : 1.0) : lateral > 0 ? 1.0 : -1.0;
   const auto local = local_turn_path(type, r, std::abs(lateral), why);
   if (!local) return std::nullopt;
-  // Rotate by the exit heading; mirror for a right turn (which flips every curvature).
-  Path out(exit);
-  for (const auto& s : local->segments()) {
-    const double turn = s.curvature_1_m * s.length_m * side;
-    if (s.is_arc())
-      out.arc(1.0 / std::abs(s.curvature_1_m), turn, s.drive, s.working);
-    else
-      out.straight(s.length_m, s.drive, s.working);
-  }
-  return out;
+  // Moved to the exit pose; mirrored for a right turn (which flips every curvature).
+  return path::replayed(*local, exit, side < 0);
 }
 
 std::string_view name(CornerTurn c) {
@@ -112,38 +105,66 @@ Extent extent(const Path& p) {
   return extent(p, reference);
 }
 
-Extent extent(const Path& p, std::span<const Eigen::Vector2d> body) {
-  Extent e{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
-           std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
-  auto take = [&](const Eigen::Vector2d& q) {
-    e.min_x = std::min(e.min_x, q.x());
-    e.max_x = std::max(e.max_x, q.x());
-    e.min_y = std::min(e.min_y, q.y());
-    e.max_y = std::max(e.max_y, q.y());
-  };
-  auto place = [](const Pose& at, const Eigen::Vector2d& v) {
-    const double c = std::cos(at.heading_rad), s = std::sin(at.heading_rad);
-    return Eigen::Vector2d(at.p.x() + c * v.x() - s * v.y(), at.p.y() + s * v.x() + c * v.y());
-  };
-  for (const auto& v : body) take(place(p.start(), v));
-  for (const auto& g : p.segments()) {
-    const Pose end = g.end();
-    for (const auto& v : body) take(place(end, v));
-    if (!g.is_arc()) continue;  // on a straight each point moves on a line: its ends bound it
-    // On an arc the whole body turns rigidly about the arc's centre: each point on a circle, whose x
-    // or y is extreme where the point's bearing from the centre is a multiple of π/2.
-    const double dir = g.drive == Drive::forward ? 1.0 : -1.0, k = g.curvature_1_m, turn = k * g.length_m;
-    const double h0 = g.start.heading_rad;
-    const Eigen::Vector2d centre = g.start.p + dir / k * Eigen::Vector2d(-std::sin(h0), std::cos(h0));
+void furthest(const Path& p, std::span<const Eigen::Vector2d> body, std::span<const Eigen::Vector2d> directions,
+              std::span<Furthest> out) {
+  for (auto& f : out) f = {-std::numeric_limits<double>::infinity(), p.start(), 0.0};
+  auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); };
+  // Of equal reaches the first pose along the path is kept: the start, then each segment's inside,
+  // then its end.
+  auto at_pose = [&](const Pose& pose, double s_m) {
+    const double c = std::cos(pose.heading_rad), sn = std::sin(pose.heading_rad);
     for (const auto& v : body) {
-      const Eigen::Vector2d d = place(g.start, v) - centre;
-      const double rho = d.norm(), a0 = std::atan2(d.y(), d.x());
-      const double lo = std::min(a0, a0 + turn), hi = std::max(a0, a0 + turn);
-      for (double q = std::ceil(lo / (kPi / 2)); q * (kPi / 2) <= hi; q += 1.0)
-        take(centre + rho * Eigen::Vector2d(std::cos(q * kPi / 2), std::sin(q * kPi / 2)));
+      const Eigen::Vector2d q(pose.p.x() + c * v.x() - sn * v.y(), pose.p.y() + sn * v.x() + c * v.y());
+      for (std::size_t i = 0; i < directions.size(); ++i)
+        if (const double a = directions[i].dot(q); a > out[i].along_m) out[i] = {a, pose, s_m};
     }
+  };
+  at_pose(p.start(), 0.0);
+  double s0_m = 0.0;
+  for (const auto& g : p.segments()) {
+    // On a straight each point moves on a line: its ends bound it. On an arc the whole body turns
+    // rigidly about the arc's centre, each point on a circle, which reaches furthest along n where
+    // the point's bearing from the centre is n's, if the arc sweeps that bearing.
+    if (g.is_arc()) {
+      const double dir = g.drive == Drive::forward ? 1.0 : -1.0, k = g.curvature_1_m, turn = k * g.length_m;
+      const double c0 = std::cos(g.start.heading_rad), s0 = std::sin(g.start.heading_rad);
+      const double ct = std::cos(turn), st = std::sin(turn);
+      const Eigen::Vector2d centre = g.start.p + dir / k * Eigen::Vector2d(-s0, c0);
+      const double sweep = std::abs(turn);
+      for (const auto& v : body) {
+        const Eigen::Vector2d d0 = Eigen::Vector2d(g.start.p.x() + c0 * v.x() - s0 * v.y(),
+                                                   g.start.p.y() + s0 * v.x() + c0 * v.y()) - centre;
+        const double rho = d0.norm();
+        // The bearings swept run from d0 to d1, counter-clockwise when the arc turns left; seen
+        // the same way round (a right turn mirrored), n is swept when it lies between them.
+        const Eigen::Vector2d d1(ct * d0.x() - st * d0.y(), st * d0.x() + ct * d0.y());
+        const double sense = turn > 0 ? 1.0 : -1.0;
+        for (std::size_t i = 0; i < directions.size(); ++i) {
+          const Eigen::Vector2d& n = directions[i];
+          const double a = n.dot(centre) + rho;
+          if (!(a > out[i].along_m)) continue;
+          const double from = sense * cross(d0, n), to = sense * cross(n, d1);
+          const bool swept = sweep >= 2 * kPi || (sweep <= kPi ? from >= 0 && to >= 0 : !(from < 0 && to < 0));
+          if (!swept) continue;
+          // How far round from d0 the bearing is n's, in the arc's sense.
+          double angle = std::atan2(from, d0.dot(n));
+          if (angle < 0) angle += 2 * kPi;
+          const double s = std::clamp(angle / std::abs(k), 0.0, g.length_m);
+          out[i] = {a, g.at(s), s0_m + s};
+        }
+      }
+    }
+    at_pose(g.end(), s0_m + g.length_m);
+    s0_m += g.length_m;
   }
-  return e;
+}
+
+Extent extent(const Path& p, std::span<const Eigen::Vector2d> body) {
+  const std::array<Eigen::Vector2d, 4> axes{Eigen::Vector2d(-1, 0), Eigen::Vector2d(1, 0), Eigen::Vector2d(0, -1),
+                                            Eigen::Vector2d(0, 1)};
+  std::array<Furthest, 4> f;
+  furthest(p, body, axes, f);
+  return {-f[0].along_m, f[1].along_m, -f[2].along_m, f[3].along_m};
 }
 
 TurnMeasures measure(const Path& local, double x) {

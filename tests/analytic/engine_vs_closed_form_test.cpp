@@ -195,12 +195,13 @@ TEST(Checks, AreaAccountingExplainsEveryGapAndOverlap) {
 TEST(Determinism, EventsOfTheDefaultScenarioArePinned) {
   // A pinned FNV-1a 64 hash of events.csv for the paper's default field (semi-continuous): any
   // change to the plan, the times, the clearance or the output format shows here. Update
-  // deliberately.
+  // deliberately (last: the exact clearance checker, whose figures differ from the sampled ones'
+  // by at most 0.2 mm in this file).
   auto s = paper(50, 200, "semi_continuous");
   s.clearance.mode = check::ClearanceMode::report;  // the clearance columns are pinned too
   const std::string csv = report::events_csv(run::simulate(s).result());
   const std::uint64_t h = core::fnv1a64(csv);
-  EXPECT_EQ(h, 0x22202f4be6c5dd7cULL) << "events.csv hash " << std::hex << h << "\n" << csv.substr(0, 400);
+  EXPECT_EQ(h, 0xa079edfb1722852cULL) << "events.csv hash " << std::hex << h << "\n" << csv.substr(0, 400);
 }
 
 TEST(SummaryOnly, PlansWithoutPathsGiveTheSameNumbersBitForBit) {

@@ -1,8 +1,8 @@
 #pragma once
 /// Does a manoeuvre stay inside the field? The footprint is swept along a path and its distance to
-/// the boundary (the bunds) measured. Box2D does the measuring behind this interface
-/// (sim/check/box2d_clearance.cpp is the only file that includes it); an Eigen brute force is the
-/// test oracle.
+/// the boundary (the bunds) measured: in closed form in a convex field, by Box2D behind this
+/// interface in any other (sim/check/box2d_clearance.cpp is the only file that includes it). The
+/// sampled Box2D checker and an Eigen brute force are the test oracles.
 
 #include <memory>
 #include <optional>
@@ -70,6 +70,11 @@ class ClearanceChecker {
 /// continuous sweep follows the true path, not its chord.
 [[nodiscard]] std::unique_ptr<ClearanceChecker> make_box2d_checker(double step_m = 0.05);
 
+/// The checker runs use: exact and without sampling in a convex field (every footprint vertex
+/// against every edge's line, in closed form along straights and arcs: sim/check/
+/// analytic_clearance.cpp), the Box2D checker of `step_m` in any other. Its worst pose is the
+/// first pose of the path where the clearance is least.
+[[nodiscard]] std::unique_ptr<ClearanceChecker> make_checker(double step_m = 0.05);
 /// The same measure by brute force with Eigen (vertex-to-segment distances): the test oracle.
 [[nodiscard]] Clearance brute_force_clearance(const path::Path& p, const vehicle::Footprint& fp, const Boundary& field,
                                               double step_m = 0.05);

@@ -75,6 +75,10 @@ struct Breakdown {
 };
 [[nodiscard]] Breakdown breakdown(const Path& p);
 
+/// The segments of `p` driven again from `start`, each turning the other way when `mirrored`: the
+/// path moved rigidly to `start`, or its mirror image.
+[[nodiscard]] Path replayed(const Path& p, const Pose& start, bool mirrored = false);
+
 /// Heading difference a − b wrapped to (−π, π].
 [[nodiscard]] double angle_diff(double a_rad, double b_rad);
 

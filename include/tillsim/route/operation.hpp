@@ -54,7 +54,8 @@ struct Operation {
   Eigen::Vector2d end{0, 0};
   double heading_rad = 0.0;     ///< driving heading at the start (0 = +x, π/2 = +y)
   std::optional<turn::TurnType> turn_type;  ///< turns only: the type the paper's accounting prices
-  /// A turn driven as another type, to keep the machine inside a bund beside the passes.
+  /// A turn driven as another type: to keep the machine inside a bund beside the passes, or where
+  /// the interval as driven is outside the paper's type's domain.
   std::optional<turn::TurnType> driven_type;
   PaperMeasure paper;
   double worked_width_m = 0.0;  ///< width plowed (the last strip may be clipped); 0 when not working
@@ -72,7 +73,7 @@ struct Operation {
   [[nodiscard]] double worked_area_m2() const { return weight * worked_width_m * (paper.length_m - unworked_m); }
 };
 
-/// "work", "turn omega", "turn omega driven as hook", …: the kind, and a turn's types.
+/// "work", "turn omega", "turn omega driven as hook_away", …: the kind, and a turn's types.
 [[nodiscard]] std::string label(const Operation& op);
 
 }  // namespace tillsim::route

@@ -19,9 +19,9 @@ namespace tillsim::turn {
 
 /// The turn in the field frame from `exit` (end of the finished pass) to `entry` (start of the next
 /// pass, heading opposite to exit's). The interval and the side (left or right) come from the poses;
-/// where the next pass lies on the same line, from `side` (+1 left, −1 right).
+/// where the next pass lies on the same line, from `on_line` (+1 left, −1 right).
 [[nodiscard]] std::optional<path::Path> turn_path(TurnType type, double radius_m, const path::Pose& exit,
-                                                  const path::Pose& entry, std::string* why = nullptr, double side = 1.0);
+                                                  const path::Pose& entry, std::string* why = nullptr, double on_line = 1.0);
 
 /// The 90° corner turns for ring work (docs/formulas.md §2.5).
 enum class CornerTurn {
@@ -58,5 +58,17 @@ struct Extent {
 /// left) carried along the path. A convex part stays inside a convex field when its vertices do,
 /// so for a rectangular field this box decides whether the machine leaves it.
 [[nodiscard]] Extent extent(const path::Path& p, std::span<const Eigen::Vector2d> body);
+/// How far points fixed to the vehicle reach along a unit direction n over the path: the largest
+/// n·q of any of them at any pose, and the first pose (and distance along the path) where it is
+/// reached. Exact: the largest is at a segment's end, or inside an arc where a point's bearing
+/// from the arc's centre is n's.
+struct Furthest {
+  double along_m;
+  path::Pose pose;
+  double s_m;
+};
+/// One result per direction (`out` as long as `directions`).
+void furthest(const path::Path& p, std::span<const Eigen::Vector2d> body, std::span<const Eigen::Vector2d> directions,
+              std::span<Furthest> out);
 
 }  // namespace tillsim::turn

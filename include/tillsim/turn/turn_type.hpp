@@ -14,9 +14,11 @@ namespace tillsim::turn {
 
 /// u, omega, figure8 and v are the paper's four measured types (tillsim's `v` is its ▽ turn, the
 /// T-turn away); fishtail is the K-turn toward the next pass and rs_ccc the symmetric Reeds-Shepp
-/// C|C|C turn; the hooks back round into the next pass, so that one side stays clear: hook_away
-/// (first arc away) reaches nothing beyond the next pass, hook_toward (first arc toward) nothing
-/// beyond the finished one. They are the turns beside a side bund (docs/formulas.md §2.4).
+/// C|C|C turn; the hooks back round into the next pass, so that one side stays clear: the
+/// reference point of hook_away (first arc away) reaches nothing beyond the next pass, that of
+/// hook_toward (first arc toward) nothing beyond the finished one; the machine swings past by its
+/// swing in a quarter arc, which a pass beside a bund keeps room for. They are the turns beside a
+/// side bund (docs/formulas.md §2.4).
 enum class TurnType { u, omega, figure8, v, fishtail, rs_ccc, hook_away, hook_toward };
 inline constexpr std::array<TurnType, 8> kTurnTypes{TurnType::u,        TurnType::omega,     TurnType::figure8,
                                                     TurnType::v,        TurnType::fishtail,  TurnType::rs_ccc,

@@ -70,6 +70,86 @@ TEST(Clearance, Box2dAgreesWithTheBruteForceOnRandomTurns) {
   }
 }
 
+/// A random manoeuvre of the kinds plans drive: a 180° turn, a corner (quarter turn), a lane
+/// change, a transfer (Dubins or a sideways shift) or a reverse run, placed anywhere in a
+/// 40 m × 60 m field at any heading.
+path::Path random_manoeuvre(std::mt19937& rng, double r) {
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  const path::Pose from{{4 + 32 * U(rng), 4 + 52 * U(rng)}, 2 * pi * U(rng)};
+  const Eigen::Vector2d ahead(std::cos(from.heading_rad), std::sin(from.heading_rad)), left(-ahead.y(), ahead.x());
+  switch (static_cast<int>(U(rng) * 5)) {
+    case 0: {
+      const auto type = turn::kTurnTypes[static_cast<std::size_t>(U(rng) * turn::kTurnTypes.size()) % turn::kTurnTypes.size()];
+      const auto d = turn::domain(type, r);
+      const double x = d.min_m + (std::min(d.max_m, 4 * r) - d.min_m) * U(rng);
+      const path::Pose to{from.p + (U(rng) < 0.5 ? x : -x) * left, from.heading_rad + pi};
+      return *turn::turn_path(type, r, from, to);
+    }
+    case 1: {
+      const path::Pose to{from.p + (r + 3 * U(rng)) * ahead + (U(rng) < 0.5 ? 1 : -1) * (r + 3 * U(rng)) * left,
+                          from.heading_rad + (U(rng) < 0.5 ? pi / 2 : -pi / 2)};
+      if (auto q = path::quarter_turn(from, to, r)) return *q;
+      return path::transfer(from, to, r);
+    }
+    case 2: {
+      const path::Pose to{from.p + (4 + 6 * U(rng)) * ahead + (2 * U(rng) - 1) * 1.4 * left, from.heading_rad};
+      if (auto q = path::lane_change(from, to, r, 0.3)) return *q;
+      return path::transfer(from, to, r);
+    }
+    case 3: {
+      const path::Pose to{from.p + 10 * (2 * U(rng) - 1) * ahead + 10 * (2 * U(rng) - 1) * left, 2 * pi * U(rng)};
+      return path::transfer(from, to, r);
+    }
+    default: {
+      const double len = 1 + 10 * U(rng);
+      return path::Path(from).straight(len, path::Drive::reverse).straight(len, path::Drive::forward, true);
+    }
+  }
+}
+
+TEST(Clearance, TheAnalyticCheckerAgreesWithTheSampledOnesOnRandomManoeuvres) {
+  // Random machines and manoeuvres near and over the bunds: the closed form against the Box2D
+  // checker and the brute force, both sampled finely (their samples' sagitta is far below 1 mm).
+  std::mt19937 rng(11);  // fixed seed: the same cases on every run
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  const auto analytic = make_checker();
+  const auto box2d = make_box2d_checker(0.01);
+  const Boundary field{{0, 0}, {40, 0}, {40, 60}, {0, 60}};
+  int crossing = 0;
+  for (int i = 0; i < 300; ++i) {
+    vehicle::TractorDef t;
+    vehicle::ImplementDef im;
+    t.min_turn_radius_m = 2 + 3 * U(rng);
+    t.length_m = 2.5 + 2 * U(rng), t.width_m = 1.2 + U(rng), t.rear_overhang_m = 0.3 + 0.5 * U(rng);
+    im.width_m = 0.5 + 2 * U(rng), im.length_m = 0.5 + 2 * U(rng), im.hitch_offset_m = 0.5 + U(rng);
+    im.lateral_offset_m = 0.6 * U(rng) - 0.3;
+    const auto fp = vehicle::make_footprint(t, im);
+    const auto p = random_manoeuvre(rng, t.min_turn_radius_m);
+    const auto a = analytic->check(p, fp, field);
+    const auto b = box2d->check(p, fp, field);
+    const auto o = brute_force_clearance(p, fp, field, 0.002);
+    EXPECT_NEAR(a.min_clearance_m, b.min_clearance_m, 1e-3) << i;
+    EXPECT_NEAR(a.min_clearance_m, o.min_clearance_m, 1e-3) << i;
+    if (std::abs(a.min_clearance_m) > 1e-3) EXPECT_EQ(a.crosses, b.crosses) << i;
+    if (a.min_clearance_m < -1e-3) EXPECT_EQ(a.edge, b.edge) << i;
+    // The worst pose is on the path and gives the reported clearance.
+    const auto at = brute_force_clearance(path::Path(a.worst), fp, field);
+    EXPECT_NEAR(at.min_clearance_m, a.min_clearance_m, 1e-9) << i;
+    crossing += a.crosses;
+  }
+  EXPECT_GT(crossing, 30);  // the cases cover both sides of the bund
+  EXPECT_LT(crossing, 270);
+}
+
+TEST(Clearance, TheAnalyticCheckerLeavesAFieldThatIsNotConvexToBox2d) {
+  const Boundary l{{0, 0}, {20, 0}, {20, 10}, {10, 10}, {10, 20}, {0, 20}};
+  const auto p = path::Path(path::Pose{{5, 5}, 0.3}).straight(12).arc(3, pi / 2);
+  const auto fp = vehicle::make_footprint({}, {});
+  const auto a = make_checker(0.05)->check(p, fp, l), b = make_box2d_checker(0.05)->check(p, fp, l);
+  EXPECT_EQ(a.min_clearance_m, b.min_clearance_m);
+  EXPECT_EQ(a.edge, b.edge);
+}
+
 TEST(Clearance, TheContinuousSweepFindsACrossingBetweenSamples) {
   // The Ω turn's apex, r + √(4r² − (r + x/2)²) beyond the pass end (docs/formulas.md §2.4), lies inside its
   // big arc. With samples 100 m apart only the segments' ends are checked; a bund 0.1 m short of

@@ -21,6 +21,27 @@ scenario::Scenario paper(std::string m) {
   return s;
 }
 
+TEST(RunClearance, ACutOffsetToTheLeftFitsAsItsMirrorImageDoes) {
+  // The real machine with its cut 0.13 m left, swept along the mirrored plan, leaves the field
+  // exactly where the machine with its cut right does along its own: the same count, the same
+  // worst clearance (mirror images clear the mirrored bunds alike), the same times.
+  for (const double headland_m : {7.0, 9.44}) {
+    auto right = paper("best");
+    right.field.headland_m = headland_m;
+    auto left = right;
+    left.implement.lateral_offset_m = -right.implement.lateral_offset_m;
+    const auto a = run::simulate(right), b = run::simulate(left);
+    ASSERT_EQ(a.methods.size(), b.methods.size());
+    for (std::size_t i = 0; i < a.methods.size(); ++i) {
+      const auto &x = a.methods[i], &y = b.methods[i];
+      EXPECT_EQ(x.clearance.leaving, y.clearance.leaving) << x.plan.method_name() << " " << headland_m;
+      EXPECT_NEAR(x.clearance.worst().min_clearance_m, y.clearance.worst().min_clearance_m, 1e-9) << x.plan.method_name();
+      EXPECT_NEAR(x.total_s, y.total_s, 1e-6) << x.plan.method_name();
+      EXPECT_NEAR(x.area.unplowed_m2, y.area.unplowed_m2, 1e-6) << x.plan.method_name();
+    }
+  }
+}
+
 TEST(RunClearance, OmegaTurnsOverrunTheHeadlandByWhatTheBisectionSays) {
   // The 7 m headland against the smallest one in which an Ω turn at the driven interval fits, the
   // turn starting where the implement lifts (0.75 m past the headland's edge; bisection in the

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 #include <numbers>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 #include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
@@ -93,6 +95,54 @@ TEST(TurnPath, EachHookKeepsOneSideClear) {
     const auto toward = extent(*local_turn_path(TurnType::hook_toward, 2.65, x));
     EXPECT_NEAR(toward.min_y, 0.0, 1e-9) << x;
     EXPECT_NEAR(toward.max_y, x + 2.65, 1e-9) << x;
+  }
+}
+
+TEST(TurnPath, TheExtentOfBodyPointsIsTheBoxOfEveryPoseTheyPass) {
+  // Points fixed to the vehicle, on every type turning either way (forward and reverse arcs of
+  // both signs), against dense sampling of the path: the exact box holds every sample and is
+  // reached by them to the sampling's sagitta.
+  const std::vector<Eigen::Vector2d> body{{2.4, 0.8}, {2.4, -0.8}, {-2.9, 0.5}, {-2.9, -0.9}, {0.0, 0.0}};
+  const path::Pose exit{{10.0, 100.0}, 0.4};
+  for (const TurnType t : kTurnTypes)
+    for (const double side : {1.0, -1.0}) {
+      const double r = 2.65, x = std::min(domain(t, r).max_m, std::max(domain(t, r).min_m, 1.3));
+      const Eigen::Vector2d left(-std::sin(exit.heading_rad), std::cos(exit.heading_rad));
+      const auto p = turn_path(t, r, exit, {exit.p + side * x * left, exit.heading_rad + pi});
+      ASSERT_TRUE(p) << name(t);
+      const Extent e = extent(*p, body);
+      Extent s{1e9, -1e9, 1e9, -1e9};
+      for (const auto& g : p->segments())
+        for (int i = 0; i <= 2000; ++i) {
+          const auto at = g.at(g.length_m * i / 2000.0);
+          for (const auto& v : body) {
+            const Eigen::Vector2d q = at.p + Eigen::Rotation2Dd(at.heading_rad) * v;
+            s.min_x = std::min(s.min_x, q.x()), s.max_x = std::max(s.max_x, q.x());
+            s.min_y = std::min(s.min_y, q.y()), s.max_y = std::max(s.max_y, q.y());
+          }
+        }
+      EXPECT_LE(e.min_x, s.min_x + 1e-12) << name(t) << side;
+      EXPECT_GE(e.max_x, s.max_x - 1e-12) << name(t) << side;
+      EXPECT_LE(e.min_y, s.min_y + 1e-12) << name(t) << side;
+      EXPECT_GE(e.max_y, s.max_y - 1e-12) << name(t) << side;
+      EXPECT_NEAR(e.min_x, s.min_x, 1e-5) << name(t) << side;
+      EXPECT_NEAR(e.max_x, s.max_x, 1e-5) << name(t) << side;
+      EXPECT_NEAR(e.min_y, s.min_y, 1e-5) << name(t) << side;
+      EXPECT_NEAR(e.max_y, s.max_y, 1e-5) << name(t) << side;
+    }
+}
+
+TEST(TurnPath, ANextPassOnTheSameLineTurnsToTheSideAsked) {
+  // The interval is 0: the side comes from the caller (a pass moved in beside a bund can land on
+  // the line of the pass before it).
+  const path::Pose exit{{10.0, 100.0}, pi / 2}, entry{{10.0, 100.0}, -pi / 2};
+  for (const double side : {1.0, -1.0}) {
+    const auto p = turn_path(TurnType::hook_away, 2.65, exit, entry, nullptr, side);
+    ASSERT_TRUE(p);
+    // hook_away's first arc turns away from the side asked: heading +y, left is −x.
+    const Extent e = extent(*p);
+    if (side > 0) EXPECT_NEAR(e.max_x, 10.0 + 2.65, 1e-9);
+    else EXPECT_NEAR(e.min_x, 10.0 - 2.65, 1e-9);
   }
 }
 
