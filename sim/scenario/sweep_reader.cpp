@@ -354,9 +354,15 @@ class SweepReader {
   }
 
   void read_outputs(SweepDef& d, const Entry* e) {
+    // Clearance is checked where `set` or an axis asks for it.
+    bool clearance = d.base.clearance.mode != check::ClearanceMode::off;
+    for (const auto& a : d.axes)
+      if (a.key == "clearance.mode")
+        clearance = clearance || std::any_of(a.values.begin(), a.values.end(), [](const std::string& v) { return v != "off"; });
     std::set<std::string> want;
     if (!e) {
       want = {"totals", "breakdown", "closed_form", "efficiency", "methods"};
+      if (clearance) want.insert("clearance");
     } else if (!e->first.is_sequence()) {
       add(e->second, fmt::format("outputs: must be a list of groups (got {})", describe(e->first)));
     } else {
@@ -369,8 +375,9 @@ class SweepReader {
           want.insert(name);
       }
     }
-    if (want.count("clearance") && d.base.clearance.mode == check::ClearanceMode::off)
-      add(e ? e->second : Pos{1, 1}, "outputs: 'clearance' needs set: {clearance.mode: report} (sweeps check no clearance otherwise)");
+    if (want.count("clearance") && !clearance)
+      add(e ? e->second : Pos{1, 1},
+          "outputs: 'clearance' needs set: {clearance.mode: report} or an axis clearance.mode (sweeps check no clearance otherwise)");
     for (const char* g : kOutputGroups)
       if (want.count(g)) d.outputs.emplace_back(g);
   }

@@ -48,7 +48,12 @@ std::vector<std::string> result_columns(const scenario::SweepDef& d) {
   if (has(d, "efficiency")) c.insert(c.end(), {"field_efficiency", "capacity_ha_h"});
   if (has(d, "methods"))
     for (const auto* m : plan::methods()) c.push_back(fmt::format("{}_s", m->name()));
-  if (has(d, "clearance")) c.insert(c.end(), {"leaving_field", "worst_clearance_m"});
+  if (has(d, "clearance")) {
+    c.insert(c.end(), {"leaving_field", "worst_clearance_m"});
+    if (has(d, "methods"))
+      for (const auto* m : plan::methods())
+        c.push_back(fmt::format("{}_leaving_field", m->name())), c.push_back(fmt::format("{}_worst_clearance_m", m->name()));
+  }
   return c;
 }
 
@@ -209,21 +214,29 @@ std::string row(const scenario::SweepDef& d, std::uint64_t point) {
       out += ",,,";
   }
   if (has(d, "efficiency")) put(m.field_efficiency()), put(m.capacity_ha_h());
+  // Each method's result, when it ran.
+  auto result_of = [&r](const plan::PeripheralMethod* method) -> const run::MethodResult* {
+    for (const auto& x : r.methods)
+      if (x.plan.method == method) return &x;
+    return nullptr;
+  };
   if (has(d, "methods"))
     for (const auto* method : plan::methods()) {
-      std::optional<double> t;
-      for (const auto& x : r.methods)
-        if (x.plan.method == method) t = x.total_s;
-      put(t);
+      const auto* x = result_of(method);
+      put(x ? std::optional(x->total_s) : std::nullopt);
     }
   if (has(d, "clearance")) {
-    const auto& c = m.clearance;
-    if (c.checked) {
-      fmt::format_to(to, ",{}", c.leaving);
-      put(c.worst_op ? std::optional(c.worst().min_clearance_m) : std::nullopt);
-    } else {
-      out += ",,";
-    }
+    auto clearance = [&](const run::MethodResult* x) {
+      if (x && x->clearance.checked) {
+        fmt::format_to(to, ",{}", x->clearance.leaving);
+        put(x->clearance.worst_op ? std::optional(x->clearance.worst().min_clearance_m) : std::nullopt);
+      } else {
+        out += ",,";
+      }
+    };
+    clearance(&m);
+    if (has(d, "methods"))
+      for (const auto* method : plan::methods()) clearance(result_of(method));
   }
   out += '\n';
   return out;

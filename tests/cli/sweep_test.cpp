@@ -215,6 +215,50 @@ TEST(Sweep, APartialFileIsNeverOverwrittenWithoutResume) {
   EXPECT_NE(r.err.find("tillsim merge: --out: " + (scratch() / "dir.csv").string() + " is a directory"), std::string::npos) << r.err;
 }
 
+TEST(Sweep, ClearanceAskedForAddsItsColumnsWhichAreWhatTillsimRunSays) {
+  // `set` asks for clearance: the default outputs gain the row's and every method's leaving count
+  // and worst clearance, each what `tillsim run` reports for that field (the paper's machine
+  // leaves at 7 m and fits at 9.44 m with every method, docs/validation.md §5).
+  const auto sw = write_sweep("clear.yaml", "set: {clearance.mode: report}\naxes: {field.headland_m: [7, 9.44], "
+                                             "plan.peripheral: [best, mixed]}\n");
+  const fs::path out = scratch() / "clear.csv";
+  ASSERT_EQ(tillsim("sweep " + sw + " -q --out " + out.string()).rc, 0);
+  const auto rows = lines_of(slurp(out));
+  ASSERT_EQ(rows.size(), 5u);
+  const auto header = split(rows[0]);
+  const auto col = [&](const std::string& name) {
+    const auto at = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(at, header.end()) << name;
+    return at - header.begin();
+  };
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto c = split(rows[i]);
+    const auto r = tillsim("run " + scenario_path("paper/default.yaml") + " --set field.headland_m=" + c[col("field.headland_m")] +
+                           " --set plan.peripheral=" + c[col("plan.peripheral")] + " --summary-json -");
+    ASSERT_EQ(r.rc, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(std::stoul(c[col("leaving_field")]), j["clearance"]["leaving_field"].get<std::size_t>()) << rows[i];
+    EXPECT_NEAR(std::stod(c[col("worst_clearance_m")]), j["clearance"]["worst"]["min_clearance_m"].get<double>(), 1e-9) << rows[i];
+    EXPECT_EQ(c[col("leaving_field")] == "0", c[col("field.headland_m")] == "9.44") << rows[i];
+    // A method that did not run has empty cells; mixed ran in every row.
+    EXPECT_FALSE(c[col("mixed_leaving_field")].empty());
+    EXPECT_EQ(c[col("back_leaving_field")].empty(), c[col("plan.peripheral")] == "mixed") << rows[i];
+  }
+  // An axis may ask for it too; its `off` points leave the cells empty.
+  const auto ax = write_sweep("clear_axis.yaml", "axes: {clearance.mode: [off, report]}\noutputs: [totals, clearance]\n");
+  ASSERT_EQ(tillsim("sweep " + ax + " -q --out " + (scratch() / "clear_axis.csv").string()).rc, 0);
+  const auto a = lines_of(slurp(scratch() / "clear_axis.csv"));
+  ASSERT_EQ(a.size(), 3u);
+  EXPECT_TRUE(a[0].ends_with(",leaving_field,worst_clearance_m")) << a[0];
+  EXPECT_TRUE(a[1].ends_with(",,")) << a[1];
+  EXPECT_NE(a[2].find(",36,-2.43620182861"), std::string::npos) << a[2];
+  // Without either, asking for the group is an error naming both ways.
+  const auto none = write_sweep("clear_none.yaml", "axes: {field.headland_m: [7]}\noutputs: [clearance]\n");
+  const auto r = tillsim("sweep " + none + " --out " + (scratch() / "clear_none.csv").string());
+  EXPECT_EQ(r.rc, 3);
+  EXPECT_NE(r.err.find("needs set: {clearance.mode: report} or an axis clearance.mode"), std::string::npos) << r.err;
+}
+
 TEST(Sweep, EveryRowsTotalIsWhatTillsimRunGives) {
   const fs::path a = scratch() / "rows.csv";
   ASSERT_EQ(tillsim("sweep " + sweep_file("table1-grid.yaml") + " --out " + a.string()).rc, 0);
