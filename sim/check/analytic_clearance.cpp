@@ -27,14 +27,18 @@ class AnalyticChecker final : public ClearanceChecker {
   Clearance check(const path::Path& p, const vehicle::Footprint& fp, const Boundary& field) const override {
     if (!field.convex()) return fallback_->check(p, fp, field);
     const std::size_t m = field.size();
-    // Each edge's outward unit normal n: a point q lies past the edge's line by n·q − n·a.
-    std::vector<Eigen::Vector2d> normals(m), vertices;
+    // Each edge's outward unit normal n: a point q lies past the edge's line by n·q − n·a. The
+    // buffers are the thread's, reused from operation to operation.
+    thread_local std::vector<Eigen::Vector2d> normals, vertices;
+    thread_local std::vector<turn::Furthest> reach;
+    normals.resize(m);
+    reach.resize(m);
+    vertices.clear();
     for (std::size_t e = 0; e < m; ++e) {
       const Eigen::Vector2d t = (field[e + 1] - field[e]).normalized();
       normals[e] = {t.y(), -t.x()};
     }
     for (const auto& part : fp.parts) vertices.insert(vertices.end(), part.begin(), part.end());
-    std::vector<turn::Furthest> reach(m);
     turn::furthest(p, vertices, normals, reach);
     // The edge reached furthest past; of equal ones the first along the path, then the first edge.
     std::size_t worst = 0;

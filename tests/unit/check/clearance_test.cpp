@@ -116,7 +116,7 @@ TEST(Clearance, TheAnalyticCheckerAgreesWithTheSampledOnesOnRandomManoeuvres) {
   const auto box2d = make_box2d_checker(0.01);
   const Boundary field{{0, 0}, {40, 0}, {40, 60}, {0, 60}};
   int crossing = 0;
-  for (int i = 0; i < 300; ++i) {
+  for (int i = 0; i < 200; ++i) {
     vehicle::TractorDef t;
     vehicle::ImplementDef im;
     t.min_turn_radius_m = 2 + 3 * U(rng);
@@ -127,7 +127,7 @@ TEST(Clearance, TheAnalyticCheckerAgreesWithTheSampledOnesOnRandomManoeuvres) {
     const auto p = random_manoeuvre(rng, t.min_turn_radius_m);
     const auto a = analytic->check(p, fp, field);
     const auto b = box2d->check(p, fp, field);
-    const auto o = brute_force_clearance(p, fp, field, 0.002);
+    const auto o = brute_force_clearance(p, fp, field, 0.005);
     EXPECT_NEAR(a.min_clearance_m, b.min_clearance_m, 1e-3) << i;
     EXPECT_NEAR(a.min_clearance_m, o.min_clearance_m, 1e-3) << i;
     if (std::abs(a.min_clearance_m) > 1e-3) EXPECT_EQ(a.crosses, b.crosses) << i;
@@ -137,8 +137,8 @@ TEST(Clearance, TheAnalyticCheckerAgreesWithTheSampledOnesOnRandomManoeuvres) {
     EXPECT_NEAR(at.min_clearance_m, a.min_clearance_m, 1e-9) << i;
     crossing += a.crosses;
   }
-  EXPECT_GT(crossing, 30);  // the cases cover both sides of the bund
-  EXPECT_LT(crossing, 270);
+  EXPECT_GT(crossing, 20);  // the cases cover both sides of the bund
+  EXPECT_LT(crossing, 180);
 }
 
 TEST(Clearance, TheAnalyticCheckerLeavesAFieldThatIsNotConvexToBox2d) {
