@@ -47,6 +47,7 @@ struct Machine {
   std::array<double, 9> key{};
   vehicle::Footprint footprint;
   std::vector<Vector2d> vertices;  ///< of every part
+  double body_m = 0.0;             ///< the furthest vertex from the reference point
   double swing_right_m = 0.0, swing_left_m = 0.0, ends_m = 0.0;
 };
 
@@ -60,6 +61,8 @@ const Machine& machine(const vehicle::TractorDef& t, const vehicle::ImplementDef
   m.footprint = vehicle::make_footprint(t, i);
   m.vertices.clear();
   for (const auto& part : m.footprint.parts) m.vertices.insert(m.vertices.end(), part.begin(), part.end());
+  m.body_m = 0.0;
+  for (const auto& v : m.vertices) m.body_m = std::max(m.body_m, v.norm());
   m.ends_m = 0.0;
   const double r = t.min_turn_radius_m;
   // The swing of a quarter arc turning left, on the right side; mirrored, on the left. A vertex at
@@ -103,7 +106,7 @@ PlannerBase::PlannerBase(const PlanInput& in, Plan& plan, const timing::TimeMode
   const auto& m = machine(in.tractor, in.implement);
   footprint_ = m.footprint;
   vertices_ = m.vertices;
-  for (const auto& v : vertices_) body_m_ = std::max(body_m_, v.norm());
+  body_m_ = m.body_m;
   swing_right_m_ = m.swing_right_m, swing_left_m_ = m.swing_left_m, ends_m_ = m.ends_m;
   // One allocation for the whole plan: the bound that check_geometry holds discrete plans to (a
   // fractional plan is a few dozen weighted operations whatever the field).
