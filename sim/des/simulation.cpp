@@ -1,34 +1,35 @@
 #include "tillsim/des/simulation.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <stdexcept>
 
 namespace tillsim::des {
 
-std::uint64_t Simulation::schedule_at(double t_s, int agent, const char* tag, std::int64_t ref, Action action) {
-  if (!std::isfinite(t_s) || t_s < now_) throw std::invalid_argument("Simulation::schedule_at: time before now or not finite");
-  const std::uint64_t seq = next_seq_++;
+void Simulation::refuse(double) {
+  throw std::invalid_argument("Simulation::schedule_at: time before now or not finite");
+}
+
+void Simulation::refuse_delay() { throw std::invalid_argument("Simulation::schedule: negative or NaN delay"); }
+
+void Simulation::push(const EventInfo& info, Action action) {
+  if (has_next_) {  // a second event pending: the waiting one joins the heap first
+    has_next_ = false;
+    push(next_.info, std::move(next_.action));
+  }
   std::uint32_t slot;
   if (free_slots_.empty()) {
     slot = static_cast<std::uint32_t>(slots_.size());
-    slots_.push_back({EventInfo{t_s, seq, agent, tag, ref}, std::move(action)});
+    slots_.push_back({info, std::move(action)});
   } else {
     slot = free_slots_.back();
     free_slots_.pop_back();
-    slots_[slot] = {EventInfo{t_s, seq, agent, tag, ref}, std::move(action)};
+    slots_[slot] = {info, std::move(action)};
   }
-  queue_.push_back({t_s, seq, slot});
+  queue_.push_back({info.time_s, info.seq, slot});
   std::push_heap(queue_.begin(), queue_.end(), Later{});
-  return seq;
 }
 
-std::uint64_t Simulation::schedule(double delay_s, int agent, const char* tag, std::int64_t ref, Action action) {
-  if (!(delay_s >= 0.0)) throw std::invalid_argument("Simulation::schedule: negative or NaN delay");
-  return schedule_at(now_ + delay_s, agent, tag, ref, std::move(action));
-}
-
-bool Simulation::step() {
+bool Simulation::step_queued() {
   if (queue_.empty()) return false;
   std::pop_heap(queue_.begin(), queue_.end(), Later{});
   const std::uint32_t slot = queue_.back().slot;
@@ -38,9 +39,13 @@ bool Simulation::step() {
   Action action = std::move(slots_[slot].action);
   free_slots_.push_back(slot);
   now_ = info.time_s;
-  for (const auto& o : observers_) o(info);
+  if (!observers_.empty()) notify(info);
   if (action) action(*this);
   return true;
+}
+
+void Simulation::notify(const EventInfo& info) const {
+  for (const auto& o : observers_) o(info);
 }
 
 std::size_t Simulation::run() {
@@ -51,7 +56,7 @@ std::size_t Simulation::run() {
 
 std::size_t Simulation::run_until(double t_s) {
   std::size_t n = 0;
-  while (!queue_.empty() && queue_.front().time_s <= t_s) {
+  while (pending() > 0 && (has_next_ ? next_.info.time_s : queue_.front().time_s) <= t_s) {
     step();
     ++n;
   }

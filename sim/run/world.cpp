@@ -182,16 +182,20 @@ struct World::Impl {
   void start_kernel() {
     sim = des::Simulation();
     last_s = 0.0;
-    sim.observe([this](const des::EventInfo& e) {
-      if (e.time_s < last_s) cur->time_monotonic = false;
-      last_s = e.time_s;
-      ++cur->events;
-    });
     if (!cur->plan.ops.empty())
       sim.schedule_at(0.0, cur->plan.ops[0].agent, "op_start", 0, [this](des::Simulation& k) { op_start(k, 0); });
   }
 
+  /// Every event of this kernel is an operation's start or end: each counts itself and checks
+  /// the clock, as an observer would, without a call through one.
+  void fired(double t_s) {
+    if (t_s < last_s) cur->time_monotonic = false;
+    last_s = t_s;
+    ++cur->events;
+  }
+
   void op_start(des::Simulation& k, std::size_t i) {
+    fired(k.now());
     MethodResult& r = *cur;
     const route::Operation& op = r.plan.ops[i];
     OperationRecord& rec = r.records[i];
@@ -202,6 +206,7 @@ struct World::Impl {
   }
 
   void op_end(des::Simulation& k, std::size_t i) {
+    fired(k.now());
     MethodResult& r = *cur;
     r.records[i].end_s = k.now();
     if (i + 1 < r.plan.ops.size())

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <new>
 #include <type_traits>
@@ -70,11 +71,35 @@ class Simulation {
   [[nodiscard]] double now() const { return now_; }
   /// Schedules `action` at absolute time t ≥ now(); returns its sequence number. `tag` must
   /// outlive the simulation (a string literal).
-  std::uint64_t schedule_at(double t_s, int agent, const char* tag, std::int64_t ref, Action action);
+  std::uint64_t schedule_at(double t_s, int agent, const char* tag, std::int64_t ref, Action action) {
+    // The negated test also refuses NaN; infinity is refused apart, out of line.
+    if (!(t_s >= now_) || t_s == kInfinity) refuse(t_s);
+    const std::uint64_t seq = next_seq_++;
+    if (!has_next_ && queue_.empty()) {
+      next_.info = EventInfo{t_s, seq, agent, tag, ref};
+      next_.action = std::move(action);
+      has_next_ = true;
+    } else {
+      push(EventInfo{t_s, seq, agent, tag, ref}, std::move(action));
+    }
+    return seq;
+  }
   /// Schedules `action` delay_s ≥ 0 after now().
-  std::uint64_t schedule(double delay_s, int agent, const char* tag, std::int64_t ref, Action action);
+  std::uint64_t schedule(double delay_s, int agent, const char* tag, std::int64_t ref, Action action) {
+    if (!(delay_s >= 0.0)) refuse_delay();
+    return schedule_at(now_ + delay_s, agent, tag, ref, std::move(action));
+  }
   /// Fires the next event; false when none is left.
-  bool step();
+  bool step() {
+    if (!has_next_) return step_queued();
+    // Out of its place before it runs: the action may schedule the next event there.
+    has_next_ = false;
+    Action action = std::move(next_.action);
+    now_ = next_.info.time_s;
+    if (!observers_.empty()) notify(next_.info);
+    if (action) action(*this);
+    return true;
+  }
   /// Fires events until none is left; returns how many fired.
   std::size_t run();
   /// Fires every event with time ≤ t_s, then sets the clock to t_s; returns how many fired.
@@ -82,9 +107,10 @@ class Simulation {
   /// Adds an observer of every event.
   void observe(Observer observer) { observers_.push_back(std::move(observer)); }
   /// Events still queued.
-  [[nodiscard]] std::size_t pending() const { return queue_.size(); }
+  [[nodiscard]] std::size_t pending() const { return queue_.size() + (has_next_ ? 1 : 0); }
 
  private:
+  static constexpr double kInfinity = std::numeric_limits<double>::infinity();
   /// The heap holds small, trivially copyable keys; each event's info and action wait in a slot
   /// (reused through a free list), so sifting the heap never moves a std::function.
   struct Key {
@@ -101,8 +127,19 @@ class Simulation {
     EventInfo info;
     Action action;
   };
+  [[noreturn]] static void refuse(double t_s);
+  [[noreturn]] static void refuse_delay();
+  void push(const EventInfo& info, Action action);
+  bool step_queued();
+  void notify(const EventInfo& info) const;
+
   double now_ = 0.0;
   std::uint64_t next_seq_ = 0;
+  // The common case is one agent's chain of events, each scheduling the next: then at most one
+  // event is pending, and it waits here, never in the heap. When a second one is scheduled, both
+  // go to the heap, which orders them; so the firing order is the heap's in every case.
+  bool has_next_ = false;  // then queue_ is empty
+  Slot next_;
   std::vector<Key> queue_;  // a binary heap (std::push_heap/pop_heap) on (time, seq)
   std::vector<Slot> slots_;
   std::vector<std::uint32_t> free_slots_;

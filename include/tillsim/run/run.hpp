@@ -87,7 +87,7 @@ struct MethodResult {
   ClearanceReport clearance;
   std::optional<RotaryOutcome> rotary;  ///< for a rotary tiller
   std::size_t events = 0;       ///< events the engine fired
-  bool time_monotonic = true;   ///< the clock never went back (checked by an observer)
+  bool time_monotonic = true;   ///< the clock never went back (checked at every event)
   double theoretical_time_s = 0.0;  ///< plowed area / (b·V1): ASABE EP496's theoretical time
   [[nodiscard]] double field_efficiency() const { return theoretical_time_s / total_s; }
   /// Effective field capacity over the area actually plowed, ha/h.

@@ -1,7 +1,13 @@
-// The event kernel: FIFO order at equal times, run_until, observers, scheduling rules.
+// The event kernel: FIFO order at equal times, run_until, observers, scheduling rules, and the
+// chain case (one event pending, kept out of the heap) against a plain ordered queue.
 #include "tillsim/des/simulation.hpp"
 
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <random>
 #include <stdexcept>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -64,6 +70,109 @@ TEST(Simulation, RefusesEventsInThePastAndNegativeDelays) {
   EXPECT_THROW(sim.schedule_at(4.0, 0, "late", 0, nullptr), std::invalid_argument);
   EXPECT_THROW(sim.schedule(-1.0, 0, "neg", 0, nullptr), std::invalid_argument);
   EXPECT_FALSE(sim.step());
+}
+
+/// A plain kernel to hold the real one to: every pending event in a map ordered by (time,
+/// insertion sequence), the rule the kernel documents.
+struct ReferenceKernel {
+  double now_s = 0.0;
+  std::uint64_t seq = 0;
+  std::map<std::pair<double, std::uint64_t>, std::int64_t> pending;  // -> the event's ref
+  void schedule(double delay_s, std::int64_t ref) { pending.emplace(std::pair(now_s + delay_s, seq++), ref); }
+};
+
+/// What each fired event schedules, the same for both kernels: a function of its ref alone.
+struct Fanout {
+  std::uint64_t seed;
+  /// 0 to 3 children (mostly 1: chains, with bursts and quiet spells), delays that are often
+  /// 0 or equal, so that ties decide the order.
+  std::vector<std::pair<double, std::int64_t>> children(std::int64_t ref) const {
+    std::mt19937_64 rng(seed * 1000003u + static_cast<std::uint64_t>(ref));
+    const int n = std::discrete_distribution<int>({2, 10, 2, 1})(rng);
+    std::vector<std::pair<double, std::int64_t>> out;
+    for (int c = 0; c < n; ++c) {
+      const int kind = static_cast<int>(rng() % 4);
+      const double d = kind == 0 ? 0.0 : kind == 1 ? 1.0 : std::uniform_real_distribution<double>(0.0, 5.0)(rng);
+      out.emplace_back(d, ref * 4 + c + 1);
+    }
+    return out;
+  }
+};
+
+struct Fired {
+  std::int64_t ref;
+  double time_s;
+  bool operator==(const Fired&) const = default;
+};
+
+std::vector<Fired> run_kernel(const Fanout& f, int roots, std::size_t limit, double pause_s) {
+  Simulation sim;
+  std::vector<Fired> fired;
+  struct Fire {
+    const Fanout* f;
+    std::vector<Fired>* fired;
+    std::size_t limit;
+    void go(Simulation& s, std::int64_t ref) const {
+      fired->push_back({ref, s.now()});
+      if (fired->size() >= limit) return;
+      for (const auto& [d, child] : f->children(ref))
+        s.schedule(d, 0, "e", child, [self = this, child](Simulation& s2) { self->go(s2, child); });
+    }
+  };
+  const Fire fire{&f, &fired, limit};
+  for (int r = 0; r < roots; ++r)
+    sim.schedule_at(0.5 * r, 0, "root", r, [&fire, r](Simulation& s) { fire.go(s, r); });
+  sim.run_until(pause_s);  // a stop part way, as a caller stepping the world does
+  sim.run();
+  return fired;
+}
+
+std::vector<Fired> run_reference(const Fanout& f, int roots, std::size_t limit) {
+  ReferenceKernel k;
+  std::vector<Fired> fired;
+  for (int r = 0; r < roots; ++r) k.pending.emplace(std::pair(0.5 * r, k.seq++), r);
+  while (!k.pending.empty()) {
+    const auto it = k.pending.begin();
+    k.now_s = it->first.first;
+    const std::int64_t ref = it->second;
+    k.pending.erase(it);
+    fired.push_back({ref, k.now_s});
+    if (fired.size() >= limit) continue;
+    for (const auto& [d, child] : f.children(ref)) k.schedule(d, child);
+  }
+  return fired;
+}
+
+TEST(Simulation, FiresInTheOrderOfAPlainOrderedQueueOnRandomSchedules) {
+  // One root: a chain that now and then forks (the heap takes over) and dies back to one
+  // pending event (the chain case again); several roots: the heap from the start.
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    const Fanout f{seed};
+    const int roots = seed % 3 == 0 ? 3 : 1;
+    const auto got = run_kernel(f, roots, 400, 2.0 + static_cast<double>(seed % 7));
+    const auto want = run_reference(f, roots, 400);
+    ASSERT_EQ(got, want) << "seed " << seed;
+  }
+}
+
+TEST(Simulation, AChainKeepsItsEventOutOfTheHeapAndCountsItPending) {
+  Simulation sim;
+  int fired = 0;
+  sim.schedule_at(1.0, 0, "a", 0, [&](Simulation& s) {
+    ++fired;
+    EXPECT_EQ(s.pending(), 0u);
+    s.schedule(1.0, 0, "b", 1, [&](Simulation&) { ++fired; });
+    EXPECT_EQ(s.pending(), 1u);
+  });
+  EXPECT_EQ(sim.pending(), 1u);
+  EXPECT_EQ(sim.run_until(1.5), 1u);  // the waiting event's time decides, as a queued one's would
+  EXPECT_EQ(sim.pending(), 1u);
+  sim.schedule_at(1.5, 0, "c", 2, [&](Simulation&) { fired += 10; });  // a second pending: the heap
+  EXPECT_EQ(sim.pending(), 2u);
+  EXPECT_EQ(sim.run(), 2u);
+  EXPECT_EQ(fired, 12);
+  EXPECT_THROW(sim.schedule_at(std::numeric_limits<double>::infinity(), 0, "inf", 0, nullptr), std::invalid_argument);
+  EXPECT_THROW(sim.schedule_at(std::numeric_limits<double>::quiet_NaN(), 0, "nan", 0, nullptr), std::invalid_argument);
 }
 
 }  // namespace
