@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include "tillsim/core/diagnostic.hpp"
@@ -186,10 +187,11 @@ std::string row(const scenario::SweepDef& d, std::uint64_t point) {
   const scenario::Scenario s = scenario_at(d, point, &problems);
   std::string out;
   auto to = std::back_inserter(out);
-  // ",x" with 12 significant digits, or "," alone for no value; formatted in place (no temporaries).
-  auto put = [&](std::optional<double> x) { x ? (void)fmt::format_to(to, ",{:.12g}", *x) : out.push_back(','); };
-  fmt::format_to(to, "{}", point);
-  for (const auto& v : values_at(d, point)) fmt::format_to(to, ",{}", csv_field(v));
+  // ",x" with 12 significant digits, or "," alone for no value; formatted in place (no temporaries),
+  // by formats compiled with the program rather than parsed at every value.
+  auto put = [&](std::optional<double> x) { x ? (void)fmt::format_to(to, FMT_COMPILE(",{:.12g}"), *x) : out.push_back(','); };
+  fmt::format_to(to, FMT_COMPILE("{}"), point);
+  for (const auto& v : values_at(d, point)) fmt::format_to(to, FMT_COMPILE(",{}"), csv_field(v));
   put(s.field.width_m), put(s.field.length_m);
   run::RunResult r;
   if (std::string why = problems.empty() ? simulate_point(s, r) : problem_text(problems); !why.empty()) {
@@ -201,7 +203,7 @@ std::string row(const scenario::SweepDef& d, std::uint64_t point) {
   if (has(d, "totals")) {
     // Hours, and hours per hectare of the whole field (W · L), beside the seconds.
     const double area_ha = s.field.width_m * s.field.length_m / 1e4;
-    fmt::format_to(to, ",{}", m.plan.method_name()), put(m.total_s), put(m.total_s / 3600), put(m.total_s / 3600 / area_ha);
+    fmt::format_to(to, FMT_COMPILE(",{}"), m.plan.method_name()), put(m.total_s), put(m.total_s / 3600), put(m.total_s / 3600 / area_ha);
   }
   if (has(d, "breakdown")) {
     for (int k = 0; k < route::kOpKinds; ++k) put(m.time_by_kind_s[k]);
@@ -228,7 +230,7 @@ std::string row(const scenario::SweepDef& d, std::uint64_t point) {
   if (has(d, "clearance")) {
     auto clearance = [&](const run::MethodResult* x) {
       if (x && x->clearance.checked) {
-        fmt::format_to(to, ",{}", x->clearance.leaving);
+        fmt::format_to(to, FMT_COMPILE(",{}"), x->clearance.leaving);
         put(x->clearance.worst_op ? std::optional(x->clearance.worst().min_clearance_m) : std::nullopt);
       } else {
         out += ",,";

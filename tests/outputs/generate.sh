@@ -38,3 +38,16 @@ mkdir -p "$out/closed_form"
 "$tillsim" closed-form --width-m 28 --length-m 100 --json > "$out/closed_form/w28_l100.json"
 "$tillsim" closed-form --width-m 35 --length-m 100 --json > "$out/closed_form/w35_l100.json"
 "$tillsim" closed-form --width-m 123.4 --length-m 567.8 --headland-m 9.1 --json > "$out/closed_form/w123_l568_h9.json"
+
+# Sweeps: the Table 1 grid (100 fields) whole, and 20 000 fields of the million sweep (its first
+# of 50 shards, with `best` and every method's total): the CSV's SHA-256, and every 500th row so a
+# change shows where it is. Their meta.json carries the build's version, so it is left out.
+mkdir -p "$out/sweep"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+"$tillsim" sweep scenarios/sweeps/table1-grid.yaml --out "$tmp/grid.csv" -q > /dev/null
+cp "$tmp/grid.csv" "$out/sweep/table1-grid.csv"
+"$tillsim" sweep scenarios/sweeps/million.yaml --shard 0/50 --out "$tmp/m.csv" -q > /dev/null
+csv=$tmp/m.part-0-of-50.csv
+{ wc -l < "$csv"; sha256sum < "$csv" | cut -d' ' -f1; } > "$out/sweep/million-shard-0-of-50.sha256"
+awk 'NR == 1 || (NR - 2) % 500 == 0' "$csv" > "$out/sweep/million-shard-0-of-50.sample.csv"

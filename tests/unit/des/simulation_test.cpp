@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <memory>
 #include <random>
 #include <stdexcept>
 #include <utility>
@@ -173,6 +174,22 @@ TEST(Simulation, AChainKeepsItsEventOutOfTheHeapAndCountsItPending) {
   EXPECT_EQ(fired, 12);
   EXPECT_THROW(sim.schedule_at(std::numeric_limits<double>::infinity(), 0, "inf", 0, nullptr), std::invalid_argument);
   EXPECT_THROW(sim.schedule_at(std::numeric_limits<double>::quiet_NaN(), 0, "nan", 0, nullptr), std::invalid_argument);
+}
+
+TEST(Simulation, AnActionTooLargeToStoreInlineRunsOnceAndIsFreed) {
+  auto owned = std::make_shared<int>(0);
+  {
+    Simulation sim;
+    // A shared_ptr is not trivially copyable: this action lives on the heap.
+    sim.schedule_at(1.0, 0, "heap", 0, [owned](Simulation&) { ++*owned; });
+    sim.schedule_at(2.0, 0, "never run", 0, [owned](Simulation&) { *owned += 100; });
+    EXPECT_EQ(owned.use_count(), 3);
+    EXPECT_EQ(sim.run_until(1.5), 1u);
+    EXPECT_EQ(*owned, 1);
+    EXPECT_EQ(owned.use_count(), 2);  // the fired one is gone, the pending one kept
+  }
+  EXPECT_EQ(owned.use_count(), 1);  // and freed with the kernel, unfired
+  EXPECT_EQ(*owned, 1);
 }
 
 }  // namespace
