@@ -86,6 +86,12 @@ add_test(NAME outputs_fixture
                  $<TARGET_FILE:tillsim> ${CMAKE_CURRENT_BINARY_DIR}/outputs_now)
 set_tests_properties(outputs_fixture PROPERTIES TIMEOUT 300)
 
+# The plain Python reference of the discrete model (tools/reference) against tillsim: every
+# method's total, refusal and best on 210 fields (skipped without python3).
+add_test(NAME reference_python
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reference/reference_test.sh $<TARGET_FILE:tillsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(reference_python PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+
 # A peripheral method registered from a test file, offered by best, the schema, sweeps and the
 # command line (called in-process): a binary of its own, so the other tests see the built-ins only.
 tillsim_test(registered_method_test unit/plan/registered_method_test.cpp)

@@ -15,6 +15,15 @@ machine never changes. Standard library only, no state kept from one field to th
 The first prints each method's total (repr) and the best; the second plans the grid of
 scenarios/sweeps/million.yaml with those counts and prints one CSV line per field, with the time
 it took on stderr.
+
+Keys it takes (the paper's values by default, scenarios/paper/default.yaml): field.width_m,
+length_m, headland_m; tractor.min_turn_radius_m; implement.width_m, speed_m_s (a moldboard
+plow); plan.section_m, pass_rounding, inner_pattern, mixed_headland_strips, corner_distance,
+arc_radius_m. Fixed: plan.turn_policy paper, time_model.kind paper with the paper's lines and
+transfer_speed_m_s 0, accounting discrete, clearance.mode off. The footprint's keys and
+clearance.margin_m move the machine, not the operations, so they change no total; they are left
+at their defaults, so the check that the tractor's rear overhang is shorter than the tractor
+always passes and is left out.
 """
 
 import argparse
@@ -230,7 +239,7 @@ class Plan:
             self.work(fx, fy, tx, ty)
             if i + 1 == len(order):
                 break
-            heading = self.ph
+            heading = self.ph  # the pass's
             nslot = order[i + 1]
             nc = centre(nslot)
             (nx, ny), _ = ends(i + 1, nc)
