@@ -27,13 +27,6 @@ Path replayed(const Path& p, const Pose& start, bool mirrored) {
   return out;
 }
 
-double angle_diff(double a, double b) {
-  double d = std::fmod(a - b, 2 * kPi);
-  if (d <= -kPi) d += 2 * kPi;
-  if (d > kPi) d -= 2 * kPi;
-  return d;
-}
-
 Pose Segment::at(double s) const {
   const double dir = drive == Drive::forward ? 1.0 : -1.0;
   const double h0 = start.heading_rad, k = curvature_1_m;

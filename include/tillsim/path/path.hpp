@@ -3,6 +3,8 @@
 /// A segment has constant curvature dheading/ds (0 for a straight); its pose at arc length s is
 /// closed form, so there is no integration anywhere.
 
+#include <cmath>
+#include <numbers>
 #include <optional>
 #include <vector>
 
@@ -79,8 +81,16 @@ struct Breakdown {
 /// path moved rigidly to `start`, or its mirror image.
 [[nodiscard]] Path replayed(const Path& p, const Pose& start, bool mirrored = false);
 
-/// Heading difference a − b wrapped to (−π, π].
-[[nodiscard]] double angle_diff(double a_rad, double b_rad);
+/// Heading difference a − b wrapped to (−π, π]. Inline, and without fmod for a difference within
+/// one turn (where fmod returns it unchanged): the planner compares headings at every operation.
+[[nodiscard]] inline double angle_diff(double a_rad, double b_rad) {
+  constexpr double kTurn = 2 * std::numbers::pi;
+  double d = a_rad - b_rad;
+  if (!(std::abs(d) < kTurn)) d = std::fmod(d, kTurn);
+  if (d <= -std::numbers::pi) d += kTurn;
+  if (d > std::numbers::pi) d -= kTurn;
+  return d;
+}
 
 /// The shortest forward path of curvature ≤ 1/r between two poses (Dubins: one of LSL, RSR, LSR,
 /// RSL, RLR, LRL), plow lifted. Used for transfers between operations.
