@@ -67,10 +67,11 @@ class DiscretePlanner final : public PlannerBase {
     for (std::size_t i = 0; i < order.size(); ++i) {
       const Slot q = slot_of(i);
       if (q.against_edge)
-        plowed_twice((b_ - q.strip) * (hi - lo),
-                     fmt::format("{}: the last strip, {:.3f} m wide, is worked with the whole {:g} m implement against the "
-                                 "edge, over {:.3f} m of the strip before it",
-                                 what, q.strip, b_, b_ - q.strip));
+        plowed_twice((b_ - q.strip) * (hi - lo), [&] {
+          return fmt::format("{}: the last strip, {:.3f} m wide, is worked with the whole {:g} m implement against the "
+                             "edge, over {:.3f} m of the strip before it",
+                             what, q.strip, b_, b_ - q.strip);
+        });
       Pass pass = next_pass ? std::move(*next_pass) : pass_of(q);
       const Vector2d to = pass.op.end;
       const double heading = pass.op.heading_rad;

@@ -399,43 +399,55 @@ void PlannerBase::add_turn(Vector2d from, Vector2d to, double heading, double in
 
 void PlannerBase::finish() {
   if (transfers_leaving_)
-    plan_.driven.push_back(fmt::format(
-        "{} transfer{} found no path that keeps the machine in the field (a quarter turn, a lane change, a turn-about): "
-        "driven as the shortest path, which leaves it",
-        transfers_leaving_, transfers_leaving_ == 1 ? "" : "s"));
+    plan_.driven.push_back(word([&] {
+      return fmt::format(
+          "{} transfer{} found no path that keeps the machine in the field (a quarter turn, a lane change, a turn-about): "
+          "driven as the shortest path, which leaves it",
+          transfers_leaving_, transfers_leaving_ == 1 ? "" : "s");
+    }));
   for (const bool for_bund : {false, true})
     for (const auto from : turn::kTurnTypes)
       for (const auto to : turn::kTurnTypes)
         if (const int n = driven_as_[for_bund][static_cast<int>(from)][static_cast<int>(to)])
-          plan_.driven.push_back(fmt::format(
-              "{} {} turn{} driven as {}: {} (the paper's accounting prices {} as {})", n, turn::name(from),
-              n == 1 ? " is" : "s are", turn::name(to),
-              for_bund ? std::string("the policy's turn would take the machine over the bund beside the passes")
-                       : fmt::format("the interval between the passes as driven is outside the {}'s domain", turn::name(from)),
-              n == 1 ? "it" : "them", turn::name(from)));
+          plan_.driven.push_back(word([&] {
+            return fmt::format(
+                "{} {} turn{} driven as {}: {} (the paper's accounting prices {} as {})", n, turn::name(from),
+                n == 1 ? " is" : "s are", turn::name(to),
+                for_bund ? std::string("the policy's turn would take the machine over the bund beside the passes")
+                         : fmt::format("the interval between the passes as driven is outside the {}'s domain", turn::name(from)),
+                n == 1 ? "it" : "them", turn::name(from));
+          }));
   if (beside_m2_ > 1e-9) {
-    const std::string what = fmt::format(
-        "{} passes beside a bund are moved in: the machine reaches {:.2f} m right and {:.2f} m left of the cut's centre, "
-        "more than half the {:g} m cut (tractor wider than the cut on this side), and keeps clearance.margin_m = {:g} m",
-        beside_, mirrored_ ? reach_.left_of_cut_m : reach_.right_of_cut_m,
-        mirrored_ ? reach_.right_of_cut_m : reach_.left_of_cut_m, b_, margin_m_);
-    unplowed(beside_m2_, what + ", so the strip between the cut and the bund is left unplowed");
-    plowed_twice(beside_m2_, what + ", so each overlaps the pass beside it");
+    const std::string what = word([&] {
+      return fmt::format(
+          "{} passes beside a bund are moved in: the machine reaches {:.2f} m right and {:.2f} m left of the cut's centre, "
+          "more than half the {:g} m cut (tractor wider than the cut on this side), and keeps clearance.margin_m = {:g} m",
+          beside_, mirrored_ ? reach_.left_of_cut_m : reach_.right_of_cut_m,
+          mirrored_ ? reach_.right_of_cut_m : reach_.left_of_cut_m, b_, margin_m_);
+    });
+    unplowed(beside_m2_, [&] { return what + ", so the strip between the cut and the bund is left unplowed"; });
+    plowed_twice(beside_m2_, [&] { return what + ", so each overlaps the pass beside it"; });
   }
   if (short_m2_ > 1e-9)
-    unplowed(short_m2_, fmt::format("{} passes end short of a bund: the tractor's front stops clearance.margin_m = {:g} m "
-                                    "from it, {:.2f} m ahead of the implement's working section",
-                                    short_, margin_m_, reach_.front_m + reach_.implement_front_m));
+    unplowed(short_m2_, [&] {
+      return fmt::format("{} passes end short of a bund: the tractor's front stops clearance.margin_m = {:g} m "
+                         "from it, {:.2f} m ahead of the implement's working section",
+                         short_, margin_m_, reach_.front_m + reach_.implement_front_m);
+    });
   if (behind_m2_ > 1e-9)
-    unplowed(behind_m2_, fmt::format("{} passes start short of the bund behind them: the machine's rear keeps "
-                                     "clearance.margin_m = {:g} m from it", behind_, margin_m_));
+    unplowed(behind_m2_, [&] {
+      return fmt::format("{} passes start short of the bund behind them: the machine's rear keeps "
+                         "clearance.margin_m = {:g} m from it", behind_, margin_m_);
+    });
 }
 
 double PlannerBase::note_gap(double extent, int strips, double along, std::string_view what) {
   const double gap = (extent - strips * b_) * along;
   if (gap <= 1e-9) return 0.0;
-  unplowed(gap, fmt::format("{}: {} passes of {:g} m leave {:.3f} m of {:g} m unplowed (plan.pass_rounding: nearest)", what,
-                            strips, b_, extent - strips * b_, extent));
+  unplowed(gap, [&] {
+    return fmt::format("{}: {} passes of {:g} m leave {:.3f} m of {:g} m unplowed (plan.pass_rounding: nearest)", what,
+                       strips, b_, extent - strips * b_, extent);
+  });
   return gap;
 }
 

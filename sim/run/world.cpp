@@ -3,6 +3,7 @@
 // rotary tiller, given its setting's kinematics and soil outcomes, so that the reports only format.
 #include "tillsim/run/world.hpp"
 
+#include <array>
 #include <cmath>
 #include <string>
 #include <tuple>
@@ -20,15 +21,23 @@ namespace tillsim::run {
 namespace {
 
 void account(MethodResult& r) {
+  // Turns counted by type index first: the map by name is filled once, not looked up per turn.
+  std::array<double, turn::kTurnTypes.size()> turns{};
+  std::array<bool, turn::kTurnTypes.size()> turned{};
   for (std::size_t i = 0; i < r.plan.ops.size(); ++i) {
     const auto& op = r.plan.ops[i];
     const int k = static_cast<int>(op.kind);
     r.time_by_kind_s[k] += r.records[i].duration_s;
     r.count_by_kind[k] += op.weight;
-    if (op.turn_type) r.turns_by_type[std::string(turn::name(*op.turn_type))] += op.weight;
+    if (op.turn_type) {
+      const auto t = static_cast<std::size_t>(*op.turn_type);
+      turns[t] += op.weight, turned[t] = true;
+    }
     r.area.worked_by_kind_m2[k] += op.worked_area_m2();
     r.area.worked_m2 += op.worked_area_m2();
   }
+  for (std::size_t t = 0; t < turns.size(); ++t)
+    if (turned[t]) r.turns_by_type[std::string(turn::name(static_cast<turn::TurnType>(t)))] += turns[t];
   r.area.field_m2 = r.plan.field_area_m2;
   r.area.unplowed = r.plan.unplowed;
   r.area.plowed_twice = r.plan.plowed_twice;
@@ -140,6 +149,7 @@ struct World::Impl {
     in = plan_input(s);
     in.paths = !options.summary_only || model->needs_paths() || s.clearance.mode != check::ClearanceMode::off;
     in.transfer_lengths = in.paths || model->reads_transfer_length();
+    in.note_texts = !options.summary_only;
     if (s.clearance.mode != check::ClearanceMode::off) checker = check::make_checker(s.clearance.step_m);
     if (s.plan.peripheral == plan::kBest) {
       candidates = plan::methods();

@@ -71,6 +71,10 @@ struct PlanInput {
   /// Without paths, still find each transfer's path for its length (a time model that reads it).
   /// Without either, a transfer has no path and length 0.
   bool transfer_lengths = true;
+  /// Word the plan's notes (the areas left or worked twice, the turns driven as another type).
+  /// Without, every note is still made with its area and in its place, but its reason is empty:
+  /// for callers that print none (sweeps), which then do not format them.
+  bool note_texts = true;
 };
 
 /// Why a method cannot work a field: the setting to blame and the reason.

@@ -8,6 +8,8 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -106,8 +108,14 @@ class Planner {
   /// Operations planned so far; worked area of the operations from `mark` on.
   [[nodiscard]] std::size_t mark() const { return plan_.ops.size(); }
   [[nodiscard]] double worked_since(std::size_t mark) const;
-  void unplowed(double area_m2, std::string reason) { plan_.unplowed.push_back({area_m2, std::move(reason)}); }
-  void plowed_twice(double area_m2, std::string reason) { plan_.plowed_twice.push_back({area_m2, std::move(reason)}); }
+  /// Notes an area the plan leaves unplowed, or plows twice. `reason` is a string or a callable
+  /// that makes one, called only when the plan words its notes (PlanInput::note_texts).
+  template <class Reason>
+  void unplowed(double area_m2, Reason&& reason) { plan_.unplowed.push_back({area_m2, word(std::forward<Reason>(reason))}); }
+  template <class Reason>
+  void plowed_twice(double area_m2, Reason&& reason) {
+    plan_.plowed_twice.push_back({area_m2, word(std::forward<Reason>(reason))});
+  }
   /// The plan leaves part of the field by design (`best` does not choose it).
   void incomplete(std::string why) { plan_.incomplete = std::move(why); }
   /// The plan asks what the machine cannot do as planned (Plan::flags).
@@ -121,6 +129,13 @@ class Planner {
 
  protected:
   Planner(const PlanInput& in, Plan& plan) : in_(in), plan_(plan) {}
+  /// A note's words: the string, or what the callable makes; empty without note texts.
+  template <class Reason>
+  [[nodiscard]] std::string word(Reason&& reason) const {
+    if (!in_.note_texts) return {};
+    if constexpr (std::is_invocable_v<Reason&>) return std::string(reason());
+    else return std::string(std::forward<Reason>(reason));
+  }
   const PlanInput& in_;
   Plan& plan_;
 };

@@ -114,7 +114,8 @@ struct RunResult {
 /// How much of a run to keep.
 struct Options {
   /// Only the totals, breakdowns and accounting matter (sweeps): operations get no paths when the
-  /// time model does not read them and clearance is off. The numbers are the same either way.
+  /// time model does not read them and clearance is off, and the plan's notes keep their areas but
+  /// not their words (PlanInput::note_texts). The numbers are the same either way.
   bool summary_only = false;
   /// Whether a plan fits is all that matters (the headland search): the clearance check stops at
   /// the first operation that leaves, so `leaving` is 0 or 1 and the worst is that one.

@@ -69,9 +69,11 @@ class Continuous final : public PeripheralMethod {
     const double ring_area = 2 * l * (W + L - 2 * l) - ring_gap;  // what the laps should cover
     const double excess = p.worked_since(first_op) - ring_area;
     if (excess > 1e-6)
-      p.plowed_twice(excess, fmt::format("continuous ring: the arcs plow into the corner squares that the {:g} reverse runs "
-                                         "of {:.2f} m per corner plow again",
-                                         runs, l * std::numbers::sqrt2));
+      p.plowed_twice(excess, [&] {
+        return fmt::format("continuous ring: the arcs plow into the corner squares that the {:g} reverse runs "
+                           "of {:.2f} m per corner plow again",
+                           runs, l * std::numbers::sqrt2);
+      });
     else if (excess < -1e-6)
       p.unplowed(-excess, "continuous ring: corner pieces the arcs and reverse runs do not reach");
   }

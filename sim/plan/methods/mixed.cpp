@@ -28,9 +28,11 @@ class Mixed final : public PeripheralMethod {
       if (h < strips) {
         p.pass_block({s, false, p.strips(l), l, Part::headland_strip, h + 1, true});
       } else {
-        p.unplowed(s.area(), fmt::format("middle strip of headland {} ({:g} m × {:g} m) left unplowed: "
-                                         "plan.mixed_headland_strips = 1 is the paper's accounting (E9)",
-                                         h + 1, s.width(), s.height()));
+        p.unplowed(s.area(), [&] {
+          return fmt::format("middle strip of headland {} ({:g} m × {:g} m) left unplowed: "
+                             "plan.mixed_headland_strips = 1 is the paper's accounting (E9)",
+                             h + 1, s.width(), s.height());
+        });
         p.incomplete("plan.mixed_headland_strips = 1 leaves one headland strip unplowed");
       }
       // The two corners of this headland, strips stacked from its bund, each run facing away from

@@ -80,5 +80,36 @@ TEST(World, AFieldNoMethodCanWorkIsUnworkableWithEveryReason) {
   }
 }
 
+TEST(World, ASummaryOnlyRunKeepsEveryNoteAndItsAreaButNotItsWords) {
+  // The paper's field: every method leaves strips short of the bunds (noted), mixed and
+  // continuous note more; the totals and areas must not depend on whether the notes are worded.
+  auto s = paper("best");
+  s.plan.mixed_headland_strips = 1;  // mixed notes its unplowed headland strip too
+  World full(s), summary(s, Options{.summary_only = true});
+  full.run(), summary.run();
+  const auto& a = full.result();
+  const auto& b = summary.result();
+  ASSERT_EQ(a.methods.size(), b.methods.size());
+  std::size_t notes = 0;
+  for (std::size_t i = 0; i < a.methods.size(); ++i) {
+    const auto& x = a.methods[i];
+    const auto& y = b.methods[i];
+    EXPECT_EQ(x.total_s, y.total_s);
+    EXPECT_EQ(x.area.unplowed_m2, y.area.unplowed_m2);
+    EXPECT_EQ(x.area.plowed_twice_m2, y.area.plowed_twice_m2);
+    ASSERT_EQ(x.plan.unplowed.size(), y.plan.unplowed.size());
+    ASSERT_EQ(x.plan.plowed_twice.size(), y.plan.plowed_twice.size());
+    // (The driven notes need the paths, which a summary-only run does not follow.)
+    for (std::size_t k = 0; k < x.plan.unplowed.size(); ++k) {
+      EXPECT_EQ(x.plan.unplowed[k].area_m2, y.plan.unplowed[k].area_m2);
+      EXPECT_FALSE(x.plan.unplowed[k].reason.empty());
+      EXPECT_TRUE(y.plan.unplowed[k].reason.empty());
+      ++notes;
+    }
+    EXPECT_EQ(x.plan.incomplete, y.plan.incomplete);  // `best` reads it: always worded
+  }
+  EXPECT_GE(notes, 5u);
+}
+
 }  // namespace
 }  // namespace tillsim::run
