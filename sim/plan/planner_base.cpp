@@ -294,7 +294,7 @@ path::Path PlannerBase::driven_transfer(const path::Pose& from, const path::Pose
   return shortest;
 }
 
-void PlannerBase::add(Operation op, std::optional<double> end_heading, std::optional<Driven> driven) {
+void PlannerBase::add(Operation&& op, std::optional<double> end_heading, std::optional<Driven> driven) {
   const path::Pose start{op.start, op.heading_rad};
   const Driven d = driven.value_or(Driven{start, {op.end, end_heading.value_or(op.heading_rad)}});
   if (has_pos_ && joined_ &&

@@ -58,7 +58,7 @@ class PlannerBase : public Planner {
   /// its paper length, follow the operations' nominal poses (start and heading, end and
   /// `end_heading`, by default the heading), so the paper's count is kept; its path joins the
   /// poses as driven (`driven`, by default the nominal ones).
-  void add(route::Operation op, std::optional<double> end_heading = std::nullopt, std::optional<Driven> driven = std::nullopt);
+  void add(route::Operation&& op, std::optional<double> end_heading = std::nullopt, std::optional<Driven> driven = std::nullopt);
   /// A 180° turn from where the tractor is to `entry` (the next pass as driven); `to` is the next
   /// pass's nominal start and `interval` the paper's x, which chooses the type.
   void add_turn(Eigen::Vector2d from, Eigen::Vector2d to, double heading, double interval, route::Part part, int section,
@@ -71,7 +71,7 @@ class PlannerBase : public Planner {
   };
   Pass work(Eigen::Vector2d from, Eigen::Vector2d to, double width, route::Part part, int section, int lap,
             double weight = 1.0, bool placed = true);
-  void add(Pass p) { add(std::move(p.op), std::nullopt, p.driven); }
+  void add(Pass&& p) { add(std::move(p.op), std::nullopt, p.driven); }
   /// A reverse-plowing run at `at`, facing `heading` away from the bund: reverse `length`, plow back
   /// (placed by the vehicle's reach when `placed`).
   void reverse_run(Eigen::Vector2d at, double heading, double length, double width, route::Part part, int section,
