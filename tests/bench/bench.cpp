@@ -3,6 +3,7 @@
 // Not part of the test run: build/bin/tillsim_bench (docs/performance.md has the commands).
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -86,6 +87,27 @@ void BM_OneField(benchmark::State& state) {
   state.SetLabel(method);
 }
 BENCHMARK(BM_OneField)->DenseRange(0, 4)->Unit(benchmark::kMicrosecond);
+
+/// One field of the paper's setting at L/W = 4 from 0.1 ha to 100 ha (the argument in tenths of
+/// a hectare), one method (the second argument, as BM_OneField's) or `best`: the time per field
+/// against its number of operations, which must grow linearly.
+void BM_FieldSize(benchmark::State& state) {
+  auto s = paper_field(kOneFieldMethods[state.range(1)]);
+  const double area_m2 = static_cast<double>(state.range(0)) * 1e3;
+  s.field.width_m = std::sqrt(area_m2 / 4), s.field.length_m = 4 * s.field.width_m;
+  std::size_t ops = 0;
+  for (auto _ : state) {
+    const auto r = run::simulate(s, {.summary_only = true});
+    ops = 0;
+    for (const auto& m : r.methods) ops += m.plan.ops.size();
+    benchmark::DoNotOptimize(r.result().total_s);
+  }
+  state.counters["operations"] = static_cast<double>(ops);
+  state.counters["s_per_operation"] =
+      benchmark::Counter(static_cast<double>(ops) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.SetLabel(kOneFieldMethods[state.range(1)]);
+}
+BENCHMARK(BM_FieldSize)->ArgsProduct({{1, 3, 10, 30, 100, 300, 1000}, {2, 4}})->Unit(benchmark::kMicrosecond);
 
 /// The 88 feasible cells of Table 1, each with `best` (four methods), summary only.
 void BM_Table1Cells(benchmark::State& state) {
