@@ -13,6 +13,7 @@ option(TILLSIM_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(TILLSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TILLSIM_REQUIRE_MPI "Fail unless OpenMPI is found and tillsim-mpi is built" OFF)
 option(TILLSIM_BUILD_BENCHMARKS "Build the Google Benchmark suite (tillsim_bench)" ${PROJECT_IS_TOP_LEVEL})
+option(TILLSIM_WITH_GDAL "Read field boundaries from GIS files with GDAL (libgdal-dev)" ON)
 option(TILLSIM_FUZZ "Build the libFuzzer harnesses tillsim_fuzz_* (clang only; docs/reliability.md)" OFF)
 
 # Every dependency is a Debian 12 package (see tools/setup.sh); nothing is downloaded.
@@ -25,6 +26,12 @@ endif()
 find_package(CLI11 2.1 REQUIRED)
 find_package(fmt 9 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
+# GEOS checks boundary polygons; GDAL reads and projects boundary files (without it, -DTILLSIM_WITH_GDAL=OFF,
+# a boundary is given as field.boundary_m only).
+find_package(GEOS 3.11 REQUIRED CONFIG)
+if(TILLSIM_WITH_GDAL)
+  find_package(GDAL 3.6 REQUIRED CONFIG)
+endif()
 # OpenMPI (libopenmpi-dev) is optional: without it there is no tillsim-mpi.
 if(TILLSIM_REQUIRE_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
@@ -95,7 +102,7 @@ set(CPACK_GENERATOR DEB)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libeigen3-dev (>= 3.4), libfmt-dev (>= 9), nlohmann-json3-dev (>= 3.11), libbox2d-dev (>= 2.4), libyaml-cpp-dev (>= 0.7)")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libeigen3-dev (>= 3.4), libfmt-dev (>= 9), nlohmann-json3-dev (>= 3.11), libbox2d-dev (>= 2.4), libyaml-cpp-dev (>= 0.7), libgeos-dev (>= 3.11), libgdal-dev (>= 3.6)")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 include(CPack)
 

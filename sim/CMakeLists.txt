@@ -45,7 +45,13 @@ tillsim_module(core SOURCES core/csv.cpp core/hash.cpp core/diagnostic.cpp core/
                PUBLIC_THIRD_PARTY Eigen3::Eigen Threads::Threads THIRD_PARTY fmt::fmt)
 tillsim_module(des SOURCES des/simulation.cpp)
 tillsim_module(path SOURCES path/path.cpp DEPENDS core)
-tillsim_module(field SOURCES field/field.cpp DEPENDS core THIRD_PARTY fmt::fmt)
+if(TILLSIM_WITH_GDAL)
+  tillsim_module(field SOURCES field/field.cpp field/shape.cpp field/boundary_file.cpp DEPENDS core
+                 THIRD_PARTY fmt::fmt GEOS::geos_c GDAL::GDAL)
+else()
+  tillsim_module(field SOURCES field/field.cpp field/shape.cpp field/no_boundary_file.cpp DEPENDS core
+                 THIRD_PARTY fmt::fmt GEOS::geos_c)
+endif()
 tillsim_module(rotary SOURCES rotary/kinematics.cpp DEPENDS core THIRD_PARTY fmt::fmt)
 tillsim_module(analytic SOURCES analytic/turn_time.cpp analytic/formulas.cpp analytic/table1.cpp
                                 ${CMAKE_CURRENT_BINARY_DIR}/table1_data.cpp
@@ -68,7 +74,7 @@ tillsim_module(plan SOURCES plan/plan_def.cpp plan/plan.cpp plan/planner_base.cp
                             plan/patterns/casting.cpp
                DEPENDS core field vehicle path turn route timing THIRD_PARTY fmt::fmt)
 tillsim_module(scenario SOURCES scenario/check.cpp scenario/echo.cpp scenario/yaml_document.cpp scenario/schema.cpp
-                                scenario/walk.cpp scenario/scenario_reader.cpp scenario/sweep_reader.cpp
+                                scenario/walk.cpp scenario/scenario_reader.cpp scenario/sweep_reader.cpp scenario/field_shape.cpp
                DEPENDS core field vehicle turn plan timing check soil
                THIRD_PARTY fmt::fmt nlohmann_json::nlohmann_json yaml-cpp::yaml-cpp)
 tillsim_module(run SOURCES run/run.cpp run/world.cpp run/headland.cpp DEPENDS scenario plan route timing des analytic check vehicle soil field

@@ -8,11 +8,12 @@ cd "$(dirname "$0")/.."
 # boost's serialization, filesystem and system .so files, which it does not depend on: hence the
 # three libboost-*-dev packages. libpugixml-dev parses the SVG maps in the tests; OpenMPI builds
 # tillsim-mpi; libbenchmark-dev builds the benchmarks (tillsim_bench); python3 runs the plain Python
-# reference of the model (tools/reference) that a test holds tillsim to.
+# reference of the model (tools/reference) that a test holds tillsim to; GEOS checks boundary polygons
+# and GDAL reads boundary files (GIS vector files).
 packages=(cmake g++ make libeigen3-dev libbox2d-dev libyaml-cpp-dev libgtest-dev libgmock-dev libpugixml-dev
           libcli11-dev libfmt-dev nlohmann-json3-dev
           libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-          openmpi-bin libopenmpi-dev libbenchmark-dev python3)
+          openmpi-bin libopenmpi-dev libbenchmark-dev python3 libgdal-dev libgeos-dev)
 # Packages only CI needs (.ci/run: clang for the fuzz harnesses), so that a user installs none of them.
 packages+=(${TILLSIM_EXTRA_PACKAGES:-})
 missing=()

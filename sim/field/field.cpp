@@ -12,12 +12,6 @@ namespace tillsim::field {
 namespace {
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-double point_segment(const Eigen::Vector2d& q, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((q - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (q - (a + t * ab)).norm();
-}
 }  // namespace
 
 int strip_count(double extent_m, double strip_m, bool round_up) {
@@ -82,7 +76,9 @@ double Boundary::area_m2() const {
 }
 
 Boundary boundary(const FieldDef& f) {
-  return Boundary({{0.0, 0.0}, {f.width_m, 0.0}, {f.width_m, f.length_m}, {0.0, f.length_m}}, {"south", "east", "north", "west"});
+  std::vector<std::string> names = f.side_names;
+  if (names.size() != 4) names = {"south", "east", "north", "west"};
+  return Boundary({{0.0, 0.0}, {f.width_m, 0.0}, {f.width_m, f.length_m}, {0.0, f.length_m}}, std::move(names));
 }
 
 }  // namespace tillsim::field

@@ -201,6 +201,19 @@ std::string summary_json(const scenario::Scenario& s, const run::RunResult& r, c
     j["skipped"] = skipped;
   }
   j["rotary_tiller"] = detail::rotary_json(s, best);
+  // A field given by its boundary: where the field frame of every x, y here and in events.csv lies.
+  if (!s.field.boundary_m.empty()) {
+    const auto& f = s.field;
+    j["field_frame"] = {{"driving_angle_deg", f.frame.driving_angle_deg},
+                        {"origin_m", {f.frame.origin_m.x(), f.frame.origin_m.y()}},
+                        {"across", {f.frame.across().x(), f.frame.across().y()}},
+                        {"along", {f.frame.along().x(), f.frame.along().y()}},
+                        {"sides", f.side_names},
+                        {"boundary_crs", f.boundary_crs},
+                        {"boundary_origin_m", {f.boundary_origin_m.x(), f.boundary_origin_m.y()}},
+                        {"note", "field-frame x, y are at origin_m + x·across + y·along in the boundary's local metres, "
+                                 "which are boundary_origin_m less in boundary_crs (when it is not empty)"}};
+  }
   j["scenario"] = scenario_json(s);
   j["provenance"] = {{"tillsim_version", core::version()},
                      {"scenario_path", p.scenario_path},

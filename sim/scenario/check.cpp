@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "field_shape.hpp"
 #include "schema.hpp"
 #include "tillsim/plan/plan.hpp"
 #include "tillsim/timing/time_model.hpp"
@@ -23,11 +24,15 @@ std::vector<core::KeyProblem> derive(Scenario& s) {
     s.time_model.kind = vehicle::is_rotary(s.implement) ? "kinematic" : timing::TimeModelDef{}.kind;
   // A speed that defaults to another follows it unless given.
   if (!was_given(s, &vehicle::TractorDef::reverse_turn_speed_m_s)) s.tractor.reverse_turn_speed_m_s = s.tractor.reverse_speed_m_s;
+  std::vector<core::KeyProblem> shape;
+  detail::derive_shape(s, shape);
   auto problems = vehicle::resolve_rotary(s.implement, given_key(s));
   // The soil is read only by a rotary tiller's soil outcomes.
   if (!vehicle::is_rotary(s.implement) && was_given(s, &field::FieldDef::soil))
     problems.push_back({core::Subject::of(&field::FieldDef::soil), "is read only for a rotary tiller (implement.kind: rotary_tiller)"});
-  return key_problems(problems);
+  auto out = key_problems(problems);
+  out.insert(out.begin(), shape.begin(), shape.end());
+  return out;
 }
 
 std::vector<core::KeyProblem> check(const Scenario& s) {

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "field_shape.hpp"
 #include "schema.hpp"
 #include "tillsim/core/io.hpp"
 #include "tillsim/scenario/load.hpp"
@@ -103,7 +104,9 @@ class FileReader {
         marks_.emplace(path, at);
         marks_.emplace(k->given_path(), at);
         scenario_.given.insert(k->subject);
-        if (k->list && value.is_sequence()) {
+        if (k->points && value.is_sequence()) {
+          read_points(*k, path, value);
+        } else if (k->list && value.is_sequence()) {
           if (const auto t = joined(value); !t || !k->set(scenario_, *t)) add(at, path, rejection(*k, list_shown(t)));
         } else if (value.is_map() || value.is_sequence()) {
           add(at, path, rejection(*k, describe(value)));
@@ -124,11 +127,34 @@ class FileReader {
     }
   }
 
+  /// A list of [x, y] points: each item located, so that a problem of a vertex (a bad pair here, a
+  /// crossing found later) points at it as PATH[K].
+  void read_points(const Key& k, const std::string& path, const Node& seq) {
+    std::string text;
+    bool good = true;
+    for (std::size_t i = 0; i < seq.items.size(); ++i) {
+      const Node& item = seq.items[i];
+      const std::string at_path = fmt::format("{}[{}]", path, i);
+      marks_.emplace(at_path, item.mark);
+      const bool pair = item.is_sequence() && item.items.size() == 2 && item.items[0].is_scalar() && item.items[1].is_scalar() &&
+                        parse_number(item.items[0].scalar) && parse_number(item.items[1].scalar);
+      if (!pair) {
+        add(item.mark, at_path, fmt::format("must be a point [x, y] of two numbers (got {})", describe(item)));
+        good = false;
+        continue;
+      }
+      text += fmt::format("{}{} {}", text.empty() ? "" : ", ", item.items[0].scalar, item.items[1].scalar);
+    }
+    if (good && !k.set(scenario_, text)) add(seq.mark.line > 0 ? seq.mark : marks_.at(path), path, rejection(k, fmt::format("{} points", seq.items.size())));
+  }
+
   /// A required key absent from the file, at its section's key (1:1 for a top-level key or a
   /// missing section). Nothing is said under a section already reported as not a map.
   void report_missing_required() {
     for (const Key& k : Schema::get().keys()) {
       if (!k.required || marks_.count(k.path) != 0) continue;
+      if (std::any_of(k.unless_given.begin(), k.unless_given.end(), [&](const std::string& p) { return marks_.count(p) != 0; }))
+        continue;
       bool under_broken = false;
       for (std::string p = parent_of(k.path); !p.empty(); p = parent_of(p)) under_broken |= broken_sections_.count(p) != 0;
       if (under_broken) continue;
@@ -198,6 +224,11 @@ Scenario finish(const FileReader& reader, const std::string& file_name, const st
   // The file must stand on its own: its problems are the file's (exit 3), all of them at once, so
   // the checks across keys run too (skipping keys already reported, whose defaults stand in) ...
   Scenario s = reader.scenario();
+  if (!s.field.boundary_file.empty() && !reader.reported("field.boundary_file"))
+    if (const auto p = read_boundary(s, file_name)) {
+      const Pos at = reader.position_of(p->key_path);
+      in_file.push_back({file_name, at.line, at.col, fmt::format("{}: {}", p->key_path, p->message), p->key_path});
+    }
   if (in_file.empty() || reader.checkable()) {
     const auto& rotary_only = rotary_only_subjects();
     const auto rotary_key = [&](const std::string& path) {
@@ -220,7 +251,13 @@ Scenario finish(const FileReader& reader, const std::string& file_name, const st
 
   // ... and whatever the overrides break is theirs (exit 2).
   for (const Override& o : overrides) apply(s, o);
-  const auto problems = derive_and_check(s);
+  auto problems = derive_and_check(s);
+  // A boundary file an override names is read relative to the scenario file too.
+  if (std::any_of(overrides.begin(), overrides.end(), [](const Override& o) { return resolve(o).path == "field.boundary_file"; })) {
+    s.field.boundary_m.clear();
+    if (const auto p = read_boundary(s, file_name)) throw core::UsageError(fmt::format("--set field.boundary_file: {}", p->message));
+    problems = derive_and_check(s);
+  }
   if (problems.empty()) return s;
   std::vector<std::string> all_texts;
   for (const Override& o : overrides) all_texts.push_back("--set " + shown(o.text));

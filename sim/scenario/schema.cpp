@@ -147,6 +147,45 @@ Key positive_list(std::string path, Ref ref, double max, std::size_t max_items) 
   return k;
 }
 
+/// A list of points [x, y] in metres, each coordinate finite and at most `max` in size, at most
+/// `max_items` points; the text form is "x y, x y, ...".
+template <class Ref>
+Key point_list(std::string path, Ref ref, double max, std::size_t max_items) {
+  Key k{std::move(path), false,
+        fmt::format("must be a list of at most {} points [x, y], finite numbers of at most {:g} m in size", max_items, max), {}, {}};
+  k.points = true;
+  k.set = [ref, max, max_items](Scenario& s, std::string_view t) {
+    field::Polygon points;
+    while (!t.empty()) {
+      const auto comma = t.find(',');
+      std::string_view item = t.substr(0, comma);
+      double xy[2];
+      for (double& c : xy) {
+        while (!item.empty() && item.front() == ' ') item.remove_prefix(1);
+        const auto end = std::min(item.find(' '), item.size());
+        const auto v = parse_number(item.substr(0, end));
+        if (!v || !std::isfinite(*v) || std::abs(*v) > max) return false;
+        c = *v == 0.0 ? 0.0 : *v;  // -0 reads as 0
+        item.remove_prefix(end);
+      }
+      while (!item.empty() && item.front() == ' ') item.remove_prefix(1);
+      if (!item.empty() || points.size() == max_items) return false;
+      points.emplace_back(xy[0], xy[1]);
+      t = comma == std::string_view::npos ? std::string_view() : t.substr(comma + 1);
+      if (comma != std::string_view::npos && t.empty()) return false;  // a trailing comma
+    }
+    ref(s) = std::move(points);
+    return true;
+  };
+  k.get = [ref](const Scenario& s) {
+    std::string text;
+    for (const auto& p : ref(s)) text += fmt::format("{}{} {}", text.empty() ? "" : ", ", p.x(), p.y());
+    return Value{text};
+  };
+  k.address = [ref](const Scenario& s) -> const void* { return &ref(s); };
+  return k;
+}
+
 /// The longest text a name key takes: names head outputs and are echoed in every summary.
 constexpr std::size_t kMaxTextBytes = 1000;
 
@@ -311,10 +350,23 @@ std::vector<Key> make_keys() {
   k.push_back(integer(TILLSIM_KEY(schema_version), 1, 1, "must be 1", true));
   k.push_back(text(TILLSIM_KEY(name)));
 
+  // The rectangle, or a boundary (either key below), which leaves out length_m and width_m.
+  const std::vector<std::string> boundary_keys{"field.boundary_m", "field.boundary_file"};
   k.push_back(number(TILLSIM_KEY(field.length_m), Bound::positive, 1e4, true));
+  k.back().unless_given = boundary_keys;
   k.push_back(number(TILLSIM_KEY(field.width_m), Bound::positive, 1e4, true));
+  k.back().unless_given = boundary_keys;
   k.push_back(number(TILLSIM_KEY(field.headland_m), Bound::positive, 1e3));
   k.push_back(choice(TILLSIM_KEY(field.soil), names_of(std::array{soil::Soil::alluvial_paddy, soil::Soil::diluvial_upland})));
+  // Boundary keys are echoed only when they hold something: a rectangle's echo (and hash) stays as it was.
+  k.push_back(point_list(TILLSIM_KEY(field.boundary_m), 1e7, field::kMaxBoundaryVertices));  // UTM-sized coordinates
+  k.back().applies = [](const Scenario& s) { return !s.field.boundary_m.empty(); };
+  k.push_back(text(TILLSIM_KEY(field.boundary_file)));
+  k.back().applies = [](const Scenario& s) { return !s.field.boundary_file.empty(); };
+  k.push_back(text(TILLSIM_KEY(field.boundary_feature)));
+  k.back().applies = [](const Scenario& s) { return !s.field.boundary_feature.empty(); };
+  k.push_back(text(TILLSIM_KEY(field.crs)));
+  k.back().applies = [](const Scenario& s) { return !s.field.crs.empty(); };
 
   k.push_back(text(TILLSIM_KEY(tractor.name)));
   k.push_back(number(TILLSIM_KEY(tractor.min_turn_radius_m), Bound::positive, 100));
@@ -365,6 +417,8 @@ std::vector<Key> make_keys() {
   k.push_back(enumeration(TILLSIM_KEY(plan.corner_distance),
                           std::array{CornerDistance::headland, CornerDistance::physical}));
   k.push_back(number(TILLSIM_KEY(plan.arc_radius_m), Bound::positive, 100));
+  k.push_back(number(TILLSIM_KEY(plan.driving_angle_deg), Bound::any, 360));
+  k.back().applies = [](const Scenario& s) { return was_given(s, &PlanDef::driving_angle_deg); };
 
   k.push_back(registered_name(TILLSIM_KEY(time_model.kind), timing::time_model_kinds));
   fit(k, TILLSIM_KEY(time_model.turn_u));

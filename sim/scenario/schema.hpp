@@ -46,6 +46,10 @@ struct Key {
   double min = 0.0;
   /// A list: a YAML sequence of scalars, or as text the items joined with commas ("0.3,0.45").
   bool list = false;
+  /// A list of points: a YAML sequence of [x, y] pairs, or as text "x y, x y, ...".
+  bool points = false;
+  /// Required unless one of these keys is given (the rectangle's sides, unless a boundary is).
+  std::vector<std::string> unless_given{};
   /// Whether the key means anything for this scenario (flatten leaves it out otherwise); null: always.
   bool (*applies)(const Scenario&) = nullptr;
   /// A key in other units (speed_km_h) sets the SI key named here; the scenario records that key

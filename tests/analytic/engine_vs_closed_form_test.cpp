@@ -20,7 +20,7 @@ namespace {
 
 scenario::Scenario paper(double w, double len, std::string m, plan::Accounting a = plan::Accounting::discrete) {
   scenario::Scenario s;
-  s.field = {.length_m = len, .width_m = w, .headland_m = 7.0};
+  s.field = field::rectangle(len, w, 7.0);
   s.plan.peripheral = m;
   s.accounting = a;
   s.clearance.mode = check::ClearanceMode::off;  // times and areas here; clearance has its own tests

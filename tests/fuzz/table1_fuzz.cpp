@@ -15,7 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const auto& r : rows) {
       if (!r.feasible) continue;
       scenario::Scenario s;  // the paper's setting, as tillsim table1 runs it
-      s.field = {.length_m = r.length_m, .width_m = r.width_m, .headland_m = 7.0};
+      s.field = field::rectangle(r.length_m, r.width_m, 7.0);
       s.plan.peripheral = plan::kBest;
       s.clearance.mode = check::ClearanceMode::off;
       if (fuzz::within_budget(s, false)) (void)run::simulate(s);

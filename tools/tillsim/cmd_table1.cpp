@@ -49,7 +49,7 @@ struct Simulated {
 std::optional<Simulated> simulate(const Table1Row& r) {
   if (!r.feasible) return std::nullopt;
   scenario::Scenario s;  // every default is the paper's setting
-  s.field = {.length_m = r.length_m, .width_m = r.width_m, .headland_m = 7.0};
+  s.field = field::rectangle(r.length_m, r.width_m, 7.0);
   s.plan.peripheral = plan::kBest;
   s.clearance.mode = check::ClearanceMode::off;  // a bulk comparison of times: no footprint sweeps
   const run::Options totals_only{.summary_only = true};  // the same numbers, without paths

@@ -10,6 +10,8 @@
 
 #include <Eigen/Core>
 
+#include "tillsim/field/shape.hpp"
+
 namespace tillsim::field {
 
 /// Scenario section `field`.
@@ -20,7 +22,30 @@ struct FieldDef {
   /// The soil, for a rotary pass's soil outcomes (seed 002, soil::Soil): alluvial_paddy (SiC, the
   /// thesis' Kawasato paddy) or diluvial_upland (CL–LiC Andosol).
   std::string soil = "alluvial_paddy";
+
+  /// The field as a polygon instead of length_m × width_m: `field.boundary_m`, or what
+  /// `field.boundary_file` held, in local metres (see boundary_origin_m). Empty: the rectangle.
+  Polygon boundary_m;
+  std::string boundary_file;     ///< a vector file GDAL reads, relative to the scenario file
+  std::string boundary_feature;  ///< the feature of that file whose `name` is this; empty: the first polygon
+  std::string crs;               ///< the CRS the file's boundary is projected to; empty: its centroid's UTM zone
+  /// Where boundary_m's (0, 0) lies in `boundary_crs` (a file's boundary; zero otherwise).
+  Eigen::Vector2d boundary_origin_m{0.0, 0.0};
+  std::string boundary_crs;  ///< the CRS of a file's boundary, as "EPSG:32652"; empty: local metres
+
+  /// Derived (scenario::derive) for a boundary or a driving direction: where the field frame lies
+  /// in the boundary's coordinates, and the names of the frame rectangle's sides (south, east,
+  /// north, west of the frame) as edges of the given boundary. Identity and empty otherwise.
+  Frame frame;
+  std::vector<std::string> side_names;
 };
+
+/// The field length_m × width_m with headlands of headland_m, every other key at its default.
+[[nodiscard]] inline FieldDef rectangle(double length_m, double width_m, double headland_m) {
+  FieldDef f;
+  f.length_m = length_m, f.width_m = width_m, f.headland_m = headland_m;
+  return f;
+}
 
 /// An axis-aligned rectangle in the field frame, m.
 struct Rect {
@@ -66,6 +91,7 @@ class Boundary {
 
 /// The field's boundary: the rectangle (0,0), (W,0), (W,L), (0,L), its edges 0 south (y = 0), 1
 /// east (x = W), 2 north (y = L), 3 west (x = 0); the two ends of the passes are south and north.
+/// A field given by its boundary names them by its own edges (FieldDef::side_names).
 [[nodiscard]] Boundary boundary(const FieldDef& f);
 
 /// Number of strips of width `strip_m` that cover `extent_m`: rounded up (`ceil`, the last strip

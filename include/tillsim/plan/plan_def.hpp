@@ -31,6 +31,9 @@ struct PlanDef {
   int mixed_headland_strips = 2;      ///< 2 = the physical field; 1 = the paper's accounting (E9)
   CornerDistance corner_distance = CornerDistance::headland;
   double arc_radius_m = 3.5;  ///< r1, plowing radius of the continuous method's corners
+  /// The passes' direction, degrees counter-clockwise from +x (east), modulo 180. Unless given: 90
+  /// for a rectangle (along length_m), a boundary's longest edge for a boundary.
+  double driving_angle_deg = 90.0;
 };
 
 // Scenario names of the enumerators ("ceil", "headland", ...).

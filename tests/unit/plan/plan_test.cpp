@@ -30,7 +30,7 @@ std::vector<AreaNote> of_paper(const std::vector<AreaNote>& notes) {
 
 PlanInput paper_field(double w, double len) {
   PlanInput in;
-  in.field = {.length_m = len, .width_m = w, .headland_m = 7.0};
+  in.field = field::rectangle(len, w, 7.0);
   return in;
 }
 

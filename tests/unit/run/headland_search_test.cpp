@@ -19,7 +19,7 @@ using route::OpKind;
 /// A small field, so that the search (every 1 cm from the bound up) stays quick.
 scenario::Scenario small_field(const std::string& method) {
   scenario::Scenario s;
-  s.field = {.length_m = 60, .width_m = 30, .headland_m = 7};
+  s.field = field::rectangle(60, 30, 7);
   s.plan.peripheral = method;
   return s;
 }

@@ -143,7 +143,7 @@ TEST(KinematicModel, CountsTheChangesOfDirectionWhereOperationsMeet) {
   vehicle::TractorDef t;
   const auto model = make_time_model(kinematic_def(), t, {});
   plan::PlanInput in;
-  in.field = {.length_m = 100, .width_m = 35, .headland_m = 7};
+  in.field = field::rectangle(100, 35, 7);
   const auto mixed = build_method(in, "mixed", *model);
   for (const auto& op : mixed.ops)
     if (op.kind == route::OpKind::reverse) {
@@ -165,7 +165,7 @@ TEST(KinematicModel, CountsTheChangesOfDirectionWhereOperationsMeet) {
 
 TEST(KinematicModel, RunsAPaperScenarioEndToEnd) {
   scenario::Scenario s;
-  s.field = {.length_m = 100, .width_m = 28, .headland_m = 7};
+  s.field = field::rectangle(100, 28, 7);
   s.time_model.kind = "kinematic";
   s.plan.turn_policy = "fastest";  // may now pick fishtail or rs_ccc, which the paper never timed
   const auto r = run::simulate(s).result();
