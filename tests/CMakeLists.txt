@@ -36,6 +36,11 @@ tillsim_test(core_test
   unit/core/io_test.cpp unit/core/csv_test.cpp unit/core/utf8_test.cpp)
 tillsim_test(scenario_test unit/scenario/loader_test.cpp unit/scenario/rotary_scenario_test.cpp unit/scenario/boundary_test.cpp
   unit/scenario/hostile_input_test.cpp)
+# The boundary tests read path.geojson back with GDAL itself.
+if(TILLSIM_WITH_GDAL)
+  target_link_libraries(scenario_test PRIVATE GDAL::GDAL)
+  target_compile_definitions(scenario_test PRIVATE TILLSIM_TEST_GDAL=1)
+endif()
 # pugixml (Debian's libpugixml-dev) parses the SVG maps, in tests only.
 find_package(pugixml 1.11 REQUIRED)
 tillsim_test(report_test unit/report/field_map_test.cpp unit/report/figures_test.cpp)

@@ -86,6 +86,30 @@ Found find_polygon(GDALDataset& ds, const std::string& path, const std::string& 
 
 bool reads_boundary_files() { return true; }
 
+struct LonLat::Impl {
+  OGRSpatialReference from, to;
+  std::unique_ptr<OGRCoordinateTransformation> transform;
+};
+
+LonLat::LonLat(const std::string& crs) : impl_(std::make_unique<Impl>()) {
+  register_drivers();
+  if (impl_->from.SetFromUserInput(crs.c_str()) != OGRERR_NONE) throw BoundaryFileError(fmt::format("'{}' is not a CRS GDAL knows", crs));
+  impl_->to.SetWellKnownGeogCS("WGS84");
+  impl_->from.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  impl_->to.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  impl_->transform.reset(OGRCreateCoordinateTransformation(&impl_->from, &impl_->to));
+  if (!impl_->transform) throw BoundaryFileError(fmt::format("'{}' cannot be brought to longitude/latitude ({})", crs, gdal_error()));
+}
+
+LonLat::~LonLat() = default;
+
+Eigen::Vector2d LonLat::operator()(const Eigen::Vector2d& projected) const {
+  double x = projected.x(), y = projected.y();
+  if (!impl_->transform->Transform(1, &x, &y))
+    throw BoundaryFileError(fmt::format("({}, {}) cannot be brought to longitude/latitude", projected.x(), projected.y()));
+  return {x, y};
+}
+
 FileBoundary read_boundary_file(const std::string& path, const std::string& feature, const std::string& crs) {
   register_drivers();
   CPLErrorReset();

@@ -10,4 +10,15 @@ FileBoundary read_boundary_file(const std::string& path, const std::string&, con
                                  "files: give the polygon as field.boundary_m");
 }
 
+struct LonLat::Impl {};
+
+LonLat::LonLat(const std::string& crs) {
+  throw BoundaryFileError("this tillsim was built without GDAL (-DTILLSIM_WITH_GDAL=OFF): it cannot bring " + crs +
+                          " to longitude/latitude");
+}
+
+LonLat::~LonLat() = default;
+
+Eigen::Vector2d LonLat::operator()(const Eigen::Vector2d& projected) const { return projected; }
+
 }  // namespace tillsim::field

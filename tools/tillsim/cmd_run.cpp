@@ -11,6 +11,7 @@
 #include "tillsim/core/io.hpp"
 #include "tillsim/plan/method.hpp"
 #include "tillsim/report/field_map.hpp"
+#include "tillsim/report/path_geojson.hpp"
 #include "tillsim/report/report.hpp"
 #include "tillsim/run/headland.hpp"
 #include "tillsim/run/run.hpp"
@@ -35,7 +36,7 @@ namespace fs = std::filesystem;
 void check_outputs(const RunOptions& o) {
   std::vector<std::pair<std::string, fs::path>> outs;
   if (!o.out_dir.empty())
-    for (const char* f : {"events.csv", "summary.json", "path.svg"}) outs.emplace_back("--out " + o.out_dir, fs::path(o.out_dir) / f);
+    for (const char* f : {"events.csv", "summary.json", "path.svg", "path.geojson"}) outs.emplace_back("--out " + o.out_dir, fs::path(o.out_dir) / f);
   if (!o.svg_path.empty()) outs.emplace_back("--svg " + o.svg_path, o.svg_path);
   if (!o.summary_json.empty() && o.summary_json != "-") outs.emplace_back("--summary-json " + o.summary_json, o.summary_json);
   // The same file however it is spelled (d1/./path.svg, a symbolic link to it).
@@ -87,6 +88,7 @@ int run(const RunOptions& o) {
   if (!o.out_dir.empty()) {
     files.emplace_back(std::filesystem::path(o.out_dir) / "events.csv", report::events_csv(result.result()));
     files.emplace_back(std::filesystem::path(o.out_dir) / "summary.json", summary);
+    files.emplace_back(std::filesystem::path(o.out_dir) / "path.geojson", report::path_geojson(s.field, result.result()));
   }
   if (!o.out_dir.empty() || !o.svg_path.empty()) {
     const std::string map = report::field_map_svg(s.field, result.result(), vehicle::make_footprint(s.tractor, s.implement),
@@ -102,7 +104,7 @@ int run(const RunOptions& o) {
     fmt::print(stderr, "{}", report::summary_text(s, result, title));
   } else {
     fmt::print("{}", report::summary_text(s, result, title));
-    if (!o.out_dir.empty()) fmt::print("wrote {0}/events.csv, {0}/summary.json and {0}/path.svg\n", o.out_dir);
+    if (!o.out_dir.empty()) fmt::print("wrote {0}/events.csv, {0}/summary.json, {0}/path.svg and {0}/path.geojson\n", o.out_dir);
   }
   // The outputs are written either way: they show where the footprint leaves the field.
   const auto& c = result.result().clearance;
@@ -148,7 +150,7 @@ Runner add_run(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("run", "Simulate a scenario with the discrete-event engine");
   sub->add_option("scenario", o->scenario_path, "Scenario file (YAML)")->required()->type_name("SCENARIO");
   add_set_option(sub, o->sets);
-  sub->add_option("--out", o->out_dir, "Write events.csv, summary.json and path.svg into DIR (created if missing)")
+  sub->add_option("--out", o->out_dir, "Write events.csv, summary.json, path.svg and path.geojson into DIR (created if missing)")
       ->type_name("DIR");
   sub->add_option("--summary-json", o->summary_json, "Write summary.json to PATH; '-' for standard output only")
       ->type_name("PATH");

@@ -2,6 +2,7 @@
 /// A field's boundary read from a GIS vector file (GDAL: GeoJSON, Shapefile, GeoPackage, KML, CSV
 /// with WKT, ...), projected to metres. GDAL stays behind this header.
 
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -38,5 +39,21 @@ class BoundaryFileError : public std::runtime_error {
 /// GeoJSON (RFC 7946) and local metres otherwise. A polygon with holes, a multipolygon of more
 /// than one part, or no polygon at all is an error.
 [[nodiscard]] FileBoundary read_boundary_file(const std::string& path, const std::string& feature, const std::string& crs);
+
+/// Points of a projected CRS ("EPSG:32652", as FileBoundary::crs) to WGS 84 longitude/latitude,
+/// degrees, longitude first. Throws BoundaryFileError for a CRS GDAL does not know, or in a build
+/// without GDAL.
+class LonLat {
+ public:
+  explicit LonLat(const std::string& crs);
+  ~LonLat();
+  LonLat(const LonLat&) = delete;
+  LonLat& operator=(const LonLat&) = delete;
+  [[nodiscard]] Eigen::Vector2d operator()(const Eigen::Vector2d& projected) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace tillsim::field

@@ -8,10 +8,15 @@
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#ifdef TILLSIM_TEST_GDAL
+#include <gdal_priv.h>
+#include <ogrsf_frmts.h>
+#endif
 
 #include "diagnostics_of.hpp"
 #include "tillsim/field/boundary_file.hpp"
 #include "tillsim/field/shape.hpp"
+#include "tillsim/report/path_geojson.hpp"
 #include "tillsim/run/run.hpp"
 #include "tillsim/scenario/load.hpp"
 
@@ -214,3 +219,42 @@ TEST_F(BoundaryFile, EveryFileProblemNamesTheFileAndTheFeature) {
 
 }  // namespace
 }  // namespace tillsim::scenario
+
+#ifdef TILLSIM_TEST_GDAL
+namespace tillsim::scenario {
+namespace {
+
+TEST_F(BoundaryFile, PathGeoJsonReadsBackWithGdalOntoTheFieldItCameFrom) {
+  // The shipped GeoJSON example: a 35 m × 250 m plot at (331200, 4152400) in UTM 52N. Its
+  // path.geojson is in longitude/latitude; read back with GDAL and projected to the same zone, the
+  // boundary is the file's corners again (to the 1e-9° of the output, about 0.1 mm), and it holds
+  // one feature per operation after the boundary.
+  const std::string src = std::string(TILLSIM_SOURCE_DIR) + "/scenarios/examples/boundary_file.yaml";
+  const Scenario s = load_file(src);
+  const auto r = run::simulate(s);
+  const std::string path = write("path.geojson", report::path_geojson(s.field, r.result()));
+  const auto back = field::read_boundary_file(path, "", "EPSG:32652");
+  ASSERT_EQ(back.vertices_m.size(), 4u);
+  const std::vector<Eigen::Vector2d> corners{{331200, 4152400}, {331235, 4152400}, {331235, 4152650}, {331200, 4152650}};
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_LT((back.vertices_m[k] + back.origin_m - corners[k]).norm(), 1e-3) << k;
+
+  GDALAllRegister();
+  std::unique_ptr<GDALDataset> ds(GDALDataset::Open(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr));
+  ASSERT_TRUE(ds);
+  OGRLayer* layer = ds->GetLayer(0);
+  EXPECT_EQ(layer->GetFeatureCount(), static_cast<GIntBig>(r.result().plan.ops.size() + 1));
+  layer->ResetReading();
+  std::unique_ptr<OGRFeature> boundary(layer->GetNextFeature());
+  EXPECT_STREQ(boundary->GetFieldAsString("kind"), "boundary");
+  std::unique_ptr<OGRFeature> first(layer->GetNextFeature());
+  EXPECT_STREQ(first->GetFieldAsString("kind"), "work");
+  EXPECT_EQ(wkbFlatten(first->GetGeometryRef()->getGeometryType()), wkbLineString);
+  // Arcs are drawn by points at most 0.25 m apart: a turn's line has many more than its ends.
+  std::unique_ptr<OGRFeature> turn(layer->GetNextFeature());
+  EXPECT_STREQ(turn->GetFieldAsString("kind"), "turn");
+  EXPECT_GT(turn->GetGeometryRef()->toLineString()->getNumPoints(), 20);
+}
+
+}  // namespace
+}  // namespace tillsim::scenario
+#endif
