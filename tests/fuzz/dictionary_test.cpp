@@ -45,13 +45,18 @@ std::set<std::string> dictionary_entries(const std::string& path) {
 /// The plow's keys and the rotary tiller's (with the keys it reads only when given), so that
 /// flatten lists every key of the schema.
 std::vector<std::string> every_key_path() {
-  Scenario plow, rotary;
+  Scenario plow, rotary, shaped;
   for (const auto& [key, value] : {std::pair{"implement.kind", "rotary_tiller"}, std::pair{"implement.pto_rpm", "540"},
                                    std::pair{"implement.gears_m_s", "0.3"}})
     EXPECT_EQ(tillsim::scenario::set_key(rotary, key, value), "") << key;
+  // The boundary keys and the driving direction are listed only when given.
+  for (const auto& [key, value] : {std::pair{"field.boundary_m", "0 0, 50 0, 50 200, 0 200"}, std::pair{"field.boundary_file", "f.geojson"},
+                                   std::pair{"field.boundary_feature", "plot"}, std::pair{"field.crs", "EPSG:32652"},
+                                   std::pair{"plan.driving_angle_deg", "90"}})
+    EXPECT_EQ(tillsim::scenario::set_key(shaped, key, value), "") << key;
   std::set<std::string> seen;
   std::vector<std::string> out;
-  for (const Scenario* s : {&plow, &rotary})
+  for (const Scenario* s : {&plow, &rotary, &shaped})
     for (const auto& kv : tillsim::scenario::flatten(*s))
       if (seen.insert(kv.key_path).second) out.push_back(kv.key_path);
   return out;

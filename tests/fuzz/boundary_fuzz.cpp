@@ -1,0 +1,57 @@
+// Harness: a field's boundary, as a scenario gives it. The first byte chooses the form the rest
+// takes: 'm' a field.boundary_m list (YAML), 'g' a GeoJSON file, 'w' a polygon in WKT in a CSV
+// file (GDAL's CSV driver reads its WKT column); anything else is skipped. The scenario is loaded
+// as `tillsim run` loads it and, when valid, simulated and reported.
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "fuzz_support.hpp"
+
+namespace {
+
+/// A directory of this process's own, removed at exit.
+struct ScratchDir {
+  std::filesystem::path path = std::filesystem::temp_directory_path() / ("tillsim_fuzz_boundary_" + std::to_string(::getpid()));
+  ScratchDir() { std::filesystem::create_directories(path); }
+  ~ScratchDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+};
+
+/// A file of that directory, rewritten for every input.
+std::string scratch(const char* name, std::string_view text) {
+  static const ScratchDir dir;
+  const auto path = dir.path / name;
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
+  return path.string();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace tillsim;
+  if (size < 1 || size > tillsim::fuzz::kMaxInputBytes) return 0;
+  const char form = static_cast<char>(data[0]);
+  const std::string_view rest = fuzz::text_of(data + 1, size - 1);
+  std::string field;
+  if (form == 'm') {
+    field = "  boundary_m: " + std::string(rest) + "\n";
+  } else if (form == 'g') {
+    field = "  boundary_file: " + scratch("b.geojson", rest) + "\n";
+  } else if (form == 'w') {
+    field = "  boundary_file: " + scratch("b.csv", "id,WKT\n1,\"" + std::string(rest) + "\"\n") + "\n";
+  } else {
+    return 0;
+  }
+  const std::string yaml = "schema_version: 1\nfield:\n  headland_m: 7\n" + field +
+                           "tractor: {min_turn_radius_m: 2.65}\nimplement: {width_m: 0.7}\nplan: {peripheral: best}\n";
+  fuzz::expect_documented_errors([&] {
+    const scenario::Scenario s = scenario::load_string(yaml, "fuzz.yaml");
+    fuzz::require(s.field.boundary_m.size() >= 3, "a boundary field loaded without its boundary");
+    fuzz::run_scenario(s, "fuzz.yaml");
+  });
+  return 0;
+}
