@@ -180,8 +180,11 @@ FramedBoundary frame_boundary(const Polygon& v, double driving_angle_deg) {
   }
   out.frame.origin_m = out.frame.from_frame(lo);
   for (const auto& p : v) out.vertices.push_back(out.frame.to_frame(p));
-  out.width_m = hi.x() - lo.x();
-  out.length_m = hi.y() - lo.y();
+  // To the nanometre: a turned rectangle's sides come out as 49.99999999999841 m from rounding
+  // alone, which would show in every output; no field is known to a nanometre.
+  const auto nm = [](double m) { return std::round(m * 1e9) / 1e9; };
+  out.width_m = nm(hi.x() - lo.x());
+  out.length_m = nm(hi.y() - lo.y());
 
   // A rectangle: every vertex near a side of the box, and each of the four corners at a vertex.
   const double tol = kRectangleToleranceM;

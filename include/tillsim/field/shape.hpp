@@ -59,7 +59,7 @@ struct Frame {
 struct FramedBoundary {
   Frame frame;
   Polygon vertices;  ///< in the frame, as given (order and orientation)
-  double width_m = 0;   ///< the bounding box across the passes
+  double width_m = 0;   ///< the bounding box across the passes, to the nanometre
   double length_m = 0;  ///< and along them
   /// The boundary is the rectangle width_m × length_m of the frame (kRectangleToleranceM): its
   /// edges run along and across the passes.
