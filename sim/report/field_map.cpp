@@ -80,6 +80,12 @@ std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, 
 
   std::string s;  // the body; the <svg> element with the final height goes in front at the end
   s += fmt::format("<text x=\"{:.1f}\" y=\"20\" font-size=\"14\">{}</text>\n", margin, title);
+  // A field given by its boundary is drawn in its field frame, passes upwards: say how it lies.
+  if (f.side_names.size() == 4)
+    s += fmt::format("<text x=\"{0:.1f}\" y=\"36\" font-size=\"11\">drawn in the field frame, passes upwards; they run at "
+                     "{1:.2f}° from east</text>\n<text x=\"{0:.1f}\" y=\"50\" font-size=\"11\">sides: bottom {2}, right {3}, "
+                     "top {4}, left {5}</text>\n",
+                     margin, f.frame.driving_angle_deg, f.side_names[0], f.side_names[1], f.side_names[2], f.side_names[3]);
   // Field, headlands (the two end bands and, for ring methods, the side bands), bunds.
   s += "<g id=\"map\">\n";
   const double l = f.headland_m;
