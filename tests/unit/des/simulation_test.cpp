@@ -116,8 +116,10 @@ std::vector<Fired> run_kernel(const Fanout& f, int roots, std::size_t limit, dou
     void go(Simulation& s, std::int64_t ref) const {
       fired->push_back({ref, s.now()});
       if (fired->size() >= limit) return;
-      for (const auto& [d, child] : f->children(ref))
-        s.schedule(d, 0, "e", child, [self = this, child](Simulation& s2) { self->go(s2, child); });
+      for (const auto& edge : f->children(ref)) {
+        const auto child = edge.second;  // a named variable: clang 14 cannot capture a structured binding
+        s.schedule(edge.first, 0, "e", child, [self = this, child](Simulation& s2) { self->go(s2, child); });
+      }
     }
   };
   const Fire fire{&f, &fired, limit};
