@@ -94,7 +94,8 @@ struct Fanout {
     for (int c = 0; c < n; ++c) {
       const int kind = static_cast<int>(rng() % 4);
       const double d = kind == 0 ? 0.0 : kind == 1 ? 1.0 : std::uniform_real_distribution<double>(0.0, 5.0)(rng);
-      out.emplace_back(d, ref * 4 + c + 1);
+      // Unsigned, so that deep chains wrap rather than overflow (a ref only needs to be distinct).
+      out.emplace_back(d, static_cast<std::int64_t>(static_cast<std::uint64_t>(ref) * 4u + static_cast<std::uint64_t>(c) + 1u));
     }
     return out;
   }
