@@ -145,7 +145,7 @@ class FileReader {
       }
       text += fmt::format("{}{} {}", text.empty() ? "" : ", ", item.items[0].scalar, item.items[1].scalar);
     }
-    if (good && !k.set(scenario_, text)) add(seq.mark.line > 0 ? seq.mark : marks_.at(path), path, rejection(k, fmt::format("{} points", seq.items.size())));
+    if (good && !k.set(scenario_, text)) add(marks_.at(path), path, rejection(k, fmt::format("{} points", seq.items.size())));
   }
 
   /// A required key absent from the file, at its section's key (1:1 for a top-level key or a

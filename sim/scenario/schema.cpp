@@ -152,7 +152,7 @@ Key positive_list(std::string path, Ref ref, double max, std::size_t max_items) 
 template <class Ref>
 Key point_list(std::string path, Ref ref, double max, std::size_t max_items) {
   Key k{std::move(path), false,
-        fmt::format("must be a list of at most {} points [x, y], finite numbers of at most {:g} m in size", max_items, max), {}, {}};
+        fmt::format("must be a list of 1 to {} points [x, y], finite numbers of at most {:.0f} m in size", max_items, max), {}, {}};
   k.points = true;
   k.set = [ref, max, max_items](Scenario& s, std::string_view t) {
     field::Polygon points;
@@ -174,6 +174,7 @@ Key point_list(std::string path, Ref ref, double max, std::size_t max_items) {
       t = comma == std::string_view::npos ? std::string_view() : t.substr(comma + 1);
       if (comma != std::string_view::npos && t.empty()) return false;  // a trailing comma
     }
+    if (points.empty()) return false;  // no boundary at all is no field: give the rectangle instead
     ref(s) = std::move(points);
     return true;
   };
@@ -361,7 +362,8 @@ std::vector<Key> make_keys() {
   // Boundary keys are echoed only when they hold something: a rectangle's echo (and hash) stays as it was.
   k.push_back(point_list(TILLSIM_KEY(field.boundary_m), 1e7, field::kMaxBoundaryVertices));  // UTM-sized coordinates
   k.back().applies = [](const Scenario& s) { return !s.field.boundary_m.empty(); };
-  k.push_back(text(TILLSIM_KEY(field.boundary_file)));
+  k.push_back(string_key(TILLSIM_KEY(field.boundary_file), fmt::format("must be a file's path, of at most {} bytes", kMaxTextBytes),
+                         [](std::string_view t) { return !t.empty() && t.size() <= kMaxTextBytes && !core::first_invalid_utf8(t); }));
   k.back().applies = [](const Scenario& s) { return !s.field.boundary_file.empty(); };
   k.push_back(text(TILLSIM_KEY(field.boundary_feature)));
   k.back().applies = [](const Scenario& s) { return !s.field.boundary_feature.empty(); };

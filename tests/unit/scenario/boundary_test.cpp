@@ -104,6 +104,12 @@ TEST(Boundary, EveryBadBoundaryIsALocatedError) {
                                       "(25, 100), where edges 0 and 2 meet"}));
   EXPECT_EQ(diagnostics(paper("boundary_m: [[0, 0], [50, 0], [50, 0], [0, 200]]")),
             (std::vector<std::string>{"s.yaml:2:54: field.boundary_m[2]: the boundary vertex 2 repeats vertex 1"}));
+  // No boundary at all is not the default rectangle (a fuzzer found `boundary_m:` loading as one).
+  EXPECT_EQ(diagnostics(paper("boundary_m: []")),
+            (std::vector<std::string>{"s.yaml:2:24: field.boundary_m: must be a list of 1 to 100000 points [x, y], finite numbers of at "
+                                      "most 10000000 m in size (got 0 points)"}));
+  EXPECT_EQ(diagnostics(paper("boundary_file: ")),
+            (std::vector<std::string>{"s.yaml:2:24: field.boundary_file: must be a file's path, of at most 1000 bytes (got no value)"}));
   EXPECT_EQ(diagnostics(paper("boundary_m: [[0, 0], [50, 0]]")),
             (std::vector<std::string>{"s.yaml:2:24: field.boundary_m: the boundary needs at least 3 vertices (got 2)"}));
   EXPECT_EQ(diagnostics(paper("boundary_m: [[0, 0], [50, 0], [50, x], [0, 200]]")),
