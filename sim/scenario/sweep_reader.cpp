@@ -157,6 +157,14 @@ class SweepReader {
       add(axes_at, fmt::format("{}: {} (the scenario, set and axes give these keys at every point)", p.key_path, p.message));
   }
 
+  /// Keys read once, with the base scenario (a boundary file is read and projected as the scenario
+  /// loads): a sweep cannot vary them; empty for every other key.
+  static std::string read_with_the_scenario(const std::string& key) {
+    if (key != "field.boundary_file" && key != "field.boundary_feature" && key != "field.crs") return {};
+    return "is read with the scenario (its file read and projected once) and cannot be set by a sweep: give it in the "
+           "scenario, one sweep per boundary file";
+  }
+
   void read_set(SweepDef& d, const Entry& e) {
     if (!e.first.is_map()) {
       add(e.second, fmt::format("set: must be a map of scenario keys to values (got {})", describe(e.first)));
@@ -173,6 +181,10 @@ class SweepReader {
       }
       if (const auto dup = seen.repeat(key, at)) {
         add(at, fmt::format("set: {}", *dup));
+        continue;
+      }
+      if (const auto why = read_with_the_scenario(key); !why.empty()) {
+        add(at, fmt::format("set.{}: {}", key, why));
         continue;
       }
       const bool is_list = k->list && entry.value.is_sequence();
@@ -202,6 +214,7 @@ class SweepReader {
                  ? std::string()
                  : fmt::format("must be a finite number > 0 and ≤ {} (got {})", static_cast<long long>(max), shown(text));
     }
+    if (auto why = read_with_the_scenario(key); !why.empty()) return why;
     Scenario scratch;
     const Key& k = *Schema::get().leaf(key);
     return k.set(scratch, text) ? std::string() : rejection(k, shown(text));

@@ -138,6 +138,22 @@ TEST(Boundary, ADrivingAngleAcrossARectangleGivenByItsSidesIsRefused) {
   EXPECT_NO_THROW((void)load_string("schema_version: 1\nfield: {length_m: 200, width_m: 50}\nplan: {driving_angle_deg: 270}\n", "s.yaml"));
 }
 
+TEST(Boundary, ASweepCannotVaryWhatIsReadWithTheScenario) {
+  // A boundary file is read and projected once, as the base loads: a sweep that set it would run
+  // every point on the base's boundary. Refused at the key, each value of an axis located.
+  if (!field::reads_boundary_files()) GTEST_SKIP() << "built without GDAL";
+  const std::string base = std::string(TILLSIM_SOURCE_DIR) + "/scenarios/examples/boundary_file.yaml";
+  try {
+    (void)load_sweep_string("schema_version: 1\nscenario: " + base + "\nset: {field.crs: EPSG:5186}\naxes:\n  plan.section_m: [7, 14]\n",
+                            "w.yaml");
+    ADD_FAILURE() << "no InputError";
+  } catch (const core::InputError& e) {
+    ASSERT_EQ(e.diagnostics().size(), 1u);
+    EXPECT_EQ(e.diagnostics()[0].str(), "w.yaml:3:7: set.field.crs: is read with the scenario (its file read and projected once) and "
+                                        "cannot be set by a sweep: give it in the scenario, one sweep per boundary file");
+  }
+}
+
 class BoundaryFile : public ::testing::Test {
  protected:
   void SetUp() override {
