@@ -1,5 +1,7 @@
 // A field given by its boundary: the rectangle as a polygon equals the rectangle by its sides,
 // boundary files are read and projected, and every bad boundary is a located error.
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -158,7 +160,9 @@ class BoundaryFile : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!field::reads_boundary_files()) GTEST_SKIP() << "built without GDAL";
-    dir_ = std::filesystem::temp_directory_path() / fmt::format("tillsim_boundary_{}", ::testing::UnitTest::GetInstance()->random_seed());
+    // A directory of this test's own: ctest runs each test in a process of its own, in parallel.
+    dir_ = std::filesystem::temp_directory_path() /
+           fmt::format("tillsim_boundary_{}_{}", ::getpid(), ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::create_directories(dir_);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
