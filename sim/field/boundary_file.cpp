@@ -31,6 +31,12 @@ void register_drivers() {
   });
 }
 
+/// WGS 84 longitude/latitude, longitude first (GDAL 3 reads EPSG:4326 latitude first otherwise).
+void set_wgs84(OGRSpatialReference& srs) {
+  srs.SetWellKnownGeogCS("WGS84");
+  srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+}
+
 struct Found {
   std::unique_ptr<OGRPolygon> polygon;
   std::string feature;
@@ -94,9 +100,8 @@ struct LonLat::Impl {
 LonLat::LonLat(const std::string& crs) : impl_(std::make_unique<Impl>()) {
   register_drivers();
   if (impl_->from.SetFromUserInput(crs.c_str()) != OGRERR_NONE) throw BoundaryFileError(fmt::format("'{}' is not a CRS GDAL knows", crs));
-  impl_->to.SetWellKnownGeogCS("WGS84");
   impl_->from.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-  impl_->to.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+  set_wgs84(impl_->to);
   impl_->transform.reset(OGRCreateCoordinateTransformation(&impl_->from, &impl_->to));
   if (!impl_->transform) throw BoundaryFileError(fmt::format("'{}' cannot be brought to longitude/latitude ({})", crs, gdal_error()));
 }
@@ -143,8 +148,7 @@ FileBoundary read_boundary_file(const std::string& path, const std::string& feat
     } else {
       // The UTM zone of the centroid, found in longitude/latitude.
       OGRSpatialReference wgs84;
-      wgs84.SetWellKnownGeogCS("WGS84");
-      wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+      set_wgs84(wgs84);
       OGRPoint centroid;
       if (found.polygon->Centroid(&centroid) != OGRERR_NONE) fail(found.feature, "has no centroid");
       std::unique_ptr<OGRCoordinateTransformation> to_lonlat(OGRCreateCoordinateTransformation(source.get(), &wgs84));

@@ -24,9 +24,7 @@ int strip_count(double extent_m, double strip_m, bool round_up) {
 Boundary::Boundary(std::vector<Eigen::Vector2d> vertices, std::vector<std::string> edge_names)
     : vertices_(std::move(vertices)), names_(std::move(edge_names)) {
   const std::size_t n = vertices_.size();
-  double twice_area = 0.0;
-  for (std::size_t k = 0; k < n; ++k) twice_area += cross(vertices_[k], vertices_[(k + 1) % n]);
-  if (twice_area < 0) {  // clockwise: turn it, keeping each edge's name with its edge
+  if (signed_area_m2(vertices_) < 0) {  // clockwise: turn it, keeping each edge's name with its edge
     std::reverse(vertices_.begin(), vertices_.end());
     std::rotate(vertices_.begin(), vertices_.end() - 1, vertices_.end());
     if (names_.size() == n) std::reverse(names_.begin(), names_.end());
@@ -69,11 +67,7 @@ std::pair<double, std::size_t> Boundary::nearest_edge(const Eigen::Vector2d& p) 
   return best;
 }
 
-double Boundary::area_m2() const {
-  double twice = 0.0;
-  for (std::size_t k = 0; k < vertices_.size(); ++k) twice += cross(vertices_[k], (*this)[k + 1]);
-  return twice / 2;
-}
+double Boundary::area_m2() const { return signed_area_m2(vertices_); }
 
 Boundary boundary(const FieldDef& f) {
   std::vector<std::string> names = f.side_names;

@@ -5,7 +5,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <memory>
 
 #include <fmt/format.h>
 #include <geos_c.h>
@@ -31,12 +30,6 @@ class Geos {
 
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-double twice_signed_area(const Polygon& v) {
-  double twice = 0.0;
-  for (std::size_t k = 0; k < v.size(); ++k) twice += cross(v[k], v[(k + 1) % v.size()]);
-  return twice;
-}
-
 /// The vertex nearest a point (where GEOS locates a crossing).
 std::size_t nearest_vertex(const Polygon& v, const Eigen::Vector2d& p) {
   std::size_t best = 0;
@@ -56,12 +49,12 @@ std::optional<BoundaryProblem> geos_validity(const Polygon& v) {
   }
   GEOSGeometry* ring = GEOSGeom_createLinearRing_r(h, seq);  // takes the sequence
   if (!ring) return BoundaryProblem{std::nullopt, "is not a closed ring GEOS can build"};
-  std::unique_ptr<GEOSGeometry, std::function<void(GEOSGeometry*)>> polygon(
-      GEOSGeom_createPolygon_r(h, ring, nullptr, 0), [h](GEOSGeometry* g) { GEOSGeom_destroy_r(h, g); });
+  GEOSGeometry* polygon = GEOSGeom_createPolygon_r(h, ring, nullptr, 0);  // takes the ring
   if (!polygon) return BoundaryProblem{std::nullopt, "is not a polygon GEOS can build"};
   char* reason = nullptr;
   GEOSGeometry* location = nullptr;
-  const char valid = GEOSisValidDetail_r(h, polygon.get(), 0, &reason, &location);
+  const char valid = GEOSisValidDetail_r(h, polygon, 0, &reason, &location);
+  GEOSGeom_destroy_r(h, polygon);
   if (valid == 1) return std::nullopt;
   BoundaryProblem problem{std::nullopt, "is not a valid polygon"};
   if (reason) {
@@ -110,10 +103,9 @@ std::vector<BoundaryProblem> check_boundary(const Polygon& v) {
                                        hi.y() - lo.y(), kMaxBoundaryExtentM)}};
   // GEOS first: a bow tie's signed area is near nothing too, but what is wrong with it is the crossing.
   if (auto p = geos_validity(v)) return {std::move(*p)};
-  if (std::abs(twice_signed_area(v)) / 2 < kMinBoundaryAreaM2) {
+  if (const double area_m2 = std::abs(signed_area_m2(v)); area_m2 < kMinBoundaryAreaM2)
     return {{std::nullopt, fmt::format("encloses {:.6g} m²; a field must have at least {:g} m² (are its vertices on one line?)",
-                                       std::abs(twice_signed_area(v)) / 2, kMinBoundaryAreaM2)}};
-  }
+                                       area_m2, kMinBoundaryAreaM2)}};
   return problems;
 }
 
@@ -130,6 +122,12 @@ double longest_edge_angle_deg(const Polygon& v) {
   double deg = std::atan2(d.y(), d.x()) * 180.0 / kPi;
   deg = std::fmod(deg, 180.0);
   return deg < 0 ? deg + 180.0 : deg;
+}
+
+double signed_area_m2(const Polygon& v) {
+  double twice = 0.0;
+  for (std::size_t k = 0; k < v.size(); ++k) twice += cross(v[k], v[(k + 1) % v.size()]);
+  return twice / 2;
 }
 
 double point_segment(const Eigen::Vector2d& q, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
@@ -175,11 +173,11 @@ FramedBoundary frame_boundary(const Polygon& v, double driving_angle_deg) {
   Eigen::Vector2d lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   Eigen::Vector2d hi = -lo;
   for (const auto& p : v) {
-    const Eigen::Vector2d q = out.frame.to_frame(p);
-    lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+    out.vertices.push_back(out.frame.to_frame(p));
+    lo = lo.cwiseMin(out.vertices.back()), hi = hi.cwiseMax(out.vertices.back());
   }
   out.frame.origin_m = out.frame.from_frame(lo);
-  for (const auto& p : v) out.vertices.push_back(out.frame.to_frame(p));
+  for (auto& q : out.vertices) q -= lo;
   // To the nanometre: a turned rectangle's sides come out as 49.99999999999841 m from rounding
   // alone, which would show in every output; no field is known to a nanometre.
   const auto nm = [](double m) { return std::round(m * 1e9) / 1e9; };
@@ -203,7 +201,7 @@ FramedBoundary frame_boundary(const Polygon& v, double driving_angle_deg) {
     rectangle = rectangle && std::any_of(out.vertices.begin(), out.vertices.end(), [&](const auto& q) { return (q - c).norm() <= tol; });
   // And its area the box's (a simple polygon with its vertices on the box's border, all four
   // corners among them, is the box; the area rules out what the border check alone would allow).
-  rectangle = rectangle && std::abs(std::abs(twice_signed_area(out.vertices)) / 2 - out.width_m * out.length_m) <=
+  rectangle = rectangle && std::abs(std::abs(signed_area_m2(out.vertices)) - out.width_m * out.length_m) <=
                                2 * tol * (out.width_m + out.length_m);
   out.rectangle = rectangle;
   if (!rectangle) return out;

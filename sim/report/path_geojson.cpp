@@ -1,11 +1,13 @@
 #include "tillsim/report/path_geojson.hpp"
 
 #include <cmath>
-#include <functional>
 #include <memory>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "tillsim/field/boundary_file.hpp"
 #include "tillsim/route/operation.hpp"
@@ -14,15 +16,8 @@ namespace tillsim::report {
 
 namespace {
 
-/// A JSON string's text: the names written here are plain words, but escape what JSON needs.
-std::string quoted(std::string_view s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
+/// A JSON string's text, escaped as JSON needs.
+std::string quoted(std::string_view s) { return nlohmann::json(std::string(s)).dump(); }
 
 /// The points of a path as driven, in the field frame.
 std::vector<Eigen::Vector2d> points_of(const route::Operation& op) {

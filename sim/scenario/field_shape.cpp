@@ -15,25 +15,31 @@ const char* const kBoundaryM = "field.boundary_m";
 const char* const kBoundaryFile = "field.boundary_file";
 }  // namespace
 
-std::optional<core::KeyProblem> read_boundary(Scenario& s, const std::string& scenario_file) {
+bool reads_the_boundary_file(std::string_view key_path) {
+  return key_path == kBoundaryFile || key_path == "field.boundary_feature" || key_path == "field.crs";
+}
+
+std::vector<core::KeyProblem> read_boundary(Scenario& s, const std::string& scenario_file) {
   auto& f = s.field;
   std::filesystem::path path(f.boundary_file);
   if (path.is_relative()) path = std::filesystem::path(scenario_file).parent_path() / path;
+  std::vector<core::KeyProblem> problems;
   try {
     const field::FileBoundary read = field::read_boundary_file(path.string(), f.boundary_feature, f.crs);
     for (const auto& p : field::check_boundary(read.vertices_m)) {
-      if (!p.vertex) return core::KeyProblem{kBoundaryFile, fmt::format("{}: the boundary {}", read.feature, p.message)};
-      const auto& at = read.source[*p.vertex];
-      return core::KeyProblem{kBoundaryFile, fmt::format("{}: vertex {} ({:.10g}, {:.10g}): the boundary {}", read.feature, *p.vertex,
-                                                         at.x(), at.y(), p.message)};
+      // A vertex is named in the file's own coordinates, where its author can find it.
+      const std::string vertex =
+          p.vertex ? fmt::format("vertex {} ({:.10g}, {:.10g}): ", *p.vertex, read.source[*p.vertex].x(), read.source[*p.vertex].y()) : "";
+      problems.push_back({kBoundaryFile, fmt::format("{}: {}the boundary {}", read.feature, vertex, p.message)});
     }
+    if (!problems.empty()) return problems;
     f.boundary_m = read.vertices_m;
     f.boundary_origin_m = read.origin_m;
     f.boundary_crs = read.crs;
   } catch (const field::BoundaryFileError& e) {
-    return core::KeyProblem{kBoundaryFile, e.what()};
+    problems.push_back({kBoundaryFile, e.what()});
   }
-  return std::nullopt;
+  return problems;
 }
 
 void derive_shape(Scenario& s, std::vector<core::KeyProblem>& problems) {

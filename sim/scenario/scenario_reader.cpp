@@ -225,9 +225,9 @@ Scenario finish(const FileReader& reader, const std::string& file_name, const st
   // the checks across keys run too (skipping keys already reported, whose defaults stand in) ...
   Scenario s = reader.scenario();
   if (!s.field.boundary_file.empty() && !reader.reported("field.boundary_file"))
-    if (const auto p = read_boundary(s, file_name)) {
-      const Pos at = reader.position_of(p->key_path);
-      in_file.push_back({file_name, at.line, at.col, fmt::format("{}: {}", p->key_path, p->message), p->key_path});
+    for (const core::KeyProblem& p : read_boundary(s, file_name)) {
+      const Pos at = reader.position_of(p.key_path);
+      in_file.push_back({file_name, at.line, at.col, fmt::format("{}: {}", p.key_path, p.message), p.key_path});
     }
   if (in_file.empty() || reader.checkable()) {
     const auto& rotary_only = rotary_only_subjects();
@@ -251,13 +251,13 @@ Scenario finish(const FileReader& reader, const std::string& file_name, const st
 
   // ... and whatever the overrides break is theirs (exit 2).
   for (const Override& o : overrides) apply(s, o);
-  auto problems = derive_and_check(s);
   // A boundary file an override names is read relative to the scenario file too.
   if (std::any_of(overrides.begin(), overrides.end(), [](const Override& o) { return resolve(o).path == "field.boundary_file"; })) {
     s.field.boundary_m.clear();
-    if (const auto p = read_boundary(s, file_name)) throw core::UsageError(fmt::format("--set field.boundary_file: {}", p->message));
-    problems = derive_and_check(s);
+    if (const auto read = read_boundary(s, file_name); !read.empty())
+      throw core::UsageError(fmt::format("--set field.boundary_file: {}", read.front().message));
   }
+  const auto problems = derive_and_check(s);
   if (problems.empty()) return s;
   std::vector<std::string> all_texts;
   for (const Override& o : overrides) all_texts.push_back("--set " + shown(o.text));

@@ -116,6 +116,22 @@ Key integer(std::string path, Ref ref, int lo, int hi, std::string expect, bool 
   return k;
 }
 
+/// Calls `item` with each comma-separated item of a list key's text, spaces trimmed; false when
+/// `item` refuses one or the text ends in a comma.
+template <class F>
+bool for_each_item(std::string_view t, F&& item) {
+  while (!t.empty()) {
+    const auto comma = t.find(',');
+    std::string_view one = t.substr(0, comma);
+    while (!one.empty() && one.front() == ' ') one.remove_prefix(1);
+    while (!one.empty() && one.back() == ' ') one.remove_suffix(1);
+    if (!item(one)) return false;
+    t = comma == std::string_view::npos ? std::string_view() : t.substr(comma + 1);
+    if (comma != std::string_view::npos && t.empty()) return false;  // a trailing comma
+  }
+  return true;
+}
+
 /// A non-empty list of finite numbers > 0, at most `max` each and `max_items` in all.
 template <class Ref>
 Key positive_list(std::string path, Ref ref, double max, std::size_t max_items) {
@@ -123,18 +139,13 @@ Key positive_list(std::string path, Ref ref, double max, std::size_t max_items) 
   k.list = true;
   k.set = [ref, max, max_items](Scenario& s, std::string_view t) {
     std::vector<double> items;
-    while (!t.empty()) {
-      const auto comma = t.find(',');
-      std::string_view item = t.substr(0, comma);
-      while (!item.empty() && item.front() == ' ') item.remove_prefix(1);
-      while (!item.empty() && item.back() == ' ') item.remove_suffix(1);
+    const bool read = for_each_item(t, [&](std::string_view item) {
       const auto v = parse_number(item);
       if (!v || !std::isfinite(*v) || !(*v > 0.0) || *v > max) return false;
       items.push_back(*v);
-      t = comma == std::string_view::npos ? std::string_view() : t.substr(comma + 1);
-      if (comma != std::string_view::npos && t.empty()) return false;  // a trailing comma
-    }
-    if (items.empty() || items.size() > max_items) return false;
+      return true;
+    });
+    if (!read || items.empty() || items.size() > max_items) return false;
     ref(s) = std::move(items);
     return true;
   };
@@ -156,9 +167,7 @@ Key point_list(std::string path, Ref ref, double max, std::size_t max_items) {
   k.points = true;
   k.set = [ref, max, max_items](Scenario& s, std::string_view t) {
     field::Polygon points;
-    while (!t.empty()) {
-      const auto comma = t.find(',');
-      std::string_view item = t.substr(0, comma);
+    const bool read = for_each_item(t, [&](std::string_view item) {  // "x y"
       double xy[2];
       for (double& c : xy) {
         while (!item.empty() && item.front() == ' ') item.remove_prefix(1);
@@ -168,13 +177,11 @@ Key point_list(std::string path, Ref ref, double max, std::size_t max_items) {
         c = *v == 0.0 ? 0.0 : *v;  // -0 reads as 0
         item.remove_prefix(end);
       }
-      while (!item.empty() && item.front() == ' ') item.remove_prefix(1);
       if (!item.empty() || points.size() == max_items) return false;
       points.emplace_back(xy[0], xy[1]);
-      t = comma == std::string_view::npos ? std::string_view() : t.substr(comma + 1);
-      if (comma != std::string_view::npos && t.empty()) return false;  // a trailing comma
-    }
-    if (points.empty()) return false;  // no boundary at all is no field: give the rectangle instead
+      return true;
+    });
+    if (!read || points.empty()) return false;  // no boundary at all is no field: give the rectangle instead
     ref(s) = std::move(points);
     return true;
   };

@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "field_shape.hpp"
 #include "schema.hpp"
 #include "tillsim/core/io.hpp"
 #include "tillsim/core/tidy.hpp"
@@ -160,7 +161,7 @@ class SweepReader {
   /// Keys read once, with the base scenario (a boundary file is read and projected as the scenario
   /// loads): a sweep cannot vary them; empty for every other key.
   static std::string read_with_the_scenario(const std::string& key) {
-    if (key != "field.boundary_file" && key != "field.boundary_feature" && key != "field.crs") return {};
+    if (!reads_the_boundary_file(key)) return {};
     return "is read with the scenario (its file read and projected once) and cannot be set by a sweep: give it in the "
            "scenario, one sweep per boundary file";
   }

@@ -36,6 +36,9 @@ struct BoundaryProblem {
 /// area below kMinBoundaryAreaM2, an extent above kMaxBoundaryExtentM. Empty: a valid field.
 [[nodiscard]] std::vector<BoundaryProblem> check_boundary(const Polygon& vertices);
 
+/// The polygon's area by the shoelace formula, m²: positive when its vertices run counter-clockwise.
+[[nodiscard]] double signed_area_m2(const Polygon& vertices);
+
 /// The distance from q to the segment a-b, m.
 [[nodiscard]] double point_segment(const Eigen::Vector2d& q, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
 

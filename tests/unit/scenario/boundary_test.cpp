@@ -99,36 +99,33 @@ TEST(Boundary, TheFrameAndTheSidesAreNamedByTheGivenEdges) {
 }
 
 TEST(Boundary, EveryBadBoundaryIsALocatedError) {
-  using testing::diagnostics;
-  // A crossing (a bow tie): GEOS finds it, where edge 0 ((0,0)-(50,200)) and edge 2 ((50,0)-(0,200)) cross.
-  EXPECT_EQ(diagnostics(paper("boundary_m: [[0, 0], [50, 200], [50, 0], [0, 200]]")),
-            (std::vector<std::string>{"s.yaml:2:37: field.boundary_m[0]: the boundary is not a simple polygon: Self-intersection at "
-                                      "(25, 100), where edges 0 and 2 meet"}));
-  EXPECT_EQ(diagnostics(paper("boundary_m: [[0, 0], [50, 0], [50, 0], [0, 200]]")),
-            (std::vector<std::string>{"s.yaml:2:54: field.boundary_m[2]: the boundary vertex 2 repeats vertex 1"}));
-  // No boundary at all is not the default rectangle (a fuzzer found `boundary_m:` loading as one).
-  EXPECT_EQ(diagnostics(paper("boundary_m: []")),
-            (std::vector<std::string>{"s.yaml:2:24: field.boundary_m: must be a list of 1 to 100000 points [x, y], finite numbers of at "
-                                      "most 10000000 m in size (got 0 points)"}));
-  EXPECT_EQ(diagnostics(paper("boundary_file: ")),
-            (std::vector<std::string>{"s.yaml:2:24: field.boundary_file: must be a file's path, of at most 1000 bytes (got no value)"}));
-  EXPECT_EQ(diagnostics(paper("boundary_m: [[0, 0], [50, 0]]")),
-            (std::vector<std::string>{"s.yaml:2:24: field.boundary_m: the boundary needs at least 3 vertices (got 2)"}));
-  EXPECT_EQ(diagnostics(paper("boundary_m: [[0, 0], [50, 0], [50, x], [0, 200]]")),
-            (std::vector<std::string>{"s.yaml:2:54: field.boundary_m[2]: must be a point [x, y] of two numbers (got a sequence)"}));
-  EXPECT_EQ(diagnostics(paper("boundary_m: [[0, 0], [0.5, 0], [0, 0.5]]")),
-            (std::vector<std::string>{"s.yaml:2:24: field.boundary_m: the boundary encloses 0.125 m²; a field must have at least 1 m² "
-                                      "(are its vertices on one line?)"}));
-  EXPECT_EQ(diagnostics(paper("width_m: 50, boundary_m: [[0, 0], [50, 0], [50, 200], [0, 200]]")),
-            (std::vector<std::string>{"s.yaml:2:24: field.width_m: is given with a boundary: give either the rectangle (length_m and "
-                                      "width_m) or the boundary"}));
-  // A trapezoid is a valid field that the planners cannot work yet: said so, not guessed at. Its
-  // longest edge, the slanted one (√(10² + 200²) = 200.25 m), sets the driving direction,
-  // atan2(200, -10) = 92.8624°.
-  EXPECT_EQ(diagnostics(paper("boundary_m: [[0, 0], [60, 0], [50, 200], [0, 200]]")),
-            (std::vector<std::string>{"s.yaml:2:24: field.boundary_m: the field is not a rectangle with its sides along and across "
-                                      "passes at 92.8624° (within 0.001 m): tillsim plans such rectangles only, so far; its methods on "
-                                      "other shapes are not built yet"}));
+  // Each field (in the paper's scenario) and the one diagnostic it must give.
+  const std::vector<std::pair<std::string, std::string>> cases{
+      // A crossing (a bow tie): GEOS finds it, where edge 0 ((0,0)-(50,200)) and edge 2 ((50,0)-(0,200)) cross.
+      {"boundary_m: [[0, 0], [50, 200], [50, 0], [0, 200]]",
+       "s.yaml:2:37: field.boundary_m[0]: the boundary is not a simple polygon: Self-intersection at (25, 100), where edges 0 and 2 meet"},
+      {"boundary_m: [[0, 0], [50, 0], [50, 0], [0, 200]]",
+       "s.yaml:2:54: field.boundary_m[2]: the boundary vertex 2 repeats vertex 1"},
+      // No boundary at all is not the default rectangle (a fuzzer found `boundary_m:` loading as one).
+      {"boundary_m: []",
+       "s.yaml:2:24: field.boundary_m: must be a list of 1 to 100000 points [x, y], finite numbers of at most 10000000 m in size (got 0 points)"},
+      {"boundary_file: ",
+       "s.yaml:2:24: field.boundary_file: must be a file's path, of at most 1000 bytes (got no value)"},
+      {"boundary_m: [[0, 0], [50, 0]]",
+       "s.yaml:2:24: field.boundary_m: the boundary needs at least 3 vertices (got 2)"},
+      {"boundary_m: [[0, 0], [50, 0], [50, x], [0, 200]]",
+       "s.yaml:2:54: field.boundary_m[2]: must be a point [x, y] of two numbers (got a sequence)"},
+      {"boundary_m: [[0, 0], [0.5, 0], [0, 0.5]]",
+       "s.yaml:2:24: field.boundary_m: the boundary encloses 0.125 m²; a field must have at least 1 m² (are its vertices on one line?)"},
+      {"width_m: 50, boundary_m: [[0, 0], [50, 0], [50, 200], [0, 200]]",
+       "s.yaml:2:24: field.width_m: is given with a boundary: give either the rectangle (length_m and width_m) or the boundary"},
+      // A trapezoid is a valid field that the planners cannot work yet: said so, not guessed at. Its
+      // longest edge, the slanted one (√(10² + 200²) = 200.25 m), sets the driving direction,
+      // atan2(200, -10) = 92.8624°.
+      {"boundary_m: [[0, 0], [60, 0], [50, 200], [0, 200]]",
+       "s.yaml:2:24: field.boundary_m: the field is not a rectangle with its sides along and across passes at 92.8624° (within 0.001 m): tillsim plans such rectangles only, so far; its methods on other shapes are not built yet"},
+  };
+  for (const auto& [field, expected] : cases) EXPECT_EQ(testing::diagnostics(paper(field)), std::vector<std::string>{expected}) << field;
 }
 
 TEST(Boundary, ADrivingAngleAcrossARectangleGivenByItsSidesIsRefused) {
