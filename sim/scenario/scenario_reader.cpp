@@ -251,11 +251,14 @@ Scenario finish(const FileReader& reader, const std::string& file_name, const st
 
   // ... and whatever the overrides break is theirs (exit 2).
   for (const Override& o : overrides) apply(s, o);
-  // A boundary file an override names is read relative to the scenario file too.
-  if (std::any_of(overrides.begin(), overrides.end(), [](const Override& o) { return resolve(o).path == "field.boundary_file"; })) {
+  // An override of what the boundary file is read by (the file, its feature, the CRS) reads it
+  // again, relative to the scenario file.
+  const auto rereads = std::find_if(overrides.rbegin(), overrides.rend(),
+                                    [](const Override& o) { return reads_the_boundary_file(resolve(o).path); });
+  if (rereads != overrides.rend() && !s.field.boundary_file.empty()) {
     s.field.boundary_m.clear();
     if (const auto read = read_boundary(s, file_name); !read.empty())
-      throw core::UsageError(fmt::format("--set field.boundary_file: {}", read.front().message));
+      throw core::UsageError(fmt::format("--set {}: {}", shown(rereads->text), read.front().message));
   }
   const auto problems = derive_and_check(s);
   if (problems.empty()) return s;

@@ -209,6 +209,26 @@ TEST_F(BoundaryFile, AProjectedRectangleRunsAsTheRectangle) {
   EXPECT_NEAR(run::simulate(s).result().total_s, sides.result().total_s, 1e-6);
 }
 
+TEST_F(BoundaryFile, AnOverrideOfTheCrsOrTheFeatureReadsTheFileAgain) {
+  // The shipped GeoJSON example (UTM 52N) projected to the Korean central belt (EPSG:5186)
+  // instead: the CRS as run is the override's, and its corners move to that CRS's metres.
+  const std::string src = std::string(TILLSIM_SOURCE_DIR) + "/scenarios/examples/boundary_file.yaml";
+  const Scenario utm = load_file(src);
+  const Scenario korea = load_file(src, {parse_override("field.crs=EPSG:5186")});
+  EXPECT_EQ(utm.field.boundary_crs, "EPSG:32652");
+  EXPECT_EQ(korea.field.boundary_crs, "EPSG:5186");
+  EXPECT_GT((korea.field.boundary_origin_m - utm.field.boundary_origin_m).norm(), 1000.0);
+  EXPECT_NEAR(korea.field.length_m, 250, 0.5);  // the same plot, to the scale of another projection
+  // A feature the file does not hold is the override's error.
+  try {
+    (void)load_file(src, {parse_override("field.boundary_feature=south plot")});
+    ADD_FAILURE() << "no UsageError";
+  } catch (const core::UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("--set field.boundary_feature=south plot: "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no feature has the name 'south plot'"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(BoundaryFile, EveryFileProblemNamesTheFileAndTheFeature) {
   const std::string hole = R"({"type": "Feature", "properties": {"name": "pond"}, "geometry": {"type": "Polygon", "coordinates": [)"
                            R"([[0, 0], [100, 0], [100, 100], [0, 100], [0, 0]], [[40, 40], [60, 40], [60, 60], [40, 40]]]}})";
