@@ -46,10 +46,10 @@ tillsim_module(core SOURCES core/csv.cpp core/hash.cpp core/diagnostic.cpp core/
 tillsim_module(des SOURCES des/simulation.cpp)
 tillsim_module(path SOURCES path/path.cpp DEPENDS core)
 if(TILLSIM_WITH_GDAL)
-  tillsim_module(field SOURCES field/field.cpp field/shape.cpp field/boundary_file.cpp DEPENDS core
+  tillsim_module(field SOURCES field/field.cpp field/shape.cpp field/region.cpp field/boundary_file.cpp DEPENDS core
                  THIRD_PARTY fmt::fmt GEOS::geos_c GDAL::GDAL)
 else()
-  tillsim_module(field SOURCES field/field.cpp field/shape.cpp field/no_boundary_file.cpp DEPENDS core
+  tillsim_module(field SOURCES field/field.cpp field/shape.cpp field/region.cpp field/no_boundary_file.cpp DEPENDS core
                  THIRD_PARTY fmt::fmt GEOS::geos_c)
 endif()
 tillsim_module(rotary SOURCES rotary/kinematics.cpp DEPENDS core THIRD_PARTY fmt::fmt)
@@ -69,7 +69,7 @@ tillsim_module(timing SOURCES timing/paper_time_model.cpp timing/kinematic_time_
 tillsim_module(check SOURCES check/clearance.cpp check/box2d_clearance.cpp check/analytic_clearance.cpp DEPENDS core field path turn vehicle
                THIRD_PARTY box2d::box2d)
 tillsim_module(plan SOURCES plan/plan_def.cpp plan/plan.cpp plan/planner_base.cpp plan/discrete_planner.cpp
-                            plan/fractional_planner.cpp plan/registry.cpp plan/methods/mixed.cpp plan/methods/back.cpp
+                            plan/fractional_planner.cpp plan/shape_planner.cpp plan/registry.cpp plan/methods/mixed.cpp plan/methods/back.cpp
                             plan/methods/semi_continuous.cpp plan/methods/continuous.cpp plan/patterns/gathering.cpp
                             plan/patterns/casting.cpp
                DEPENDS core field vehicle path turn route timing THIRD_PARTY fmt::fmt)

@@ -70,9 +70,19 @@ std::pair<double, std::size_t> Boundary::nearest_edge(const Eigen::Vector2d& p) 
 double Boundary::area_m2() const { return signed_area_m2(vertices_); }
 
 Boundary boundary(const FieldDef& f) {
+  if (is_polygon(f)) return Boundary(f.framed_m, f.edge_names);
   std::vector<std::string> names = f.side_names;
   if (names.size() != 4) names = {"south", "east", "north", "west"};
   return Boundary({{0.0, 0.0}, {f.width_m, 0.0}, {f.width_m, f.length_m}, {0.0, f.length_m}}, std::move(names));
 }
+
+Rect extent(const FieldDef& f) {
+  if (!is_polygon(f)) return bounds(f);
+  Rect r{f.framed_m[0].x(), f.framed_m[0].y(), f.framed_m[0].x(), f.framed_m[0].y()};
+  for (const auto& p : f.framed_m) r.x0 = std::min(r.x0, p.x()), r.y0 = std::min(r.y0, p.y()), r.x1 = std::max(r.x1, p.x()), r.y1 = std::max(r.y1, p.y());
+  return r;
+}
+
+double area_m2(const FieldDef& f) { return is_polygon(f) ? std::abs(signed_area_m2(f.framed_m)) : f.width_m * f.length_m; }
 
 }  // namespace tillsim::field

@@ -7,26 +7,13 @@
 #include <limits>
 
 #include <fmt/format.h>
-#include <geos_c.h>
+#include "geos_handle.hpp"
 
 namespace tillsim::field {
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-/// One GEOS handle per check: the reentrant API keeps threads apart.
-class Geos {
- public:
-  Geos() : h_(GEOS_init_r()) {}
-  ~Geos() { GEOS_finish_r(h_); }
-  Geos(const Geos&) = delete;
-  Geos& operator=(const Geos&) = delete;
-  [[nodiscard]] GEOSContextHandle_t get() const { return h_; }
-
- private:
-  GEOSContextHandle_t h_;
-};
 
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -40,8 +27,7 @@ std::size_t nearest_vertex(const Polygon& v, const Eigen::Vector2d& p) {
 
 /// GEOS's verdict on the ring, or nothing when it is a valid polygon.
 std::optional<BoundaryProblem> geos_validity(const Polygon& v) {
-  const Geos geos;
-  GEOSContextHandle_t h = geos.get();
+  GEOSContextHandle_t h = detail::geos();
   GEOSCoordSequence* seq = GEOSCoordSeq_create_r(h, static_cast<unsigned>(v.size() + 1), 2);
   for (std::size_t k = 0; k <= v.size(); ++k) {
     const auto& p = v[k % v.size()];
@@ -204,6 +190,11 @@ FramedBoundary frame_boundary(const Polygon& v, double driving_angle_deg) {
   rectangle = rectangle && std::abs(std::abs(signed_area_m2(out.vertices)) - out.width_m * out.length_m) <=
                                2 * tol * (out.width_m + out.length_m);
   out.rectangle = rectangle;
+  const double turn = signed_area_m2(v) < 0 ? -1.0 : 1.0;  // outward is right of a counter-clockwise edge
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const Eigen::Vector2d t = v[(k + 1) % v.size()] - v[k];
+    out.edge_names.push_back(fmt::format("edge {} ({})", k, compass(turn * Eigen::Vector2d(t.y(), -t.x()))));
+  }
   if (!rectangle) return out;
 
   // Name each side by the given edge that lies along it, the longest where several do.

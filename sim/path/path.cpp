@@ -218,6 +218,24 @@ std::optional<Path> quarter_turn(const Pose& from, const Pose& to, double r) {
   return p;
 }
 
+std::optional<Path> corner_turn(const Pose& from, const Pose& to, double r) {
+  const double turn = angle_diff(to.heading_rad, from.heading_rad);
+  if (std::abs(std::sin(turn)) < 1e-6) return std::nullopt;
+  const double s = turn > 0 ? 1.0 : -1.0;  // left, right
+  const Eigen::Vector2d u0(std::cos(from.heading_rad), std::sin(from.heading_rad)), n0(-u0.y(), u0.x());
+  const Eigen::Vector2d u1(std::cos(to.heading_rad), std::sin(to.heading_rad)), n1(-u1.y(), u1.x());
+  // The arc starts `ahead` along the heading; its centre is r to the side it turns, and it ends r
+  // from the centre on the other side of the new heading, on `to`'s line: u0·n1 = −sin(turn).
+  const double ahead = -((to.p - from.p - s * r * n0).dot(n1) + s * r) / std::sin(turn);
+  const Eigen::Vector2d end = from.p + ahead * u0 + s * r * n0 - s * r * n1;
+  const double along = (to.p - end).dot(u1);
+  Path p(from);
+  p.straight(std::abs(ahead), ahead >= 0 ? Drive::forward : Drive::reverse)
+      .arc(r, turn)
+      .straight(std::abs(along), along >= 0 ? Drive::forward : Drive::reverse);
+  return p;
+}
+
 std::optional<Path> lane_change(const Pose& from, const Pose& to, double r, double max_angle) {
   if (std::abs(angle_diff(from.heading_rad, to.heading_rad)) > 1e-9) return std::nullopt;
   const Eigen::Vector2d u(std::cos(from.heading_rad), std::sin(from.heading_rad)), v(-u.y(), u.x());

@@ -90,16 +90,21 @@ Outcome build_plan(const PlanInput& in, const PeripheralMethod& method, const ti
   // A cut offset to the left is the mirror image of one offset to the right: the mirrored machine
   // is planned (its ring worked with the bund on the cut's side, so that the implement reaches
   // it, and the tractor's wider side away from it) and its plan mirrored back in x = W/2.
-  const bool mirror = in.accounting == Accounting::discrete && in.implement.lateral_offset_m < 0;
+  const bool mirror = in.accounting == Accounting::discrete && in.implement.lateral_offset_m < 0 && !field::is_polygon(in.field);
   PlanInput mirrored_in;
   if (mirror) mirrored_in = in, mirrored_in.implement.lateral_offset_m = -in.implement.lateral_offset_m;
   const PlanInput& use = mirror ? mirrored_in : in;
   Plan plan;
   plan.method = &method;
   plan.accounting = in.accounting;
-  plan.field_area_m2 = in.field.width_m * in.field.length_m;
+  plan.field_area_m2 = field::area_m2(in.field);
   plan.passes_per_section = passes_per_section(in);
-  try {
+  if (field::is_polygon(in.field)) {
+    if (auto why = detail::plan_shape(in, plan, model, *pattern, method)) {
+      out.why = std::move(*why);
+      return out;
+    }
+  } else try {
     const auto planner = detail::make_planner(use, plan, model, *pattern);
     if (mirror) planner->plan_mirrored();
     const double W = in.field.width_m, L = in.field.length_m, l = in.field.headland_m;
@@ -125,7 +130,11 @@ double estimated_operations(const PlanInput& in) {
   const double b = in.implement.width_m;
   // Inner passes and their turns across the field; each headland strip of every method is worked by
   // at most 4 passes, 4 corners or turns and their reverse runs and transfers in a lap.
-  return 2 * std::ceil(in.field.width_m / b) + 16 * std::ceil(in.field.headland_m / b) + 16;
+  if (!field::is_polygon(in.field)) return 2 * std::ceil(in.field.width_m / b) + 16 * std::ceil(in.field.headland_m / b) + 16;
+  // A polygon: a transfer too where a line of passes is cut in pieces, and every side's run,
+  // corner and reverse runs at its ends in each lap.
+  const double across = field::extent(in.field).width(), sides = static_cast<double>(in.field.framed_m.size());
+  return 3 * std::ceil(across / b) + (4 * sides + 16) * std::ceil(in.field.headland_m / b) + 16;
 }
 
 int passes_per_section(const PlanInput& in) {
@@ -146,9 +155,10 @@ std::vector<core::Problem> check_geometry(const PlanInput& in) {
   const double b = in.implement.width_m, l = in.field.headland_m;
   if (l < b)
     out.push_back({Subject::of(&FieldDef::headland_m), fmt::format("must be ≥ implement.width_m = {:g} m (got {:g})", b, l)});
+  // (A polygon's planner says where its headlands leave no room.)
   for (const auto& [subject, side] : {std::pair{Subject::of(&FieldDef::width_m), in.field.width_m},
                                       std::pair{Subject::of(&FieldDef::length_m), in.field.length_m}})
-    if (side - 2 * l < b - 1e-9)
+    if (!field::is_polygon(in.field) && side - 2 * l < b - 1e-9)
       out.push_back({subject, fmt::format("must be ≥ 2·field.headland_m + implement.width_m = {:g} m (got {:g})", 2 * l + b, side)});
   if (in.plan.section_m < b - 1e-9)
     out.push_back({Subject::of(&PlanDef::section_m), fmt::format("must be ≥ implement.width_m = {:g} m (got {:g})", b, in.plan.section_m)});

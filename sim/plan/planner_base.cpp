@@ -133,6 +133,10 @@ PlannerBase::Driven PlannerBase::place(Vector2d from, Vector2d to, double h, dou
   // wider still when it turns at the pass's end, so the cut moves in until the machine keeps the
   // margin (a field too narrow for it either way stays put, and the clearance check says so). A
   // diagonal run is not moved: the stops ahead and behind keep it inside.
+  if (!bunds_known_) {
+    const Vector2d axle = -reach_.cut_offset_m * right;
+    return {{from + reach_.implement_rear_m * u + axle, h}, {to + reach_.implement_front_m * u + axle, h}};
+  }
   double shift = 0.0;  // of the cut, to the right
   if (std::abs(u.x()) < 1e-9 || std::abs(u.y()) < 1e-9) {  // along a bund: the same distances at both ends
     const double d_right = to_bund(from, right), d_left = to_bund(from, -right);
@@ -304,7 +308,7 @@ void PlannerBase::add(Operation&& op, std::optional<double> end_heading, std::op
       // The paper length is the nominal transfer's; the path is the one driven.
       t.path = path::transfer(pos_, start, r_);
       t.paper.length_m = t.path.length_m();
-      if (paths_ && placing_) t.path = driven_transfer(at_, d.start);
+      if (paths_ && placing_) t.path = bunds_known_ ? driven_transfer(at_, d.start) : path::transfer(at_, d.start, r_);
     }
     plan_.ops.push_back(std::move(t));
   }
@@ -363,9 +367,9 @@ void PlannerBase::add_turn(Vector2d from, Vector2d to, double heading, double in
     // Beside: over the bunds the passes run along (x = 0 and W for passes along y). A turn that no
     // type of the policy can make at the driven interval looks for one as well.
     const bool along_y = std::abs(u.x()) < std::abs(u.y());
-    const std::optional<Over> o = p ? std::optional(over(*p)) : std::nullopt;
+    const std::optional<Over> o = p && bunds_known_ ? std::optional(over(*p)) : std::nullopt;
     bool for_bund = false;
-    if (placing_ && (!o || (along_y ? o->x_m : o->y_m) > 1e-6)) {
+    if (placing_ && bunds_known_ && (!o || (along_y ? o->x_m : o->y_m) > 1e-6)) {
       // The first that fits; where none does, the one that leaves least, if less.
       static constexpr std::array kInOrder{turn::TurnType::u,         turn::TurnType::omega,      turn::TurnType::figure8,
                                            turn::TurnType::fishtail,  turn::TurnType::rs_ccc,     turn::TurnType::v,

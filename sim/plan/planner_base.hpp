@@ -41,6 +41,10 @@ class PlannerBase : public Planner {
   /// The plan is of the machine's mirror image, to be mirrored back: the notes name its sides as
   /// the real machine has them.
   void plan_mirrored() { mirrored_ = true; }
+  /// Place by the machine's reach alone: the implement works each line end to end, the machine
+  /// reaching beyond it as it does, no bund moving or shortening it (a field that is not a
+  /// rectangle: its clearance check says where the machine leaves it).
+  void place_by_reach_alone() { bunds_known_ = false; }
 
  protected:
   /// An operation with the fields every kind has.
@@ -146,6 +150,7 @@ class PlannerBase : public Planner {
   bool mirrored_ = false;
   int transfers_leaving_ = 0;
   bool placing_;  ///< the discrete planner places the machine; the fractional one counts as the paper does
+  bool bunds_known_ = true;  ///< placing keeps the machine inside the rectangle's bunds
   // Areas the placing leaves unworked (beside a bund, short of one) and works twice.
   double beside_m2_ = 0.0, short_m2_ = 0.0, behind_m2_ = 0.0;
   int beside_ = 0, short_ = 0, behind_ = 0;
@@ -196,6 +201,10 @@ inline double PlannerBase::strip_centre(int j, double extent) const {
   const double lo = j * b_;
   return lo + std::min(b_, std::max(0.0, extent - lo)) / 2;
 }
+
+/// Plans a field that is not a rectangle (field::is_polygon) into `plan`; why not, if it cannot.
+[[nodiscard]] std::optional<Infeasible> plan_shape(const PlanInput& in, Plan& plan, const timing::TimeModel& model,
+                                                   const InnerPattern& pattern, const PeripheralMethod& method);
 
 /// The planner of the plan's accounting.
 [[nodiscard]] std::unique_ptr<PlannerBase> make_planner(const PlanInput& in, Plan& plan, const timing::TimeModel& model,

@@ -12,6 +12,7 @@
 
 #include "planner_base.hpp"
 #include "tillsim/plan/method.hpp"
+#include "tillsim/plan/planner.hpp"
 
 namespace tillsim::plan {
 
@@ -88,6 +89,11 @@ Registry<InnerPattern>& pattern_registry() {
 }
 
 }  // namespace
+
+void PeripheralMethod::plan_shape_periphery(ShapePlanner& p) const {
+  p.refuse(core::Subject::of(&PlanDef::peripheral),
+           fmt::format("the {} method is not built yet for fields that are not rectangles", name()));
+}
 
 std::vector<const PeripheralMethod*> methods() { return method_registry().all(); }
 const PeripheralMethod* find_method(std::string_view name) { return method_registry().find(name); }

@@ -1,6 +1,7 @@
 #include "tillsim/report/field_map.hpp"
 
 #include "tillsim/plan/method.hpp"
+#include "tillsim/plan/shape_areas.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -48,7 +49,8 @@ std::string legend_name(const route::Operation& op) {
 std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, const vehicle::Footprint& fp,
                           const vehicle::Reach& reach, const std::string& title) {
   // Room for turns that reach beyond the field (shown, not hidden) and for the legend.
-  double min_x = 0, max_x = f.width_m, min_y = 0, max_y = f.length_m;
+  const field::Rect e = field::extent(f);
+  double min_x = e.x0, max_x = e.x1, min_y = e.y0, max_y = e.y1;
   for (const auto& op : r.plan.ops)
     for (const auto& s : op.path.segments())
       for (double t : {0.0, 0.5, 1.0}) {
@@ -86,18 +88,40 @@ std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, 
                      "{1:.2f}° from east</text>\n<text x=\"{0:.1f}\" y=\"50\" font-size=\"11\">sides: bottom {2}, right {3}, "
                      "top {4}, left {5}</text>\n",
                      margin, f.frame.driving_angle_deg, f.side_names[0], f.side_names[1], f.side_names[2], f.side_names[3]);
+  if (field::is_polygon(f)) {
+    s += fmt::format("<text x=\"{:.1f}\" y=\"36\" font-size=\"11\">drawn in the field frame, passes upwards{}; edge k runs "
+                     "from vertex k to k + 1 as given</text>\n",
+                     margin, f.boundary_m.empty() ? std::string() : fmt::format(", at {:.2f}° from east", f.frame.driving_angle_deg));
+    std::string names;
+    for (std::size_t k = 0; k < f.edge_names.size() && k < 8; ++k) names += (k ? ", " : "") + f.edge_names[k];
+    if (f.edge_names.size() > 8) names += fmt::format(", … ({} edges)", f.edge_names.size());
+    s += fmt::format("<text x=\"{:.1f}\" y=\"50\" font-size=\"11\">{}</text>\n", margin, names);
+  }
   // Field, headlands (the two end bands and, for ring methods, the side bands), bunds.
   s += "<g id=\"map\">\n";
   const double l = f.headland_m;
+  const bool ring = r.plan.method && r.plan.method->inner_block() == plan::InnerBlock::inside_ring;
+  if (field::is_polygon(f)) {
+    // The polygon in the headland's colour, the inner area of the passes over it, then the bunds.
+    auto path_of = [&](const field::Polygon& v) {
+      std::string d;
+      for (std::size_t k = 0; k < v.size(); ++k) d += fmt::format("{}{:.2f},{:.2f} ", k ? "L" : "M", X(v[k].x()), Y(v[k].y()));
+      return d + "Z ";
+    };
+    const auto areas = plan::shape_areas(f, ring ? plan::InnerBlock::inside_ring : plan::InnerBlock::between_end_headlands);
+    s += fmt::format("<path d=\"{}\" fill=\"#f3ead7\"/>\n", path_of(f.framed_m));
+    for (const auto& [v, holes, area] : areas.inner.polygons()) s += fmt::format("<path d=\"{}\" fill=\"#fbf8f0\"/>\n", path_of(v));
+    s += fmt::format("<path d=\"{}\" fill=\"none\" stroke=\"#5a3d1e\" stroke-width=\"2\"/>\n", path_of(f.framed_m));
+  } else {
   s += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"#f3ead7\"/>\n", X(0), Y(f.length_m),
                    f.width_m * scale, f.length_m * scale);
-  const bool ring = r.plan.method && r.plan.method->inner_block() == plan::InnerBlock::inside_ring;
   const double ix0 = ring ? l : 0, ix1 = ring ? f.width_m - l : f.width_m;
   s += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"#fbf8f0\"/>\n", X(ix0),
                    Y(f.length_m - l), (ix1 - ix0) * scale, (f.length_m - 2 * l) * scale);
   s += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"none\" stroke=\"#5a3d1e\" "
                    "stroke-width=\"2\"/>\n",
                    X(0), Y(f.length_m), f.width_m * scale, f.length_m * scale);
+  }
   // One group per operation, one polyline per segment (arcs sampled every ~0.25 m).
   std::map<std::string, std::string> legend;
   for (std::size_t i = 0; i < r.plan.ops.size(); ++i) {

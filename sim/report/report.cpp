@@ -62,6 +62,13 @@ double interval_column(const route::Operation& op) {
   return op.kind == OpKind::turn ? op.paper.turn_interval_m : op.kind == OpKind::corner ? op.paper.corner_reverse_m : 0.0;
 }
 
+/// A polygon's vertices as [[x, y], ...], to the 0.1 mm.
+json polygon_json(const field::Polygon& v) {
+  json out = json::array();
+  for (const auto& p : v) out.push_back({tidy(std::round(p.x() * 1e4) / 1e4), tidy(std::round(p.y() * 1e4) / 1e4)});
+  return out;
+}
+
 json method_json(const run::MethodResult& r) {
   json j;
   j["method"] = r.plan.method_name();
@@ -202,7 +209,7 @@ std::string summary_json(const scenario::Scenario& s, const run::RunResult& r, c
   }
   j["rotary_tiller"] = detail::rotary_json(s, best);
   // A field given by its boundary: where the field frame of every x, y here and in events.csv lies.
-  if (!s.field.boundary_m.empty()) {
+  if (!s.field.boundary_m.empty() || field::is_polygon(s.field)) {
     const auto& f = s.field;
     j["field_frame"] = {{"driving_angle_deg", f.frame.driving_angle_deg},
                         {"origin_m", {f.frame.origin_m.x(), f.frame.origin_m.y()}},
@@ -213,6 +220,8 @@ std::string summary_json(const scenario::Scenario& s, const run::RunResult& r, c
                         {"boundary_origin_m", {f.boundary_origin_m.x(), f.boundary_origin_m.y()}},
                         {"note", "field-frame x, y are at origin_m + x·across + y·along in the boundary's local metres, "
                                  "which are boundary_origin_m less in boundary_crs (when it is not empty)"}};
+    // Not its frame's rectangle: the polygon the planner worked, in the frame, and its edges' names.
+    if (field::is_polygon(f)) j["field_frame"]["edges"] = f.edge_names, j["field_frame"]["polygon_m"] = polygon_json(f.framed_m);
   }
   j["scenario"] = scenario_json(s);
   j["provenance"] = {{"tillsim_version", core::version()},
@@ -234,9 +243,17 @@ std::string hours_text(double total_s, double field_m2) {
 std::string summary_text(const scenario::Scenario& s, const run::RunResult& r, std::string_view title) {
   const auto& m = r.result();
   std::string out;
-  out += fmt::format("tillsim run: {} — field {:g} m × {:g} m ({:.3f} ha), headland {:g} m, {} accounting\n",
-                     title, s.field.width_m, s.field.length_m, m.area.field_m2 / 1e4,
-                     s.field.headland_m, plan::name(s.accounting));
+  if (field::is_polygon(s.field)) {
+    const field::Rect e = field::extent(s.field);
+    out += fmt::format("tillsim run: {} — field of {} edges, {:.6g} m across × {:.6g} m along the passes ({:.3f} ha), "
+                       "headland {:g} m, {} accounting\n",
+                       title, s.field.framed_m.size(), e.width(), e.height(), m.area.field_m2 / 1e4, s.field.headland_m,
+                       plan::name(s.accounting));
+  } else {
+    out += fmt::format("tillsim run: {} — field {:g} m × {:g} m ({:.3f} ha), headland {:g} m, {} accounting\n",
+                       title, s.field.width_m, s.field.length_m, m.area.field_m2 / 1e4,
+                       s.field.headland_m, plan::name(s.accounting));
+  }
   if (s.plan.peripheral == plan::kBest) {
     out += "methods simulated (peripheral: best):\n";
     for (const auto& x : r.methods)
@@ -261,7 +278,9 @@ std::string summary_text(const scenario::Scenario& s, const run::RunResult& r, s
                        cf->exact_s, (m.total_s / cf->exact_s - 1) * 100, cf->repaired_s, (m.total_s / cf->repaired_s - 1) * 100);
     if (!cf->note.empty()) out += fmt::format("  note: {}\n", cf->note);
   } else {
-    out += fmt::format("closed form ({}): none (the paper has formulas for its four methods only)\n", m.plan.method_name());
+    out += fmt::format("closed form ({}): none ({})\n", m.plan.method_name(),
+                       field::is_polygon(s.field) ? "the paper's formulas are of rectangular fields"
+                                                  : "the paper has formulas for its four methods only");
   }
   out += fmt::format("field efficiency {:.3f}, effective field capacity {:.4f} ha/h\n", m.field_efficiency(),
                      m.capacity_ha_h());

@@ -87,7 +87,7 @@ analytic::Coefficients coefficients(const scenario::Scenario& s) {
 /// The paper's closed form for the plan's field and method, when the paper has one for the method.
 std::optional<ClosedForm> closed_form(const scenario::Scenario& s, const plan::Plan& p) {
   const auto m = analytic::method_from_name(p.method_name());
-  if (!m) return std::nullopt;
+  if (!m || field::is_polygon(s.field)) return std::nullopt;  // the paper's formulas are of its rectangle
   const auto c = coefficients(s);
   // The simulator works lands of n = round(w/b) passes, so the closed form gets w_eff = n·b.
   const analytic::Layout f{.width_m = s.field.width_m, .length_m = s.field.length_m,

@@ -1,6 +1,8 @@
 #include "field_shape.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -42,12 +44,33 @@ std::vector<core::KeyProblem> read_boundary(Scenario& s, const std::string& scen
   return problems;
 }
 
+namespace {
+void shape_of(Scenario& s, std::vector<core::KeyProblem>& problems);
+}  // namespace
+
 void derive_shape(Scenario& s, std::vector<core::KeyProblem>& problems) {
+  shape_of(s, problems);
+  if (field::is_polygon(s.field) && s.accounting == plan::Accounting::fractional)
+    problems.push_back({"accounting", "is fractional, which counts the closed form's rectangle; a field of another shape is "
+                                      "planned with discrete accounting"});
+}
+
+namespace {
+void shape_of(Scenario& s, std::vector<core::KeyProblem>& problems) {
   auto& f = s.field;
   f.frame = {};
   f.side_names.clear();
+  f.framed_m.clear();
+  f.edge_names.clear();
   const bool angle_given = was_given(s, &plan::PlanDef::driving_angle_deg);
   const bool boundary = !f.boundary_m.empty();
+  const bool parallelogram = f.shape == "parallelogram", trapezoid = f.shape == "trapezoid";
+  if (was_given(s, &field::FieldDef::skew_deg) && !parallelogram)
+    problems.push_back({"field.skew_deg", "is the lean of a parallelogram's sides: give it with field.shape: parallelogram"});
+  if (was_given(s, &field::FieldDef::taper) && !trapezoid)
+    problems.push_back({"field.taper", "is the ratio of a trapezoid's ends: give it with field.shape: trapezoid"});
+  if (boundary && (parallelogram || trapezoid))
+    problems.push_back({"field.shape", "is given with a boundary: give either a shape of length_m and width_m or the boundary"});
   if (!boundary) {
     // A rectangle given by its sides runs its passes along length_m.
     if (angle_given && std::fmod(std::abs(s.plan.driving_angle_deg - 90.0), 180.0) != 0.0)
@@ -55,6 +78,28 @@ void derive_shape(Scenario& s, std::vector<core::KeyProblem>& problems) {
                           fmt::format("is {:g}°, but a field given by length_m and width_m runs its passes along length_m "
                                       "(90°): for passes along width_m swap the two, or give the field as field.boundary_m",
                                       s.plan.driving_angle_deg)});
+    if (parallelogram || trapezoid) {
+      // In the frame: the near end on y = 0, the far one on y = L, both across the passes.
+      const double W = f.width_m, L = f.length_m;
+      field::Polygon v;
+      if (parallelogram) {
+        const double lean = L * std::tan(f.skew_deg * std::numbers::pi / 180.0);
+        v = {{0, 0}, {W, 0}, {W + lean, L}, {lean, L}};
+      } else {
+        const double near = 2 * W / (1 + f.taper), far = f.taper * near;
+        v = {{-near / 2, 0}, {near / 2, 0}, {far / 2, L}, {-far / 2, L}};
+      }
+      const double x0 = std::min({v[0].x(), v[1].x(), v[2].x(), v[3].x()});
+      for (auto& p : v) p.x() -= x0;
+      const field::FramedBoundary framed = field::frame_boundary(v, 90.0);
+      if (framed.rectangle) return;  // no lean, no taper: the rectangle itself
+      if (framed.width_m > field::kMaxBoundaryExtentM)
+        problems.push_back({parallelogram ? "field.skew_deg" : "field.taper",
+                            fmt::format("makes the field {:.6g} m wide across the passes; it may be at most {:g} m", framed.width_m,
+                                        field::kMaxBoundaryExtentM)});
+      else
+        f.framed_m = framed.vertices, f.edge_names = framed.edge_names;
+    }
     return;
   }
   const std::size_t before = problems.size();
@@ -72,13 +117,6 @@ void derive_shape(Scenario& s, std::vector<core::KeyProblem>& problems) {
   const double angle = angle_given ? s.plan.driving_angle_deg : field::longest_edge_angle_deg(f.boundary_m);
   const field::FramedBoundary framed = field::frame_boundary(f.boundary_m, angle);
   const char* key = from_file ? kBoundaryFile : kBoundaryM;
-  if (!framed.rectangle) {
-    problems.push_back({key, fmt::format("the field is not a rectangle with its sides along and across passes at {:g}° (within "
-                                         "{:g} m): tillsim plans such rectangles only, so far; its methods on other shapes "
-                                         "are not built yet",
-                                         framed.frame.driving_angle_deg, field::kRectangleToleranceM)});
-    return;
-  }
   if (std::max(framed.width_m, framed.length_m) > field::kMaxBoundaryExtentM) {
     problems.push_back({key, fmt::format("the field is {:.6g} m × {:.6g} m in its frame; a side may be at most {:g} m", framed.width_m,
                                          framed.length_m, field::kMaxBoundaryExtentM)});
@@ -88,6 +126,9 @@ void derive_shape(Scenario& s, std::vector<core::KeyProblem>& problems) {
   f.length_m = framed.length_m;
   f.frame = framed.frame;
   f.side_names = framed.side_names;
+  // Not its frame's rectangle: planned as the polygon it is.
+  if (!framed.rectangle) f.framed_m = framed.vertices, f.edge_names = framed.edge_names;
 }
+}  // namespace
 
 }  // namespace tillsim::scenario::detail

@@ -372,6 +372,13 @@ std::vector<Key> make_keys() {
   k.push_back(string_key(TILLSIM_KEY(field.boundary_file), fmt::format("must be a file's path, of at most {} bytes", kMaxTextBytes),
                          [](std::string_view t) { return !t.empty() && t.size() <= kMaxTextBytes && !core::first_invalid_utf8(t); }));
   k.back().applies = [](const Scenario& s) { return !s.field.boundary_file.empty(); };
+  // A parametric shape of length_m and width_m; echoed only when it is not the rectangle.
+  k.push_back(choice(TILLSIM_KEY(field.shape), std::vector<std::string>{"rectangle", "parallelogram", "trapezoid"}));
+  k.back().applies = [](const Scenario& s) { return s.field.shape != "rectangle"; };
+  k.push_back(number(TILLSIM_KEY(field.skew_deg), Bound::any, 80));
+  k.back().applies = [](const Scenario& s) { return was_given(s, &field::FieldDef::skew_deg); };
+  k.push_back(number(TILLSIM_KEY(field.taper), Bound::positive, 100));
+  k.back().applies = [](const Scenario& s) { return was_given(s, &field::FieldDef::taper); };
   k.push_back(text(TILLSIM_KEY(field.boundary_feature)));
   k.back().applies = [](const Scenario& s) { return !s.field.boundary_feature.empty(); };
   k.push_back(text(TILLSIM_KEY(field.crs)));

@@ -26,6 +26,13 @@ struct FieldDef {
   /// The field as a polygon instead of length_m × width_m: `field.boundary_m`, or what
   /// `field.boundary_file` held, in local metres (see boundary_origin_m). Empty: the rectangle.
   Polygon boundary_m;
+  /// A parametric shape of length_m and width_m instead of the rectangle: `parallelogram` (its
+  /// ends, width_m wide, across the passes, its sides leaning skew_deg from them) or `trapezoid`
+  /// (ends across the passes, the far one `taper` times the near one, mean width width_m); either
+  /// way the area is width_m · length_m.
+  std::string shape = "rectangle";
+  double skew_deg = 0.0;
+  double taper = 1.0;
   std::string boundary_file;     ///< a vector file GDAL reads, relative to the scenario file
   std::string boundary_feature;  ///< the feature of that file whose `name` is this; empty: the first polygon
   std::string crs;               ///< the CRS the file's boundary is projected to; empty: its centroid's UTM zone
@@ -38,6 +45,11 @@ struct FieldDef {
   /// north, west of the frame) as edges of the given boundary. Identity and empty otherwise.
   Frame frame;
   std::vector<std::string> side_names;
+  /// Derived too: a boundary or shape that is not the rectangle width_m × length_m of its frame, in
+  /// the frame (passes along y), its vertices as given, and each edge's name "edge K (D)". Empty:
+  /// the field is the rectangle.
+  Polygon framed_m;
+  std::vector<std::string> edge_names;
 };
 
 /// The field length_m × width_m with headlands of headland_m, every other key at its default.
@@ -57,6 +69,13 @@ struct Rect {
 
 /// The whole field.
 [[nodiscard]] inline Rect bounds(const FieldDef& f) { return {0.0, 0.0, f.width_m, f.length_m}; }
+
+/// The field is a polygon other than its frame's rectangle (FieldDef::framed_m).
+[[nodiscard]] inline bool is_polygon(const FieldDef& f) { return !f.framed_m.empty(); }
+/// The field's bounding box in its frame: the rectangle's, or the polygon's.
+[[nodiscard]] Rect extent(const FieldDef& f);
+/// The field's area, m².
+[[nodiscard]] double area_m2(const FieldDef& f);
 
 /// A field's boundary, its bunds: a simple polygon, counter-clockwise in the field frame (given
 /// either way, it is turned), each edge named. Edge k runs from vertex k to vertex k + 1.
@@ -91,7 +110,8 @@ class Boundary {
 
 /// The field's boundary: the rectangle (0,0), (W,0), (W,L), (0,L), its edges 0 south (y = 0), 1
 /// east (x = W), 2 north (y = L), 3 west (x = 0); the two ends of the passes are south and north.
-/// A field given by its boundary names them by its own edges (FieldDef::side_names).
+/// A field given by its boundary names them by its own edges (FieldDef::side_names); a polygon
+/// field is its framed polygon, its edges named as given (FieldDef::edge_names).
 [[nodiscard]] Boundary boundary(const FieldDef& f);
 
 /// Number of strips of width `strip_m` that cover `extent_m`: rounded up (`ceil`, the last strip

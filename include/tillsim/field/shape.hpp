@@ -71,6 +71,8 @@ struct FramedBoundary {
   /// "edge K (D)": K the given edge that lies along it (the longest, where several do) and D the
   /// compass direction it faces, taking the boundary's +y as north.
   std::vector<std::string> side_names;
+  /// Every edge's name, "edge K (D)", D the compass direction it faces (any shape).
+  std::vector<std::string> edge_names;
 };
 
 /// The boundary in the frame of passes at `driving_angle_deg` (any real; taken modulo 180).

@@ -106,6 +106,10 @@ struct Breakdown {
 /// where a quarter arc of r lands on `to`'s line, the arc, then along that line (reversing where
 /// `to` lies behind) to `to`. Empty unless the headings differ by ±90°.
 [[nodiscard]] std::optional<Path> quarter_turn(const Pose& from, const Pose& to, double radius_m);
+/// The same manoeuvre for any change of heading but none and a half turn: on (or back) to where an
+/// arc of r turning that way lands on `to`'s line, the arc, then along that line to `to`. Empty
+/// when the headings are (within 1e-6 rad) the same or opposite.
+[[nodiscard]] std::optional<Path> corner_turn(const Pose& from, const Pose& to, double radius_m);
 /// A lane change to a pose with the same heading: forward on two opposite arcs, each turning at
 /// most `max_angle_rad` (of radius r or more), onto `to`'s line, then straight along it to `to`.
 /// A small angle keeps the machine's ends from swinging wider than the lane it moves into. Empty

@@ -15,6 +15,7 @@
 namespace tillsim::plan {
 
 class Planner;
+class ShapePlanner;
 
 /// Where the inner block lies: between the headlands at the two ends of the passes (the headland
 /// methods work the full width there), or inside a ring of headland all round (the ring methods).
@@ -30,6 +31,9 @@ class PeripheralMethod {
   /// Works the periphery: asks the planner for blocks of passes, reverse runs and rings, which it
   /// turns into operations under the plan's accounting. May call Planner::infeasible.
   virtual void plan_periphery(Planner& p) const = 0;
+  /// Works the periphery of a field that is not a rectangle. The default refuses: the method is
+  /// not built for such fields.
+  virtual void plan_shape_periphery(ShapePlanner& p) const;
 };
 
 /// One order of the passes of a block worked in lands.

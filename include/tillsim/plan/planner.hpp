@@ -140,4 +140,31 @@ class Planner {
   Plan& plan_;
 };
 
+/// What a peripheral method asks of the planner on a field that is not a rectangle (a polygon in
+/// its frame, the passes along y). Its sides are its runs of edges that turn by less than 1e-6
+/// rad; its end bands are `field.headland_m` wide inside each side within 45° of across the passes
+/// (the sides the passes end on), in the boundary's order. Strips of a band are stacked from its
+/// side, the implement's width apart; a band's strip may be cut in pieces by the shape.
+class ShapePlanner {
+ public:
+  virtual ~ShapePlanner() = default;
+  [[nodiscard]] virtual const PlanInput& shape_input() const = 0;
+  [[nodiscard]] virtual std::size_t end_bands() const = 0;
+  /// Works end band k's strips by passes along its side, one land with turns between them, each
+  /// piece short of its two ends by `corner_m`; a piece no longer than 2·corner_m is left to
+  /// band_reverse_runs.
+  virtual void band_strips(std::size_t k, double corner_m, int section) = 0;
+  /// Reverse runs on every piece of band k's strips, facing away from the piece's ends: the
+  /// `corner_m` at each end (what band_strips left), or with corner_m = 0 each half from the
+  /// middle (back plowing).
+  virtual void band_reverse_runs(std::size_t k, double corner_m, route::Part part, int section) = 0;
+  /// Laps of the headland all round from the outside in, counter-clockwise: each side's run from
+  /// the bund behind it to the headland's inner line ahead at a convex corner (the pinwheel), or to
+  /// the lap's own corner at a reflex one; a corner manoeuvre between runs, its reverse distance
+  /// `corner_reverse_m(d)` for the lap d from the bund.
+  virtual void ring_with_corners(const std::function<double(double d)>& corner_reverse_m) = 0;
+  /// The method cannot work this field: planning stops, and build_plan says why.
+  [[noreturn]] virtual void refuse(core::Subject subject, std::string reason) const = 0;
+};
+
 }  // namespace tillsim::plan

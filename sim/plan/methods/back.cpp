@@ -29,6 +29,11 @@ class Back final : public PeripheralMethod {
                         1});
     }
   }
+
+  void plan_shape_periphery(ShapePlanner& p) const override {
+    // Each band split at the middle of each strip, each half reverse-plowed from there.
+    for (std::size_t k = 0; k < p.end_bands(); ++k) p.band_reverse_runs(k, 0.0, route::Part::back_half, static_cast<int>(k) + 1);
+  }
 };
 
 }  // namespace

@@ -46,6 +46,19 @@ class Mixed final : public PeripheralMethod {
                         "headland corners"});
     }
   }
+
+  void plan_shape_periphery(ShapePlanner& p) const override {
+    const double l = p.shape_input().field.headland_m;
+    if (p.shape_input().plan.mixed_headland_strips != 2)
+      p.refuse(core::Subject::of(&PlanDef::mixed_headland_strips),
+               "is 1, the paper's accounting of its rectangle; a field of another shape is worked whole (2)");
+    // Each band as the rectangle's headland: its middle by passes along its side, the l at each end
+    // (where those passes turn) reverse-plowed.
+    for (std::size_t k = 0; k < p.end_bands(); ++k) {
+      p.band_strips(k, l, static_cast<int>(k) + 1);
+      p.band_reverse_runs(k, l, Part::headland_corner, static_cast<int>(k) + 1);
+    }
+  }
 };
 
 }  // namespace

@@ -29,6 +29,12 @@ class SemiContinuous final : public PeripheralMethod {
     ring.corner_reverse_m = [=](double d) { return physical ? d + r : l; };
     p.ring(ring);
   }
+
+  void plan_shape_periphery(ShapePlanner& p) const override {
+    const double l = p.shape_input().field.headland_m, r = p.shape_input().tractor.min_turn_radius_m;
+    const bool physical = p.shape_input().plan.corner_distance == CornerDistance::physical;
+    p.ring_with_corners([=](double d) { return physical ? d + r : l; });
+  }
 };
 
 }  // namespace

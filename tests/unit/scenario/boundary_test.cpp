@@ -119,11 +119,13 @@ TEST(Boundary, EveryBadBoundaryIsALocatedError) {
        "s.yaml:2:24: field.boundary_m: the boundary encloses 0.125 m²; a field must have at least 1 m² (are its vertices on one line?)"},
       {"width_m: 50, boundary_m: [[0, 0], [50, 0], [50, 200], [0, 200]]",
        "s.yaml:2:24: field.width_m: is given with a boundary: give either the rectangle (length_m and width_m) or the boundary"},
-      // A trapezoid is a valid field that the planners cannot work yet: said so, not guessed at. Its
-      // longest edge, the slanted one (√(10² + 200²) = 200.25 m), sets the driving direction,
-      // atan2(200, -10) = 92.8624°.
-      {"boundary_m: [[0, 0], [60, 0], [50, 200], [0, 200]]",
-       "s.yaml:2:24: field.boundary_m: the field is not a rectangle with its sides along and across passes at 92.8624° (within 0.001 m): tillsim plans such rectangles only, so far; its methods on other shapes are not built yet"},
+      // A parametric shape is of length_m and width_m, not of a boundary; its own keys need it.
+      {"shape: trapezoid, boundary_m: [[0, 0], [60, 0], [50, 200], [0, 200]]",
+       "s.yaml:2:24: field.shape: is given with a boundary: give either a shape of length_m and width_m or the boundary"},
+      {"length_m: 200, width_m: 50, skew_deg: 10",
+       "s.yaml:2:52: field.skew_deg: is the lean of a parallelogram's sides: give it with field.shape: parallelogram"},
+      {"length_m: 200, width_m: 50, shape: parallelogram, taper: 0.5",
+       "s.yaml:2:74: field.taper: is the ratio of a trapezoid's ends: give it with field.shape: trapezoid"},
   };
   for (const auto& [field, expected] : cases) EXPECT_EQ(testing::diagnostics(paper(field)), std::vector<std::string>{expected}) << field;
 }

@@ -1,0 +1,436 @@
+// The planner of a field that is not a rectangle: the polygon in its frame (passes along y), its
+// inner area cut into cells that each line of passes crosses once, worked in lands; its periphery
+// by the method's plan_shape_periphery; its coverage measured on the strips worked, not counted.
+// Passes and runs are placed as the paper places them (the implement on its line): the clearance
+// check then says where the machine leaves the field.
+#include "tillsim/plan/shape_areas.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "planner_base.hpp"
+#include "tillsim/plan/planner.hpp"
+
+namespace tillsim::plan {
+
+namespace {
+
+using Eigen::Vector2d;
+using field::Region;
+using route::OpKind;
+using route::Part;
+
+double cross(const Vector2d& a, const Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+/// Where the lines p + s·u and q + t·v meet (they are not parallel: the sides turn).
+Vector2d meet(const Vector2d& p, const Vector2d& u, const Vector2d& q, const Vector2d& v) {
+  return p + u * (cross(q - p, v) / cross(u, v));
+}
+
+}  // namespace
+
+std::vector<Side> sides(const field::Boundary& b) {
+  const std::size_t n = b.size();
+  auto dir = [&](std::size_t k) { return Vector2d((b[k + 1] - b[k]).normalized()); };
+  std::vector<std::size_t> corners;  // where the boundary turns
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vector2d t0 = dir(k + n - 1), t1 = dir(k);
+    if (std::abs(cross(t0, t1)) > 1e-6 || t0.dot(t1) < 0) corners.push_back(k);
+  }
+  std::vector<Side> out;
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    const std::size_t next = corners[(i + 1) % corners.size()];
+    Side s;
+    s.first_edge = corners[i];
+    s.edges = (next + n - corners[i]) % n;
+    s.a = b[corners[i]];
+    s.b = b[next];
+    s.along = (s.b - s.a).normalized();
+    s.inward = Vector2d(-s.along.y(), s.along.x());
+    s.reflex_at_a = b.reflex(corners[i]);
+    out.push_back(s);
+  }
+  for (std::size_t i = 0; i < out.size(); ++i) out[i].reflex_at_b = out[(i + 1) % out.size()].reflex_at_a;
+  return out;
+}
+
+ShapeAreas shape_areas(const field::FieldDef& f, InnerBlock inner) {
+  const field::Boundary b = field::boundary(f);
+  ShapeAreas out;
+  out.field = Region(b.vertices());
+  const double l = f.headland_m;
+  if (inner == InnerBlock::inside_ring) {
+    out.inner = out.field.inset(l);
+    return out;
+  }
+  // A band is its side swept along the passes, inward, so far that it is l wide across the side:
+  // the passes that end on the side end on the band's inner line.
+  std::vector<Region> areas;
+  const std::vector<Side> all = sides(b);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const Side& s = all[i];
+    if (std::abs(s.along.x()) < std::abs(s.along.y())) continue;  // more than 45° from across the passes
+    const Vector2d sweep(0.0, (s.inward.y() > 0 ? 1.0 : -1.0) * l / std::abs(s.inward.y()));
+    out.bands.push_back({i, out.field.intersection(Region(field::Polygon{s.a, s.b, s.b + sweep, s.a + sweep}))});
+    areas.push_back(out.bands.back().area);
+  }
+  out.inner = out.field.minus(Region::union_of(areas));
+  return out;
+}
+
+namespace detail {
+namespace {
+
+/// A piece of a line of passes or strips: at `c` across, from s0 to s1 along.
+struct Piece {
+  double c = 0, s0 = 0, s1 = 0;
+  int slot = 0;  ///< its place across, counted from the low edge (whole slots are b apart)
+  double width = 0;
+  int section = 0;
+};
+
+/// The axes a band of pieces is laid out on: p(c, s) = origin + c·across + s·along.
+struct Axes {
+  Vector2d origin{0, 0}, across{1, 0}, along{0, 1};
+  [[nodiscard]] Vector2d at(double c, double s) const { return origin + c * across + s * along; }
+};
+
+/// The intervals common to two sorted lists of intervals.
+std::vector<std::pair<double, double>> common(const std::vector<std::pair<double, double>>& a,
+                                              const std::vector<std::pair<double, double>>& b) {
+  std::vector<std::pair<double, double>> out;
+  std::size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    const double lo = std::max(a[i].first, b[j].first), hi = std::min(a[i].second, b[j].second);
+    if (hi > lo) out.emplace_back(lo, hi);
+    (a[i].second < b[j].second ? i : j) += 1;
+  }
+  return out;
+}
+
+class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
+ public:
+  ShapePlannerImpl(const PlanInput& in, Plan& plan, const timing::TimeModel& model, const InnerPattern& pattern,
+                   const PeripheralMethod& method)
+      : PlannerBase(in, plan, model, pattern),
+        boundary_(field::boundary(in.field)),
+        sides_(sides(boundary_)),
+        areas_(shape_areas(in.field, method.inner_block())),
+        near_(areas_.field.inset(-in.field.headland_m)) {
+    place_by_reach_alone();
+  }
+
+  // The rectangle's requests have no meaning here: a method asks them of a rectangle only.
+  void inner_block(const field::Rect&) override { not_a_rectangle(); }
+  void pass_block(const PassBlock&) override { not_a_rectangle(); }
+  void reverse_strips(const ReverseStrips&) override { not_a_rectangle(); }
+  double centred_runs(const CentredRuns&) override { not_a_rectangle(); }
+  double ring(const Ring&) override { not_a_rectangle(); }
+  double innermost_lap_m(double) const override { not_a_rectangle(); }
+
+  [[nodiscard]] const PlanInput& shape_input() const override { return in_; }
+  [[nodiscard]] std::size_t end_bands() const override { return areas_.bands.size(); }
+  [[noreturn]] void refuse(core::Subject subject, std::string reason) const override { infeasible(subject, std::move(reason)); }
+
+  /// The inner area in cells of lands.
+  void shape_inner_block() {
+    const Region& inner = areas_.inner;
+    const auto [lo, hi] = inner.bounds();
+    if (inner.empty() || inner.area_m2() < 1e-6)
+      infeasible(core::Subject::of(&field::FieldDef::headland_m),
+                 fmt::format("leaves no inner area: headlands of {:g} m cover the whole field", headland_m()));
+    const double across = hi.x() - lo.x();
+    const int passes = strips(across);
+    const Axes axes{{lo.x(), 0.0}, {1, 0}, {0, 1}};
+    // A pass runs while its cut touches the inner area (its centre in the area swept half a cut
+    // across): the area is covered whole, a cut reaching into the headland there, which is worked
+    // again; and while its centre is inside the field (beside a side that leans, the cut may
+    // reach over it: the clearance check says so, the area notes measure it).
+    const Region reach = inner.swept({std::min(b_, across) / 2, 0.0});
+    std::vector<std::vector<Piece>> cells;
+    std::vector<std::pair<std::size_t, Piece>> open;  // the cells the last line of passes continued
+    for (int j = 0; j < passes; ++j) {
+      // Slot j's pass at (j + ½)b; a last strip narrower than b is worked with the implement's edge
+      // on the area's edge, as on a rectangle.
+      const double c = (j + 1) * b_ <= across + 1e-9 ? (j + 0.5) * b_ : std::max(across - b_ / 2, across / 2);
+      const double width = std::min(b_, across);
+      auto along = [&](const Region& area, double x) {
+        std::vector<std::pair<double, double>> at;
+        for (const auto& s : area.clip(axes.at(x, lo.y() - 1), axes.at(x, hi.y() + 1))) at.emplace_back(s.from.y(), s.to.y());
+        return at;
+      };
+      const std::vector<std::pair<double, double>> span = common(along(reach, c), along(areas_.field, c));
+      std::vector<std::pair<std::size_t, Piece>> now;
+      for (const auto& [y0, y1] : span) {
+        if (y1 - y0 < 1e-6) continue;
+        const Piece p{c, y0, y1, j, width, 0};
+        // It continues a cell when it overlaps one piece of the last line that overlaps it alone,
+        // and the turn between them stays within field.headland_m of the field.
+        std::optional<std::size_t> cell;
+        int overlapping = 0;
+        for (const auto& [k, q] : open)
+          if (y0 < q.s1 && q.s0 < y1) ++overlapping, cell = k;
+        if (overlapping == 1) {
+          const Piece& q = cells[*cell].back();
+          const int shared = static_cast<int>(std::count_if(span.begin(), span.end(), [&](const auto& r) { return r.first < q.s1 && q.s0 < r.second; }));
+          if (shared != 1 || !joinable(axes, q, p)) cell.reset();
+        } else {
+          cell.reset();
+        }
+        if (!cell) cell = cells.size(), cells.emplace_back();
+        cells[*cell].push_back(p);
+        now.emplace_back(*cell, p);
+      }
+      open = std::move(now);
+    }
+    int section = 1;
+    int pieces = 0;
+    for (auto& cell : cells) {
+      // Slots counted within the cell, for the inner pattern's lands.
+      const int first = cell.front().slot;
+      std::vector<Piece> ordered;
+      int lands = 0;
+      for (const auto& [slot, land] : pattern_.order(static_cast<int>(cell.size()), n_)) {
+        Piece p = cell[static_cast<std::size_t>(slot)];
+        p.slot = p.slot - first;
+        p.section = section + land;
+        lands = std::max(lands, land + 1);
+        ordered.push_back(p);
+      }
+      work_pieces(axes, ordered, Part::inner);
+      section += lands;
+      pieces += static_cast<int>(cell.size());
+    }
+    plan_.inner_passes = pieces;
+  }
+
+  void band_strips(std::size_t k, double corner_m, int section) override {
+    const auto [axes, lines] = band_lines(k);
+    std::vector<Piece> middle;
+    for (const auto& piece : lines)
+      if (piece.s1 - piece.s0 > 2 * corner_m + 1e-9) {
+        Piece m = piece;
+        m.s0 += corner_m, m.s1 -= corner_m, m.section = section;
+        middle.push_back(m);
+      }
+    work_pieces(axes, middle, Part::headland_strip);
+  }
+
+  void band_reverse_runs(std::size_t k, double corner_m, Part part, int section) override {
+    const auto [axes, lines] = band_lines(k);
+    const Vector2d u = axes.along;
+    const double forward = std::atan2(u.y(), u.x()), back = std::atan2(-u.y(), -u.x());
+    // First every strip's run at the pieces' far ends (facing back), then at their near ends.
+    for (const bool far_end : {true, false})
+      for (const auto& p : lines) {
+        const bool halves = corner_m <= 0 || p.s1 - p.s0 <= 2 * corner_m + 1e-9;
+        const double mid = (p.s0 + p.s1) / 2;
+        const double from = halves ? mid : far_end ? p.s1 - corner_m : p.s0 + corner_m;
+        const double run = halves ? (p.s1 - p.s0) / 2 : corner_m;
+        reverse_run(axes.at(p.c, from), far_end ? back : forward, run, p.width, part, section, 1.0);
+      }
+  }
+
+  void ring_with_corners(const std::function<double(double d)>& corner_reverse_m) override {
+    const double l = headland_m();
+    const int laps = strips(l);
+    const std::size_t n = sides_.size();
+    auto line = [&](std::size_t i, double off) { return sides_[i % n].a + off * sides_[i % n].inward; };
+    // Each lap's runs; the first lap starts at the run nearest where the inner block ended.
+    std::size_t start = 0;
+    bool first = true;
+    for (int k = 1; k <= laps; ++k) {
+      const double d = strip_centre(k - 1, l), width = std::min(b_, l - (k - 1) * b_);
+      std::vector<std::pair<Vector2d, Vector2d>> runs;
+      for (std::size_t i = 0; i < n; ++i) {
+        const Side& s = sides_[i];
+        const Side& before = sides_[(i + n - 1) % n];
+        const Side& after = sides_[(i + 1) % n];
+        const Vector2d from = meet(line(i, d), s.along, line(i + n - 1, s.reflex_at_a ? d : 0.0), before.along);
+        const Vector2d to = meet(line(i, d), s.along, line(i + 1, s.reflex_at_b ? d : l), after.along);
+        if ((to - from).dot(s.along) <= 1e-6)
+          infeasible(core::Subject::of(&field::FieldDef::headland_m),
+                     fmt::format("is too wide for {}: its lap {:g} m from the bund has no run along it",
+                                 boundary_.edge_name(s.first_edge), d));
+        runs.emplace_back(from, to);
+      }
+      if (k == 1 && has_pos_) {
+        double best = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < n; ++i)
+          if (const double away = (runs[i].first - pos_.p).norm(); away < best - 1e-9) best = away, start = i;
+      }
+      for (std::size_t m = 0; m < n; ++m) {
+        const std::size_t i = (start + m) % n;
+        const auto& [from, to] = runs[i];
+        Pass run = work(from, to, width, Part::ring, 0, k);
+        if (!first) {
+          // The corner manoeuvre at any angle, as driven: on to where an arc of r turning onto the
+          // next run's line lands on it, then along the line to where it starts (backing where it
+          // lies behind).
+          Operation c = make(OpKind::corner, Part::ring_corner, pos_.p, from, pos_.heading_rad, 1.0, 0, k);
+          c.paper.corner_reverse_m = corner_reverse_m(d);
+          if (paths_) {
+            auto p = path::corner_turn(at_, run.driven.start, r_);
+            c.path = p ? *std::move(p) : path::transfer(at_, run.driven.start, r_);
+          }
+          add(std::move(c), run.op.heading_rad, Driven{at_, run.driven.start});
+        }
+        first = false;
+        add(std::move(run));
+      }
+    }
+  }
+
+  /// Measures what the strips worked cover: the plan's notes of the field's area left unplowed
+  /// and worked twice are what the geometry gives, exactly (to GEOS's precision).
+  void shape_finish() {
+    std::vector<Region> strips;
+    double worked = 0.0;
+    for (const auto& op : plan_.ops) {
+      if (op.worked_width_m <= 0) continue;
+      const Vector2d u(std::cos(op.heading_rad), std::sin(op.heading_rad));
+      if (op.kind == OpKind::work) strips.push_back(Region::strip(op.start, op.end, op.worked_width_m));
+      else if (op.kind == OpKind::reverse) strips.push_back(Region::strip(op.start - op.paper.length_m * u, op.start, op.worked_width_m));
+      else continue;
+      worked += op.worked_area_m2();
+    }
+    const Region covered = Region::union_of(strips);
+    const double field_m2 = areas_.field.area_m2(), inside_m2 = covered.intersection(areas_.field).area_m2();
+    const double beyond_m2 = covered.area_m2() - inside_m2;
+    if (const double gap = field_m2 - inside_m2; gap > 1e-6) {
+      const Region left = areas_.field.minus(covered);
+      std::size_t pieces = 0;
+      double largest = 0.0;
+      Vector2d where{0, 0};
+      for (const auto& [ring, holes, a] : left.polygons()) {
+        if (a < 1e-4) continue;  // slivers of rounding where strips abut
+        ++pieces;
+        if (a > largest) {
+          largest = a, where = Vector2d::Zero();
+          for (const auto& v : ring) where += v / static_cast<double>(ring.size());
+        }
+      }
+      unplowed(gap, [&] {
+        return fmt::format("{} piece{} of the field no strip covers, the largest {:.2f} m² about ({:.1f}, {:.1f}) in the field "
+                           "frame: where passes end on lines at an angle to them, at corners that are not right angles, "
+                           "beside sides the passes run along at an angle, and where a band's strips stop short of "
+                           "its ends (measured on the strips as worked)",
+                           pieces, pieces == 1 ? "" : "s", largest, where.x(), where.y());
+      });
+    }
+    if (const double twice = worked - inside_m2; twice > 1e-6)
+      plowed_twice(twice, [&] {
+        return fmt::format("strips overlap where passes end on lines at an angle to them, at corners, and where a last strip "
+                           "is worked with the whole implement{} (measured on the strips as worked)",
+                           beyond_m2 > 1e-6 ? fmt::format("; {:.2f} m² of it is the implement beyond the boundary, beside sides "
+                                                          "that lean and at corners sharper than a right angle", beyond_m2)
+                                            : std::string());
+      });
+  }
+
+ private:
+  using Operation = route::Operation;
+
+  [[noreturn]] void not_a_rectangle() const {
+    infeasible(core::Subject::of(&PlanDef::peripheral), "the method asked for a rectangle's operations on a field of another shape");
+  }
+
+  /// Whether a turn from piece a to the next line's piece b, at either end, is one a headland
+  /// holds: neither line extended by more than field.headland_m to where it begins, and the
+  /// extensions and the way across within field.headland_m of the field.
+  [[nodiscard]] bool joinable(const Axes& ax, const Piece& a, const Piece& b) const {
+    if (std::abs(a.s1 - b.s1) > headland_m() || std::abs(a.s0 - b.s0) > headland_m()) return false;
+    for (const bool high : {true, false}) {
+      const double s = high ? std::max(a.s1, b.s1) : std::min(a.s0, b.s0);
+      const Vector2d pa = ax.at(a.c, high ? a.s1 : a.s0), pb = ax.at(b.c, high ? b.s1 : b.s0);
+      for (const auto& [p, q] : {std::pair{pa, ax.at(a.c, s)}, std::pair{pb, ax.at(b.c, s)}, std::pair{ax.at(a.c, s), ax.at(b.c, s)}})
+        if ((q - p).norm() > 1e-9) {
+          const auto in = near_.clip(p, q);
+          if (in.size() != 1 || (in[0].from - p).norm() > 1e-6 || (in[0].to - q).norm() > 1e-6) return false;
+        }
+    }
+    return true;
+  }
+
+  /// Works pieces in order, alternating their direction, a turn between consecutive ones at the
+  /// end where the further of the two ends lies (each extended to it by a transfer).
+  void work_pieces(const Axes& ax, const std::vector<Piece>& pieces, Part part) {
+    auto pass_of = [&](std::size_t i) {
+      const Piece& p = pieces[i];
+      const bool up = i % 2 == 0;
+      return work(ax.at(p.c, up ? p.s0 : p.s1), ax.at(p.c, up ? p.s1 : p.s0), p.width, part, p.section, 0);
+    };
+    std::optional<Pass> next;  // made before the turn to it, so that the turn is driven to where it starts
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+      const Piece& p = pieces[i];
+      const bool up = i % 2 == 0;
+      Pass pass = next ? std::move(*next) : pass_of(i);
+      const double heading = pass.op.heading_rad;
+      add(std::move(pass));
+      if (i + 1 == pieces.size()) break;
+      next = pass_of(i + 1);
+      const Piece& q = pieces[i + 1];
+      const double s = up ? std::max(p.s1, q.s1) : std::min(p.s0, q.s0);
+      // Whole slots b apart: |Δslot|·b exactly (the turn-type rule compares intervals with 2r).
+      const double interval = p.width == b_ && q.width == b_ && std::abs(q.c - p.c - (q.slot - p.slot) * b_) < 1e-6
+                                  ? std::abs(q.slot - p.slot) * b_
+                                  : std::abs(q.c - p.c);
+      // The paper's turn where the further end lies, the straights to it transfers; as driven, the
+      // turn from where the implement lifted to where it is lowered, the offset along the passes
+      // in its path.
+      add_turn(ax.at(p.c, s), ax.at(q.c, s), heading, interval, part, p.section, 1.0, next->driven.start);
+    }
+  }
+
+  /// End band k's strips, stacked from its side, in pieces along it.
+  [[nodiscard]] std::pair<Axes, std::vector<Piece>> band_lines(std::size_t k) const {
+    const EndBand& band = areas_.bands.at(k);
+    const Side& s = sides_[band.side];
+    const Axes ax{s.a, s.inward, s.along};
+    const double l = headland_m(), reach = (s.b - s.a).norm() + 2 * l + 1.0;
+    std::vector<Piece> out;
+    const int n = strips(l);
+    for (int j = 0; j < n; ++j) {
+      const double c = strip_centre(j, l);
+      for (const auto& seg : band.area.clip(ax.at(c, -reach), ax.at(c, 2 * reach))) {
+        const double s0 = (seg.from - s.a).dot(s.along), s1 = (seg.to - s.a).dot(s.along);
+        if (s1 - s0 > 1e-6) out.push_back({c, s0, s1, j, std::min(b_, l - j * b_), 0});
+      }
+    }
+    return {ax, out};
+  }
+
+  field::Boundary boundary_;
+  std::vector<Side> sides_;
+  ShapeAreas areas_;
+  Region near_;  ///< the field grown by field.headland_m: where a turn between two lines of a cell may go
+};
+
+}  // namespace
+
+std::optional<Infeasible> plan_shape(const PlanInput& in, Plan& plan, const timing::TimeModel& model, const InnerPattern& pattern,
+                                     const PeripheralMethod& method) {
+  if (in.accounting != Accounting::discrete)
+    return Infeasible{core::Subject::of(&field::FieldDef::shape),
+                      "fractional accounting counts the closed form's rectangle; a field of another shape is planned "
+                      "with discrete accounting"};
+  try {
+    ShapePlannerImpl p(in, plan, model, pattern, method);
+    p.shape_inner_block();
+    method.plan_shape_periphery(p);
+    p.shape_finish();
+  } catch (const PlanStop& stop) {
+    return stop.why;
+  } catch (const std::runtime_error& e) {
+    return Infeasible{core::Subject::of(&field::FieldDef::boundary_m), e.what()};
+  }
+  return std::nullopt;
+}
+
+}  // namespace detail
+}  // namespace tillsim::plan
