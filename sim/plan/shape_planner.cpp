@@ -253,7 +253,7 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
         const Side& after = sides_[(i + 1) % n];
         const Vector2d from = meet(line(i, d), s.along, line(i + n - 1, s.reflex_at_a ? d : 0.0), before.along);
         const Vector2d to = meet(line(i, d), s.along, line(i + 1, s.reflex_at_b ? d : l), after.along);
-        if ((to - from).dot(s.along) <= 1e-6)
+        if (!from.allFinite() || !to.allFinite() || !((to - from).dot(s.along) > 1e-6))
           infeasible(core::Subject::of(&field::FieldDef::headland_m),
                      fmt::format("is too wide for {}: its lap {:g} m from the bund has no run along it",
                                  boundary_.edge_name(s.first_edge), d));

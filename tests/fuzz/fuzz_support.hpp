@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "tillsim/core/diagnostic.hpp"
+#include "tillsim/field/field.hpp"
 #include "tillsim/scenario/echo.hpp"
 #include "tillsim/report/field_map.hpp"
 #include "tillsim/report/report.hpp"
@@ -81,13 +82,17 @@ void expect_documented_errors(F&& f) {
 /// speed, not its correctness, and are left to the loader's own limits.
 inline bool within_budget(const scenario::Scenario& s, bool clearance) {
   const double passes = (s.field.length_m + s.field.width_m) / s.implement.width_m;
-  if (!(passes <= 2000)) return false;
+  // A polygon is cut by GEOS line by line, and its clearance samples every manoeuvre against each
+  // of its edges (no closed form): it costs some hundred times a rectangle of its size.
+  const bool polygon = tillsim::field::is_polygon(s.field);
+  if (!(passes <= (polygon ? 300 : 2000))) return false;
   if (!clearance) return true;
   // Every manoeuvre is swept at step_m: about a turn's length per pass, the turn's size set by the
   // radius, the vehicle and the headland.
   const double turn_m = 8 * (s.tractor.min_turn_radius_m + s.tractor.length_m + s.implement.length_m +
                              s.implement.hitch_offset_m + s.field.headland_m);
-  return passes * turn_m / s.clearance.step_m <= 1e6;  // the 1 ha default: 4·10⁵, 0.05 s in Release
+  const double edges = polygon ? static_cast<double>(s.field.framed_m.size()) : 1.0;
+  return passes * turn_m / s.clearance.step_m * edges <= (polygon ? 5e4 : 1e6);  // the 1 ha default: 4·10⁵, 0.05 s in Release
 }
 
 /// Simulates `s` as `tillsim run` does and renders every output it writes: with the clearance off,
