@@ -140,7 +140,8 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
   /// The inner area in cells of lands.
   void shape_inner_block() {
     const Region& inner = areas_.inner;
-    const auto [lo, hi] = inner.bounds();
+    const auto box = inner.bounds();  // (no structured binding: the lambdas below capture these)
+    const Vector2d lo = box.first, hi = box.second;
     if (inner.empty() || inner.area_m2() < 1e-6)
       infeasible(core::Subject::of(&field::FieldDef::headland_m),
                  fmt::format("leaves no inner area: headlands of {:g} m cover the whole field", headland_m()));
@@ -167,7 +168,7 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
       const std::vector<std::pair<double, double>> span = common(along(reach, c), along(areas_.field, c));
       std::vector<std::pair<std::size_t, Piece>> now;
       for (const auto& [y0, y1] : span) {
-        if (y1 - y0 < 1e-6) continue;
+        if (y1 - y0 < shortest_m()) continue;
         const Piece p{c, y0, y1, j, width, 0};
         // It continues a cell when it overlaps one piece of the last line that overlaps it alone,
         // and the turn between them stays within field.headland_m of the field.
@@ -336,6 +337,10 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
  private:
   using Operation = route::Operation;
 
+  /// The shortest piece the machine can work: lowered with the implement's rear on its start, it
+  /// is lifted with the implement's front on its end. Shorter ones are left (the area notes say so).
+  [[nodiscard]] double shortest_m() const { return std::max(1e-6, reach_.implement_rear_m - reach_.implement_front_m); }
+
   [[noreturn]] void not_a_rectangle() const {
     infeasible(core::Subject::of(&PlanDef::peripheral), "the method asked for a rectangle's operations on a field of another shape");
   }
@@ -399,7 +404,7 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
       const double c = strip_centre(j, l);
       for (const auto& seg : band.area.clip(ax.at(c, -reach), ax.at(c, 2 * reach))) {
         const double s0 = (seg.from - s.a).dot(s.along), s1 = (seg.to - s.a).dot(s.along);
-        if (s1 - s0 > 1e-6) out.push_back({c, s0, s1, j, std::min(b_, l - j * b_), 0});
+        if (s1 - s0 >= shortest_m()) out.push_back({c, s0, s1, j, std::min(b_, l - j * b_), 0});
       }
     }
     return {ax, out};

@@ -1,0 +1,172 @@
+// Fields of other shapes than the rectangle: parallelograms and trapezoids whose inner passes are
+// counted and measured by hand, an L whose lines of passes fall into two cells, a U whose lines
+// are cut in two, and the coverage of random polygons accounted to the last square millimetre.
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "tillsim/run/run.hpp"
+#include "tillsim/scenario/load.hpp"
+
+namespace tillsim::scenario {
+namespace {
+
+using route::OpKind;
+using route::Part;
+
+// The paper's setting (scenarios/paper/default.yaml) with the field left to `field`.
+std::string paper(const std::string& field, const std::string& method = "semi_continuous") {
+  return "schema_version: 1\nfield: {headland_m: 7, " + field +
+         "}\ntractor: {min_turn_radius_m: 2.65}\nimplement: {kind: moldboard_plow, width_m: 0.7, speed_m_s: 1.0}\n"
+         "plan: {peripheral: " + method + "}\n";
+}
+
+std::vector<double> inner_lengths(const plan::Plan& p) {
+  std::vector<double> out;
+  for (const auto& op : p.ops)
+    if (op.kind == OpKind::work && op.part == Part::inner) out.push_back(op.paper.length_m);
+  return out;
+}
+
+int count_of(const std::vector<double>& v, double length_m) {
+  return static_cast<int>(std::count_if(v.begin(), v.end(), [&](double x) { return std::abs(x - length_m) < 1e-6; }));
+}
+
+/// Every operation starts where the one before it ended, facing the same way (as driven).
+void expect_continuous(const plan::Plan& p) {
+  for (std::size_t i = 1; i < p.ops.size(); ++i) {
+    const auto a = p.ops[i - 1].path.end(), b = p.ops[i].path.start();
+    EXPECT_LT((a.p - b.p).norm(), 1e-6) << "#" << i << " " << route::label(p.ops[i - 1]) << " → " << route::label(p.ops[i]);
+    EXPECT_LT(std::abs(std::remainder(a.heading_rad - b.heading_rad, 2 * std::numbers::pi)), 1e-6) << "#" << i;
+  }
+}
+
+/// worked − plowed twice + unplowed = the field's area (the accounting identity).
+void expect_accounted(const run::MethodResult& m, double field_m2) {
+  EXPECT_NEAR(m.area.field_m2, field_m2, 1e-6);
+  EXPECT_NEAR(m.area.worked_m2 - m.area.plowed_twice_m2 + m.area.unplowed_m2, field_m2, 1e-6);
+  for (const auto& n : m.area.plowed_twice) EXPECT_EQ(n.reason.find("not explained"), std::string::npos) << n.reason;
+}
+
+TEST(Shape, AParallelogramsInnerPassesAreCountedAndMeasuredByHand) {
+  // 50 m ends across the passes, 200 m apart, the sides leaning 10°; the ring of 7 m inside it
+  // (semi-continuous). By hand: the inset's ends lie 7 m in (y = 7, 193), 186 m apart; a side
+  // moves l / cos 10° = 7.1081 m across, so an end of the inset is 50 − 2·7.1081 = 35.7838 m wide
+  // and its far end is 186·tan 10° = 32.7971 m further across: the passes span 68.5809 m, in
+  // ⌈68.5809 / 0.7⌉ = 98 lines. A line runs the full 186 m where its cut touches both ends: its
+  // centre within 0.35 m of [32.7971, 35.7838] from the near corner, (j + ½)·0.7 ∈ [32.447,
+  // 36.134]: j = 46…51, six passes.
+  const auto r = run::simulate(load_string(paper("length_m: 200, width_m: 50, shape: parallelogram, skew_deg: 10"), "p.yaml"));
+  const auto& m = r.result();
+  const auto lengths = inner_lengths(m.plan);
+  EXPECT_EQ(lengths.size(), 98u);
+  EXPECT_EQ(count_of(lengths, 186.0), 6);
+  for (const double x : lengths) EXPECT_LE(x, 186.0 + 1e-9);
+  expect_continuous(m.plan);
+  expect_accounted(m, 10000.0);  // the area stays W·L
+}
+
+TEST(Shape, ATrapeziodsInnerPassesAreCountedAndMeasuredByHand) {
+  // Ends of 66.667 m and 33.333 m (taper 0.5, mean 50 m), 200 m apart: each side leans
+  // 16.667/200 (tan φ = 1/12, cos φ = 0.996546). The inset moves a side l / cos φ = 7.0243 m
+  // across: at y = 7 the inner area runs from 7/12 + 7.0243 = 7.6076 m to 59.0591 m, 51.4515 m:
+  // ⌈73.502⌉ = 74 lines. At y = 193 it runs from 23.1076 to 43.5591 m; a line is 186 m long where
+  // its cut touches that end: centre in [23.1076 − 0.35, 43.5591 + 0.35] − 7.6076 =
+  // [15.150, 36.302], (j + ½)·0.7 there: j = 21…51, but j = 21 at 15.05 falls short: j = 22…51, 30.
+  const auto r = run::simulate(load_string(paper("length_m: 200, width_m: 50, shape: trapezoid, taper: 0.5"), "t.yaml"));
+  const auto& m = r.result();
+  const auto lengths = inner_lengths(m.plan);
+  EXPECT_EQ(lengths.size(), 74u);
+  EXPECT_EQ(count_of(lengths, 186.0), 30);
+  expect_continuous(m.plan);
+  expect_accounted(m, 10000.0);
+}
+
+TEST(Shape, AnLsLinesFallIntoTwoCellsJoinedByATransfer) {
+  // A 100 × 60 m block with a 40 × 150 m arm on its west side; the inset by 7 m is the arm
+  // x ∈ [7, 33], y ∈ [7, 143] and the block x ∈ [7, 93], y ∈ [7, 53]: 86 m across, ⌈122.86⌉ = 123
+  // lines. A line is the arm's (136 m) while its cut touches x ≤ 33: centre ≤ 33.35, (j + ½)·0.7
+  // ≤ 26.35, j ≤ 37: 38 of them; the other 85 are the block's (46 m). The arm's last line and the
+  // block's first end 90 m apart: no headland holds that turn, so they are two cells, joined by a
+  // transfer (hand).
+  const auto r = run::simulate(load_string(
+      paper("boundary_m: [[0, 0], [100, 0], [100, 60], [40, 60], [40, 150], [0, 150]]"), "l.yaml"));
+  const auto& m = r.result();
+  const auto lengths = inner_lengths(m.plan);
+  EXPECT_EQ(lengths.size(), 123u);
+  EXPECT_EQ(count_of(lengths, 136.0), 38);
+  EXPECT_EQ(count_of(lengths, 46.0), 85);
+  // Between the first inner pass and the last, one transfer leaves an arm pass for a block pass.
+  int between_cells = 0;
+  const auto& ops = m.plan.ops;
+  for (std::size_t i = 0; i + 1 < ops.size(); ++i)
+    if (ops[i].kind == OpKind::transfer && ops[i].part == Part::inner && i > 0 && ops[i - 1].kind == OpKind::work &&
+        std::abs(ops[i - 1].paper.length_m - 136.0) < 1e-6 && ops[i + 1].kind == OpKind::work &&
+        std::abs(ops[i + 1].paper.length_m - 46.0) < 1e-6)
+      ++between_cells;
+  EXPECT_EQ(between_cells, 1);
+  expect_continuous(m.plan);
+  expect_accounted(m, 100 * 60 + 40 * 90);
+}
+
+TEST(Shape, AUsLinesAcrossItsArmsAreCutInTwoPieces) {
+  // A U: 100 m wide, 100 m deep, a 40 m wide notch 60 m deep in the middle of its top; passes at
+  // 0° (along x). The inset's lines at y ∈ (47, 93) cross the arms x ∈ [7, 23] and [77, 93]:
+  // pieces of 16 m, two a line; below y = 33 a line crosses the whole 86 m (hand).
+  const auto r = run::simulate(load_string(
+      "schema_version: 1\nfield: {headland_m: 7, boundary_m: [[0, 0], [100, 0], [100, 100], [70, 100], [70, 40], [30, 40], "
+      "[30, 100], [0, 100]]}\ntractor: {min_turn_radius_m: 2.65}\nimplement: {kind: moldboard_plow, width_m: 0.7, "
+      "speed_m_s: 1.0}\nplan: {peripheral: semi_continuous, driving_angle_deg: 0}\n",
+      "u.yaml"));
+  const auto& m = r.result();
+  const auto lengths = inner_lengths(m.plan);
+  EXPECT_GT(count_of(lengths, 16.0), 2 * 60);  // (93 − 47)/0.7 ≈ 65 lines, two pieces each
+  EXPECT_GT(count_of(lengths, 86.0), 30);
+  expect_continuous(m.plan);
+  expect_accounted(m, 100 * 100 - 40 * 60);
+}
+
+TEST(Shape, RandomPolygonsAreAccountedExactly) {
+  // Star-shaped polygons about a centre, convex and not, of 5 to 9 vertices at radii 60–110 m:
+  // every method that plans one accounts for its whole area (worked − twice + unplowed), and
+  // joins its operations.
+  std::mt19937_64 rng(20261222);
+  std::uniform_real_distribution<double> radius(60.0, 110.0), jitter(-0.25, 0.25);
+  int planned = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    const int n = 5 + trial % 5;
+    const bool convex = trial % 2 == 0;
+    std::string pts;
+    double area = 0.0;
+    std::vector<std::pair<double, double>> v;
+    for (int k = 0; k < n; ++k) {
+      const double a = 2 * std::numbers::pi * (k + jitter(rng)) / n;
+      const double rr = convex ? 90.0 : radius(rng);
+      v.emplace_back(200 + rr * std::cos(a), 200 + rr * std::sin(a));
+    }
+    for (int k = 0; k < n; ++k) {
+      const auto& [x0, y0] = v[static_cast<std::size_t>(k)];
+      const auto& [x1, y1] = v[static_cast<std::size_t>((k + 1) % n)];
+      area += (x0 * y1 - x1 * y0) / 2;
+      pts += fmt::format("{}[{:.17g}, {:.17g}]", k ? ", " : "", x0, y0);
+    }
+    auto s = load_string(paper("boundary_m: [" + pts + "]", "best"), "r.yaml");
+    s.clearance.mode = check::ClearanceMode::off;  // the coverage is the subject here
+    const auto r = run::simulate(s);
+    SCOPED_TRACE(pts);
+    for (const auto& m : r.methods) {
+      expect_accounted(m, std::abs(area));
+      expect_continuous(m.plan);
+      ++planned;
+    }
+  }
+  EXPECT_GE(planned, 12 * 2 + 6);  // mixed and back on each, semi-continuous on most (a short side may refuse its laps)
+}
+
+}  // namespace
+}  // namespace tillsim::scenario
