@@ -121,7 +121,7 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
         boundary_(field::boundary(in.field)),
         sides_(sides(boundary_)),
         areas_(shape_areas(in.field, method.inner_block())),
-        near_(areas_.field.inset(-in.field.headland_m)) {
+        near_(areas_.field.inset(-1e-3)) {
     place_by_reach_alone();
   }
 
@@ -345,11 +345,13 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
     infeasible(core::Subject::of(&PlanDef::peripheral), "the method asked for a rectangle's operations on a field of another shape");
   }
 
-  /// Whether a turn from piece a to the next line's piece b, at either end, is one a headland
-  /// holds: neither line extended by more than field.headland_m to where it begins, and the
-  /// extensions and the way across within field.headland_m of the field.
+  /// Whether a turn from piece a to the next line's piece b, at either end, is one a driver makes:
+  /// neither end more than 2·field.headland_m beyond the other along the passes (further, the
+  /// machine would drive the length of a headland to turn), the two lines extended to where the
+  /// turn begins, and the way across, inside the field.
   [[nodiscard]] bool joinable(const Axes& ax, const Piece& a, const Piece& b) const {
-    if (std::abs(a.s1 - b.s1) > headland_m() || std::abs(a.s0 - b.s0) > headland_m()) return false;
+    const double most = 2 * headland_m();
+    if (std::abs(a.s1 - b.s1) > most || std::abs(a.s0 - b.s0) > most) return false;
     for (const bool high : {true, false}) {
       const double s = high ? std::max(a.s1, b.s1) : std::min(a.s0, b.s0);
       const Vector2d pa = ax.at(a.c, high ? a.s1 : a.s0), pb = ax.at(b.c, high ? b.s1 : b.s0);
@@ -413,7 +415,7 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
   field::Boundary boundary_;
   std::vector<Side> sides_;
   ShapeAreas areas_;
-  Region near_;  ///< the field grown by field.headland_m: where a turn between two lines of a cell may go
+  Region near_;  ///< the field grown by a millimetre (rounding): where a turn between two lines of a cell may go
 };
 
 }  // namespace
