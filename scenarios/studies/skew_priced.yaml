@@ -1,5 +1,5 @@
-# What a parallelogram's lean costs: the paper's 1 ha field (50 m ends, 200 m apart) with its sides Transfers priced at 1 m/s.
-# leaning 0…30° from the passes, each of the methods that plan it (docs/studies.md).
+# What a parallelogram's lean costs: the paper's 1 ha field (50 m ends, 200 m apart) with its sides
+# leaning 0…30° from the passes, each of the methods that plan it (docs/studies.md). Transfers priced at 1 m/s.
 schema_version: 1
 name: skew of the paper field
 scenario: ../paper/default.yaml

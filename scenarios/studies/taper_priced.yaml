@@ -1,5 +1,5 @@
-# What a trapezoid's taper costs: the paper's 1 ha field (mean width 50 m, 200 m long) with its far Transfers priced at 1 m/s.
-# end 1…0.25 times its near one, each of the methods that plan it (docs/studies.md).
+# What a trapezoid's taper costs: the paper's 1 ha field (mean width 50 m, 200 m long) with its far
+# end 1…0.25 times its near one, each of the methods that plan it (docs/studies.md). Transfers priced at 1 m/s.
 schema_version: 1
 name: taper of the paper field
 scenario: ../paper/default.yaml
