@@ -81,7 +81,8 @@ void expect_documented_errors(F&& f) {
 /// The loader's ranges admit a 10 km square worked 1 cm at a time; such inputs test the planner's
 /// speed, not its correctness, and are left to the loader's own limits.
 inline bool within_budget(const scenario::Scenario& s, bool clearance) {
-  const double passes = (s.field.length_m + s.field.width_m) / s.implement.width_m;
+  const tillsim::field::Rect box = tillsim::field::extent(s.field);  // a shape's bounding box, not its mean sides
+  const double passes = (box.width() + box.height()) / s.implement.width_m;
   // A polygon is cut by GEOS line by line, and its clearance samples every manoeuvre against each
   // of its edges (no closed form): it costs some hundred times a rectangle of its size.
   const bool polygon = tillsim::field::is_polygon(s.field);
