@@ -37,13 +37,9 @@ class DiscretePlanner final : public PlannerBase {
     note_gap(across, passes, hi - lo, what);
     const auto order = pattern_.order(passes, blk.passes_per_land);
     auto point = [&](double c, double a) { return along_y ? Vector2d(c, a) : Vector2d(a, c); };
-    // Slot j's pass runs at (j + ½)b. A last strip narrower than b is plowed with the plow's edge
-    // on the block's edge (the plow overlaps the strip before it), not centred on the strip,
-    // which would put the tractor over the bund; a block narrower than b is plowed centred.
-    auto centre = [&](int j) {
-      const double c = (j + 0.5) * b_;
-      return lo_across + ((j + 1) * b_ <= across + 1e-9 ? c : std::max(across - b_ / 2, across / 2));
-    };
+    // A last strip narrower than b is plowed with the plow's edge on the block's edge, not centred
+    // on the strip, which would put the tractor over the bund.
+    auto centre = [&](int j) { return lo_across + pass_centre(j, across); };
     // Pass i of the order: its slot's strip, the way it runs (alternating), its land.
     struct Slot {
       int slot, section;
@@ -79,10 +75,8 @@ class DiscretePlanner final : public PlannerBase {
       if (i + 1 == order.size()) break;
       const Slot n = slot_of(i + 1);
       next_pass = pass_of(n);
-      // Whole slots: |Δj|·b exactly (the turn-type rule compares intervals with 2r).
-      const bool whole = (std::max(q.slot, n.slot) + 1) * b_ <= across + 1e-9;
-      add_turn(to, next_pass->op.start, heading, whole ? std::abs(n.slot - q.slot) * b_ : std::abs(n.c - q.c), blk.part,
-               q.section, 1.0, next_pass->driven.start);
+      add_turn(to, next_pass->op.start, heading, turn_interval(q.slot, n.slot, q.c, n.c, across), blk.part, q.section, 1.0,
+               next_pass->driven.start);
     }
   }
 

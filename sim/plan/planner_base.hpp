@@ -97,6 +97,17 @@ class PlannerBase : public Planner {
   /// Centre of strip j (0-based) of a band `extent` wide cut in strips of b from its outer edge:
   /// (j + ½)b, or the middle of the last strip where it is clipped to the band.
   [[nodiscard]] double strip_centre(int j, double extent) const;
+  /// Centre of slot j's pass across a block `across` wide, from its low edge: (j + ½)b, but a last
+  /// slot narrower than b is worked with the implement's edge on the block's edge (the implement
+  /// overlaps the slot before it), and a block narrower than b centred.
+  [[nodiscard]] double pass_centre(int j, double across) const {
+    return (j + 1) * b_ <= across + 1e-9 ? (j + 0.5) * b_ : std::max(across - b_ / 2, across / 2);
+  }
+  /// The paper's x of a turn between slots i and j of a block `across` wide, centres c_i and c_j:
+  /// whole slots are |i − j|·b exactly (the turn-type rule compares intervals with 2r).
+  [[nodiscard]] double turn_interval(int i, int j, double c_i, double c_j, double across) const {
+    return (std::max(i, j) + 1) * b_ <= across + 1e-9 ? std::abs(j - i) * b_ : std::abs(c_j - c_i);
+  }
   /// Records (and returns) the area that `strips` passes of b leave of a band `extent` wide.
   double note_gap(double extent, int strips, double along, std::string_view what);
 

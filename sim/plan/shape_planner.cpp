@@ -1,8 +1,8 @@
 // The planner of a field that is not a rectangle: the polygon in its frame (passes along y), its
 // inner area cut into cells that each line of passes crosses once, worked in lands; its periphery
 // by the method's plan_shape_periphery; its coverage measured on the strips worked, not counted.
-// Passes and runs are placed as the paper places them (the implement on its line): the clearance
-// check then says where the machine leaves the field.
+// Passes and runs are placed by the machine's reach alone (the implement works each line end to
+// end, no bund moves it): the clearance check then says where the machine leaves the field.
 #include "tillsim/plan/shape_areas.hpp"
 
 #include <algorithm>
@@ -60,9 +60,10 @@ std::vector<Side> sides(const field::Boundary& b) {
 }
 
 ShapeAreas shape_areas(const field::FieldDef& f, InnerBlock inner) {
-  const field::Boundary b = field::boundary(f);
   ShapeAreas out;
-  out.field = Region(b.vertices());
+  out.boundary = field::boundary(f);
+  out.sides = sides(out.boundary);
+  out.field = Region(out.boundary.vertices());
   const double l = f.headland_m;
   if (inner == InnerBlock::inside_ring) {
     out.inner = out.field.inset(l);
@@ -71,13 +72,12 @@ ShapeAreas shape_areas(const field::FieldDef& f, InnerBlock inner) {
   // A band is its side swept along the passes, inward, so far that it is l wide across the side:
   // the passes that end on the side end on the band's inner line.
   std::vector<Region> areas;
-  const std::vector<Side> all = sides(b);
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    const Side& s = all[i];
+  for (std::size_t i = 0; i < out.sides.size(); ++i) {
+    const Side& s = out.sides[i];
     if (std::abs(s.along.x()) < std::abs(s.along.y())) continue;  // more than 45° from across the passes
     const Vector2d sweep(0.0, (s.inward.y() > 0 ? 1.0 : -1.0) * l / std::abs(s.inward.y()));
-    out.bands.push_back({i, out.field.intersection(Region(field::Polygon{s.a, s.b, s.b + sweep, s.a + sweep}))});
-    areas.push_back(out.bands.back().area);
+    areas.push_back(out.field.intersection(Region(field::Polygon{s.a, s.b, s.b + sweep, s.a + sweep})));
+    out.bands.push_back({i, areas.back()});
   }
   out.inner = out.field.minus(Region::union_of(areas));
   return out;
@@ -89,7 +89,7 @@ namespace {
 /// A piece of a line of passes or strips: at `c` across, from s0 to s1 along.
 struct Piece {
   double c = 0, s0 = 0, s1 = 0;
-  int slot = 0;  ///< its place across, counted from the low edge (whole slots are b apart)
+  int slot = 0;  ///< its line's place across, from the block's low edge (whole slots are b apart)
   double width = 0;
   int section = 0;
 };
@@ -118,8 +118,6 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
   ShapePlannerImpl(const PlanInput& in, Plan& plan, const timing::TimeModel& model, const InnerPattern& pattern,
                    const PeripheralMethod& method)
       : PlannerBase(in, plan, model, pattern),
-        boundary_(field::boundary(in.field)),
-        sides_(sides(boundary_)),
         areas_(shape_areas(in.field, method.inner_block())),
         near_(areas_.field.inset(-1e-3)) {
     place_by_reach_alone();
@@ -152,26 +150,24 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
     // across): the area is covered whole, a cut reaching into the headland there, which is worked
     // again; and while its centre is inside the field (beside a side that leans, the cut may
     // reach over it: the clearance check says so, the area notes measure it).
-    const Region reach = inner.swept({std::min(b_, across) / 2, 0.0});
+    const double width = std::min(b_, across);
+    const Region reach = inner.swept({width / 2, 0.0});
+    auto along = [&](const Region& area, double x) {  // the intervals of the line of passes at x inside `area`
+      std::vector<std::pair<double, double>> at;
+      for (const auto& s : area.clip(axes.at(x, lo.y() - 1), axes.at(x, hi.y() + 1))) at.emplace_back(s.from.y(), s.to.y());
+      return at;
+    };
     std::vector<std::vector<Piece>> cells;
     std::vector<std::pair<std::size_t, Piece>> open;  // the cells the last line of passes continued
     for (int j = 0; j < passes; ++j) {
-      // Slot j's pass at (j + ½)b; a last strip narrower than b is worked with the implement's edge
-      // on the area's edge, as on a rectangle.
-      const double c = (j + 1) * b_ <= across + 1e-9 ? (j + 0.5) * b_ : std::max(across - b_ / 2, across / 2);
-      const double width = std::min(b_, across);
-      auto along = [&](const Region& area, double x) {
-        std::vector<std::pair<double, double>> at;
-        for (const auto& s : area.clip(axes.at(x, lo.y() - 1), axes.at(x, hi.y() + 1))) at.emplace_back(s.from.y(), s.to.y());
-        return at;
-      };
+      const double c = pass_centre(j, across);  // as on a rectangle
       const std::vector<std::pair<double, double>> span = common(along(reach, c), along(areas_.field, c));
       std::vector<std::pair<std::size_t, Piece>> now;
       for (const auto& [y0, y1] : span) {
         if (y1 - y0 < shortest_m()) continue;
         const Piece p{c, y0, y1, j, width, 0};
         // It continues a cell when it overlaps one piece of the last line that overlaps it alone,
-        // and the turn between them stays within field.headland_m of the field.
+        // and a driver would turn between them (joinable).
         std::optional<std::size_t> cell;
         int overlapping = 0;
         for (const auto& [k, q] : open)
@@ -192,18 +188,16 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
     int section = 1;
     int pieces = 0;
     for (auto& cell : cells) {
-      // Slots counted within the cell, for the inner pattern's lands.
-      const int first = cell.front().slot;
+      // The inner pattern's lands over the cell's own pieces (its slots counted from its first).
       std::vector<Piece> ordered;
       int lands = 0;
       for (const auto& [slot, land] : pattern_.order(static_cast<int>(cell.size()), n_)) {
         Piece p = cell[static_cast<std::size_t>(slot)];
-        p.slot = p.slot - first;
         p.section = section + land;
         lands = std::max(lands, land + 1);
         ordered.push_back(p);
       }
-      work_pieces(axes, ordered, Part::inner);
+      work_pieces(axes, ordered, Part::inner, across);
       section += lands;
       pieces += static_cast<int>(cell.size());
     }
@@ -219,7 +213,7 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
         m.s0 += corner_m, m.s1 -= corner_m, m.section = section;
         middle.push_back(m);
       }
-    work_pieces(axes, middle, Part::headland_strip);
+    work_pieces(axes, middle, Part::headland_strip, headland_m());
   }
 
   void band_reverse_runs(std::size_t k, double corner_m, Part part, int section) override {
@@ -240,8 +234,8 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
   void ring_with_corners(const std::function<double(double d)>& corner_reverse_m) override {
     const double l = headland_m();
     const int laps = strips(l);
-    const std::size_t n = sides_.size();
-    auto line = [&](std::size_t i, double off) { return sides_[i % n].a + off * sides_[i % n].inward; };
+    const std::size_t n = areas_.sides.size();
+    auto line = [&](std::size_t i, double off) { return areas_.sides[i % n].a + off * areas_.sides[i % n].inward; };
     // Each lap's runs; the first lap starts at the run nearest where the inner block ended.
     std::size_t start = 0;
     bool first = true;
@@ -249,15 +243,15 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
       const double d = strip_centre(k - 1, l), width = std::min(b_, l - (k - 1) * b_);
       std::vector<std::pair<Vector2d, Vector2d>> runs;
       for (std::size_t i = 0; i < n; ++i) {
-        const Side& s = sides_[i];
-        const Side& before = sides_[(i + n - 1) % n];
-        const Side& after = sides_[(i + 1) % n];
+        const Side& s = areas_.sides[i];
+        const Side& before = areas_.sides[(i + n - 1) % n];
+        const Side& after = areas_.sides[(i + 1) % n];
         const Vector2d from = meet(line(i, d), s.along, line(i + n - 1, s.reflex_at_a ? d : 0.0), before.along);
         const Vector2d to = meet(line(i, d), s.along, line(i + 1, s.reflex_at_b ? d : l), after.along);
         if (!from.allFinite() || !to.allFinite() || !((to - from).dot(s.along) > 1e-6))
           infeasible(core::Subject::of(&field::FieldDef::headland_m),
                      fmt::format("is too wide for {}: its lap {:g} m from the bund has no run along it",
-                                 boundary_.edge_name(s.first_edge), d));
+                                 areas_.boundary.edge_name(s.first_edge), d));
         runs.emplace_back(from, to);
       }
       if (k == 1 && has_pos_) {
@@ -365,8 +359,9 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
   }
 
   /// Works pieces in order, alternating their direction, a turn between consecutive ones at the
-  /// end where the further of the two ends lies (each extended to it by a transfer).
-  void work_pieces(const Axes& ax, const std::vector<Piece>& pieces, Part part) {
+  /// end where the further of the two ends lies (each extended to it by a transfer); their slots
+  /// are of a block `across` wide.
+  void work_pieces(const Axes& ax, const std::vector<Piece>& pieces, Part part, double across) {
     auto pass_of = [&](std::size_t i) {
       const Piece& p = pieces[i];
       const bool up = i % 2 == 0;
@@ -383,10 +378,7 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
       next = pass_of(i + 1);
       const Piece& q = pieces[i + 1];
       const double s = up ? std::max(p.s1, q.s1) : std::min(p.s0, q.s0);
-      // Whole slots b apart: |Δslot|·b exactly (the turn-type rule compares intervals with 2r).
-      const double interval = p.width == b_ && q.width == b_ && std::abs(q.c - p.c - (q.slot - p.slot) * b_) < 1e-6
-                                  ? std::abs(q.slot - p.slot) * b_
-                                  : std::abs(q.c - p.c);
+      const double interval = turn_interval(p.slot, q.slot, p.c, q.c, across);
       // The paper's turn where the further end lies, the straights to it transfers; as driven, the
       // turn from where the implement lifted to where it is lowered, the offset along the passes
       // in its path.
@@ -397,7 +389,7 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
   /// End band k's strips, stacked from its side, in pieces along it.
   [[nodiscard]] std::pair<Axes, std::vector<Piece>> band_lines(std::size_t k) const {
     const EndBand& band = areas_.bands.at(k);
-    const Side& s = sides_[band.side];
+    const Side& s = areas_.sides[band.side];
     const Axes ax{s.a, s.inward, s.along};
     const double l = headland_m(), reach = (s.b - s.a).norm() + 2 * l + 1.0;
     std::vector<Piece> out;
@@ -412,8 +404,6 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
     return {ax, out};
   }
 
-  field::Boundary boundary_;
-  std::vector<Side> sides_;
   ShapeAreas areas_;
   Region near_;  ///< the field grown by a millimetre (rounding): where a turn between two lines of a cell may go
 };

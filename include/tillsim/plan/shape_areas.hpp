@@ -30,6 +30,8 @@ struct EndBand {
 };
 
 struct ShapeAreas {
+  field::Boundary boundary;  ///< the field's boundary, counter-clockwise (field::boundary)
+  std::vector<Side> sides;   ///< its sides
   field::Region field;  ///< the whole field
   field::Region inner;  ///< where the inner passes run
   /// The headland methods' bands at the passes' ends; empty for the ring methods, whose headland
