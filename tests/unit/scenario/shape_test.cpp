@@ -53,6 +53,20 @@ void expect_accounted(const run::MethodResult& m, double field_m2) {
   for (const auto& n : m.area.plowed_twice) EXPECT_EQ(n.reason.find("not explained"), std::string::npos) << n.reason;
 }
 
+/// A parametric shape of the paper's 50 m × 200 m (semi-continuous): its inner passes, `lines` of
+/// them, `full` running the whole 186 m between the ring's ends and none longer; its operations
+/// joined and its area, still W·L, accounted.
+void expect_inner_lines(const std::string& shape, std::size_t lines, int full) {
+  const auto r = run::simulate(load_string(paper("length_m: 200, width_m: 50, " + shape), "shape.yaml"));
+  const auto& m = r.result();
+  const auto lengths = inner_lengths(m.plan);
+  EXPECT_EQ(lengths.size(), lines);
+  EXPECT_EQ(count_of(lengths, 186.0), full);
+  for (const double x : lengths) EXPECT_LE(x, 186.0 + 1e-9);
+  expect_continuous(m.plan);
+  expect_accounted(m, 10000.0);
+}
+
 TEST(Shape, AParallelogramsInnerPassesAreCountedAndMeasuredByHand) {
   // 50 m ends across the passes, 200 m apart, the sides leaning 10°; the ring of 7 m inside it
   // (semi-continuous). By hand: the inset's ends lie 7 m in (y = 7, 193), 186 m apart; a side
@@ -61,30 +75,17 @@ TEST(Shape, AParallelogramsInnerPassesAreCountedAndMeasuredByHand) {
   // ⌈68.5809 / 0.7⌉ = 98 lines. A line runs the full 186 m where its cut touches both ends: its
   // centre within 0.35 m of [32.7971, 35.7838] from the near corner, (j + ½)·0.7 ∈ [32.447,
   // 36.134]: j = 46…51, six passes.
-  const auto r = run::simulate(load_string(paper("length_m: 200, width_m: 50, shape: parallelogram, skew_deg: 10"), "p.yaml"));
-  const auto& m = r.result();
-  const auto lengths = inner_lengths(m.plan);
-  EXPECT_EQ(lengths.size(), 98u);
-  EXPECT_EQ(count_of(lengths, 186.0), 6);
-  for (const double x : lengths) EXPECT_LE(x, 186.0 + 1e-9);
-  expect_continuous(m.plan);
-  expect_accounted(m, 10000.0);  // the area stays W·L
+  expect_inner_lines("shape: parallelogram, skew_deg: 10", 98, 6);
 }
 
-TEST(Shape, ATrapeziodsInnerPassesAreCountedAndMeasuredByHand) {
+TEST(Shape, ATrapezoidsInnerPassesAreCountedAndMeasuredByHand) {
   // Ends of 66.667 m and 33.333 m (taper 0.5, mean 50 m), 200 m apart: each side leans
   // 16.667/200 (tan φ = 1/12, cos φ = 0.996546). The inset moves a side l / cos φ = 7.0243 m
   // across: at y = 7 the inner area runs from 7/12 + 7.0243 = 7.6076 m to 59.0591 m, 51.4515 m:
   // ⌈73.502⌉ = 74 lines. At y = 193 it runs from 23.1076 to 43.5591 m; a line is 186 m long where
   // its cut touches that end: centre in [23.1076 − 0.35, 43.5591 + 0.35] − 7.6076 =
   // [15.150, 36.302], (j + ½)·0.7 there: j = 21…51, but j = 21 at 15.05 falls short: j = 22…51, 30.
-  const auto r = run::simulate(load_string(paper("length_m: 200, width_m: 50, shape: trapezoid, taper: 0.5"), "t.yaml"));
-  const auto& m = r.result();
-  const auto lengths = inner_lengths(m.plan);
-  EXPECT_EQ(lengths.size(), 74u);
-  EXPECT_EQ(count_of(lengths, 186.0), 30);
-  expect_continuous(m.plan);
-  expect_accounted(m, 10000.0);
+  expect_inner_lines("shape: trapezoid, taper: 0.5", 74, 30);
 }
 
 TEST(Shape, AnLsLinesFallIntoTwoCellsJoinedByATransfer) {
