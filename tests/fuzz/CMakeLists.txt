@@ -15,7 +15,9 @@ foreach(h IN LISTS TILLSIM_FUZZ_HARNESSES)
   add_test(NAME fuzz_replay_${h}
            COMMAND fuzz_replay_${h} ${TILLSIM_FUZZ_INPUT_TIMEOUT_S} ${TILLSIM_FUZZ_CORPUS}/${h}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/sweeps)
-  set_tests_properties(fuzz_replay_${h} PROPERTIES LABELS fuzz TIMEOUT 300)
+  # The leaks of third-party code that LeakSanitizer is told to pass over (the sanitizer build).
+  set_tests_properties(fuzz_replay_${h} PROPERTIES LABELS fuzz TIMEOUT 300
+                       ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
   if(TILLSIM_FUZZ)
     add_executable(tillsim_fuzz_${h} ${h}_fuzz.cpp)
     target_link_libraries(tillsim_fuzz_${h} PRIVATE tillsim::tillsim)

@@ -16,6 +16,7 @@ if [ "${1:-}" = "--one" ]; then  # one harness; the parallel loop below calls th
   # In scenarios/sweeps a sweep seed's relative `scenario:` resolves as it does beside its file.
   cd "$root/scenarios/sweeps"
   rc=0
+  LSAN_OPTIONS="suppressions=$here/lsan.supp" \
   "$build/bin/tillsim_fuzz_$h" "$out/corpus/$h" "$here/corpus/$h" "${dict[@]}" \
       -max_total_time="$seconds" -timeout=20 -report_slow_units=20 -rss_limit_mb=2048 -malloc_limit_mb=2048 \
       -artifact_prefix="$out/findings/$h/" -print_final_stats=1 >"$out/$h.log" 2>&1 || rc=$?
@@ -24,7 +25,8 @@ if [ "${1:-}" = "--one" ]; then  # one harness; the parallel loop below calls th
   echo "$rc" >"$out/$h.rc"
   if [ "$rc" -ne 0 ]; then
     echo "fuzz $h: FINDING (exit $rc); log $out/$h.log, input(s):" "$out/findings/$h/"* >&2
-    grep -E 'ERROR|SUMMARY|terminate called|what\(\)|Test unit written' "$out/$h.log" | head -20 >&2
+    # The report and the first frames of each stack, so a CI log shows where it came from.
+    grep -E 'ERROR|SUMMARY|terminate called|what\(\)|Test unit written|leak of|^ +#[0-5] ' "$out/$h.log" | head -40 >&2
     exit 1
   fi
   echo "fuzz $h: ok, ${stats:-?} inputs in $seconds s, ${cov:-cov ?}, $(ls "$out/corpus/$h" | wc -l) new corpus files"
