@@ -181,8 +181,14 @@ std::vector<core::Problem> check(const PlanInput& in, const timing::TimeModel& m
   return out.empty() ? check_methods(in, model) : out;
 }
 
-std::vector<core::Problem> check_methods(const PlanInput& in, const timing::TimeModel& model) {
-  // Whatever stops a plan from being built or timed: try it.
+std::vector<core::Problem> check_methods(const PlanInput& given, const timing::TimeModel& model) {
+  // Whatever stops a plan from being built or timed: try it, keeping of the plan only what its
+  // times need (the paths when the model reads them), as a sweep does, and not its coverage.
+  PlanInput in = given;
+  in.paths = model.needs_paths();
+  in.transfer_lengths = in.paths || model.reads_transfer_length();
+  in.note_texts = false;
+  in.coverage = false;
   const bool best = in.plan.peripheral == kBest;
   std::vector<const PeripheralMethod*> candidates;
   if (best) {

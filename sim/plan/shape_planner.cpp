@@ -420,7 +420,7 @@ std::optional<Infeasible> plan_shape(const PlanInput& in, Plan& plan, const timi
     ShapePlannerImpl p(in, plan, model, pattern, method);
     p.shape_inner_block();
     method.plan_shape_periphery(p);
-    p.shape_finish();
+    if (in.coverage) p.shape_finish();
   } catch (const PlanStop& stop) {
     return stop.why;
   } catch (const std::runtime_error& e) {

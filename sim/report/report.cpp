@@ -9,6 +9,7 @@
 
 #include "tillsim/core/tidy.hpp"
 #include "tillsim/core/version.hpp"
+#include "tillsim/run/driving_angle.hpp"
 #include "tillsim/scenario/echo.hpp"
 #include "tillsim/scenario/load.hpp"
 #include "rotary_report.hpp"
@@ -222,6 +223,8 @@ std::string summary_json(const scenario::Scenario& s, const run::RunResult& r, c
                                  "which are boundary_origin_m less in boundary_crs (when it is not empty)"}};
     // Not its frame's rectangle: the polygon the planner worked, in the frame, and its edges' names.
     if (field::is_polygon(f)) j["field_frame"]["edges"] = f.edge_names, j["field_frame"]["polygon_m"] = polygon_json(f.framed_m);
+    if (f.frame.angles_tried > 0)
+      j["field_frame"]["driving_angle_search"] = {{"angles_tried", f.frame.angles_tried}, {"rule", run::kAngleSearchRule}};
   }
   j["scenario"] = scenario_json(s);
   j["provenance"] = {{"tillsim_version", core::version()},
@@ -254,6 +257,10 @@ std::string summary_text(const scenario::Scenario& s, const run::RunResult& r, s
                        title, s.field.width_m, s.field.length_m, m.area.field_m2 / 1e4,
                        s.field.headland_m, plan::name(s.accounting));
   }
+  if (s.field.frame.angles_tried > 0)
+    out += fmt::format("passes at {:.2f}° from east: the fastest of {} driving angles tried (plan.driving_angle_deg: best; "
+                       "the search runs without the clearance check)\n",
+                       s.field.frame.driving_angle_deg, s.field.frame.angles_tried);
   if (s.plan.peripheral == plan::kBest) {
     out += "methods simulated (peripheral: best):\n";
     for (const auto& x : r.methods)

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "tillsim/check/clearance.hpp"
 #include "tillsim/des/simulation.hpp"
 #include "tillsim/plan/method.hpp"
+#include "tillsim/run/driving_angle.hpp"
 #include "tillsim/timing/time_model.hpp"
 
 namespace tillsim::run {
@@ -126,7 +128,15 @@ RotaryOutcome rotary_outcome(const scenario::Scenario& s, const MethodResult& m)
 
 }  // namespace
 
+namespace {
+const scenario::Scenario& settle(scenario::Scenario& s) {
+  settle_driving_angle(s);
+  return s;
+}
+}  // namespace
+
 struct World::Impl {
+  std::optional<scenario::Scenario> settled;  ///< the scenario at the angle `best` found
   const scenario::Scenario& s;
   std::unique_ptr<timing::TimeModel> model;
   plan::PlanInput in;
@@ -144,7 +154,8 @@ struct World::Impl {
 
   bool first_leaving_only = false;
 
-  Impl(const scenario::Scenario& scenario, const Options& options) : s(scenario), first_leaving_only(options.first_leaving_only) {
+  Impl(const scenario::Scenario& scenario, const Options& options)
+      : s(scenario.plan.driving_angle_best ? settle(settled.emplace(scenario)) : scenario), first_leaving_only(options.first_leaving_only) {
     model = timing::make_time_model(s.time_model, s.tractor, s.implement);
     in = plan_input(s);
     in.paths = !options.summary_only || model->needs_paths() || s.clearance.mode != check::ClearanceMode::off;

@@ -73,7 +73,11 @@ void shape_of(Scenario& s, std::vector<core::KeyProblem>& problems) {
     problems.push_back({"field.shape", "is given with a boundary: give either a shape of length_m and width_m or the boundary"});
   if (!boundary) {
     // A rectangle given by its sides runs its passes along length_m.
-    if (angle_given && std::fmod(std::abs(s.plan.driving_angle_deg - 90.0), 180.0) != 0.0)
+    if (s.plan.driving_angle_best)
+      problems.push_back({"plan.driving_angle_deg",
+                          "is best, which tries the directions of a field given as field.boundary_m or field.boundary_file; a "
+                          "field given by length_m and width_m runs its passes along length_m"});
+    else if (angle_given && std::fmod(std::abs(s.plan.driving_angle_deg - 90.0), 180.0) != 0.0)
       problems.push_back({"plan.driving_angle_deg",
                           fmt::format("is {:g}°, but a field given by length_m and width_m runs its passes along length_m "
                                       "(90°): for passes along width_m swap the two, or give the field as field.boundary_m",
@@ -114,7 +118,8 @@ void shape_of(Scenario& s, std::vector<core::KeyProblem>& problems) {
       problems.push_back({p.vertex ? fmt::format("{}[{}]", kBoundaryM, *p.vertex) : kBoundaryM, "the boundary " + p.message});
   if (problems.size() > before) return;
 
-  const double angle = angle_given ? s.plan.driving_angle_deg : field::longest_edge_angle_deg(f.boundary_m);
+  // `best` is settled when the scenario runs; until then the boundary lies in its default frame.
+  const double angle = angle_given && !s.plan.driving_angle_best ? s.plan.driving_angle_deg : field::longest_edge_angle_deg(f.boundary_m);
   const field::FramedBoundary framed = field::frame_boundary(f.boundary_m, angle);
   const char* key = from_file ? kBoundaryFile : kBoundaryM;
   if (std::max(framed.width_m, framed.length_m) > field::kMaxBoundaryExtentM) {

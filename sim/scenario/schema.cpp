@@ -434,7 +434,17 @@ std::vector<Key> make_keys() {
                           std::array{CornerDistance::headland, CornerDistance::physical}));
   k.push_back(number(TILLSIM_KEY(plan.arc_radius_m), Bound::positive, 100));
   k.push_back(number(TILLSIM_KEY(plan.driving_angle_deg), Bound::any, 360));
-  k.back().applies = [](const Scenario& s) { return was_given(s, &PlanDef::driving_angle_deg); };
+  {  // a number, or the word best
+    Key& angle = k.back();
+    angle.expect = "must be a finite number of degrees or best";
+    angle.set = [number_set = angle.set](Scenario& s, std::string_view t) {
+      s.plan.driving_angle_best = t == plan::kBest;
+      if (s.plan.driving_angle_best) return (s.plan.driving_angle_deg = PlanDef{}.driving_angle_deg), true;
+      return number_set(s, t);
+    };
+    angle.get = [](const Scenario& s) { return s.plan.driving_angle_best ? Value{std::string(plan::kBest)} : Value{s.plan.driving_angle_deg}; };
+    angle.applies = [](const Scenario& s) { return was_given(s, &PlanDef::driving_angle_deg); };
+  }
 
   k.push_back(registered_name(TILLSIM_KEY(time_model.kind), timing::time_model_kinds));
   fit(k, TILLSIM_KEY(time_model.turn_u));

@@ -87,6 +87,8 @@ inline bool within_budget(const scenario::Scenario& s, bool clearance) {
   // of its edges (no closed form): it costs some hundred times a rectangle of its size.
   const bool polygon = tillsim::field::is_polygon(s.field);
   if (!(passes <= (polygon ? 300 : 2000))) return false;
+  // `best` runs the field at some 190 angles: the load and its check are fuzzed, the search not.
+  if (s.plan.driving_angle_best) return false;
   if (!clearance) return true;
   // Every manoeuvre is swept at step_m: about a turn's length per pass, the turn's size set by the
   // radius, the vehicle and the headland.

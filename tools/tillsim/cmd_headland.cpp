@@ -11,6 +11,7 @@
 #include "tillsim/check/clearance.hpp"
 #include "tillsim/core/tidy.hpp"
 #include "tillsim/plan/method.hpp"
+#include "tillsim/run/driving_angle.hpp"
 #include "tillsim/run/headland.hpp"
 #include "tillsim/scenario/load.hpp"
 #include "tillsim/vehicle/footprint.hpp"
@@ -36,7 +37,9 @@ struct Options {
 
 /// The scenario form: every method's narrowest headland, by simulating the whole plan.
 int run_scenario(const Options& o) {
-  const scenario::Scenario s = scenario::load_file(o.scenario_path, overrides(o.sets));
+  scenario::Scenario s = scenario::load_file(o.scenario_path, overrides(o.sets));
+  // `best` is found once, at the scenario's own headland, and every width is tried at that angle.
+  run::settle_driving_angle(s);
   std::optional<std::string> method;
   if (!o.method.empty()) {
     if (!plan::find_method(o.method)) {

@@ -13,6 +13,7 @@
 #include "tillsim/report/field_map.hpp"
 #include "tillsim/report/path_geojson.hpp"
 #include "tillsim/report/report.hpp"
+#include "tillsim/run/driving_angle.hpp"
 #include "tillsim/run/headland.hpp"
 #include "tillsim/run/run.hpp"
 #include "tillsim/scenario/echo.hpp"
@@ -72,15 +73,17 @@ std::string needed_headlands(const scenario::Scenario& s, const std::string& pat
 
 int run(const RunOptions& o) {
   check_outputs(o);
-  const scenario::Scenario s = scenario::load_file(o.scenario_path, overrides(o.sets));
+  scenario::Scenario s = scenario::load_file(o.scenario_path, overrides(o.sets));
   if (const auto w = scenario::unread_keys_warning(s); !w.empty()) fmt::print(stderr, "tillsim run: {}\n", w);
+  const std::string hash = scenario::scenario_hash(s);  // of the scenario as given, `best` included
+  run::settle_driving_angle(s);  // before the outputs, so that every one of them is drawn at the angle found
   if (!o.out_dir.empty()) {
     std::error_code ec;
     fs::create_directories(o.out_dir, ec);
     if (ec) throw std::runtime_error(fmt::format("--out {}: cannot create the directory: {}", o.out_dir, ec.message()));
   }
   const run::RunResult result = run::simulate(s);
-  const report::Provenance prov{o.scenario_path, scenario::scenario_hash(s)};
+  const report::Provenance prov{o.scenario_path, hash};
   const std::string summary = report::summary_json(s, result, prov);
   const std::string title = report::title(s, o.scenario_path);
   // Every output file is written to a temporary first; none is replaced unless all could be written.

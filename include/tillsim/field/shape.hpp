@@ -52,6 +52,9 @@ struct BoundaryProblem {
 struct Frame {
   double driving_angle_deg = 90.0;  ///< the passes' direction, counter-clockwise from +x, [0, 180)
   Eigen::Vector2d origin_m{0.0, 0.0};  ///< the frame's origin, in the boundary's coordinates
+  /// With plan.driving_angle_deg: best, the directions the run tried to find this one; 0 when the
+  /// angle was given or is the default.
+  int angles_tried = 0;
   [[nodiscard]] Eigen::Vector2d along() const;   ///< the frame's y axis in the boundary's coordinates
   [[nodiscard]] Eigen::Vector2d across() const;  ///< its x axis
   [[nodiscard]] Eigen::Vector2d to_frame(const Eigen::Vector2d& p) const;

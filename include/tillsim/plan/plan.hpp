@@ -75,6 +75,10 @@ struct PlanInput {
   /// Without, every note is still made with its area and in its place, but its reason is empty:
   /// for callers that print none (sweeps), which then do not format them.
   bool note_texts = true;
+  /// Measure what the strips of a field of another shape than the rectangle cover (its notes of
+  /// the areas left and worked twice, from GEOS). Without, those notes are not made: for the load's
+  /// check, which only asks whether each method can plan the field.
+  bool coverage = true;
 };
 
 /// Why a method cannot work a field: the setting to blame and the reason.

@@ -34,6 +34,9 @@ struct PlanDef {
   /// The passes' direction, degrees counter-clockwise from +x (east), modulo 180. Unless given: 90
   /// for a rectangle (along length_m), a boundary's longest edge for a boundary.
   double driving_angle_deg = 90.0;
+  /// `driving_angle_deg: best`: the run tries the directions and keeps the fastest
+  /// (run::settle_driving_angle); driving_angle_deg is then the one it found.
+  bool driving_angle_best = false;
 };
 
 // Scenario names of the enumerators ("ceil", "headland", ...).
