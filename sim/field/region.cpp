@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "geos_handle.hpp"
@@ -88,14 +89,31 @@ Region Region::strip(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double 
   return Region(Polygon{a - n, b - n, b + n, a + n});
 }
 
-Region Region::union_of(const std::vector<Region>& parts) {
+Region Region::arc_strip(const Eigen::Vector2d& centre, double radius_m, double from_rad, double turn_rad, double width_m) {
+  const double outer = radius_m + width_m / 2, inner = std::max(0.0, radius_m - width_m / 2);
+  if (width_m <= 0 || turn_rad == 0.0 || !(radius_m > 0)) return Region();
+  const int n = std::max(1, static_cast<int>(std::ceil(std::abs(turn_rad) / (std::numbers::pi / 360))));
+  const auto at = [&](double r, int k) {
+    const double a = from_rad + turn_rad * k / n;
+    return Eigen::Vector2d(centre + r * Eigen::Vector2d(std::cos(a), std::sin(a)));
+  };
+  Polygon ring;
+  for (int k = 0; k <= n; ++k) ring.push_back(at(outer, k));
+  if (inner > 0)
+    for (int k = n; k >= 0; --k) ring.push_back(at(inner, k));
+  else
+    ring.push_back(centre);
+  return Region(ring);
+}
+
+Region Region::union_of(const std::vector<Region>& parts, double grid_m) {
   if (parts.empty()) return Region();
   GEOSContextHandle_t h = geos();
   std::vector<GEOSGeometry*> clones;
   clones.reserve(parts.size());
   for (const auto& p : parts) clones.push_back(GEOSGeom_clone_r(h, p.g_->g));
   GEOSGeometry* all = GEOSGeom_createCollection_r(h, GEOS_GEOMETRYCOLLECTION, clones.data(), static_cast<unsigned>(clones.size()));
-  GEOSGeometry* u = GEOSUnaryUnion_r(h, all);
+  GEOSGeometry* u = grid_m > 0 ? GEOSUnaryUnionPrec_r(h, all, grid_m) : GEOSUnaryUnion_r(h, all);
   GEOSGeom_destroy_r(h, all);
   return Region(std::make_shared<const Geometry>(u));
 }

@@ -89,15 +89,7 @@ class DiscretePlanner final : public PlannerBase {
                     r.part, r.section, 1.0);
   }
 
-  double centred_runs(const CentredRuns& r) override {
-    // The runs lie side by side across the placement's line, b apart, centred on it.
-    const double runs = std::ceil(r.count - 1e-9);
-    const double h = r.centre.heading_rad;
-    const Vector2d across(-std::sin(h), std::cos(h));
-    for (int j = 0; j < static_cast<int>(runs); ++j)
-      reverse_run(r.centre.at + (j - (runs - 1) / 2.0) * b_ * across, h, r.run_m, b_, r.part, r.section, 1.0);
-    return runs;
-  }
+  double centred_runs(const CentredRuns& r) override { return reverse_runs_centred(r); }
 
   double ring(const Ring& ring) override {
     const int laps = strips(ring.band_m);

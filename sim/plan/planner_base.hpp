@@ -84,10 +84,14 @@ class PlannerBase : public Planner {
   /// from where the tractor is to `entry`.
   void add_corner(Eigen::Vector2d from, Eigen::Vector2d to, double heading, double reverse_m, int lap, double weight,
                   std::optional<path::Pose> entry = std::nullopt);
-  /// A working arc of radius r turning left by 90° from `from` at `heading`; driven, when given, with
-  /// the cut on the arc from `driven_from` (the reference point on the arc the offset inside it).
+  /// A working arc of radius r turning left by `turn_rad` (90° on a rectangle) from `from` at
+  /// `heading`; driven, when given, with the cut on the arc from `driven_from` (the reference point
+  /// on the arc the offset inside it).
   void add_arc(Eigen::Vector2d from, Eigen::Vector2d to, double heading, double radius_m, double width, int lap,
-               double weight, std::optional<Eigen::Vector2d> driven_from = std::nullopt);
+               double weight, std::optional<Eigen::Vector2d> driven_from = std::nullopt,
+               double turn_rad = std::numbers::pi / 2);
+  /// Reverse runs side by side across the placement's line, b apart, centred on it; their number.
+  double reverse_runs_centred(const CentredRuns& r);
   /// The distance from the bunds at which to drive a lap whose cut is `d` from them, bund on the
   /// right, so that the machine keeps its reach, its swing and the margin; the strip it leaves
   /// (lap_length_m long) is noted. `d` itself when placing is off or it fits.
@@ -190,18 +194,27 @@ inline double PlannerBase::direction_of(Eigen::Vector2d from, Eigen::Vector2d to
 
 
 inline void PlannerBase::add_arc(Eigen::Vector2d from, Eigen::Vector2d to, double heading, double radius_m, double width, int lap, double weight,
-                                  std::optional<Eigen::Vector2d> driven_from) {
+                                  std::optional<Eigen::Vector2d> driven_from, double turn_rad) {
   route::Operation a = make(route::OpKind::arc, route::Part::ring, from, to, heading, weight, 0, lap);
-  a.paper.length_m = std::numbers::pi * radius_m / 2;
+  a.paper.length_m = turn_rad * radius_m;
   a.worked_width_m = width;
   // The cut is offset to the right, outside a left arc: the reference point runs on the radius less it.
   const path::Pose start = driven_from ? axle_at(*driven_from, heading) : path::Pose{from, heading};
   const double axle_radius_m = driven_from ? radius_m - reach_.cut_offset_m : radius_m;
   path::Path p(start);
-  p.arc(axle_radius_m, std::numbers::pi / 2, path::Drive::forward, true);
+  p.arc(axle_radius_m, turn_rad, path::Drive::forward, true);
   const Driven d{start, p.end()};
   if (paths_) a.path = std::move(p);
-  add(std::move(a), heading + std::numbers::pi / 2, d);
+  add(std::move(a), heading + turn_rad, d);
+}
+
+inline double PlannerBase::reverse_runs_centred(const CentredRuns& r) {
+  const double runs = std::ceil(r.count - 1e-9);
+  const double h = r.centre.heading_rad;
+  const Eigen::Vector2d across(-std::sin(h), std::cos(h));
+  for (int j = 0; j < static_cast<int>(runs); ++j)
+    reverse_run(r.centre.at + (j - (runs - 1) / 2.0) * b_ * across, h, r.run_m, b_, r.part, r.section, 1.0);
+  return runs;
 }
 
 inline path::Pose PlannerBase::axle_at(Eigen::Vector2d cut, double heading) const {

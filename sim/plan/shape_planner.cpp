@@ -134,6 +134,7 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
   [[nodiscard]] const PlanInput& shape_input() const override { return in_; }
   [[nodiscard]] std::size_t end_bands() const override { return areas_.bands.size(); }
   [[noreturn]] void refuse(core::Subject subject, std::string reason) const override { infeasible(subject, std::move(reason)); }
+  [[nodiscard]] Planner& as_planner() override { return *this; }
 
   /// The inner area in cells of lands.
   void shape_inner_block() {
@@ -231,53 +232,29 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
       }
   }
 
-  void ring_with_corners(const std::function<double(double d)>& corner_reverse_m) override {
+  void ring_with_corners(const std::function<double(double d)>& corner_reverse_m) override { laps(corner_reverse_m, std::nullopt); }
+
+  void ring_with_arcs(double arc_radius_m, const std::function<double(double d)>& corner_reverse_m) override {
+    laps(corner_reverse_m, arc_radius_m);
+    // The corner pieces outside the arcs, reverse-plowed last from the headland's inner corner to
+    // the bund's along the bisector: as many runs as the first lap's arc chord is wide, 2·r1·sin(θ/2)
+    // (r1·√2 at a right angle, the paper's count).
     const double l = headland_m();
-    const int laps = strips(l);
     const std::size_t n = areas_.sides.size();
-    auto line = [&](std::size_t i, double off) { return areas_.sides[i % n].a + off * areas_.sides[i % n].inward; };
-    // Each lap's runs; the first lap starts at the run nearest where the inner block ended.
-    std::size_t start = 0;
-    bool first = true;
-    for (int k = 1; k <= laps; ++k) {
-      const double d = strip_centre(k - 1, l), width = std::min(b_, l - (k - 1) * b_);
-      std::vector<std::pair<Vector2d, Vector2d>> runs;
-      for (std::size_t i = 0; i < n; ++i) {
-        const Side& s = areas_.sides[i];
-        const Side& before = areas_.sides[(i + n - 1) % n];
-        const Side& after = areas_.sides[(i + 1) % n];
-        const Vector2d from = meet(line(i, d), s.along, line(i + n - 1, s.reflex_at_a ? d : 0.0), before.along);
-        const Vector2d to = meet(line(i, d), s.along, line(i + 1, s.reflex_at_b ? d : l), after.along);
-        if (!from.allFinite() || !to.allFinite() || !((to - from).dot(s.along) > 1e-6))
-          infeasible(core::Subject::of(&field::FieldDef::headland_m),
-                     fmt::format("is too wide for {}: its lap {:g} m from the bund has no run along it",
-                                 areas_.boundary.edge_name(s.first_edge), d));
-        runs.emplace_back(from, to);
-      }
-      if (k == 1 && has_pos_) {
-        double best = std::numeric_limits<double>::infinity();
-        for (std::size_t i = 0; i < n; ++i)
-          if (const double away = (runs[i].first - pos_.p).norm(); away < best - 1e-9) best = away, start = i;
-      }
-      for (std::size_t m = 0; m < n; ++m) {
-        const std::size_t i = (start + m) % n;
-        const auto& [from, to] = runs[i];
-        Pass run = work(from, to, width, Part::ring, 0, k);
-        if (!first) {
-          // The corner manoeuvre at any angle, as driven: on to where an arc of r turning onto the
-          // next run's line lands on it, then along the line to where it starts (backing where it
-          // lies behind).
-          Operation c = make(OpKind::corner, Part::ring_corner, pos_.p, from, pos_.heading_rad, 1.0, 0, k);
-          c.paper.corner_reverse_m = corner_reverse_m(d);
-          if (paths_) {
-            auto p = path::corner_turn(at_, run.driven.start, r_);
-            c.path = p ? *std::move(p) : path::transfer(at_, run.driven.start, r_);
-          }
-          add(std::move(c), run.op.heading_rad, Driven{at_, run.driven.start});
-        }
-        first = false;
-        add(std::move(run));
-      }
+    int corner = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Side& s = areas_.sides[i];
+      const Side& after = areas_.sides[(i + 1) % n];
+      if (s.reflex_at_b) continue;
+      ++corner;
+      const Vector2d bund = meet(s.a, s.along, after.a, after.along);
+      const Vector2d in = meet(s.a + l * s.inward, s.along, after.a + l * after.inward, after.along);
+      const double theta = turn_at(i);
+      reverse_runs_centred({{in, std::atan2(in.y() - bund.y(), in.x() - bund.x())},
+                            2 * arc_radius_m * std::sin(theta / 2) / b_,
+                            (in - bund).norm(),
+                            Part::ring_corner,
+                            corner});
     }
   }
 
@@ -291,10 +268,11 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
       const Vector2d u(std::cos(op.heading_rad), std::sin(op.heading_rad));
       if (op.kind == OpKind::work) strips.push_back(Region::strip(op.start, op.end, op.worked_width_m));
       else if (op.kind == OpKind::reverse) strips.push_back(Region::strip(op.start - op.paper.length_m * u, op.start, op.worked_width_m));
-      else continue;
+      else if (op.kind != OpKind::arc) continue;
       worked += op.worked_area_m2();
     }
-    const Region covered = Region::union_of(strips);
+    strips.insert(strips.end(), arc_strips_.begin(), arc_strips_.end());  // the arcs', made with them
+    const Region covered = Region::union_of(strips, 1e-9);  // on a nanometre grid: no strip is lost
     const double field_m2 = areas_.field.area_m2(), inside_m2 = covered.intersection(areas_.field).area_m2();
     const double beyond_m2 = covered.area_m2() - inside_m2;
     if (const double gap = field_m2 - inside_m2; gap > 1e-6) {
@@ -330,6 +308,99 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
 
  private:
   using Operation = route::Operation;
+
+  /// How far the sides turn at the end of side i (left, counter-clockwise: positive at a convex
+  /// corner, negative at a reflex one), rad.
+  [[nodiscard]] double turn_at(std::size_t i) const {
+    const Vector2d& u = areas_.sides[i].along;
+    const Vector2d& v = areas_.sides[(i + 1) % areas_.sides.size()].along;
+    return std::atan2(cross(u, v), u.dot(v));
+  }
+
+  /// The headland's laps from the outside in, counter-clockwise. Without `arc_m`, each side's run
+  /// goes from the bund behind it to the headland's inner line ahead at a convex corner (the
+  /// pinwheel) and to the lap's own corner at a reflex one, a corner manoeuvre between runs. With
+  /// `arc_m` (continuous), each convex corner is a working arc of that radius tangent to the lap's
+  /// two lines, driven without stopping; a reflex corner keeps the corner manoeuvre, since an arc
+  /// there bulges out of the corner and would swing the implement over the bund.
+  void laps(const std::function<double(double d)>& corner_reverse_m, std::optional<double> arc_m) {
+    const double l = headland_m();
+    const int laps = strips(l);
+    const std::size_t n = areas_.sides.size();
+    auto line = [&](std::size_t i, double off) { return areas_.sides[i % n].a + off * areas_.sides[i % n].inward; };
+    const auto arced = [&](std::size_t i) { return arc_m && !areas_.sides[i % n].reflex_at_b; };  // the end of side i
+    // How far before the lap's corner the arc leaves its line: r1·tan(θ/2).
+    const auto arc_back = [&](std::size_t i) { return arced(i) ? *arc_m * std::tan(turn_at(i % n) / 2) : 0.0; };
+    // Each lap's runs; the first lap starts at the run nearest where the inner block ended.
+    std::size_t start = 0;
+    bool first = true, after_arc = false;
+    for (int k = 1; k <= laps; ++k) {
+      const double d = strip_centre(k - 1, l), width = std::min(b_, l - (k - 1) * b_);
+      std::vector<std::pair<Vector2d, Vector2d>> runs;
+      for (std::size_t i = 0; i < n; ++i) {
+        const Side& s = areas_.sides[i];
+        const Side& before = areas_.sides[(i + n - 1) % n];
+        const Side& after = areas_.sides[(i + 1) % n];
+        const Vector2d from = arced(i + n - 1)
+                                  ? meet(line(i, d), s.along, line(i + n - 1, d), before.along) + arc_back(i + n - 1) * s.along
+                                  : meet(line(i, d), s.along, line(i + n - 1, s.reflex_at_a ? d : 0.0), before.along);
+        const Vector2d to = arced(i) ? meet(line(i, d), s.along, line(i + 1, d), after.along) - arc_back(i) * s.along
+                                     : meet(line(i, d), s.along, line(i + 1, s.reflex_at_b ? d : l), after.along);
+        if (!from.allFinite() || !to.allFinite() || !((to - from).dot(s.along) > 1e-6)) {
+          if (arc_back(i + n - 1) + arc_back(i) > 0)
+            infeasible(core::Subject::of(&PlanDef::arc_radius_m),
+                       fmt::format("is {:g} m: the arcs at the ends of {} leave its lap {:g} m from the bund no run along it",
+                                   *arc_m, areas_.boundary.edge_name(s.first_edge), d));
+          infeasible(core::Subject::of(&field::FieldDef::headland_m),
+                     fmt::format("is too wide for {}: its lap {:g} m from the bund has no run along it",
+                                 areas_.boundary.edge_name(s.first_edge), d));
+        }
+        runs.emplace_back(from, to);
+      }
+      if (k == 1 && has_pos_) {
+        double best = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < n; ++i)
+          if (const double away = (runs[i].first - pos_.p).norm(); away < best - 1e-9) best = away, start = i;
+      }
+      for (std::size_t m = 0; m < n; ++m) {
+        const std::size_t i = (start + m) % n;
+        const auto& [from, to] = runs[i];
+        // A ring of arcs is driven as one line, the reference point the cut's offset inside it.
+        Pass run = work(from, to, width, Part::ring, 0, k, 1.0, !arc_m);
+        if (arc_m) {
+          const double h = run.op.heading_rad;
+          run.driven = {axle_at(from, h), axle_at(to, h)};
+          if (paths_) run.op.path = path::Path(run.driven.start).straight((to - from).norm(), path::Drive::forward, true);
+        }
+        if (!first && !after_arc) {
+          // The corner manoeuvre at any angle, as driven: on to where an arc of r turning onto the
+          // next run's line lands on it, then along the line to where it starts (backing where it
+          // lies behind).
+          Operation c = make(OpKind::corner, Part::ring_corner, pos_.p, from, pos_.heading_rad, 1.0, 0, k);
+          c.paper.corner_reverse_m = corner_reverse_m(d);
+          if (paths_) {
+            auto p = path::corner_turn(at_, run.driven.start, r_);
+            c.path = p ? *std::move(p) : path::transfer(at_, run.driven.start, r_);
+          }
+          add(std::move(c), run.op.heading_rad, Driven{at_, run.driven.start});
+        }
+        first = false;
+        const double h = run.op.heading_rad;
+        add(std::move(run));
+        after_arc = arced(i);
+        if (after_arc) {
+          // On to the next side's line, the cut on the arc of r1 about a centre r1 to the left.
+          const double theta = turn_at(i);
+          const Vector2d left(-std::sin(h), std::cos(h)), centre = to + *arc_m * left;
+          const Vector2d r = to - centre;
+          const Vector2d end = centre + Vector2d(std::cos(theta) * r.x() - std::sin(theta) * r.y(),
+                                                 std::sin(theta) * r.x() + std::cos(theta) * r.y());
+          arc_strips_.push_back(Region::arc_strip(centre, *arc_m, std::atan2(-left.y(), -left.x()), theta, width));
+          add_arc(to, end, h, *arc_m, width, k, 1.0, to, theta);
+        }
+      }
+    }
+  }
 
   /// The shortest piece the machine can work: lowered with the implement's rear on its start, it
   /// is lifted with the implement's front on its end. Shorter ones are left (the area notes say so).
@@ -405,6 +476,7 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
   }
 
   ShapeAreas areas_;
+  std::vector<Region> arc_strips_;  ///< what the working arcs cover, as they are planned
   Region near_;  ///< the field grown by a millimetre (rounding): where a turn between two lines of a cell may go
 };
 

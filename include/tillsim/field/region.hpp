@@ -28,8 +28,14 @@ class Region {
   explicit Region(const Polygon& ring);
   /// The rectangle `width_m` wide centred on the segment a → b.
   [[nodiscard]] static Region strip(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double width_m);
-  /// The union of many.
-  [[nodiscard]] static Region union_of(const std::vector<Region>& parts);
+  /// The band `width_m` wide centred on the arc of `radius_m` about `centre` from angle `from_rad`
+  /// through `turn_rad` (either sign); its curves as chords of at most 0.5°.
+  [[nodiscard]] static Region arc_strip(const Eigen::Vector2d& centre, double radius_m, double from_rad, double turn_rad,
+                                        double width_m);
+  /// The union of many; with `grid_m` > 0, its vertices snapped to a grid of that size
+  /// (snap-rounding, which cannot fail): GEOS 3.11's floating union of many strips that share
+  /// edges at an angle has been seen to drop whole strips from its result.
+  [[nodiscard]] static Region union_of(const std::vector<Region>& parts, double grid_m = 0.0);
 
   /// The region shrunk by d_m all round, corners kept sharp (mitred).
   [[nodiscard]] Region inset(double d_m) const;

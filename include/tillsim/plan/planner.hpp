@@ -163,8 +163,22 @@ class ShapePlanner {
   /// the lap's own corner at a reflex one; a corner manoeuvre between runs, its reverse distance
   /// `corner_reverse_m(d)` for the lap d from the bund.
   virtual void ring_with_corners(const std::function<double(double d)>& corner_reverse_m) = 0;
+  /// The continuous method's laps: as ring_with_corners, but each convex corner a working arc of
+  /// `arc_radius_m` tangent to the lap's two lines (a reflex corner keeps the corner manoeuvre);
+  /// then the pieces outside the arcs reverse-plowed along each convex corner's bisector.
+  virtual void ring_with_arcs(double arc_radius_m, const std::function<double(double d)>& corner_reverse_m) = 0;
   /// The method cannot work this field: planning stops, and build_plan says why.
   [[noreturn]] virtual void refuse(core::Subject subject, std::string reason) const = 0;
+  /// The same planner as a rectangle's sees it: its checks and flags.
+  [[nodiscard]] virtual Planner& as_planner() = 0;
 };
+
+/// A ring corner's reverse distance for the lap d from the bund (plan.corner_distance): the
+/// paper's x = l for every lap, or the physical d + r.
+[[nodiscard]] inline std::function<double(double d)> corner_reverse_rule(const PlanInput& in) {
+  const double l = in.field.headland_m, r = in.tractor.min_turn_radius_m;
+  const bool physical = in.plan.corner_distance == CornerDistance::physical;
+  return [=](double d) { return physical ? d + r : l; };
+}
 
 }  // namespace tillsim::plan

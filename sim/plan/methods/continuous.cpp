@@ -1,5 +1,6 @@
 // The continuous method (連續耕法, Fig. 14): l/b laps without stopping, each corner a plowing arc
-// of radius r1; the unplowed corner pieces are reverse-plowed last in ⌈r1√2/b⌉ diagonal runs of l√2.
+// of radius r1; the unplowed corner pieces are reverse-plowed last in ⌈r1√2/b⌉ diagonal runs of l√2
+// (on a field of another shape: ⌈2·r1·sin(θ/2)/b⌉ runs along each convex corner's bisector).
 #include <algorithm>
 #include <array>
 #include <memory>
@@ -30,16 +31,7 @@ class Continuous final : public PeripheralMethod {
       p.infeasible(core::Subject::of(&PlanDef::arc_radius_m),
                    fmt::format("continuous laps need 2·r1 + 2·(l − b/2) ≤ min(W, L) = {:g} m; r1 = {:g} m is too large",
                                std::min(W, L), r1));
-    // The arcs are driven at r1: one tighter than the tractor can turn is priced by the paper's
-    // regressions all the same (its accounting), but no model of the driven path can price it.
-    if (const double r = p.turn_radius_m(); r1 < r - 1e-9) {
-      const std::string why = fmt::format("arc tighter than the tractor can turn: plan.arc_radius_m = {:g} m < "
-                                          "tractor.min_turn_radius_m = {:g} m", r1, r);
-      if (p.model_prices_paths())
-        p.infeasible(core::Subject::of(&PlanDef::arc_radius_m),
-                     fmt::format("{}; the {} time model prices the arcs as driven", why, p.model_name()));
-      p.flag(why);
-    }
+    check_arcs(p, r1);
     const std::size_t first_op = p.mark();
     Ring ring;
     ring.band_m = l;
@@ -76,6 +68,28 @@ class Continuous final : public PeripheralMethod {
       });
     else if (excess < -1e-6)
       p.unplowed(-excess, "continuous ring: corner pieces the arcs and reverse runs do not reach");
+  }
+
+  // Corners of any angle: an arc at each convex one, the corner manoeuvre at a reflex one; the
+  // coverage is measured on the strips (the shape planner's), so no area is counted here.
+  void plan_shape_periphery(ShapePlanner& p) const override {
+    const double r1 = p.shape_input().plan.arc_radius_m;
+    check_arcs(p.as_planner(), r1);
+    p.ring_with_arcs(r1, corner_reverse_rule(p.shape_input()));
+  }
+
+ private:
+  /// The arcs are driven at r1: one tighter than the tractor can turn is priced by the paper's
+  /// regressions all the same (its accounting), but no model of the driven path can price it.
+  static void check_arcs(Planner& p, double r1) {
+    if (const double r = p.turn_radius_m(); r1 < r - 1e-9) {
+      const std::string why = fmt::format("arc tighter than the tractor can turn: plan.arc_radius_m = {:g} m < "
+                                          "tractor.min_turn_radius_m = {:g} m", r1, r);
+      if (p.model_prices_paths())
+        p.infeasible(core::Subject::of(&PlanDef::arc_radius_m),
+                     fmt::format("{}; the {} time model prices the arcs as driven", why, p.model_name()));
+      p.flag(why);
+    }
   }
 };
 

@@ -16,9 +16,7 @@ class SemiContinuous final : public PeripheralMethod {
   InnerBlock inner_block() const override { return InnerBlock::inside_ring; }
 
   void plan_periphery(Planner& p) const override {
-    const double W = p.width_m(), L = p.length_m(), l = p.headland_m(), r = p.turn_radius_m();
-    // The reverse distance of a corner: the paper's x = l for every lap, or the physical d + r.
-    const bool physical = p.input().plan.corner_distance == CornerDistance::physical;
+    const double W = p.width_m(), L = p.length_m(), l = p.headland_m();
     Ring ring;
     ring.band_m = l;
     ring.gap_along_m = 2 * (W + L - 2 * l);
@@ -26,15 +24,11 @@ class SemiContinuous final : public PeripheralMethod {
     ring.lap = [=](double d, std::vector<RingPiece>& pieces) {
       pieces = {{false, {0, d}, {W - l, d}}, {false, {W - d, 0}, {W - d, L - l}}, {false, {W, L - d}, {l, L - d}}, {false, {d, L}, {d, l}}};
     };
-    ring.corner_reverse_m = [=](double d) { return physical ? d + r : l; };
+    ring.corner_reverse_m = corner_reverse_rule(p.input());
     p.ring(ring);
   }
 
-  void plan_shape_periphery(ShapePlanner& p) const override {
-    const double l = p.shape_input().field.headland_m, r = p.shape_input().tractor.min_turn_radius_m;
-    const bool physical = p.shape_input().plan.corner_distance == CornerDistance::physical;
-    p.ring_with_corners([=](double d) { return physical ? d + r : l; });
-  }
+  void plan_shape_periphery(ShapePlanner& p) const override { p.ring_with_corners(corner_reverse_rule(p.shape_input())); }
 };
 
 }  // namespace

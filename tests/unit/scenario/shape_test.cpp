@@ -132,6 +132,50 @@ TEST(Shape, AUsLinesAcrossItsArmsAreCutInTwoPieces) {
   expect_accounted(m, 100 * 100 - 40 * 60);
 }
 
+/// The ring's operations of a continuous plan by kind and lap: arcs, corners, reverse runs.
+struct RingCount {
+  int arcs = 0, corners = 0, corner_runs = 0;
+  double arc_m = 0.0;
+};
+RingCount ring_of(const plan::Plan& p) {
+  RingCount c;
+  for (const auto& op : p.ops) {
+    if (op.kind == OpKind::arc) ++c.arcs, c.arc_m += op.paper.length_m;
+    if (op.kind == OpKind::corner) ++c.corners;
+    if (op.kind == OpKind::reverse && op.part == Part::ring_corner) ++c.corner_runs;
+  }
+  return c;
+}
+
+TEST(Shape, TheContinuousRingArcsEveryConvexCornerAndTurnsAReflexOneWithTheCornerManoeuvre) {
+  // The L (above): 10 laps of 0.7 m in its 7 m headland. Its five convex corners are right angles:
+  // an arc of r1 = 3.5 m at each, 10 × 5 = 50 arcs of π/2·3.5 m; ⌈2·3.5·sin 45°/0.7⌉ = ⌈7.07⌉ = 8
+  // reverse runs at each, 40. Its reflex corner is the corner manoeuvre on every lap: 10 (hand).
+  const auto l = run::simulate(load_string(
+      paper("boundary_m: [[0, 0], [100, 0], [100, 60], [40, 60], [40, 150], [0, 150]]", "continuous"), "l.yaml"));
+  const auto lc = ring_of(l.result().plan);
+  EXPECT_EQ(lc.arcs, 50);
+  EXPECT_NEAR(lc.arc_m, 50 * std::numbers::pi / 2 * 3.5, 1e-9);
+  EXPECT_EQ(lc.corners, 10);
+  EXPECT_EQ(lc.corner_runs, 40);
+  expect_continuous(l.result().plan);
+  expect_accounted(l.result(), 100 * 60 + 40 * 90);
+  // The paper's field as a parallelogram leaning 20°: corners of 70° (the ring turns 110°) and
+  // 110° (it turns 70°). Each lap's arcs turn it once round, 2π·3.5 m; at the sharp corners
+  // ⌈2·3.5·sin 55°/0.7⌉ = ⌈8.19⌉ = 9 runs, at the blunt ones ⌈2·3.5·sin 35°/0.7⌉ = ⌈5.74⌉ = 6 (hand).
+  const auto q = run::simulate(load_string(paper("length_m: 200, width_m: 50, shape: parallelogram, skew_deg: 20", "continuous"), "q.yaml"));
+  const auto qc = ring_of(q.result().plan);
+  EXPECT_EQ(qc.arcs, 40);
+  EXPECT_NEAR(qc.arc_m, 10 * 2 * std::numbers::pi * 3.5, 1e-9);
+  EXPECT_EQ(qc.corners, 0);
+  EXPECT_EQ(qc.corner_runs, 2 * 9 + 2 * 6);
+  expect_continuous(q.result().plan);
+  expect_accounted(q.result(), 200 * 50);
+  // Every strip counts: no gap of the coverage is larger than the slivers where strips meet at an
+  // angle (a union that lost a strip would leave one 0.7 m wide along a whole side).
+  for (const auto& n : q.result().area.unplowed) EXPECT_LT(n.area_m2, 10.0) << n.reason;
+}
+
 TEST(Shape, RandomPolygonsAreAccountedExactly) {
   // Star-shaped polygons about a centre, convex and not, of 5 to 9 vertices at radii 60–110 m:
   // every method that plans one accounts for its whole area (worked − twice + unplowed), and
@@ -166,7 +210,9 @@ TEST(Shape, RandomPolygonsAreAccountedExactly) {
       ++planned;
     }
   }
-  EXPECT_GE(planned, 12 * 2 + 6);  // mixed and back on each, semi-continuous on most (a short side may refuse its laps)
+  // Mixed and back on each, semi-continuous and continuous on most (a short side may refuse a lap,
+  // or continuous's arcs a side).
+  EXPECT_GE(planned, 12 * 2 + 2 * 6);
 }
 
 }  // namespace
