@@ -12,6 +12,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <tuple>
 #include <random>
@@ -72,6 +73,32 @@ std::vector<std::string> split(const std::string& line) {
   }
   out.push_back(cell);
   return out;
+}
+
+TEST(Sweep, APlotOfItsResultHasALinePerColumnAndGroup) {
+  // The taper study (five tapers, every method): its total per method against the taper, and the
+  // chosen total by method; one legend entry per line, the file whole.
+  const auto dir = scratch();
+  const auto csv = (dir / "taper.csv").string(), svg = (dir / "taper.svg").string();
+  ASSERT_EQ(tillsim("sweep " + scenario_path("studies/taper.yaml") + " --out " + csv + " -q -j 1").rc, 0);
+  const auto r = tillsim("plot " + csv + " --x field.taper --y mixed_s,back_s,semi_continuous_s,continuous_s --out " + svg);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const std::string text = slurp(svg);
+  EXPECT_TRUE(text.ends_with("</svg>\n")) << text.substr(text.size() > 40 ? text.size() - 40 : 0);
+  for (const char* m : {"mixed_s", "back_s", "semi_continuous_s", "continuous_s"})
+    EXPECT_NE(text.find(fmt::format("data-name=\"{}\"", m)), std::string::npos) << m;
+  EXPECT_NE(text.find("field.taper"), std::string::npos);
+  EXPECT_NE(text.find("mixed, back, semi_continuous, continuous (s)"), std::string::npos);
+  // One line per method that was chosen somewhere (mixed at the small tapers, semi-continuous else).
+  const auto by = tillsim("plot " + csv + " --x field.taper --y total_s --by method --out " + svg);
+  ASSERT_EQ(by.rc, 0) << by.err;
+  EXPECT_NE(slurp(svg).find("data-name=\"method = semi_continuous\""), std::string::npos);
+  // A column the file lacks: exit 2, its columns named; a file that is not CSV: exit 3.
+  const auto bad = tillsim("plot " + csv + " --x field.taper --y total_min --out " + svg);
+  EXPECT_EQ(bad.rc, 2);
+  EXPECT_NE(bad.err.find("has no column 'total_min' (its columns: point, field.taper,"), std::string::npos) << bad.err;
+  std::ofstream(dir / "broken.csv") << "a,b\n1,2,3\n";
+  EXPECT_EQ(tillsim("plot " + (dir / "broken.csv").string() + " --x a --y b --out " + svg).rc, 3);
 }
 
 TEST(Sweep, ThreadCountsGiveTheSameBytes) {

@@ -12,6 +12,7 @@ add_library(tillsim_cli
   cmd_table1.cpp
   cmd_sweep.cpp
   cmd_figures.cpp
+  cmd_plot.cpp
   cmd_rotary.cpp
   cmd_soil_movement.cpp
   cmd_sieve_fit.cpp

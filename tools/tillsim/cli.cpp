@@ -51,6 +51,7 @@ int main(const std::vector<std::string>& args) {
   add(add_sweep);
   add(add_merge);
   add(add_figures);
+  add(add_plot);
   add(add_rotary);
   add(add_soil_movement);
   add(add_sieve_fit);

@@ -30,6 +30,8 @@ Runner add_sweep(CLI::App& app);
 Runner add_merge(CLI::App& app);
 /// `tillsim figures`: the paper's figures regenerated.
 Runner add_figures(CLI::App& app);
+/// `tillsim plot`: a chart of a sweep's result.
+Runner add_plot(CLI::App& app);
 /// `tillsim rotary`: the rotary tiller of seed 001 for one setting.
 Runner add_rotary(CLI::App& app);
 /// `tillsim soil-movement`: the soil transfer matrix from KCl/EC data (seed 002).

@@ -1,0 +1,94 @@
+// Charts of a sweep's CSV: the columns found by name, one line per y column and group, the rows
+// that are not ok, not numbers or not asked for left out, and the axis titles read from the names.
+#include "tillsim/report/table_plot.hpp"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <pugixml.hpp>
+
+#include "tillsim/core/diagnostic.hpp"
+
+namespace tillsim::report {
+namespace {
+
+// A sweep's result in small: two tapers × two methods, one point failed (hand-made).
+constexpr const char* kCsv =
+    "point,field.taper,plan.peripheral,status,reason,total_s,area_m2\n"
+    "0,1,mixed,ok,,15810,10000\n"
+    "1,0.5,mixed,ok,,15478,10000\n"
+    "2,1,back,ok,,16185,10000\n"
+    "3,0.5,back,ok,,15823,10000\n"
+    "4,0.25,back,infeasible,too narrow,,10000\n";
+
+TextTable table() {
+  const auto path = std::filesystem::temp_directory_path() / ("tillsim_table_plot_" + std::to_string(::getpid()) + ".csv");
+  std::ofstream(path) << kCsv;
+  TextTable t = read_text_table(path.string());
+  std::filesystem::remove(path);
+  return t;
+}
+
+std::size_t legend_lines(const Plot& p) {
+  std::size_t n = 0;
+  for (const auto& s : p.series) n += s.in_legend;
+  return n;
+}
+
+TEST(TablePlot, OneLinePerGroupItsPointsSortedAndTheFailedRowLeftOut) {
+  const TextTable t = table();
+  ASSERT_EQ(t.columns.size(), 7u);
+  ASSERT_EQ(t.rows.size(), 5u);
+  const Plot p = table_plot(t, {"field.taper", {"total_s"}, "plan.peripheral", {}, ""});
+  ASSERT_EQ(legend_lines(p), 2u);  // mixed, back: each a line and its points
+  ASSERT_EQ(p.series.size(), 4u);
+  EXPECT_EQ(p.series[0].name, "plan.peripheral = mixed");
+  EXPECT_EQ(p.series[2].name, "plan.peripheral = back");
+  // The back line has its two ok points (the infeasible 0.25 is left out), sorted by x.
+  ASSERT_EQ(p.series[2].points.size(), 2u);
+  EXPECT_EQ(p.series[2].points[0], std::make_pair(0.5, 15823.0));
+  EXPECT_EQ(p.series[2].points[1], std::make_pair(1.0, 16185.0));
+  EXPECT_EQ(p.x_label, "field.taper");
+  EXPECT_EQ(p.y_label, "total (s)");
+  // The SVG parses and holds one legend entry per line.
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_string(render_svg(p).c_str()));
+  EXPECT_EQ(doc.select_nodes("//*[@class='series']").size(), p.series.size());
+}
+
+TEST(TablePlot, WhereKeepsTheRowsAskedForAndSeveralColumnsShareTheirUnitOnlyWhenTheyHaveOne) {
+  const TextTable t = table();
+  const Plot p = table_plot(t, {"field.taper", {"total_s", "area_m2"}, "", {{"plan.peripheral", "mixed"}}, ""});
+  ASSERT_EQ(legend_lines(p), 2u);
+  EXPECT_EQ(p.series[0].name, "total_s");
+  EXPECT_EQ(p.series[2].name, "area_m2");
+  EXPECT_EQ(p.series[0].points.size(), 2u);
+  EXPECT_EQ(p.y_label, "total, area");  // s and m²: no shared unit
+  EXPECT_EQ(axis_title("capacity_ha_h"), "capacity (ha/h)");
+  EXPECT_EQ(axis_title("speed_m_s"), "speed (m/s)");
+  EXPECT_EQ(axis_title("field.skew_deg"), "field.skew (°)");
+  EXPECT_EQ(axis_title("worked_m2"), "worked (m²)");
+  EXPECT_EQ(axis_title("turns"), "turns");
+}
+
+TEST(TablePlot, AColumnTheFileLacksIsNamedWithTheColumnsItHas) {
+  const TextTable t = table();
+  try {
+    (void)table_plot(t, {"field.taper", {"total_h"}, "", {}, ""});
+    FAIL();
+  } catch (const core::UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("--y total_h:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("has no column 'total_h' (its columns: point, field.taper,"), std::string::npos)
+        << e.what();
+  }
+  // Nothing to draw where nothing is asked for.
+  EXPECT_THROW((void)table_plot(t, {"field.taper", {"total_s"}, "", {{"plan.peripheral", "spiral"}}, ""}), core::UsageError);
+}
+
+}  // namespace
+}  // namespace tillsim::report

@@ -1,0 +1,64 @@
+// `tillsim plot`: a chart of a sweep's result (any CSV whose first record names its columns).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "tillsim/core/diagnostic.hpp"
+#include "tillsim/core/io.hpp"
+#include "tillsim/report/table_plot.hpp"
+
+namespace tillsim::cli {
+namespace {
+
+struct PlotOptions {
+  std::string csv, x, by, out, title;
+  std::vector<std::string> y, where;
+};
+
+int run(const PlotOptions& o) {
+  report::TablePlotSpec spec;
+  spec.x = o.x;
+  spec.by = o.by;
+  spec.title = o.title;
+  for (const auto& y : o.y) {  // --y a,b or --y a --y b
+    std::size_t from = 0;
+    while (from <= y.size()) {
+      const std::size_t comma = std::min(y.find(',', from), y.size());
+      if (comma > from) spec.y.push_back(y.substr(from, comma - from));
+      from = comma + 1;
+    }
+  }
+  for (const auto& w : o.where) {
+    const auto eq = w.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw core::UsageError(fmt::format("--where {}: expected COLUMN=VALUE", w));
+    spec.where.emplace_back(w.substr(0, eq), w.substr(eq + 1));
+  }
+  if (spec.y.empty()) throw core::UsageError("--y: name at least one column");
+  if (!o.out.ends_with(".svg")) throw core::UsageError(fmt::format("--out {}: the chart is SVG: give a path ending in .svg", o.out));
+  const report::TextTable table = report::read_text_table(o.csv);
+  core::write_file_atomically(o.out, report::render_svg(report::table_plot(table, spec)));
+  fmt::print("wrote {}\n", o.out);
+  return kOk;
+}
+
+}  // namespace
+
+Runner add_plot(CLI::App& app) {
+  auto o = std::make_shared<PlotOptions>();
+  CLI::App* sub = app.add_subcommand("plot", "A line chart of a sweep's result: y columns against an x column, a line per group");
+  sub->add_option("csv", o->csv, "The CSV (a sweep's --out)")->required()->type_name("SWEEP.csv");
+  sub->add_option("--x", o->x, "The column along the x axis")->required()->type_name("COL");
+  sub->add_option("--y", o->y, "The column(s) along the y axis, one line each (a,b or repeated)")->required()->type_name("COL");
+  sub->add_option("--by", o->by, "One line per value of this column")->type_name("COL");
+  sub->add_option("--where", o->where, "Only the rows whose COL is VALUE (repeatable)")->type_name("COL=VALUE");
+  sub->add_option("--title", o->title, "The chart's title (default: the file and the columns)")->type_name("TEXT");
+  sub->add_option("--out", o->out, "The chart (SVG)")->required()->type_name("FILE.svg");
+  return [o] { return run(*o); };
+}
+
+}  // namespace tillsim::cli
