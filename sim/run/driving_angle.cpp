@@ -20,7 +20,7 @@ namespace {
 
 constexpr double kNone = std::numeric_limits<double>::infinity();
 
-/// The scenario driven at `angle_deg` (its frame derived again), or why it cannot be.
+/// Drives the scenario at `angle_deg` (its frame derived again); false when it then fails its checks.
 bool drive_at(scenario::Scenario& s, double angle_deg) {
   if (!scenario::set_key(s, "plan.driving_angle_deg", fmt::format("{:.17g}", angle_deg)).empty()) return false;
   return scenario::derive(s).empty() && scenario::check(s).empty();
