@@ -1,6 +1,7 @@
 #include "tillsim/report/svg_plot.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <tuple>
@@ -32,6 +33,105 @@ std::string escape(const std::string& s) {
 }
 
 }  // namespace
+
+namespace {
+/// Viridis at t in [0, 1], by linear steps between eleven of its colours.
+std::string viridis(double t) {
+  static constexpr std::array<std::array<int, 3>, 11> kStops{{{68, 1, 84},
+                                                             {72, 36, 117},
+                                                             {65, 68, 135},
+                                                             {53, 95, 141},
+                                                             {42, 120, 142},
+                                                             {33, 145, 140},
+                                                             {34, 168, 132},
+                                                             {68, 191, 112},
+                                                             {122, 209, 81},
+                                                             {189, 223, 38},
+                                                             {253, 231, 37}}};
+  t = std::clamp(t, 0.0, 1.0) * (kStops.size() - 1);
+  const std::size_t k = std::min(static_cast<std::size_t>(t), kStops.size() - 2);
+  const double f = t - static_cast<double>(k);
+  std::array<int, 3> c{};
+  for (std::size_t i = 0; i < 3; ++i) c[i] = static_cast<int>(std::lround(kStops[k][i] + f * (kStops[k + 1][i] - kStops[k][i])));
+  return fmt::format("#{:02x}{:02x}{:02x}", c[0], c[1], c[2]);
+}
+
+/// Where cell i of increasing centres `v` begins and ends: half way to its neighbours (a lone
+/// value gets a unit cell).
+std::pair<double, double> cell_span(const std::vector<double>& v, std::size_t i) {
+  if (v.size() == 1) return {v[0] - 0.5, v[0] + 0.5};
+  const double lo = i > 0 ? (v[i - 1] + v[i]) / 2 : v[0] - (v[1] - v[0]) / 2;
+  const double hi = i + 1 < v.size() ? (v[i] + v[i + 1]) / 2 : v[i] + (v[i] - v[i - 1]) / 2;
+  return {lo, hi};
+}
+
+/// Up to about a dozen of the values to label an axis with, evenly picked, the first and last among them.
+std::vector<std::size_t> labelled(std::size_t n) {
+  const std::size_t every = std::max<std::size_t>(1, (n + 11) / 12);
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < n; i += every) out.push_back(i);
+  if (out.back() != n - 1) out.push_back(n - 1);
+  return out;
+}
+}  // namespace
+
+std::string render_heatmap_svg(const Heatmap& m) {
+  constexpr double W = 1080, H = 600, left = 80, right = 260, top = 50, bottom = 60;
+  const double pw = W - left - right, ph = H - top - bottom;
+  double z0 = std::numeric_limits<double>::infinity(), z1 = -z0;
+  for (const double z : m.z)
+    if (std::isfinite(z)) z0 = std::min(z0, z), z1 = std::max(z1, z);
+  if (!(z1 > z0)) z0 = std::isfinite(z0) ? z0 - 1 : 0, z1 = z0 + 2;
+  // Plain doubles, not structured bindings: the lambdas below capture them.
+  const double x0 = cell_span(m.xs, 0).first, xe = cell_span(m.xs, m.xs.size() - 1).second;
+  const double y0 = cell_span(m.ys, 0).first, ye = cell_span(m.ys, m.ys.size() - 1).second;
+  auto px = [&](double x) { return left + (x - x0) / (xe - x0) * pw; };
+  auto py = [&](double y) { return top + ph - (y - y0) / (ye - y0) * ph; };
+  std::string s = fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
+      "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"{0}\" height=\"{1}\" fill=\"white\"/>\n",
+      W, H);
+  s += fmt::format("<text x=\"{}\" y=\"24\" text-anchor=\"middle\" font-size=\"14\">{}</text>\n", left + pw / 2, escape(m.title));
+  for (std::size_t j = 0; j < m.ys.size(); ++j)
+    for (std::size_t i = 0; i < m.xs.size(); ++i) {
+      const auto [a, b] = cell_span(m.xs, i);
+      const auto [c, d] = cell_span(m.ys, j);
+      const double z = m.z[j * m.xs.size() + i];
+      const double X = px(a), Y = py(d), w = px(b) - px(a), h = py(c) - py(d);
+      if (std::isfinite(z)) {
+        s += fmt::format("<rect class=\"cell\" data-z=\"{:.12g}\" x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"{}\"/>\n",
+                         z, X, Y, w, h, viridis((z - z0) / (z1 - z0)));
+      } else {
+        s += fmt::format("<g class=\"cell\" data-z=\"none\"><rect x=\"{0:.2f}\" y=\"{1:.2f}\" width=\"{2:.2f}\" height=\"{3:.2f}\" "
+                         "fill=\"white\" stroke=\"#bbb\"/><line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{4:.2f}\" y2=\"{5:.2f}\" "
+                         "stroke=\"#bbb\"/></g>\n",
+                         X, Y, w, h, X + w, Y + h);
+      }
+    }
+  s += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"black\"/>\n", left, top, pw, ph);
+  // The axes are labelled at the values the grid has.
+  for (const std::size_t i : labelled(m.xs.size()))
+    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{:g}</text>\n", px(m.xs[i]), top + ph + 18, m.xs[i]);
+  for (const std::size_t j : labelled(m.ys.size()))
+    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{:g}</text>\n", left - 6, py(m.ys[j]) + 4, m.ys[j]);
+  s += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", left + pw / 2, H - 16, escape(m.x_label));
+  s += fmt::format("<text x=\"18\" y=\"{0}\" text-anchor=\"middle\" transform=\"rotate(-90 18 {0})\">{1}</text>\n", top + ph / 2,
+                   escape(m.y_label));
+  // The colour bar: 50 steps from the lowest value (bottom) to the highest, five labels.
+  const double bx = left + pw + 40, bw = 22;
+  for (int k = 0; k < 50; ++k)
+    s += fmt::format("<rect x=\"{:.1f}\" y=\"{:.2f}\" width=\"{}\" height=\"{:.2f}\" fill=\"{}\"/>\n", bx, top + ph * (49 - k) / 50.0,
+                     bw, ph / 50.0 + 0.5, viridis((k + 0.5) / 50));
+  s += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"black\"/>\n", bx, top, bw, ph);
+  for (int k = 0; k <= 4; ++k)
+    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{:.4g}</text>\n", bx + bw + 6, top + ph * (4 - k) / 4.0 + 4, z0 + (z1 - z0) * k / 4);
+  s += fmt::format("<text x=\"{0:.1f}\" y=\"{1}\" text-anchor=\"middle\" transform=\"rotate(-90 {0:.1f} {1})\">{2}</text>\n",
+                   bx + bw + 70, top + ph / 2, escape(m.z_label));
+  if (std::any_of(m.z.begin(), m.z.end(), [](double z) { return !std::isfinite(z); }))
+    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\">crossed cells: no value</text>\n", bx - 10, top + ph + 40);
+  s += "</svg>\n";
+  return s;
+}
 
 std::string render_svg(const Plot& plot) {
   constexpr double W = 1080, H = 600, left = 70, right = 350, top = 50, bottom = 60;

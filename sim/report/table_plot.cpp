@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
 
 #include <fmt/format.h>
@@ -96,25 +97,46 @@ std::string axis_title(const std::string& column) {
   return unit.empty() ? name : fmt::format("{} ({})", name, unit);
 }
 
+namespace {
+/// The rows to draw: `status` ok where the table has one, and every `where` column holding its value.
+class RowFilter {
+ public:
+  RowFilter(const TextTable& t, const std::vector<std::pair<std::string, std::string>>& where)
+      : status_(std::find(t.columns.begin(), t.columns.end(), "status") - t.columns.begin()), has_status_(status_ < t.columns.size()) {
+    for (const auto& [c, v] : where) where_.emplace_back(column(t, c, "--where"), v);
+  }
+  [[nodiscard]] bool keeps(const std::vector<std::string>& cells) const {
+    if (has_status_ && cells[status_] != "ok") return false;
+    return std::none_of(where_.begin(), where_.end(), [&](const auto& w) { return cells[w.first] != w.second; });
+  }
+  [[nodiscard]] bool filters() const { return !where_.empty(); }
+
+ private:
+  std::size_t status_;
+  bool has_status_;
+  std::vector<std::pair<std::size_t, std::string>> where_;
+};
+
+std::string file_name(const TextTable& t) { return std::filesystem::path(t.file).filename().string(); }
+}  // namespace
+
 Plot table_plot(const TextTable& t, const TablePlotSpec& spec) {
   const std::size_t x = column(t, spec.x, "--x");
   std::vector<std::size_t> ys;
   for (const auto& y : spec.y) ys.push_back(column(t, y, "--y"));
-  const std::optional<std::size_t> by = spec.by.empty() ? std::nullopt : std::optional(column(t, spec.by, "--by"));
-  std::vector<std::pair<std::size_t, std::string>> where;
-  for (const auto& [c, v] : spec.where) where.emplace_back(column(t, c, "--where"), v);
-  const auto status = std::find(t.columns.begin(), t.columns.end(), "status");
+  const bool by = !spec.by.empty();
+  const std::size_t by_column = by ? column(t, spec.by, "--by") : 0;
+  const RowFilter filter(t, spec.where);
 
   // Groups in the order they first appear; within each, one line per y column.
   std::vector<std::string> groups;
   std::map<std::pair<std::string, std::size_t>, std::vector<std::pair<double, double>>> lines;
   std::size_t drawn = 0;
   for (const auto& [line, cells] : t.rows) {
-    if (status != t.columns.end() && cells[static_cast<std::size_t>(status - t.columns.begin())] != "ok") continue;
-    if (std::any_of(where.begin(), where.end(), [&](const auto& w) { return cells[w.first] != w.second; })) continue;
+    if (!filter.keeps(cells)) continue;
     const auto xv = core::parse_number<double>(cells[x]);
     if (!xv || !std::isfinite(*xv)) continue;
-    const std::string g = by ? cells[*by] : std::string();
+    const std::string g = by ? cells[by_column] : std::string();
     if (std::find(groups.begin(), groups.end(), g) == groups.end()) groups.push_back(g);
     for (std::size_t k = 0; k < ys.size(); ++k)
       if (const auto yv = core::parse_number<double>(cells[ys[k]]); yv && std::isfinite(*yv)) {
@@ -124,14 +146,14 @@ Plot table_plot(const TextTable& t, const TablePlotSpec& spec) {
   }
   if (drawn == 0)
     throw core::UsageError(fmt::format("{}: no row has numbers in {} and {}{}", t.file, spec.x, spec.y.front(),
-                                       where.empty() ? std::string() : " where asked"));
+                                       filter.filters() ? " where asked" : ""));
 
   Plot p;
   std::string ys_named;
   for (const auto& y : spec.y) ys_named += (ys_named.empty() ? "" : ", ") + y;
   p.title = !spec.title.empty() ? spec.title
-                                : fmt::format("{}: {} against {}{}", std::filesystem::path(t.file).filename().string(), ys_named,
-                                              spec.x, by ? fmt::format(" by {}", spec.by) : std::string());
+                                : fmt::format("{}: {} against {}{}", file_name(t), ys_named, spec.x,
+                                              by ? fmt::format(" by {}", spec.by) : std::string());
   p.x_label = axis_title(spec.x);
   // Several y columns: their names, and their unit when they share one.
   std::string names, unit = name_and_unit(spec.y.front()).second;
@@ -156,6 +178,48 @@ Plot table_plot(const TextTable& t, const TablePlotSpec& spec) {
       p.series.push_back({name + " (points)", c, Series::Style::markers, std::move(pts), false});
     }
   return p;
+}
+
+Heatmap table_heatmap(const TextTable& t, const TableHeatmapSpec& spec) {
+  const std::size_t x = column(t, spec.x, "--x"), y = column(t, spec.y, "--y"), z = column(t, spec.z, "--z");
+  const RowFilter filter(t, spec.where);
+  struct Cell {
+    double x, y, z;
+    int line;
+  };
+  std::vector<Cell> cells;
+  for (const auto& [line, row] : t.rows) {
+    if (!filter.keeps(row)) continue;
+    const auto xv = core::parse_number<double>(row[x]), yv = core::parse_number<double>(row[y]);
+    if (!xv || !yv || !std::isfinite(*xv) || !std::isfinite(*yv)) continue;
+    const auto zv = core::parse_number<double>(row[z]);
+    cells.push_back({*xv, *yv, zv && std::isfinite(*zv) ? *zv : std::numeric_limits<double>::quiet_NaN(), line});
+  }
+  if (cells.empty())
+    throw core::UsageError(fmt::format("{}: no row has numbers in {} and {}{}", t.file, spec.x, spec.y, filter.filters() ? " where asked" : ""));
+  Heatmap m;
+  for (const auto& c : cells) m.xs.push_back(c.x), m.ys.push_back(c.y);
+  for (auto* v : {&m.xs, &m.ys}) {
+    std::sort(v->begin(), v->end());
+    v->erase(std::unique(v->begin(), v->end()), v->end());
+  }
+  m.z.assign(m.xs.size() * m.ys.size(), std::numeric_limits<double>::quiet_NaN());
+  std::vector<int> filled_by(m.z.size(), 0);
+  for (const auto& c : cells) {
+    const auto i = static_cast<std::size_t>(std::lower_bound(m.xs.begin(), m.xs.end(), c.x) - m.xs.begin());
+    const auto j = static_cast<std::size_t>(std::lower_bound(m.ys.begin(), m.ys.end(), c.y) - m.ys.begin());
+    const std::size_t k = j * m.xs.size() + i;
+    if (filled_by[k] != 0)
+      throw core::UsageError(fmt::format("{}: lines {} and {} both hold {} = {:g}, {} = {:g}: choose one with --where", t.file,
+                                         filled_by[k], c.line, spec.x, c.x, spec.y, c.y));
+    filled_by[k] = c.line;
+    m.z[k] = c.z;
+  }
+  m.title = !spec.title.empty() ? spec.title : fmt::format("{}: {} over {} and {}", file_name(t), spec.z, spec.x, spec.y);
+  m.x_label = axis_title(spec.x);
+  m.y_label = axis_title(spec.y);
+  m.z_label = axis_title(spec.z);
+  return m;
 }
 
 }  // namespace tillsim::report

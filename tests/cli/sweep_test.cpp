@@ -97,6 +97,12 @@ TEST(Sweep, APlotOfItsResultHasALinePerColumnAndGroup) {
   const auto bad = tillsim("plot " + csv + " --x field.taper --y total_min --out " + svg);
   EXPECT_EQ(bad.rc, 2);
   EXPECT_NE(bad.err.find("has no column 'total_min' (its columns: point, field.taper,"), std::string::npos) << bad.err;
+  // A heatmap of the taper against the width (50 m for every point): one row of cells; without
+  // --z it is a usage error.
+  const auto map = tillsim("plot " + csv + " --heatmap --x field.taper --y width_m --z total_s --out " + svg);
+  ASSERT_EQ(map.rc, 0) << map.err;
+  EXPECT_NE(slurp(svg).find("class=\"cell\""), std::string::npos);
+  EXPECT_EQ(tillsim("plot " + csv + " --heatmap --x field.taper --y width_m --out " + svg).rc, 2);
   std::ofstream(dir / "broken.csv") << "a,b\n1,2,3\n";
   EXPECT_EQ(tillsim("plot " + (dir / "broken.csv").string() + " --x a --y b --out " + svg).rc, 3);
 }

@@ -15,8 +15,9 @@ namespace tillsim::cli {
 namespace {
 
 struct PlotOptions {
-  std::string csv, x, by, out, title;
+  std::string csv, x, by, z, out, title;
   std::vector<std::string> y, where;
+  bool heatmap = false;
 };
 
 int run(const PlotOptions& o) {
@@ -40,8 +41,13 @@ int run(const PlotOptions& o) {
   }
   if (spec.y.empty()) throw core::UsageError("--y: name at least one column");
   if (!o.out.ends_with(".svg")) throw core::UsageError(fmt::format("--out {}: the chart is SVG: give a path ending in .svg", o.out));
+  if (o.heatmap && (o.z.empty() || spec.y.size() != 1 || !o.by.empty()))
+    throw core::UsageError("--heatmap: give one --y column and the --z column its cells are coloured by (no --by)");
+  if (!o.heatmap && !o.z.empty()) throw core::UsageError("--z: colours the cells of a --heatmap");
   const report::TextTable table = report::read_text_table(o.csv);
-  core::write_file_atomically(o.out, report::render_svg(report::table_plot(table, spec)));
+  core::write_file_atomically(o.out, o.heatmap ? report::render_heatmap_svg(report::table_heatmap(
+                                                     table, {spec.x, spec.y.front(), o.z, spec.where, spec.title}))
+                                               : report::render_svg(report::table_plot(table, spec)));
   fmt::print("wrote {}\n", o.out);
   return kOk;
 }
@@ -50,12 +56,14 @@ int run(const PlotOptions& o) {
 
 Runner add_plot(CLI::App& app) {
   auto o = std::make_shared<PlotOptions>();
-  CLI::App* sub = app.add_subcommand("plot", "A line chart of a sweep's result: y columns against an x column, a line per group");
+  CLI::App* sub = app.add_subcommand("plot", "A chart of a sweep's result: y columns against an x column, a line per group, or a --heatmap");
   sub->add_option("csv", o->csv, "The CSV (a sweep's --out)")->required()->type_name("SWEEP.csv");
   sub->add_option("--x", o->x, "The column along the x axis")->required()->type_name("COL");
   sub->add_option("--y", o->y, "The column(s) along the y axis, one line each (a,b or repeated)")->required()->type_name("COL");
   sub->add_option("--by", o->by, "One line per value of this column")->type_name("COL");
   sub->add_option("--where", o->where, "Only the rows whose COL is VALUE (repeatable)")->type_name("COL=VALUE");
+  sub->add_flag("--heatmap", o->heatmap, "A grid over --x and --y coloured by --z (a two-axis sweep)");
+  sub->add_option("--z", o->z, "The column that colours a --heatmap's cells")->type_name("COL");
   sub->add_option("--title", o->title, "The chart's title (default: the file and the columns)")->type_name("TEXT");
   sub->add_option("--out", o->out, "The chart (SVG)")->required()->type_name("FILE.svg");
   return [o] { return run(*o); };

@@ -27,6 +27,18 @@ struct Plot {
   bool equal_aspect = false;  ///< one unit is as long on both axes (drawings to scale)
 };
 
+/// A grid of values over two axes: z[j * xs.size() + i] at (xs[i], ys[j]); NaN where none.
+struct Heatmap {
+  std::string title, x_label, y_label, z_label;
+  std::vector<double> xs, ys;  ///< increasing
+  std::vector<double> z;
+};
+
+/// The grid as an SVG document: each cell a rectangle reaching half way to its neighbours,
+/// coloured on the viridis scale (colour-blind-safe, light for high values) with a colour bar;
+/// a cell without a value is left white and crossed. Each cell carries class="cell" and data-z.
+[[nodiscard]] std::string render_heatmap_svg(const Heatmap& map);
+
 /// The chart as an SVG document; ranges are taken from the data (rounded out to nice ticks) unless
 /// fixed; each series element carries class="series" and data-name.
 [[nodiscard]] std::string render_svg(const Plot& plot);

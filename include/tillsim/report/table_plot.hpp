@@ -34,6 +34,18 @@ struct TablePlotSpec {
 /// table lacks (and the columns it has), or when no row is left to draw.
 [[nodiscard]] Plot table_plot(const TextTable& table, const TablePlotSpec& spec);
 
+struct TableHeatmapSpec {
+  std::string x, y, z;
+  std::vector<std::pair<std::string, std::string>> where;
+  std::string title;  ///< empty: the file's name and the columns
+};
+
+/// The grid of z over the values x and y take (a two-axis sweep: L/W × area). Rows filtered as
+/// for table_plot; a cell no row fills is left empty. Throws core::UsageError naming a column
+/// the table lacks, a cell two rows fill (with their lines: filter them with `where`), or when
+/// no row is left.
+[[nodiscard]] Heatmap table_heatmap(const TextTable& table, const TableHeatmapSpec& spec);
+
 /// "total (s)" for total_s, "field.skew (°)" for field.skew_deg, "area (m²)" for area_m2: the
 /// column's name and the unit its suffix names; the name itself when it names none.
 [[nodiscard]] std::string axis_title(const std::string& column);

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <pugixml.hpp>
@@ -88,6 +89,29 @@ TEST(TablePlot, AColumnTheFileLacksIsNamedWithTheColumnsItHas) {
   }
   // Nothing to draw where nothing is asked for.
   EXPECT_THROW((void)table_plot(t, {"field.taper", {"total_s"}, "", {{"plan.peripheral", "spiral"}}, ""}), core::UsageError);
+}
+
+TEST(TablePlot, AHeatmapHasACellPerValuePairTheFailedOneEmptyAndRefusesACellFilledTwice) {
+  const TextTable t = table();
+  // One method: a grid of the three tapers × one area, 0.25 without a total (infeasible).
+  const Heatmap m = table_heatmap(t, {"field.taper", "area_m2", "total_s", {{"plan.peripheral", "back"}}, ""});
+  ASSERT_EQ(m.xs, (std::vector<double>{0.5, 1.0}));  // the infeasible row is not ok: left out
+  ASSERT_EQ(m.ys, (std::vector<double>{10000.0}));
+  EXPECT_EQ(m.z, (std::vector<double>{15823.0, 16185.0}));
+  EXPECT_EQ(m.z_label, "total (s)");
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_string(render_heatmap_svg(m).c_str()));
+  ASSERT_EQ(doc.select_nodes("//*[@class='cell']").size(), 2u);
+  EXPECT_STREQ(doc.select_node("//*[@class='cell']").node().attribute("data-z").value(), "15823");
+  // Both methods fill each cell: the lines that clash are named (the header is line 1).
+  try {
+    (void)table_heatmap(t, {"field.taper", "area_m2", "total_s", {}, ""});
+    FAIL();
+  } catch (const core::UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("lines 2 and 4 both hold field.taper = 1, area_m2 = 10000: choose one with --where"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace
