@@ -243,12 +243,9 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
     const std::size_t n = areas_.sides.size();
     int corner = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      const Side& s = areas_.sides[i];
-      const Side& after = areas_.sides[(i + 1) % n];
-      if (s.reflex_at_b) continue;
+      if (areas_.sides[i].reflex_at_b) continue;
       ++corner;
-      const Vector2d bund = meet(s.a, s.along, after.a, after.along);
-      const Vector2d in = meet(s.a + l * s.inward, s.along, after.a + l * after.inward, after.along);
+      const Vector2d bund = corner_at(i, 0, i + 1, 0), in = corner_at(i, l, i + 1, l);
       const double theta = turn_at(i);
       reverse_runs_centred({{in, std::atan2(in.y() - bund.y(), in.x() - bund.x())},
                             2 * arc_radius_m * std::sin(theta / 2) / b_,
@@ -271,7 +268,7 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
       else if (op.kind != OpKind::arc) continue;
       worked += op.worked_area_m2();
     }
-    strips.insert(strips.end(), arc_strips_.begin(), arc_strips_.end());  // the arcs', made with them
+    for (const auto& a : arcs_) strips.push_back(Region::arc_strip(a.centre, a.radius_m, a.from_rad, a.turn_rad, a.width_m));
     const Region covered = Region::union_of(strips, 1e-9);  // on a nanometre grid: no strip is lost
     const double field_m2 = areas_.field.area_m2(), inside_m2 = covered.intersection(areas_.field).area_m2();
     const double beyond_m2 = covered.area_m2() - inside_m2;
@@ -309,6 +306,14 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
  private:
   using Operation = route::Operation;
 
+  /// Where the line `d_i` in from side i meets the line `d_j` in from side j (found along side i's).
+  [[nodiscard]] Vector2d corner_at(std::size_t i, double d_i, std::size_t j, double d_j) const {
+    const std::size_t n = areas_.sides.size();
+    const Side& s = areas_.sides[i % n];
+    const Side& t = areas_.sides[j % n];
+    return meet(s.a + d_i * s.inward, s.along, t.a + d_j * t.inward, t.along);
+  }
+
   /// How far the sides turn at the end of side i (left, counter-clockwise: positive at a convex
   /// corner, negative at a reflex one), rad.
   [[nodiscard]] double turn_at(std::size_t i) const {
@@ -327,7 +332,6 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
     const double l = headland_m();
     const int laps = strips(l);
     const std::size_t n = areas_.sides.size();
-    auto line = [&](std::size_t i, double off) { return areas_.sides[i % n].a + off * areas_.sides[i % n].inward; };
     const auto arced = [&](std::size_t i) { return arc_m && !areas_.sides[i % n].reflex_at_b; };  // the end of side i
     // How far before the lap's corner the arc leaves its line: r1·tan(θ/2).
     const auto arc_back = [&](std::size_t i) { return arced(i) ? *arc_m * std::tan(turn_at(i % n) / 2) : 0.0; };
@@ -339,15 +343,15 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
       std::vector<std::pair<Vector2d, Vector2d>> runs;
       for (std::size_t i = 0; i < n; ++i) {
         const Side& s = areas_.sides[i];
-        const Side& before = areas_.sides[(i + n - 1) % n];
-        const Side& after = areas_.sides[(i + 1) % n];
-        const Vector2d from = arced(i + n - 1)
-                                  ? meet(line(i, d), s.along, line(i + n - 1, d), before.along) + arc_back(i + n - 1) * s.along
-                                  : meet(line(i, d), s.along, line(i + n - 1, s.reflex_at_a ? d : 0.0), before.along);
-        const Vector2d to = arced(i) ? meet(line(i, d), s.along, line(i + 1, d), after.along) - arc_back(i) * s.along
-                                     : meet(line(i, d), s.along, line(i + 1, s.reflex_at_b ? d : l), after.along);
+        // From the corner behind (the lap's own, the bund's, or where the arc leaves it) to the
+        // corner ahead (the lap's own, the headland's inner line, or where the arc begins).
+        const std::size_t before = i + n - 1, after = i + 1;
+        const Vector2d from = arced(before) ? corner_at(i, d, before, d) + arc_back(before) * s.along
+                                            : corner_at(i, d, before, s.reflex_at_a ? d : 0.0);
+        const Vector2d to = arced(i) ? corner_at(i, d, after, d) - arc_back(i) * s.along
+                                     : corner_at(i, d, after, s.reflex_at_b ? d : l);
         if (!from.allFinite() || !to.allFinite() || !((to - from).dot(s.along) > 1e-6)) {
-          if (arc_back(i + n - 1) + arc_back(i) > 0)
+          if (arc_back(before) + arc_back(i) > 0)
             infeasible(core::Subject::of(&PlanDef::arc_radius_m),
                        fmt::format("is {:g} m: the arcs at the ends of {} leave its lap {:g} m from the bund no run along it",
                                    *arc_m, areas_.boundary.edge_name(s.first_edge), d));
@@ -395,7 +399,7 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
           const Vector2d r = to - centre;
           const Vector2d end = centre + Vector2d(std::cos(theta) * r.x() - std::sin(theta) * r.y(),
                                                  std::sin(theta) * r.x() + std::cos(theta) * r.y());
-          arc_strips_.push_back(Region::arc_strip(centre, *arc_m, std::atan2(-left.y(), -left.x()), theta, width));
+          arcs_.push_back({centre, *arc_m, std::atan2(-left.y(), -left.x()), theta, width});
           add_arc(to, end, h, *arc_m, width, k, 1.0, to, theta);
         }
       }
@@ -476,7 +480,12 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
   }
 
   ShapeAreas areas_;
-  std::vector<Region> arc_strips_;  ///< what the working arcs cover, as they are planned
+  /// The working arcs as planned, for the coverage: about their centre from the angle `from_rad`.
+  struct Arc {
+    Vector2d centre;
+    double radius_m, from_rad, turn_rad, width_m;
+  };
+  std::vector<Arc> arcs_;
   Region near_;  ///< the field grown by a millimetre (rounding): where a turn between two lines of a cell may go
 };
 

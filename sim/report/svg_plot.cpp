@@ -32,9 +32,27 @@ std::string escape(const std::string& s) {
   return out;
 }
 
-}  // namespace
+/// The document's opening, its white page and the title centred over the plot area.
+std::string open_svg(double width, double height, double title_x, const std::string& title) {
+  std::string s = fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
+      "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"{0}\" height=\"{1}\" fill=\"white\"/>\n",
+      width, height);
+  s += fmt::format("<text x=\"{}\" y=\"24\" text-anchor=\"middle\" font-size=\"14\">{}</text>\n", title_x, escape(title));
+  return s;
+}
 
-namespace {
+/// The plot area's frame and the axis titles under and beside it.
+std::string frame_and_axis_titles(double left, double top, double pw, double ph, double height, const std::string& x_label,
+                                  const std::string& y_label) {
+  std::string s =
+      fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"black\"/>\n", left, top, pw, ph);
+  s += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", left + pw / 2, height - 16, escape(x_label));
+  s += fmt::format("<text x=\"18\" y=\"{0}\" text-anchor=\"middle\" transform=\"rotate(-90 18 {0})\">{1}</text>\n",
+                   top + ph / 2, escape(y_label));
+  return s;
+}
+
 /// Viridis at t in [0, 1], by linear steps between eleven of its colours.
 std::string viridis(double t) {
   static constexpr std::array<std::array<int, 3>, 11> kStops{{{68, 1, 84},
@@ -87,11 +105,7 @@ std::string render_heatmap_svg(const Heatmap& m) {
   const double y0 = cell_span(m.ys, 0).first, ye = cell_span(m.ys, m.ys.size() - 1).second;
   auto px = [&](double x) { return left + (x - x0) / (xe - x0) * pw; };
   auto py = [&](double y) { return top + ph - (y - y0) / (ye - y0) * ph; };
-  std::string s = fmt::format(
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
-      "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"{0}\" height=\"{1}\" fill=\"white\"/>\n",
-      W, H);
-  s += fmt::format("<text x=\"{}\" y=\"24\" text-anchor=\"middle\" font-size=\"14\">{}</text>\n", left + pw / 2, escape(m.title));
+  std::string s = open_svg(W, H, left + pw / 2, m.title);
   for (std::size_t j = 0; j < m.ys.size(); ++j)
     for (std::size_t i = 0; i < m.xs.size(); ++i) {
       const auto [a, b] = cell_span(m.xs, i);
@@ -108,15 +122,12 @@ std::string render_heatmap_svg(const Heatmap& m) {
                          X, Y, w, h, X + w, Y + h);
       }
     }
-  s += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"black\"/>\n", left, top, pw, ph);
   // The axes are labelled at the values the grid has.
   for (const std::size_t i : labelled(m.xs.size()))
     s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{:g}</text>\n", px(m.xs[i]), top + ph + 18, m.xs[i]);
   for (const std::size_t j : labelled(m.ys.size()))
     s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{:g}</text>\n", left - 6, py(m.ys[j]) + 4, m.ys[j]);
-  s += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", left + pw / 2, H - 16, escape(m.x_label));
-  s += fmt::format("<text x=\"18\" y=\"{0}\" text-anchor=\"middle\" transform=\"rotate(-90 18 {0})\">{1}</text>\n", top + ph / 2,
-                   escape(m.y_label));
+  s += frame_and_axis_titles(left, top, pw, ph, H, m.x_label, m.y_label);
   // The colour bar: 50 steps from the lowest value (bottom) to the highest, five labels.
   const double bx = left + pw + 40, bw = 22;
   for (int k = 0; k < 50; ++k)
@@ -162,12 +173,7 @@ std::string render_svg(const Plot& plot) {
   auto px = [&](double x) { return left + (x - x0) / (x1 - x0) * pw; };
   auto py = [&](double y) { return top + ph - (y - y0) / (y1 - y0) * ph; };  // y up in data, down in SVG
 
-  std::string s = fmt::format(
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
-      "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"{0}\" height=\"{1}\" fill=\"white\"/>\n",
-      W, H);
-  s += fmt::format("<text x=\"{}\" y=\"24\" text-anchor=\"middle\" font-size=\"14\">{}</text>\n", left + pw / 2,
-                   escape(plot.title));
+  std::string s = open_svg(W, H, left + pw / 2, plot.title);
   // Ticks at whole multiples of the step inside the (possibly widened) range.
   for (double x = std::ceil(x0 / xs - 1e-9) * xs + 0.0; x <= x1 + xs * 1e-9; x += xs) {
     s += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\" stroke=\"#ddd\"/>\n", px(x), top,
@@ -181,10 +187,7 @@ std::string render_svg(const Plot& plot) {
     s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{:g}</text>\n", left - 6, py(y) + 4,
                      std::round(y / ys) * ys);
   }
-  s += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"black\"/>\n", left, top, pw, ph);
-  s += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", left + pw / 2, H - 16, escape(plot.x_label));
-  s += fmt::format("<text x=\"18\" y=\"{0}\" text-anchor=\"middle\" transform=\"rotate(-90 18 {0})\">{1}</text>\n",
-                   top + ph / 2, escape(plot.y_label));
+  s += frame_and_axis_titles(left, top, pw, ph, H, plot.x_label, plot.y_label);
   // The data are clipped to the plot area; the legend lists the series that ask for it.
   s += fmt::format("<clipPath id=\"plot-area\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/></clipPath>\n", left, top,
                    pw, ph);

@@ -1,16 +1,14 @@
 // The search of `plan.driving_angle_deg: best`: a scan of whole degrees, then golden sections.
 #include "tillsim/run/driving_angle.hpp"
 
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <limits>
-#include <mutex>
-#include <thread>
+#include <stdexcept>
 #include <vector>
 
 #include <fmt/format.h>
 
+#include "tillsim/core/parallel.hpp"
 #include "tillsim/run/run.hpp"
 #include "tillsim/scenario/load.hpp"
 
@@ -33,7 +31,7 @@ double score(const scenario::Scenario& s, double angle_deg) {
   c.clearance.mode = check::ClearanceMode::off;
   if (!drive_at(c, angle_deg)) return kNone;
   try {
-    return simulate(c, {.summary_only = true}).result().total_s;
+    return simulate(c, {.summary_only = true, .totals_only = true}).result().total_s;
   } catch (const Unworkable&) {
     return kNone;
   }
@@ -41,26 +39,8 @@ double score(const scenario::Scenario& s, double angle_deg) {
 
 /// Scores of 0°, 1°, …, 179°, each in its own slot (the answer is the same on any number of threads).
 std::vector<double> scan(const scenario::Scenario& s, unsigned jobs) {
-  constexpr int kAngles = 180;
-  std::vector<double> out(kAngles, kNone);
-  std::atomic<int> next{0};
-  std::exception_ptr failed;
-  std::mutex failed_mutex;
-  auto work = [&] {
-    try {
-      for (int a = next++; a < kAngles; a = next++) out[static_cast<std::size_t>(a)] = score(s, a);
-    } catch (...) {
-      const std::lock_guard<std::mutex> lock(failed_mutex);
-      if (!failed) failed = std::current_exception();
-      next = kAngles;
-    }
-  };
-  if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
-  std::vector<std::thread> pool;
-  for (unsigned j = 1; j < std::min<unsigned>(jobs, kAngles); ++j) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  if (failed) std::rethrow_exception(failed);
+  std::vector<double> out(180, kNone);
+  core::for_each_index(out.size(), jobs, [&](std::size_t a) { out[a] = score(s, static_cast<double>(a)); });
   return out;
 }
 

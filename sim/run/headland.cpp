@@ -1,15 +1,12 @@
 #include "tillsim/run/headland.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
-#include <mutex>
-#include <thread>
 #include <vector>
 
 #include <fmt/format.h>
 
+#include "tillsim/core/parallel.hpp"
 #include "tillsim/plan/method.hpp"
 #include "tillsim/plan/plan.hpp"
 #include "tillsim/run/world.hpp"
@@ -84,24 +81,7 @@ HeadlandSearch find_min_headland(const scenario::Scenario& s, const std::optiona
     // The widths on every core, each trial in its own slot: the answer does not depend on which
     // thread ran which width.
     std::vector<Trial> trials(static_cast<std::size_t>(out.widths));
-    std::atomic<int> next{0};
-    std::exception_ptr failed;
-    std::mutex failed_mutex;
-    auto work = [&] {
-      try {
-        for (int i = next++; i < out.widths; i = next++) trials[static_cast<std::size_t>(i)] = trial(s, name, (lo + i) / 100.0);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(failed_mutex);
-        if (!failed) failed = std::current_exception();
-        next = out.widths;
-      }
-    };
-    std::vector<std::thread> pool;
-    const unsigned jobs = std::max(1u, std::min(std::thread::hardware_concurrency(), static_cast<unsigned>(std::max(1, out.widths))));
-    for (unsigned j = 1; j < jobs; ++j) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
-    if (failed) std::rethrow_exception(failed);
+    core::for_each_index(trials.size(), 0, [&](std::size_t i) { trials[i] = trial(s, name, (lo + static_cast<int>(i)) / 100.0); });
     HeadlandAnswer a;
     a.method = name;
     std::optional<std::size_t> first;

@@ -161,6 +161,7 @@ struct World::Impl {
     in.paths = !options.summary_only || model->needs_paths() || s.clearance.mode != check::ClearanceMode::off;
     in.transfer_lengths = in.paths || model->reads_transfer_length();
     in.note_texts = !options.summary_only;
+    in.coverage = !options.totals_only;
     if (s.clearance.mode != check::ClearanceMode::off) checker = check::make_checker(s.clearance.step_m);
     if (s.plan.peripheral == plan::kBest) {
       candidates = plan::methods();

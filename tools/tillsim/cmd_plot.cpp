@@ -25,14 +25,8 @@ int run(const PlotOptions& o) {
   spec.x = o.x;
   spec.by = o.by;
   spec.title = o.title;
-  for (const auto& y : o.y) {  // --y a,b or --y a --y b
-    std::size_t from = 0;
-    while (from <= y.size()) {
-      const std::size_t comma = std::min(y.find(',', from), y.size());
-      if (comma > from) spec.y.push_back(y.substr(from, comma - from));
-      from = comma + 1;
-    }
-  }
+  for (const auto& y : o.y)  // CLI11 split "a,b"; an empty item ("a,,b") names nothing
+    if (!y.empty()) spec.y.push_back(y);
   for (const auto& w : o.where) {
     const auto eq = w.find('=');
     if (eq == std::string::npos || eq == 0)
@@ -59,7 +53,10 @@ Runner add_plot(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("plot", "A chart of a sweep's result: y columns against an x column, a line per group, or a --heatmap");
   sub->add_option("csv", o->csv, "The CSV (a sweep's --out)")->required()->type_name("SWEEP.csv");
   sub->add_option("--x", o->x, "The column along the x axis")->required()->type_name("COL");
-  sub->add_option("--y", o->y, "The column(s) along the y axis, one line each (a,b or repeated)")->required()->type_name("COL");
+  sub->add_option("--y", o->y, "The column(s) along the y axis, one line each (a,b or repeated)")
+      ->required()
+      ->delimiter(',')
+      ->type_name("COL");
   sub->add_option("--by", o->by, "One line per value of this column")->type_name("COL");
   sub->add_option("--where", o->where, "Only the rows whose COL is VALUE (repeatable)")->type_name("COL=VALUE");
   sub->add_flag("--heatmap", o->heatmap, "A grid over --x and --y coloured by --z (a two-axis sweep)");

@@ -120,6 +120,10 @@ struct Options {
   /// Whether a plan fits is all that matters (the headland search): the clearance check stops at
   /// the first operation that leaves, so `leaving` is 0 or 1 and the worst is that one.
   bool first_leaving_only = false;
+  /// Only the totals and the choice matter (the driving-angle search): a field of another shape
+  /// than the rectangle is not measured for the area it leaves and works twice (a GEOS union of
+  /// every strip), so its area account has no notes. The times and the choice are the same.
+  bool totals_only = false;
 };
 
 /// Why a scenario cannot be run: no method can work its field (the method asked for, or every
