@@ -63,7 +63,7 @@ tillsim_module(soil SOURCES soil/movement.cpp soil/transfer.cpp soil/weibull.cpp
 tillsim_module(turn SOURCES turn/turn_type.cpp turn/turn_path.cpp DEPENDS path THIRD_PARTY fmt::fmt)
 tillsim_module(vehicle SOURCES vehicle/footprint.cpp vehicle/rotary_tiller.cpp DEPENDS core rotary THIRD_PARTY fmt::fmt)
 tillsim_module(route SOURCES route/operation.cpp DEPENDS path turn)
-tillsim_module(timing SOURCES timing/paper_time_model.cpp timing/kinematic_time_model.cpp timing/registry.cpp timing/calibrate.cpp
+tillsim_module(timing SOURCES timing/paper_time_model.cpp timing/kinematic_time_model.cpp timing/registry.cpp timing/calibrate.cpp timing/noise.cpp
                               ${CMAKE_CURRENT_BINARY_DIR}/appendix_data.cpp
                DEPENDS core path turn vehicle route analytic THIRD_PARTY fmt::fmt)
 tillsim_module(check SOURCES check/clearance.cpp check/box2d_clearance.cpp check/analytic_clearance.cpp DEPENDS core field path turn vehicle
@@ -74,10 +74,10 @@ tillsim_module(plan SOURCES plan/plan_def.cpp plan/plan.cpp plan/planner_base.cp
                             plan/patterns/casting.cpp
                DEPENDS core field vehicle path turn route timing THIRD_PARTY fmt::fmt)
 tillsim_module(scenario SOURCES scenario/check.cpp scenario/echo.cpp scenario/yaml_document.cpp scenario/schema.cpp
-                                scenario/walk.cpp scenario/scenario_reader.cpp scenario/sweep_reader.cpp scenario/field_shape.cpp
+                                scenario/walk.cpp scenario/scenario_reader.cpp scenario/sweep_reader.cpp scenario/field_shape.cpp scenario/noise_data.cpp
                DEPENDS core field vehicle turn plan timing check soil
                THIRD_PARTY fmt::fmt nlohmann_json::nlohmann_json yaml-cpp::yaml-cpp)
-tillsim_module(run SOURCES run/run.cpp run/world.cpp run/headland.cpp run/driving_angle.cpp DEPENDS scenario plan route timing des analytic check vehicle soil field
+tillsim_module(run SOURCES run/run.cpp run/world.cpp run/replications.cpp run/headland.cpp run/driving_angle.cpp DEPENDS scenario plan route timing des analytic check vehicle soil field
                THIRD_PARTY fmt::fmt)
 tillsim_module(report SOURCES report/report.cpp report/rotary_report.cpp report/svg_plot.cpp report/field_map.cpp report/path_geojson.cpp
                               report/figures.cpp report/table_plot.cpp

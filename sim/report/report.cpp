@@ -10,6 +10,8 @@
 #include "tillsim/core/tidy.hpp"
 #include "tillsim/core/version.hpp"
 #include "tillsim/run/driving_angle.hpp"
+#include "tillsim/run/replications.hpp"
+#include "tillsim/timing/noise.hpp"
 #include "tillsim/scenario/echo.hpp"
 #include "tillsim/scenario/load.hpp"
 #include "rotary_report.hpp"
@@ -70,6 +72,47 @@ json polygon_json(const field::Polygon& v) {
   return out;
 }
 
+json spread_json(const run::Spread& x) {
+  return {{"mean_s", tidy(x.mean_s)}, {"sd_s", tidy(x.sd_s)}, {"sem_s", tidy(x.sem_s)},
+          {"p05_s", tidy(x.p05_s)},   {"p50_s", tidy(x.p50_s)}, {"p95_s", tidy(x.p95_s)}};
+}
+
+/// A method's replications: the spread of its total and of each breakdown item.
+json replications_json(const run::MethodReplications& reps) {
+  json j = {{"count", reps.total_s.size()}};
+  j.update(spread_json(reps.total));
+  json by_kind;
+  for (int k = 0; k < route::kOpKinds; ++k) by_kind[route::name(static_cast<OpKind>(k))] = spread_json(reps.by_kind[k]);
+  j["breakdown_s"] = by_kind;
+  return j;
+}
+
+/// The noise a stochastic run draws: the rule, and each type's residuals.
+json stochastic_json(const scenario::Scenario& s, const run::RunResult& r) {
+  const auto& d = s.time_model.stochastic;
+  const auto model = timing::make_time_model(s.time_model, s.tractor, s.implement);
+  const timing::Noise noise(s.time_model, *model, s.tractor, s.implement);
+  json classes;
+  for (int c = 0; c < timing::kNoiseClasses; ++c) {
+    const auto k = static_cast<timing::NoiseClass>(c);
+    classes[timing::name(k)] = noise.residuals(k).empty()
+                                   ? json(nullptr)
+                                   : json{{"residuals", noise.residuals(k).size()}, {c == static_cast<int>(timing::NoiseClass::arc_speed) ? "sd_m_s" : "sd_s", tidy(noise.sd(k))}};
+  }
+  json j = {{"replications", d.replications},
+            {"seed", d.seed},
+            {"distribution", timing::name(d.distribution)},
+            {"data", d.data.empty() ? json("the paper's appendices (built in)") : json(d.data)},
+            {"rule", run::kReplicationRule},
+            {"noise", classes}};
+  if (s.plan.peripheral == plan::kBest) {
+    json p = json::object();
+    for (const auto& m : r.methods) p[m.plan.method_name()] = tidy(m.replications->p_fastest);
+    j["p_fastest"] = p;
+  }
+  return j;
+}
+
 json method_json(const run::MethodResult& r) {
   json j;
   j["method"] = r.plan.method_name();
@@ -122,6 +165,7 @@ json method_json(const run::MethodResult& r) {
   area["plowed_twice"] = notes(r.area.plowed_twice);
   j["area"] = area;
   j["clearance"] = clearance_json(r);
+  if (r.replications) j["replications"] = replications_json(*r.replications);
   double sum = 0.0;
   for (const auto& rec : r.records) sum += rec.duration_s;
   // events: the kernel's, two per operation (its start and its end); operations: rows of events.csv.
@@ -209,6 +253,7 @@ std::string summary_json(const scenario::Scenario& s, const run::RunResult& r, c
     j["skipped"] = skipped;
   }
   j["rotary_tiller"] = detail::rotary_json(s, best);
+  if (best.replications) j["stochastic"] = stochastic_json(s, r);
   // A field given by its boundary: where the field frame of every x, y here and in events.csv lies.
   if (!s.field.boundary_m.empty() || field::is_polygon(s.field)) {
     const auto& f = s.field;
@@ -241,6 +286,41 @@ std::string title(const scenario::Scenario& s, std::string_view scenario_path) {
 
 std::string hours_text(double total_s, double field_m2) {
   return fmt::format("{:.2f} h, {:.2f} h/ha", total_s / 3600, field_m2 > 0 ? total_s / 3600 / (field_m2 / 1e4) : 0.0);
+}
+
+std::string replications_text(const scenario::Scenario& s, const run::RunResult& r) {
+  const auto& d = s.time_model.stochastic;
+  const auto& reps = *r.result().replications;
+  const auto& t = reps.total;
+  std::string out = fmt::format(
+      "replications: {} ({}, seed {}; each manoeuvre's time plus the measured scatter; the total above is the deterministic one)\n"
+      "  total mean {:.2f} s (sd {:.2f} s, sem {:.2f} s); 5 % {:.2f} s, 50 % {:.2f} s, 95 % {:.2f} s (5-95 % band {:.2f} s)\n",
+      d.replications, timing::name(d.distribution), d.seed, t.mean_s, t.sd_s, t.sem_s, t.p05_s, t.p50_s, t.p95_s, t.p95_s - t.p05_s);
+  for (int k = 0; k < route::kOpKinds; ++k) {
+    const auto& x = reps.by_kind[k];
+    if (x.sd_s > 0) out += fmt::format("  {:<9} mean {:>10.2f} s, sd {:.2f} s, 5-95 % {:.2f} to {:.2f} s\n", route::name(static_cast<OpKind>(k)), x.mean_s, x.sd_s, x.p05_s, x.p95_s);
+  }
+  if (s.plan.peripheral == plan::kBest) {
+    std::string shares;
+    for (const auto& m : r.methods) shares += fmt::format("{}{} {:.1f} %", shares.empty() ? "" : ", ", m.plan.method_name(), m.replications->p_fastest * 100);
+    out += fmt::format("  chosen in the replications (as best chooses): {}\n", shares);
+  }
+  return out;
+}
+
+std::string replications_csv(const run::RunResult& r) {
+  std::string out = "replication,method,total_s";
+  for (int k = 0; k < route::kOpKinds; ++k) out += fmt::format(",{}_s", route::name(static_cast<OpKind>(k)));
+  out += "\n";
+  if (r.methods.empty() || !r.methods.front().replications) return out;
+  const std::size_t n = r.methods.front().replications->total_s.size();
+  for (std::size_t k = 0; k < n; ++k)
+    for (const auto& m : r.methods) {
+      out += fmt::format("{},{},{:.6f}", k, m.plan.method_name(), m.replications->total_s[k]);
+      for (double x : m.replications->by_kind_s[k]) out += fmt::format(",{:.6f}", x);
+      out += "\n";
+    }
+  return out;
 }
 
 std::string summary_text(const scenario::Scenario& s, const run::RunResult& r, std::string_view title) {
@@ -289,6 +369,7 @@ std::string summary_text(const scenario::Scenario& s, const run::RunResult& r, s
                        field::is_polygon(s.field) ? "the paper's formulas are of rectangular fields"
                                                   : "the paper has formulas for its four methods only");
   }
+  if (m.replications) out += replications_text(s, r);
   out += fmt::format("field efficiency {:.3f}, effective field capacity {:.4f} ha/h\n", m.field_efficiency(),
                      m.capacity_ha_h());
   out += fmt::format("area: worked {:.2f} m² of {:.2f} m²; unplowed {:.2f} m²; plowed twice {:.2f} m²\n", m.area.worked_m2,

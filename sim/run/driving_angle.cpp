@@ -57,7 +57,7 @@ void settle_driving_angle(scenario::Scenario& s, unsigned jobs) {
     // Every angle failed: the default direction's own reason is the one to give.
     scenario::Scenario at_default = s;
     at_default.plan.driving_angle_best = false;
-    (void)simulate(at_default, {.summary_only = true});
+    (void)simulate(at_default, {.summary_only = true, .replicate = false});
     throw Unworkable("no driving direction from 0° to 179° can work the field", {});
   }
   // Golden sections within 1° of the best whole degree, on the 0.01° grid: totals move in steps

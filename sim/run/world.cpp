@@ -14,9 +14,11 @@
 
 #include "tillsim/analytic/formulas.hpp"
 #include "tillsim/check/clearance.hpp"
+#include "chain.hpp"
 #include "tillsim/des/simulation.hpp"
 #include "tillsim/plan/method.hpp"
 #include "tillsim/run/driving_angle.hpp"
+#include "tillsim/run/replications.hpp"
 #include "tillsim/timing/time_model.hpp"
 
 namespace tillsim::run {
@@ -128,6 +130,11 @@ RotaryOutcome rotary_outcome(const scenario::Scenario& s, const MethodResult& m)
 
 }  // namespace
 
+std::tuple<bool, bool, double> choice_rank(const scenario::Scenario& s, const MethodResult& m, double total_s) {
+  const bool must_stay_inside = s.clearance.mode == check::ClearanceMode::error;
+  return {!m.plan.incomplete.empty(), must_stay_inside && (m.clearance.leaving > 0 || !m.plan.flags.empty()), total_s};
+}
+
 namespace {
 const scenario::Scenario& settle(scenario::Scenario& s) {
   settle_driving_angle(s);
@@ -146,19 +153,20 @@ struct World::Impl {
   RunResult out;
   bool active = false;   ///< out.methods.back() is being simulated
   bool finished = false;
-  // The method being simulated: its result, its kernel and the time seen last (the clock never
-  // goes back).
+  // The method being simulated: its result, its kernel, its durations and its agent.
   MethodResult* cur = nullptr;
   des::Simulation sim;
-  double last_s = 0.0;
+  std::vector<double> durations_s;
+  std::optional<detail::Chain> chain;
 
-  bool first_leaving_only = false;
+  Options options;
 
   Impl(const scenario::Scenario& scenario, const Options& options)
-      : s(scenario.plan.driving_angle_best ? settle(settled.emplace(scenario)) : scenario), first_leaving_only(options.first_leaving_only) {
+      : s(scenario.plan.driving_angle_best ? settle(settled.emplace(scenario)) : scenario), options(options) {
     model = timing::make_time_model(s.time_model, s.tractor, s.implement);
     in = plan_input(s);
-    in.paths = !options.summary_only || model->needs_paths() || s.clearance.mode != check::ClearanceMode::off;
+    // A stochastic run floors every noisy time by its path.
+    in.paths = !options.summary_only || model->needs_paths() || s.clearance.mode != check::ClearanceMode::off || replicates();
     in.transfer_lengths = in.paths || model->reads_transfer_length();
     in.note_texts = !options.summary_only;
     in.coverage = !options.totals_only;
@@ -199,50 +207,24 @@ struct World::Impl {
     }
   }
 
-  /// A fresh kernel for the current method: its agent starts its first operation at 0. Actions
-  /// capture only (this, i), which des::Action stores inline, without allocating.
+  /// A fresh kernel for the current method, its agent driving the model's durations.
   void start_kernel() {
     sim = des::Simulation();
-    last_s = 0.0;
-    if (!cur->plan.ops.empty())
-      sim.schedule_at(0.0, cur->plan.ops[0].agent, "op_start", 0, [this](des::Simulation& k) { op_start(k, 0); });
-  }
-
-  /// Every event of this kernel is an operation's start or end: each counts itself and checks
-  /// the clock, as an observer would, without a call through one.
-  void fired(double t_s) {
-    if (t_s < last_s) cur->time_monotonic = false;
-    last_s = t_s;
-    ++cur->events;
-  }
-
-  void op_start(des::Simulation& k, std::size_t i) {
-    fired(k.now());
-    MethodResult& r = *cur;
-    const route::Operation& op = r.plan.ops[i];
-    OperationRecord& rec = r.records[i];
-    rec.start_s = k.now();
-    rec.agent = op.agent;
-    rec.duration_s = op.weight * model->duration_s(op);
-    k.schedule(rec.duration_s, op.agent, "op_end", static_cast<std::int64_t>(i), [this, i](des::Simulation& k2) { op_end(k2, i); });
-  }
-
-  void op_end(des::Simulation& k, std::size_t i) {
-    fired(k.now());
-    MethodResult& r = *cur;
-    r.records[i].end_s = k.now();
-    if (i + 1 < r.plan.ops.size())
-      k.schedule(0.0, r.plan.ops[i + 1].agent, "op_start", static_cast<std::int64_t>(i + 1),
-                 [this, i](des::Simulation& k2) { op_start(k2, i + 1); });
+    durations_s.resize(cur->plan.ops.size());
+    for (std::size_t i = 0; i < durations_s.size(); ++i) durations_s[i] = cur->plan.ops[i].weight * model->duration_s(cur->plan.ops[i]);
+    chain.emplace(cur->plan.ops, durations_s, cur->records);
+    chain->start(sim);
   }
 
   /// The current method has run: its totals, accounts and checks.
   void finish_method() {
     MethodResult& r = *cur;
-    r.total_s = r.plan.ops.empty() ? 0.0 : r.records.back().end_s;
+    r.total_s = chain->end_s();
+    r.events = chain->events();
+    r.time_monotonic = chain->monotonic();
     account(r);
     r.closed_form = closed_form(s, r.plan);
-    if (checker) check_clearance(r, s, *checker, first_leaving_only);
+    if (checker) check_clearance(r, s, *checker, options.first_leaving_only);
     r.theoretical_time_s = (r.area.field_m2 - r.area.unplowed_m2) / (s.implement.width_m * s.implement.speed_m_s);
     if (vehicle::is_rotary(s.implement)) r.rotary = rotary_outcome(s, r);
   }
@@ -251,16 +233,16 @@ struct World::Impl {
   /// with one headland strip, is reported but chosen only when nothing else is), then, with
   /// clearance.mode: error, plans whose footprint stays inside it, then the fastest.
   void choose() {
-    const bool must_stay_inside = s.clearance.mode == check::ClearanceMode::error;
-    auto rank = [&](std::size_t i) {
-      const auto& m = out.methods[i];
-      return std::tuple(!m.plan.incomplete.empty(), must_stay_inside && (m.clearance.leaving > 0 || !m.plan.flags.empty()),
-                        m.total_s);
-    };
+    auto rank = [&](std::size_t i) { return choice_rank(s, out.methods[i], out.methods[i].total_s); };
     out.chosen = 0;
     for (std::size_t i = 1; i < out.methods.size(); ++i)
       if (rank(i) < rank(out.chosen)) out.chosen = i;
+    if (replicates()) replicate(s, *model, out, options.jobs);
     finished = true;
+  }
+
+  [[nodiscard]] bool replicates() const {
+    return s.time_model.stochastic.on() && options.replicate && !options.totals_only && !options.first_leaving_only;
   }
 
   /// After the current method's last event: the next method, or the choice.

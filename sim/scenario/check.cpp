@@ -7,6 +7,7 @@
 
 #include "field_shape.hpp"
 #include "schema.hpp"
+#include "tillsim/plan/method.hpp"
 #include "tillsim/plan/plan.hpp"
 #include "tillsim/timing/time_model.hpp"
 #include "tillsim/vehicle/rotary_tiller.hpp"
@@ -35,6 +36,35 @@ std::vector<core::KeyProblem> derive(Scenario& s) {
   return out;
 }
 
+namespace {
+
+/// The replications: asked for by their count, of whole operations, and within the work limit.
+std::vector<core::Problem> check_stochastic(const Scenario& s, const plan::PlanInput& in) {
+  const auto& d = s.time_model.stochastic;
+  const auto member = [](const char* path) { return detail::Schema::get().leaf(path)->subject; };
+  std::vector<core::Problem> out;
+  if (!d.on()) {
+    for (const char* key : {"time_model.stochastic.seed", "time_model.stochastic.distribution", "time_model.stochastic.data"})
+      if (const auto m = member(key); s.given.count(m)) out.push_back({m, "means nothing without time_model.stochastic.replications"});
+    return out;
+  }
+  const auto count = member("time_model.stochastic.replications");
+  if (s.accounting == plan::Accounting::fractional)
+    out.push_back({count, "cannot replicate fractional accounting: it prices a real number of each manoeuvre, and a draw "
+                          "is of one manoeuvre; use accounting: discrete"});
+  // Every replication drives every operation of every method once more.
+  constexpr double kMaxDraws = 2e9;
+  const double methods = s.plan.peripheral == plan::kBest ? static_cast<double>(plan::methods().size()) : 1.0;
+  const double work = d.replications * plan::estimated_operations(in) * methods;
+  if (work > kMaxDraws)
+    out.push_back({count, fmt::format("{} replications of about {:.3g} operations ({:g} methods) is {:.3g} operation times, more "
+                                      "than the {:.0e} a run may draw: ask for fewer",
+                                      d.replications, plan::estimated_operations(in), methods, work, kMaxDraws)});
+  return out;
+}
+
+}  // namespace
+
 std::vector<core::KeyProblem> check(const Scenario& s) {
   std::unique_ptr<timing::TimeModel> model;
   try {
@@ -51,6 +81,7 @@ std::vector<core::KeyProblem> check(const Scenario& s) {
                                       "time_model.kind: paper, or leave corner_distance at headland",
                                       s.time_model.kind)}});
   const plan::PlanInput in{s.field, s.tractor, s.implement, s.plan, s.accounting, s.clearance.margin_m};
+  if (auto stochastic = check_stochastic(s, in); !stochastic.empty()) return key_problems(stochastic);
   if (auto geometry = plan::check_geometry(in); !geometry.empty()) return key_problems(geometry);
   auto problems = key_problems(plan::check_methods(in, *model));
   // Several methods that cannot work the field (`best`): by key, each message once.

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "field_shape.hpp"
+#include "noise_data.hpp"
 #include "schema.hpp"
 #include "tillsim/core/io.hpp"
 #include "tillsim/scenario/load.hpp"
@@ -224,11 +225,14 @@ Scenario finish(const FileReader& reader, const std::string& file_name, const st
   // The file must stand on its own: its problems are the file's (exit 3), all of them at once, so
   // the checks across keys run too (skipping keys already reported, whose defaults stand in) ...
   Scenario s = reader.scenario();
-  if (!s.field.boundary_file.empty() && !reader.reported("field.boundary_file"))
-    for (const core::KeyProblem& p : read_boundary(s, file_name)) {
+  const auto file_problems = [&](const std::vector<core::KeyProblem>& problems) {
+    for (const core::KeyProblem& p : problems) {
       const Pos at = reader.position_of(p.key_path);
       in_file.push_back({file_name, at.line, at.col, fmt::format("{}: {}", p.key_path, p.message), p.key_path});
     }
+  };
+  if (!s.field.boundary_file.empty() && !reader.reported("field.boundary_file")) file_problems(read_boundary(s, file_name));
+  if (!s.time_model.stochastic.data.empty() && !reader.reported(kNoiseDataKey)) file_problems(read_noise_data(s, file_name));
   if (in_file.empty() || reader.checkable()) {
     const auto& rotary_only = rotary_only_subjects();
     const auto rotary_key = [&](const std::string& path) {
@@ -260,6 +264,10 @@ Scenario finish(const FileReader& reader, const std::string& file_name, const st
     if (const auto read = read_boundary(s, file_name); !read.empty())
       throw core::UsageError(fmt::format("--set {}: {}", shown(rereads->text), read.front().message));
   }
+  const auto data = std::find_if(overrides.rbegin(), overrides.rend(), [](const Override& o) { return resolve(o).path == kNoiseDataKey; });
+  if (data != overrides.rend())
+    if (const auto read = read_noise_data(s, file_name); !read.empty())
+      throw core::UsageError(fmt::format("--set {}: {}", shown(data->text), read.front().message));
   const auto problems = derive_and_check(s);
   if (problems.empty()) return s;
   std::vector<std::string> all_texts;

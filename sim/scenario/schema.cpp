@@ -218,6 +218,13 @@ Key text(std::string path, Ref ref) {
                     [](std::string_view t) { return t.size() <= kMaxTextBytes && !core::first_invalid_utf8(t); });
 }
 
+/// A file's path (read as the scenario is loaded, relative to the scenario's file).
+template <class Ref>
+Key file_path(std::string path, Ref ref) {
+  return string_key(std::move(path), ref, fmt::format("must be a file's path, of at most {} bytes", kMaxTextBytes),
+                    [](std::string_view t) { return !t.empty() && t.size() <= kMaxTextBytes && !core::first_invalid_utf8(t); });
+}
+
 /// A string that `accepts` allows; `allowed` names the accepted values for the message.
 template <class Ref>
 Key choice(std::string path, Ref ref, const std::vector<std::string>& allowed,
@@ -369,8 +376,7 @@ std::vector<Key> make_keys() {
   // Boundary keys are echoed only when they hold something: a rectangle's echo (and hash) stays as it was.
   k.push_back(point_list(TILLSIM_KEY(field.boundary_m), 1e7, field::kMaxBoundaryVertices));  // UTM-sized coordinates
   k.back().applies = [](const Scenario& s) { return !s.field.boundary_m.empty(); };
-  k.push_back(string_key(TILLSIM_KEY(field.boundary_file), fmt::format("must be a file's path, of at most {} bytes", kMaxTextBytes),
-                         [](std::string_view t) { return !t.empty() && t.size() <= kMaxTextBytes && !core::first_invalid_utf8(t); }));
+  k.push_back(file_path(TILLSIM_KEY(field.boundary_file)));
   k.back().applies = [](const Scenario& s) { return !s.field.boundary_file.empty(); };
   // A parametric shape of length_m and width_m; echoed only when it is not the rectangle.
   k.push_back(choice(TILLSIM_KEY(field.shape), std::vector<std::string>{"rectangle", "parallelogram", "trapezoid"}));
@@ -455,6 +461,20 @@ std::vector<Key> make_keys() {
   fit(k, TILLSIM_KEY(time_model.corner));
   k.push_back(number(TILLSIM_KEY(time_model.arc_speed_m_s), Bound::positive, 50, false, 0.01));
   k.push_back(number(TILLSIM_KEY(time_model.transfer_speed_m_s), Bound::non_negative, 50, false, 0.01));
+  {  // replications of the run with noisy manoeuvre times; every key means something only with replications
+    const auto stochastic = [](const Scenario& s) { return s.time_model.stochastic.on(); };
+    k.push_back(integer(TILLSIM_KEY(time_model.stochastic.replications), 1, timing::kMaxReplications,
+                        fmt::format("must be a whole number from 1 to {}", timing::kMaxReplications)));
+    k.back().applies = stochastic;
+    k.push_back(integer(TILLSIM_KEY(time_model.stochastic.seed), 0, std::numeric_limits<int>::max(),
+                        fmt::format("must be a whole number from 0 to {}", std::numeric_limits<int>::max())));
+    k.back().applies = stochastic;
+    k.push_back(enumeration(TILLSIM_KEY(time_model.stochastic.distribution),
+                            std::array{timing::NoiseDistribution::residuals, timing::NoiseDistribution::normal}));
+    k.back().applies = stochastic;
+    k.push_back(file_path(TILLSIM_KEY(time_model.stochastic.data)));
+    k.back().applies = [](const Scenario& s) { return s.time_model.stochastic.on() && !s.time_model.stochastic.data.empty(); };
+  }
 
   k.push_back(enumeration(TILLSIM_KEY(accounting), std::array{Accounting::discrete, Accounting::fractional}));
 

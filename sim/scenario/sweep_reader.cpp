@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "field_shape.hpp"
+#include "noise_data.hpp"
 #include "schema.hpp"
 #include "tillsim/core/io.hpp"
 #include "tillsim/core/tidy.hpp"
@@ -161,6 +162,8 @@ class SweepReader {
   /// Keys read once, with the base scenario (a boundary file is read and projected as the scenario
   /// loads): a sweep cannot vary them; empty for every other key.
   static std::string read_with_the_scenario(const std::string& key) {
+    if (key == kNoiseDataKey)
+      return "is read with the scenario (its file read once) and cannot be set by a sweep: give it in the scenario";
     if (!reads_the_boundary_file(key)) return {};
     return "is read with the scenario (its file read and projected once) and cannot be set by a sweep: give it in the "
            "scenario, one sweep per boundary file";
@@ -373,10 +376,13 @@ class SweepReader {
     for (const auto& a : d.axes)
       if (a.key == "clearance.mode")
         clearance = clearance || std::any_of(a.values.begin(), a.values.end(), [](const std::string& v) { return v != "off"; });
+    // Replications are run where the base (or `set`) asks for them.
+    const bool stochastic = d.base.time_model.stochastic.on();
     std::set<std::string> want;
     if (!e) {
       want = {"totals", "breakdown", "closed_form", "efficiency", "methods"};
       if (clearance) want.insert("clearance");
+      if (stochastic) want.insert("replications");
     } else if (!e->first.is_sequence()) {
       add(e->second, fmt::format("outputs: must be a list of groups (got {})", describe(e->first)));
     } else {
@@ -392,6 +398,8 @@ class SweepReader {
     if (want.count("clearance") && !clearance)
       add(e ? e->second : Pos{1, 1},
           "outputs: 'clearance' needs set: {clearance.mode: report} or an axis clearance.mode (sweeps check no clearance otherwise)");
+    if (want.count("replications") && !stochastic)
+      add(e ? e->second : Pos{1, 1}, "outputs: 'replications' needs time_model.stochastic.replications in the scenario or in set");
     for (const char* g : kOutputGroups)
       if (want.count(g)) d.outputs.emplace_back(g);
   }

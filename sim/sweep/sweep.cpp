@@ -55,6 +55,10 @@ std::vector<std::string> result_columns(const scenario::SweepDef& d) {
       for (const auto* m : plan::methods())
         c.push_back(fmt::format("{}_leaving_field", m->name())), c.push_back(fmt::format("{}_worst_clearance_m", m->name()));
   }
+  if (has(d, "replications")) {
+    c.insert(c.end(), {"mean_s", "sd_s", "p05_s", "p50_s", "p95_s"});
+    for (const auto* m : plan::methods()) c.push_back(fmt::format("{}_p_fastest", m->name()));
+  }
   return c;
 }
 
@@ -81,11 +85,12 @@ std::string problem_text(const std::vector<core::KeyProblem>& problems) {
   return why;
 }
 
-std::string simulate_point(const scenario::Scenario& s, run::RunResult& out) {
+std::string simulate_point(const scenario::Scenario& s, bool replicate, run::RunResult& out) {
   const plan::PlanInput in{s.field, s.tractor, s.implement, s.plan, s.accounting, s.clearance.margin_m};
   if (const auto problems = plan::check_geometry(in); !problems.empty()) return problem_text(scenario::key_problems(problems));
   try {
-    out = run::simulate(s, {.summary_only = true});
+    // The points run in parallel already: a point's replications run on its own thread.
+    out = run::simulate(s, {.summary_only = true, .replicate = replicate, .jobs = 1});
   } catch (const run::Unworkable& e) {
     return e.what();
   }
@@ -194,7 +199,7 @@ std::string row(const scenario::SweepDef& d, std::uint64_t point) {
   for (const auto& v : values_at(d, point)) fmt::format_to(to, FMT_COMPILE(",{}"), csv_field(v));
   put(s.field.width_m), put(s.field.length_m);
   run::RunResult r;
-  if (std::string why = problems.empty() ? simulate_point(s, r) : problem_text(problems); !why.empty()) {
+  if (std::string why = problems.empty() ? simulate_point(s, has(d, "replications"), r) : problem_text(problems); !why.empty()) {
     fmt::format_to(to, ",skipped,{}{}\n", reason_field(std::move(why)), std::string(result_columns(d).size(), ','));
     return out;
   }
@@ -239,6 +244,14 @@ std::string row(const scenario::SweepDef& d, std::uint64_t point) {
     clearance(&m);
     if (has(d, "methods"))
       for (const auto* method : plan::methods()) clearance(result_of(method));
+  }
+  if (has(d, "replications")) {
+    const auto& t = m.replications->total;
+    put(t.mean_s), put(t.sd_s), put(t.p05_s), put(t.p50_s), put(t.p95_s);
+    for (const auto* method : plan::methods()) {
+      const auto* x = result_of(method);
+      put(x ? std::optional(x->replications->p_fastest) : std::nullopt);
+    }
   }
   out += '\n';
   return out;

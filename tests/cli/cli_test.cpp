@@ -199,6 +199,29 @@ TEST(CliRun, BackAndContinuousHaveNoPublishedTotal) {
   }
 }
 
+TEST(CliRun, AStochasticScenarioPrintsItsPercentilesAndWritesEachReplication) {
+  // scenarios/examples/stochastic.yaml: 1000 replications of the four methods.
+  const auto dir1 = scratch() / "stochastic1", dir2 = scratch() / "stochastic2";
+  const auto r = tillsim("run " + scenario_path("examples/stochastic.yaml") + " --out " + dir1.string() + " -j 1");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("replications: 1000 (residuals, seed 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("5 % "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("chosen in the replications (as best chooses): mixed"), std::string::npos) << r.out;
+  const std::string csv = slurp(dir1 / "replications.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 1000 * 4);
+  EXPECT_EQ(csv.rfind("replication,method,total_s,work_s,turn_s,reverse_s,corner_s,arc_s,transfer_s\n0,mixed,", 0), 0u) << csv.substr(0, 200);
+  const auto j = nlohmann::json::parse(slurp(dir1 / "summary.json"));
+  EXPECT_EQ(j["replications"]["count"], 1000);
+  for (const char* k : {"mean_s", "sd_s", "sem_s", "p05_s", "p50_s", "p95_s"}) EXPECT_TRUE(j["replications"].contains(k)) << k;
+  EXPECT_TRUE(j["replications"]["breakdown_s"]["turn"].contains("p95_s"));
+  EXPECT_EQ(j["stochastic"]["p_fastest"].size(), 4u);
+  EXPECT_EQ(j["total_s"], j["methods"]["semi_continuous"]["total_s"]);  // the deterministic total stays
+  // The same seed on two threads: byte for byte the same files.
+  const auto r2 = tillsim("run " + scenario_path("examples/stochastic.yaml") + " --out " + dir2.string() + " -j 2");
+  ASSERT_EQ(r2.rc, 0) << r2.err;
+  for (const char* f : {"replications.csv", "summary.json", "events.csv"}) EXPECT_EQ(slurp(dir1 / f), slurp(dir2 / f)) << f;
+}
+
 TEST(CliRun, BestReportsEveryMethod) {
   const auto r = tillsim("run " + scenario_path("paper/default.yaml") + " --summary-json -");
   ASSERT_EQ(r.rc, 0) << r.err;

@@ -89,6 +89,8 @@ inline bool within_budget(const scenario::Scenario& s, bool clearance) {
   if (!(passes <= (polygon ? 300 : 2000))) return false;
   // `best` runs the field at some 190 angles: the load and its check are fuzzed, the search not.
   if (s.plan.driving_angle_best) return false;
+  // Every replication drives every operation again: a few hundred fuzz the same code as many.
+  if (s.time_model.stochastic.replications > 300) return false;
   if (!clearance) return true;
   // Every manoeuvre is swept at step_m: about a turn's length per pass, the turn's size set by the
   // radius, the vehicle and the headland.
@@ -111,6 +113,7 @@ inline void run_scenario(scenario::Scenario s, const std::string& file) {
     (void)report::summary_json(s, r, prov);
     (void)report::summary_text(s, r, title);
     (void)report::events_csv(r.result());
+    (void)report::replications_csv(r);
     if (mode != check::ClearanceMode::off)
       (void)report::field_map_svg(s.field, r.result(), vehicle::make_footprint(s.tractor, s.implement),
                                   vehicle::reach(s.tractor, s.implement), title);

@@ -28,6 +28,7 @@ struct RunOptions {
   std::string out_dir;
   std::string summary_json;  // a path, or "-" for standard output
   std::string svg_path;
+  unsigned jobs = 0;
 };
 
 namespace fs = std::filesystem;
@@ -37,7 +38,7 @@ namespace fs = std::filesystem;
 void check_outputs(const RunOptions& o) {
   std::vector<std::pair<std::string, fs::path>> outs;
   if (!o.out_dir.empty())
-    for (const char* f : {"events.csv", "summary.json", "path.svg", "path.geojson"}) outs.emplace_back("--out " + o.out_dir, fs::path(o.out_dir) / f);
+    for (const char* f : {"events.csv", "summary.json", "path.svg", "path.geojson", "replications.csv"}) outs.emplace_back("--out " + o.out_dir, fs::path(o.out_dir) / f);
   if (!o.svg_path.empty()) outs.emplace_back("--svg " + o.svg_path, o.svg_path);
   if (!o.summary_json.empty() && o.summary_json != "-") outs.emplace_back("--summary-json " + o.summary_json, o.summary_json);
   // The same file however it is spelled (d1/./path.svg, a symbolic link to it).
@@ -76,13 +77,13 @@ int run(const RunOptions& o) {
   scenario::Scenario s = scenario::load_file(o.scenario_path, overrides(o.sets));
   if (const auto w = scenario::unread_keys_warning(s); !w.empty()) fmt::print(stderr, "tillsim run: {}\n", w);
   const std::string hash = scenario::scenario_hash(s);  // of the scenario as given, `best` included
-  run::settle_driving_angle(s);  // before the outputs, so that every one of them is drawn at the angle found
+  run::settle_driving_angle(s, o.jobs);  // before the outputs, so that every one of them is drawn at the angle found
   if (!o.out_dir.empty()) {
     std::error_code ec;
     fs::create_directories(o.out_dir, ec);
     if (ec) throw std::runtime_error(fmt::format("--out {}: cannot create the directory: {}", o.out_dir, ec.message()));
   }
-  const run::RunResult result = run::simulate(s);
+  const run::RunResult result = run::simulate(s, {.jobs = o.jobs});
   const report::Provenance prov{o.scenario_path, hash};
   const std::string summary = report::summary_json(s, result, prov);
   const std::string title = report::title(s, o.scenario_path);
@@ -92,6 +93,7 @@ int run(const RunOptions& o) {
     files.emplace_back(std::filesystem::path(o.out_dir) / "events.csv", report::events_csv(result.result()));
     files.emplace_back(std::filesystem::path(o.out_dir) / "summary.json", summary);
     files.emplace_back(std::filesystem::path(o.out_dir) / "path.geojson", report::path_geojson(s.field, result.result()));
+    if (result.result().replications) files.emplace_back(std::filesystem::path(o.out_dir) / "replications.csv", report::replications_csv(result));
   }
   if (!o.out_dir.empty() || !o.svg_path.empty()) {
     const std::string map = report::field_map_svg(s.field, result.result(), vehicle::make_footprint(s.tractor, s.implement),
@@ -107,7 +109,9 @@ int run(const RunOptions& o) {
     fmt::print(stderr, "{}", report::summary_text(s, result, title));
   } else {
     fmt::print("{}", report::summary_text(s, result, title));
-    if (!o.out_dir.empty()) fmt::print("wrote {0}/events.csv, {0}/summary.json, {0}/path.svg and {0}/path.geojson\n", o.out_dir);
+    if (!o.out_dir.empty())
+      fmt::print("wrote {0}/events.csv, {0}/summary.json, {0}/path.svg{1} and {0}/path.geojson\n", o.out_dir,
+                 result.result().replications ? fmt::format(", {}/replications.csv", o.out_dir) : std::string());
   }
   // The outputs are written either way: they show where the footprint leaves the field.
   const auto& c = result.result().clearance;
@@ -158,6 +162,9 @@ Runner add_run(CLI::App& app) {
   sub->add_option("--summary-json", o->summary_json, "Write summary.json to PATH; '-' for standard output only")
       ->type_name("PATH");
   sub->add_option("--svg", o->svg_path, "Draw the field map of the chosen method to PATH (SVG)")->type_name("PATH");
+  sub->add_option("-j,--jobs", o->jobs, "Threads for the driving-angle search and the replications (default: every core); the outputs do not depend on it")
+      ->type_name("N")
+      ->check(CLI::Range(1u, 1024u));
   return [o] { return run(*o); };
 }
 

@@ -36,6 +36,15 @@ struct Provenance {
 /// "4.30 h, 4.30 h/ha": a time in hours and in hours per hectare of the field.
 [[nodiscard]] std::string hours_text(double total_s, double field_m2);
 
+/// replications.csv of a stochastic run: replication,method,total_s and the breakdown (work_s,
+/// turn_s, ...), a row per replication and method, in that order; the header only when the run
+/// had no replications.
+[[nodiscard]] std::string replications_csv(const run::RunResult& r);
+
+/// The replications' lines of the readable summary: the spread of the chosen method's total and
+/// breakdown, and, for best, how often each method would have been chosen.
+[[nodiscard]] std::string replications_text(const scenario::Scenario& s, const run::RunResult& r);
+
 /// The readable summary for the terminal, headed by `title`.
 [[nodiscard]] std::string summary_text(const scenario::Scenario& s, const run::RunResult& r, std::string_view title);
 

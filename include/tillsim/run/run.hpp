@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "tillsim/check/clearance.hpp"
@@ -72,6 +73,24 @@ struct RotaryOutcome {
   soil::PassOutcomes soil;
 };
 
+/// A time over the replications of a stochastic run, s: percentiles by nearest rank (the
+/// ⌈p·N⌉-th smallest), the standard deviation of the sample (N − 1).
+struct Spread {
+  double mean_s = 0.0, sd_s = 0.0, sem_s = 0.0, p05_s = 0.0, p50_s = 0.0, p95_s = 0.0;
+};
+[[nodiscard]] Spread spread_of(std::vector<double> values_s);
+
+/// One method over the replications of a stochastic run (time_model.stochastic).
+struct MethodReplications {
+  std::vector<double> total_s;                                 ///< one per replication
+  std::vector<std::array<double, route::kOpKinds>> by_kind_s;  ///< one per replication
+  Spread total;
+  std::array<Spread, route::kOpKinds> by_kind;
+  /// The share of the replications in which `best` would have chosen this method (ranked as it
+  /// ranks the deterministic totals; ties to the method simulated first).
+  double p_fastest = 0.0;
+};
+
 /// One peripheral method, simulated.
 struct MethodResult {
   plan::Plan plan;
@@ -89,6 +108,8 @@ struct MethodResult {
   std::size_t events = 0;       ///< events the engine fired
   bool time_monotonic = true;   ///< the clock never went back (checked at every event)
   double theoretical_time_s = 0.0;  ///< plowed area / (b·V1): ASABE EP496's theoretical time
+  /// A stochastic run's replications; the totals above stay the deterministic ones.
+  std::optional<MethodReplications> replications;
   [[nodiscard]] double field_efficiency() const { return theoretical_time_s / total_s; }
   /// Effective field capacity over the area actually plowed, ha/h.
   [[nodiscard]] double capacity_ha_h() const {
@@ -124,6 +145,11 @@ struct Options {
   /// than the rectangle is not measured for the area it leaves and works twice (a GEOS union of
   /// every strip), so its area account has no notes. The times and the choice are the same.
   bool totals_only = false;
+  /// Whether a stochastic scenario's replications are run (the searches, which read only the
+  /// deterministic totals, do without, as do sweeps that do not ask for the replications group).
+  bool replicate = true;
+  /// Threads for the replications (0: one a core); the results do not depend on it.
+  unsigned jobs = 1;
 };
 
 /// Why a scenario cannot be run: no method can work its field (the method asked for, or every
@@ -141,6 +167,11 @@ class Unworkable : public std::runtime_error {
 /// Unworkable when no method can work it. Deterministic: the same scenario gives the same result,
 /// bit for bit.
 [[nodiscard]] RunResult simulate(const scenario::Scenario& s, const Options& options = {});
+
+/// How `best` ranks a method (the smallest first): a plan that works the whole field before one that
+/// does not, then, with clearance.mode: error, one that stays inside it, then the faster (total_s,
+/// the method's total or one replication's).
+[[nodiscard]] std::tuple<bool, bool, double> choice_rank(const scenario::Scenario& s, const MethodResult& m, double total_s);
 
 /// The planner's input from a scenario.
 [[nodiscard]] plan::PlanInput plan_input(const scenario::Scenario& s);

@@ -28,7 +28,7 @@ struct Axis {
 };
 
 /// Output groups a sweep can keep, in the order their columns appear.
-inline constexpr const char* kOutputGroups[] = {"totals", "breakdown", "closed_form", "efficiency", "methods", "clearance"};
+inline constexpr const char* kOutputGroups[] = {"totals", "breakdown", "closed_form", "efficiency", "methods", "clearance", "replications"};
 
 struct SweepDef {
   int schema_version = 1;

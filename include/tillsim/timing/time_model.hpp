@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "tillsim/analytic/coefficients.hpp"
+#include "tillsim/timing/calibrate.hpp"
 #include "tillsim/core/linear_fit.hpp"
 #include "tillsim/route/operation.hpp"
 #include "tillsim/turn/turn_type.hpp"
@@ -22,9 +23,32 @@ namespace tillsim::timing {
 /// (analytic::MeasuredTimes, Appendices 1-4): turn_u, turn_omega, turn_figure8, turn_v (180° turns
 /// at interval x), reverse_run (one reverse-plowing run of length x), corner (a semi-continuous
 /// corner at reverse distance x), arc_speed_m_s (plowing on the continuous method's arcs).
+/// How the noise of a stochastic run is drawn (timing/noise.hpp).
+enum class NoiseDistribution {
+  residuals,  ///< resample the measured residuals, centred
+  normal,     ///< a normal law with the residuals' standard deviation
+};
+/// "residuals", "normal".
+[[nodiscard]] const char* name(NoiseDistribution d);
+
+/// The most replications a stochastic run may ask for.
+inline constexpr int kMaxReplications = 100000;
+
+/// Section `time_model.stochastic`: replications of the run whose manoeuvre times carry the
+/// scatter of the measurements the time model was fitted to. Off while replications is 0.
+struct StochasticDef {
+  int replications = 0;
+  int seed = 1;
+  NoiseDistribution distribution = NoiseDistribution::residuals;
+  std::string data;  ///< a measurements file (tillsim calibrate --data), relative to the scenario; empty: the paper's
+  std::vector<Measurement> measurements;  ///< read from `data` as the scenario is loaded; empty: the paper's
+  [[nodiscard]] bool on() const { return replications > 0; }
+};
+
 struct TimeModelDef : analytic::MeasuredTimes {
   std::string kind = "paper";
   double transfer_speed_m_s = 0.0;  ///< 0: transfers take no time, as in the paper
+  StochasticDef stochastic;
 };
 
 /// Maps operations to durations. Implementations are stateless after construction and thread-safe.
