@@ -53,7 +53,7 @@ std::vector<core::Problem> check_stochastic(const Scenario& s, const plan::PlanI
     out.push_back({count, "cannot replicate fractional accounting: it prices a real number of each manoeuvre, and a draw "
                           "is of one manoeuvre; use accounting: discrete"});
   // Every replication drives every operation of every method once more.
-  constexpr double kMaxDraws = 2e9;
+  constexpr double kMaxDraws = 1e9;
   const double methods = s.plan.peripheral == plan::kBest ? static_cast<double>(plan::methods().size()) : 1.0;
   const double work = d.replications * plan::estimated_operations(in) * methods;
   if (work > kMaxDraws)
