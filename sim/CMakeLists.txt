@@ -77,7 +77,7 @@ tillsim_module(scenario SOURCES scenario/check.cpp scenario/echo.cpp scenario/ya
                                 scenario/walk.cpp scenario/scenario_reader.cpp scenario/sweep_reader.cpp scenario/field_shape.cpp scenario/noise_data.cpp
                DEPENDS core field vehicle turn plan timing check soil
                THIRD_PARTY fmt::fmt nlohmann_json::nlohmann_json yaml-cpp::yaml-cpp)
-tillsim_module(run SOURCES run/run.cpp run/world.cpp run/replications.cpp run/headland.cpp run/driving_angle.cpp DEPENDS scenario plan route timing des analytic check vehicle soil field
+tillsim_module(run SOURCES run/run.cpp run/world.cpp run/replications.cpp run/fleet.cpp run/headland.cpp run/driving_angle.cpp DEPENDS scenario plan route timing des analytic check vehicle soil field
                THIRD_PARTY fmt::fmt)
 tillsim_module(report SOURCES report/report.cpp report/rotary_report.cpp report/svg_plot.cpp report/field_map.cpp report/path_geojson.cpp
                               report/figures.cpp report/table_plot.cpp

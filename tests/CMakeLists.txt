@@ -23,6 +23,7 @@ tillsim_test(engine_test
   unit/run/headland_search_test.cpp
   unit/run/driving_angle_test.cpp
   unit/run/replications_test.cpp
+  unit/run/fleet_test.cpp
   analytic/engine_vs_closed_form_test.cpp)
 # OMPL (Debian's libompl-dev) is the reference for exact Dubins and Reeds-Shepp lengths, in tests only.
 find_package(ompl 1.5 REQUIRED)

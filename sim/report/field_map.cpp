@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <array>
 #include <map>
 
 #include <Eigen/Geometry>
@@ -124,10 +125,15 @@ std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, 
   }
   // One group per operation, one polyline per segment (arcs sampled every ~0.25 m).
   std::map<std::string, std::string> legend;
+  // A fleet's passes in a colour per machine, the first machine's the olive of a lone machine's;
+  // none is one of the turns' colours.
+  static constexpr std::array<const char*, 5> kMachine{"#6b8e23", "#56b4e9", "#cc79a7", "#000000", "#8da0cb"};
+  const bool fleet = r.agents.size() > 1;
   for (std::size_t i = 0; i < r.plan.ops.size(); ++i) {
     const auto& op = r.plan.ops[i];
-    const char* colour = colour_of(op);
-    legend.emplace(legend_name(op), colour);
+    const bool by_machine = fleet && op.kind == OpKind::work;
+    const char* colour = by_machine ? kMachine[static_cast<std::size_t>(op.agent) % kMachine.size()] : colour_of(op);
+    legend.emplace(by_machine ? fmt::format("working pass, machine {}", op.agent + 1) : legend_name(op), colour);
     s += fmt::format("<g class=\"op\" data-seq=\"{}\" data-kind=\"{}\"{}>", i, route::name(op.kind),
                      op.turn_type ? fmt::format(" data-turn=\"{}\"", turn::name(*op.turn_type)) : "");
     for (const auto& seg : op.path.segments()) {

@@ -10,6 +10,7 @@
 #include "tillsim/core/tidy.hpp"
 #include "tillsim/core/version.hpp"
 #include "tillsim/run/driving_angle.hpp"
+#include "tillsim/run/fleet.hpp"
 #include "tillsim/run/replications.hpp"
 #include "tillsim/timing/noise.hpp"
 #include "tillsim/scenario/echo.hpp"
@@ -113,6 +114,41 @@ json stochastic_json(const scenario::Scenario& s, const run::RunResult& r) {
   return j;
 }
 
+/// A fleet's run: its makespan, each machine's times and work, the waits and the machines'
+/// separation.
+json fleet_json(const run::MethodResult& r) {
+  json agents = json::array();
+  for (const auto& a : r.agents)
+    agents.push_back({{"agent", a.agent},
+                      {"entry", a.entry},
+                      {"name", a.name},
+                      {"enter_s", tidy(a.enter_s)},
+                      {"leave_s", tidy(a.leave_s)},
+                      {"busy_s", tidy(a.busy_s)},
+                      {"waiting_s", tidy(a.waiting_s)},
+                      {"idle_s", tidy(a.idle_s)},
+                      {"worked_m2", tidy(a.worked_m2)},
+                      {"lands", a.lands},
+                      {"periphery", a.periphery}});
+  json waits = json::array();
+  for (const auto& w : r.waits)
+    waits.push_back({{"agent", w.agent}, {"before_op", w.before_op}, {"start_s", tidy(w.start_s)}, {"end_s", tidy(w.end_s)}, {"why", w.why}});
+  const auto& sep = r.separation;
+  json separation = nullptr;
+  if (sep.checked)
+    separation = {{"samples", sep.samples},
+                  {"overlapping", sep.overlapping},
+                  {"min_distance_m", sep.min_distance_m ? json(tidy(*sep.min_distance_m)) : json(nullptr)},
+                  {"at_s", tidy(sep.at_s)},
+                  {"between", {sep.agent_a, sep.agent_b}}};
+  return {{"makespan_s", tidy(r.total_s)},
+          {"field_efficiency", tidy(r.field_efficiency())},
+          {"rule", run::kFleetRule},
+          {"agents", agents},
+          {"waits", waits},
+          {"separation", separation}};
+}
+
 json method_json(const run::MethodResult& r) {
   json j;
   j["method"] = r.plan.method_name();
@@ -166,13 +202,20 @@ json method_json(const run::MethodResult& r) {
   j["area"] = area;
   j["clearance"] = clearance_json(r);
   if (r.replications) j["replications"] = replications_json(*r.replications);
+  if (!r.agents.empty()) j["fleet"] = fleet_json(r);
   double sum = 0.0;
   for (const auto& rec : r.records) sum += rec.duration_s;
+  // A fleet's durations add up to its machines' busy time, not to its makespan.
+  double busy = r.total_s;
+  if (!r.agents.empty()) {
+    busy = 0.0;
+    for (const auto& a : r.agents) busy += a.busy_s;
+  }
   // events: the kernel's, two per operation (its start and its end); operations: rows of events.csv.
   j["checks"] = {{"events", r.events},
                  {"operations", r.records.size()},
                  {"durations_sum_s", tidy(sum)},
-                 {"durations_add_up", std::abs(sum - r.total_s) <= 1e-9 * std::max(1.0, r.total_s)},
+                 {"durations_add_up", std::abs(sum - busy) <= 1e-9 * std::max(1.0, busy)},
                  {"time_monotonic", r.time_monotonic}};
   return j;
 }
@@ -226,9 +269,21 @@ std::string events_csv(const run::MethodResult& r) {
   std::string out =
       "seq,agent,kind,part,start_s,end_s,duration_s,weight,length_m,interval_m,turn_type,section,lap,x0_m,y0_m,x1_m,y1_m,"
       "heading_rad,worked_area_m2,clearance_m,clearance_bund\n";
-  for (std::size_t i = 0; i < r.plan.ops.size(); ++i) {
+  // A fleet's rows in the order its operations started, each wait before the operation it held.
+  std::vector<std::size_t> order = r.firing_order;
+  if (order.empty())
+    for (std::size_t i = 0; i < r.plan.ops.size(); ++i) order.push_back(i);
+  std::size_t next_wait = 0;
+  for (const std::size_t i : order) {
     const auto& op = r.plan.ops[i];
     const auto& rec = r.records[i];
+    for (; next_wait < r.waits.size() && r.waits[next_wait].start_s <= rec.start_s; ++next_wait) {
+      const auto& w = r.waits[next_wait];
+      const auto& held = r.plan.ops[w.before_op];
+      out += fmt::format("{},{},wait,{},{:.6f},{:.6f},{:.6f},0,0.000000,0.000000,,{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.6f},0.000000,,\n",
+                         w.before_op, w.agent, route::name(held.part), w.start_s, w.end_s, w.end_s - w.start_s, held.section, held.lap,
+                         held.start.x(), held.start.y(), held.start.x(), held.start.y(), held.heading_rad);
+    }
     const auto* c = r.clearance.checked && r.clearance.by_op[i] ? &*r.clearance.by_op[i] : nullptr;
     out += fmt::format("{},{},{},{},{:.6f},{:.6f},{:.6f},{:.6g},{:.6f},{:.6f},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.6f},{:.6f},{},{}\n",
                        i, rec.agent, route::name(op.kind), route::name(op.part), rec.start_s, rec.end_s, rec.duration_s, op.weight,
@@ -254,6 +309,10 @@ std::string summary_json(const scenario::Scenario& s, const run::RunResult& r, c
   }
   j["rotary_tiller"] = detail::rotary_json(s, best);
   if (best.replications) j["stochastic"] = stochastic_json(s, r);
+  if (!best.agents.empty()) {
+    j["makespan_s"] = tidy(best.total_s);
+    j["agents"] = j["fleet"]["agents"];
+  }
   // A field given by its boundary: where the field frame of every x, y here and in events.csv lies.
   if (!s.field.boundary_m.empty() || field::is_polygon(s.field)) {
     const auto& f = s.field;
@@ -305,6 +364,26 @@ std::string replications_text(const scenario::Scenario& s, const run::RunResult&
     for (const auto& m : r.methods) shares += fmt::format("{}{} {:.1f} %", shares.empty() ? "" : ", ", m.plan.method_name(), m.replications->p_fastest * 100);
     out += fmt::format("  chosen in the replications (as best chooses): {}\n", shares);
   }
+  return out;
+}
+
+std::string fleet_text(const run::MethodResult& m) {
+  std::string out = fmt::format("fleet of {}: makespan {:.2f} s ({}), field efficiency {:.3f} of all machines working at once\n",
+                                m.agents.size(), m.total_s, hours_text(m.total_s, m.area.field_m2), m.field_efficiency());
+  for (const auto& a : m.agents) {
+    std::string lands;
+    if (!a.lands.empty()) lands = a.lands.size() == 1 ? fmt::format("land {}", a.lands.front()) : fmt::format("lands {}-{}", a.lands.front(), a.lands.back());
+    if (a.lands.size() > 1 && a.lands.back() - a.lands.front() + 1 != static_cast<int>(a.lands.size())) lands = fmt::format("{} lands", a.lands.size());
+    const std::string work = lands.empty() ? (a.periphery ? "the periphery" : "nothing") : lands + (a.periphery ? " and the periphery" : "");
+    out += fmt::format("  machine {} ({}): {}; busy {:.2f} s, waiting {:.2f} s, idle {:.2f} s; worked {:.2f} m²\n", a.agent + 1, a.name,
+                       work, a.busy_s, a.waiting_s, a.idle_s, a.worked_m2);
+  }
+  const auto& sep = m.separation;
+  if (sep.checked && sep.min_distance_m)
+    out += fmt::format("  machines' separation: {} instants with two machines in the field; {} ({} {} at {:.1f} s, machines {} and {})\n",
+                       sep.samples, sep.overlapping == 0 ? "their footprints never overlap" : fmt::format("their footprints overlap at {}", sep.overlapping),
+                       *sep.min_distance_m >= 0 ? "closest" : "deepest overlap", fmt::format("{:.2f} m", std::abs(*sep.min_distance_m)), sep.at_s,
+                       sep.agent_a + 1, sep.agent_b + 1);
   return out;
 }
 
@@ -370,6 +449,7 @@ std::string summary_text(const scenario::Scenario& s, const run::RunResult& r, s
                                                   : "the paper has formulas for its four methods only");
   }
   if (m.replications) out += replications_text(s, r);
+  if (!m.agents.empty()) out += fleet_text(m);
   out += fmt::format("field efficiency {:.3f}, effective field capacity {:.4f} ha/h\n", m.field_efficiency(),
                      m.capacity_ha_h());
   out += fmt::format("area: worked {:.2f} m² of {:.2f} m²; unplowed {:.2f} m²; plowed twice {:.2f} m²\n", m.area.worked_m2,

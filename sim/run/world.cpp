@@ -18,7 +18,9 @@
 #include "tillsim/des/simulation.hpp"
 #include "tillsim/plan/method.hpp"
 #include "tillsim/run/driving_angle.hpp"
+#include "tillsim/run/fleet.hpp"
 #include "tillsim/run/replications.hpp"
+#include "tillsim/scenario/load.hpp"
 #include "tillsim/timing/time_model.hpp"
 
 namespace tillsim::run {
@@ -108,6 +110,10 @@ std::optional<ClosedForm> closed_form(const scenario::Scenario& s, const plan::P
   if (s.plan.corner_distance != plan::CornerDistance::headland && *m == analytic::Method::semi_continuous)
     differs.push_back("plan.corner_distance is physical");
   if (s.time_model.kind != "paper") differs.push_back("time_model.kind is " + s.time_model.kind);
+  int n = 0;
+  for (const auto& e : s.fleet) n += e.count;
+  if (n > 1)
+    differs.push_back(fmt::format("a fleet of {} machines shares the field, and the total is its makespan; the closed form is of one", n));
   for (const auto& d : differs) cf.note += (cf.note.empty() ? "the closed form assumes the paper's turn rule, time model "
                                                               "and corners at x = l; here " : ", ") + d;
   return cf;
@@ -158,6 +164,12 @@ struct World::Impl {
   des::Simulation sim;
   std::vector<double> durations_s;
   std::optional<detail::Chain> chain;
+  // A fleet: its machines with their models, and the method being simulated shared out among them.
+  std::vector<scenario::Machine> machines;
+  std::vector<std::unique_ptr<timing::TimeModel>> models;
+  std::optional<FleetPlan> fleet;
+  std::vector<std::vector<double>> fleet_durations_s;
+  std::optional<FleetDriver> driver;
 
   Options options;
 
@@ -171,6 +183,11 @@ struct World::Impl {
     in.note_texts = !options.summary_only;
     in.coverage = !options.totals_only;
     if (s.clearance.mode != check::ClearanceMode::off) checker = check::make_checker(s.clearance.step_m);
+    if (!s.fleet.empty()) {
+      machines = scenario::machines(s);
+      for (const auto& m : machines) models.push_back(timing::make_time_model(s.time_model, m.tractor, m.implement));
+      in.paths = in.transfer_lengths = true;  // the machines' separation is measured along their paths
+    }
     if (s.plan.peripheral == plan::kBest) {
       candidates = plan::methods();
     } else if (const auto* m = plan::find_method(s.plan.peripheral)) {
@@ -192,6 +209,11 @@ struct World::Impl {
     active = false;
     while (next < candidates.size()) {
       const plan::PeripheralMethod* m = candidates[next++];
+      if (!machines.empty()) {
+        if (!activate_fleet(*m)) continue;
+        active = true;
+        return;
+      }
       plan::Outcome o = plan::build_plan(in, *m, *model);
       if (!o.ok()) {
         out.skipped.push_back({std::string(m->name()), o.why});
@@ -207,6 +229,68 @@ struct World::Impl {
     }
   }
 
+  /// The method shared out among the fleet's machines, and its kernel started; false (and the
+  /// method skipped) when it cannot be.
+  bool activate_fleet(const plan::PeripheralMethod& m) {
+    auto shared = plan_fleet(s, in, m, machines, models);
+    if (const auto* why = std::get_if<plan::Infeasible>(&shared)) {
+      out.skipped.push_back({std::string(m.name()), *why});
+      return false;
+    }
+    fleet = std::move(std::get<FleetPlan>(shared));
+    MethodResult& r = out.methods.emplace_back();
+    r.plan = fleet->base;
+    cur = &r;
+    fleet_durations_s.assign(fleet->ops.size(), {});
+    for (std::size_t a = 0; a < fleet->ops.size(); ++a)
+      for (const auto& op : fleet->ops[a]) fleet_durations_s[a].push_back(op.weight * models[a]->duration_s(op));
+    sim = des::Simulation();
+    driver.emplace(*fleet, fleet_durations_s);
+    driver->start(sim);
+    return true;
+  }
+
+  /// A fleet's run gathered into the method's result: every machine's operations in machine order,
+  /// the waits, each machine's account and their separation.
+  void finish_fleet(MethodResult& r) {
+    r.plan.ops.clear();
+    r.records.clear();
+    std::vector<std::size_t> offset;
+    for (std::size_t a = 0; a < fleet->ops.size(); ++a) {
+      offset.push_back(r.plan.ops.size());
+      r.plan.ops.insert(r.plan.ops.end(), fleet->ops[a].begin(), fleet->ops[a].end());
+      r.records.insert(r.records.end(), driver->records()[a].begin(), driver->records()[a].end());
+    }
+    r.total_s = driver->end_s();
+    r.events = driver->events();
+    r.time_monotonic = driver->monotonic();
+    for (const auto& [a, i] : driver->started()) r.firing_order.push_back(offset[a] + i);
+    for (WaitRecord w : driver->waits()) {
+      w.before_op += offset[w.agent];
+      r.waits.push_back(std::move(w));
+    }
+    for (std::size_t a = 0; a < fleet->ops.size(); ++a) {
+      AgentAccount acc;
+      acc.agent = static_cast<int>(a);
+      acc.entry = machines[a].entry;
+      acc.name = machines[a].tractor.name;
+      const auto& recs = driver->records()[a];
+      if (!recs.empty()) acc.enter_s = recs.front().start_s, acc.leave_s = recs.back().end_s;
+      for (std::size_t i = 0; i < recs.size(); ++i) {
+        acc.busy_s += recs[i].duration_s;
+        acc.worked_m2 += fleet->ops[a][i].worked_area_m2();
+      }
+      for (const auto& w : r.waits)
+        if (w.agent == acc.agent) acc.waiting_s += w.end_s - w.start_s;
+      acc.idle_s = r.total_s - acc.busy_s - acc.waiting_s;
+      acc.lands = fleet->lands[a];
+      acc.periphery = fleet->periphery_agent == acc.agent;
+      r.agents.push_back(std::move(acc));
+    }
+    if (s.clearance.mode != check::ClearanceMode::off)
+      r.separation = check_separation(*fleet, driver->records(), machines, s.clearance.step_m);
+  }
+
   /// A fresh kernel for the current method, its agent driving the model's durations.
   void start_kernel() {
     sim = des::Simulation();
@@ -219,13 +303,21 @@ struct World::Impl {
   /// The current method has run: its totals, accounts and checks.
   void finish_method() {
     MethodResult& r = *cur;
-    r.total_s = chain->end_s();
-    r.events = chain->events();
-    r.time_monotonic = chain->monotonic();
+    if (fleet) {
+      finish_fleet(r);
+    } else {
+      r.total_s = chain->end_s();
+      r.events = chain->events();
+      r.time_monotonic = chain->monotonic();
+    }
     account(r);
     r.closed_form = closed_form(s, r.plan);
     if (checker) check_clearance(r, s, *checker, options.first_leaving_only);
-    r.theoretical_time_s = (r.area.field_m2 - r.area.unplowed_m2) / (s.implement.width_m * s.implement.speed_m_s);
+    // A fleet's theoretical time is that of all its machines working at once.
+    double capacity_m2_s = 0.0;
+    for (const auto& m : machines) capacity_m2_s += m.implement.width_m * m.implement.speed_m_s;
+    if (machines.empty()) capacity_m2_s = s.implement.width_m * s.implement.speed_m_s;
+    r.theoretical_time_s = (r.area.field_m2 - r.area.unplowed_m2) / capacity_m2_s;
     if (vehicle::is_rotary(s.implement)) r.rotary = rotary_outcome(s, r);
   }
 

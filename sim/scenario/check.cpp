@@ -63,7 +63,48 @@ std::vector<core::Problem> check_stochastic(const Scenario& s, const plan::PlanI
   return out;
 }
 
+/// A fleet: machines that can work the same lands, on a field the fleet planner knows.
+std::vector<core::KeyProblem> check_fleet(const Scenario& s) {
+  std::vector<core::KeyProblem> out;
+  if (s.fleet.empty()) return out;
+  if (field::is_polygon(s.field))
+    out.push_back({"fleet", "is planned on rectangular fields only; a field of another shape is worked by one machine"});
+  if (s.accounting == plan::Accounting::fractional)
+    out.push_back({"fleet", "cannot share fractional accounting's real numbers of passes among machines; use accounting: discrete"});
+  if (s.time_model.stochastic.on())
+    out.push_back({"fleet", "a fleet's replications are not built yet: run the fleet without time_model.stochastic, or "
+                            "one machine with it"});
+  const auto all = machines(s, &out);
+  for (std::size_t i = 1; i < all.size(); ++i)
+    if (all[i].implement.width_m != all[0].implement.width_m) {
+      out.push_back({fmt::format("fleet[{}].implement.width_m", all[i].entry),
+                     fmt::format("is {:g} m, and fleet[{}]'s {:g} m: the machines of a fleet work the same lands of "
+                                 "round(w/b) passes, so they share one working width",
+                                 all[i].implement.width_m, all[0].entry, all[0].implement.width_m)});
+      break;
+    }
+  return out;
+}
+
 }  // namespace
+
+std::vector<Machine> machines(const Scenario& s, std::vector<core::KeyProblem>* problems) {
+  if (s.fleet.empty()) return {Machine{0, 0, s.tractor, s.implement}};
+  std::vector<Machine> out;
+  for (std::size_t e = 0; e < s.fleet.size(); ++e) {
+    Scenario m = s;
+    m.fleet.clear();
+    std::vector<core::KeyProblem> found;
+    for (const auto& [key, text] : s.fleet[e].keys)
+      if (const std::string why = set_key(m, key, text); !why.empty()) found.push_back({key, why});
+    for (auto& p : derive(m))
+      if (p.key_path.rfind("tractor.", 0) == 0 || p.key_path.rfind("implement.", 0) == 0) found.push_back(std::move(p));
+    if (problems)
+      for (auto& p : found) problems->push_back({fmt::format("fleet[{}].{}", e, p.key_path), p.message});
+    for (int c = 0; c < s.fleet[e].count; ++c) out.push_back({static_cast<int>(e), c, m.tractor, m.implement});
+  }
+  return out;
+}
 
 std::vector<core::KeyProblem> check(const Scenario& s) {
   std::unique_ptr<timing::TimeModel> model;
@@ -80,6 +121,7 @@ std::vector<core::KeyProblem> check(const Scenario& s) {
                                       "time model prices each corner by its path, which is the same either way: use "
                                       "time_model.kind: paper, or leave corner_distance at headland",
                                       s.time_model.kind)}});
+  if (auto fleet = check_fleet(s); !fleet.empty()) return fleet;
   const plan::PlanInput in{s.field, s.tractor, s.implement, s.plan, s.accounting, s.clearance.margin_m};
   if (auto stochastic = check_stochastic(s, in); !stochastic.empty()) return key_problems(stochastic);
   if (auto geometry = plan::check_geometry(in); !geometry.empty()) return key_problems(geometry);

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tillsim/core/hash.hpp"
+#include "schema.hpp"
 #include "tillsim/scenario/load.hpp"
 
 namespace tillsim::scenario {
@@ -19,6 +20,21 @@ std::string echo_json(const Scenario& s) {
     for (std::size_t dot; (dot = kv.key_path.find('.', start)) != std::string::npos; start = dot + 1)
       node = &(*node)[kv.key_path.substr(start, dot - start)];
     std::visit([&](const auto& v) { (*node)[kv.key_path.substr(start)] = v; }, kv.value);
+  }
+  // A fleet whole: each entry's count and the keys it sets, as the machine has them (SI units).
+  if (!s.fleet.empty()) {
+    auto& fleet = j["fleet"] = nlohmann::ordered_json::array();
+    for (const auto& entry : s.fleet) {
+      nlohmann::ordered_json e = {{"count", entry.count}};
+      Scenario m = s;
+      for (const auto& [key, text] : entry.keys) (void)set_key(m, key, text);
+      for (const auto& [key, text] : entry.keys) {
+        const std::string si = detail::Schema::get().leaf(key)->given_path();
+        const auto dot = si.find('.');
+        std::visit([&](const auto& v) { e[si.substr(0, dot)][si.substr(dot + 1)] = v; }, detail::Schema::get().leaf(si)->get(m));
+      }
+      fleet.push_back(std::move(e));
+    }
   }
   return j.dump();
 }

@@ -94,6 +94,11 @@ class FileReader {
         add(at, path, fmt::format("duplicate key '{}' (first at line {})", name, seen->second));
         continue;
       }
+      if (path == "fleet") {
+        marks_.emplace(path, at);
+        read_fleet(value, at);
+        continue;
+      }
       if (const Key* k = schema.leaf(path)) {
         // A value in other units names the same SI key: only one of the two may be given.
         if (const auto other = given_as_.find(k->given_path()); other != given_as_.end()) {
@@ -125,6 +130,79 @@ class FileReader {
       } else {
         add(at, path, unknown_key(name, schema.children(section)));
       }
+    }
+  }
+
+  /// `fleet:`, a list of machines: each a map of `count` and `tractor` and `implement` sections
+  /// whose keys are checked as the scenario's own are; problems are named fleet[K].KEY.
+  void read_fleet(const Node& seq, Pos at) {
+    if (!seq.is_sequence() || seq.items.empty()) {
+      add(at, "fleet", fmt::format("must be a list of machines, each a map of count, tractor and implement (got {})", describe(seq)));
+      return;
+    }
+    int machines = 0;
+    for (std::size_t i = 0; i < seq.items.size(); ++i) {
+      const Node& item = seq.items[i];
+      const std::string entry_path = fmt::format("fleet[{}]", i);
+      marks_.emplace(entry_path, item.mark);
+      FleetEntry entry;
+      if (!item.is_map()) {
+        add(item.mark, entry_path, fmt::format("must be a map of count, tractor and implement (got {})", describe(item)));
+        continue;
+      }
+      std::set<std::string> seen;
+      for (const auto& e : item.entries) {
+        const std::string name = e.key.is_scalar() ? e.key.scalar : std::string();
+        const std::string path = entry_path + "." + name;
+        marks_.emplace(path, e.key.mark);
+        if (!seen.insert(name).second) {
+          add(e.key.mark, path, fmt::format("duplicate key '{}'", shown(name)));
+        } else if (name == "count") {
+          const auto v = e.value.is_scalar() ? parse_int(e.value.scalar) : std::nullopt;
+          if (!v || *v < 1 || *v > kMaxMachines)
+            add(e.key.mark, path, fmt::format("must be a whole number from 1 to {} (got {})", kMaxMachines, describe(e.value)));
+          else
+            entry.count = *v;
+        } else if (name == "tractor" || name == "implement") {
+          read_machine_section(e.value, e.key.mark, name, entry_path, entry);
+        } else {
+          add(e.key.mark, path, unknown_key(name, {"count", "tractor", "implement"}));
+        }
+      }
+      machines += entry.count;
+      scenario_.fleet.push_back(std::move(entry));
+    }
+    if (machines > kMaxMachines)
+      add(at, "fleet", fmt::format("holds {} machines; a fleet may hold at most {}", machines, kMaxMachines));
+  }
+
+  /// An entry's tractor or implement section: its keys as the scenario's section takes them.
+  void read_machine_section(const Node& map, Pos at, const std::string& section, const std::string& entry_path, FleetEntry& entry) {
+    const std::string section_path = entry_path + "." + section;
+    if (!map.is_map()) {
+      add(at, section_path, fmt::format("must be a map of keys (got {})", describe(map)));
+      return;
+    }
+    const Schema& schema = Schema::get();
+    for (const auto& e : map.entries) {
+      const std::string name = e.key.is_scalar() ? e.key.scalar : std::string();
+      const std::string key = section + "." + name;
+      const std::string path = entry_path + "." + key;
+      marks_.emplace(path, e.key.mark);
+      const Key* k = schema.leaf(key);
+      if (!k) {
+        add(e.key.mark, path, unknown_key(name, schema.children(section)));
+        continue;
+      }
+      std::optional<std::string> text;
+      if (e.value.is_scalar() || e.value.is_null()) text = e.value.is_scalar() ? e.value.scalar : std::string();
+      else if (k->list && e.value.is_sequence()) text = joined(e.value);
+      Scenario probe;  // the key's own rule, judged as the scenario's section would judge it
+      if (!text || !k->set(probe, *text)) {
+        add(e.key.mark, path, rejection(*k, text ? shown(*text) : describe(e.value)));
+        continue;
+      }
+      entry.keys.emplace_back(key, *text);
     }
   }
 

@@ -452,6 +452,11 @@ std::vector<Key> make_keys() {
     angle.applies = [](const Scenario& s) { return was_given(s, &PlanDef::driving_angle_deg); };
   }
 
+  k.push_back(enumeration(TILLSIM_KEY(plan.fleet_assignment), std::array{FleetAssignment::balanced, FleetAssignment::round_robin}));
+  k.back().applies = [](const Scenario& s) { return !s.fleet.empty(); };
+  k.push_back(number(TILLSIM_KEY(plan.fleet_entry_interval_s), Bound::non_negative, 1e5));
+  k.back().applies = [](const Scenario& s) { return !s.fleet.empty(); };
+
   k.push_back(registered_name(TILLSIM_KEY(time_model.kind), timing::time_model_kinds));
   fit(k, TILLSIM_KEY(time_model.turn_u));
   fit(k, TILLSIM_KEY(time_model.turn_omega));
@@ -477,6 +482,24 @@ std::vector<Key> make_keys() {
   }
 
   k.push_back(enumeration(TILLSIM_KEY(accounting), std::array{Accounting::discrete, Accounting::fractional}));
+
+  // `fleet:` is a list of machines, read by the file reader and echoed whole (scenario::echo_json);
+  // fleet.count is the one key an override or a sweep axis gives it: the count of a fleet of one
+  // entry, made when there is none.
+  {
+    Key count{"fleet.count", false, fmt::format("must be a whole number from 1 to {}, for a fleet of one entry", kMaxMachines), {}, {}};
+    count.set = [](Scenario& s, std::string_view t) {
+      const auto v = parse_int(t);
+      if (!v || *v < 1 || *v > kMaxMachines || s.fleet.size() > 1) return false;
+      if (s.fleet.empty()) s.fleet.emplace_back();
+      s.fleet.front().count = *v;
+      return true;
+    };
+    count.get = [](const Scenario& s) { return Value{s.fleet.size() == 1 ? s.fleet.front().count : 0}; };
+    count.address = [](const Scenario& s) -> const void* { return &s.fleet; };
+    count.applies = [](const Scenario&) { return false; };
+    k.push_back(std::move(count));
+  }
 
   using check::ClearanceMode;
   k.push_back(enumeration(TILLSIM_KEY(clearance.mode),

@@ -25,6 +25,8 @@ using Value = std::variant<double, int, std::string>;
 
 /// A decimal number as YAML writes it ("3", "-0.6", "+1.5", "1e3"); nullopt for anything else.
 [[nodiscard]] std::optional<double> parse_number(std::string_view t);
+/// A whole number as YAML writes it; nullopt for anything else.
+[[nodiscard]] std::optional<int> parse_int(std::string_view t);
 [[nodiscard]] std::string join(const std::vector<std::string>& items, std::string_view sep);
 /// "must be one of a, b, c"
 [[nodiscard]] std::string must_be_one_of(const std::vector<std::string>& allowed);

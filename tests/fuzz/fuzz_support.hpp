@@ -91,6 +91,10 @@ inline bool within_budget(const scenario::Scenario& s, bool clearance) {
   if (s.plan.driving_angle_best) return false;
   // Every replication drives every operation again: a few hundred fuzz the same code as many.
   if (s.time_model.stochastic.replications > 300) return false;
+  // A fleet's separation compares every pair of machines along their paths.
+  int machines = 0;
+  for (const auto& e : s.fleet) machines += e.count;
+  if (machines > 3) return false;
   if (!clearance) return true;
   // Every manoeuvre is swept at step_m: about a turn's length per pass, the turn's size set by the
   // radius, the vehicle and the headland.

@@ -18,6 +18,10 @@ enum class CornerDistance { headland, physical };
 enum class Accounting { discrete, fractional };
 
 /// Scenario section `plan`.
+/// How a fleet shares the inner lands: `balanced`, contiguous blocks of lands whose expected times
+/// (each machine's own) are as even as they can be; `round_robin`, land k to machine k mod N.
+enum class FleetAssignment { balanced, round_robin };
+
 struct PlanDef {
   /// Order of the passes in a land, by the name of a registered inner pattern (plan/method.hpp):
   /// gathering (內返耕法, centre outwards) or casting (外返耕法, edges inwards).
@@ -37,11 +41,16 @@ struct PlanDef {
   /// `driving_angle_deg: best`: the run tries the directions and keeps the fastest
   /// (run::settle_driving_angle); driving_angle_deg is then the one it found.
   bool driving_angle_best = false;
+  /// How a fleet's machines share the inner lands (run/fleet.hpp).
+  FleetAssignment fleet_assignment = FleetAssignment::balanced;
+  /// Machine k of a fleet enters the field k × this after the first, s.
+  double fleet_entry_interval_s = 0.0;
 };
 
 // Scenario names of the enumerators ("ceil", "headland", ...).
 [[nodiscard]] const char* name(PassRounding v);
 [[nodiscard]] const char* name(CornerDistance v);
 [[nodiscard]] const char* name(Accounting v);
+[[nodiscard]] const char* name(FleetAssignment v);
 
 }  // namespace tillsim::plan

@@ -45,6 +45,10 @@ struct Provenance {
 /// breakdown, and, for best, how often each method would have been chosen.
 [[nodiscard]] std::string replications_text(const scenario::Scenario& s, const run::RunResult& r);
 
+/// A fleet's lines of the readable summary: the makespan, each machine's work and times, and how
+/// close the machines came.
+[[nodiscard]] std::string fleet_text(const run::MethodResult& m);
+
 /// The readable summary for the terminal, headed by `title`.
 [[nodiscard]] std::string summary_text(const scenario::Scenario& s, const run::RunResult& r, std::string_view title);
 

@@ -91,11 +91,45 @@ struct MethodReplications {
   double p_fastest = 0.0;
 };
 
+/// One machine of a fleet over a method's run (run/fleet.hpp).
+struct AgentAccount {
+  int agent = 0;
+  int entry = 0;                ///< its fleet entry
+  std::string name;             ///< its tractor's name
+  double enter_s = 0.0;         ///< when it started its first operation
+  double leave_s = 0.0;         ///< when it ended its last
+  double busy_s = 0.0;          ///< its operations' durations, summed
+  double waiting_s = 0.0;       ///< held for another machine's work
+  double idle_s = 0.0;          ///< the makespan less its busy and waiting time
+  double worked_m2 = 0.0;
+  std::vector<int> lands;       ///< the inner lands it worked, in its order
+  bool periphery = false;       ///< it worked the headlands or the ring
+};
+
+/// A machine held before one of its operations until another's work let it go on.
+struct WaitRecord {
+  int agent = 0;
+  std::size_t before_op = 0;  ///< the operation it waited to start (an index into the plan)
+  double start_s = 0.0, end_s = 0.0;
+  std::string why;
+};
+
+/// How close the footprints of two machines came, sampled along their paths at uniform progress
+/// within each operation and at every event.
+struct SeparationReport {
+  bool checked = false;
+  std::size_t samples = 0;        ///< instants at which two machines were in the field together
+  std::size_t overlapping = 0;    ///< of them, those at which two footprints overlap
+  std::optional<double> min_distance_m;  ///< the least gap between two footprints (negative: overlap depth)
+  double at_s = 0.0;              ///< when
+  int agent_a = 0, agent_b = 0;   ///< between which machines
+};
+
 /// One peripheral method, simulated.
 struct MethodResult {
   plan::Plan plan;
   std::vector<OperationRecord> records;  ///< one per plan operation
-  double total_s = 0.0;
+  double total_s = 0.0;  ///< when the last operation ended: a fleet's makespan
   std::array<double, route::kOpKinds> time_by_kind_s{};
   std::array<double, route::kOpKinds> count_by_kind{};  ///< weights summed (whole numbers when discrete)
   std::map<std::string, double> turns_by_type;          ///< weights summed per turn type
@@ -108,6 +142,12 @@ struct MethodResult {
   std::size_t events = 0;       ///< events the engine fired
   bool time_monotonic = true;   ///< the clock never went back (checked at every event)
   double theoretical_time_s = 0.0;  ///< plowed area / (b·V1): ASABE EP496's theoretical time
+  /// A fleet's run (empty without a fleet): each machine's account, the waits, the separation of
+  /// the machines, and the order in which the operations started (indices into the plan).
+  std::vector<AgentAccount> agents;
+  std::vector<WaitRecord> waits;
+  SeparationReport separation;
+  std::vector<std::size_t> firing_order;
   /// A stochastic run's replications; the totals above stay the deterministic ones.
   std::optional<MethodReplications> replications;
   [[nodiscard]] double field_efficiency() const { return theoretical_time_s / total_s; }

@@ -50,6 +50,18 @@ struct Override {
 /// cannot make the plan's intervals, ...), by key path. Empty when the scenario can run.
 [[nodiscard]] std::vector<core::KeyProblem> check(const Scenario& s);
 
+/// One machine of a scenario: its tractor and implement as run, and the fleet entry it is of.
+struct Machine {
+  int entry = 0;  ///< its fleet entry (0 without a fleet)
+  int copy = 0;   ///< which of the entry's `count`
+  vehicle::TractorDef tractor;
+  vehicle::ImplementDef implement;
+};
+/// The scenario's machines, in fleet order (each entry's count in turn): the scenario's tractor and
+/// implement with the entry's keys set over them and derived; the scenario's own one without a
+/// fleet. What an entry's keys cannot make is added to `problems` (named fleet[K].KEY) when given.
+[[nodiscard]] std::vector<Machine> machines(const Scenario& s, std::vector<core::KeyProblem>* problems = nullptr);
+
 /// Reads and validates a sweep file and its base scenario: every problem of both at once, as
 /// FILE:LINE:COL: message (core::InputError, exit 3).
 [[nodiscard]] SweepDef load_sweep_file(const std::string& path);

@@ -6,6 +6,8 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "tillsim/check/clearance.hpp"
 #include "tillsim/core/subject.hpp"
@@ -15,6 +17,17 @@
 #include "tillsim/vehicle/vehicle.hpp"
 
 namespace tillsim::scenario {
+
+/// One entry of `fleet:`: `count` identical machines, each the scenario's own tractor and implement
+/// with the entry's keys set over them (scenario::machines resolves them).
+struct FleetEntry {
+  int count = 1;
+  /// The entry's keys as scenario key paths ("tractor.min_turn_radius_m") and the text given, in
+  /// the order written.
+  std::vector<std::pair<std::string, std::string>> keys;
+};
+/// The most machines a fleet may hold.
+inline constexpr int kMaxMachines = 16;
 
 struct Scenario {
   int schema_version = 1;
@@ -26,6 +39,8 @@ struct Scenario {
   timing::TimeModelDef time_model;
   plan::Accounting accounting = plan::Accounting::discrete;
   check::ClearanceDef clearance;
+  /// Several machines sharing the field; empty: the scenario's one tractor and implement.
+  std::vector<FleetEntry> fleet;
   /// The members the file or an override gave (a key in other units gives its SI member); every
   /// other member holds its default. scenario::derive reads it (what a rotary tiller's setting
   /// follows from; the time model a rotary defaults to).

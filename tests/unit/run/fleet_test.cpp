@@ -1,0 +1,134 @@
+// Fleets: one machine as a fleet is the lone machine; two identical machines on equal lands split
+// them evenly (the makespan worked from the lone machine's own operations); and, on random fleets
+// and fields, no land has two machines, the periphery waits for every land, and no two footprints
+// overlap.
+#include <algorithm>
+#include <map>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "tillsim/report/report.hpp"
+#include "tillsim/run/run.hpp"
+#include "tillsim/scenario/load.hpp"
+
+namespace tillsim::run {
+namespace {
+
+scenario::Scenario field(double width_m, double length_m, const std::string& method) {
+  scenario::Scenario s;
+  s.field.width_m = width_m;
+  s.field.length_m = length_m;
+  s.plan.peripheral = method;
+  return s;
+}
+
+TEST(Fleet, OfOneMachineIsTheLoneMachine) {
+  for (const char* method : {"mixed", "back", "semi_continuous", "continuous"}) {
+    const auto lone = field(50, 200, method);
+    auto one = lone;
+    ASSERT_EQ(scenario::set_key(one, "fleet.count", "1"), "");
+    const auto a = simulate(lone), b = simulate(one);
+    EXPECT_EQ(a.result().total_s, b.result().total_s) << method;
+    EXPECT_EQ(report::events_csv(a.result()), report::events_csv(b.result())) << method;
+    EXPECT_EQ(a.result().time_by_kind_s, b.result().time_by_kind_s) << method;
+  }
+}
+
+TEST(Fleet, TwoIdenticalMachinesSplitEqualLandsEvenly) {
+  // 42 m = two 7 m headlands and four lands of ten 0.7 m passes. The lone machine works land 1,
+  // turns onto land 2, works it, turns onto land 3 ... then the ring. Shared: machine 1 works lands
+  // 1-2 (with its turn 1→2), machine 2 lands 3-4 (with its turn 3→4); they end together, so the
+  // ring goes to machine 1 (ties to the first), which transfers to it (0 s in the paper's model)
+  // once machine 2's last pass has ended at the same instant: no wait. Makespan = lands 1-2 and
+  // their turn, then the ring.
+  const auto lone_s = field(42, 150, "semi_continuous");
+  auto two_s = lone_s;
+  ASSERT_EQ(scenario::set_key(two_s, "fleet.count", "2"), "");
+  const auto lone = simulate(lone_s), two = simulate(two_s);
+  const auto& l = lone.result();
+  std::map<int, double> land_s;  // land → its operations' time, the turn onto the next land included
+  double ring_s = 0.0, inner_s = 0.0;
+  for (std::size_t i = 0; i < l.plan.ops.size(); ++i) {
+    const auto& op = l.plan.ops[i];
+    if (op.part == route::Part::inner) land_s[op.section] += l.records[i].duration_s, inner_s += l.records[i].duration_s;
+    else ring_s += l.records[i].duration_s;
+  }
+  ASSERT_EQ(land_s.size(), 4u);
+  const auto& t = two.result();
+  ASSERT_EQ(t.agents.size(), 2u);
+  EXPECT_EQ(t.agents[0].lands, (std::vector<int>{1, 2}));
+  EXPECT_EQ(t.agents[1].lands, (std::vector<int>{3, 4}));
+  EXPECT_TRUE(t.agents[0].periphery);
+  // Lands 1-3 each end with their turn onto the next; land 4 ends on a pass, so the turn from land
+  // 2 onto land 3, which neither machine drives, is land_s[2] − land_s[4], and machine 1's lands
+  // take land_s[1] + land_s[4] (a land, its turn, a land).
+  EXPECT_NEAR(t.total_s, land_s[1] + land_s[4] + ring_s, 1e-6);
+  EXPECT_NEAR(t.agents[1].busy_s, land_s[3] + land_s[4], 1e-6);
+  // Half the inner time each, but for that turn.
+  const double turn_2_3 = land_s[2] - land_s[4];
+  EXPECT_GT(turn_2_3, 0.0);
+  EXPECT_NEAR(t.agents[0].busy_s - ring_s, (inner_s - turn_2_3) / 2, 1e-6);
+  EXPECT_TRUE(t.waits.empty());
+  EXPECT_EQ(t.agents[0].waiting_s, 0.0);
+  EXPECT_NEAR(t.agents[1].idle_s, ring_s, 1e-6);
+  EXPECT_EQ(t.separation.overlapping, 0u);
+  EXPECT_LT(t.total_s, 0.5 * l.total_s + ring_s);
+}
+
+TEST(Fleet, RandomFleetsKeepALandToAMachineThePeripheryLastAndTheirFootprintsApart) {
+  std::mt19937 rng(20261222);  // fixed: the same fields every time
+  const char* methods[] = {"mixed", "back", "semi_continuous", "continuous"};
+  for (int trial = 0; trial < 12; ++trial) {
+    auto s = field(30 + static_cast<double>(rng() % 90), 60 + static_cast<double>(rng() % 240), methods[rng() % 4]);
+    const int n = 2 + static_cast<int>(rng() % 3);
+    s.fleet.clear();
+    s.fleet.push_back({n - 1, {}});
+    s.fleet.push_back({1, {{"implement.speed_m_s", "1.3"}, {"tractor.name", "other"}}});
+    if (rng() % 2) s.plan.fleet_assignment = plan::FleetAssignment::round_robin;
+    SCOPED_TRACE(::testing::Message() << "trial " << trial << ": " << s.field.width_m << " × " << s.field.length_m << " m, "
+                                      << s.plan.peripheral << ", " << n << " machines, " << plan::name(s.plan.fleet_assignment));
+    ASSERT_TRUE(scenario::check(s).empty());
+    const auto r = simulate(s).result();
+    std::map<int, int> land_agent;
+    double inner_end = 0.0, periphery_start = 1e300;
+    for (std::size_t i = 0; i < r.plan.ops.size(); ++i) {
+      const auto& op = r.plan.ops[i];
+      if (op.part == route::Part::inner && op.kind != route::OpKind::transfer) {
+        const auto [it, fresh] = land_agent.emplace(op.section, op.agent);
+        EXPECT_EQ(it->second, op.agent) << "land " << op.section << " has two machines";
+        inner_end = std::max(inner_end, r.records[i].end_s);
+      } else if (op.part != route::Part::inner && op.kind != route::OpKind::transfer) {
+        periphery_start = std::min(periphery_start, r.records[i].start_s);
+      }
+    }
+    EXPECT_GE(periphery_start, inner_end - 1e-9);
+    EXPECT_TRUE(r.separation.checked);
+    // Balanced blocks of two lands or more keep a land between machines at work; a block of one
+    // land (or round robin) works beside another machine's land, and the report may say so.
+    const bool apart = s.plan.fleet_assignment == plan::FleetAssignment::balanced &&
+                       std::all_of(r.agents.begin(), r.agents.end(), [](const auto& a) { return a.lands.size() != 1; });
+    if (apart) EXPECT_EQ(r.separation.overlapping, 0u);
+    EXPECT_TRUE(r.waits.empty());  // the periphery's machine is the last to end its lands
+    double busy = 0.0;
+    for (const auto& a : r.agents) {
+      EXPECT_NEAR(a.busy_s + a.waiting_s + a.idle_s, r.total_s, 1e-6);
+      busy += a.busy_s;
+    }
+    double durations = 0.0;
+    for (const auto& rec : r.records) durations += rec.duration_s;
+    EXPECT_NEAR(busy, durations, 1e-6);
+    EXPECT_TRUE(r.time_monotonic);
+  }
+}
+
+TEST(Fleet, RefusesMachinesOfOtherWidthsAndNamesTheEntry) {
+  auto s = field(50, 200, "best");
+  s.fleet = {{1, {}}, {1, {{"implement.width_m", "1.4"}}}};
+  const auto problems = scenario::check(s);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].key_path, "fleet[1].implement.width_m");
+}
+
+}  // namespace
+}  // namespace tillsim::run
