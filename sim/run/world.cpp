@@ -58,18 +58,24 @@ void account(MethodResult& r) {
 }
 
 /// Sweeps the footprint along every operation against the bunds.
-void check_clearance(MethodResult& r, const scenario::Scenario& s, const check::ClearanceChecker& checker, bool first_only) {
+void check_clearance(MethodResult& r, const scenario::Scenario& s, const check::ClearanceChecker& checker, bool first_only,
+                     const std::vector<scenario::Machine>& machines) {
   auto& c = r.clearance;
   c.checked = true;
   c.margin_m = s.clearance.margin_m;
   c.by_op.assign(r.plan.ops.size(), std::nullopt);
-  const auto fp = vehicle::make_footprint(s.tractor, s.implement);
+  // Each operation swept with its own machine's footprint (a fleet's may differ).
+  std::vector<vehicle::Footprint> fp{vehicle::make_footprint(s.tractor, s.implement)};
+  if (!machines.empty()) {
+    fp.clear();
+    for (const auto& m : machines) fp.push_back(vehicle::make_footprint(m.tractor, m.implement));
+  }
   const field::Boundary bunds = field::boundary(s.field);
   for (std::size_t e = 0; e < bunds.size(); ++e) c.bunds.push_back(bunds.edge_name(e));
   c.leaving_by_bund.assign(bunds.size(), 0);
   for (std::size_t i = 0; i < r.plan.ops.size(); ++i) {
     const auto& op = r.plan.ops[i];
-    const auto& m = c.by_op[i] = checker.check(op.path, fp, bunds);
+    const auto& m = c.by_op[i] = checker.check(op.path, fp[std::min<std::size_t>(static_cast<std::size_t>(op.agent), fp.size() - 1)], bunds);
     ++c.checked_ops;
     if (c.leaves(*m)) ++c.leaving, ++c.leaving_by_bund[m->edge];
     if (!c.worst_op || m->min_clearance_m < c.worst().min_clearance_m) c.worst_op = i;
@@ -312,7 +318,7 @@ struct World::Impl {
     }
     account(r);
     r.closed_form = closed_form(s, r.plan);
-    if (checker) check_clearance(r, s, *checker, options.first_leaving_only);
+    if (checker) check_clearance(r, s, *checker, options.first_leaving_only, machines);
     // A fleet's theoretical time is that of all its machines working at once.
     double capacity_m2_s = 0.0;
     for (const auto& m : machines) capacity_m2_s += m.implement.width_m * m.implement.speed_m_s;
