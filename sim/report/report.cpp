@@ -91,14 +91,12 @@ json replications_json(const run::MethodReplications& reps) {
 /// The noise a stochastic run draws: the rule, and each type's residuals.
 json stochastic_json(const scenario::Scenario& s, const run::RunResult& r) {
   const auto& d = s.time_model.stochastic;
-  const auto model = timing::make_time_model(s.time_model, s.tractor, s.implement);
-  const timing::Noise noise(s.time_model, *model, s.tractor, s.implement);
   json classes;
   for (int c = 0; c < timing::kNoiseClasses; ++c) {
-    const auto k = static_cast<timing::NoiseClass>(c);
-    classes[timing::name(k)] = noise.residuals(k).empty()
-                                   ? json(nullptr)
-                                   : json{{"residuals", noise.residuals(k).size()}, {c == static_cast<int>(timing::NoiseClass::arc_speed) ? "sd_m_s" : "sd_s", tidy(noise.sd(k))}};
+    const auto& x = (*r.noise)[c];
+    classes[timing::name(static_cast<timing::NoiseClass>(c))] =
+        x.residuals == 0 ? json(nullptr)
+                         : json{{"residuals", x.residuals}, {c == static_cast<int>(timing::NoiseClass::arc_speed) ? "sd_m_s" : "sd_s", tidy(x.sd)}};
   }
   json j = {{"replications", d.replications},
             {"seed", d.seed},
@@ -371,9 +369,12 @@ std::string fleet_text(const run::MethodResult& m) {
   std::string out = fmt::format("fleet of {}: makespan {:.2f} s ({}), field efficiency {:.3f} of all machines working at once\n",
                                 m.agents.size(), m.total_s, hours_text(m.total_s, m.area.field_m2), m.field_efficiency());
   for (const auto& a : m.agents) {
-    std::string lands;
-    if (!a.lands.empty()) lands = a.lands.size() == 1 ? fmt::format("land {}", a.lands.front()) : fmt::format("lands {}-{}", a.lands.front(), a.lands.back());
-    if (a.lands.size() > 1 && a.lands.back() - a.lands.front() + 1 != static_cast<int>(a.lands.size())) lands = fmt::format("{} lands", a.lands.size());
+    // "land 3", "lands 1-6" for a block, "4 lands" for lands that are not one (round robin).
+    const auto n = a.lands.size();
+    const bool block = n > 1 && a.lands.back() - a.lands.front() + 1 == static_cast<int>(n);
+    const std::string lands = n == 0 ? "" : n == 1 ? fmt::format("land {}", a.lands.front())
+                                          : block  ? fmt::format("lands {}-{}", a.lands.front(), a.lands.back())
+                                                   : fmt::format("{} lands", n);
     const std::string work = lands.empty() ? (a.periphery ? "the periphery" : "nothing") : lands + (a.periphery ? " and the periphery" : "");
     out += fmt::format("  machine {} ({}): {}; busy {:.2f} s, waiting {:.2f} s, idle {:.2f} s; worked {:.2f} m²\n", a.agent + 1, a.name,
                        work, a.busy_s, a.waiting_s, a.idle_s, a.worked_m2);

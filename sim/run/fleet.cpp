@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "tillsim/check/clearance.hpp"
 #include "tillsim/path/path.hpp"
 #include "tillsim/vehicle/footprint.hpp"
 
@@ -169,7 +170,7 @@ std::variant<FleetPlan, plan::Infeasible> plan_fleet(const scenario::Scenario& s
     for (std::size_t l : assigned[a]) ranges.push_back(jobs[a].ranges[l]), f.lands[a].push_back(jobs[a].lands[l]);
     if (a == periphery && jobs[a].periphery < p.ops.size()) ranges.emplace_back(jobs[a].periphery, p.ops.size());
     auto& ops = f.ops[a];
-    f.gate[a] = std::numeric_limits<std::size_t>::max();
+    std::optional<std::size_t> gate;  // where the periphery starts, for the machine that works it
     for (std::size_t j = 0; j < ranges.size(); ++j) {
       auto [first, last] = ranges[j];
       const bool periphery_job = a == periphery && j + 1 == ranges.size() && first == jobs[a].periphery;
@@ -184,15 +185,13 @@ std::variant<FleetPlan, plan::Infeasible> plan_fleet(const scenario::Scenario& s
         while (first < last && p.ops[first].kind == OpKind::transfer) ++first;
         if (first < last && !ops.empty()) ops.push_back(transfer(ops.back(), p.ops[first], machines[a].tractor.min_turn_radius_m));
       }
-      if (periphery_job) f.gate[a] = ops.size();
+      if (periphery_job) gate = ops.size();
       ops.insert(ops.end(), p.ops.begin() + static_cast<std::ptrdiff_t>(first), p.ops.begin() + static_cast<std::ptrdiff_t>(last));
     }
     // A block that ends before the last land ends on a pass: its turn onto the next land goes.
-    if (!ops.empty() && ops.back().kind == OpKind::turn && ops.back().part == Part::inner &&
-        !(a == periphery && f.gate[a] < ops.size()))
-      ops.pop_back();
+    if (!ops.empty() && ops.back().kind == OpKind::turn && ops.back().part == Part::inner) ops.pop_back();
     for (auto& op : ops) op.agent = static_cast<int>(a);
-    if (f.gate[a] == std::numeric_limits<std::size_t>::max()) f.gate[a] = ops.size();
+    f.gate[a] = gate.value_or(ops.size());
   }
   return f;
 }
@@ -252,53 +251,6 @@ void FleetDriver::op_end(des::Simulation& k, std::uint32_t a, std::uint32_t i) {
 
 namespace {
 
-using Poly = std::vector<Eigen::Vector2d>;
-
-/// The footprint's parts at a pose.
-std::vector<Poly> placed(const vehicle::Footprint& f, const path::Pose& pose) {
-  const double c = std::cos(pose.heading_rad), s = std::sin(pose.heading_rad);
-  std::vector<Poly> out;
-  for (const auto& part : f.parts) {
-    Poly p;
-    for (const auto& v : part) p.emplace_back(pose.p.x() + c * v.x() - s * v.y(), pose.p.y() + s * v.x() + c * v.y());
-    out.push_back(std::move(p));
-  }
-  return out;
-}
-
-double segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
-  return (p - (a + t * ab)).norm();
-}
-
-/// The gap between two convex polygons (counter-clockwise), or minus the least push that parts
-/// them when they overlap (the separating-axis overlap).
-double gap(const Poly& a, const Poly& b) {
-  double overlap = std::numeric_limits<double>::infinity();
-  for (const Poly* p : {&a, &b})
-    for (std::size_t i = 0; i < p->size(); ++i) {
-      const Eigen::Vector2d e = (*p)[(i + 1) % p->size()] - (*p)[i];
-      const Eigen::Vector2d axis = Eigen::Vector2d(e.y(), -e.x()).normalized();
-      double amin = 1e300, amax = -1e300, bmin = 1e300, bmax = -1e300;
-      for (const auto& v : a) amin = std::min(amin, v.dot(axis)), amax = std::max(amax, v.dot(axis));
-      for (const auto& v : b) bmin = std::min(bmin, v.dot(axis)), bmax = std::max(bmax, v.dot(axis));
-      const double o = std::min(amax, bmax) - std::max(amin, bmin);
-      if (o < 0) {
-        // Apart: the least vertex-to-edge distance.
-        double d = std::numeric_limits<double>::infinity();
-        for (std::size_t j = 0; j < a.size(); ++j)
-          for (std::size_t m = 0; m < b.size(); ++m) {
-            d = std::min(d, segment_distance(a[j], b[m], b[(m + 1) % b.size()]));
-            d = std::min(d, segment_distance(b[m], a[j], a[(j + 1) % a.size()]));
-          }
-        return d;
-      }
-      overlap = std::min(overlap, o);
-    }
-  return -overlap;
-}
-
 /// Where a machine is at time t along its records: its pose, or none before it entered or after
 /// it left.
 std::optional<path::Pose> pose_at(const std::vector<Operation>& ops, const std::vector<OperationRecord>& recs, double t) {
@@ -352,9 +304,7 @@ SeparationReport check_separation(const FleetPlan& plan, const std::vector<std::
         const double centres = (at[a]->p - at[b]->p).norm();
         double d = centres - radius[a] - radius[b];  // a lower bound of the gap
         if (d <= 0.0 || !out.min_distance_m || d < *out.min_distance_m) {
-          d = std::numeric_limits<double>::infinity();
-          for (const auto& pa : placed(feet[a], *at[a]))
-            for (const auto& pb : placed(feet[b], *at[b])) d = std::min(d, gap(pa, pb));
+          d = check::footprint_gap(feet[a], *at[a], feet[b], *at[b]);
         }
         if (d <= 0.0) ++out.overlapping;
         if (!out.min_distance_m || d < *out.min_distance_m) out.min_distance_m = d, out.at_s = t, out.agent_a = static_cast<int>(a), out.agent_b = static_cast<int>(b);

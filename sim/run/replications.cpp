@@ -34,25 +34,30 @@ Spread spread_of(std::vector<double> v) {
 
 namespace {
 
-/// One replication's draws: per (machine, class) a stream and the draws taken from it so far, so
-/// that the k-th operation of a class in every method reads the same k-th draw.
+/// One replication's draws: per (machine, class) a stream, the draws taken from it so far, and a
+/// cursor that rewind() sets back for the next method, so that the k-th operation of a class in
+/// every method reads the same k-th draw (common random numbers).
 class Draws {
  public:
   Draws(const timing::Noise& noise, std::uint64_t seed, std::uint64_t replication) : noise_(noise), seed_(seed), replication_(replication) {}
-  double at(int agent, timing::NoiseClass c, std::size_t k) {
+  double next(int agent, timing::NoiseClass c) {
     const auto key = std::pair(agent, static_cast<int>(c));
     auto it = streams_.find(key);
     if (it == streams_.end())
-      it = streams_.emplace(key, Drawn{timing::Stream(seed_, replication_, static_cast<std::uint64_t>(agent), static_cast<std::uint64_t>(c)), {}}).first;
+      it = streams_.emplace(key, Drawn{timing::Stream(seed_, replication_, static_cast<std::uint64_t>(agent), static_cast<std::uint64_t>(c)), {}, 0}).first;
     auto& d = it->second;
-    while (d.values.size() <= k) d.values.push_back(noise_.draw(c, d.stream));
-    return d.values[k];
+    if (d.read == d.values.size()) d.values.push_back(noise_.draw(c, d.stream));
+    return d.values[d.read++];
+  }
+  void rewind() {
+    for (auto& [key, d] : streams_) d.read = 0;
   }
 
  private:
   struct Drawn {
     timing::Stream stream;
     std::vector<double> values;
+    std::size_t read;
   };
   const timing::Noise& noise_;
   std::uint64_t seed_, replication_;
@@ -65,15 +70,15 @@ void replicate(const scenario::Scenario& s, const timing::TimeModel& model, RunR
   const auto& def = s.time_model.stochastic;
   const timing::Noise noise(s.time_model, model, s.tractor, s.implement);
   const auto n = static_cast<std::size_t>(def.replications);
-  // Per method, each operation's class (or none) and its deterministic duration, found once.
-  struct Prepared {
-    std::vector<std::optional<timing::NoiseClass>> cls;
-  };
-  std::vector<Prepared> prepared(r.methods.size());
+  auto& series = r.noise.emplace();
+  for (int c = 0; c < timing::kNoiseClasses; ++c) {
+    const auto k = static_cast<timing::NoiseClass>(c);
+    series[c] = {noise.residuals(k).size(), noise.sd(k)};
+  }
+  // Per method, each operation's class (or none), found once.
+  std::vector<std::vector<std::optional<timing::NoiseClass>>> classes(r.methods.size());
   for (std::size_t m = 0; m < r.methods.size(); ++m) {
-    auto& ops = r.methods[m].plan.ops;
-    prepared[m].cls.reserve(ops.size());
-    for (const auto& op : ops) prepared[m].cls.push_back(noise.class_of(op));
+    for (const auto& op : r.methods[m].plan.ops) classes[m].push_back(noise.class_of(op));
     auto& reps = r.methods[m].replications.emplace();
     reps.total_s.assign(n, 0.0);
     reps.by_kind_s.assign(n, {});
@@ -85,12 +90,12 @@ void replicate(const scenario::Scenario& s, const timing::TimeModel& model, RunR
     for (std::size_t m = 0; m < r.methods.size(); ++m) {
       MethodResult& method = r.methods[m];
       const auto& ops = method.plan.ops;
-      std::array<std::size_t, timing::kNoiseClasses> taken{};  // per class: draws this method has read (one machine)
+      draws.rewind();
       durations_s.resize(ops.size());
       auto& by_kind = method.replications->by_kind_s[k];
       for (std::size_t i = 0; i < ops.size(); ++i) {
         double t = method.records[i].duration_s;
-        if (const auto c = prepared[m].cls[i]) t = noise.apply(ops[i], t, draws.at(ops[i].agent, *c, taken[static_cast<int>(*c)]++));
+        if (const auto c = classes[m][i]) t = noise.apply(ops[i], t, draws.next(ops[i].agent, *c));
         durations_s[i] = t;
         by_kind[static_cast<int>(ops[i].kind)] += t;
       }

@@ -88,19 +88,24 @@ std::vector<core::KeyProblem> check_fleet(const Scenario& s) {
 
 }  // namespace
 
+Scenario machine_scenario(const Scenario& s, std::size_t entry, std::vector<core::KeyProblem>* problems) {
+  Scenario m = s;
+  m.fleet.clear();
+  std::vector<core::KeyProblem> found;
+  for (const auto& [key, text] : s.fleet[entry].keys)
+    if (const std::string why = set_key(m, key, text); !why.empty()) found.push_back({key, why});
+  for (auto& p : derive(m))
+    if (p.key_path.rfind("tractor.", 0) == 0 || p.key_path.rfind("implement.", 0) == 0) found.push_back(std::move(p));
+  if (problems)
+    for (auto& p : found) problems->push_back({fmt::format("fleet[{}].{}", entry, p.key_path), p.message});
+  return m;
+}
+
 std::vector<Machine> machines(const Scenario& s, std::vector<core::KeyProblem>* problems) {
   if (s.fleet.empty()) return {Machine{0, 0, s.tractor, s.implement}};
   std::vector<Machine> out;
   for (std::size_t e = 0; e < s.fleet.size(); ++e) {
-    Scenario m = s;
-    m.fleet.clear();
-    std::vector<core::KeyProblem> found;
-    for (const auto& [key, text] : s.fleet[e].keys)
-      if (const std::string why = set_key(m, key, text); !why.empty()) found.push_back({key, why});
-    for (auto& p : derive(m))
-      if (p.key_path.rfind("tractor.", 0) == 0 || p.key_path.rfind("implement.", 0) == 0) found.push_back(std::move(p));
-    if (problems)
-      for (auto& p : found) problems->push_back({fmt::format("fleet[{}].{}", e, p.key_path), p.message});
+    const Scenario m = machine_scenario(s, e, problems);
     for (int c = 0; c < s.fleet[e].count; ++c) out.push_back({static_cast<int>(e), c, m.tractor, m.implement});
   }
   return out;

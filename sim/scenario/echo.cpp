@@ -24,10 +24,10 @@ std::string echo_json(const Scenario& s) {
   // A fleet whole: each entry's count and the keys it sets, as the machine has them (SI units).
   if (!s.fleet.empty()) {
     auto& fleet = j["fleet"] = nlohmann::ordered_json::array();
-    for (const auto& entry : s.fleet) {
+    for (std::size_t k = 0; k < s.fleet.size(); ++k) {
+      const auto& entry = s.fleet[k];
       nlohmann::ordered_json e = {{"count", entry.count}};
-      Scenario m = s;
-      for (const auto& [key, text] : entry.keys) (void)set_key(m, key, text);
+      const Scenario m = machine_scenario(s, k);
       for (const auto& [key, text] : entry.keys) {
         const std::string si = detail::Schema::get().leaf(key)->given_path();
         const auto dot = si.find('.');

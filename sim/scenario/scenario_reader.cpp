@@ -333,19 +333,20 @@ Scenario finish(const FileReader& reader, const std::string& file_name, const st
 
   // ... and whatever the overrides break is theirs (exit 2).
   for (const Override& o : overrides) apply(s, o);
-  // An override of what the boundary file is read by (the file, its feature, the CRS) reads it
-  // again, relative to the scenario file.
-  const auto rereads = std::find_if(overrides.rbegin(), overrides.rend(),
-                                    [](const Override& o) { return reads_the_boundary_file(resolve(o).path); });
-  if (rereads != overrides.rend() && !s.field.boundary_file.empty()) {
+  // An override of what a file is read by (the boundary file, its feature, the CRS; the noise's
+  // data) reads that file again, relative to the scenario file.
+  const auto reread = [&](auto reads_the_file, bool given, auto read) {
+    const auto by = std::find_if(overrides.rbegin(), overrides.rend(), [&](const Override& o) { return reads_the_file(resolve(o).path); });
+    if (by == overrides.rend() || !given) return;
+    if (const auto problems = read(); !problems.empty())
+      throw core::UsageError(fmt::format("--set {}: {}", shown(by->text), problems.front().message));
+  };
+  reread(reads_the_boundary_file, !s.field.boundary_file.empty(), [&] {
     s.field.boundary_m.clear();
-    if (const auto read = read_boundary(s, file_name); !read.empty())
-      throw core::UsageError(fmt::format("--set {}: {}", shown(rereads->text), read.front().message));
-  }
-  const auto data = std::find_if(overrides.rbegin(), overrides.rend(), [](const Override& o) { return resolve(o).path == kNoiseDataKey; });
-  if (data != overrides.rend())
-    if (const auto read = read_noise_data(s, file_name); !read.empty())
-      throw core::UsageError(fmt::format("--set {}: {}", shown(data->text), read.front().message));
+    return read_boundary(s, file_name);
+  });
+  reread([](std::string_view key) { return key == kNoiseDataKey; }, !s.time_model.stochastic.data.empty(),
+         [&] { return read_noise_data(s, file_name); });
   const auto problems = derive_and_check(s);
   if (problems.empty()) return s;
   std::vector<std::string> all_texts;

@@ -70,6 +70,12 @@ class ClearanceChecker {
 /// continuous sweep follows the true path, not its chord.
 [[nodiscard]] std::unique_ptr<ClearanceChecker> make_box2d_checker(double step_m = 0.05);
 
+/// The gap between two footprints at their poses, m: the least distance between their parts, or,
+/// when they overlap, minus the least push along an edge normal that parts them (separating axes).
+/// Exact for the convex parts a Footprint has. A fleet's separation report reads it.
+[[nodiscard]] double footprint_gap(const vehicle::Footprint& a, const path::Pose& pose_a, const vehicle::Footprint& b,
+                                   const path::Pose& pose_b);
+
 /// The checker runs use: exact and without sampling in a convex field (every footprint vertex
 /// against every edge's line, in closed form along straights and arcs: sim/check/
 /// analytic_clearance.cpp), the Box2D checker of `step_m` in any other. Its worst pose is the

@@ -15,6 +15,7 @@
 #include "tillsim/plan/plan.hpp"
 #include "tillsim/scenario/scenario.hpp"
 #include "tillsim/soil/pass_outcomes.hpp"
+#include "tillsim/timing/noise.hpp"
 #include "tillsim/vehicle/rotary_tiller.hpp"
 
 namespace tillsim::run {
@@ -163,8 +164,17 @@ struct Skipped {
   plan::Infeasible why;
 };
 
+/// The residuals a stochastic run drew from, per noise class (timing::NoiseClass order): how many,
+/// and their standard deviation (s; m/s for arc speeds); a class without data has none.
+struct NoiseSeries {
+  std::size_t residuals = 0;
+  double sd = 0.0;
+};
+
 struct RunResult {
   std::vector<MethodResult> methods;  ///< the one asked for, or every feasible one for `best`
+  /// A stochastic run's noise, one entry per noise class (set by replicate()).
+  std::optional<std::array<NoiseSeries, timing::kNoiseClasses>> noise;
   std::vector<Skipped> skipped;
   /// The fastest that works the whole field and, with clearance.mode: error, stays inside it; when
   /// none does, the fastest complete one (the one asked for when not `best`).

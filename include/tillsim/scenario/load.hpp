@@ -57,6 +57,9 @@ struct Machine {
   vehicle::TractorDef tractor;
   vehicle::ImplementDef implement;
 };
+/// The scenario as fleet entry `entry`'s machine sees it: the fleet left out, the entry's keys set
+/// and derived. What its keys cannot make is added to `problems` (named fleet[K].KEY) when given.
+[[nodiscard]] Scenario machine_scenario(const Scenario& s, std::size_t entry, std::vector<core::KeyProblem>* problems = nullptr);
 /// The scenario's machines, in fleet order (each entry's count in turn): the scenario's tractor and
 /// implement with the entry's keys set over them and derived; the scenario's own one without a
 /// fleet. What an entry's keys cannot make is added to `problems` (named fleet[K].KEY) when given.

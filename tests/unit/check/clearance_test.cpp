@@ -271,3 +271,19 @@ TEST(NonConvexClearance, AStraightThroughTheMissingSquareIsCaughtBetweenSamples)
 
 }  // namespace
 }  // namespace tillsim::check
+
+namespace tillsim::check {
+namespace {
+
+TEST(FootprintGap, IsTheDistanceApartOrMinusTheOverlap) {
+  // Two 1 m squares (by hand): 1 m apart side by side; overlapping by 0.25 m; and one turned 90°
+  // about its reference point, which leaves it where it was.
+  vehicle::Footprint square;
+  square.parts = {{{0, 0}, {1, 0}, {1, 1}, {0, 1}}};
+  EXPECT_NEAR(footprint_gap(square, {{0, 0}, 0}, square, {{2, 0}, 0}), 1.0, 1e-12);
+  EXPECT_NEAR(footprint_gap(square, {{0, 0}, 0}, square, {{0.75, 0}, 0}), -0.25, 1e-12);
+  EXPECT_NEAR(footprint_gap(square, {{0, 0}, 0}, square, {{3, 1}, std::numbers::pi / 2}), 1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace tillsim::check

@@ -108,7 +108,9 @@ TEST(Fleet, RandomFleetsKeepALandToAMachineThePeripheryLastAndTheirFootprintsApa
     // land (or round robin) works beside another machine's land, and the report may say so.
     const bool apart = s.plan.fleet_assignment == plan::FleetAssignment::balanced &&
                        std::all_of(r.agents.begin(), r.agents.end(), [](const auto& a) { return a.lands.size() != 1; });
-    if (apart) EXPECT_EQ(r.separation.overlapping, 0u);
+    if (apart) {
+      EXPECT_EQ(r.separation.overlapping, 0u);
+    }
     EXPECT_TRUE(r.waits.empty());  // the periphery's machine is the last to end its lands
     double busy = 0.0;
     for (const auto& a : r.agents) {
