@@ -14,6 +14,7 @@ option(TILLSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(TILLSIM_REQUIRE_MPI "Fail unless OpenMPI is found and tillsim-mpi is built" OFF)
 option(TILLSIM_BUILD_BENCHMARKS "Build the Google Benchmark suite (tillsim_bench)" ${PROJECT_IS_TOP_LEVEL})
 option(TILLSIM_WITH_GDAL "Read field boundaries from GIS files with GDAL (libgdal-dev)" ON)
+option(TILLSIM_WITH_PYTHON "Build the Python module (pybind11-dev, python3-dev, python3-numpy)" ON)
 option(TILLSIM_FUZZ "Build the libFuzzer harnesses tillsim_fuzz_* (clang only; docs/reliability.md)" OFF)
 
 # Every dependency is a Debian 12 package (see tools/setup.sh); nothing is downloaded.
@@ -31,6 +32,16 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(GEOS 3.11 REQUIRED CONFIG)
 if(TILLSIM_WITH_GDAL)
   find_package(GDAL 3.6 REQUIRED CONFIG)
+endif()
+# The Python module is built for Debian's interpreter, the one its python3-* packages (NumPy, pandas,
+# pytest) belong to, even where another python3 comes first on PATH; -DPython_EXECUTABLE=... chooses another.
+if(TILLSIM_WITH_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
+  find_package(pybind11 2.10 REQUIRED CONFIG)
 endif()
 # OpenMPI (libopenmpi-dev) is optional: without it there is no tillsim-mpi.
 if(TILLSIM_REQUIRE_MPI)
@@ -103,6 +114,9 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libeigen3-dev (>= 3.4), libfmt-dev (>= 9), nlohmann-json3-dev (>= 3.11), libbox2d-dev (>= 2.4), libyaml-cpp-dev (>= 0.7), libgeos-dev (>= 3.11), libgdal-dev (>= 3.6)")
+if(TILLSIM_WITH_PYTHON)
+  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", python3 (>= ${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}), python3 (<< ${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}.99), python3-numpy")
+endif()
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 include(CPack)
 

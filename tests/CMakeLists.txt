@@ -119,3 +119,20 @@ add_test(NAME include_graph_catches_an_upward_include
 # Passes only on this exact complaint (the script's own errors would fail it too).
 set_tests_properties(include_graph_catches_an_upward_include PROPERTIES PASS_REGULAR_EXPRESSION
   "sim/plan/upward.cpp: includes tillsim/run/run.hpp, of module 'run', which module 'plan' does not depend on")
+
+# The Python module's suites (pytest, with the interpreter the module is built for), one test per
+# file: its results against the command line's on the shipped scenarios and sweeps.
+if(TILLSIM_WITH_PYTHON)
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest" RESULT_VARIABLE tillsim_no_pytest OUTPUT_QUIET ERROR_QUIET)
+  if(tillsim_no_pytest)
+    message(FATAL_ERROR "The Python tests need pytest for ${Python_EXECUTABLE} (Debian: python3-pytest; tools/setup.sh "
+                        "installs it), or -DTILLSIM_WITH_PYTHON=OFF")
+  endif()
+  file(GLOB tillsim_python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(t IN LISTS tillsim_python_tests)
+    get_filename_component(n ${t} NAME_WE)
+    add_test(NAME python_${n} COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${t} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(python_${n} PROPERTIES LABELS python TIMEOUT 600 ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;TILLSIM_CLI=$<TARGET_FILE:tillsim>;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
+  endforeach()
+endif()

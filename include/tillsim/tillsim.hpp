@@ -46,6 +46,9 @@ struct Result {
   run::RunResult detail;
 };
 
+/// A method's time by kind of operation (work, turn, corner, ...), s.
+[[nodiscard]] std::map<std::string, double> breakdown_s(const run::MethodResult& m);
+
 /// A scenario's world, stepped or run to its end (run::World, which it wraps). The scenario must
 /// outlive the world.
 class World {

@@ -12,6 +12,12 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   }
 }
 
+std::map<std::string, double> breakdown_s(const run::MethodResult& m) {
+  std::map<std::string, double> out;
+  for (int k = 0; k < route::kOpKinds; ++k) out[route::name(static_cast<route::OpKind>(k))] = m.time_by_kind_s[k];
+  return out;
+}
+
 World::World(const Scenario& s, const run::Options& options) : world_(s, options) {}
 
 bool World::step() {
@@ -34,7 +40,7 @@ const Result& World::result() {
   if (!result_.detail.methods.empty() && world_.done()) {
     const auto& m = result_.detail.result();
     result_.total_s = m.total_s;
-    for (int k = 0; k < route::kOpKinds; ++k) result_.breakdown_s[route::name(static_cast<route::OpKind>(k))] = m.time_by_kind_s[k];
+    result_.breakdown_s = breakdown_s(m);
   }
   result_made_ = true;
   return result_;

@@ -263,14 +263,19 @@ std::string clearance_text(const run::MethodResult& m) {
 
 
 
-std::string events_csv(const run::MethodResult& r) {
-  std::string out =
-      "seq,agent,kind,part,start_s,end_s,duration_s,weight,length_m,interval_m,turn_type,section,lap,x0_m,y0_m,x1_m,y1_m,"
-      "heading_rad,worked_area_m2,clearance_m,clearance_bund\n";
-  // A fleet's rows in the order its operations started, each wait before the operation it held.
+const std::vector<std::string_view>& event_columns() {
+  static const std::vector<std::string_view> columns{
+      "seq",     "agent",  "kind", "part", "start_s", "end_s", "duration_s",  "weight",         "length_m",    "interval_m",    "turn_type",
+      "section", "lap",    "x0_m", "y0_m", "x1_m",    "y1_m",  "heading_rad", "worked_area_m2", "clearance_m", "clearance_bund"};
+  return columns;
+}
+
+std::vector<EventRow> event_rows(const run::MethodResult& r) {
   std::vector<std::size_t> order = r.firing_order;
   if (order.empty())
     for (std::size_t i = 0; i < r.plan.ops.size(); ++i) order.push_back(i);
+  std::vector<EventRow> rows;
+  rows.reserve(order.size() + r.waits.size());
   std::size_t next_wait = 0;
   for (const std::size_t i : order) {
     const auto& op = r.plan.ops[i];
@@ -278,16 +283,61 @@ std::string events_csv(const run::MethodResult& r) {
     for (; next_wait < r.waits.size() && r.waits[next_wait].start_s <= rec.start_s; ++next_wait) {
       const auto& w = r.waits[next_wait];
       const auto& held = r.plan.ops[w.before_op];
-      out += fmt::format("{},{},wait,{},{:.6f},{:.6f},{:.6f},0,0.000000,0.000000,,{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.6f},0.000000,,\n",
-                         w.before_op, w.agent, route::name(held.part), w.start_s, w.end_s, w.end_s - w.start_s, held.section, held.lap,
-                         held.start.x(), held.start.y(), held.start.x(), held.start.y(), held.heading_rad);
+      EventRow row;
+      row.seq = w.before_op;
+      row.agent = w.agent;
+      row.kind = "wait";
+      row.part = route::name(held.part);
+      row.start_s = w.start_s;
+      row.end_s = w.end_s;
+      row.duration_s = w.end_s - w.start_s;
+      row.section = held.section;
+      row.lap = held.lap;
+      row.x0_m = row.x1_m = held.start.x();
+      row.y0_m = row.y1_m = held.start.y();
+      row.heading_rad = held.heading_rad;
+      rows.push_back(row);
     }
     const auto* c = r.clearance.checked && r.clearance.by_op[i] ? &*r.clearance.by_op[i] : nullptr;
+    EventRow row;
+    row.seq = i;
+    row.agent = rec.agent;
+    row.kind = route::name(op.kind);
+    row.part = route::name(op.part);
+    row.start_s = rec.start_s;
+    row.end_s = rec.end_s;
+    row.duration_s = rec.duration_s;
+    row.weight = op.weight;
+    row.length_m = op.paper.length_m;
+    row.interval_m = interval_column(op);
+    row.turn_type = op.turn_type ? turn::name(*op.turn_type) : "";
+    row.section = op.section;
+    row.lap = op.lap;
+    row.x0_m = op.start.x();
+    row.y0_m = op.start.y();
+    row.x1_m = op.end.x();
+    row.y1_m = op.end.y();
+    row.heading_rad = op.heading_rad;
+    row.worked_area_m2 = op.worked_area_m2();
+    if (c) {
+      row.clearance_m = c->min_clearance_m;
+      row.clearance_bund = r.clearance.bunds[c->edge];
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string events_csv(const run::MethodResult& r) {
+  std::string out;
+  for (const auto column : event_columns()) out += fmt::format("{}{}", out.empty() ? "" : ",", column);
+  out += "\n";
+  for (const EventRow& e : event_rows(r)) {
+    // A wait's weight is written 0, not 0.0 as {:.6g} would (the columns as they have always been).
     out += fmt::format("{},{},{},{},{:.6f},{:.6f},{:.6f},{:.6g},{:.6f},{:.6f},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.6f},{:.6f},{},{}\n",
-                       i, rec.agent, route::name(op.kind), route::name(op.part), rec.start_s, rec.end_s, rec.duration_s, op.weight,
-                       op.paper.length_m, interval_column(op), op.turn_type ? turn::name(*op.turn_type) : "", op.section, op.lap,
-                       op.start.x(), op.start.y(), op.end.x(), op.end.y(), op.heading_rad, op.worked_area_m2(),
-                       c ? fmt::format("{:.4f}", c->min_clearance_m) : "", c ? r.clearance.bunds[c->edge] : "");
+                       e.seq, e.agent, e.kind, e.part, e.start_s, e.end_s, e.duration_s, e.weight, e.length_m, e.interval_m,
+                       e.turn_type, e.section, e.lap, e.x0_m, e.y0_m, e.x1_m, e.y1_m, e.heading_rad, e.worked_area_m2,
+                       e.clearance_m ? fmt::format("{:.4f}", *e.clearance_m) : "", e.clearance_bund);
   }
   return out;
 }

@@ -110,7 +110,9 @@ class FileReader {
         marks_.emplace(path, at);
         marks_.emplace(k->given_path(), at);
         scenario_.given.insert(k->subject);
-        if (k->points && value.is_sequence()) {
+        if (const auto why = wrong_type(*k, value)) {
+          add(at, path, *why);
+        } else if (k->points && value.is_sequence()) {
           read_points(*k, path, value);
         } else if (k->list && value.is_sequence()) {
           if (const auto t = joined(value); !t || !k->set(scenario_, *t)) add(at, path, rejection(*k, list_shown(t)));
@@ -158,7 +160,8 @@ class FileReader {
         if (!seen.insert(name).second) {
           add(e.key.mark, path, fmt::format("duplicate key '{}'", shown(name)));
         } else if (name == "count") {
-          const auto v = e.value.is_scalar() ? parse_int(e.value.scalar) : std::nullopt;
+          const bool integer = e.value.type == Node::Type::text || e.value.type == Node::Type::integer;
+          const auto v = e.value.is_scalar() && integer ? parse_int(e.value.scalar) : std::nullopt;
           if (!v || *v < 1 || *v > kMaxMachines)
             add(e.key.mark, path, fmt::format("must be a whole number from 1 to {} (got {})", kMaxMachines, describe(e.value)));
           else
@@ -192,6 +195,10 @@ class FileReader {
       const Key* k = schema.leaf(key);
       if (!k) {
         add(e.key.mark, path, unknown_key(name, schema.children(section)));
+        continue;
+      }
+      if (const auto why = wrong_type(*k, e.value)) {
+        add(e.key.mark, path, *why);
         continue;
       }
       std::optional<std::string> text;
@@ -375,6 +382,30 @@ Override parse_override(std::string_view text) {
   if (eq == std::string_view::npos || eq == 0)
     throw core::UsageError(fmt::format("--set {}: expected key.path=value", text.empty() ? std::string() : shown(text)));
   return {std::string(text.substr(0, eq)), std::string(text.substr(eq + 1)), std::string(text)};
+}
+
+Override make_override(const std::string& key_path, const Node& value) {
+  const Key* k = Schema::get().leaf(key_path);
+  const auto refuse = [&](const std::string& why) { return core::UsageError(fmt::format("--set {}: {}", shown(key_path), why)); };
+  if (k)
+    if (const auto why = wrong_type(*k, value)) throw refuse(*why);
+  std::string text;
+  if (value.is_scalar()) {
+    text = value.scalar;
+  } else if (value.is_sequence() && k && k->points) {
+    for (const Node& p : value.items) {
+      if (!p.is_sequence() || p.items.size() != 2 || !p.items[0].is_scalar() || !p.items[1].is_scalar())
+        throw refuse(fmt::format("must be a point [x, y] of two numbers (got {})", describe(p)));
+      text += fmt::format("{}{} {}", text.empty() ? "" : ", ", p.items[0].scalar, p.items[1].scalar);
+    }
+  } else if (value.is_sequence()) {
+    const auto t = joined(value);
+    if (!t) throw refuse(k ? rejection(*k, list_shown(t)) : "must be a list of values");
+    text = *t;
+  } else if (!value.is_null()) {
+    throw refuse(fmt::format("must be a value (got {})", describe(value)));
+  }
+  return {key_path, text, key_path + "=" + text};
 }
 
 Scenario load_string(std::string_view yaml, const std::string& file_name, const std::vector<Override>& overrides) {

@@ -87,6 +87,7 @@ Key number(std::string path, Ref ref, Bound bound, double max, bool required = f
   static constexpr std::array<const char*, 3> kExpect{"must be a finite number > 0", "must be a finite number ≥ 0",
                                                       "must be a finite number"};
   Key k{std::move(path), required, kExpect[static_cast<std::size_t>(bound)], {}, {}, max, min};
+  k.type = Key::Type::number;
   k.set = [ref, bound, max, min](Scenario& s, std::string_view t) {
     const auto v = parse_number(t);
     if (!v || !std::isfinite(*v) || *v > max || (bound == Bound::any && *v < -max)) return false;
@@ -105,6 +106,7 @@ Key number(std::string path, Ref ref, Bound bound, double max, bool required = f
 template <class Ref>
 Key integer(std::string path, Ref ref, int lo, int hi, std::string expect, bool required = false) {
   Key k{std::move(path), required, std::move(expect), {}, {}};
+  k.type = Key::Type::integer;
   k.set = [ref, lo, hi](Scenario& s, std::string_view t) {
     const auto v = parse_int(t);
     if (!v || *v < lo || *v > hi) return false;
@@ -137,6 +139,7 @@ template <class Ref>
 Key positive_list(std::string path, Ref ref, double max, std::size_t max_items) {
   Key k{std::move(path), false, fmt::format("must be a list of 1 to {} finite numbers > 0 and ≤ {:g}", max_items, max), {}, {}};
   k.list = true;
+  k.type = Key::Type::number;
   k.set = [ref, max, max_items](Scenario& s, std::string_view t) {
     std::vector<double> items;
     const bool read = for_each_item(t, [&](std::string_view item) {
@@ -165,6 +168,7 @@ Key point_list(std::string path, Ref ref, double max, std::size_t max_items) {
   Key k{std::move(path), false,
         fmt::format("must be a list of 1 to {} points [x, y], finite numbers of at most {:.0f} m in size", max_items, max), {}, {}};
   k.points = true;
+  k.type = Key::Type::number;
   k.set = [ref, max, max_items](Scenario& s, std::string_view t) {
     field::Polygon points;
     const bool read = for_each_item(t, [&](std::string_view item) {  // "x y"

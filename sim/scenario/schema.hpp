@@ -50,6 +50,10 @@ struct Key {
   bool list = false;
   /// A list of points: a YAML sequence of [x, y] pairs, or as text "x y, x y, ...".
   bool points = false;
+  /// What a typed front end must give (a list's items, a point's coordinates): a number (an
+  /// integer or a real), an integer, or a string.
+  enum class Type { number, integer, string };
+  Type type = Type::string;
   /// Required unless one of these keys is given (the rectangle's sides, unless a boundary is).
   std::vector<std::string> unless_given{};
   /// Whether the key means anything for this scenario (flatten leaves it out otherwise); null: always.

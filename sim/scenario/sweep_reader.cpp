@@ -45,11 +45,25 @@ class SweepReader {
   explicit SweepReader(const std::string& file) : file_(file) {}
 
   SweepDef read(std::string_view yaml) {
+    const auto root = document_root(yaml, "sweep", [this](Pos p, std::string m) { add(p, std::move(m)); });
+    if (!root) {
+      SweepDef d;
+      d.file = file_;
+      return d;
+    }
+    return read(*root);
+  }
+
+  /// Reads a document tree (from YAML or any other front end).
+  SweepDef read(const Node& root_node) {
     SweepDef d;
     d.file = file_;
     d.base.clearance.mode = check::ClearanceMode::off;  // sweeps time fields; `set` may ask for clearance
-    const auto root = document_root(yaml, "sweep", [this](Pos p, std::string m) { add(p, std::move(m)); });
-    if (!root) return d;
+    if (const auto why = not_a_map(root_node)) {
+      add(root_node.mark.line > 0 ? root_node.mark : Pos{1, 1}, *why);
+      return d;
+    }
+    const Node* root = &root_node;
     if (const std::string other = other_kind_of_file(*root, true); !other.empty()) {
       add({1, 1}, other);
       return d;
@@ -191,6 +205,10 @@ class SweepReader {
         add(at, fmt::format("set.{}: {}", key, why));
         continue;
       }
+      if (const auto why = wrong_type(*k, entry.value)) {
+        add(entry.value.mark, fmt::format("set.{}: {}", key, *why));
+        continue;
+      }
       const bool is_list = k->list && entry.value.is_sequence();
       const auto list = is_list ? joined(entry.value) : std::nullopt;
       const std::string text = list ? *list : entry.value.is_scalar() ? entry.value.scalar : std::string();
@@ -251,7 +269,10 @@ class SweepReader {
       if (v.is_sequence() && v.size() > 0) {
         for (const auto& item : v.items) {
           const std::string text = item.is_scalar() ? item.scalar : std::string();
-          const std::string why = item.is_scalar() ? check_value(key, text) : fmt::format("must be a value (got {})", describe(item));
+          const auto typed = k ? wrong_type(*k, item) : std::nullopt;
+          const std::string why = typed                ? *typed
+                                  : item.is_scalar()   ? check_value(key, text)
+                                                       : fmt::format("must be a value (got {})", describe(item));
           if (!why.empty())
             add(item.mark, fmt::format("axes.{}: {}", key, why));
           else
@@ -412,12 +433,19 @@ class SweepReader {
 
 }  // namespace
 
-SweepDef load_sweep_string(std::string_view yaml, const std::string& file_name) {
+namespace {
+template <class Input>
+SweepDef read_sweep(const Input& input, const std::string& file_name) {
   SweepReader reader(file_name);
-  SweepDef d = reader.read(yaml);
+  SweepDef d = reader.read(input);
   if (auto ds = reader.diagnostics(); !ds.empty()) throw core::InputError(std::move(ds));
   return d;
 }
+}  // namespace
+
+SweepDef load_sweep_string(std::string_view yaml, const std::string& file_name) { return read_sweep(yaml, file_name); }
+
+SweepDef load_sweep_document(const Node& root, const std::string& name) { return read_sweep(root, name); }
 
 SweepDef load_sweep_file(const std::string& path) {
   return load_sweep_string(core::read_input_file(path, kMaxYamlBytes), path);

@@ -15,9 +15,47 @@ std::string describe(const Node& n) {
   switch (n.kind) {
     case Node::Kind::map: return "a map";
     case Node::Kind::sequence: return "a sequence";
-    case Node::Kind::scalar: return shown(n.scalar);
+    case Node::Kind::scalar:
+      switch (n.type) {
+        case Node::Type::string: return fmt::format("the string '{}'", shown(n.scalar));
+        case Node::Type::integer: return fmt::format("the integer {}", shown(n.scalar));
+        case Node::Type::real: return fmt::format("the real number {}", shown(n.scalar));
+        case Node::Type::boolean: return fmt::format("the boolean {}", n.scalar);
+        default: return shown(n.scalar);
+      }
     default: return "no value";
   }
+}
+
+namespace {
+/// Whether a typed scalar may stand for one value of type `want`.
+bool fits(Key::Type want, const Node& n) {
+  if (!n.is_scalar() || n.type == Node::Type::text) return true;
+  switch (want) {
+    case Key::Type::number: return n.type == Node::Type::integer || n.type == Node::Type::real;
+    case Key::Type::integer: return n.type == Node::Type::integer;
+    default: return n.type == Node::Type::string;
+  }
+}
+}  // namespace
+
+std::optional<std::string> wrong_type(const Key& k, const Node& value) {
+  const auto refuse = [&](const std::string& got) { return fmt::format("{} (got {})", k.expect_now ? k.expect_now() : k.expect, got); };
+  if (k.list || k.points) {
+    if (value.is_scalar() && value.type != Node::Type::text) return refuse(describe(value));  // "0.3,0.45" is YAML's text only
+    if (!value.is_sequence()) return std::nullopt;
+    for (const Node& item : value.items) {
+      if (k.points && item.is_sequence()) {
+        for (const Node& c : item.items)
+          if (!fits(k.type, c)) return refuse(fmt::format("a point holding {}", describe(c)));
+      } else if (!fits(k.type, item)) {
+        return refuse(fmt::format("a list holding {}", describe(item)));
+      }
+    }
+    return std::nullopt;
+  }
+  if (!fits(k.type, value)) return refuse(describe(value));
+  return std::nullopt;
 }
 
 /// The one document of a file, when it is a map of keys; otherwise nothing, and `add` has

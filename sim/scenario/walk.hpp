@@ -31,4 +31,10 @@ using Pos = Mark;
 /// A list key's rejected sequence in "(got ...)".
 [[nodiscard]] std::string list_shown(const std::optional<std::string>& joined_text);
 
+struct Key;
+/// A typed front end's value that is not of the key's type (a string for a number, a real for an
+/// integer, a string for a list): the key's rule and what was given; nothing for YAML's untyped
+/// text, which the key's own rule judges.
+[[nodiscard]] std::optional<std::string> wrong_type(const Key& k, const Node& value);
+
 }  // namespace tillsim::scenario::detail

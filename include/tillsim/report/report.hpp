@@ -3,6 +3,8 @@
 /// The engine never formats output; everything it produced is turned into text here.
 
 #include <cstdint>
+#include <optional>
+#include <vector>
 #include <string>
 #include <string_view>
 
@@ -16,6 +18,25 @@ struct Provenance {
   std::string scenario_path;  ///< as given on the command line
   std::string scenario_hash;  ///< FNV-1a 64 of the resolved scenario, hex
 };
+
+/// One row of events.csv: an operation as it ran, or a fleet machine's wait before one.
+struct EventRow {
+  std::size_t seq = 0;  ///< the operation's index in the plan (a wait: the one it held)
+  int agent = 0;
+  std::string_view kind, part;
+  double start_s = 0, end_s = 0, duration_s = 0, weight = 0, length_m = 0, interval_m = 0;
+  std::string_view turn_type;
+  int section = 0, lap = 0;
+  double x0_m = 0, y0_m = 0, x1_m = 0, y1_m = 0, heading_rad = 0, worked_area_m2 = 0;
+  std::optional<double> clearance_m;  ///< none for passes and when clearance is not checked
+  std::string_view clearance_bund;
+};
+
+/// The column names of events.csv, in order.
+[[nodiscard]] const std::vector<std::string_view>& event_columns();
+/// The rows of events.csv, in its order: a fleet's in the order its operations started, each wait
+/// before the operation it held. The views point into `r` and the program's tables.
+[[nodiscard]] std::vector<EventRow> event_rows(const run::MethodResult& r);
 
 /// events.csv of one method: seq,agent,kind,part,start_s,end_s,duration_s,weight,length_m,interval_m,
 /// turn_type,section,lap,x0_m,y0_m,x1_m,y1_m,heading_rad,worked_area_m2,clearance_m,clearance_bund

@@ -18,7 +18,12 @@ struct MapEntry;
 
 struct Node {
   enum class Kind { null, scalar, sequence, map };
+  /// What a scalar was written as. YAML's scalars are `text`, read by each key's rule; a front end
+  /// with typed values (a dict of a scripting language) says which, and a key then takes only its
+  /// own type (a number key a number, an integer key an integer, a name a string).
+  enum class Type { text, string, integer, real, boolean };
   Kind kind = Kind::null;
+  Type type = Type::text;
   Mark mark;
   std::string scalar;            ///< a scalar's text
   std::vector<Node> items;       ///< a sequence's items

@@ -26,6 +26,9 @@ struct Override {
 
 /// Parses "key.path=value"; throws core::UsageError ("--set X: expected key.path=value").
 [[nodiscard]] Override parse_override(std::string_view text);
+/// An override from a typed front end's value (a scalar, or a sequence for a list key); throws
+/// core::UsageError when the value is not of the key's type.
+[[nodiscard]] Override make_override(const std::string& key_path, const Node& value);
 
 /// Reads and validates a scenario file, then applies the overrides in order.
 /// Throws core::InputError with every problem of the file (the CLI exits 3), or core::UsageError
@@ -70,6 +73,9 @@ struct Machine {
 [[nodiscard]] SweepDef load_sweep_file(const std::string& path);
 /// The same from text; `file_name` is used in diagnostics and to resolve `scenario:`.
 [[nodiscard]] SweepDef load_sweep_string(std::string_view yaml, const std::string& file_name);
+/// The same from a document tree another front end made; `name` stands for the file in
+/// diagnostics, and `scenario:` is resolved against its folder (the working folder for a bare name).
+[[nodiscard]] SweepDef load_sweep_document(const Node& root, const std::string& name);
 
 /// Sets one key (a leaf of the schema) from its text as a scenario file would; the message of
 /// the rule it breaks ("must be a finite number > 0 (got -3)"), or empty when it was set.
