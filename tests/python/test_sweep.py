@@ -61,3 +61,11 @@ def test_a_sweep_into_a_dataframe(grid_csv):
     frame = tillsim.sweep(GRID, frame=True)
     assert isinstance(frame, pandas.DataFrame)
     assert len(frame) == len(grid_csv)
+
+
+def test_a_sweep_too_large_to_hold_is_refused_before_it_runs():
+    # 10⁸ points (hand: 10⁴ × 10⁴) against the 10⁷ rows sweep() holds in memory.
+    d = {"schema_version": 1, "axes": {"field.width_m": {"from": 20, "to": 30, "count": 10000},
+                                       "field.length_m": {"from": 100, "to": 200, "count": 10000}}}
+    with pytest.raises(ValueError, match="100000000 points"):
+        tillsim.sweep(d)

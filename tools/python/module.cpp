@@ -267,6 +267,12 @@ py::object sweep_rows(const py::object& sweep, unsigned jobs, bool frame) {
     py::gil_scoped_release free;
     return scenario::load_sweep_file(file);
   });
+  // The rows are held in memory (as text, then as arrays): a bound checked before any is made.
+  constexpr std::uint64_t kMaxRows = 10'000'000;
+  if (d.points() > kMaxRows)
+    throw py::value_error(fmt::format("the sweep has {} points; sweep() holds its rows in memory, at most {}: run `tillsim sweep "
+                                      "FILE --out result.csv` and read the CSV in parts (pandas.read_csv(..., chunksize=...))",
+                                      d.points(), kMaxRows));
   const auto names = sweep::column_names(d);
   std::string header;
   for (const auto& n : names) header += (header.empty() ? "" : ",") + n;
