@@ -9,6 +9,7 @@
 
 #include "tillsim/core/tidy.hpp"
 #include "tillsim/core/version.hpp"
+#include "tillsim/report/field_map.hpp"
 #include "tillsim/run/driving_angle.hpp"
 #include "tillsim/run/fleet.hpp"
 #include "tillsim/run/replications.hpp"
@@ -341,6 +342,14 @@ std::string title(const scenario::Scenario& s, std::string_view scenario_path) {
   return stem.empty() ? "scenario" : stem;
 }
 
+std::string_view no_closed_form_reason(const scenario::Scenario& s) {
+  return field::is_polygon(s.field) ? "the paper's formulas are of rectangular fields" : "the paper has formulas for its four methods only";
+}
+
+std::string map_svg(const scenario::Scenario& s, const run::MethodResult& m, const std::string& title) {
+  return field_map_svg(s.field, m, vehicle::make_footprint(s.tractor, s.implement), vehicle::reach(s.tractor, s.implement), title);
+}
+
 std::string hours_text(double total_s, double field_m2) {
   return fmt::format("{:.2f} h, {:.2f} h/ha", total_s / 3600, field_m2 > 0 ? total_s / 3600 / (field_m2 / 1e4) : 0.0);
 }
@@ -445,9 +454,7 @@ std::string summary_text(const scenario::Scenario& s, const run::RunResult& r, s
                        cf->exact_s, (m.total_s / cf->exact_s - 1) * 100, cf->repaired_s, (m.total_s / cf->repaired_s - 1) * 100);
     if (!cf->note.empty()) out += fmt::format("  note: {}\n", cf->note);
   } else {
-    out += fmt::format("closed form ({}): none ({})\n", m.plan.method_name(),
-                       field::is_polygon(s.field) ? "the paper's formulas are of rectangular fields"
-                                                  : "the paper has formulas for its four methods only");
+    out += fmt::format("closed form ({}): none ({})\n", m.plan.method_name(), no_closed_form_reason(s));
   }
   if (m.replications) out += replications_text(s, r);
   if (!m.agents.empty()) out += fleet_text(m);

@@ -8,9 +8,9 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "run_support.hpp"
 #include "tillsim/core/io.hpp"
 #include "tillsim/plan/method.hpp"
-#include "tillsim/report/field_map.hpp"
 #include "tillsim/report/path_geojson.hpp"
 #include "tillsim/report/report.hpp"
 #include "tillsim/run/driving_angle.hpp"
@@ -33,29 +33,14 @@ struct RunOptions {
 
 namespace fs = std::filesystem;
 
-/// The files the options ask for, each with the option that asks: two options on one file, or an
-/// output over the scenario file, are refused before any work (a usage error).
-void check_outputs(const RunOptions& o) {
-  std::vector<std::pair<std::string, fs::path>> outs;
+/// The files the options ask for, each with the option that asks.
+std::vector<OutputPath> outputs(const RunOptions& o) {
+  std::vector<OutputPath> outs;
   if (!o.out_dir.empty())
     for (const char* f : {"events.csv", "summary.json", "path.svg", "path.geojson", "replications.csv"}) outs.emplace_back("--out " + o.out_dir, fs::path(o.out_dir) / f);
   if (!o.svg_path.empty()) outs.emplace_back("--svg " + o.svg_path, o.svg_path);
   if (!o.summary_json.empty() && o.summary_json != "-") outs.emplace_back("--summary-json " + o.summary_json, o.summary_json);
-  // The same file however it is spelled (d1/./path.svg, a symbolic link to it).
-  auto same_file = [](const fs::path& p) {
-    std::error_code ec;
-    const fs::path c = fs::weakly_canonical(p, ec);
-    return ec ? fs::absolute(p).lexically_normal() : c;
-  };
-  const fs::path input = same_file(o.scenario_path);
-  for (std::size_t i = 0; i < outs.size(); ++i) {
-    if (same_file(outs[i].second) == input)
-      throw core::UsageError(fmt::format("tillsim run: {}: would overwrite the scenario file {}", outs[i].first, o.scenario_path));
-    for (std::size_t j = i + 1; j < outs.size(); ++j)
-      if (same_file(outs[i].second) == same_file(outs[j].second))
-        throw core::UsageError(fmt::format("tillsim run: {} and {} both write {}: give each output a file of its own",
-                                           outs[i].first, outs[j].first, outs[j].second.string()));
-  }
+  return outs;
 }
 
 /// With `best` and no plan that fits: the headland each method would need, when the search is
@@ -73,18 +58,16 @@ std::string needed_headlands(const scenario::Scenario& s, const std::string& pat
 }
 
 int run(const RunOptions& o) {
-  check_outputs(o);
-  scenario::Scenario s = scenario::load_file(o.scenario_path, overrides(o.sets));
-  if (const auto w = scenario::unread_keys_warning(s); !w.empty()) fmt::print(stderr, "tillsim run: {}\n", w);
-  const std::string hash = scenario::scenario_hash(s);  // of the scenario as given, `best` included
-  run::settle_driving_angle(s, o.jobs);  // before the outputs, so that every one of them is drawn at the angle found
+  check_outputs("run", o.scenario_path, outputs(o));
+  const Prepared prepared = prepare("run", o.scenario_path, o.sets, o.jobs);
+  const scenario::Scenario& s = prepared.scenario;
   if (!o.out_dir.empty()) {
     std::error_code ec;
     fs::create_directories(o.out_dir, ec);
     if (ec) throw std::runtime_error(fmt::format("--out {}: cannot create the directory: {}", o.out_dir, ec.message()));
   }
   const run::RunResult result = run::simulate(s, {.jobs = o.jobs});
-  const report::Provenance prov{o.scenario_path, hash};
+  const report::Provenance prov{o.scenario_path, prepared.hash};
   const std::string summary = report::summary_json(s, result, prov);
   const std::string title = report::title(s, o.scenario_path);
   // Every output file is written to a temporary first; none is replaced unless all could be written.
@@ -96,8 +79,7 @@ int run(const RunOptions& o) {
     if (result.result().replications) files.emplace_back(std::filesystem::path(o.out_dir) / "replications.csv", report::replications_csv(result));
   }
   if (!o.out_dir.empty() || !o.svg_path.empty()) {
-    const std::string map = report::field_map_svg(s.field, result.result(), vehicle::make_footprint(s.tractor, s.implement),
-                                                  vehicle::reach(s.tractor, s.implement), title);
+    const std::string map = report::map_svg(s, result.result(), title);
     if (!o.out_dir.empty()) files.emplace_back(std::filesystem::path(o.out_dir) / "path.svg", map);
     if (!o.svg_path.empty()) files.emplace_back(o.svg_path, map);
   }
@@ -114,19 +96,7 @@ int run(const RunOptions& o) {
                  result.result().replications ? fmt::format(", {}/replications.csv", o.out_dir) : std::string());
   }
   // The outputs are written either way: they show where the footprint leaves the field.
-  const auto& c = result.result().clearance;
-  if (s.clearance.mode == check::ClearanceMode::error && c.leaving > 0) {
-    fmt::print(stderr, "tillsim run: {} of {} operations of the {} plan leave the field or its margin (clearance.mode: error); {}",
-               c.leaving, c.checked_ops, result.result().plan.method_name(), report::clearance_text(result.result()));
-    if (s.plan.peripheral == plan::kBest) fmt::print(stderr, "{}", needed_headlands(s, o.scenario_path));
-    return kCheckFailed;
-  }
-  if (const auto& flags = result.result().plan.flags; s.clearance.mode == check::ClearanceMode::error && !flags.empty()) {
-    fmt::print(stderr, "tillsim run: the {} plan does not fit (clearance.mode: error): {}\n", result.result().plan.method_name(),
-               flags.front());
-    return kCheckFailed;
-  }
-  return kOk;
+  return clearance_exit("run", s, result, o.scenario_path);
 }
 
 struct ValidateOptions {
@@ -151,6 +121,48 @@ int validate(const ValidateOptions& o) {
 }
 
 }  // namespace
+
+void check_outputs(std::string_view command, const std::string& scenario_path, const std::vector<OutputPath>& outs) {
+  // The same file however it is spelled (d1/./path.svg, a symbolic link to it).
+  auto same_file = [](const fs::path& p) {
+    std::error_code ec;
+    const fs::path c = fs::weakly_canonical(p, ec);
+    return ec ? fs::absolute(p).lexically_normal() : c;
+  };
+  const fs::path input = same_file(scenario_path);
+  for (std::size_t i = 0; i < outs.size(); ++i) {
+    if (same_file(outs[i].second) == input)
+      throw core::UsageError(fmt::format("tillsim {}: {}: would overwrite the scenario file {}", command, outs[i].first, scenario_path));
+    for (std::size_t j = i + 1; j < outs.size(); ++j)
+      if (same_file(outs[i].second) == same_file(outs[j].second))
+        throw core::UsageError(fmt::format("tillsim {}: {} and {} both write {}: give each output a file of its own", command,
+                                           outs[i].first, outs[j].first, outs[j].second.string()));
+  }
+}
+
+Prepared prepare(std::string_view command, const std::string& scenario_path, const std::vector<std::string>& sets, unsigned jobs) {
+  Prepared p{scenario::load_file(scenario_path, overrides(sets)), {}};
+  if (const auto w = scenario::unread_keys_warning(p.scenario); !w.empty()) fmt::print(stderr, "tillsim {}: {}\n", command, w);
+  p.hash = scenario::scenario_hash(p.scenario);
+  run::settle_driving_angle(p.scenario, jobs);
+  return p;
+}
+
+int clearance_exit(std::string_view command, const scenario::Scenario& s, const run::RunResult& result, const std::string& scenario_path) {
+  const auto& c = result.result().clearance;
+  if (s.clearance.mode == check::ClearanceMode::error && c.leaving > 0) {
+    fmt::print(stderr, "tillsim {}: {} of {} operations of the {} plan leave the field or its margin (clearance.mode: error); {}", command,
+               c.leaving, c.checked_ops, result.result().plan.method_name(), report::clearance_text(result.result()));
+    if (s.plan.peripheral == plan::kBest) fmt::print(stderr, "{}", needed_headlands(s, scenario_path));
+    return kCheckFailed;
+  }
+  if (const auto& flags = result.result().plan.flags; s.clearance.mode == check::ClearanceMode::error && !flags.empty()) {
+    fmt::print(stderr, "tillsim {}: the {} plan does not fit (clearance.mode: error): {}\n", command, result.result().plan.method_name(),
+               flags.front());
+    return kCheckFailed;
+  }
+  return kOk;
+}
 
 Runner add_run(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();

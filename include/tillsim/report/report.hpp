@@ -49,6 +49,12 @@ struct Provenance {
 /// close the machines came.
 [[nodiscard]] std::string fleet_text(const run::MethodResult& m);
 
+/// Why a method has no closed form beside it: the field's shape, or a method the paper has none for.
+[[nodiscard]] std::string_view no_closed_form_reason(const scenario::Scenario& s);
+
+/// The field map of `m` as `run --svg` draws it: the scenario's footprint and reach, headed by `title`.
+[[nodiscard]] std::string map_svg(const scenario::Scenario& s, const run::MethodResult& m, const std::string& title);
+
 /// The readable summary for the terminal, headed by `title`.
 [[nodiscard]] std::string summary_text(const scenario::Scenario& s, const run::RunResult& r, std::string_view title);
 
