@@ -80,7 +80,7 @@ tillsim_module(scenario SOURCES scenario/check.cpp scenario/echo.cpp scenario/ya
 tillsim_module(run SOURCES run/run.cpp run/world.cpp run/replications.cpp run/fleet.cpp run/headland.cpp run/driving_angle.cpp DEPENDS scenario plan route timing des analytic check vehicle soil field
                THIRD_PARTY fmt::fmt)
 tillsim_module(report SOURCES report/report.cpp report/rotary_report.cpp report/svg_plot.cpp report/field_map.cpp report/path_geojson.cpp
-                              report/figures.cpp report/table_plot.cpp
+                              report/figures.cpp report/table_plot.cpp report/bar_chart.cpp report/html_report.cpp
                DEPENDS run scenario analytic timing vehicle soil plan field route core
                THIRD_PARTY fmt::fmt nlohmann_json::nlohmann_json)
 tillsim_module(sweep SOURCES sweep/sweep.cpp sweep/part_files.cpp sweep/progress.cpp DEPENDS run scenario plan core

@@ -46,7 +46,8 @@ if(TILLSIM_WITH_GDAL)
 endif()
 # pugixml (Debian's libpugixml-dev) parses the SVG maps, in tests only.
 find_package(pugixml 1.11 REQUIRED)
-tillsim_test(report_test unit/report/field_map_test.cpp unit/report/figures_test.cpp unit/report/table_plot_test.cpp)
+tillsim_test(report_test unit/report/field_map_test.cpp unit/report/figures_test.cpp unit/report/table_plot_test.cpp
+  unit/report/bar_chart_test.cpp)
 target_link_libraries(report_test PRIVATE pugixml::pugixml)
 tillsim_test(soil_clods_test
   unit/soil/sieve_fit_test.cpp
@@ -65,6 +66,8 @@ tillsim_test(soil_movement_cli_test cli/soil_movement_cli_test.cpp)
 add_dependencies(soil_movement_cli_test tillsim)
 tillsim_test(numeric_input_cli_test cli/numeric_input_cli_test.cpp)
 add_dependencies(numeric_input_cli_test tillsim)
+tillsim_test(report_cli_test cli/report_cli_test.cpp)
+add_dependencies(report_cli_test tillsim)
 
 # The fuzz harnesses' corpora, replayed (tests/fuzz; docs/reliability.md).
 add_subdirectory(fuzz)

@@ -42,6 +42,7 @@ int main(const std::vector<std::string>& args) {
     subcommands.emplace_back(app.get_subcommands({}).back(), std::move(run));
   };
   add(add_run);
+  add(add_report);
   add(add_validate);
   add(add_turn);
   add(add_calibrate);

@@ -16,6 +16,8 @@ Runner add_closed_form(CLI::App& app);
 Runner add_table1(CLI::App& app);
 /// `tillsim run`: a scenario through the discrete-event engine.
 Runner add_run(CLI::App& app);
+/// `tillsim report`: a scenario run and written as one HTML page.
+Runner add_report(CLI::App& app);
 /// `tillsim validate`: scenario files checked without running them.
 Runner add_validate(CLI::App& app);
 /// `tillsim turn`: one turn's path and measures.
