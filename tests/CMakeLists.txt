@@ -68,6 +68,12 @@ tillsim_test(numeric_input_cli_test cli/numeric_input_cli_test.cpp)
 add_dependencies(numeric_input_cli_test tillsim)
 tillsim_test(report_cli_test cli/report_cli_test.cpp)
 add_dependencies(report_cli_test tillsim)
+# The report page rendered by headless Chromium (skipped without it); label browser, so that a
+# pass can leave it out (ctest -LE browser).
+add_test(NAME report_browser
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_browser_test.sh $<TARGET_FILE:tillsim> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/report_browser)
+set_tests_properties(report_browser PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 400)
 
 # The fuzz harnesses' corpora, replayed (tests/fuzz; docs/reliability.md).
 add_subdirectory(fuzz)
