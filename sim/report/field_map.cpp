@@ -1,6 +1,7 @@
 #include "tillsim/report/field_map.hpp"
 
 #include "tillsim/plan/method.hpp"
+#include "tillsim/report/bar_chart.hpp"
 #include "tillsim/plan/shape_areas.hpp"
 
 #include <algorithm>
@@ -205,10 +206,10 @@ std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, 
   // it is turned instead, and its legend goes below it. 5:1 keeps the paper's 4:1 field upright.
   const bool rotated = all.height() > 5 * all.width();
   if (rotated) notes.insert(notes.begin(), "turned a quarter clockwise to fit the page: the passes run left to right");
-  std::string head = fmt::format("<text x=\"{:.1f}\" y=\"20\" font-size=\"14\">{}</text>\n", 20.0, title);
+  std::string head = fmt::format("<text x=\"{:.1f}\" y=\"20\" font-size=\"14\">{}</text>\n", 20.0, markup_escape(title));
   std::size_t longest = title.size();
   for (std::size_t k = 0; k < notes.size(); ++k) {
-    head += fmt::format("<text class=\"note\" x=\"{:.1f}\" y=\"{}\" font-size=\"11\">{}</text>\n", 20.0, 38 + 14 * k, notes[k]);
+    head += fmt::format("<text class=\"note\" x=\"{:.1f}\" y=\"{}\" font-size=\"11\">{}</text>\n", 20.0, 38 + 14 * k, markup_escape(notes[k]));
     longest = std::max(longest, notes[k].size());
   }
 

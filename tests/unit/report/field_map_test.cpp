@@ -51,6 +51,19 @@ TEST(FieldMap, ParsesAsXmlWithOneGroupPerPassAndPerManoeuvre) {
   }
 }
 
+TEST(FieldMap, TitleWithMarkupCharactersStaysText) {
+  // A scenario's name is the user's text: "&", "<" and quotes must not break the XML.
+  scenario::Scenario s;
+  s.plan.peripheral = "mixed";
+  const auto r = run::simulate(s).result();
+  const std::string title = "Kim & Lee <north> \"plot 3\"";
+  const std::string svg = report::field_map_svg(s.field, r, vehicle::make_footprint(s.tractor, s.implement),
+                                                vehicle::reach(s.tractor, s.implement), title);
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_string(svg.c_str()));
+  EXPECT_EQ(std::string(doc.select_node("/svg/text").node().child_value()), title);
+}
+
 TEST(FieldMap, TurnsBulgeIntoTheHeadlandTheyTurnIn) {
   // SVG y points down: a turn at the north end (field y = L − l) must reach above its start
   // (smaller SVG y), one at the south end below it (it then drives back into the block to lower
