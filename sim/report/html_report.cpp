@@ -42,7 +42,7 @@ tr.chosen td { background: #eef6e4; font-weight: 600; }
 .figure { background: white; border: 1px solid #ccc; padding: 8px; overflow-x: auto; }
 .figure svg { max-width: 100%; height: auto; display: block; }
 .map svg { max-height: 1100px; width: auto; }
-pre { background: white; border: 1px solid #ccc; padding: 8px; overflow-x: auto; font-size: 0.85em; }
+pre { background: white; border: 1px solid #ccc; padding: 8px; overflow-x: auto; white-space: pre-wrap; font-size: 0.85em; }
 ul.notes { color: #444; }
 .columns { display: flex; flex-wrap: wrap; gap: 16px; align-items: flex-start; }
 .columns table { margin: 0; }
@@ -197,9 +197,12 @@ std::string chart_section(const run::RunResult& r) {
   std::string h = section("breakdown", "Time breakdown",
                           "Each method's total as bars of its parts. The second chart leaves the working passes out: the methods "
                           "differ mostly in their manoeuvres, which are thin beside the passes in the first.");
+  // A fleet's parts are every machine's time added: more than its makespan, and said so.
+  const bool fleet = r.result().agents.size() > 1;
   BarChart all;
-  all.title = "time per method and kind of operation";
-  all.value_label = "time (s)";
+  all.title = fleet ? "machine time per method and kind of operation (every machine's added; not the makespan)"
+                    : "time per method and kind of operation";
+  all.value_label = fleet ? "machine time (s)" : "time (s)";
   for (int k = 0; k < route::kOpKinds; ++k) {
     all.parts.emplace_back(route::name(static_cast<OpKind>(k)));
     all.colours.emplace_back(kKindColour[k]);
