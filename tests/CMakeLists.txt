@@ -46,7 +46,8 @@ if(TILLSIM_WITH_GDAL)
 endif()
 # pugixml (Debian's libpugixml-dev) parses the SVG maps, in tests only.
 find_package(pugixml 1.11 REQUIRED)
-tillsim_test(report_test unit/report/field_map_test.cpp unit/report/figures_test.cpp unit/report/table_plot_test.cpp)
+tillsim_test(report_test unit/report/field_map_test.cpp unit/report/figures_test.cpp unit/report/table_plot_test.cpp
+  unit/report/svg_plot_test.cpp)
 target_link_libraries(report_test PRIVATE pugixml::pugixml)
 tillsim_test(soil_clods_test
   unit/soil/sieve_fit_test.cpp

@@ -12,13 +12,54 @@ namespace tillsim::report {
 
 namespace {
 
-/// A tick step of 1, 2 or 5 × 10^k giving about `target` ticks over the span.
-double nice_step(double span, int target) {
-  const double raw = span / target;
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0})
-    if (raw <= m * mag) return m * mag;
-  return 10.0 * mag;
+/// The radius of the series' markers (px); 0 for a plain line. Rings are larger than dots, so a
+/// ring drawn over a dot still shows both.
+double marker_radius(Series::Style st) {
+  if (st == Series::Style::rings) return 6.0;
+  return st == Series::Style::markers || st == Series::Style::solid_markers ? 3.5 : 0.0;
+}
+
+/// An axis: its range and the step of its ticks (every whole multiple of the step in the range).
+struct Axis {
+  double lo, hi, step;
+};
+
+/// The nice axis (ticks 1, 2 or 5 × 10^k apart, 3 to 12 intervals) that wastes least of the plot
+/// on either side of [lo, hi]: a range from the data is widened out to whole ticks, a fixed one
+/// kept, its ticks chosen to land on its ends where they can. Among steps wasting about as little,
+/// the one nearest 7 intervals; so data from 1 to 10 get ticks 1, 2, …, 10, not an axis from 0.
+Axis nice_axis(double lo, double hi, bool fixed) {
+  const double span = hi - lo, top = std::pow(10.0, std::ceil(std::log10(span)));
+  struct Pick {
+    double step, waste;
+    int intervals;
+  };
+  std::vector<Pick> picks;
+  for (int k = 0; k <= 3; ++k)  // 12 intervals at most: steps down to span / 12 > top / 1000
+    for (const double m : {5.0, 2.0, 1.0}) {
+      const double s = m * top / std::pow(10.0, k);
+      const double first = fixed ? std::ceil(lo / s - 1e-9) * s : std::floor(lo / s + 1e-9) * s;
+      const double last = fixed ? std::floor(hi / s + 1e-9) * s : std::ceil(hi / s - 1e-9) * s;
+      const int intervals = static_cast<int>(std::lround((last - first) / s));
+      if (intervals >= 3 && intervals <= 12) picks.push_back({s, std::abs(first - lo) + std::abs(hi - last), intervals});
+    }
+  if (picks.empty()) return {lo, hi, span / 4};
+  double least = picks.front().waste;
+  for (const auto& p : picks) least = std::min(least, p.waste);
+  const Pick* best = nullptr;
+  for (const auto& p : picks)
+    if (p.waste <= least + 0.02 * span && (!best || std::abs(p.intervals - 7) < std::abs(best->intervals - 7))) best = &p;
+  if (fixed) return {lo, hi, best->step};
+  return {std::floor(lo / best->step + 1e-9) * best->step, std::ceil(hi / best->step - 1e-9) * best->step, best->step};
+}
+
+/// The ticks of [lo, hi], each a whole multiple of the step (computed from its index, so the
+/// label is the value where it stands, not an accumulated sum).
+std::vector<double> ticks(double lo, double hi, double step) {
+  std::vector<double> out;
+  for (auto i = static_cast<long long>(std::ceil(lo / step - 1e-9)); i * step <= hi + step * 1e-9; ++i)
+    out.push_back(static_cast<double>(i) * step + 0.0);  // + 0.0: no "-0"
+  return out;
 }
 
 std::string escape(const std::string& s) {
@@ -124,18 +165,22 @@ std::string render_heatmap_svg(const Heatmap& m) {
     }
   // The axes are labelled at the values the grid has.
   for (const std::size_t i : labelled(m.xs.size()))
-    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{:g}</text>\n", px(m.xs[i]), top + ph + 18, m.xs[i]);
+    s += fmt::format("<text class=\"x-tick\" x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{:g}</text>\n", px(m.xs[i]), top + ph + 18, m.xs[i]);
   for (const std::size_t j : labelled(m.ys.size()))
-    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{:g}</text>\n", left - 6, py(m.ys[j]) + 4, m.ys[j]);
+    s += fmt::format("<text class=\"y-tick\" x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{:g}</text>\n", left - 6, py(m.ys[j]) + 4, m.ys[j]);
   s += frame_and_axis_titles(left, top, pw, ph, H, m.x_label, m.y_label);
-  // The colour bar: 50 steps from the lowest value (bottom) to the highest, five labels.
+  // The colour bar: 50 steps from the lowest value (bottom) to the highest.
   const double bx = left + pw + 40, bw = 22;
   for (int k = 0; k < 50; ++k)
     s += fmt::format("<rect x=\"{:.1f}\" y=\"{:.2f}\" width=\"{}\" height=\"{:.2f}\" fill=\"{}\"/>\n", bx, top + ph * (49 - k) / 50.0,
                      bw, ph / 50.0 + 0.5, viridis((k + 0.5) / 50));
-  s += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"black\"/>\n", bx, top, bw, ph);
-  for (int k = 0; k <= 4; ++k)
-    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{:.4g}</text>\n", bx + bw + 6, top + ph * (4 - k) / 4.0 + 4, z0 + (z1 - z0) * k / 4);
+  s += fmt::format("<rect class=\"colour-bar\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"black\"/>\n", bx, top, bw, ph);
+  // Labelled at nice values inside the range, each where its colour is.
+  for (const double z : ticks(z0, z1, nice_axis(z0, z1, true).step)) {
+    const double y = top + ph * (1 - (z - z0) / (z1 - z0));
+    s += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.2f}\" x2=\"{2:.1f}\" y2=\"{1:.2f}\" stroke=\"black\"/>\n", bx + bw, y, bx + bw + 4);
+    s += fmt::format("<text class=\"z-tick\" x=\"{:.1f}\" y=\"{:.2f}\">{:g}</text>\n", bx + bw + 6, y + 4, z);
+  }
   s += fmt::format("<text x=\"{0:.1f}\" y=\"{1}\" text-anchor=\"middle\" transform=\"rotate(-90 {0:.1f} {1})\">{2}</text>\n",
                    bx + bw + 70, top + ph / 2, escape(m.z_label));
   if (std::any_of(m.z.begin(), m.z.end(), [](double z) { return !std::isfinite(z); }))
@@ -156,60 +201,51 @@ std::string render_svg(const Plot& plot) {
   if (plot.y_range) std::tie(y0, y1) = *plot.y_range;
   if (!(x1 > x0)) x0 -= 1, x1 += 1;
   if (!(y1 > y0)) y0 -= 1, y1 += 1;
-  const double xs = nice_step(x1 - x0, 8), ys = nice_step(y1 - y0, 8);
-  if (!plot.x_range) x0 = std::floor(x0 / xs) * xs, x1 = std::ceil(x1 / xs) * xs;  // fixed ranges stay as asked
-  if (!plot.y_range) y0 = std::floor(y0 / ys) * ys, y1 = std::ceil(y1 / ys) * ys;
-  const double pw = W - left - right, ph = H - top - bottom;
+  const Axis ax = nice_axis(x0, x1, plot.x_range.has_value()), ay = nice_axis(y0, y1, plot.y_range.has_value());
+  x0 = ax.lo, x1 = ax.hi, y0 = ay.lo, y1 = ay.hi;
+  // Markers on the range's ends would be cut in half by the frame: the range is drawn inset by a
+  // marker's size (and its stroke) on every side.
+  double largest = 0.0;
+  for (const auto& ser : plot.series) largest = std::max(largest, marker_radius(ser.style));
+  const double pad = largest > 0 ? largest + 2 : 0.0;  // + a ring's stroke and a pixel
+  const double pw = W - left - right, ph = H - top - bottom, iw = pw - 2 * pad, ih = ph - 2 * pad;
   if (plot.equal_aspect) {  // widen the range that is drawn larger per unit, about its middle
-    const double per_x = (x1 - x0) / pw, per_y = (y1 - y0) / ph;
+    const double per_x = (x1 - x0) / iw, per_y = (y1 - y0) / ih;
     if (per_x < per_y) {
-      const double mid = 0.5 * (x0 + x1), half = 0.5 * per_y * pw;
+      const double mid = 0.5 * (x0 + x1), half = 0.5 * per_y * iw;
       x0 = mid - half, x1 = mid + half;
     } else {
-      const double mid = 0.5 * (y0 + y1), half = 0.5 * per_x * ph;
+      const double mid = 0.5 * (y0 + y1), half = 0.5 * per_x * ih;
       y0 = mid - half, y1 = mid + half;
     }
   }
-  auto px = [&](double x) { return left + (x - x0) / (x1 - x0) * pw; };
-  auto py = [&](double y) { return top + ph - (y - y0) / (y1 - y0) * ph; };  // y up in data, down in SVG
+  auto px = [&](double x) { return left + pad + (x - x0) / (x1 - x0) * iw; };
+  auto py = [&](double y) { return top + pad + ih - (y - y0) / (y1 - y0) * ih; };  // y up in data, down in SVG
 
   std::string s = open_svg(W, H, left + pw / 2, plot.title);
-  // Ticks at whole multiples of the step inside the (possibly widened) range.
-  for (double x = std::ceil(x0 / xs - 1e-9) * xs + 0.0; x <= x1 + xs * 1e-9; x += xs) {
+  // Each tick labelled with the value it stands at.
+  for (const double x : ticks(x0, x1, ax.step)) {
     s += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\" stroke=\"#ddd\"/>\n", px(x), top,
                      top + ph);
-    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{:g}</text>\n", px(x), top + ph + 18,
-                     std::round(x / xs) * xs);
+    s += fmt::format("<text class=\"x-tick\" x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{:g}</text>\n", px(x), top + ph + 18, x);
   }
-  for (double y = std::ceil(y0 / ys - 1e-9) * ys + 0.0; y <= y1 + ys * 1e-9; y += ys) {
+  for (const double y : ticks(y0, y1, ay.step)) {
     s += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{2:.1f}\" y2=\"{1:.1f}\" stroke=\"#ddd\"/>\n", left, py(y),
                      left + pw);
-    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{:g}</text>\n", left - 6, py(y) + 4,
-                     std::round(y / ys) * ys);
+    s += fmt::format("<text class=\"y-tick\" x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{:g}</text>\n", left - 6, py(y) + 4, y);
   }
   s += frame_and_axis_titles(left, top, pw, ph, H, plot.x_label, plot.y_label);
-  // The data are clipped to the plot area; the legend lists the series that ask for it.
+  // The data are clipped to the plot area (the inset keeps the markers in range whole); the
+  // legend lists the series that ask for it.
   s += fmt::format("<clipPath id=\"plot-area\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/></clipPath>\n", left, top,
                    pw, ph);
   int row = 0;
   for (const auto& ser : plot.series) {
     const double ly = top + 10 + 18.0 * row, lx = left + pw + 16;
-    const bool dots = ser.style == Series::Style::markers || ser.style == Series::Style::rings;
-    // Lines are clipped to the plot area; markers are not, so one on the frame shows whole.
-    s += fmt::format("<g class=\"series\" data-name=\"{}\"{}>", escape(ser.name), dots ? "" : " clip-path=\"url(#plot-area)\"");
-    if (dots) {
-      const std::string paint = ser.style == Series::Style::markers
-                                    ? fmt::format("fill=\"{}\"", ser.colour)
-                                    : fmt::format("fill=\"none\" stroke=\"{}\" stroke-width=\"1.5\"", ser.colour);
-      // Rings are larger than dots, so a ring drawn over a dot still shows both.
-      const double r = ser.style == Series::Style::markers ? 3.5 : 6.0;
-      for (const auto& [x, y] : ser.points)
-        if (std::isfinite(x) && std::isfinite(y))
-          s += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{}\" {}/>", px(x), py(y), r, paint);
-      s += "</g>\n";
-      if (ser.in_legend) s += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{}\" {}/>\n", lx + 12, ly, r, paint);
-    } else {
-      const char* dash = ser.style == Series::Style::dashed ? " stroke-dasharray=\"6 4\"" : "";
+    s += fmt::format("<g class=\"series\" data-name=\"{}\" clip-path=\"url(#plot-area)\">", escape(ser.name));
+    const bool line = ser.style == Series::Style::solid || ser.style == Series::Style::dashed || ser.style == Series::Style::solid_markers;
+    const char* dash = ser.style == Series::Style::dashed ? " stroke-dasharray=\"6 4\"" : "";
+    if (line) {
       std::string pts;
       auto flush = [&] {
         if (!pts.empty())
@@ -224,15 +260,23 @@ std::string render_svg(const Plot& plot) {
         pts += fmt::format("{:.2f},{:.2f} ", px(x), py(y));
       }
       flush();
-      s += "</g>\n";
-      if (ser.in_legend)
-        s += fmt::format("<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\" stroke-width=\"1.8\"{}/>\n", lx,
-                         ly, lx + 24, ly, ser.colour, dash);
     }
-    if (ser.in_legend) {
-      s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n", lx + 30, ly + 4, escape(ser.name));
-      ++row;
-    }
+    const double r = marker_radius(ser.style);
+    const std::string paint = ser.style == Series::Style::rings
+                                  ? fmt::format("fill=\"none\" stroke=\"{}\" stroke-width=\"1.5\"", ser.colour)
+                                  : fmt::format("fill=\"{}\"", ser.colour);
+    if (r > 0)
+      for (const auto& [x, y] : ser.points)
+        if (std::isfinite(x) && std::isfinite(y))
+          s += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{}\" {}/>", px(x), py(y), r, paint);
+    s += "</g>\n";
+    if (!ser.in_legend) continue;
+    if (line)
+      s += fmt::format("<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\" stroke-width=\"1.8\"{}/>\n", lx,
+                       ly, lx + 24, ly, ser.colour, dash);
+    if (r > 0) s += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{}\" {}/>\n", lx + 12, ly, r, paint);
+    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n", lx + 30, ly + 4, escape(ser.name));
+    ++row;
   }
   for (const auto& note : plot.notes) {
     s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\">{}</text>\n", left + pw + 16, top + 14 + 18.0 * row,

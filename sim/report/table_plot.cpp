@@ -85,10 +85,16 @@ std::pair<std::string, std::string> name_and_unit(const std::string& column) {
                                                                           {"_s", "s"},
                                                                           {"_h", "h"}}};
   if (column == "h_per_ha") return {"time per hectare", "h/ha"};
+  if (column == "ratio") return {"L/W", ""};  // a sweep's shape axis
+  // Words apart: field_efficiency reads "field efficiency".
+  auto words = [](std::string name) {
+    std::replace(name.begin(), name.end(), '_', ' ');
+    return name;
+  };
   for (const auto& [suffix, unit] : kUnits)
     if (column.size() > std::char_traits<char>::length(suffix) && column.ends_with(suffix))
-      return {column.substr(0, column.size() - std::char_traits<char>::length(suffix)), unit};
-  return {column, ""};
+      return {words(column.substr(0, column.size() - std::char_traits<char>::length(suffix))), unit};
+  return {words(column), ""};
 }
 }  // namespace
 
@@ -168,14 +174,12 @@ Plot table_plot(const TextTable& t, const TablePlotSpec& spec) {
     for (std::size_t k = 0; k < ys.size(); ++k) {
       auto it = lines.find({g, k});
       if (it == lines.end()) continue;
-      auto pts = it->second;
+      auto& pts = it->second;
       std::stable_sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
       std::string name = spec.y.size() > 1 ? spec.y[k] : std::string();
       if (by) name += (name.empty() ? "" : ", ") + fmt::format("{} = {}", spec.by, g);
       if (name.empty()) name = spec.y[k];
-      const char* c = kPalette[colour++ % kPalette.size()];
-      p.series.push_back({name, c, Series::Style::solid, pts});
-      p.series.push_back({name + " (points)", c, Series::Style::markers, std::move(pts), false});
+      p.series.push_back({name, kPalette[colour++ % kPalette.size()], Series::Style::solid_markers, std::move(pts)});
     }
   return p;
 }

@@ -498,6 +498,16 @@ TEST(CliFigures, WritesTheFiveFiguresAndTheDocsHoldTheCurrentOnes) {
     EXPECT_EQ(svg.rfind("<svg xmlns=", 0), 0u) << f;
     EXPECT_EQ(svg, slurp(fs::path(TILLSIM_SOURCE_DIR) / "docs/figures" / f)) << f << ": rerun tillsim figures --out docs/figures";
   }
+  // Ticked from the data, each label its own value (by hand): Fig. 17's L/W 1…10 from 1; Fig. 19's
+  // L/W 1…10 × A 1000…10000 m² from 1 and 1000.
+  auto first_tick = [&](const char* file, const char* axis) {
+    const std::string svg = slurp(out / file), mark = std::string("class=\"") + axis + "\"";
+    const auto at = svg.find('>', svg.find(mark));
+    return svg.substr(at + 1, svg.find('<', at) - at - 1);
+  };
+  EXPECT_EQ(first_tick("fig17.svg", "x-tick"), "1");
+  EXPECT_EQ(first_tick("fig19.svg", "x-tick"), "1");
+  EXPECT_EQ(first_tick("fig19.svg", "y-tick"), "1000");
 }
 
 TEST(CliRotary, JsonHasItsKeysAndTheReferenceValues) {

@@ -88,7 +88,7 @@ TEST(Sweep, APlotOfItsResultHasALinePerColumnAndGroup) {
   for (const char* m : {"mixed_s", "back_s", "semi_continuous_s", "continuous_s"})
     EXPECT_NE(text.find(fmt::format("data-name=\"{}\"", m)), std::string::npos) << m;
   EXPECT_NE(text.find("field.taper"), std::string::npos);
-  EXPECT_NE(text.find("mixed, back, semi_continuous, continuous (s)"), std::string::npos);
+  EXPECT_NE(text.find("mixed, back, semi continuous, continuous (s)"), std::string::npos);
   // One line per method that was chosen somewhere (mixed at the small tapers, semi-continuous else).
   const auto by = tillsim("plot " + csv + " --x field.taper --y total_s --by method --out " + svg);
   ASSERT_EQ(by.rc, 0) << by.err;

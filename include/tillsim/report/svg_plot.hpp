@@ -9,9 +9,10 @@
 
 namespace tillsim::report {
 
-/// A line (a NaN y breaks it into pieces) or a set of markers (filled dots or open rings).
+/// A line (a NaN y breaks it into pieces), a set of markers (filled dots or open rings), or a
+/// solid line with a dot on each point.
 struct Series {
-  enum class Style { solid, dashed, markers, rings };
+  enum class Style { solid, dashed, markers, rings, solid_markers };
   std::string name;
   std::string colour;  ///< any SVG colour, "#1b9e77"
   Style style = Style::solid;
@@ -22,7 +23,10 @@ struct Series {
 struct Plot {
   std::string title, x_label, y_label;
   std::vector<Series> series;
-  std::optional<std::pair<double, double>> x_range, y_range;  ///< fixed axis ranges; else from the data
+  /// Fixed axis ranges, ticked at their ends where a nice step allows; else from the data, out to
+  /// the nearest nice ticks (not to 0 unless the data come near it). A chart with markers draws
+  /// its range inset by a marker, so none on the range's ends is cut by the frame.
+  std::optional<std::pair<double, double>> x_range, y_range;
   std::vector<std::string> notes;                             ///< lines of text under the legend
   bool equal_aspect = false;  ///< one unit is as long on both axes (drawings to scale)
 };
@@ -39,8 +43,9 @@ struct Heatmap {
 /// a cell without a value is left white and crossed. Each cell carries class="cell" and data-z.
 [[nodiscard]] std::string render_heatmap_svg(const Heatmap& map);
 
-/// The chart as an SVG document; ranges are taken from the data (rounded out to nice ticks) unless
-/// fixed; each series element carries class="series" and data-name.
+/// The chart as an SVG document; each series element carries class="series" and data-name, each
+/// tick label class="x-tick" or "y-tick", and the data are clipped to the plot area (clipPath
+/// "plot-area", the frame).
 [[nodiscard]] std::string render_svg(const Plot& plot);
 
 }  // namespace tillsim::report

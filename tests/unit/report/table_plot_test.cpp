@@ -46,14 +46,15 @@ TEST(TablePlot, OneLinePerGroupItsPointsSortedAndTheFailedRowLeftOut) {
   ASSERT_EQ(t.columns.size(), 7u);
   ASSERT_EQ(t.rows.size(), 5u);
   const Plot p = table_plot(t, {"field.taper", {"total_s"}, "plan.peripheral", {}, ""});
-  ASSERT_EQ(legend_lines(p), 2u);  // mixed, back: each a line and its points
-  ASSERT_EQ(p.series.size(), 4u);
+  ASSERT_EQ(legend_lines(p), 2u);  // mixed, back: each a line with its points marked
+  ASSERT_EQ(p.series.size(), 2u);
   EXPECT_EQ(p.series[0].name, "plan.peripheral = mixed");
-  EXPECT_EQ(p.series[2].name, "plan.peripheral = back");
+  EXPECT_EQ(p.series[1].name, "plan.peripheral = back");
+  EXPECT_EQ(p.series[1].style, Series::Style::solid_markers);
   // The back line has its two ok points (the infeasible 0.25 is left out), sorted by x.
-  ASSERT_EQ(p.series[2].points.size(), 2u);
-  EXPECT_EQ(p.series[2].points[0], std::make_pair(0.5, 15823.0));
-  EXPECT_EQ(p.series[2].points[1], std::make_pair(1.0, 16185.0));
+  ASSERT_EQ(p.series[1].points.size(), 2u);
+  EXPECT_EQ(p.series[1].points[0], std::make_pair(0.5, 15823.0));
+  EXPECT_EQ(p.series[1].points[1], std::make_pair(1.0, 16185.0));
   EXPECT_EQ(p.x_label, "field.taper");
   EXPECT_EQ(p.y_label, "total (s)");
   // The SVG parses and holds one legend entry per line.
@@ -67,7 +68,7 @@ TEST(TablePlot, WhereKeepsTheRowsAskedForAndSeveralColumnsShareTheirUnitOnlyWhen
   const Plot p = table_plot(t, {"field.taper", {"total_s", "area_m2"}, "", {{"plan.peripheral", "mixed"}}, ""});
   ASSERT_EQ(legend_lines(p), 2u);
   EXPECT_EQ(p.series[0].name, "total_s");
-  EXPECT_EQ(p.series[2].name, "area_m2");
+  EXPECT_EQ(p.series[1].name, "area_m2");
   EXPECT_EQ(p.series[0].points.size(), 2u);
   EXPECT_EQ(p.y_label, "total, area");  // s and m²: no shared unit
   EXPECT_EQ(axis_title("capacity_ha_h"), "capacity (ha/h)");
@@ -75,6 +76,10 @@ TEST(TablePlot, WhereKeepsTheRowsAskedForAndSeveralColumnsShareTheirUnitOnlyWhen
   EXPECT_EQ(axis_title("field.skew_deg"), "field.skew (°)");
   EXPECT_EQ(axis_title("worked_m2"), "worked (m²)");
   EXPECT_EQ(axis_title("turns"), "turns");
+  EXPECT_EQ(axis_title("field_efficiency"), "field efficiency");
+  EXPECT_EQ(axis_title("semi_continuous_s"), "semi continuous (s)");
+  EXPECT_EQ(axis_title("area_m2"), "area (m²)");
+  EXPECT_EQ(axis_title("ratio"), "L/W");
 }
 
 TEST(TablePlot, AColumnTheFileLacksIsNamedWithTheColumnsItHas) {

@@ -1,0 +1,157 @@
+// The SVG chart's axes and markers, read back from the SVG: ticks cover the data from a nice value
+// at or below its start, each label is the value where it stands, and markers on the range's ends
+// are drawn whole inside the clipped plot area. Expected values are by hand from the layout
+// (a 1080 × 600 page, plot area x 70…730, y 50…540; markers inset the range by 3.5 + 2 px, rings
+// by 6 + 2 px).
+#include "tillsim/report/svg_plot.hpp"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <pugixml.hpp>
+
+namespace tillsim::report {
+namespace {
+
+struct Tick {
+  double value, at_px;  ///< the label read as a number, and its x (x-ticks) or y − 4 (y-ticks)
+};
+
+std::vector<Tick> ticks(const pugi::xml_document& doc, const char* axis) {
+  std::vector<Tick> out;
+  for (const auto& n : doc.select_nodes(("//text[@class='" + std::string(axis) + "']").c_str())) {
+    const auto t = n.node();
+    const double at = axis[0] == 'x' ? t.attribute("x").as_double() : t.attribute("y").as_double() - 4;
+    out.push_back({std::stod(t.child_value()), at});
+  }
+  return out;
+}
+
+pugi::xml_document parse(const std::string& svg) {
+  pugi::xml_document doc;
+  EXPECT_TRUE(doc.load_string(svg.c_str()));
+  return doc;
+}
+
+/// Every label sits where its value maps to: equally many px per unit between any two ticks.
+void expect_labels_are_positions(const std::vector<Tick>& t) {
+  ASSERT_GE(t.size(), 3u);
+  const double per_unit = (t.back().at_px - t.front().at_px) / (t.back().value - t.front().value);
+  for (const auto& k : t) EXPECT_NEAR(k.at_px, t.front().at_px + (k.value - t.front().value) * per_unit, 0.06) << k.value;
+}
+
+Plot grid_of_rings(bool fixed) {
+  // Rings at L/W 1…10 × A 1000…10000 m², as Fig. 19's; the corners on the range's ends.
+  Plot p;
+  Series rings{"rings", "#000", Series::Style::rings, {}};
+  for (int k = 1; k <= 10; ++k)
+    for (int a = 1; a <= 10; ++a) rings.points.emplace_back(k, 1000.0 * a);
+  p.series.push_back(rings);
+  if (fixed) p.x_range = std::pair{1.0, 10.0}, p.y_range = std::pair{1000.0, 10000.0};
+  return p;
+}
+
+TEST(SvgPlot, AnAxisFromOneIsTickedFromOneWithEachLabelWhereItsValueIs) {
+  for (const bool fixed : {true, false}) {
+    const auto doc = parse(render_svg(grid_of_rings(fixed)));
+    const auto x = ticks(doc, "x-tick"), y = ticks(doc, "y-tick");
+    // Step 1 on 1…10 and 1000 on 1000…10000 (ten ticks each), not 2 and 2000 from 0 or from 2.
+    ASSERT_EQ(x.size(), 10u) << fixed;
+    ASSERT_EQ(y.size(), 10u) << fixed;
+    EXPECT_EQ(x.front().value, 1);
+    EXPECT_EQ(x.back().value, 10);
+    EXPECT_EQ(y.front().value, 1000);
+    EXPECT_EQ(y.back().value, 10000);
+    // Rings inset the range by 8 px: x = 1 at 70 + 8 = 78, x = 10 at 730 − 8 = 722; y = 1000 at
+    // 540 − 8 = 532, y = 10000 at 50 + 8 = 58.
+    EXPECT_NEAR(x.front().at_px, 78.0, 0.06);
+    EXPECT_NEAR(x.back().at_px, 722.0, 0.06);
+    EXPECT_NEAR(y.front().at_px, 532.0, 0.06);
+    EXPECT_NEAR(y.back().at_px, 58.0, 0.06);
+    expect_labels_are_positions(x);
+    expect_labels_are_positions(y);
+  }
+}
+
+TEST(SvgPlot, MarkersOnTheRangesEndsAreWholeInsideTheClippedPlotArea) {
+  const auto doc = parse(render_svg(grid_of_rings(true)));
+  const auto clip = doc.select_node("//clipPath[@id='plot-area']/rect").node();
+  const double x0 = clip.attribute("x").as_double(), y0 = clip.attribute("y").as_double();
+  const double x1 = x0 + clip.attribute("width").as_double(), y1 = y0 + clip.attribute("height").as_double();
+  EXPECT_EQ(x0, 70);
+  EXPECT_EQ(y1, 540);
+  const auto series = doc.select_nodes("//g[@class='series']");
+  ASSERT_EQ(series.size(), 1u);
+  EXPECT_STREQ(series.first().node().attribute("clip-path").value(), "url(#plot-area)");
+  int circles = 0;
+  for (const auto& n : series.first().node().children("circle")) {
+    const double cx = n.attribute("cx").as_double(), cy = n.attribute("cy").as_double(), r = n.attribute("r").as_double();
+    const double stroke = n.attribute("stroke-width").as_double() / 2;
+    EXPECT_GE(cx - r - stroke, x0);
+    EXPECT_LE(cx + r + stroke, x1);
+    EXPECT_GE(cy - r - stroke, y0);
+    EXPECT_LE(cy + r + stroke, y1);
+    ++circles;
+  }
+  EXPECT_EQ(circles, 100);
+}
+
+TEST(SvgPlot, DataRangesAreRoundedOutToNiceTicksNotToZero) {
+  // By hand: 1013…9874 is ticked 1000…10000 by 1000; 15478…16185 by 100 from 15400 to 16200
+  // (8 steps; 200 would give 4); 0.37…9.8 by 2 from 0 to 10 (0 is the nice tick below 0.37).
+  struct Case {
+    double lo, hi, first, last, step;
+  };
+  for (const auto& c : {Case{1013, 9874, 1000, 10000, 1000}, Case{15478, 16185, 15400, 16200, 100}, Case{0.37, 9.8, 0, 10, 2}}) {
+    Plot p;
+    p.series.push_back({"line", "#000", Series::Style::solid, {{c.lo, c.lo}, {c.hi, c.hi}}});
+    const auto doc = parse(render_svg(p));
+    for (const char* axis : {"x-tick", "y-tick"}) {
+      const auto t = ticks(doc, axis);
+      ASSERT_GE(t.size(), 2u);
+      EXPECT_DOUBLE_EQ(t.front().value, c.first) << c.lo << " " << axis;
+      EXPECT_DOUBLE_EQ(t.back().value, c.last) << c.lo << " " << axis;
+      EXPECT_NEAR(t[1].value - t[0].value, c.step, 1e-9) << c.lo << " " << axis;
+      expect_labels_are_positions(t);
+    }
+    // Lines alone: no inset, the first tick on the frame (x 70, y 540).
+    EXPECT_NEAR(ticks(doc, "x-tick").front().at_px, 70.0, 0.06);
+    EXPECT_NEAR(ticks(doc, "y-tick").front().at_px, 540.0, 0.06);
+  }
+}
+
+TEST(SvgPlot, ALineWithMarkersIsOneSeriesWithOneLegendEntry) {
+  Plot p;
+  p.series.push_back({"a", "#000", Series::Style::solid_markers, {{1, 2}, {2, 3}, {3, 5}}});
+  p.series.push_back({"b", "#111", Series::Style::solid_markers, {{1, 1}, {2, 2}, {3, 2}}});
+  const auto doc = parse(render_svg(p));
+  const auto series = doc.select_nodes("//g[@class='series']");
+  ASSERT_EQ(series.size(), 2u);
+  for (const auto& s : series) {
+    EXPECT_EQ(s.node().select_nodes("polyline").size(), 1u);
+    EXPECT_EQ(s.node().select_nodes("circle").size(), 3u);
+  }
+  // The legend: the names once each, outside the series' groups.
+  EXPECT_EQ(doc.select_nodes("/svg/text[.='a']").size(), 1u);
+  EXPECT_EQ(doc.select_nodes("/svg/text[.='b']").size(), 1u);
+}
+
+TEST(SvgPlot, AHeatmapsColourBarIsLabelledAtNiceValuesWhereTheirColoursAre) {
+  // z from 0.5397 to 0.8612 (the Table 1 grid's field efficiency): labels 0.55, 0.6, …, 0.85 by
+  // hand (0.05 apart, the ends not being nice), each at 540 − 490 · (z − 0.5397) / 0.3215 px.
+  Heatmap m{"t", "x", "y", "z", {1, 2}, {1, 2}, {0.5397, 0.7, 0.75, 0.8612}};
+  const auto doc = parse(render_heatmap_svg(m));
+  std::vector<Tick> t;
+  for (const auto& n : doc.select_nodes("//text[@class='z-tick']"))
+    t.push_back({std::stod(n.node().child_value()), n.node().attribute("y").as_double() - 4});
+  ASSERT_EQ(t.size(), 7u);
+  EXPECT_DOUBLE_EQ(t.front().value, 0.55);
+  EXPECT_DOUBLE_EQ(t.back().value, 0.85);
+  for (const auto& k : t) EXPECT_NEAR(k.at_px, 540 - 490 * (k.value - 0.5397) / 0.3215, 0.006) << k.value;
+  EXPECT_EQ(doc.select_nodes("//rect[@class='colour-bar']").size(), 1u);
+}
+
+}  // namespace
+}  // namespace tillsim::report
