@@ -79,10 +79,19 @@ tillsim_module(scenario SOURCES scenario/check.cpp scenario/echo.cpp scenario/ya
                THIRD_PARTY fmt::fmt nlohmann_json::nlohmann_json yaml-cpp::yaml-cpp)
 tillsim_module(run SOURCES run/run.cpp run/world.cpp run/replications.cpp run/fleet.cpp run/headland.cpp run/driving_angle.cpp DEPENDS scenario plan route timing des analytic check vehicle soil field
                THIRD_PARTY fmt::fmt)
+# PNG output through librsvg and cairo where they are found (tools/setup.sh installs them); else
+# report/no_png.cpp, and `--out x.png` is refused.
+if(TILLSIM_WITH_PNG)
+  set(tillsim_png report/png.cpp)
+  set(tillsim_png_libs PkgConfig::RSVG)
+else()
+  set(tillsim_png report/no_png.cpp)
+  set(tillsim_png_libs "")
+endif()
 tillsim_module(report SOURCES report/report.cpp report/rotary_report.cpp report/svg_plot.cpp report/field_map.cpp report/path_geojson.cpp
-                              report/figures.cpp report/table_plot.cpp
+                              report/figures.cpp report/table_plot.cpp ${tillsim_png}
                DEPENDS run scenario analytic timing vehicle soil plan field route core
-               THIRD_PARTY fmt::fmt nlohmann_json::nlohmann_json)
+               THIRD_PARTY fmt::fmt nlohmann_json::nlohmann_json ${tillsim_png_libs})
 tillsim_module(sweep SOURCES sweep/sweep.cpp sweep/part_files.cpp sweep/progress.cpp DEPENDS run scenario plan core
                THIRD_PARTY fmt::fmt nlohmann_json::nlohmann_json)
 tillsim_module(facade SOURCES facade/tillsim.cpp DEPENDS scenario run)

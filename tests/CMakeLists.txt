@@ -60,7 +60,12 @@ tillsim_test(cli_test
   cli/sweep_test.cpp
   cli/rotary_run_test.cpp
   cli/run_rough_edges_test.cpp
-  cli/tutorial_test.cpp)
+  cli/tutorial_test.cpp
+  cli/plot_cli_test.cpp)
+target_link_libraries(cli_test PRIVATE pugixml::pugixml)
+if(TILLSIM_WITH_PNG)
+  target_compile_definitions(cli_test PRIVATE TILLSIM_TEST_PNG=1)
+endif()
 add_dependencies(cli_test tillsim)
 tillsim_test(soil_movement_cli_test cli/soil_movement_cli_test.cpp)
 add_dependencies(soil_movement_cli_test tillsim)

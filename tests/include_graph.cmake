@@ -1,7 +1,7 @@
 # Every #include of the library's sources against the declared module graph (sim/CMakeLists.txt):
 # a module includes its own headers and those of the modules below it, never one above; the
-# third-party libraries stay behind our interfaces (yaml-cpp in one file, Box2D in one file, the
-# public headers no third-party header but Eigen's).
+# third-party libraries stay behind our interfaces (yaml-cpp in one file, Box2D in one file, librsvg
+# and cairo in one file, the public headers no third-party header but Eigen's).
 #   cmake -DSOURCE_DIR=<tree> -DGRAPH=<build>/module_graph.cmake -P include_graph.cmake
 cmake_policy(VERSION 3.25)
 include(${GRAPH})
@@ -58,6 +58,8 @@ foreach(f IN LISTS files)
         string(APPEND problems "${f}: includes <${h}>: yaml-cpp belongs to sim/scenario/yaml_document.cpp alone\n")
       elseif(h MATCHES "^box2d/" AND NOT f STREQUAL "sim/check/box2d_clearance.cpp")
         string(APPEND problems "${f}: includes <${h}>: Box2D belongs to sim/check/box2d_clearance.cpp alone\n")
+      elseif(h MATCHES "^(librsvg/|cairo)" AND NOT f STREQUAL "sim/report/png.cpp")
+        string(APPEND problems "${f}: includes <${h}>: librsvg and cairo belong to sim/report/png.cpp alone\n")
       elseif(f MATCHES "^include/" AND h MATCHES "/" AND NOT h MATCHES "^Eigen/")
         string(APPEND problems "${f}: a public header includes <${h}>: only Eigen's third-party headers may be public\n")
       elseif(h MATCHES "^mpi")

@@ -9,11 +9,12 @@ cd "$(dirname "$0")/.."
 # three libboost-*-dev packages. libpugixml-dev parses the SVG maps in the tests; OpenMPI builds
 # tillsim-mpi; libbenchmark-dev builds the benchmarks (tillsim_bench); python3 runs the plain Python
 # reference of the model (tools/reference) that a test holds tillsim to; GEOS checks boundary polygons
-# and GDAL reads boundary files (GIS vector files).
+# and GDAL reads boundary files (GIS vector files); librsvg2-dev (found by pkg-config) renders charts
+# to PNG.
 packages=(cmake g++ make libeigen3-dev libbox2d-dev libyaml-cpp-dev libgtest-dev libgmock-dev libpugixml-dev
           libcli11-dev libfmt-dev nlohmann-json3-dev
           libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-          openmpi-bin libopenmpi-dev libbenchmark-dev python3 libgdal-dev libgeos-dev)
+          openmpi-bin libopenmpi-dev libbenchmark-dev python3 libgdal-dev libgeos-dev pkg-config librsvg2-dev)
 # Packages only CI needs (.ci/run: clang for the fuzz harnesses), so that a user installs none of them.
 packages+=(${TILLSIM_EXTRA_PACKAGES:-})
 missing=()

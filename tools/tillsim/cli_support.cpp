@@ -5,7 +5,9 @@
 
 #include <fmt/format.h>
 
+#include "tillsim/core/diagnostic.hpp"
 #include "tillsim/core/parse.hpp"
+#include "tillsim/report/png.hpp"
 #include "tillsim/scenario/load.hpp"
 
 namespace tillsim::cli {
@@ -31,6 +33,31 @@ CLI::Validator non_negative_finite(double max) {
         return {};
       },
       "NUMBER ≥ 0");
+}
+
+void require_png(std::string_view what) {
+  if (!report::png_supported()) throw core::UsageError(fmt::format("{}: this tillsim was built without librsvg; write .svg", what));
+}
+
+void check_chart_path(std::string_view option, const std::string& path) {
+  if (path.ends_with(".svg")) return;
+  if (!path.ends_with(".png")) {
+    const auto dot = path.find_last_of("./");
+    if (dot == std::string::npos || path[dot] != '.')
+      throw core::UsageError(fmt::format("{} {}: a chart is .svg or .png: the path has no extension", option, path));
+    throw core::UsageError(fmt::format("{} {}: a chart is .svg or .png, not {}", option, path, path.substr(dot)));
+  }
+  require_png(fmt::format("{} {}", option, path));
+}
+
+std::string chart_file(const std::string& path, const std::string& svg, int png_width_px) {
+  return path.ends_with(".png") ? report::svg_to_png(svg, png_width_px) : svg;
+}
+
+void add_chart_width_option(CLI::App* sub, int& width_px) {
+  sub->add_option("--width", width_px, fmt::format("A PNG's width in pixels (default {})", kChartWidthPx))
+      ->check(CLI::Range(10, 20000))
+      ->type_name("PX");
 }
 
 void usage_error(std::string_view subcommand, std::string_view option, std::string_view message) {

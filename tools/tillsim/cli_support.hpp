@@ -39,5 +39,21 @@ void add_set_option(CLI::App* sub, std::vector<std::string>& sets);
 /// "--width-m" for the model member "width_m".
 [[nodiscard]] std::string option_name(std::string_view member);
 
+/// The PNG width a chart is written at unless --width says otherwise: the SVG's own 1080 px.
+inline constexpr int kChartWidthPx = 1080;
+
+/// A usage error naming `what` in a build without librsvg (no PNG).
+void require_png(std::string_view what);
+
+/// Refuses (a usage error naming `option`) a chart path that ends neither in .svg nor in .png, or
+/// in .png when this build has no librsvg; checked before any work is done.
+void check_chart_path(std::string_view option, const std::string& path);
+
+/// The file of a chart checked by check_chart_path: the SVG itself, or rendered `png_width_px` wide.
+[[nodiscard]] std::string chart_file(const std::string& path, const std::string& svg, int png_width_px);
+
+/// --width PX: a PNG chart's width (10…20000 px; the height in proportion).
+void add_chart_width_option(CLI::App* sub, int& width_px);
+
 
 }  // namespace tillsim::cli

@@ -18,6 +18,7 @@ struct PlotOptions {
   std::string csv, x, by, z, out, title;
   std::vector<std::string> y, where;
   bool heatmap = false;
+  int width_px = kChartWidthPx;
 };
 
 int run(const PlotOptions& o) {
@@ -34,14 +35,15 @@ int run(const PlotOptions& o) {
     spec.where.emplace_back(w.substr(0, eq), w.substr(eq + 1));
   }
   if (spec.y.empty()) throw core::UsageError("--y: name at least one column");
-  if (!o.out.ends_with(".svg")) throw core::UsageError(fmt::format("--out {}: the chart is SVG: give a path ending in .svg", o.out));
+  check_chart_path("--out", o.out);
   if (o.heatmap && (o.z.empty() || spec.y.size() != 1 || !o.by.empty()))
     throw core::UsageError("--heatmap: give one --y column and the --z column its cells are coloured by (no --by)");
   if (!o.heatmap && !o.z.empty()) throw core::UsageError("--z: colours the cells of a --heatmap");
   const report::TextTable table = report::read_text_table(o.csv);
-  core::write_file_atomically(o.out, o.heatmap ? report::render_heatmap_svg(report::table_heatmap(
-                                                     table, {spec.x, spec.y.front(), o.z, spec.where, spec.title}))
-                                               : report::render_svg(report::table_plot(table, spec)));
+  const std::string svg =
+      o.heatmap ? report::render_heatmap_svg(report::table_heatmap(table, {spec.x, spec.y.front(), o.z, spec.where, spec.title}))
+                : report::render_svg(report::table_plot(table, spec));
+  core::write_file_atomically(o.out, chart_file(o.out, svg, o.width_px));
   fmt::print("wrote {}\n", o.out);
   return kOk;
 }
@@ -62,7 +64,8 @@ Runner add_plot(CLI::App& app) {
   sub->add_flag("--heatmap", o->heatmap, "A grid over --x and --y coloured by --z (a two-axis sweep)");
   sub->add_option("--z", o->z, "The column that colours a --heatmap's cells")->type_name("COL");
   sub->add_option("--title", o->title, "The chart's title (default: the file and the columns)")->type_name("TEXT");
-  sub->add_option("--out", o->out, "The chart (SVG)")->required()->type_name("FILE.svg");
+  sub->add_option("--out", o->out, "The chart: SVG, or PNG for a path ending in .png")->required()->type_name("FILE.svg|FILE.png");
+  add_chart_width_option(sub, o->width_px);
   return [o] { return run(*o); };
 }
 
