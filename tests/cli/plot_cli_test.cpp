@@ -76,6 +76,17 @@ TEST(PlotCli, AHeatmapHasACellPerPairAndAColourBarTitledByItsColumn) {
   EXPECT_EQ(doc.select_nodes("/svg/text[.='area (m²)']").size(), 1u);
 }
 
+TEST(PlotCli, TheShippedLOverWSweepByMethodIsOneLineOfNineteenPointsPerMethod) {
+  // docs/cli.md's chart: L/W 1…10 by 0.5 (19 values) × the four methods, every field wide enough.
+  const fs::path csv = scratch() / "ratio.csv", svg = scratch() / "ratio.svg";
+  ASSERT_EQ(tillsim("sweep " + std::string(TILLSIM_SOURCE_DIR) + "/scenarios/sweeps/ratio-methods.yaml -q --out " + csv.string()).rc, 0);
+  const auto r = tillsim("plot " + csv.string() + " --x ratio --y total_s --by method --out " + svg.string());
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto series = svg_of(svg).select_nodes("//g[@class='series']");
+  ASSERT_EQ(series.size(), 4u);
+  for (const auto& s : series) EXPECT_EQ(s.node().select_nodes("circle").size(), 19u) << s.node().attribute("data-name").value();
+}
+
 #if TILLSIM_TEST_PNG
 std::uint32_t big_endian(const std::string& s, std::size_t at) {
   std::uint32_t v = 0;
