@@ -29,7 +29,9 @@ struct Axis {
 /// kept, its ticks chosen to land on its ends where they can. Among steps wasting about as little,
 /// the one nearest 7 intervals; so data from 1 to 10 get ticks 1, 2, …, 10, not an axis from 0.
 Axis nice_axis(double lo, double hi, bool fixed) {
-  const double span = hi - lo, top = std::pow(10.0, std::ceil(std::log10(span)));
+  const double span = hi - lo;
+  if (!std::isfinite(span) || !(span > 0)) return {lo, hi, 0.0};  // no ticks
+  const double top = std::pow(10.0, std::ceil(std::log10(span)));
   struct Pick {
     double step, waste;
     int intervals;
@@ -57,6 +59,7 @@ Axis nice_axis(double lo, double hi, bool fixed) {
 /// label is the value where it stands, not an accumulated sum).
 std::vector<double> ticks(double lo, double hi, double step) {
   std::vector<double> out;
+  if (!(step > 0) || !std::isfinite(lo / step) || !std::isfinite(hi / step) || std::abs(hi / step) > 1e15) return out;
   for (auto i = static_cast<long long>(std::ceil(lo / step - 1e-9)); i * step <= hi + step * 1e-9; ++i)
     out.push_back(static_cast<double>(i) * step + 0.0);  // + 0.0: no "-0"
   return out;
@@ -199,6 +202,8 @@ std::string render_svg(const Plot& plot) {
     }
   if (plot.x_range) std::tie(x0, x1) = *plot.x_range;
   if (plot.y_range) std::tie(y0, y1) = *plot.y_range;
+  if (!std::isfinite(x0) || !std::isfinite(x1)) x0 = 0, x1 = 1;  // no point to draw
+  if (!std::isfinite(y0) || !std::isfinite(y1)) y0 = 0, y1 = 1;
   if (!(x1 > x0)) x0 -= 1, x1 += 1;
   if (!(y1 > y0)) y0 -= 1, y1 += 1;
   const Axis ax = nice_axis(x0, x1, plot.x_range.has_value()), ay = nice_axis(y0, y1, plot.y_range.has_value());

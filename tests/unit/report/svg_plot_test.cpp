@@ -122,6 +122,14 @@ TEST(SvgPlot, DataRangesAreRoundedOutToNiceTicksNotToZero) {
   }
 }
 
+TEST(SvgPlot, AChartWithNothingToDrawStillParsesWithItsAxesFromZeroToOne) {
+  Plot p;
+  p.series.push_back({"nothing", "#000", Series::Style::solid, {{std::nan(""), 1.0}}});
+  const auto doc = parse(render_svg(p));
+  EXPECT_EQ(ticks(doc, "x-tick").front().value, 0);
+  EXPECT_EQ(ticks(doc, "x-tick").back().value, 1);
+}
+
 TEST(SvgPlot, ALineWithMarkersIsOneSeriesWithOneLegendEntry) {
   Plot p;
   p.series.push_back({"a", "#000", Series::Style::solid_markers, {{1, 2}, {2, 3}, {3, 5}}});
