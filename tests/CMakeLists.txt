@@ -47,7 +47,7 @@ endif()
 # pugixml (Debian's libpugixml-dev) parses the SVG maps, in tests only.
 find_package(pugixml 1.11 REQUIRED)
 tillsim_test(report_test unit/report/field_map_test.cpp unit/report/figures_test.cpp unit/report/table_plot_test.cpp
-  unit/report/bar_chart_test.cpp)
+  unit/report/bar_chart_test.cpp unit/report/svg_plot_test.cpp)
 target_link_libraries(report_test PRIVATE pugixml::pugixml)
 tillsim_test(soil_clods_test
   unit/soil/sieve_fit_test.cpp
@@ -60,7 +60,12 @@ tillsim_test(cli_test
   cli/sweep_test.cpp
   cli/rotary_run_test.cpp
   cli/run_rough_edges_test.cpp
-  cli/tutorial_test.cpp)
+  cli/tutorial_test.cpp
+  cli/plot_cli_test.cpp)
+target_link_libraries(cli_test PRIVATE pugixml::pugixml)
+if(TILLSIM_WITH_PNG)
+  target_compile_definitions(cli_test PRIVATE TILLSIM_TEST_PNG=1)
+endif()
 add_dependencies(cli_test tillsim)
 tillsim_test(soil_movement_cli_test cli/soil_movement_cli_test.cpp)
 add_dependencies(soil_movement_cli_test tillsim)
