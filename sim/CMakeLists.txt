@@ -89,7 +89,7 @@ else()
   set(tillsim_png_libs "")
 endif()
 tillsim_module(report SOURCES report/report.cpp report/rotary_report.cpp report/svg_plot.cpp report/field_map.cpp report/path_geojson.cpp
-                              report/figures.cpp report/table_plot.cpp report/bar_chart.cpp report/html_report.cpp ${tillsim_png}
+                              report/figures.cpp report/table_plot.cpp report/bar_chart.cpp report/html_report.cpp report/markup.cpp ${tillsim_png}
                DEPENDS run scenario analytic timing vehicle soil plan field route core
                THIRD_PARTY fmt::fmt nlohmann_json::nlohmann_json ${tillsim_png_libs})
 tillsim_module(sweep SOURCES sweep/sweep.cpp sweep/part_files.cpp sweep/progress.cpp DEPENDS run scenario plan core

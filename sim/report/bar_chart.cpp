@@ -18,21 +18,6 @@ double tick_step(double top, int most) {
 
 }  // namespace
 
-std::string markup_escape(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 std::string stacked_bars_svg(const BarChart& c) {
   // Fixed pixel layout: the same chart for the same numbers, byte for byte.
   constexpr double kWidth = 960, kLeft = 150, kRight = 90, kTop = 64, kBar = 26, kGap = 12, kAxis = 48;

@@ -1,7 +1,7 @@
 #include "tillsim/report/field_map.hpp"
 
 #include "tillsim/plan/method.hpp"
-#include "tillsim/report/bar_chart.hpp"
+#include "tillsim/report/markup.hpp"
 #include "tillsim/plan/shape_areas.hpp"
 
 #include <algorithm>

@@ -1,5 +1,7 @@
 #include "tillsim/report/svg_plot.hpp"
 
+#include "tillsim/report/markup.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -65,16 +67,6 @@ std::vector<double> ticks(double lo, double hi, double step) {
   return out;
 }
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else out += c;
-  }
-  return out;
-}
 
 /// The document's opening, its white page and the title centred over the plot area.
 std::string open_svg(double width, double height, double title_x, const std::string& title) {
@@ -82,7 +74,7 @@ std::string open_svg(double width, double height, double title_x, const std::str
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
       "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"{0}\" height=\"{1}\" fill=\"white\"/>\n",
       width, height);
-  s += fmt::format("<text x=\"{}\" y=\"24\" text-anchor=\"middle\" font-size=\"14\">{}</text>\n", title_x, escape(title));
+  s += fmt::format("<text x=\"{}\" y=\"24\" text-anchor=\"middle\" font-size=\"14\">{}</text>\n", title_x, markup_escape(title));
   return s;
 }
 
@@ -91,9 +83,9 @@ std::string frame_and_axis_titles(double left, double top, double pw, double ph,
                                   const std::string& y_label) {
   std::string s =
       fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"black\"/>\n", left, top, pw, ph);
-  s += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", left + pw / 2, height - 16, escape(x_label));
+  s += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", left + pw / 2, height - 16, markup_escape(x_label));
   s += fmt::format("<text x=\"18\" y=\"{0}\" text-anchor=\"middle\" transform=\"rotate(-90 18 {0})\">{1}</text>\n",
-                   top + ph / 2, escape(y_label));
+                   top + ph / 2, markup_escape(y_label));
   return s;
 }
 
@@ -185,7 +177,7 @@ std::string render_heatmap_svg(const Heatmap& m) {
     s += fmt::format("<text class=\"z-tick\" x=\"{:.1f}\" y=\"{:.2f}\">{:g}</text>\n", bx + bw + 6, y + 4, z);
   }
   s += fmt::format("<text x=\"{0:.1f}\" y=\"{1}\" text-anchor=\"middle\" transform=\"rotate(-90 {0:.1f} {1})\">{2}</text>\n",
-                   bx + bw + 70, top + ph / 2, escape(m.z_label));
+                   bx + bw + 70, top + ph / 2, markup_escape(m.z_label));
   if (std::any_of(m.z.begin(), m.z.end(), [](double z) { return !std::isfinite(z); }))
     s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\">crossed cells: no value</text>\n", bx - 10, top + ph + 40);
   s += "</svg>\n";
@@ -247,7 +239,7 @@ std::string render_svg(const Plot& plot) {
   int row = 0;
   for (const auto& ser : plot.series) {
     const double ly = top + 10 + 18.0 * row, lx = left + pw + 16;
-    s += fmt::format("<g class=\"series\" data-name=\"{}\" clip-path=\"url(#plot-area)\">", escape(ser.name));
+    s += fmt::format("<g class=\"series\" data-name=\"{}\" clip-path=\"url(#plot-area)\">", markup_escape(ser.name));
     const bool line = ser.style == Series::Style::solid || ser.style == Series::Style::dashed || ser.style == Series::Style::solid_markers;
     const char* dash = ser.style == Series::Style::dashed ? " stroke-dasharray=\"6 4\"" : "";
     if (line) {
@@ -280,12 +272,12 @@ std::string render_svg(const Plot& plot) {
       s += fmt::format("<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\" stroke-width=\"1.8\"{}/>\n", lx,
                        ly, lx + 24, ly, ser.colour, dash);
     if (r > 0) s += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{}\" {}/>\n", lx + 12, ly, r, paint);
-    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n", lx + 30, ly + 4, escape(ser.name));
+    s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n", lx + 30, ly + 4, markup_escape(ser.name));
     ++row;
   }
   for (const auto& note : plot.notes) {
     s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\">{}</text>\n", left + pw + 16, top + 14 + 18.0 * row,
-                     escape(note));
+                     markup_escape(note));
     ++row;
   }
   s += "</svg>\n";

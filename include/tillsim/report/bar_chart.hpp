@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "tillsim/report/markup.hpp"
+
 namespace tillsim::report {
 
 struct BarChart {
@@ -21,8 +23,5 @@ struct BarChart {
 /// The chart as an SVG element (no XML declaration, so it can sit inline in HTML); each part of a
 /// bar is a <rect class="part"> with data-bar, data-part and data-value, and a <title> tooltip.
 [[nodiscard]] std::string stacked_bars_svg(const BarChart& chart);
-
-/// Text for XML and HTML: & < > " escaped.
-[[nodiscard]] std::string markup_escape(std::string_view text);
 
 }  // namespace tillsim::report
