@@ -27,7 +27,7 @@ struct Plot {
   /// the nearest nice ticks (not to 0 unless the data come near it). A chart with markers draws
   /// its range inset by a marker, so none on the range's ends is cut by the frame.
   std::optional<std::pair<double, double>> x_range, y_range;
-  std::vector<std::string> notes;                             ///< lines of text under the legend
+  std::vector<std::string> notes;  ///< lines of text under the legend
   bool equal_aspect = false;  ///< one unit is as long on both axes (drawings to scale)
 };
 
