@@ -82,7 +82,8 @@ TEST(PlotCli, TheShippedLOverWSweepByMethodIsOneLineOfNineteenPointsPerMethod) {
   ASSERT_EQ(tillsim("sweep " + std::string(TILLSIM_SOURCE_DIR) + "/scenarios/sweeps/ratio-methods.yaml -q --out " + csv.string()).rc, 0);
   const auto r = tillsim("plot " + csv.string() + " --x ratio --y total_s --by method --out " + svg.string());
   ASSERT_EQ(r.rc, 0) << r.err;
-  const auto series = svg_of(svg).select_nodes("//g[@class='series']");
+  const auto doc = svg_of(svg);  // kept: the node set points into it
+  const auto series = doc.select_nodes("//g[@class='series']");
   ASSERT_EQ(series.size(), 4u);
   for (const auto& s : series) EXPECT_EQ(s.node().select_nodes("circle").size(), 19u) << s.node().attribute("data-name").value();
 }
