@@ -88,7 +88,8 @@ class World:
         """Runs to the end (the GIL released)."""
     @property
     def now_s(self) -> float:
-        """The simulation clock, s."""
+        """The simulation clock, s. With plan.peripheral: best the world runs each method in
+        turn, and the clock starts again at 0 for each."""
     @property
     def done(self) -> bool: ...
     def result(self) -> Result:
