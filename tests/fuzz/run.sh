@@ -38,7 +38,7 @@ seconds="${2:?usage: run.sh BUILD_DIR SECONDS [OUT] [HARNESS...]}"
 out="${3:-$build/fuzz-run}"
 shift $(($# < 3 ? $# : 3))
 harnesses=("$@")
-[ ${#harnesses[@]} -gt 0 ] || harnesses=(scenario override sweep part sieve movement calibrate table1 boundary)
+[ ${#harnesses[@]} -gt 0 ] || harnesses=(scenario override sweep part sieve movement calibrate table1 boundary dict)
 mkdir -p "$out"
 out="$(cd "$out" && pwd)"
 rm -rf "$out/findings" "$out"/*.rc
