@@ -492,6 +492,7 @@ std::vector<Key> make_keys() {
   // entry, made when there is none.
   {
     Key count{"fleet.count", false, fmt::format("must be a whole number from 1 to {}, for a fleet of one entry", kMaxMachines), {}, {}};
+    count.type = Key::Type::integer;
     count.set = [](Scenario& s, std::string_view t) {
       const auto v = parse_int(t);
       if (!v || *v < 1 || *v > kMaxMachines || s.fleet.size() > 1) return false;

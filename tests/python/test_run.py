@@ -140,3 +140,15 @@ def test_the_gil_is_released_while_simulating():
     t.join()
     during = [x for x in ticks if started < x < ended]
     assert ended - started < 0.05 or len(during) >= 5
+
+
+def test_an_integer_key_takes_a_python_int_in_set_and_in_a_sweep():
+    # fleet.count is an integer key: 2 is taken as --set fleet.count=2 is, and 2.0 refused.
+    r = tillsim.run(tillsim.load_scenario("scenarios/paper/mixed.yaml", set={"fleet.count": 2}))
+    p = cli("run", "scenarios/paper/mixed.yaml", "--set", "fleet.count=2", "--summary-json", "-")
+    assert r.summary["total_s"] == json.loads(p.stdout)["total_s"]
+    with pytest.raises(ValueError, match="got the real number 2.0"):
+        tillsim.load_scenario("scenarios/paper/mixed.yaml", set={"fleet.count": 2.0})
+    rows = tillsim.sweep({"schema_version": 1, "scenario": "scenarios/paper/mixed.yaml", "axes": {"fleet.count": [1, 2]},
+                          "outputs": ["totals"]})
+    assert rows["fleet.count"].tolist() == [1, 2]
