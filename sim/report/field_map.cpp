@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 #include <tuple>
 #include <utility>
@@ -48,15 +49,7 @@ const char* colour_of(const route::Operation& op) {
       case turn::TurnType::hook_toward: return "#ee3377";
     }
   }
-  switch (op.kind) {
-    case OpKind::work: return kWork;
-    case OpKind::reverse: return "#661100";
-    case OpKind::corner: return "#0072b2";
-    case OpKind::arc: return "#009e73";
-    case OpKind::transfer: return "#888888";
-    case OpKind::turn: return "#444444";
-  }
-  return "#444444";
+  return kind_colour(op.kind);
 }
 
 // Forward segments drawn dotted, telling the hook toward from the pinks near it (u, fishtail).
@@ -229,6 +222,10 @@ std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, 
   const V start = ops.empty() ? V(0, 0) : ops.front().start;
   const double l = f.headland_m;
   const bool ring = r.plan.method && r.plan.method->inner_block() == plan::InnerBlock::inside_ring;
+  // A polygon's inner block, cut once for the map and its inset.
+  const auto areas = field::is_polygon(f)
+                         ? std::optional(plan::shape_areas(f, ring ? plan::InnerBlock::inside_ring : plan::InnerBlock::between_end_headlands))
+                         : std::nullopt;
 
   // The drawing, by a projection: the map, and the inset again at its own scale with the same
   // screen widths (not a scaled copy, whose lines and markers would swell with the zoom). `window`
@@ -236,10 +233,9 @@ std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, 
   auto draw = [&](const Proj& Q, const field::Rect* window) {
     std::string s;
     // Field, headlands (the two end bands and, for ring methods, the side bands), bunds.
-    if (field::is_polygon(f)) {
-      const auto areas = plan::shape_areas(f, ring ? plan::InnerBlock::inside_ring : plan::InnerBlock::between_end_headlands);
+    if (areas) {
       s += fmt::format("<path d=\"{}\" fill=\"#f3ead7\"/>\n", path_of(Q, f.framed_m));
-      for (const auto& part : areas.inner.polygons()) s += fmt::format("<path d=\"{}\" fill=\"#fbf8f0\"/>\n", path_of(Q, part.ring));
+      for (const auto& part : areas->inner.polygons()) s += fmt::format("<path d=\"{}\" fill=\"#fbf8f0\"/>\n", path_of(Q, part.ring));
       s += fmt::format("<path class=\"field\" d=\"{}\" fill=\"none\" stroke=\"#5a3d1e\" stroke-width=\"2\"/>\n", path_of(Q, f.framed_m));
     } else {
       const double ix0 = ring ? l : 0, ix1 = ring ? f.width_m - l : f.width_m;
@@ -485,6 +481,18 @@ std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, 
                      "<rect width=\"{0:.0f}\" height=\"{1:.0f}\" fill=\"white\"/>\n",
                      W, H) +
          s;
+}
+
+const char* kind_colour(OpKind kind) {
+  switch (kind) {
+    case OpKind::work: return kWork;
+    case OpKind::reverse: return "#661100";
+    case OpKind::corner: return "#0072b2";
+    case OpKind::arc: return "#009e73";
+    case OpKind::transfer: return "#888888";
+    case OpKind::turn: return "#444444";
+  }
+  return "#444444";
 }
 
 }  // namespace tillsim::report

@@ -12,6 +12,7 @@
 
 #include "tillsim/core/version.hpp"
 #include "tillsim/report/bar_chart.hpp"
+#include "tillsim/report/field_map.hpp"
 #include "tillsim/scenario/echo.hpp"
 #include "tillsim/scenario/load.hpp"
 
@@ -21,8 +22,6 @@ namespace {
 using route::OpKind;
 const auto esc = markup_escape;
 
-/// The breakdown's colours, the field map's where they read well as bars (its turns are black).
-constexpr std::array<const char*, route::kOpKinds> kKindColour{"#6b8e23", "#d95f02", "#c0392b", "#2c7fb8", "#006d2c", "#999999"};
 
 constexpr const char* kStyle = R"(body { font-family: system-ui, "DejaVu Sans", sans-serif; color: #222; background: #fafaf7;
   max-width: 1100px; margin: 0 auto; padding: 16px 24px; line-height: 1.45; }
@@ -58,7 +57,7 @@ std::string heads(std::initializer_list<std::string_view> names) {
   return s + "</tr>\n";
 }
 std::string section(std::string_view id, std::string_view heading, std::string_view explain) {
-  // Prefixed: the map's own ids (its inset's <use href="#map">) must stay the only ones of their name.
+  // Prefixed: the inline map's own ids (its group "map", its clip paths) must stay the only ones of their name.
   return fmt::format("<section id=\"report-{}\">\n<h2>{}</h2>\n<p class=\"explain\">{}</p>\n", id, esc(heading), esc(explain));
 }
 /// "+1.90 %": the run against a closed form, as the text summary gives it.
@@ -205,7 +204,7 @@ std::string chart_section(const run::RunResult& r) {
   all.value_label = fleet ? "machine time (s)" : "time (s)";
   for (int k = 0; k < route::kOpKinds; ++k) {
     all.parts.emplace_back(route::name(static_cast<OpKind>(k)));
-    all.colours.emplace_back(kKindColour[k]);
+    all.colours.emplace_back(kind_colour(static_cast<OpKind>(k)));  // as the map colours them
   }
   for (std::size_t i = 0; i < r.methods.size(); ++i) {
     const auto& m = r.methods[i];
@@ -220,14 +219,12 @@ std::string chart_section(const run::RunResult& r) {
          "</div>\n</section>\n";
 }
 
-std::string map_section(const run::RunResult& r, std::string_view map_svg) {
+std::string map_section(const scenario::Scenario& s, const run::RunResult& r, std::string_view title) {
   std::string h = section("map", "Field map",
                           fmt::format("The {} plan as driven: every pass and manoeuvre along its path, coloured by kind and turn "
                                       "type, reverse segments dashed; crosses mark operations that leave the field.",
                                       r.result().plan.method_name()));
-  // Inline in HTML an SVG takes no XML prologue.
-  const auto at = map_svg.find("<svg");
-  return h + "<div class=\"figure map\">\n" + std::string(at == std::string_view::npos ? map_svg : map_svg.substr(at)) + "</div>\n</section>\n";
+  return h + "<div class=\"figure map\">\n" + map_svg(s, r.result(), std::string(title)) + "</div>\n</section>\n";
 }
 
 std::string shape_section(const scenario::Scenario& s, const run::RunResult& r) {
@@ -297,8 +294,7 @@ std::string replications_section(const scenario::Scenario& s, const run::RunResu
 
 }  // namespace
 
-std::string html_report(const scenario::Scenario& s, const run::RunResult& r, const Provenance& p, std::string_view title,
-                        std::string_view map_svg) {
+std::string html_report(const scenario::Scenario& s, const run::RunResult& r, const Provenance& p, std::string_view title) {
   const auto& m = r.result();
   const bool shape = !s.field.boundary_m.empty() || field::is_polygon(s.field);
   std::string h = fmt::format("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
@@ -314,7 +310,7 @@ std::string html_report(const scenario::Scenario& s, const run::RunResult& r, co
   h += fmt::format("<p class=\"headline\">{}method {}: total {} s ({}); field efficiency {:.3f}</p>\n",
                    s.plan.peripheral == plan::kBest ? "fastest " : "", esc(m.plan.method_name()), num(m.total_s),
                    hours_text(m.total_s, m.area.field_m2), m.field_efficiency());
-  h += scenario_section(s, r) + methods_section(s, r) + chart_section(r) + map_section(r, map_svg);
+  h += scenario_section(s, r) + methods_section(s, r) + chart_section(r) + map_section(s, r, title);
   if (shape) h += shape_section(s, r);
   if (!m.agents.empty()) h += fleet_section(m);
   if (m.replications) h += replications_section(s, r);

@@ -60,7 +60,8 @@ void expect_self_contained(const std::string& html) {
   EXPECT_FALSE(std::regex_search(html, std::regex(R"re((src|href)\s*=\s*["']?\s*(https?:)?//)re", std::regex::icase)));
   EXPECT_FALSE(std::regex_search(html, std::regex(R"(url\(\s*["']?https?:)", std::regex::icase)));
   EXPECT_NE(html.find("</html>\n"), std::string::npos);
-  // Every id once: the map's inset draws <use href="#map">, which a second "map" would capture.
+  // Every id once: the map's ids (its group "map", the clip paths its inset and plot refer to) are
+  // the page's too, and a second of a name would capture the reference.
   std::map<std::string, int> ids;
   const std::regex id(R"re(\sid="([^"]*)")re");
   for (std::sregex_iterator it(html.begin(), html.end(), id), end; it != end; ++it) EXPECT_EQ(++ids[(*it)[1]], 1) << (*it)[1];

@@ -28,8 +28,7 @@ int report_command(const ReportOptions& o) {
   const scenario::Scenario& s = prepared.scenario;
   const run::RunResult result = run::simulate(s, {.jobs = o.jobs});
   const std::string title = report::title(s, o.scenario_path);
-  const std::string page = report::html_report(s, result, {o.scenario_path, prepared.hash}, title,
-                                               report::map_svg(s, result.result(), title));
+  const std::string page = report::html_report(s, result, {o.scenario_path, prepared.hash}, title);
   core::write_file_atomically(o.out_path, page);
   fmt::print("{}wrote {}\n", report::summary_text(s, result, title), o.out_path);
   // Written either way, as run's outputs are: the page shows where the footprint leaves the field.

@@ -23,4 +23,8 @@ namespace tillsim::report {
 [[nodiscard]] std::string field_map_svg(const field::FieldDef& field, const run::MethodResult& r,
                                         const vehicle::Footprint& fp, const vehicle::Reach& reach, const std::string& title);
 
+/// The map's colour of a kind of operation (a turn of no known type: its turns take their type's),
+/// so that every picture of a run colours a kind alike.
+[[nodiscard]] const char* kind_colour(route::OpKind kind);
+
 }  // namespace tillsim::report

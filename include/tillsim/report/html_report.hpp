@@ -13,8 +13,8 @@
 
 namespace tillsim::report {
 
-/// The page, headed by `title`; `map_svg` is the field map of the chosen method (report::map_svg).
+/// The page, headed by `title`, with the chosen method's field map (report::map_svg).
 [[nodiscard]] std::string html_report(const scenario::Scenario& s, const run::RunResult& r, const Provenance& p,
-                                      std::string_view title, std::string_view map_svg);
+                                      std::string_view title);
 
 }  // namespace tillsim::report
