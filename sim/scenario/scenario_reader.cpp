@@ -160,7 +160,8 @@ class FileReader {
         if (!seen.insert(name).second) {
           add(e.key.mark, path, fmt::format("duplicate key '{}'", shown(name)));
         } else if (name == "count") {
-          const bool integer = e.value.type == Node::Type::text || e.value.type == Node::Type::integer;
+          // Its type as fleet.count's (an integer); its range and message are an entry's own.
+          const bool integer = !wrong_type(*Schema::get().leaf("fleet.count"), e.value);
           const auto v = e.value.is_scalar() && integer ? parse_int(e.value.scalar) : std::nullopt;
           if (!v || *v < 1 || *v > kMaxMachines)
             add(e.key.mark, path, fmt::format("must be a whole number from 1 to {} (got {})", kMaxMachines, describe(e.value)));
@@ -222,14 +223,13 @@ class FileReader {
       const Node& item = seq.items[i];
       const std::string at_path = fmt::format("{}[{}]", path, i);
       marks_.emplace(at_path, item.mark);
-      const bool pair = item.is_sequence() && item.items.size() == 2 && item.items[0].is_scalar() && item.items[1].is_scalar() &&
-                        parse_number(item.items[0].scalar) && parse_number(item.items[1].scalar);
-      if (!pair) {
+      const auto point = point_text(item);
+      if (!point) {
         add(item.mark, at_path, fmt::format("must be a point [x, y] of two numbers (got {})", describe(item)));
         good = false;
         continue;
       }
-      text += fmt::format("{}{} {}", text.empty() ? "" : ", ", item.items[0].scalar, item.items[1].scalar);
+      text += (text.empty() ? "" : ", ") + *point;
     }
     if (good && !k.set(scenario_, text)) add(marks_.at(path), path, rejection(k, fmt::format("{} points", seq.items.size())));
   }
@@ -394,9 +394,9 @@ Override make_override(const std::string& key_path, const Node& value) {
     text = value.scalar;
   } else if (value.is_sequence() && k && k->points) {
     for (const Node& p : value.items) {
-      if (!p.is_sequence() || p.items.size() != 2 || !p.items[0].is_scalar() || !p.items[1].is_scalar())
-        throw refuse(fmt::format("must be a point [x, y] of two numbers (got {})", describe(p)));
-      text += fmt::format("{}{} {}", text.empty() ? "" : ", ", p.items[0].scalar, p.items[1].scalar);
+      const auto point = point_text(p);
+      if (!point) throw refuse(fmt::format("must be a point [x, y] of two numbers (got {})", describe(p)));
+      text += (text.empty() ? "" : ", ") + *point;
     }
   } else if (value.is_sequence()) {
     const auto t = joined(value);

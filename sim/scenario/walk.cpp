@@ -27,6 +27,13 @@ std::string describe(const Node& n) {
   }
 }
 
+std::optional<std::string> point_text(const Node& item) {
+  const bool pair = item.is_sequence() && item.items.size() == 2 && item.items[0].is_scalar() && item.items[1].is_scalar() &&
+                    parse_number(item.items[0].scalar) && parse_number(item.items[1].scalar);
+  if (!pair) return std::nullopt;
+  return item.items[0].scalar + " " + item.items[1].scalar;
+}
+
 namespace {
 /// Whether a typed scalar may stand for one value of type `want`.
 bool fits(Key::Type want, const Node& n) {

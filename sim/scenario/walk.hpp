@@ -31,6 +31,10 @@ using Pos = Mark;
 /// A list key's rejected sequence in "(got ...)".
 [[nodiscard]] std::string list_shown(const std::optional<std::string>& joined_text);
 
+/// A point [x, y] of a point list as the key's text reads it, "x y"; nothing when the item is not
+/// a sequence of two numbers.
+[[nodiscard]] std::optional<std::string> point_text(const Node& item);
+
 struct Key;
 /// A typed front end's value that is not of the key's type (a string for a number, a real for an
 /// integer, a string for a list): the key's rule and what was given; nothing for YAML's untyped

@@ -2,6 +2,7 @@
 // and headland searches, for notebooks and scripts. It binds the library, not the command line;
 // what it returns equals what the command line writes (summary.json, events.csv, the sweep CSV).
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -40,7 +41,9 @@ struct PyScenario {
   std::string source;
 };
 
-py::object input_error_type;  // tillsim.InputError, made in the module's init
+// tillsim.InputError, made in the module's init. A raw reference, never released: a py::object at
+// namespace scope would be released by C++'s exit after the interpreter is gone.
+PyObject* input_error_type = nullptr;
 
 /// Raises tillsim.InputError for a file's problems: the first's place and key as attributes, every
 /// problem (file, line, column, key, message) in .problems, the CLI's lines as its text.
@@ -53,13 +56,13 @@ py::object input_error_type;  // tillsim.InputError, made in the module's init
     problems.append(py::dict("file"_a = d.file, "line"_a = line, "column"_a = col, "key"_a = d.key, "message"_a = d.message));
     text += (text.empty() ? "" : "\n") + d.str();
   }
-  py::object err = input_error_type(text);
+  py::object err = py::reinterpret_borrow<py::object>(input_error_type)(text);
   const py::dict first = problems.empty() ? py::dict("file"_a = "", "line"_a = py::none(), "column"_a = py::none(), "key"_a = "",
                                                      "message"_a = text)
                                           : py::dict(problems[0]);
   for (const char* a : {"file", "line", "column", "key", "message"}) err.attr(a) = first[a];
   err.attr("problems") = problems;
-  PyErr_SetObject(input_error_type.ptr(), err.ptr());
+  PyErr_SetObject(input_error_type, err.ptr());
   throw py::error_already_set();
 }
 
@@ -116,10 +119,12 @@ PyScenario scenario_from_dict(const py::dict& d, const py::object& set, const st
 
 py::module_ numpy() { return py::module_::import("numpy"); }
 
-/// Fixed-width unicode of the longest string (NumPy's "U" wants a width ≥ 1).
+/// Fixed-width unicode of the longest string in characters (NumPy's "U" wants a width ≥ 1); the
+/// texts are UTF-8, so a character is every byte but a continuation byte.
 std::string unicode_dtype(const std::vector<std::string>& v) {
   std::size_t n = 1;
-  for (const auto& s : v) n = std::max(n, py::str(s).attr("__len__")().cast<std::size_t>());
+  for (const auto& s : v)
+    n = std::max(n, static_cast<std::size_t>(std::count_if(s.begin(), s.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; })));
   return fmt::format("U{}", n);
 }
 
@@ -408,13 +413,14 @@ PYBIND11_MODULE(tillsim, m) {
   m.doc() = "tillsim: a discrete-event simulator of tractor tillage (the plowing-time model of Ong & Lee, and more)";
   m.attr("__version__") = std::string(core::version());
 
-  input_error_type = py::reinterpret_steal<py::object>(PyErr_NewExceptionWithDoc(
+  input_error_type = PyErr_NewExceptionWithDoc(
       "tillsim.InputError",
       "Every problem of a scenario or sweep at once. Attributes of the first problem: file, line, column (None when "
       "unknown, as for a dict), key (the dotted key, '' when it is not one key's), message; every problem as a dict in "
       "problems.",
-      PyExc_ValueError, nullptr));
-  m.attr("InputError") = input_error_type;
+      PyExc_ValueError, nullptr);
+  if (!input_error_type) throw py::error_already_set();
+  m.attr("InputError") = py::reinterpret_borrow<py::object>(input_error_type);
 
   py::class_<PyScenario>(m, "Scenario", "A scenario as loaded and checked: the field, the machine, the plan and the time model.")
       .def_property_readonly("source", [](const PyScenario& s) { return s.source; }, "The file it was read from, or the dict's name")

@@ -6,6 +6,7 @@ add_library(tillsim_cli
   cli_support.cpp
   cmd_closed_form.cpp
   cmd_run.cpp
+  run_support.cpp
   cmd_report.cpp
   cmd_turn.cpp
   cmd_calibrate.cpp
