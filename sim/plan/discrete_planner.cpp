@@ -17,15 +17,11 @@ using Eigen::Vector2d;
 using route::Part;
 constexpr double kHalfPi = std::numbers::pi / 2;
 
-class DiscretePlanner final : public PlannerBase {
+class DiscretePlanner final : public RectanglePlanner {
  public:
-  using PlannerBase::PlannerBase;
+  using RectanglePlanner::RectanglePlanner;
 
-  void inner_block(const field::Rect& area) override {
-    pass_block({area, true, n_, n_ * b_, Part::inner, 1});
-    plan_.inner_passes = strips(area.width());
-  }
-
+ protected:
   void pass_block(const PassBlock& blk) override {
     const field::Rect& block = blk.area;
     const bool along_y = blk.along_y;

@@ -23,15 +23,14 @@ std::array<std::pair<double, double>, 3> gauss3(double a, double b) {
   return {{{m - h * s, h * 5.0 / 9.0}, {m, h * 8.0 / 9.0}, {m + h * s, h * 5.0 / 9.0}}};
 }
 
-class FractionalPlanner final : public PlannerBase {
+class FractionalPlanner final : public RectanglePlanner {
  public:
   FractionalPlanner(const PlanInput& in, Plan& plan, const timing::TimeModel& model, const InnerPattern& pattern)
-      : PlannerBase(in, plan, model, pattern) {
+      : RectanglePlanner(in, plan, model, pattern) {
     joined_ = false;
   }
 
-  void inner_block(const field::Rect& area) override { pass_block({area, true, n_, n_ * b_, Part::inner, 1}); }
-
+ protected:
   void pass_block(const PassBlock& blk) override {
     const field::Rect& block = blk.area;
     const double across = blk.along_y ? block.width() : block.height();

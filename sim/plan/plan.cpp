@@ -99,17 +99,16 @@ Outcome build_plan(const PlanInput& in, const PeripheralMethod& method, const ti
   plan.accounting = in.accounting;
   plan.field_area_m2 = field::area_m2(in.field);
   plan.passes_per_section = passes_per_section(in);
-  if (field::is_polygon(in.field)) {
-    if (auto why = detail::plan_shape(in, plan, model, *pattern, method)) {
-      out.why = std::move(*why);
-      return out;
-    }
-  } else try {
-    const auto planner = detail::make_planner(use, plan, model, *pattern);
+  if (field::is_polygon(in.field) && in.accounting != Accounting::discrete) {
+    out.why = {Subject::of(&field::FieldDef::shape),
+               "fractional accounting counts the closed form's rectangle; a field of another shape is planned "
+               "with discrete accounting"};
+    return out;
+  }
+  try {
+    const auto planner = detail::make_planner(use, plan, model, *pattern, method);
     if (mirror) planner->plan_mirrored();
-    const double W = in.field.width_m, L = in.field.length_m, l = in.field.headland_m;
-    const bool ring = method.inner_block() == InnerBlock::inside_ring;
-    planner->inner_block(ring ? field::Rect{l, l, W - l, L - l} : field::Rect{0, l, W, L - l});
+    planner->inner_block(method.inner_block());
     method.plan_periphery(*planner);
     planner->finish();
   } catch (const detail::PlanStop& stop) {

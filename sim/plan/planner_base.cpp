@@ -460,8 +460,12 @@ std::unique_ptr<PlannerBase> make_discrete_planner(const PlanInput& in, Plan& pl
 std::unique_ptr<PlannerBase> make_fractional_planner(const PlanInput& in, Plan& plan, const timing::TimeModel& model,
                                                      const InnerPattern& pattern);
 
+std::unique_ptr<PlannerBase> make_region_planner(const PlanInput& in, Plan& plan, const timing::TimeModel& model,
+                                                 const InnerPattern& pattern, const PeripheralMethod& method);
+
 std::unique_ptr<PlannerBase> make_planner(const PlanInput& in, Plan& plan, const timing::TimeModel& model,
-                                          const InnerPattern& pattern) {
+                                          const InnerPattern& pattern, const PeripheralMethod& method) {
+  if (field::is_polygon(in.field)) return make_region_planner(in, plan, model, pattern, method);
   return in.accounting == Accounting::fractional ? make_fractional_planner(in, plan, model, pattern)
                                                  : make_discrete_planner(in, plan, model, pattern);
 }

@@ -28,16 +28,79 @@ struct PlanStop {
   Infeasible why;
 };
 
+/// Parallel passes across a rectangle with a turn between consecutive ones, in lands.
+struct PassBlock {
+  field::Rect area;
+  bool along_y = true;        ///< passes parallel to y (across x), else parallel to x
+  int passes_per_land = 1;    ///< discrete: whole passes in a land
+  double land_m = 0.0;        ///< fractional: the width of a land, whose turns are priced on average
+  route::Part part = route::Part::inner;
+  int first_section = 1;      ///< the first land's number; the next ones count up
+  /// Every pass is in section `first_section` (a headland's number), rather than numbered by land
+  /// (where a fractional plan's one row, standing for all lands, is in none: 0).
+  bool one_section = false;
+};
+
+/// Where a run starts, and the way it faces.
+struct Placement {
+  Eigen::Vector2d at{0, 0};
+  double heading_rad = 0.0;
+};
+
+/// A band of strips of the implement's width, stacked from an edge, each worked by a reverse run at
+/// every placement (the same strip of each), the strips' centres offset along `stack`.
+struct ReverseStrips {
+  std::vector<Placement> places;
+  Eigen::Vector2d stack{0, 1};  ///< unit vector: the way the strips stack from the band's edge
+  double band_m = 0.0;          ///< the band's width across the strips
+  double run_m = 0.0;           ///< each run's length
+  route::Part part = route::Part::headland_corner;
+  int section = 0;
+  std::string gap_what;         ///< names the band when whole strips leave part of it unplowed
+  std::size_t representative = 0;  ///< the placement where one run stands for them all (fractional)
+};
+
+/// `count` reverse runs side by side, the implement's width apart, centred on a placement
+/// (discrete: ⌈count⌉ whole runs; fractional: count).
+struct CentredRuns {
+  Placement centre;
+  double count = 0.0;
+  double run_m = 0.0;
+  route::Part part = route::Part::ring_corner;
+  int section = 0;
+};
+
+/// One piece of a ring lap: a working straight, or a working arc of `radius_m` turning left.
+struct RingPiece {
+  bool arc = false;
+  Eigen::Vector2d from{0, 0}, to{0, 0};
+  double heading_rad = 0.0;  ///< an arc's heading at `from` (a straight's is from → to)
+  double radius_m = 0.0;
+};
+
+/// Laps of a band around the field from the outside in, each lap's pieces at distance d from the
+/// bunds; consecutive straights joined by corner manoeuvres when `corner_reverse_m` is given
+/// (discrete: one between each two runs; fractional: one per run, the closed form's count).
+struct Ring {
+  double band_m = 0.0;
+  double gap_along_m = 0.0;   ///< the ring's length, for the area whole laps leave unplowed
+  std::string gap_what;
+  /// Fills `pieces` with one lap's pieces at distance d (the vector is reused from lap to lap).
+  std::function<void(double d, std::vector<RingPiece>& pieces)> lap;
+  std::function<double(double d)> corner_reverse_m;  ///< empty: pieces join without corners
+};
+
 class PlannerBase : public Planner {
  public:
   PlannerBase(const PlanInput& in, Plan& plan, const timing::TimeModel& model, const InnerPattern& pattern);
 
-  /// The inner block: `area` in lands of n = round(w/b) passes (plan.section_m).
-  virtual void inner_block(const field::Rect& area) = 0;
+  /// The inner block, in lands of n = round(w/b) passes (plan.section_m): between the end headlands,
+  /// or inside the ring.
+  virtual void inner_block(InnerBlock where) = 0;
   [[nodiscard]] bool model_prices_paths() const override { return model_.needs_paths(); }
   [[nodiscard]] std::string_view model_name() const override { return model_.name(); }
   /// Emits the area notes of placing the machine (called once the method is planned).
-  void finish();
+  virtual void finish();
   /// The plan is of the machine's mirror image, to be mirrored back: the notes name its sides as
   /// the real machine has them.
   void plan_mirrored() { mirrored_ = true; }
@@ -226,12 +289,36 @@ inline double PlannerBase::strip_centre(int j, double extent) const {
   return lo + std::min(b_, std::max(0.0, extent - lo)) / 2;
 }
 
-/// Plans a field that is not a rectangle (field::is_polygon) into `plan`; why not, if it cannot.
-[[nodiscard]] std::optional<Infeasible> plan_shape(const PlanInput& in, Plan& plan, const timing::TimeModel& model,
-                                                   const InnerPattern& pattern, const PeripheralMethod& method);
+/// The requests of a method on the rectangle W × L, in the closed form of its geometry: each is
+/// the rectangle's blocks of passes, reverse strips and rings, which the discrete planner works as
+/// a tractor drives and the fractional one counts as the paper does.
+class RectanglePlanner : public PlannerBase {
+ public:
+  using PlannerBase::PlannerBase;
+  void inner_block(InnerBlock where) override;
+  [[nodiscard]] std::size_t end_bands() const override { return 2; }
+  [[nodiscard]] BandMiddle band_middle(std::size_t k, double corner_m) const override;
+  void band_strips(std::size_t k, double corner_m, int section) override;
+  void band_reverse_runs(std::size_t k, double corner_m, route::Part part, int section) override;
+  void ring_with_corners(const std::function<double(double d)>& corner_reverse_m) override;
+  void ring_with_arcs(double arc_radius_m, const std::function<double(double d)>& corner_reverse_m) override;
 
-/// The planner of the plan's accounting.
+ protected:
+  [[nodiscard]] double width_m() const { return in_.field.width_m; }
+  [[nodiscard]] double length_m() const { return in_.field.length_m; }
+  virtual void pass_block(const PassBlock& b) = 0;
+  virtual void reverse_strips(const ReverseStrips& r) = 0;
+  /// Returns the number of runs planned (whole when discrete).
+  virtual double centred_runs(const CentredRuns& r) = 0;
+  /// Returns the area the laps leave unplowed (noted in the plan).
+  virtual double ring(const Ring& r) = 0;
+  /// The distance from the bunds of the innermost lap of a band `band_m` wide.
+  [[nodiscard]] virtual double innermost_lap_m(double band_m) const = 0;
+};
+
+/// The planner of the field and the plan's accounting: the rectangle's (discrete or fractional),
+/// or the region planner of a field of any other shape (discrete).
 [[nodiscard]] std::unique_ptr<PlannerBase> make_planner(const PlanInput& in, Plan& plan, const timing::TimeModel& model,
-                                                        const InnerPattern& pattern);
+                                                        const InnerPattern& pattern, const PeripheralMethod& method);
 
 }  // namespace tillsim::plan::detail

@@ -90,11 +90,6 @@ Registry<InnerPattern>& pattern_registry() {
 
 }  // namespace
 
-void PeripheralMethod::plan_shape_periphery(ShapePlanner& p) const {
-  p.refuse(core::Subject::of(&PlanDef::peripheral),
-           fmt::format("the {} method is not built yet for fields that are not rectangles", name()));
-}
-
 std::vector<const PeripheralMethod*> methods() { return method_registry().all(); }
 const PeripheralMethod* find_method(std::string_view name) { return method_registry().find(name); }
 void register_method(std::unique_ptr<PeripheralMethod> method) { method_registry().add(std::move(method)); }

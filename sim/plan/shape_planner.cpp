@@ -113,7 +113,7 @@ std::vector<std::pair<double, double>> common(const std::vector<std::pair<double
   return out;
 }
 
-class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
+class ShapePlannerImpl final : public PlannerBase {
  public:
   ShapePlannerImpl(const PlanInput& in, Plan& plan, const timing::TimeModel& model, const InnerPattern& pattern,
                    const PeripheralMethod& method)
@@ -123,18 +123,16 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
     place_by_reach_alone();
   }
 
-  // The rectangle's requests have no meaning here: a method asks them of a rectangle only.
-  void inner_block(const field::Rect&) override { not_a_rectangle(); }
-  void pass_block(const PassBlock&) override { not_a_rectangle(); }
-  void reverse_strips(const ReverseStrips&) override { not_a_rectangle(); }
-  double centred_runs(const CentredRuns&) override { not_a_rectangle(); }
-  double ring(const Ring&) override { not_a_rectangle(); }
-  double innermost_lap_m(double) const override { not_a_rectangle(); }
-
-  [[nodiscard]] const PlanInput& shape_input() const override { return in_; }
+  void inner_block(InnerBlock) override { shape_inner_block(); }
+  void finish() override {
+    PlannerBase::finish();
+    if (in_.coverage) shape_finish();
+  }
   [[nodiscard]] std::size_t end_bands() const override { return areas_.bands.size(); }
-  [[noreturn]] void refuse(core::Subject subject, std::string reason) const override { infeasible(subject, std::move(reason)); }
-  [[nodiscard]] Planner& as_planner() override { return *this; }
+  [[nodiscard]] BandMiddle band_middle(std::size_t, double) const override {
+    infeasible(core::Subject::of(&PlanDef::mixed_headland_strips),
+               "is 1, the paper's accounting of its rectangle; a field of another shape is worked whole (2)");
+  }
 
   /// The inner area in cells of lands.
   void shape_inner_block() {
@@ -410,9 +408,6 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
   /// is lifted with the implement's front on its end. Shorter ones are left (the area notes say so).
   [[nodiscard]] double shortest_m() const { return std::max(1e-6, reach_.implement_rear_m - reach_.implement_front_m); }
 
-  [[noreturn]] void not_a_rectangle() const {
-    infeasible(core::Subject::of(&PlanDef::peripheral), "the method asked for a rectangle's operations on a field of another shape");
-  }
 
   /// Whether a turn from piece a to the next line's piece b, at either end, is one a driver makes:
   /// neither end more than 2·field.headland_m beyond the other along the passes (further, the
@@ -491,23 +486,9 @@ class ShapePlannerImpl final : public PlannerBase, public ShapePlanner {
 
 }  // namespace
 
-std::optional<Infeasible> plan_shape(const PlanInput& in, Plan& plan, const timing::TimeModel& model, const InnerPattern& pattern,
-                                     const PeripheralMethod& method) {
-  if (in.accounting != Accounting::discrete)
-    return Infeasible{core::Subject::of(&field::FieldDef::shape),
-                      "fractional accounting counts the closed form's rectangle; a field of another shape is planned "
-                      "with discrete accounting"};
-  try {
-    ShapePlannerImpl p(in, plan, model, pattern, method);
-    p.shape_inner_block();
-    method.plan_shape_periphery(p);
-    if (in.coverage) p.shape_finish();
-  } catch (const PlanStop& stop) {
-    return stop.why;
-  } catch (const std::runtime_error& e) {
-    return Infeasible{core::Subject::of(&field::FieldDef::boundary_m), e.what()};
-  }
-  return std::nullopt;
+std::unique_ptr<PlannerBase> make_region_planner(const PlanInput& in, Plan& plan, const timing::TimeModel& model,
+                                                 const InnerPattern& pattern, const PeripheralMethod& method) {
+  return std::make_unique<ShapePlannerImpl>(in, plan, model, pattern, method);
 }
 
 }  // namespace detail

@@ -15,7 +15,6 @@
 namespace tillsim::plan {
 
 class Planner;
-class ShapePlanner;
 
 /// Where the inner block lies: between the headlands at the two ends of the passes (the headland
 /// methods work the full width there), or inside a ring of headland all round (the ring methods).
@@ -28,12 +27,10 @@ class PeripheralMethod {
   /// The scenario name (plan.peripheral), also the sweep's column prefix: letters, digits and '_'.
   [[nodiscard]] virtual std::string_view name() const = 0;
   [[nodiscard]] virtual InnerBlock inner_block() const = 0;
-  /// Works the periphery: asks the planner for blocks of passes, reverse runs and rings, which it
-  /// turns into operations under the plan's accounting. May call Planner::infeasible.
+  /// Works the periphery of a field of any shape: asks the planner for its end headlands' strips and
+  /// reverse runs, or rings of laps, which it turns into operations under the plan's accounting.
+  /// May call Planner::infeasible.
   virtual void plan_periphery(Planner& p) const = 0;
-  /// Works the periphery of a field that is not a rectangle. The default refuses: the method is
-  /// not built for such fields.
-  virtual void plan_shape_periphery(ShapePlanner& p) const;
 };
 
 /// One order of the passes of a block worked in lands.

@@ -27,10 +27,7 @@ class EndLands final : public plan::PeripheralMethod {
   std::string_view name() const override { return "end_lands"; }
   plan::InnerBlock inner_block() const override { return plan::InnerBlock::between_end_headlands; }
   void plan_periphery(plan::Planner& p) const override {
-    const double W = p.width_m(), L = p.length_m(), l = p.headland_m();
-    for (int h = 0; h < 2; ++h)
-      p.pass_block({h == 0 ? field::Rect{0, 0, W, l} : field::Rect{0, L - l, W, L}, false, p.strips(l), l,
-                    route::Part::headland_strip, h + 1, true});
+    for (std::size_t k = 0; k < p.end_bands(); ++k) p.band_strips(k, 0.0, static_cast<int>(k) + 1);
   }
 };
 
