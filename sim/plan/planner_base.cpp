@@ -117,6 +117,7 @@ PlannerBase::PlannerBase(const PlanInput& in, Plan& plan, const timing::TimeMode
 
 
 double PlannerBase::to_bund(Vector2d p, Vector2d d) const {
+  if (poly_) return poly_->to_bund(p, d);
   double t = std::numeric_limits<double>::infinity();
   const double W = in_.field.width_m, L = in_.field.length_m;
   if (d.x() > 1e-12) t = std::min(t, (W - p.x()) / d.x());
@@ -133,13 +134,14 @@ PlannerBase::Driven PlannerBase::place(Vector2d from, Vector2d to, double h, dou
   // wider still when it turns at the pass's end, so the cut moves in until the machine keeps the
   // margin (a field too narrow for it either way stays put, and the clearance check says so). A
   // diagonal run is not moved: the stops ahead and behind keep it inside.
-  if (!bunds_known_) {
-    const Vector2d axle = -reach_.cut_offset_m * right;
-    return {{from + reach_.implement_rear_m * u + axle, h}, {to + reach_.implement_front_m * u + axle, h}};
-  }
   double shift = 0.0;  // of the cut, to the right
-  if (std::abs(u.x()) < 1e-9 || std::abs(u.y()) < 1e-9) {  // along a bund: the same distances at both ends
-    const double d_right = to_bund(from, right), d_left = to_bund(from, -right);
+  if (poly_ || std::abs(u.x()) < 1e-9 || std::abs(u.y()) < 1e-9) {  // along a rectangle's bund: the same distances at both ends
+    double d_right = to_bund(from, right), d_left = to_bund(from, -right);
+    if (poly_)  // the nearest bund beside the pass anywhere along it
+      for (int i = 1, n = std::max(1, static_cast<int>(len / 2.0)); i <= n; ++i) {
+        const Vector2d q = from + (to - from) * (static_cast<double>(i) / n);
+        d_right = std::min(d_right, to_bund(q, right)), d_left = std::min(d_left, to_bund(q, -right));
+      }
     const double need_r = room_m(true), need_l = room_m(false);
     if (d_right < need_r - 1e-12 && d_left - (need_r - d_right) >= need_l - 1e-12) shift = -(need_r - d_right);
     else if (d_left < need_l - 1e-12 && d_right - (need_l - d_left) >= need_r - 1e-12) shift = need_l - d_left;
@@ -156,12 +158,20 @@ PlannerBase::Driven PlannerBase::place(Vector2d from, Vector2d to, double h, dou
   // driven, so the nearest allowed stops are found exactly.
   const Vector2d axle = -reach_.cut_offset_m * right;  // from the cut's centre to the axle
   const double W = in_.field.width_m, L = in_.field.length_m, m = margin_m_;
-  const std::array<std::pair<Vector2d, double>, 4> bunds{{{{-1, 0}, -m}, {{1, 0}, W - m}, {{0, -1}, -m}, {{0, 1}, L - m}}};
+  std::array<std::pair<Vector2d, double>, 4> bunds{{{{-1, 0}, -m}, {{1, 0}, W - m}, {{0, -1}, -m}, {{0, 1}, L - m}}};
+  if (poly_) {
+    // The bunds a polygon has ahead of the pass's end and behind its start, each the line of the
+    // edge the pass's line meets (none beside: the shift keeps those).
+    bunds = {{{{0, 0}, 0}, {{0, 0}, 0}, {{0, 0}, 0}, {{0, 0}, 0}}};
+    Vector2d n, at;
+    if (poly_->bund_ahead(to, u, &n, &at)) bunds[0] = {n, n.dot(at) - m};
+    if (poly_->bund_ahead(from, -u, &n, &at)) bunds[1] = {n, n.dot(at) - m};
+  }
   double end_m = reach_.implement_front_m, start_m = reach_.implement_rear_m;
   const double end_wanted = end_m, start_wanted = start_m;
   for (const auto& [n, c] : bunds) {
     const double un = u.dot(n);
-    if (std::abs(un) <= 1e-12) continue;  // a bund beside the pass: the shift above keeps it
+    if (std::abs(un) <= 1e-12) continue;  // a bund beside the pass: the shift above keeps it (or none)
     // The footprint's furthest reach towards this bund: its vertices against n turned into the
     // vehicle frame (straight ahead or behind: its front or its rear).
     const Vector2d towards(un, n.y() * u.x() - n.x() * u.y());
@@ -180,12 +190,36 @@ PlannerBase::Driven PlannerBase::place(Vector2d from, Vector2d to, double h, dou
   const double short_m = drives ? std::max(0.0, end_wanted - end_m) : in_field, behind_m = drives ? std::max(0.0, start_m - start_wanted) : 0.0;
   if (short_m > 1e-12) short_m2_ += short_m * width * weight, ++short_;
   if (behind_m > 1e-12) behind_m2_ += behind_m * width * weight, ++behind_;
-  const Vector2d a = from + start_m * u + axle;
-  const Vector2d b = drives ? to + end_m * u + axle : a;
+  Vector2d a = from + start_m * u + axle;
+  Vector2d b = drives ? to + end_m * u + axle : a;
+  if (poly_ && drives) {
+    // A polygon's bund ahead or behind need not be straight where the footprint meets it: each end
+    // pose is moved back along the pass (bisection, to a millimetre) until the machine there keeps
+    // the margin.
+    auto fits_at = [&](const Vector2d& q) { return over(path::Path({q, h})).fits(); };
+    for (Vector2d* end : {&b, &a}) {
+      const Vector2d toward = end == &b ? Vector2d(-u) : u;
+      const double room = (b - a).norm();
+      if (room <= 0 || fits_at(*end)) continue;
+      double lo = 0, hi = room;  // back along the pass: lo does not fit, hi (the other end) is taken as the limit
+      while (hi - lo > 1e-3) {
+        const double mid = (lo + hi) / 2;
+        (fits_at(*end + mid * toward) ? hi : lo) = mid;
+      }
+      *end += hi * toward;
+      const double lost = hi * width * weight;
+      if (end == &b) short_m2_ += lost, ++short_;
+      else behind_m2_ += lost, ++behind_;
+    }
+  }
   return {{a, h}, {b, h}};
 }
 
 PlannerBase::Over PlannerBase::over(const path::Path& p) const {
+  if (poly_) {
+    const PolygonBunds::Over o = poly_->over(p, footprint_, body_m_, margin_m_);
+    return {o.beside_m, o.across_m};
+  }
   // The footprint's parts are convex and the field a rectangle: how far its vertices reach toward
   // each bund decides. First a bound, the reference point's reach grown by the furthest vertex
   // from it; only toward the bunds the bound does not clear is the footprint followed.
@@ -294,8 +328,32 @@ path::Path PlannerBase::driven_transfer(const path::Pose& from, const path::Pose
   }
   if (about) return *std::move(about);
   auto shortest = path::transfer(from, to, r_);
-  if (!inside(shortest)) ++transfers_leaving_;
+  if (inside(shortest)) return shortest;
+  for (const InsideRouter& router : routers_)
+    if (auto p = routed_transfer(router, from, to); p && inside(*p)) return *std::move(p);
+  ++transfers_leaving_;
   return shortest;
+}
+
+std::optional<path::Path> PlannerBase::routed_transfer(const InsideRouter& router, const path::Pose& from,
+                                                       const path::Pose& to) const {
+  // Ends outside the router's region join it at its nearest point.
+  auto onto = [&](const Vector2d& q) { return router.contains(q) ? q : router.nearest_on_boundary(q); };
+  const Vector2d a = onto(from.p), b = onto(to.p);
+  std::vector<Vector2d> way = router.way(a, b);
+  if (way.empty()) return std::nullopt;
+  if ((a - from.p).norm() > 1e-9) way.insert(way.begin(), from.p);
+  if ((b - to.p).norm() > 1e-9) way.push_back(to.p);
+  std::vector<path::Pose> poses{from};
+  for (std::size_t i = 1; i + 1 < way.size(); ++i) {
+    const Vector2d in = (way[i] - way[i - 1]).normalized(), out = (way[i + 1] - way[i]).normalized();
+    const Vector2d mid = in + out;
+    poses.push_back({way[i], mid.norm() > 1e-9 ? std::atan2(mid.y(), mid.x()) : std::atan2(out.y(), out.x())});
+  }
+  poses.push_back(to);
+  path::Path p(from);
+  for (std::size_t i = 0; i + 1 < poses.size(); ++i) p.append(path::dubins(poses[i], poses[i + 1], r_));
+  return p;
 }
 
 void PlannerBase::add(Operation&& op, std::optional<double> end_heading, std::optional<Driven> driven) {
@@ -308,7 +366,7 @@ void PlannerBase::add(Operation&& op, std::optional<double> end_heading, std::op
       // The paper length is the nominal transfer's; the path is the one driven.
       t.path = path::transfer(pos_, start, r_);
       t.paper.length_m = t.path.length_m();
-      if (paths_ && placing_) t.path = bunds_known_ ? driven_transfer(at_, d.start) : path::transfer(at_, d.start, r_);
+      if (paths_ && placing_) t.path = driven_transfer(at_, d.start);
     }
     plan_.ops.push_back(std::move(t));
   }
@@ -367,9 +425,9 @@ void PlannerBase::add_turn(Vector2d from, Vector2d to, double heading, double in
     // Beside: over the bunds the passes run along (x = 0 and W for passes along y). A turn that no
     // type of the policy can make at the driven interval looks for one as well.
     const bool along_y = std::abs(u.x()) < std::abs(u.y());
-    const std::optional<Over> o = p && bunds_known_ ? std::optional(over(*p)) : std::nullopt;
+    const std::optional<Over> o = p ? std::optional(over(*p)) : std::nullopt;
     bool for_bund = false;
-    if (placing_ && bunds_known_ && (!o || (along_y ? o->x_m : o->y_m) > 1e-6)) {
+    if (placing_ && (!o || (along_y ? o->x_m : o->y_m) > 1e-6)) {
       // The first that fits; where none does, the one that leaves least, if less.
       static constexpr std::array kInOrder{turn::TurnType::u,         turn::TurnType::omega,      turn::TurnType::figure8,
                                            turn::TurnType::fishtail,  turn::TurnType::rs_ccc,     turn::TurnType::v,

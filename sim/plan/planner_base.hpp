@@ -10,6 +10,8 @@
 #include <optional>
 #include <string>
 
+#include "inside_route.hpp"
+#include "polygon_bunds.hpp"
 #include "tillsim/plan/method.hpp"
 #include "tillsim/plan/planner.hpp"
 #include "tillsim/path/path.hpp"
@@ -104,10 +106,13 @@ class PlannerBase : public Planner {
   /// The plan is of the machine's mirror image, to be mirrored back: the notes name its sides as
   /// the real machine has them.
   void plan_mirrored() { mirrored_ = true; }
-  /// Place by the machine's reach alone: the implement works each line end to end, the machine
-  /// reaching beyond it as it does, no bund moving or shortening it (a field that is not a
-  /// rectangle: its clearance check says where the machine leaves it).
-  void place_by_reach_alone() { bunds_known_ = false; }
+  /// The field's bunds are this polygon's edges, not the rectangle W × L's (a field of another
+  /// shape): the same placement rule, each bund where the polygon has it.
+  void place_in(std::shared_ptr<const PolygonBunds> bunds) { poly_ = std::move(bunds); }
+  /// Transfers that no simple manoeuvre keeps inside are driven along the shortest way through
+  /// these regions of the reference point, tried in order (the field shrunk by the machine's
+  /// reach sideways, then by its reach in any direction).
+  void route_in(std::vector<InsideRouter> routers) { routers_ = std::move(routers); }
 
  protected:
   /// An operation with the fields every kind has.
@@ -193,10 +198,22 @@ class PlannerBase : public Planner {
   path::Pose pos_;      ///< where the tractor is, nominally
   path::Pose at_;       ///< where it is as driven
   bool has_pos_ = false;
+  std::shared_ptr<const PolygonBunds> poly_;  ///< a polygon's bunds; null: the rectangle's
+  std::vector<InsideRouter> routers_;
+
+  /// The distance from `p` along unit `d` to the field's boundary.
+  [[nodiscard]] double to_bund(Eigen::Vector2d p, Eigen::Vector2d d) const;
+  /// How far the machine driven along `p` comes past clearance.margin_m from the bunds along the
+  /// passes' y (x = 0 or W on the rectangle) and across it (y = 0 or L), m: positive where it does
+  /// (exact then; where it does not, a bound at or above the exact value).
+  struct Over {
+    double x_m, y_m;
+    [[nodiscard]] bool fits() const { return x_m <= 1e-6 && y_m <= 1e-6; }
+  };
+  [[nodiscard]] Over over(const path::Path& p) const;
+  [[nodiscard]] double margin_m() const { return margin_m_; }
 
  private:
-  /// The distance from `p` along unit `d` to the field's boundary (the rectangle 0..W × 0..L).
-  [[nodiscard]] double to_bund(Eigen::Vector2d p, Eigen::Vector2d d) const;
   /// Places a pass: the machine keeps the margin from the bunds beside it (the cut moves in and
   /// leaves the strip beside the bund) and ahead (the front stops there and the implement short of
   /// the end), and the implement's rear keeps it behind. Sums what that leaves unworked. Beside a
@@ -206,19 +223,15 @@ class PlannerBase : public Planner {
   /// How far from a bund, on its right or left, the cut's centre of a pass must keep: the machine's
   /// reach beyond the cut, its swing in a quarter arc at the pass's ends, and the margin.
   [[nodiscard]] double room_m(bool right) const;
-  /// How far the machine driven along `p` comes past clearance.margin_m from the bunds across x
-  /// (x = 0 or W) and across y (y = 0 or L), m: positive where it does (exact then; where it does
-  /// not, a bound at or above the exact value).
-  struct Over {
-    double x_m, y_m;
-    [[nodiscard]] bool fits() const { return x_m <= 1e-6 && y_m <= 1e-6; }
-  };
-  [[nodiscard]] Over over(const path::Path& p) const;
   /// A transfer between two poses as driven inside the field: a quarter turn where the heading
   /// changes by 90°, a lane change that swings no wider than its lane where it stays, else the
   /// shortest forward path.
   /// One that cannot stay inside is counted, and the plan says so.
   [[nodiscard]] path::Path driven_transfer(const path::Pose& from, const path::Pose& to);
+  /// The transfer along the shortest way a router gives: forward paths of curvature ≤ 1/r through
+  /// its points, each point passed heading along the bisector of the way's bend there.
+  [[nodiscard]] std::optional<path::Path> routed_transfer(const InsideRouter& router, const path::Pose& from,
+                                                          const path::Pose& to) const;
 
   /// How much wider than it stands the machine swings, on its right and its left, in a quarter arc
   /// of r turning away from that side (the rear swings out), m; a pass beside a bund keeps this room.
@@ -228,7 +241,6 @@ class PlannerBase : public Planner {
   bool mirrored_ = false;
   int transfers_leaving_ = 0;
   bool placing_;  ///< the discrete planner places the machine; the fractional one counts as the paper does
-  bool bunds_known_ = true;  ///< placing keeps the machine inside the rectangle's bunds
   // Areas the placing leaves unworked (beside a bund, short of one) and works twice.
   double beside_m2_ = 0.0, short_m2_ = 0.0, behind_m2_ = 0.0;
   int beside_ = 0, short_ = 0, behind_ = 0;

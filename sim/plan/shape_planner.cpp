@@ -120,7 +120,17 @@ class ShapePlannerImpl final : public PlannerBase {
       : PlannerBase(in, plan, model, pattern),
         areas_(shape_areas(in.field, method.inner_block())),
         near_(areas_.field.inset(-1e-3)) {
-    place_by_reach_alone();
+    place_in(polygon_bunds(areas_.boundary.vertices()));
+    // Where the reference point may go on a transfer: the field shrunk by how far the machine
+    // reaches sideways, then by how far it reaches any way (a way through the first may swing the
+    // machine's ends over a bund where it bends).
+    double side_m = 0.0;
+    for (const auto& v : vertices_) side_m = std::max(side_m, std::abs(v.y()));
+    std::vector<InsideRouter> routers;
+    for (const double d : {side_m + margin_m() + 0.05, body_m_ + margin_m() + 0.05})
+      for (const auto& piece : areas_.field.inset(d).polygons())
+        if (piece.ring.size() >= 3) routers.emplace_back(piece.ring);
+    route_in(std::move(routers));
   }
 
   void inner_block(InnerBlock) override { shape_inner_block(); }

@@ -1,0 +1,66 @@
+#pragma once
+// The bunds of a field of any shape as the placement rule sees them: how far a ray runs before it
+// meets one, and how far the machine, driven along a path, comes past clearance.margin_m from
+// them, split into the bunds across the passes (the headlands' ends) and those along them (beside
+// the passes), as the rectangle's four bunds are split. Private to the plan module.
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "tillsim/path/path.hpp"
+#include "tillsim/vehicle/footprint.hpp"
+
+namespace tillsim::plan::detail {
+
+class PolygonBunds {
+ public:
+  /// The boundary's vertices in order (either orientation; it is turned counter-clockwise).
+  explicit PolygonBunds(const std::vector<Eigen::Vector2d>& vertices);
+
+  /// The distance from p along unit d to the nearest bund (infinity when none lies that way).
+  [[nodiscard]] double to_bund(const Eigen::Vector2d& p, const Eigen::Vector2d& d) const;
+  /// The bund a ray from p along unit d meets first: its outward unit normal and a point on it;
+  /// false when none.
+  bool bund_ahead(const Eigen::Vector2d& p, const Eigen::Vector2d& d, Eigen::Vector2d* normal, Eigen::Vector2d* point) const;
+
+  /// Signed distance from q to the boundary: positive inside. `beside` says whether the nearest
+  /// bund runs along the passes (more along y than along x).
+  [[nodiscard]] double signed_distance(const Eigen::Vector2d& q, bool* beside = nullptr) const;
+
+  /// How far the machine, its convex parts `fp` in the vehicle frame driven along `p`, comes past
+  /// `margin_m` from the bunds (a reflex corner of the field poking into a part counts): the deepest overreach over the bunds beside the
+  /// passes and over those across them, m; ≤ 0 where it keeps the margin. Exact to within
+  /// `tol_m` where it matters (near 0): samples are refined where a bound on the motion between
+  /// them does not clear.
+  struct Over {
+    double beside_m = -1e9, across_m = -1e9;
+  };
+  [[nodiscard]] Over over(const path::Path& p, const vehicle::Footprint& fp, double body_m, double margin_m,
+                          double tol_m = 1e-3) const;
+
+  [[nodiscard]] const std::vector<Eigen::Vector2d>& vertices() const { return v_; }
+
+ private:
+  [[nodiscard]] double pose_over(const path::Pose& pose, const vehicle::Footprint& fp, double margin_m, bool* beside) const;
+  void cells_near(const Eigen::Vector2d& q, double r, std::vector<std::size_t>& edges) const;
+  [[nodiscard]] bool inside_by_ray(const Eigen::Vector2d& q) const;
+
+  std::vector<Eigen::Vector2d> v_;    ///< counter-clockwise
+  std::vector<bool> beside_;          ///< edge k runs along the passes
+  // A uniform grid of the edges: cell (i, j) lists the edges that pass within it.
+  Eigen::Vector2d lo_{0, 0};
+  double cell_m_ = 1.0;
+  int nx_ = 1, ny_ = 1;
+  std::vector<std::vector<std::size_t>> cells_;
+  std::vector<signed char> inside_;   ///< of a cell no edge passes: 1 inside, 0 outside; -1 has edges
+  std::vector<std::vector<std::size_t>> reflex_cells_;  ///< the reflex vertices in each cell
+};
+
+/// The bunds of a polygon, built once per thread for the last polygon asked for (a headland search
+/// plans one field at many widths).
+[[nodiscard]] std::shared_ptr<const PolygonBunds> polygon_bunds(const std::vector<Eigen::Vector2d>& vertices);
+
+}  // namespace tillsim::plan::detail
