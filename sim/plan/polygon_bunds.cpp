@@ -69,7 +69,6 @@ PolygonBunds::PolygonBunds(const std::vector<Vector2d>& vertices) : v_(vertices)
     std::sort(xs.begin(), xs.end());
     for (int i = 0; i < nx_; ++i) {
       const std::size_t c = static_cast<std::size_t>(j) * nx_ + i;
-      if (!cells_[c].empty()) continue;
       const double x = lo_.x() + (i + 0.5) * cell_m_;
       const auto left = std::lower_bound(xs.begin(), xs.end(), x) - xs.begin();
       inside_[c] = static_cast<signed char>(left % 2);
@@ -97,52 +96,47 @@ void PolygonBunds::cells_near(const Vector2d& q, double r, std::vector<std::size
     }
 }
 
-bool PolygonBunds::inside_by_ray(const Vector2d& q) const {
-  bool in = false;
-  const std::size_t n = v_.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    const Vector2d a = v_[k], b = v_[(k + 1) % n];
-    if ((a.y() > q.y()) != (b.y() > q.y()) && q.x() < a.x() + (q.y() - a.y()) / (b.y() - a.y()) * (b.x() - a.x())) in = !in;
-  }
-  return in;
-}
-
-double PolygonBunds::signed_distance(const Vector2d& q, bool* beside) const {
+double PolygonBunds::signed_distance(const Vector2d& q, bool* beside, double cap_m) const {
   thread_local std::vector<std::size_t> near;
   const std::size_t n = v_.size();
-  // Search rings of cells outward until an edge is found within the searched radius.
-  for (double r = cell_m_;; r *= 2) {
-    cells_near(q, r, near);
-    double best = std::numeric_limits<double>::infinity(), best_t = 0;
-    std::size_t best_k = 0;
-    for (const std::size_t k : near) {
-      double t;
-      const double d = segment_distance(q, v_[k], v_[(k + 1) % n], &t);
-      if (d < best) best = d, best_k = k, best_t = t;
-    }
-    const bool covered = r >= std::max(nx_, ny_) * cell_m_;
-    if (best <= r || covered) {
-      if (!std::isfinite(best)) {  // no edge anywhere near: a cell of its own says
-        const int i = static_cast<int>((q.x() - lo_.x()) / cell_m_), j = static_cast<int>((q.y() - lo_.y()) / cell_m_);
-        const bool in = i >= 0 && j >= 0 && i < nx_ && j < ny_ ? inside_[static_cast<std::size_t>(j) * nx_ + i] == 1 : false;
-        return in ? r : -r;
-      }
-      if (beside) *beside = beside_[best_k];
-      // The side q lies on: of the nearest edge where the nearest point is inside it; at a vertex,
-      // inside when left of both edges at a convex vertex, of either at a reflex one.
-      const Vector2d a = v_[best_k], b = v_[(best_k + 1) % n];
-      bool in;
-      if (best_t > 1e-12 && best_t < 1 - 1e-12) {
-        in = cross(b - a, q - a) > 0;
-      } else {
-        const std::size_t at = best_t <= 1e-12 ? best_k : (best_k + 1) % n;
-        const Vector2d p0 = v_[(at + n - 1) % n], p1 = v_[at], p2 = v_[(at + 1) % n];
-        const bool l0 = cross(p1 - p0, q - p0) > 0, l1 = cross(p2 - p1, q - p1) > 0;
-        in = cross(p1 - p0, p2 - p1) >= 0 ? (l0 && l1) : (l0 || l1);
-      }
-      return in ? best : -best;
-    }
+  cells_near(q, cap_m, near);
+  double best = std::numeric_limits<double>::infinity(), best_t = 0;
+  std::size_t best_k = 0;
+  for (const std::size_t k : near) {
+    double t;
+    const double d = segment_distance(q, v_[k], v_[(k + 1) % n], &t);
+    if (d < best) best = d, best_k = k, best_t = t;
   }
+  if (best > cap_m) {
+    // No bund within the cap: which side q lies on is the side its cell's centre lies on, changed
+    // by every edge between the two (they lie in the cell).
+    const int i = static_cast<int>(std::floor((q.x() - lo_.x()) / cell_m_)), j = static_cast<int>(std::floor((q.y() - lo_.y()) / cell_m_));
+    if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return -cap_m;
+    const std::size_t c = static_cast<std::size_t>(j) * nx_ + i;
+    const Vector2d centre = lo_ + Vector2d((i + 0.5) * cell_m_, (j + 0.5) * cell_m_);
+    bool in = inside_[c] == 1;
+    for (const std::size_t k : cells_[c]) {
+      const Vector2d a = v_[k], b = v_[(k + 1) % n];
+      const double d1 = cross(q - centre, a - centre), d2 = cross(q - centre, b - centre);
+      const double d3 = cross(b - a, centre - a), d4 = cross(b - a, q - a);
+      if ((d1 > 0) != (d2 > 0) && (d3 > 0) != (d4 > 0)) in = !in;
+    }
+    return in ? cap_m : -cap_m;
+  }
+  if (beside) *beside = beside_[best_k];
+  // The side q lies on: of the nearest edge where the nearest point is inside it; at a vertex,
+  // inside when left of both edges at a convex vertex, of either at a reflex one.
+  const Vector2d a = v_[best_k], b = v_[(best_k + 1) % n];
+  bool in;
+  if (best_t > 1e-12 && best_t < 1 - 1e-12) {
+    in = cross(b - a, q - a) > 0;
+  } else {
+    const std::size_t at = best_t <= 1e-12 ? best_k : (best_k + 1) % n;
+    const Vector2d p0 = v_[(at + n - 1) % n], p1 = v_[at], p2 = v_[(at + 1) % n];
+    const bool l0 = cross(p1 - p0, q - p0) > 0, l1 = cross(p2 - p1, q - p1) > 0;
+    in = cross(p1 - p0, p2 - p1) >= 0 ? (l0 && l1) : (l0 || l1);
+  }
+  return in ? best : -best;
 }
 
 double PolygonBunds::to_bund(const Vector2d& p, const Vector2d& d) const {
@@ -180,7 +174,7 @@ double PolygonBunds::pose_over(const path::Pose& pose, const vehicle::Footprint&
       w.push_back(q);
       lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
       bool b = false;
-      const double over = margin_m - signed_distance(q, &b);
+      const double over = margin_m - signed_distance(q, &b, margin_m + 1.0);
       if (over > worst) worst = over, *beside = b;
     }
     // A reflex corner of the field within the margin of the part (or inside it).
@@ -212,8 +206,63 @@ double PolygonBunds::pose_over(const path::Pose& pose, const vehicle::Footprint&
   return worst;
 }
 
+template <class Note>
+void PolygonBunds::straight_over(const path::Pose& a, const path::Pose& b, const vehicle::Footprint& fp, double margin_m,
+                                 Note&& note) const {
+  // Along a straight every part moves without turning: what it sweeps is the convex hull of the
+  // part at the two ends. The machine keeps the margin iff every hull vertex does and no bund comes
+  // within the margin of the hull (a reflex corner between the ends).
+  const Eigen::Rotation2Dd rot(a.heading_rad);
+  const std::size_t n = v_.size();
+  thread_local std::vector<std::size_t> near;
+  thread_local std::vector<Vector2d> hull;
+  for (const auto& part : fp.parts) {
+    bool beside = false;
+    note(pose_over(a, vehicle::Footprint{{part}}, margin_m, &beside), beside);
+    note(pose_over(b, vehicle::Footprint{{part}}, margin_m, &beside), beside);
+    // The hull: the part's vertices at both ends, those that lie outermost on either side of the motion.
+    const Vector2d d = b.p - a.p;
+    if (d.norm() < 1e-9) continue;
+    hull.clear();
+    for (const Vector2d& v : part) hull.push_back(a.p + rot * v);
+    for (const Vector2d& v : part) hull.push_back(b.p + rot * v);
+    Vector2d lo = hull.front(), hi = hull.front();
+    for (const auto& q : hull) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+    const Vector2d mid = (lo + hi) / 2;
+    cells_near(mid, (hi - lo).norm() / 2 + margin_m, near);
+    std::sort(near.begin(), near.end());
+    near.erase(std::unique(near.begin(), near.end()), near.end());
+    // Each edge against the swept band: the distance from the edge to the segments that the part's
+    // vertices and edges sweep is at least the distance to the swept polygon; it is found exactly
+    // as the least distance from the edge's ends to the band's sides and from the band's sides to
+    // the edge.
+    const std::size_t m = part.size();
+    for (const std::size_t k : near) {
+      const Vector2d e0 = v_[k], e1 = v_[(k + 1) % n];
+      double least = std::numeric_limits<double>::infinity();
+      bool cut = false;
+      for (std::size_t i = 0; i < m; ++i) {
+        const Vector2d p0 = a.p + rot * part[i], p1 = b.p + rot * part[i];
+        const Vector2d q0 = a.p + rot * part[(i + 1) % m];
+        // The vertex's track, and the part's edge at the start (the one at the end is the same moved).
+        for (const auto& [s0, s1] : {std::pair{p0, p1}, std::pair{p0, q0}, std::pair{Vector2d(p1), Vector2d(b.p + rot * part[(i + 1) % m])}}) {
+          const double d1 = cross(s1 - s0, e0 - s0), d2 = cross(s1 - s0, e1 - s0);
+          const double d3 = cross(e1 - e0, s0 - e0), d4 = cross(e1 - e0, s1 - e0);
+          if (((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0))) cut = true;
+          least = std::min({least, segment_distance(e0, s0, s1, nullptr), segment_distance(e1, s0, s1, nullptr),
+                            segment_distance(s0, e0, e1, nullptr), segment_distance(s1, e0, e1, nullptr)});
+        }
+      }
+      // A bund that crosses what the part sweeps: the part goes over it (by the margin at least).
+      const double over = cut ? margin_m + std::max(least, 1e-6) : margin_m - least;
+      if (over > -1.0) note(over, beside_[k]);
+    }
+  }
+}
+
 PolygonBunds::Over PolygonBunds::over(const path::Path& p, const vehicle::Footprint& fp, double body_m, double margin_m,
                                       double tol_m) const {
+  tol_m = std::max(tol_m, 0.01);
   Over out;
   auto note = [&](double over, bool beside) {
     double& slot = beside ? out.beside_m : out.across_m;
@@ -223,8 +272,11 @@ PolygonBunds::Over PolygonBunds::over(const path::Path& p, const vehicle::Footpr
   // radius) on an arc (the step on a straight): where a sample's overreach is within that of 0,
   // the step is sampled finer, to tol_m.
   auto visit = [&](const path::Segment& seg) {
-    const double k = std::abs(seg.curvature_1_m);
-    const double stretch = 1.0 + body_m * k;
+    if (!seg.is_arc()) {
+      straight_over(seg.start, seg.end(), fp, margin_m, note);
+      return;
+    }
+    const double stretch = 1.0 + body_m * std::abs(seg.curvature_1_m);
     const double L = seg.length_m;
     const double step = std::max(0.05, std::min(0.5, 0.25 / stretch));
     const int n = std::max(1, static_cast<int>(std::ceil(L / step)));
@@ -236,7 +288,7 @@ PolygonBunds::Over PolygonBunds::over(const path::Path& p, const vehicle::Footpr
       const double h = L / n;
       if (i < n && o > -h * stretch) {
         // This step could hold a deeper pose: sampled so finely that none lies tol_m beyond.
-        const int m = std::min(512, static_cast<int>(std::ceil(h * stretch / tol_m)));
+        const int m = std::min(64, static_cast<int>(std::ceil(h * stretch / tol_m)));
         for (int q = 1; q < m; ++q) {
           const double o2 = pose_over(seg.at(s + q * h / m), fp, margin_m, &b);
           note(o2, b);

@@ -26,9 +26,10 @@ class PolygonBunds {
   /// false when none.
   bool bund_ahead(const Eigen::Vector2d& p, const Eigen::Vector2d& d, Eigen::Vector2d* normal, Eigen::Vector2d* point) const;
 
-  /// Signed distance from q to the boundary: positive inside. `beside` says whether the nearest
-  /// bund runs along the passes (more along y than along x).
-  [[nodiscard]] double signed_distance(const Eigen::Vector2d& q, bool* beside = nullptr) const;
+  /// Signed distance from q to the boundary, positive inside, clamped to ±cap_m. `beside` says
+  /// whether the nearest bund runs along the passes (more along y than along x), where one lies
+  /// within the cap.
+  [[nodiscard]] double signed_distance(const Eigen::Vector2d& q, bool* beside = nullptr, double cap_m = 4.0) const;
 
   /// How far the machine, its convex parts `fp` in the vehicle frame driven along `p`, comes past
   /// `margin_m` from the bunds (a reflex corner of the field poking into a part counts): the deepest overreach over the bunds beside the
@@ -45,8 +46,9 @@ class PolygonBunds {
 
  private:
   [[nodiscard]] double pose_over(const path::Pose& pose, const vehicle::Footprint& fp, double margin_m, bool* beside) const;
+  template <class Note>
+  void straight_over(const path::Pose& a, const path::Pose& b, const vehicle::Footprint& fp, double margin_m, Note&& note) const;
   void cells_near(const Eigen::Vector2d& q, double r, std::vector<std::size_t>& edges) const;
-  [[nodiscard]] bool inside_by_ray(const Eigen::Vector2d& q) const;
 
   std::vector<Eigen::Vector2d> v_;    ///< counter-clockwise
   std::vector<bool> beside_;          ///< edge k runs along the passes
@@ -55,7 +57,7 @@ class PolygonBunds {
   double cell_m_ = 1.0;
   int nx_ = 1, ny_ = 1;
   std::vector<std::vector<std::size_t>> cells_;
-  std::vector<signed char> inside_;   ///< of a cell no edge passes: 1 inside, 0 outside; -1 has edges
+  std::vector<signed char> inside_;   ///< whether each cell's centre is inside (1) or not (0)
   std::vector<std::vector<std::size_t>> reflex_cells_;  ///< the reflex vertices in each cell
 };
 
