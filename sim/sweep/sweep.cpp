@@ -11,6 +11,7 @@
 #include <optional>
 #include <mutex>
 #include <stdexcept>
+#include <system_error>
 #include <thread>
 
 #include <fmt/compile.h>
@@ -264,7 +265,8 @@ std::uint64_t run(const scenario::SweepDef& d, const RunOptions& o, const std::f
   // worker does not run more than `ahead` blocks past the one being written.
   constexpr std::uint64_t kBlock = 16;
   const std::uint64_t blocks = (rows - o.first + kBlock - 1) / kBlock;
-  const unsigned jobs = std::max(1u, o.jobs);
+  // No more workers than blocks: a worker more would have nothing to do.
+  const auto jobs = static_cast<unsigned>(std::min<std::uint64_t>(std::max(1u, o.jobs), blocks));
   const std::uint64_t ahead = 8ull * jobs;
   std::mutex mu;
   std::condition_variable ready, room;
@@ -300,36 +302,53 @@ std::uint64_t run(const scenario::SweepDef& d, const RunOptions& o, const std::f
     }
   };
   std::vector<std::thread> pool;
-  for (unsigned j = 0; j < jobs; ++j) pool.emplace_back(work);
-  std::uint64_t handed = 0;
-  while (written < blocks) {
-    std::string text;
+  // Every way out stops the workers and joins them, an exception from the sink or from making a
+  // thread included: a std::thread destroyed while it runs ends the process.
+  const auto stop_workers = [&] {
     {
-      std::unique_lock lock(mu);
-      // Wake at least every 50 ms to notice a stop request from a signal handler.
-      ready.wait_for(lock, std::chrono::milliseconds(50), [&] { return failed || done.count(written) != 0; });
-      if (failed) break;
-      const auto it = done.find(written);
-      if (it == done.end()) {
-        if (stopped()) break;
-        continue;
-      }
-      text = std::move(it->second);
-      done.erase(it);
-      ++written;
+      const std::lock_guard lock(mu);
+      failed = failed || written < blocks;  // tells idle workers to leave
       room.notify_all();
     }
-    sink(text);
-    handed = std::min(rows - o.first, written * kBlock);
-    if (o.progress) o.progress(o.first + handed);
-    if (stopped()) break;
+    for (auto& t : pool) t.join();
+  };
+  std::uint64_t handed = 0;
+  try {
+    for (unsigned j = 0; j < jobs; ++j) {
+      try {
+        pool.emplace_back(work);
+      } catch (const std::system_error&) {
+        if (pool.empty()) throw;
+        break;  // the system's limit on threads or memory: the workers made do the rest
+      }
+    }
+    while (written < blocks) {
+      std::string text;
+      {
+        std::unique_lock lock(mu);
+        // Wake at least every 50 ms to notice a stop request from a signal handler.
+        ready.wait_for(lock, std::chrono::milliseconds(50), [&] { return failed || done.count(written) != 0; });
+        if (failed) break;
+        const auto it = done.find(written);
+        if (it == done.end()) {
+          if (stopped()) break;
+          continue;
+        }
+        text = std::move(it->second);
+        done.erase(it);
+        ++written;
+        room.notify_all();
+      }
+      sink(text);
+      handed = std::min(rows - o.first, written * kBlock);
+      if (o.progress) o.progress(o.first + handed);
+      if (stopped()) break;
+    }
+  } catch (...) {
+    stop_workers();
+    throw;
   }
-  {
-    const std::lock_guard lock(mu);
-    failed = failed || written < blocks;  // tells idle workers to leave
-    room.notify_all();
-  }
-  for (auto& t : pool) t.join();
+  stop_workers();
   if (!failure.empty()) throw std::runtime_error("sweep: " + failure);
   return handed;
 }

@@ -15,6 +15,7 @@
 
 #include "tillsim/core/diagnostic.hpp"
 #include "tillsim/core/memory.hpp"
+#include "tillsim/core/parallel.hpp"
 #include "tillsim/scenario/load.hpp"
 #include "tillsim/sweep/part_files.hpp"
 #include "tillsim/sweep/progress.hpp"
@@ -48,7 +49,7 @@ int run(int argc, char** argv, int rank, int size) {
   CLI::App* sub = app.add_subcommand("sweep", "Run every point of a sweep file, shared out over the ranks");
   sub->add_option("sweep", sweep_path, "Sweep file (YAML)")->required()->type_name("SWEEP");
   sub->add_option("--out", out, "Result CSV, written by rank 0 (a shard writes OUT's .part-K-of-N file)")->required()->type_name("PATH");
-  sub->add_option("-j,--jobs", jobs, "Worker threads per rank (default 1)")->check(CLI::Range(1u, 1024u));
+  sub->add_option("-j,--jobs", jobs, "Worker threads per rank (default 1)")->check(CLI::Range(1u, core::kMaxJobs));
   sub->add_option("--shard", shard_text, "Run only the points p with p % N == K")->type_name("K/N");
   sub->add_flag("--resume", resume, "Continue an interrupted run from its .partial file");
   sub->add_flag("-q,--quiet", quiet, "No progress bar");

@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "run_support.hpp"
 #include "tillsim/core/io.hpp"
+#include "tillsim/core/parallel.hpp"
 #include "tillsim/report/html_report.hpp"
 #include "tillsim/report/report.hpp"
 
@@ -45,7 +46,7 @@ Runner add_report(CLI::App& app) {
   sub->add_option("--out", o->out_path, "The HTML file to write")->required()->type_name("FILE.html");
   sub->add_option("-j,--jobs", o->jobs, "Threads for the driving-angle search and the replications (default: every core); the page does not depend on it")
       ->type_name("N")
-      ->check(CLI::Range(1u, 1024u));
+      ->check(CLI::Range(1u, core::kMaxJobs));
   return [o] { return report_command(*o); };
 }
 

@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "run_support.hpp"
 #include "tillsim/core/io.hpp"
+#include "tillsim/core/parallel.hpp"
 #include "tillsim/report/path_geojson.hpp"
 #include "tillsim/report/report.hpp"
 #include "tillsim/run/run.hpp"
@@ -116,7 +117,7 @@ Runner add_run(CLI::App& app) {
   sub->add_option("--svg", o->svg_path, "Draw the field map of the chosen method to PATH (SVG)")->type_name("PATH");
   sub->add_option("-j,--jobs", o->jobs, "Threads for the driving-angle search and the replications (default: every core); the outputs do not depend on it")
       ->type_name("N")
-      ->check(CLI::Range(1u, 1024u));
+      ->check(CLI::Range(1u, core::kMaxJobs));
   return [o] { return run(*o); };
 }
 

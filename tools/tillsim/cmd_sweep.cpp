@@ -14,6 +14,7 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "tillsim/core/diagnostic.hpp"
+#include "tillsim/core/parallel.hpp"
 #include "tillsim/scenario/load.hpp"
 #include "tillsim/sweep/part_files.hpp"
 #include "tillsim/sweep/progress.hpp"
@@ -116,7 +117,7 @@ Runner add_sweep(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("sweep", "Run every point of a sweep file, in parallel, resumable, in shards");
   sub->add_option("sweep", o->sweep_path, "Sweep file (YAML)")->required()->type_name("SWEEP");
   sub->add_option("--out", o->out, "Result CSV (a shard writes OUT's .part-K-of-N file)")->required()->type_name("PATH");
-  sub->add_option("-j,--jobs", o->jobs, "Worker threads (default: every core)")->check(CLI::Range(1u, 1024u));
+  sub->add_option("-j,--jobs", o->jobs, "Worker threads (default: every core)")->check(CLI::Range(1u, core::kMaxJobs));
   sub->add_option("--shard", o->shard_text, "Run only the points p with p % N == K")->type_name("K/N");
   sub->add_flag("--resume", o->resume, "Continue an interrupted run from its .partial file");
   sub->add_flag("-q,--quiet", o->quiet, "No progress bar");

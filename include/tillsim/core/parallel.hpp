@@ -6,15 +6,21 @@
 #include <cstddef>
 #include <exception>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <vector>
 
 namespace tillsim::core {
 
+/// The most threads a caller may ask for (the command line's -j, the Python module's jobs; at
+/// least 1): more than any machine's cores, and few enough that their stacks fit any process.
+inline constexpr unsigned kMaxJobs = 1024;
+
 /// Calls f(i) once for every i in [0, n), on up to `jobs` threads (0: one a core), the calling
 /// thread among them. Each call should write only its own slot i, so the result is the same on
 /// any number of threads. The first exception a call throws stops further calls from starting
-/// and is rethrown here once every thread has stopped.
+/// and is rethrown here once every thread has stopped. A thread the system cannot make (its limit on
+/// threads or memory reached) is done without: the others, this one at least, do its share.
 template <class F>
 void for_each_index(std::size_t n, unsigned jobs, F&& f) {
   if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
@@ -31,7 +37,13 @@ void for_each_index(std::size_t n, unsigned jobs, F&& f) {
     }
   };
   std::vector<std::thread> pool;
-  for (std::size_t j = 1; j < std::min<std::size_t>(jobs, n); ++j) pool.emplace_back(work);
+  for (std::size_t j = 1; j < std::min<std::size_t>(jobs, n); ++j) {
+    try {
+      pool.emplace_back(work);
+    } catch (const std::system_error&) {
+      break;  // unwinding here would destroy the threads made, still running: std::terminate
+    }
+  }
   work();
   for (auto& t : pool) t.join();
   if (failed) std::rethrow_exception(failed);
