@@ -46,3 +46,40 @@ def test_headland_equals_the_cli():
         assert m["min_headland_m"] is not None
         # The command line prints the answer to the centimetre (hand: the search steps 1 cm).
         assert f"{m['min_headland_m']:.2f}" in text
+
+
+def test_an_unknown_method_is_refused_before_the_search():
+    # As `tillsim headland --method 7` refuses it (exit 2); it searched 49 widths and said "cannot plan".
+    s = tillsim.scenario_from_dict({"schema_version": 1, "field": {"width_m": 8, "length_m": 10, "headland_m": 3}})
+    for method in ("7", "best", ""):
+        with pytest.raises(ValueError, match=r"^method: unknown method '.*' \(one of mixed, back, semi_continuous, continuous\)"):
+            tillsim.headland(s, method=method)
+    assert cli("headland", "scenarios/paper/mixed.yaml", "--method", "7", check=False).returncode == 2
+    with pytest.raises(TypeError, match=r"^method: must be a str \(got bytes\)"):
+        tillsim.headland(s, method=b"mixed")
+
+
+def test_a_turn_too_long_to_sample_is_refused():
+    # An omega turn of radius r is longer than 2 pi r (hand: a full circle at least); at r = 1e30 m
+    # that is far more than 10^7 samples of 0.05 m. It came back with one sample.
+    for radius_m in (1e30, 2**64, 1e300):
+        with pytest.raises(ValueError, match=r"^step_m: the turn is .* m long, more than 10⁷ samples of 0.05 m"):
+            tillsim.turn("omega", radius_m=radius_m)
+
+
+@pytest.mark.parametrize("arg", ["width_m", "length_m", "headland_m", "section_m"])
+def test_a_number_argument_takes_a_number_only(arg):
+    numpy = pytest.importorskip("numpy")
+    default = {"width_m": 50, "length_m": 200, "headland_m": 7, "section_m": 7}[arg]
+    want = tillsim.closed_form()
+    # NumPy's numbers are numbers; a bool, a str, a list or a complex number is not one.
+    for v in (numpy.float64(default), numpy.int32(default), numpy.array(float(default))):
+        assert tillsim.closed_form(**{arg: v}) == want
+    for v, named in ((True, "bool"), ("50", "str"), ([default], "list"), (numpy.complex128(default), "numpy.complex128")):
+        with pytest.raises(TypeError, match=rf"^{arg}: (must be a number|a value must be).*\(got {named}\)"):
+            tillsim.closed_form(**{arg: v})
+    for arg_of_turn in ("radius_m", "interval_m", "step_m"):
+        with pytest.raises(TypeError, match=rf"^{arg_of_turn}: must be a number.*\(got bool\)"):
+            tillsim.turn("omega", **{arg_of_turn: True})
+    with pytest.raises(TypeError, match=r"^type: must be a str \(got bytes\)"):
+        tillsim.turn(b"omega")

@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <fmt/format.h>
@@ -16,6 +18,7 @@
 
 #include "tillsim/analytic/formulas.hpp"
 #include "tillsim/core/csv.hpp"
+#include "tillsim/core/parallel.hpp"
 #include "tillsim/core/parse.hpp"
 #include "tillsim/core/version.hpp"
 #include "tillsim/plan/method.hpp"
@@ -45,25 +48,39 @@ struct PyScenario {
 // namespace scope would be released by C++'s exit after the interpreter is gone.
 PyObject* input_error_type = nullptr;
 
-/// Raises tillsim.InputError for a file's problems: the first's place and key as attributes, every
-/// problem (file, line, column, key, message) in .problems, the CLI's lines as its text.
+/// A library's text as a Python str: UTF-8, any other byte shown escaped (\xff) rather than
+/// turning the error being raised into another.
+py::str text_of(const std::string& s) {
+  PyObject* o = PyUnicode_DecodeUTF8(s.data(), static_cast<Py_ssize_t>(s.size()), "backslashreplace");
+  if (!o) throw py::error_already_set();
+  return py::reinterpret_steal<py::str>(o);
+}
+
+/// Raises tillsim.InputError: `text` as its str, the first problem's place and key as attributes,
+/// every problem (a dict of file, line, column, key, message) in .problems.
+[[noreturn]] void raise_problems(const py::list& problems, const std::string& text) {
+  py::object err = py::reinterpret_borrow<py::object>(input_error_type)(text_of(text));
+  const py::dict first = problems.empty() ? py::dict("file"_a = "", "line"_a = py::none(), "column"_a = py::none(), "key"_a = "",
+                                                     "message"_a = text_of(text))
+                                          : py::dict(problems[0]);
+  for (const char* a : {"file", "line", "column", "key", "message"}) err.attr(a) = first[a];
+  err.attr("problems") = problems;
+  PyErr_SetObject(input_error_type, err.ptr());
+  throw py::error_already_set();
+}
+
+/// Raises tillsim.InputError for a file's problems, with the CLI's lines as its text.
 [[noreturn]] void raise_input_error(const core::InputError& e) {
   py::list problems;
   std::string text;
   for (const auto& d : e.diagnostics()) {
     py::object line = d.line > 0 ? py::object(py::int_(d.line)) : py::object(py::none());
     py::object col = d.col > 0 && d.line > 0 ? py::object(py::int_(d.col)) : py::object(py::none());
-    problems.append(py::dict("file"_a = d.file, "line"_a = line, "column"_a = col, "key"_a = d.key, "message"_a = d.message));
+    problems.append(py::dict("file"_a = text_of(d.file), "line"_a = line, "column"_a = col, "key"_a = text_of(d.key),
+                             "message"_a = text_of(d.message)));
     text += (text.empty() ? "" : "\n") + d.str();
   }
-  py::object err = py::reinterpret_borrow<py::object>(input_error_type)(text);
-  const py::dict first = problems.empty() ? py::dict("file"_a = "", "line"_a = py::none(), "column"_a = py::none(), "key"_a = "",
-                                                     "message"_a = text)
-                                          : py::dict(problems[0]);
-  for (const char* a : {"file", "line", "column", "key", "message"}) err.attr(a) = first[a];
-  err.attr("problems") = problems;
-  PyErr_SetObject(input_error_type, err.ptr());
-  throw py::error_already_set();
+  raise_problems(problems, text);
 }
 
 /// Runs `f`, turning the library's errors into Python's: InputError for a file's problems,
@@ -83,10 +100,11 @@ auto guarded(F&& f) {
 std::vector<scenario::Override> overrides_of(const py::object& set) {
   std::vector<scenario::Override> out;
   if (set.is_none()) return out;
-  if (!py::isinstance<py::dict>(set)) throw py::type_error("set: must be a dict of key paths to values");
+  if (!py::isinstance<py::dict>(set)) throw py::type_error(fmt::format("set: must be a dict of key paths to values (got {})", type_name(set)));
   for (const auto item : py::reinterpret_borrow<py::dict>(set)) {
-    if (!py::isinstance<py::str>(item.first)) throw py::type_error("set: its keys must be key paths (str)");
-    const auto key = item.first.cast<std::string>();
+    if (!py::isinstance<py::str>(item.first))
+      throw py::type_error(fmt::format("set: its keys must be key paths (str) (got {})", type_name(item.first)));
+    const auto key = utf8_of(item.first, "set", "key");
     out.push_back(guarded([&] { return scenario::make_override(key, to_document(item.second, key)); }));
   }
   return out;
@@ -97,8 +115,71 @@ void warn_unread(const scenario::Scenario& s) {
     PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 1) == 0 ? void() : throw py::error_already_set();
 }
 
+/// A UTF-8 encoder for one code point (a lone surrogate too, for showing it).
+void append_utf8(std::string& out, Py_UCS4 c) {
+  if (c < 0x80) {
+    out += static_cast<char>(c);
+  } else if (c < 0x800) {
+    out += static_cast<char>(0xC0 | (c >> 6));
+    out += static_cast<char>(0x80 | (c & 0x3F));
+  } else if (c < 0x10000) {
+    out += static_cast<char>(0xE0 | (c >> 12));
+    out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (c & 0x3F));
+  } else {
+    out += static_cast<char>(0xF0 | (c >> 18));
+    out += static_cast<char>(0x80 | ((c >> 12) & 0x3F));
+    out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (c & 0x3F));
+  }
+}
+
+/// A file argument as open() takes it: a str, bytes or os.PathLike, bytes as os.fsdecode gives
+/// them. It is held to the rule of a scenario's own file keys: a UTF-8 name (summary.json holds it
+/// as text), and no NUL, which would end the name early and have another file read. Refused
+/// otherwise, before anything is read: a TypeError for another type, else tillsim.InputError with
+/// the str as its file.
+std::string file_of(const py::object& path, const char* argument, const char* expected) {
+  PyObject* fspath = PyOS_FSPath(path.ptr());
+  if (!fspath) {
+    if (!PyErr_ExceptionMatches(PyExc_TypeError)) throw py::error_already_set();
+    py::error_already_set why;
+    py::raise_from(why, PyExc_TypeError, fmt::format("{}: must be {} (got {})", argument, expected, type_name(path)).c_str());
+    throw py::error_already_set();
+  }
+  py::object name = py::reinterpret_steal<py::object>(fspath);
+  if (PyBytes_Check(name.ptr())) name = py::module_::import("os").attr("fsdecode")(name);
+  Py_ssize_t size = 0;
+  const char* utf8 = PyUnicode_AsUTF8AndSize(name.ptr(), &size);
+  if (!utf8) PyErr_Clear();
+  if (utf8 && std::string_view(utf8, static_cast<std::size_t>(size)).find('\0') == std::string_view::npos)
+    return {utf8, static_cast<std::size_t>(size)};
+  // The name as the messages show it: an undecodable byte (os.fsdecode's U+DC80…U+DCFF) as \xff,
+  // a control character as \x00, another lone surrogate as \udXXX.
+  std::string shown, why;
+  const Py_ssize_t n = PyUnicode_GetLength(name.ptr());
+  for (Py_ssize_t i = 0; i < n; ++i) {
+    const Py_UCS4 c = PyUnicode_ReadChar(name.ptr(), i);
+    if (c >= 0xDC80 && c <= 0xDCFF) {
+      shown += fmt::format("\\x{:02x}", c - 0xDC00);
+      if (why.empty()) why = fmt::format("the file's name is not UTF-8 (byte 0x{:02X}): tillsim reads files whose names are UTF-8", c - 0xDC00);
+    } else if (c >= 0xD800 && c <= 0xDFFF) {
+      shown += fmt::format("\\u{:04x}", c);
+      if (why.empty()) why = fmt::format("the file's name holds a lone surrogate (U+{:04X}), which names no byte", c);
+    } else if (c < 0x20) {
+      shown += fmt::format("\\x{:02x}", c);
+      if (why.empty() && c == 0) why = "the file's name holds a NUL byte, which would end it early";
+    } else {
+      append_utf8(shown, c);
+    }
+  }
+  py::list problems;
+  problems.append(py::dict("file"_a = name, "line"_a = py::none(), "column"_a = py::none(), "key"_a = "", "message"_a = why));
+  raise_problems(problems, shown + ": " + why);
+}
+
 PyScenario load_scenario(const py::object& path, const py::object& set) {
-  const auto file = py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
+  const auto file = file_of(path, "path", "a str, bytes or os.PathLike");
   const auto overrides = overrides_of(set);
   PyScenario out{guarded([&] {
                    py::gil_scoped_release free;
@@ -109,12 +190,35 @@ PyScenario load_scenario(const py::object& path, const py::object& set) {
   return out;
 }
 
-PyScenario scenario_from_dict(const py::dict& d, const py::object& set, const std::string& name) {
+PyScenario scenario_from_dict(const py::object& d, const py::object& set, const py::object& name) {
+  if (!py::isinstance<py::dict>(d)) throw py::type_error(fmt::format("d: must be a dict of the scenario's keys (got {})", type_name(d)));
+  if (!py::isinstance<py::str>(name)) throw py::type_error(fmt::format("name: must be a str (got {})", type_name(name)));
+  const auto source = utf8_of(name, "name");
   const scenario::Node root = to_document(d);
   const auto overrides = overrides_of(set);
-  PyScenario out{guarded([&] { return scenario::load_document(root, name, overrides); }), name};
+  PyScenario out{guarded([&] { return scenario::load_document(root, source, overrides); }), source};
   warn_unread(out.s);
   return out;
+}
+
+/// A `jobs` argument: threads, from 1 to core::kMaxJobs as the command line's -j; checked before
+/// any work.
+unsigned jobs_of(const py::object& jobs) {
+  const auto refuse = [&] { throw py::type_error(fmt::format("jobs: must be an int (got {})", type_name(jobs))); };
+  if (PyBool_Check(jobs.ptr()) || !PyIndex_Check(jobs.ptr())) refuse();
+  PyObject* index = PyNumber_Index(jobs.ptr());  // fails for a NumPy array of more than one element
+  if (!index) {
+    PyErr_Clear();
+    refuse();
+  }
+  const auto i = py::reinterpret_steal<py::object>(index);
+  int overflow = 0;
+  const long long n = PyLong_AsLongLongAndOverflow(i.ptr(), &overflow);
+  if (overflow == 0 && n == -1 && PyErr_Occurred()) throw py::error_already_set();
+  if (overflow != 0 || n < 1 || n > static_cast<long long>(core::kMaxJobs))
+    throw py::value_error(fmt::format("jobs: must be from 1 to {} threads, as the command line's -j (got {})", core::kMaxJobs,
+                                      overflow > 0 ? std::string("an int above 2**63") : overflow < 0 ? std::string("an int below -2**63") : std::to_string(n)));
+  return static_cast<unsigned>(n);
 }
 
 py::module_ numpy() { return py::module_::import("numpy"); }
@@ -219,7 +323,8 @@ py::dict breakdown_dict(const run::MethodResult& m) {
   return d;
 }
 
-PyResult run_scenario(const PyScenario& ps, unsigned jobs) {
+PyResult run_scenario(const PyScenario& ps, const py::object& jobs_arg) {
+  const unsigned jobs = jobs_of(jobs_arg);
   auto s = std::make_shared<scenario::Scenario>(ps.s);
   PyResult out{s, nullptr, ps.source, scenario::scenario_hash(*s)};  // the hash of the scenario as given, as the CLI's
   out.run = guarded([&] {
@@ -230,10 +335,13 @@ PyResult run_scenario(const PyScenario& ps, unsigned jobs) {
   return out;
 }
 
-/// A world stepped from Python: it owns its scenario (settled as `run` settles it).
+/// A world stepped from Python: it owns its scenario (settled as `run` settles it). Its calls are
+/// serialised by its own lock: step() and run() work without the GIL, so two threads could
+/// otherwise step one world at once (events lost, totals wrong, the process crashed).
 class PyWorld {
  public:
-  PyWorld(const PyScenario& ps, unsigned jobs) : s_(std::make_shared<scenario::Scenario>(ps.s)), source_(ps.source) {
+  PyWorld(const PyScenario& ps, const py::object& jobs_arg) : s_(std::make_shared<scenario::Scenario>(ps.s)), source_(ps.source) {
+    const unsigned jobs = jobs_of(jobs_arg);
     hash_ = scenario::scenario_hash(*s_);
     guarded([&] {
       py::gil_scoped_release free;
@@ -243,32 +351,47 @@ class PyWorld {
     });
   }
   bool step() {
-    py::gil_scoped_release free;
-    return world_->step();
+    return locked([&] { return world_->step(); });
   }
   void run() {
-    py::gil_scoped_release free;
-    world_->run();
+    locked([&] { world_->run(); });
   }
-  [[nodiscard]] double now_s() const { return world_->now_s(); }
-  [[nodiscard]] bool done() const { return world_->done(); }
+  [[nodiscard]] double now_s() {
+    return locked([&] { return world_->now_s(); });
+  }
+  [[nodiscard]] bool done() {
+    return locked([&] { return world_->done(); });
+  }
   PyResult result() {
-    if (!world_->done()) throw py::value_error("World.result(): the run is not over; call run() or step() until done");
-    return {s_, std::make_shared<const run::RunResult>(world_->result().detail), source_, hash_};
+    return locked([&] {
+      if (!world_->done()) throw py::value_error("World.result(): the run is not over; call run() or step() until done");
+      return PyResult{s_, std::make_shared<const run::RunResult>(world_->result().detail), source_, hash_};
+    });
   }
 
  private:
+  /// f() with the lock held and the GIL released: a thread waiting for the lock must not hold the
+  /// GIL, which the thread holding the lock needs to return (the lock is let go first).
+  template <class F>
+  std::invoke_result_t<F&> locked(F&& f) {
+    py::gil_scoped_release free;
+    const std::lock_guard<std::mutex> lock(mu_);
+    return f();
+  }
+
   std::shared_ptr<scenario::Scenario> s_;
   std::string source_, hash_;
   std::unique_ptr<World> world_;
+  std::mutex mu_;
 };
 
 /// A sweep's CSV as a structured array: each column int64 when every value is a whole number,
 /// float64 when every value is a number (NaN where empty), else text; so every value is the CSV's.
-py::object sweep_rows(const py::object& sweep, unsigned jobs, bool frame) {
+py::object sweep_rows(const py::object& sweep, const py::object& jobs_arg, bool frame) {
+  const unsigned jobs = jobs_of(jobs_arg);
   const scenario::SweepDef d = guarded([&] {
     if (py::isinstance<py::dict>(sweep)) return scenario::load_sweep_document(to_document(sweep), "<dict>");
-    const auto file = py::str(py::module_::import("os").attr("fspath")(sweep)).cast<std::string>();
+    const auto file = file_of(sweep, "sweep", "a dict, or a str, bytes or os.PathLike");
     py::gil_scoped_release free;
     return scenario::load_sweep_file(file);
   });
@@ -285,7 +408,7 @@ py::object sweep_rows(const py::object& sweep, unsigned jobs, bool frame) {
   {
     py::gil_scoped_release free;
     sweep::RunOptions ro;
-    ro.jobs = std::max(1U, jobs);
+    ro.jobs = jobs;
     (void)sweep::run(d, ro, [&](std::string_view rows) { text.append(rows); });
   }
   std::vector<core::Diagnostic> errors;
@@ -321,7 +444,26 @@ py::object sweep_rows(const py::object& sweep, unsigned jobs, bool frame) {
   return frame ? frame_of(out) : out;
 }
 
-py::dict closed_form(double width_m, double length_m, double headland_m, double section_m) {
+/// A number argument, held to the rule of a number key in a dict: an int, a float or another
+/// library's number (a NumPy scalar or 0-d array, a Decimal); not a bool, a str, a list or a complex.
+double number_arg(const py::object& v, const char* name) {
+  const scenario::Node n = to_document(v, name);
+  if (!n.is_scalar() || (n.type != scenario::Node::Type::real && n.type != scenario::Node::Type::integer))
+    throw py::type_error(fmt::format("{}: must be a number, an int or a float (got {})", name, type_name(v)));
+  const auto x = core::parse_number<double>(n.scalar);
+  if (!x) throw py::value_error(fmt::format("{}: must be a number a float can hold (got an int beyond ±1.8e308)", name));
+  return *x;
+}
+
+/// A str argument (not bytes: a name is text), as UTF-8.
+std::string text_arg(const py::object& v, const char* name) {
+  if (!py::isinstance<py::str>(v)) throw py::type_error(fmt::format("{}: must be a str (got {})", name, type_name(v)));
+  return utf8_of(v, name);
+}
+
+py::dict closed_form(const py::object& width_arg, const py::object& length_arg, const py::object& headland_arg, const py::object& section_arg) {
+  const double width_m = number_arg(width_arg, "width_m"), length_m = number_arg(length_arg, "length_m");
+  const double headland_m = number_arg(headland_arg, "headland_m"), section_m = number_arg(section_arg, "section_m");
   const analytic::Coefficients c{};
   const analytic::Layout f{.width_m = width_m, .length_m = length_m, .headland_m = headland_m, .section_m = section_m};
   if (const auto problems = analytic::layout_problems(c, f); !problems.empty()) {
@@ -348,7 +490,10 @@ py::dict closed_form(double width_m, double length_m, double headland_m, double 
   return out;
 }
 
-py::dict turn_path(const std::string& type, double radius_m, double interval_m, double step_m) {
+py::dict turn_path(const py::object& type_arg, const py::object& radius_arg, const py::object& interval_arg, const py::object& step_arg) {
+  const std::string type = text_arg(type_arg, "type");
+  const double radius_m = number_arg(radius_arg, "radius_m"), interval_m = number_arg(interval_arg, "interval_m");
+  const double step_m = number_arg(step_arg, "step_m");
   if (!(radius_m > 0) || !std::isfinite(radius_m)) throw py::value_error("radius_m: must be a finite number > 0");
   if (!(interval_m >= 0) || !std::isfinite(interval_m)) throw py::value_error("interval_m: must be a finite number ≥ 0");
   if (!(step_m >= 1e-4) || !std::isfinite(step_m)) throw py::value_error("step_m: must be a finite number ≥ 0.0001");
@@ -368,8 +513,11 @@ py::dict turn_path(const std::string& type, double radius_m, double interval_m, 
     throw py::value_error(fmt::format("type: must be one of {} (got '{}')", names, type));
   }
   const double length_m = p->length_m();
-  const auto samples = static_cast<std::size_t>(std::ceil(length_m / step_m)) + 1;
-  if (samples > 10'000'000) throw py::value_error("step_m: more than 10⁷ samples; give a larger step");
+  // Counted as a double: a long path's count would not fit the integer it is cast to.
+  const double count = std::ceil(length_m / step_m) + 1;
+  if (!(count <= 1e7))
+    throw py::value_error(fmt::format("step_m: the turn is {:g} m long, more than 10⁷ samples of {:g} m; give a larger step", length_m, step_m));
+  const auto samples = static_cast<std::size_t>(count);
   py::array_t<double> xs(static_cast<py::ssize_t>(samples)), ys(static_cast<py::ssize_t>(samples)), hs(static_cast<py::ssize_t>(samples)),
       ss(static_cast<py::ssize_t>(samples));
   for (std::size_t i = 0; i < samples; ++i) {
@@ -386,7 +534,17 @@ py::dict turn_path(const std::string& type, double radius_m, double interval_m, 
                   "x_m"_a = xs, "y_m"_a = ys, "heading_rad"_a = hs);
 }
 
-py::dict headland(const PyScenario& ps, const std::optional<std::string>& method) {
+py::dict headland(const PyScenario& ps, const py::object& method_arg) {
+  // An unknown method is refused before the search, as `tillsim headland --method` refuses it.
+  std::optional<std::string> method;
+  if (!method_arg.is_none()) {
+    method = text_arg(method_arg, "method");
+    if (!plan::find_method(*method)) {
+      std::string names;
+      for (const auto* m : plan::methods()) names += (names.empty() ? "" : ", ") + std::string(m->name());
+      throw py::value_error(fmt::format("method: unknown method '{}' (one of {})", *method, names));
+    }
+  }
   const run::HeadlandSearch h = guarded([&] {
     py::gil_scoped_release free;
     return run::find_min_headland(ps.s, method);
@@ -460,8 +618,8 @@ PYBIND11_MODULE(tillsim, m) {
         return fmt::format("<tillsim.Result {} total {:.2f} s>", r.run->result().plan.method->name(), r.run->result().total_s);
       });
 
-  py::class_<PyWorld>(m, "World", "A scenario's world, stepped by hand or run to its end.")
-      .def(py::init<const PyScenario&, unsigned>(), "scenario"_a, "jobs"_a = 1)
+  py::class_<PyWorld>(m, "World", "A scenario's world, stepped by hand or run to its end; its calls serialised by a lock of its own.")
+      .def(py::init<const PyScenario&, const py::object&>(), "scenario"_a, "jobs"_a = 1)
       .def("step", &PyWorld::step, "Fires the next event; False when the run is over")
       .def("run", &PyWorld::run, "Runs to the end")
       .def_property_readonly("now_s", &PyWorld::now_s, "The clock, s")

@@ -5,7 +5,7 @@ command line writes it: ``summary`` is summary.json's dict, ``events`` events.cs
 """
 
 import os
-from typing import Any, Mapping, Optional, Union
+from typing import Any, Optional, Union
 
 import numpy
 
@@ -80,8 +80,14 @@ class Result:
         """``events`` as a pandas DataFrame (needs pandas)."""
 
 class World:
-    """A scenario's world, stepped event by event or run to its end; equal to ``run``."""
-    def __init__(self, scenario: Scenario, jobs: int = 1) -> None: ...
+    """A scenario's world, stepped event by event or run to its end; equal to ``run``.
+
+    Its calls are serialised by a lock of its own (the GIL released while a call waits for it):
+    threads stepping one world each fire one event a call, in turn, and together every event once;
+    ``now_s``, ``done`` and ``result()`` asked while another thread steps wait for that step."""
+    def __init__(self, scenario: Scenario, jobs: int = 1) -> None:
+        """``jobs``: threads for the driving-angle search and the replications, 1 to 1024 as the
+        command line's -j (ValueError outside, TypeError for another type than int)."""
     def step(self) -> bool:
         """Fires the next event; False when the run is over."""
     def run(self) -> None:
@@ -95,24 +101,31 @@ class World:
     def result(self) -> Result:
         """The result, once done (ValueError before)."""
 
-PathLike = Union[str, os.PathLike[str]]
+PathLike = Union[str, bytes, os.PathLike[str], os.PathLike[bytes]]
 
-def load_scenario(path: PathLike, set: Optional[Mapping[str, Any]] = None) -> Scenario:
+def load_scenario(path: PathLike, set: Optional[dict[str, Any]] = None) -> Scenario:
     """Reads and checks a scenario file; ``set`` maps key paths to values, as ``--set`` does
-    (``{"field.width_m": 35}``). Raises InputError for the file's problems, ValueError for a bad
-    ``set`` value, OSError-like InputError when the file cannot be read."""
+    (``{"field.width_m": 35}``). ``path`` is what open() takes: bytes name the file os.fsdecode of
+    them names, and messages show that str. Raises InputError for the file's problems (one that
+    cannot be read too, and a name that is not UTF-8 or holds a NUL, before it is read), ValueError
+    for a bad ``set`` value, TypeError for a path of another type."""
 
-def scenario_from_dict(d: Mapping[str, Any], set: Optional[Mapping[str, Any]] = None, name: str = "<dict>") -> Scenario:
+def scenario_from_dict(d: dict[str, Any], set: Optional[dict[str, Any]] = None, name: str = "<dict>") -> Scenario:
     """A scenario from a dict of the YAML file's keys, with the same schema and checks. Each value
     must be of its key's type: a number key takes an int or float, an integer key an int, a list
-    key a list, a name a str (a str "35" is refused for a number). ``name`` stands for the file in
+    key a list, a name a str (a str "35" is refused for a number). A NumPy array is a list of its
+    elements, a NumPy scalar or 0-d array its Python value. A value no key can take (an object, a
+    complex number, bytes) is a TypeError naming where it is and its type; a str UTF-8 cannot hold
+    (a lone surrogate) a ValueError naming where it is. ``name`` (a str) stands for the file in
     messages; a relative file a key names (field.boundary_file) is read from the working folder."""
 
 def run(scenario: Scenario, jobs: int = 1) -> Result:
-    """Simulates the scenario (the GIL released; a stochastic run's replications on ``jobs`` threads)."""
+    """Simulates the scenario (the GIL released; a stochastic run's replications on ``jobs``
+    threads, 1 to 1024 as the command line's -j: ValueError outside, TypeError for another type)."""
 
-def sweep(sweep: Union[PathLike, Mapping[str, Any]], jobs: int = 1, frame: bool = False) -> Any:
-    """Runs a sweep file (or a dict of its keys) on ``jobs`` threads of the C++ pool. Its rows as a
+def sweep(sweep: Union[PathLike, dict[str, Any]], jobs: int = 1, frame: bool = False) -> Any:
+    """Runs a sweep file (or a dict of its keys) on ``jobs`` threads of the C++ pool (1 to 1024, as
+    for ``run``); a file as ``load_scenario`` takes it. Its rows as a
     structured array with the sweep CSV's columns and values as the CSV prints them (12
     significant digits): int64 columns where every value is whole, float64 where every value is a
     number (NaN where empty), text otherwise; a pandas DataFrame with ``frame=True``."""
@@ -121,14 +134,17 @@ def closed_form(width_m: float = 50.0, length_m: float = 200.0, headland_m: floa
     """The paper's closed-form totals for a rectangular field with the paper's coefficients:
     ``published`` (mixed and semi-continuous, None where the printed formulas do not apply, with
     ``published_note`` saying why), ``exact`` and ``repaired`` (each method's ``METHOD_s`` and
-    ``best``). ValueError for a layout the model cannot take."""
+    ``best``). The arguments are numbers (int, float, a NumPy number; not a bool): TypeError for
+    another type, ValueError for a layout the model cannot take."""
 
 def turn(type: str, radius_m: float = 2.65, interval_m: float = 0.7, step_m: float = 0.05) -> dict[str, Any]:
     """One 180° turn (u, omega, figure8, v, ...) or 90° corner turn in its own frame: ``length_m``,
     ``forward_m``, ``reverse_m``, ``cusps``, ``depth_m`` (the headland it needs), ``bulge_m``, and
-    the path sampled every ``step_m`` as arrays ``s_m``, ``x_m``, ``y_m``, ``heading_rad``."""
+    the path sampled every ``step_m`` as arrays ``s_m``, ``x_m``, ``y_m``, ``heading_rad`` (at most
+    10**7 samples: ValueError beyond). ``type`` is a str, the others numbers as for closed_form."""
 
 def headland(scenario: Scenario, method: Optional[str] = None) -> dict[str, Any]:
     """The narrowest headland at which each method's plan keeps the machine in the field
     (``tillsim headland``): ``methods``, each with ``min_headland_m`` (None when none fits) and
-    ``reason``; ``from_m``, ``to_m`` and ``widths`` of the search."""
+    ``reason``; ``from_m``, ``to_m`` and ``widths`` of the search. ``method`` is one method's name
+    (a str): an unknown one is a ValueError, as ``--method`` refuses it."""
