@@ -1,15 +1,16 @@
-"""Random nested dicts of the schema's keys and values of every type: scenario_from_dict gives a
-scenario or raises InputError (or TypeError for a value no key can take), never anything else,
-and never crashes. Seeded, so a failure is the same on every run."""
+"""Random nested dicts of the schema's keys and values of every type (fuzz_values.py, NumPy's
+included): scenario_from_dict gives a scenario or raises InputError (or TypeError for a value no
+key can take, ValueError for a str UTF-8 cannot hold), never anything else, and never crashes.
+Seeded, so a failure is the same on every run."""
 import random
+import warnings
 
 import pytest
 
 import tillsim
+from fuzz_values import values
 
-VALUES = [None, True, False, 0, 1, -1, 7, 2**31, 2**70, 0.0, -0.0, 0.7, 1e308, float("inf"), float("nan"), "", "7",
-          "mixed", "best", "omega", "é", "\x00", "a" * 2000, [], [1, 2], [[0, 0], [10, 0], [10, 10]], [[0, 0]], ["x"], {},
-          {"a": 1}, (1.5, 2.5)]
+VALUES = values()
 
 
 def key_paths(tree, prefix=""):
@@ -49,9 +50,14 @@ def test_random_dicts(seed):
     rng = random.Random(seed)
     for _ in range(150):
         d = random_dict(rng)
-        try:
-            tillsim.scenario_from_dict(d)
-        except tillsim.InputError as e:
-            assert e.problems and all(p["file"] == "<dict>" for p in e.problems)
-        except (TypeError, ValueError):
-            pass
+        with warnings.catch_warnings():
+            # No value is changed silently (NumPy's ComplexWarning, a DeprecationWarning): tillsim's
+            # own warning of keys a run does not read is the only one.
+            warnings.simplefilter("error")
+            warnings.simplefilter("ignore", UserWarning)
+            try:
+                tillsim.scenario_from_dict(d)
+            except tillsim.InputError as e:
+                assert e.problems and all(p["file"] == "<dict>" for p in e.problems)
+            except (TypeError, ValueError):
+                pass
