@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "ring_contains.hpp"
+
 namespace tillsim::field {
 
 namespace {
@@ -43,21 +45,7 @@ Boundary::Boundary(std::vector<Eigen::Vector2d> vertices, std::vector<std::strin
 }
 
 bool Boundary::contains(const Eigen::Vector2d& p) const {
-  // Winding number; a point on an edge counts as inside.
-  const std::size_t n = vertices_.size();
-  int winding = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const auto& a = vertices_[k];
-    const auto& b = vertices_[(k + 1) % n];
-    if (point_segment(p, a, b) <= 1e-12) return true;
-    const double side = cross(b - a, p - a);
-    if (a.y() <= p.y()) {
-      if (b.y() > p.y() && side > 0) ++winding;
-    } else if (b.y() <= p.y() && side < 0) {
-      --winding;
-    }
-  }
-  return winding != 0;
+  return detail::ring_contains(vertices_.size(), [&](std::size_t k) -> const Eigen::Vector2d& { return vertices_[k]; }, p);
 }
 
 std::pair<double, std::size_t> Boundary::nearest_edge(const Eigen::Vector2d& p) const {

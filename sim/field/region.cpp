@@ -20,9 +20,44 @@ GEOSContextHandle_t geos() {
   thread_local Context c;
   return c.h;
 }
+
+GEOSGeometry* ring_polygon(const std::vector<Eigen::Vector2d>& v) {
+  if (v.empty()) return nullptr;
+  GEOSContextHandle_t h = geos();
+  GEOSCoordSequence* seq = GEOSCoordSeq_create_r(h, static_cast<unsigned>(v.size() + 1), 2);
+  for (std::size_t k = 0; k <= v.size(); ++k) {
+    const auto& p = v[k % v.size()];
+    GEOSCoordSeq_setXY_r(h, seq, static_cast<unsigned>(k), p.x(), p.y());
+  }
+  GEOSGeometry* ring = GEOSGeom_createLinearRing_r(h, seq);
+  return ring ? GEOSGeom_createPolygon_r(h, ring, nullptr, 0) : nullptr;
+}
+
+GEOSGeometry* line_string(const std::vector<Eigen::Vector2d>& points) {
+  if (points.size() < 2) return nullptr;
+  GEOSContextHandle_t h = geos();
+  GEOSCoordSequence* seq = GEOSCoordSeq_create_r(h, static_cast<unsigned>(points.size()), 2);
+  for (std::size_t k = 0; k < points.size(); ++k) GEOSCoordSeq_setXY_r(h, seq, static_cast<unsigned>(k), points[k].x(), points[k].y());
+  return GEOSGeom_createLineString_r(h, seq);
+}
+
+std::vector<Eigen::Vector2d> line_points(const GEOSGeometry* line) {
+  GEOSContextHandle_t h = geos();
+  std::vector<Eigen::Vector2d> out;
+  const GEOSCoordSequence* seq = GEOSGeom_getCoordSeq_r(h, line);
+  unsigned n = 0;
+  if (!seq || !GEOSCoordSeq_getSize_r(h, seq, &n)) return out;
+  for (unsigned k = 0; k < n; ++k) {
+    double x = 0, y = 0;
+    GEOSCoordSeq_getXY_r(h, seq, k, &x, &y);
+    out.emplace_back(x, y);
+  }
+  return out;
+}
 }  // namespace detail
 
 using detail::geos;
+using detail::ring_polygon;
 
 struct Region::Geometry {
   GEOSGeometry* g;
@@ -36,28 +71,9 @@ struct Region::Geometry {
 
 namespace {
 
-GEOSGeometry* ring_polygon(const Polygon& v) {
-  GEOSContextHandle_t h = geos();
-  GEOSCoordSequence* seq = GEOSCoordSeq_create_r(h, static_cast<unsigned>(v.size() + 1), 2);
-  for (std::size_t k = 0; k <= v.size(); ++k) {
-    const auto& p = v[k % v.size()];
-    GEOSCoordSeq_setXY_r(h, seq, static_cast<unsigned>(k), p.x(), p.y());
-  }
-  GEOSGeometry* ring = GEOSGeom_createLinearRing_r(h, seq);
-  return ring ? GEOSGeom_createPolygon_r(h, ring, nullptr, 0) : nullptr;
-}
-
 Polygon ring_points(const GEOSGeometry* ring) {
-  GEOSContextHandle_t h = geos();
-  const GEOSCoordSequence* seq = GEOSGeom_getCoordSeq_r(h, ring);
-  unsigned n = 0;
-  GEOSCoordSeq_getSize_r(h, seq, &n);
-  Polygon out;
-  for (unsigned k = 0; k + 1 < n; ++k) {  // the last point closes the ring
-    double x = 0, y = 0;
-    GEOSCoordSeq_getXY_r(h, seq, k, &x, &y);
-    out.emplace_back(x, y);
-  }
+  Polygon out = detail::line_points(ring);
+  if (!out.empty()) out.pop_back();  // the last point closes the ring
   if (signed_area_m2(out) < 0) std::reverse(out.begin(), out.end());
   return out;
 }
