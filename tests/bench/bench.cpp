@@ -1,5 +1,6 @@
 // tillsim's benchmarks (Google Benchmark): the event kernel alone, one paper field planned and
-// simulated, and all 88 Table 1 cells; the paper time model, no clearance check, summary only.
+// simulated, and all 88 Table 1 cells (the paper time model, no clearance check, summary only);
+// the largest traced boundary cut into corners and sides, and simplified.
 // Not part of the test run: build/bin/tillsim_bench (docs/performance.md has the commands).
 #include <benchmark/benchmark.h>
 
@@ -11,7 +12,9 @@
 #include "tillsim/analytic/table1.hpp"
 #include "tillsim/core/memory.hpp"
 #include "tillsim/des/simulation.hpp"
+#include "tillsim/field/sides.hpp"
 #include "tillsim/run/run.hpp"
+#include "../unit/field/traces.hpp"
 
 namespace {
 
@@ -125,6 +128,30 @@ void BM_Table1Cells(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(cells.size()));
 }
 BENCHMARK(BM_Table1Cells)->Unit(benchmark::kMillisecond);
+
+/// About the largest boundary accepted (field::kMaxBoundaryVertices, 100 000): a 4.99 km square
+/// traced every 0.1–0.3 m with ±1 cm of noise, cut into corners and sides (a 9 m window).
+field::Polygon largest_trace() {
+  std::mt19937 rng(1);
+  field::test::Turtle t(0, 0, 0);
+  for (int k = 0; k < 4; ++k) t.straight(4990).turn(90);
+  return t.trace(rng, 0.1, 0.3, 0.01);
+}
+
+void BM_OutlineLargestTrace(benchmark::State& state) {
+  const field::Polygon v = largest_trace();
+  for (auto _ : state) benchmark::DoNotOptimize(field::outline(v, 9.0).corners.size());
+  state.counters["vertices"] = static_cast<double>(v.size());
+}
+BENCHMARK(BM_OutlineLargestTrace)->Unit(benchmark::kMillisecond);
+
+/// The same trace simplified within 0.15 m, inside only.
+void BM_SimplifyLargestTrace(benchmark::State& state) {
+  const field::Polygon v = largest_trace();
+  for (auto _ : state) benchmark::DoNotOptimize(field::simplify(v, 0.15).polygon.size());
+  state.counters["vertices"] = static_cast<double>(v.size());
+}
+BENCHMARK(BM_SimplifyLargestTrace)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
