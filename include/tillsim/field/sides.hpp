@@ -35,8 +35,8 @@ struct Simplified {
 /// the result is inside or on it, and the result is one simple polygon (GEOS checks it). A
 /// straight run loses the vertices on it; a noisy one keeps the vertices of its inner edge (on
 /// ±5 cm of noise at 0.15 m, a 100 m square of 244 vertices keeps 30 and loses 16.6 m²).
-/// Unchanged: tol_m ≤ 0 or not finite, a triangle, a polygon GEOS finds invalid, and a result GEOS
-/// finds invalid at tol_m and at half of it three times over.
+/// Unchanged: tol_m ≤ 0 or not finite, a triangle, a polygon GEOS finds invalid, and where GEOS
+/// finds the result invalid at tol_m, tol_m / 2, tol_m / 4 and tol_m / 8.
 /// (A GEOSTopologyPreserveSimplify result clipped to the polygon would not do: a noisy trace dips
 /// inside every chord, and the clip gives nearly every vertex back: 219 of that square's 244.)
 [[nodiscard]] Simplified simplify(const Polygon& polygon, double tol_m);
@@ -55,7 +55,7 @@ struct Corner {
   /// The bend: the vertices first_vertex … last_vertex counter-clockwise (last_vertex < first_vertex
   /// where it runs over vertex 0; equal for a corner at one vertex). They belong to the corner.
   std::size_t first_vertex = 0, last_vertex = 0;
-  std::size_t edges = 0;  ///< the bend's edges, first_vertex's on (0 at one vertex)
+  std::size_t edges = 0;  ///< the bend's edges, first_vertex's on (0 at one vertex; all for a whole ring)
   double length_m = 0.0;  ///< the bend's length along the boundary
   /// The corner's turn: from the end direction of the side before to the start direction of the
   /// side after; > 0 left (convex), < 0 right (reflex); π/2 for a square's corner.
@@ -77,9 +77,10 @@ struct Side {
   /// The given edges it spans: first_edge … first_edge + edges − 1, modulo the vertex count.
   std::size_t first_edge = 0, edges = 0;
   double length_m = 0.0;  ///< along its points
-  /// Its direction at its start and at its end: the least-squares line (fit_line) over
-  /// window_m / 2 of the side (or all of it, when shorter) outside the corners' windows, and the
-  /// side's end vertex projected on it; dir counter-clockwise along the boundary.
+  /// Its direction at its start and at its end: the least-squares line (fit_line) over the
+  /// window_m / 2 at that end of the stretch between the two corners' runs (all of it when
+  /// shorter; a closed side: after and before vertex 0), and the side's end vertex projected on
+  /// it; dir counter-clockwise along the boundary.
   Tangent start, end;
   /// How much it bends: the largest turn (signed, as Corner::turn_rad) within window_m along it
   /// (within its whole length when shorter), measured as the windowed turn of outline().
