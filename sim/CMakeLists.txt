@@ -69,7 +69,7 @@ tillsim_module(timing SOURCES timing/paper_time_model.cpp timing/kinematic_time_
 tillsim_module(check SOURCES check/clearance.cpp check/footprint_gap.cpp check/box2d_clearance.cpp check/analytic_clearance.cpp DEPENDS core field path turn vehicle
                THIRD_PARTY box2d::box2d)
 tillsim_module(plan SOURCES plan/plan_def.cpp plan/plan.cpp plan/planner_base.cpp plan/discrete_planner.cpp
-                            plan/fractional_planner.cpp plan/rectangle_planner.cpp plan/polygon_bunds.cpp plan/inside_route.cpp plan/shape_planner.cpp plan/registry.cpp plan/methods/mixed.cpp plan/methods/back.cpp
+                            plan/fractional_planner.cpp plan/rectangle_planner.cpp plan/polygon_bunds.cpp plan/inside_route.cpp plan/region_planner.cpp plan/registry.cpp plan/methods/mixed.cpp plan/methods/back.cpp
                             plan/methods/semi_continuous.cpp plan/methods/continuous.cpp plan/patterns/gathering.cpp
                             plan/patterns/casting.cpp
                DEPENDS core field vehicle path turn route timing THIRD_PARTY fmt::fmt)

@@ -260,4 +260,55 @@ Path transfer(const Pose& from, const Pose& to, double r) {
   return dubins(from, to, r);
 }
 
+Path along(const std::vector<Eigen::Vector2d>& points, double r, Drive drive, bool working) {
+  using Eigen::Vector2d;
+  std::vector<Vector2d> v;
+  for (const auto& p : points)
+    if (v.empty() || (p - v.back()).norm() > 1e-9) v.push_back(p);
+  if (v.size() < 2) return {};
+  auto turn_at = [&](std::size_t i) {  // the bend at interior point i, rad (+ left)
+    const Vector2d a = v[i] - v[i - 1], b = v[i + 1] - v[i];
+    return std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
+  };
+  auto tangent = [&](std::size_t i) { return r * std::tan(std::abs(turn_at(i)) / 2); };
+  // Merge bends whose arcs do not fit between them into one at the meeting point of the straights
+  // on either side (a bend of nearly 180° cannot be followed: it is kept and its arc overlaps).
+  for (bool merged = true; merged && v.size() > 2;) {
+    merged = false;
+    for (std::size_t i = 1; i + 2 < v.size(); ++i) {
+      const double room = (v[i + 1] - v[i]).norm();
+      if (tangent(i) + tangent(i + 1) <= room + 1e-12) continue;
+      const Vector2d u = v[i] - v[i - 1], w = v[i + 2] - v[i + 1];
+      const double den = u.x() * w.y() - u.y() * w.x();
+      if (std::abs(den) < 1e-12) continue;
+      const double t = ((v[i + 1] - v[i - 1]).x() * w.y() - (v[i + 1] - v[i - 1]).y() * w.x()) / den;
+      const Vector2d x = v[i - 1] + t * u;
+      if (!(t > 0) || (x - v[i]).norm() > 4 * room + r) continue;
+      v[i] = x;
+      v.erase(v.begin() + static_cast<std::ptrdiff_t>(i) + 1);
+      merged = true;
+      break;
+    }
+  }
+  const double sign = drive == Drive::forward ? 1.0 : -1.0;
+  const Vector2d d0 = (v[1] - v[0]).normalized();
+  Pose start{v[0], std::atan2(sign * d0.y(), sign * d0.x())};
+  Path out(start);
+  double carried = 0.0;  // of the segment ahead, already driven by the arc before
+  for (std::size_t i = 0; i + 1 < v.size(); ++i) {
+    const double seg = (v[i + 1] - v[i]).norm();
+    const double next = i + 2 < v.size() ? tangent(i + 1) : 0.0;
+    const double straight = seg - carried - next;
+    if (straight > 1e-12) out.straight(straight, drive, working);
+    if (i + 2 < v.size()) {
+      const double th = turn_at(i + 1);
+      // Driven backwards, the vehicle's heading is opposite the way it moves: a bend to the left
+      // of the motion turns the heading the same way, its arc driven in reverse.
+      if (std::abs(th) > 1e-12) out.arc(r, th, drive, working);
+    }
+    carried = next;
+  }
+  return out;
+}
+
 }  // namespace tillsim::path

@@ -248,9 +248,9 @@ double PlannerBase::room_m(bool right) const {
   return reach + swing + margin_m_;
 }
 
-double PlannerBase::driven_lap_m(double d, double lap_length_m) {
+double PlannerBase::driven_lap_m(double d, double lap_length_m, bool bund_on_right) {
   if (!placing_) return d;
-  const double need = room_m(true);
+  const double need = room_m(bund_on_right);
   if (d >= need - 1e-12) return d;
   beside_m2_ += (need - d) * lap_length_m, ++beside_;
   return need;
@@ -274,24 +274,26 @@ PlannerBase::Pass PlannerBase::work(Vector2d from, Vector2d to, double width, Pa
   return p;
 }
 
-void PlannerBase::reverse_run(Vector2d at, double heading, double length, double width, Part part, int section, double weight,
-                              bool placed) {
+PlannerBase::Driven PlannerBase::reverse_run(Vector2d at, double heading, double length, double width, Part part, int section,
+                                             double weight, bool placed) {
   Operation r = make(OpKind::reverse, part, at, at, heading, weight, section);
   r.paper.length_m = length;
   r.worked_width_m = width;
   // Reverse to where the implement is lowered, lifted, then plow back out: the run starts and ends
   // where it is lifted.
   Driven d{{at, heading}, {at, heading}};
+  Driven run{{at - length * Vector2d(std::cos(heading), std::sin(heading)), heading}, {at, heading}};
   double axle_m = length;
   if (placed && placing_) {
     const double lost_before = short_m2_ + behind_m2_;
-    const Driven run = place(at - length * Vector2d(std::cos(heading), std::sin(heading)), at, heading, width, weight);
+    run = place(run.start.p, at, heading, width, weight);
     if (width > 0) r.unworked_m = (short_m2_ + behind_m2_ - lost_before) / (width * weight);
     d = {run.end, run.end};
     axle_m = (run.end.p - run.start.p).norm();
   }
   if (paths_) r.path = path::Path(d.start).straight(axle_m, path::Drive::reverse).straight(axle_m, path::Drive::forward, true);
   add(std::move(r), std::nullopt, d);
+  return run;
 }
 
 void PlannerBase::add_corner(Vector2d from, Vector2d to, double heading, double reverse_m, int lap, double weight,
@@ -359,10 +361,18 @@ std::optional<path::Path> PlannerBase::routed_transfer(const InsideRouter& route
 void PlannerBase::add(Operation&& op, std::optional<double> end_heading, std::optional<Driven> driven) {
   const path::Pose start{op.start, op.heading_rad};
   const Driven d = driven.value_or(Driven{start, {op.end, end_heading.value_or(op.heading_rad)}});
+  const path::Pose& from = join_driven_ ? at_ : pos_;
+  const path::Pose& to = join_driven_ ? d.start : start;
   if (has_pos_ && joined_ &&
-      ((start.p - pos_.p).norm() > 1e-9 || std::abs(path::angle_diff(start.heading_rad, pos_.heading_rad)) > 1e-9)) {
-    Operation t = make(OpKind::transfer, op.part, pos_.p, start.p, pos_.heading_rad);
-    if (paths_ || in_.transfer_lengths) {
+      ((to.p - from.p).norm() > 1e-9 || std::abs(path::angle_diff(to.heading_rad, from.heading_rad)) > 1e-9)) {
+    Operation t = make(OpKind::transfer, op.part, from.p, to.p, from.heading_rad);
+    if (join_driven_) {
+      // As driven, and measured as driven: the paper has no transfers on such a field.
+      if (paths_ || in_.transfer_lengths) {
+        t.path = driven_transfer(at_, d.start);
+        t.paper.length_m = t.path.length_m();
+      }
+    } else if (paths_ || in_.transfer_lengths) {
       // The paper length is the nominal transfer's; the path is the one driven.
       t.path = path::transfer(pos_, start, r_);
       t.paper.length_m = t.path.length_m();

@@ -145,9 +145,21 @@ class PlannerBase : public Planner {
             double weight = 1.0, bool placed = true);
   void add(Pass&& p) { add(std::move(p.op), std::nullopt, p.driven); }
   /// A reverse-plowing run at `at`, facing `heading` away from the bund: reverse `length`, plow back
-  /// (placed by the vehicle's reach when `placed`).
-  void reverse_run(Eigen::Vector2d at, double heading, double length, double width, route::Part part, int section,
-                   double weight, bool placed = true);
+  /// (placed by the vehicle's reach when `placed`). Returns the reference point's working run.
+  Driven reverse_run(Eigen::Vector2d at, double heading, double length, double width, route::Part part, int section,
+                     double weight, bool placed = true);
+  /// The stretch of the cut's centre line that the implement works while the reference point drives
+  /// `run` straight with it lowered (empty when the run has no length).
+  [[nodiscard]] std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> worked_cut(const Driven& run) const {
+    const Eigen::Vector2d u(std::cos(run.start.heading_rad), std::sin(run.start.heading_rad)), right(u.y(), -u.x());
+    if ((run.end.p - run.start.p).norm() < 1e-9) return std::nullopt;
+    return std::pair{run.start.p + reach_.cut_offset_m * right - reach_.implement_rear_m * u,
+                     run.end.p + reach_.cut_offset_m * right - reach_.implement_front_m * u};
+  }
+  /// Consecutive operations are joined by a transfer where they do not meet as driven (a field of
+  /// another shape), rather than where their nominal poses differ (the rectangle, whose count the
+  /// paper's accounting keeps).
+  void join_as_driven() { join_driven_ = true; }
   /// A semi-continuous corner from `from` (heading `heading`) to `to`, reversing `reverse_m`; driven
   /// from where the tractor is to `entry`.
   void add_corner(Eigen::Vector2d from, Eigen::Vector2d to, double heading, double reverse_m, int lap, double weight,
@@ -161,9 +173,17 @@ class PlannerBase : public Planner {
   /// Reverse runs side by side across the placement's line, b apart, centred on it; their number.
   double reverse_runs_centred(const CentredRuns& r);
   /// The distance from the bunds at which to drive a lap whose cut is `d` from them, bund on the
-  /// right, so that the machine keeps its reach, its swing and the margin; the strip it leaves
-  /// (lap_length_m long) is noted. `d` itself when placing is off or it fits.
-  double driven_lap_m(double d, double lap_length_m);
+  /// right (or on the left), so that the machine keeps its reach, its swing and the margin; the
+  /// strip it leaves (lap_length_m long) is noted. `d` itself when placing is off or it fits.
+  double driven_lap_m(double d, double lap_length_m, bool bund_on_right = true);
+  /// How far from a bund, on its right or left, the cut's centre of a pass must keep: the machine's
+  /// reach beyond the cut, its swing in a quarter arc at the pass's ends, and the margin.
+  [[nodiscard]] double room_m(bool right) const;
+  /// Notes what a pass's stops leave unworked: `short_m2` ahead of its end, `behind_m2` behind its start.
+  void note_stops(double short_m2, double behind_m2) {
+    if (short_m2 > 1e-12) short_m2_ += short_m2, ++short_;
+    if (behind_m2 > 1e-12) behind_m2_ += behind_m2, ++behind_;
+  }
   /// The reference point's pose when the cut's centre is at `cut` heading `heading`.
   [[nodiscard]] path::Pose axle_at(Eigen::Vector2d cut, double heading) const;
   /// Centre of strip j (0-based) of a band `extent` wide cut in strips of b from its outer edge:
@@ -191,6 +211,7 @@ class PlannerBase : public Planner {
   int n_;
   bool paths_;
   bool joined_ = true;  ///< transfers join consecutive operations
+  bool join_driven_ = false;
   vehicle::Reach reach_;
   vehicle::Footprint footprint_;
   std::vector<Eigen::Vector2d> vertices_;  ///< every part's
@@ -220,9 +241,6 @@ class PlannerBase : public Planner {
   /// bund it also keeps the room the machine swings into: passes and reverse runs alike are left
   /// and joined by turns or transfers that turn onto and off their line.
   Driven place(Eigen::Vector2d from, Eigen::Vector2d to, double heading_rad, double width, double weight);
-  /// How far from a bund, on its right or left, the cut's centre of a pass must keep: the machine's
-  /// reach beyond the cut, its swing in a quarter arc at the pass's ends, and the margin.
-  [[nodiscard]] double room_m(bool right) const;
   /// A transfer between two poses as driven inside the field: a quarter turn where the heading
   /// changes by 90°, a lane change that swings no wider than its lane where it stays, else the
   /// shortest forward path.

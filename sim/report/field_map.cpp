@@ -2,7 +2,6 @@
 
 #include "tillsim/plan/method.hpp"
 #include "tillsim/report/markup.hpp"
-#include "tillsim/plan/shape_areas.hpp"
 
 #include <algorithm>
 #include <array>
@@ -222,10 +221,8 @@ std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, 
   const V start = ops.empty() ? V(0, 0) : ops.front().start;
   const double l = f.headland_m;
   const bool ring = r.plan.method && r.plan.method->inner_block() == plan::InnerBlock::inside_ring;
-  // A polygon's inner block, cut once for the map and its inset.
-  const auto areas = field::is_polygon(f)
-                         ? std::optional(plan::shape_areas(f, ring ? plan::InnerBlock::inside_ring : plan::InnerBlock::between_end_headlands))
-                         : std::nullopt;
+  // A polygon's inner block, as the plan cut it.
+  const bool polygon = field::is_polygon(f);
 
   // The drawing, by a projection: the map, and the inset again at its own scale with the same
   // screen widths (not a scaled copy, whose lines and markers would swell with the zoom). `window`
@@ -233,9 +230,9 @@ std::string field_map_svg(const field::FieldDef& f, const run::MethodResult& r, 
   auto draw = [&](const Proj& Q, const field::Rect* window) {
     std::string s;
     // Field, headlands (the two end bands and, for ring methods, the side bands), bunds.
-    if (areas) {
+    if (polygon) {
       s += fmt::format("<path d=\"{}\" fill=\"#f3ead7\"/>\n", path_of(Q, f.framed_m));
-      for (const auto& part : areas->inner.polygons()) s += fmt::format("<path d=\"{}\" fill=\"#fbf8f0\"/>\n", path_of(Q, part.ring));
+      for (const auto& ring_m : r.plan.inner_area) s += fmt::format("<path d=\"{}\" fill=\"#fbf8f0\"/>\n", path_of(Q, ring_m));
       s += fmt::format("<path class=\"field\" d=\"{}\" fill=\"none\" stroke=\"#5a3d1e\" stroke-width=\"2\"/>\n", path_of(Q, f.framed_m));
     } else {
       const double ix0 = ring ? l : 0, ix1 = ring ? f.width_m - l : f.width_m;

@@ -27,6 +27,11 @@ std::vector<core::KeyProblem> derive(Scenario& s) {
   if (!was_given(s, &vehicle::TractorDef::reverse_turn_speed_m_s)) s.tractor.reverse_turn_speed_m_s = s.tractor.reverse_speed_m_s;
   std::vector<core::KeyProblem> shape;
   detail::derive_shape(s, shape);
+  // On a field planned as a polygon, transfers are driven across it between cells, to the
+  // headland and into lands: the paper's model prices them at the travel speed unless told. The
+  // rectangle keeps the paper's accounting, whose transfers take no time.
+  if (!was_given(s, &timing::TimeModelDef::transfer_speed_m_s))
+    s.time_model.transfer_speed_m_s = field::is_polygon(s.field) ? s.tractor.travel_speed_m_s : timing::TimeModelDef{}.transfer_speed_m_s;
   auto problems = vehicle::resolve_rotary(s.implement, given_key(s));
   // The soil is read only by a rotary tiller's soil outcomes.
   if (!vehicle::is_rotary(s.implement) && was_given(s, &field::FieldDef::soil))

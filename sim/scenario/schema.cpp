@@ -393,6 +393,11 @@ std::vector<Key> make_keys() {
   k.back().applies = [](const Scenario& s) { return !s.field.boundary_feature.empty(); };
   k.push_back(text(TILLSIM_KEY(field.crs)));
   k.back().applies = [](const Scenario& s) { return !s.field.crs.empty(); };
+  // How a field of any shape but the rectangle is read for planning; echoed for such fields only.
+  k.push_back(number(TILLSIM_KEY(field.simplify_m), Bound::non_negative, 10));
+  k.back().applies = [](const Scenario& s) { return !s.field.boundary_m.empty() || s.field.shape != "rectangle"; };
+  k.push_back(number(TILLSIM_KEY(field.corner_deg), Bound::positive, 180));
+  k.back().applies = [](const Scenario& s) { return !s.field.boundary_m.empty() || s.field.shape != "rectangle"; };
 
   k.push_back(text(TILLSIM_KEY(tractor.name)));
   k.push_back(number(TILLSIM_KEY(tractor.min_turn_radius_m), Bound::positive, 100));

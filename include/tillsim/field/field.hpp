@@ -39,6 +39,12 @@ struct FieldDef {
   /// Where boundary_m's (0, 0) lies in `boundary_crs` (a file's boundary; zero otherwise).
   Eigen::Vector2d boundary_origin_m{0.0, 0.0};
   std::string boundary_crs;  ///< the CRS of a file's boundary, as "EPSG:32652"; empty: local metres
+  /// A boundary (or shape) is planned simplified within this, inside the boundary as given
+  /// (field::simplify), m; 0 keeps every vertex. Clearance and areas are judged on the given one.
+  double simplify_m = 0.25;
+  /// A corner of a boundary is where it turns by this or more within the tractor's turning
+  /// diameter (field::outline); the sides between corners are driven along, bends and all, deg.
+  double corner_deg = 30.0;
 
   /// Derived (scenario::derive) for a boundary or a driving direction: where the field frame lies
   /// in the boundary's coordinates, and the names of the frame rectangle's sides (south, east,

@@ -51,6 +51,12 @@ struct Plan {
   /// the field (turns driven as another type); the paper's accounting prices them as the paper's.
   std::vector<std::string> driven;
   int inner_passes = 0;       ///< passes of the inner block (discrete accounting)
+  /// A field of another shape than the rectangle: the area the inner passes cover (its polygons'
+  /// outer rings, in the field frame), for the map; and how the boundary was simplified for the
+  /// plan (vertices and area it removed, inside the boundary as given).
+  std::vector<field::Polygon> inner_area;
+  std::size_t simplified_vertices = 0;
+  double simplified_area_m2 = 0.0;
   int passes_per_section = 0; ///< n = round(w/b)
   /// The method's name ("semi_continuous", ...).
   [[nodiscard]] std::string_view method_name() const;

@@ -1,7 +1,8 @@
 #pragma once
-/// How a field that is not a rectangle is cut for planning, in its frame (passes along y): its
-/// sides, the inner area of the passes and the headland bands at their ends. The shape planner and
-/// the field map both read it.
+/// How a field that is not a rectangle is cut for planning, in its frame (passes along y): the
+/// boundary as given, the simplified one the plan is laid out on (never outside the given one), its
+/// corners and sides, the inner area of the passes and the headland bands at their ends. The
+/// region planner reads it; a plan keeps its inner area for the map.
 
 #include <cstddef>
 #include <vector>
@@ -10,35 +11,34 @@
 
 #include "tillsim/field/field.hpp"
 #include "tillsim/field/region.hpp"
+#include "tillsim/field/sides.hpp"
 #include "tillsim/plan/method.hpp"
 
 namespace tillsim::plan {
 
-/// A run of the boundary's edges on one line (turning by less than 1e-6 rad), counter-clockwise.
-struct Side {
-  Eigen::Vector2d a{0, 0}, b{0, 0};      ///< from, to
-  Eigen::Vector2d along{1, 0}, inward{0, 1};  ///< unit vectors: a → b, and into the field
-  std::size_t first_edge = 0, edges = 1;  ///< of the boundary's (counter-clockwise) edges
-  bool reflex_at_a = false, reflex_at_b = false;
-};
-[[nodiscard]] std::vector<Side> sides(const field::Boundary& b);
-
-/// A headland band along a side the passes end on (within 45° of across them).
+/// A headland band along a side the passes end on: every side but those that run along the
+/// passes (whose points lie within half the implement's width across them).
 struct EndBand {
-  std::size_t side = 0;  ///< in sides()
-  field::Region area;
+  std::size_t side = 0;  ///< in outline.sides
+  field::Region area;    ///< field.headland_m wide inward from the side, less the bands before it
 };
 
 struct ShapeAreas {
-  field::Boundary boundary;  ///< the field's boundary, counter-clockwise (field::boundary)
-  std::vector<Side> sides;   ///< its sides
-  field::Region field;  ///< the whole field
-  field::Region inner;  ///< where the inner passes run
+  field::Boundary boundary;  ///< the field's boundary as given, counter-clockwise (field::boundary)
+  field::Polygon planned;    ///< simplified within field.simplify_m, inside `boundary`, counter-clockwise
+  std::size_t vertices_removed = 0;
+  double area_removed_m2 = 0.0;
+  field::Outline outline;  ///< the corners and sides of `planned` (window: the turning diameter)
+  field::Region field;     ///< `planned` as a region
+  field::Region inner;     ///< where the inner passes run
   /// The headland methods' bands at the passes' ends; empty for the ring methods, whose headland
   /// is the field less the inner area (field.headland_m all round).
   std::vector<EndBand> bands;
 };
-/// The areas of a polygon field (field::is_polygon) for a method whose inner block lies `inner`.
-[[nodiscard]] ShapeAreas shape_areas(const field::FieldDef& f, InnerBlock inner);
+
+/// The areas of a polygon field (field::is_polygon) for a method whose inner block lies `inner`,
+/// a tractor of turning radius `radius_m` (its diameter is the corner window) and an implement
+/// `width_m` wide.
+[[nodiscard]] ShapeAreas shape_areas(const field::FieldDef& f, InnerBlock inner, double radius_m, double width_m);
 
 }  // namespace tillsim::plan
