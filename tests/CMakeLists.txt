@@ -11,6 +11,18 @@ function(tillsim_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
 endfunction()
 
+# Seeded parcels like a GIS exports them (tests/support/parcels.hpp), for the tests and the shipped
+# examples: a library of the tests', and make_parcels, which writes one as GeoJSON; neither installed.
+add_library(tillsim_test_parcels STATIC support/parcels.cpp support/parcels_geojson.cpp)
+target_include_directories(tillsim_test_parcels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tillsim_test_parcels PUBLIC tillsim::tillsim PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+add_executable(make_parcels support/make_parcels.cpp)
+target_link_libraries(make_parcels PRIVATE tillsim_test_parcels CLI11::CLI11 fmt::fmt)
+tillsim_test(parcels_test unit/support/parcels_test.cpp)
+target_link_libraries(parcels_test PRIVATE tillsim_test_parcels)
+target_compile_definitions(parcels_test PRIVATE MAKE_PARCELS_EXE="$<TARGET_FILE:make_parcels>")
+add_dependencies(parcels_test make_parcels)
+
 tillsim_test(analytic_test
   unit/analytic/turn_time_test.cpp
   unit/analytic/formulas_test.cpp
