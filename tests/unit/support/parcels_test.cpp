@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -374,5 +375,35 @@ TEST_F(GeoJsonFile, ThePondParcelReadsAsItsOuterRingAndTwoHoles) {
   EXPECT_EQ(with.outer, without.outer);
   round_trip(without, {}, "seed 11 without obstacles");
 }
+
+#ifdef MAKE_PARCELS_EXE
+// The shipped parcels are what their `generator` command writes, byte for byte.
+TEST_F(GeoJsonFile, TheShippedParcelsAreWhatTheirCommandWrites) {
+  int checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(TILLSIM_SOURCE_DIR) / "scenarios" / "examples")) {
+    const std::string file = entry.path().filename().string();
+    if (file.rfind("parcel_", 0) != 0 || entry.path().extension() != ".geojson") continue;
+    std::ifstream in(entry.path());
+    std::stringstream shipped;
+    shipped << in.rdbuf();
+    const auto j = nlohmann::json::parse(shipped.str());
+    const std::string command = j["features"][0]["properties"]["generator"];
+    const std::string out_arg = "--out " + file;
+    const auto at = command.find(out_arg);
+    ASSERT_NE(at, std::string::npos) << file << ": " << command;
+    std::filesystem::create_directories(dir_ / "again");
+    const std::string again = (dir_ / "again" / file).string();
+    const std::string run = std::string(MAKE_PARCELS_EXE) + command.substr(std::string("make_parcels").size(), at - 12) + "--out " +
+                            again + command.substr(at + out_arg.size()) + " > /dev/null";
+    ASSERT_EQ(std::system(run.c_str()), 0) << run;
+    std::ifstream in2(again);
+    std::stringstream written;
+    written << in2.rdbuf();
+    EXPECT_EQ(written.str(), shipped.str()) << file;
+    ++checked;
+  }
+  EXPECT_GE(checked, 4);
+}
+#endif
 
 }  // namespace
