@@ -118,7 +118,8 @@ endif()
 add_test(NAME outputs_fixture
          COMMAND bash -c "rm -rf \"$1\" && \"${CMAKE_CURRENT_SOURCE_DIR}/outputs/generate.sh\" \"$0\" \"$1\" && diff -r \"${CMAKE_CURRENT_SOURCE_DIR}/outputs/expected\" \"$1\""
                  $<TARGET_FILE:tillsim> ${CMAKE_CURRENT_BINARY_DIR}/outputs_now)
-set_tests_properties(outputs_fixture PROPERTIES TIMEOUT 300)
+# The three GPS-traced parcel examples (699, 326 and 373 vertices) take about 70 s of CPU of its 80.
+set_tests_properties(outputs_fixture PROPERTIES TIMEOUT 900)
 
 # The plain Python reference of the discrete model (tools/reference) against tillsim: every
 # method's total, refusal and best on 210 fields (skipped without python3).
@@ -161,4 +162,7 @@ if(TILLSIM_WITH_PYTHON)
     set_tests_properties(python_${n} PROPERTIES LABELS python TIMEOUT 600 ENVIRONMENT
       "PYTHONPATH=${PROJECT_BINARY_DIR}/python;TILLSIM_CLI=$<TARGET_FILE:tillsim>;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
   endforeach()
+  # test_run runs every shipped scenario twice (the command line and Python): the three GPS-traced
+  # parcel examples take about 140 s of CPU of its 150.
+  set_tests_properties(python_test_run PROPERTIES TIMEOUT 1500)
 endif()
