@@ -19,6 +19,11 @@
 #include "tillsim/field/field.hpp"
 #include "tillsim/field/region.hpp"
 
+namespace parcels {
+// A kind by its name in test names and messages (gtest prints the bytes otherwise).
+void PrintTo(Kind kind, std::ostream* os) { *os << name(kind); }
+}  // namespace parcels
+
 namespace {
 
 namespace field = tillsim::field;
