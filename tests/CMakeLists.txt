@@ -11,6 +11,18 @@ function(tillsim_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
 endfunction()
 
+# Seeded parcels like a GIS exports them (tests/support/parcels.hpp), for the tests and the shipped
+# examples: a library of the tests', and make_parcels, which writes one as GeoJSON; neither installed.
+add_library(tillsim_test_parcels STATIC support/parcels.cpp support/parcels_geojson.cpp)
+target_include_directories(tillsim_test_parcels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tillsim_test_parcels PUBLIC tillsim::tillsim PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+add_executable(make_parcels support/make_parcels.cpp)
+target_link_libraries(make_parcels PRIVATE tillsim_test_parcels CLI11::CLI11 fmt::fmt)
+tillsim_test(parcels_test unit/support/parcels_test.cpp)
+target_link_libraries(parcels_test PRIVATE tillsim_test_parcels)
+target_compile_definitions(parcels_test PRIVATE MAKE_PARCELS_EXE="$<TARGET_FILE:make_parcels>")
+add_dependencies(parcels_test make_parcels)
+
 tillsim_test(analytic_test
   unit/analytic/turn_time_test.cpp
   unit/analytic/formulas_test.cpp
@@ -108,7 +120,8 @@ endif()
 add_test(NAME outputs_fixture
          COMMAND bash -c "rm -rf \"$1\" && \"${CMAKE_CURRENT_SOURCE_DIR}/outputs/generate.sh\" \"$0\" \"$1\" && diff -r \"${CMAKE_CURRENT_SOURCE_DIR}/outputs/expected\" \"$1\""
                  $<TARGET_FILE:tillsim> ${CMAKE_CURRENT_BINARY_DIR}/outputs_now)
-set_tests_properties(outputs_fixture PROPERTIES TIMEOUT 300)
+# The three GPS-traced parcel examples (699, 326 and 373 vertices) take about 70 s of CPU of its 80.
+set_tests_properties(outputs_fixture PROPERTIES TIMEOUT 900)
 
 # The plain Python reference of the discrete model (tools/reference) against tillsim: every
 # method's total, refusal and best on 210 fields (skipped without python3).
@@ -151,4 +164,7 @@ if(TILLSIM_WITH_PYTHON)
     set_tests_properties(python_${n} PROPERTIES LABELS python TIMEOUT 600 ENVIRONMENT
       "PYTHONPATH=${PROJECT_BINARY_DIR}/python;TILLSIM_CLI=$<TARGET_FILE:tillsim>;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
   endforeach()
+  # test_run runs every shipped scenario twice (the command line and Python): the three GPS-traced
+  # parcel examples take about 140 s of CPU of its 150.
+  set_tests_properties(python_test_run PROPERTIES TIMEOUT 1500)
 endif()
