@@ -66,29 +66,80 @@ void write_temporary(const fs::path& tmp, const fs::path& target, std::string_vi
 }
 }  // namespace
 
-std::string read_input_file(const fs::path& path, std::size_t max_bytes) {
-  auto refuse = [&](std::string why) { throw InputError({{path.string(), 0, 0, std::move(why)}}); };
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) refuse(fmt::format("cannot open: {}", std::strerror(errno)));
-  struct Closer {
-    int fd;
-    ~Closer() { ::close(fd); }
-  } closer{fd};
+namespace {
+/// What a file that is not a regular one is, for "cannot open: ...".
+std::string not_regular(mode_t mode) {
+  if (S_ISDIR(mode)) return "is a directory, not a file";
+  if (S_ISFIFO(mode)) return "is a FIFO (named pipe), not a regular file";
+  if (S_ISSOCK(mode)) return "is a socket, not a regular file";
+  if (S_ISCHR(mode)) return "is a character device, not a regular file";
+  if (S_ISBLK(mode)) return "is a block device, not a regular file";
+  return "is not a regular file";
+}
+
+/// Opens `path` by the input rule: the descriptor and its size, or why not.
+struct Opened {
+  int fd = -1;
+  std::uint64_t size_bytes = 0;
+  std::string problem;
+};
+Opened open_input(const fs::path& path) {
+  // stat first, so that a FIFO or a device is never opened (opening one can block, or act);
+  // it follows symbolic links and says ELOOP for a loop.
   struct stat st {};
-  if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) refuse("cannot open: is a directory, not a file");
+  if (::stat(path.c_str(), &st) != 0) return {-1, 0, std::strerror(errno)};
+  if (!S_ISREG(st.st_mode)) return {-1, 0, not_regular(st.st_mode)};
+  // O_NONBLOCK: should the file be swapped for a FIFO after the stat, open still returns at once
+  // (it changes nothing for a regular file); what was opened is what fstat judges.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK);
+  if (fd < 0) return {-1, 0, std::strerror(errno)};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    const int err = errno;
+    ::close(fd);
+    return {-1, 0, S_ISREG(st.st_mode) ? std::strerror(err) : not_regular(st.st_mode)};
+  }
+  return {fd, static_cast<std::uint64_t>(st.st_size), {}};
+}
+
+[[noreturn]] void refuse_input(const fs::path& path, std::string why) { throw InputError({{path.string(), 0, 0, std::move(why)}}); }
+}  // namespace
+
+std::optional<std::string> input_file_problem(const fs::path& path) {
+  Opened o = open_input(path);
+  if (o.fd < 0) return std::move(o.problem);
+  ::close(o.fd);
+  return std::nullopt;
+}
+
+InputFile::InputFile(const fs::path& path) : path_(path) {
+  Opened o = open_input(path);
+  if (o.fd < 0) refuse_input(path, "cannot open: " + o.problem);
+  fd_ = o.fd;
+  size_bytes_ = o.size_bytes;
+}
+
+InputFile::~InputFile() { ::close(fd_); }
+
+std::string InputFile::read_all(std::size_t max_bytes) {
+  const auto too_large = [&] {
+    refuse_input(path_, fmt::format("larger than {}, the limit for this kind of input file: refused", bytes_shown(max_bytes)));
+  };
+  if (size_bytes_ > max_bytes) too_large();
   std::string content;
+  content.reserve(static_cast<std::size_t>(size_bytes_));
   char buf[1 << 16];
   while (true) {
-    const ssize_t n = ::read(fd, buf, sizeof buf);
+    const ssize_t n = ::read(fd_, buf, sizeof buf);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) refuse(fmt::format("cannot read: {}", std::strerror(errno)));
+    if (n < 0) refuse_input(path_, fmt::format("cannot read: {}", std::strerror(errno)));
     if (n == 0) break;
-    if (content.size() + static_cast<std::size_t>(n) > max_bytes)
-      refuse(fmt::format("larger than {}, the limit for this kind of input file: refused", bytes_shown(max_bytes)));
+    if (content.size() + static_cast<std::size_t>(n) > max_bytes) too_large();
     content.append(buf, static_cast<std::size_t>(n));
   }
   return content;
 }
+
+std::string read_input_file(const fs::path& path, std::size_t max_bytes) { return InputFile(path).read_all(max_bytes); }
 
 std::string bytes_shown(std::size_t bytes) {
   if (bytes >= (std::size_t{1} << 20) && bytes % (std::size_t{1} << 20) == 0) return fmt::format("{} MiB", bytes >> 20);

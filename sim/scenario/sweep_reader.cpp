@@ -150,15 +150,8 @@ class SweepReader {
 
   /// Why the system cannot open `path` (": No such file or directory"), unless `message` says it.
   static std::string open_reason(const std::string& path, const std::string& message) {
-    std::string why;
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) {
-      why = "is a directory";
-    } else if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
-      std::fclose(f);
-    } else {
-      why = std::strerror(errno);
-    }
+    // By the input rule itself: opening a FIFO here to ask would block.
+    const std::string why = core::input_file_problem(path).value_or("");
     return why.empty() || message.find(why) != std::string::npos ? std::string() : ": " + why;
   }
 

@@ -1,8 +1,6 @@
 #include "tillsim/sweep/part_files.hpp"
 #include "tillsim/core/hash.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -93,35 +91,6 @@ class Summer {
   std::string meta_;
 };
 
-/// Reads at most `max` bytes of a small file; a larger one is an error, not read further.
-std::string read_bounded(const std::string& path, std::size_t max) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) fail(path, 0, "cannot open: " + why_not(errno));
-  struct stat st {};
-  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    ::close(fd);
-    fail(path, 0, "cannot open: not a regular file");
-  }
-  // Read in chunks: a merge keeps every part's meta text, so none holds more than it needs.
-  std::string text;
-  char chunk[8192];
-  while (text.size() <= max) {
-    const ssize_t n = ::read(fd, chunk, sizeof chunk);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      const int err = errno;
-      ::close(fd);
-      fail(path, 0, "cannot read: " + why_not(err));
-    }
-    if (n == 0) break;
-    text.append(chunk, static_cast<std::size_t>(n));
-  }
-  ::close(fd);
-  if (text.size() > max) fail(path, 0, fmt::format("more than {} bytes; a sweep's meta.json is far smaller", max));
-  text.shrink_to_fit();
-  return text;
-}
-
 // ---------------------------------------------------------------------------------------------
 // Bytes and lines.
 
@@ -144,21 +113,13 @@ class Source {
 
 class FileSource final : public Source {
  public:
-  explicit FileSource(const fs::path& p) : Source(p.string()) {
-    struct stat st {};
-    if (::stat(p.c_str(), &st) != 0) fail(name(), 0, "cannot open: " + why_not(errno));
-    if (!S_ISREG(st.st_mode)) fail(name(), 0, "cannot open: not a regular file");
-    size_ = static_cast<std::uint64_t>(st.st_size);
-  }
+  explicit FileSource(const fs::path& p) : Source(p.string()), size_(core::InputFile(p).size_bytes()) {}
   std::size_t read(std::uint64_t offset, char* to, std::size_t n) override {
-    const int fd = ::open(name().c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) fail(name(), 0, "cannot open: " + why_not(errno));
+    const core::InputFile f(name());
     ssize_t got = 0;
-    do got = ::pread(fd, to, n, static_cast<off_t>(offset));
+    do got = ::pread(f.fd(), to, n, static_cast<off_t>(offset));
     while (got < 0 && errno == EINTR);
-    const int err = errno;
-    ::close(fd);
-    if (got < 0) fail(name(), 0, "cannot read: " + why_not(err));
+    if (got < 0) fail(name(), 0, "cannot read: " + why_not(errno));
     return static_cast<std::size_t>(got);
   }
   [[nodiscard]] std::uint64_t size() const override { return size_; }
@@ -358,7 +319,7 @@ MetaFile parse_meta(const std::string& path, std::string text) {
   return f;
 }
 
-MetaFile read_meta(const std::string& path) { return parse_meta(path, read_bounded(path, kMaxMetaBytes)); }
+MetaFile read_meta(const std::string& path) { return parse_meta(path, core::read_input_file(path, kMaxMetaBytes)); }
 
 void expect_meta(const MetaFile& got, const Meta& want, std::string_view whose) {
   const Meta& g = got.meta;

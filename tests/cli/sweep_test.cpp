@@ -505,7 +505,7 @@ TEST(SweepFiles, AMetaOfAnotherSweepShardLayoutOrDamagedJsonIsRefused) {
       {replaced(good.meta, "\"sweep_id\": \"", "\"sweep_id\": \"x"), ".meta.json:4:15: sweep_id: must be 16 hex digits"},
       {replaced(good.meta, "{\n", "{\n  \"points\": 7,\n"), ".meta.json:7:13: duplicate key 'points'"},
       {std::string("[1, 2]\n"), ".meta.json:1:1: must be a JSON object"},
-      {std::string(70000, ' '), ".meta.json: more than 65536 bytes"},
+      {std::string(70000, ' '), ".meta.json: larger than 64 KiB, the limit for this kind of input file: refused"},
   };
   const fs::path d = scratch() / "md.csv";
   for (const auto& c : cases) {

@@ -1,7 +1,10 @@
 #pragma once
-/// File output that never leaves a half-written file behind.
+/// File output that never leaves a half-written file behind, and the one rule by which input
+/// files are opened.
 
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -16,10 +19,38 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 /// The largest input file tillsim reads unless a reader sets its own limit (data files).
 inline constexpr std::size_t kMaxInputBytes = std::size_t{64} << 20;
 
-/// Reads a whole input file (scenario, data) in bounded memory. Throws InputError naming the path
-/// and the system's reason when it is missing, unreadable or a directory ("PATH: cannot open: No
-/// such file or directory"), or when it holds more than `max_bytes` (then nothing past the limit
-/// is read, so /dev/zero is refused at once).
+/// The one rule for every file tillsim reads (scenario, sweep, data and CSV files, part files,
+/// boundary files and the files beside them): a regular file, symbolic links followed (a loop is
+/// the system's "Too many levels of symbolic links"). A directory, a FIFO, a socket or a device is
+/// refused before it is opened, and the file is opened without blocking, so that no input can
+/// make tillsim wait for a writer or read a terminal. Returns why `path` is no such file, as the
+/// words after "cannot open: " ("No such file or directory", "Permission denied", "is a directory,
+/// not a file", "is a FIFO (named pipe), not a regular file"), or nothing when it is one.
+[[nodiscard]] std::optional<std::string> input_file_problem(const std::filesystem::path& path);
+
+/// A file opened by that rule, read-only. Throws InputError "PATH: cannot open: REASON".
+class InputFile {
+ public:
+  explicit InputFile(const std::filesystem::path& path);
+  ~InputFile();
+  InputFile(const InputFile&) = delete;
+  InputFile& operator=(const InputFile&) = delete;
+  [[nodiscard]] int fd() const { return fd_; }
+  /// The size fstat gave as it was opened.
+  [[nodiscard]] std::uint64_t size_bytes() const { return size_bytes_; }
+  /// The whole file, in bounded memory: one that holds more than `max_bytes` is refused
+  /// (InputError naming the path and the limit) by its size before anything is read, or, where
+  /// the size says nothing (/proc), as soon as the read passes the limit.
+  [[nodiscard]] std::string read_all(std::size_t max_bytes);
+
+ private:
+  std::filesystem::path path_;
+  int fd_ = -1;
+  std::uint64_t size_bytes_ = 0;
+};
+
+/// Reads a whole input file (scenario, data) by the rule above, at most `max_bytes`:
+/// InputFile(path).read_all(max_bytes).
 [[nodiscard]] std::string read_input_file(const std::filesystem::path& path, std::size_t max_bytes = kMaxInputBytes);
 
 /// "64 MiB", "4 MiB", "512 KiB": a byte limit as messages state it.

@@ -1,6 +1,9 @@
 // Inputs a fuzzer or a new user found that the loader once hung on, accepted or mislocated. Each
 // expected line and column is counted by hand in the text of the test (1-based); each limit is the
 // one the loader documents (docs/reliability.md).
+#include <unistd.h>
+
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -103,14 +106,23 @@ TEST(HostileInput, AliasesCannotExpandWithoutBound) {
 }
 
 TEST(HostileInput, InputFilesHaveASizeLimitAndAreNotReadPastIt) {
-  // /dev/zero never ends: the read stops at the limit.
+  // /dev/zero never ends; it is no regular file, so it is refused before anything is read.
   try {
     (void)load_file("/dev/zero");
     FAIL() << "no error";
   } catch (const core::InputError& e) {
-    EXPECT_STREQ(e.what(), "/dev/zero: larger than 4 MiB, the limit for this kind of input file: refused");
+    EXPECT_STREQ(e.what(), "/dev/zero: cannot open: is a character device, not a regular file");
   }
-  EXPECT_THROW((void)core::read_input_file("/dev/zero", 1000), core::InputError);
+  // A regular file one byte over the scenario's 4 MiB is refused by its size.
+  const std::string big = (std::filesystem::temp_directory_path() / ("tillsim_big_" + std::to_string(::getpid()) + ".yaml")).string();
+  std::ofstream(big) << std::string((std::size_t{4} << 20) + 1, '#');
+  try {
+    (void)load_file(big);
+    ADD_FAILURE() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(e.what(), big + ": larger than 4 MiB, the limit for this kind of input file: refused");
+  }
+  std::filesystem::remove(big);
   EXPECT_EQ(core::bytes_shown(std::size_t{64} << 20), "64 MiB");
 }
 
