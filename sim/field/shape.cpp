@@ -52,12 +52,46 @@ std::optional<BoundaryProblem> geos_validity(const Polygon& v) {
     if (GEOSGeomGetX_r(h, location, &x) == 1 && GEOSGeomGetY_r(h, location, &y) == 1) {
       // The edges through the point, where it is a crossing; else the vertex nearest it.
       const Eigen::Vector2d at{x, y};
+      const std::size_t n = v.size();
       std::vector<std::size_t> through;
-      for (std::size_t k = 0; k < v.size(); ++k)
-        if (point_segment(at, v[k], v[(k + 1) % v.size()]) <= 1e-6) through.push_back(k);
-      if (through.size() >= 2) {
-        problem.vertex = through[0];
-        problem.message += fmt::format(" at ({:.6g}, {:.6g}), where edges {} and {} meet", x, y, through[0], through[1]);
+      for (std::size_t k = 0; k < n; ++k)
+        if (point_segment(at, v[k], v[(k + 1) % n]) <= 1e-6) through.push_back(k);
+      // Two edges that follow each other meet at their shared vertex as every ring's do: the pair
+      // to name is one that meets elsewhere (a vertex on another edge, a crossing), or else two
+      // that overlap (a spike, the ring running back along itself).
+      const auto shared = [&](std::size_t i, std::size_t j) -> std::optional<std::size_t> {
+        if ((i + 1) % n == j) return j;
+        if ((j + 1) % n == i) return i;
+        return std::nullopt;
+      };
+      std::optional<std::pair<std::size_t, std::size_t>> pair;
+      for (std::size_t a = 0; a < through.size() && !pair; ++a)
+        for (std::size_t b = a + 1; b < through.size() && !pair; ++b) {
+          const auto at_vertex = shared(through[a], through[b]);
+          if (!at_vertex || (v[*at_vertex] - at).norm() > 1e-6) pair = {through[a], through[b]};
+        }
+      if (!pair && through.size() >= 2) pair = {through[0], through[1]};
+      if (pair) {
+        const auto [i, j] = *pair;
+        // The vertex to blame: one of theirs lying on the other edge, else the first edge's start.
+        problem.vertex = i;
+        for (const std::size_t k : {i, (i + 1) % n, j, (j + 1) % n})
+          if ((v[k] - at).norm() <= 1e-6) problem.vertex = k;
+        // Overlapping: on one line, sharing more than a point of it.
+        const Eigen::Vector2d di = v[(i + 1) % n] - v[i];
+        const auto along = [&](const Eigen::Vector2d& p) { return (p - v[i]).dot(di) / di.norm(); };
+        const auto off = [&](const Eigen::Vector2d& p) { return std::abs(cross(di, p - v[i])) / di.norm(); };
+        const double a0 = along(v[j]), a1 = along(v[(j + 1) % n]);
+        const bool overlap = off(v[j]) <= 1e-6 && off(v[(j + 1) % n]) <= 1e-6 &&
+                             std::min(di.norm(), std::max(a0, a1)) - std::max(0.0, std::min(a0, a1)) > 1e-6;
+        if (overlap)
+          problem.message += fmt::format(" at ({:.6g}, {:.6g}), where edges {} and {} overlap", x, y, i, j);
+        else if (const std::size_t k = *problem.vertex; (v[k] - at).norm() <= 1e-6 && k != i && k != (i + 1) % n)
+          problem.message += fmt::format(" at ({:.6g}, {:.6g}), where vertex {} touches edge {}", x, y, k, i);
+        else if ((v[k] - at).norm() <= 1e-6 && k != j && k != (j + 1) % n)
+          problem.message += fmt::format(" at ({:.6g}, {:.6g}), where vertex {} touches edge {}", x, y, k, j);
+        else
+          problem.message += fmt::format(" at ({:.6g}, {:.6g}), where edges {} and {} meet", x, y, i, j);
       } else {
         problem.vertex = nearest_vertex(v, at);
         problem.message += fmt::format(" at ({:.6g}, {:.6g}), next to vertex {}", x, y, *problem.vertex);
@@ -87,6 +121,15 @@ std::vector<BoundaryProblem> check_boundary(const Polygon& v) {
   if ((hi - lo).maxCoeff() > kMaxBoundaryExtentM)
     return {{std::nullopt, fmt::format("spans {:.6g} m × {:.6g} m; a field may span at most {:g} m", hi.x() - lo.x(),
                                        hi.y() - lo.y(), kMaxBoundaryExtentM)}};
+  // Every vertex on one line encloses nothing: GEOS would call it a self-intersection at some
+  // vertex, which names no edge that is to blame.
+  std::size_t far = 0;
+  for (std::size_t k = 1; k < v.size(); ++k)
+    if ((v[k] - v[0]).squaredNorm() > (v[far] - v[0]).squaredNorm()) far = k;
+  if (std::all_of(v.begin(), v.end(), [&](const Eigen::Vector2d& p) {
+        return std::abs(cross(v[far] - v[0], p - v[0])) <= 1e-6 * (v[far] - v[0]).norm();  // within a micrometre of the line
+      }))
+    return {{std::nullopt, "encloses 0 m²: its vertices all lie on one line"}};
   // GEOS first: a bow tie's signed area is near nothing too, but what is wrong with it is the crossing.
   if (auto p = geos_validity(v)) return {std::move(*p)};
   if (const double area_m2 = std::abs(signed_area_m2(v)); area_m2 < kMinBoundaryAreaM2)

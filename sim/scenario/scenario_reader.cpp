@@ -223,13 +223,12 @@ class FileReader {
       const Node& item = seq.items[i];
       const std::string at_path = fmt::format("{}[{}]", path, i);
       marks_.emplace(at_path, item.mark);
-      const auto point = point_text(item);
-      if (!point) {
-        add(item.mark, at_path, fmt::format("must be a point [x, y] of two numbers (got {})", describe(item)));
+      if (const auto why = point_problem(k, item)) {
+        add(item.mark, at_path, *why);
         good = false;
         continue;
       }
-      text += (text.empty() ? "" : ", ") + *point;
+      text += (text.empty() ? "" : ", ") + *point_text(item);
     }
     if (good && !k.set(scenario_, text)) add(marks_.at(path), path, rejection(k, fmt::format("{} points", seq.items.size())));
   }
@@ -394,9 +393,8 @@ Override make_override(const std::string& key_path, const Node& value) {
     text = value.scalar;
   } else if (value.is_sequence() && k && k->points) {
     for (const Node& p : value.items) {
-      const auto point = point_text(p);
-      if (!point) throw refuse(fmt::format("must be a point [x, y] of two numbers (got {})", describe(p)));
-      text += (text.empty() ? "" : ", ") + *point;
+      if (const auto why = point_problem(*k, p)) throw refuse(*why);
+      text += (text.empty() ? "" : ", ") + *point_text(p);
     }
   } else if (value.is_sequence()) {
     const auto t = joined(value);

@@ -169,6 +169,7 @@ Key point_list(std::string path, Ref ref, double max, std::size_t max_items) {
         fmt::format("must be a list of 1 to {} points [x, y], finite numbers of at most {:.0f} m in size", max_items, max), {}, {}};
   k.points = true;
   k.type = Key::Type::number;
+  k.max = max;  // each coordinate's (walk.cpp's point_problem names the vertex)
   k.set = [ref, max, max_items](Scenario& s, std::string_view t) {
     field::Polygon points;
     const bool read = for_each_item(t, [&](std::string_view item) {  // "x y"

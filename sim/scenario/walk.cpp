@@ -1,6 +1,7 @@
 #include "walk.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include <fmt/format.h>
@@ -32,6 +33,23 @@ std::optional<std::string> point_text(const Node& item) {
                     parse_number(item.items[0].scalar) && parse_number(item.items[1].scalar);
   if (!pair) return std::nullopt;
   return item.items[0].scalar + " " + item.items[1].scalar;
+}
+
+std::optional<std::string> point_problem(const Key& k, const Node& item) {
+  bool good = point_text(item).has_value();
+  for (std::size_t i = 0; good && i < 2; ++i) {
+    const auto v = parse_number(item.items[i].scalar);
+    good = std::isfinite(*v) && std::abs(*v) <= k.max;
+  }
+  if (good) return std::nullopt;
+  // The point as written, where it is a list of values; else what it is.
+  std::string got = describe(item);
+  if (item.is_sequence() && std::all_of(item.items.begin(), item.items.end(), [](const Node& c) { return c.is_scalar(); })) {
+    got.clear();
+    for (const Node& c : item.items) got += (got.empty() ? "" : ", ") + c.scalar;
+    got = "[" + shown(got) + "]";
+  }
+  return fmt::format("must be a point [x, y] of two finite numbers of at most {:.0f} m in size (got {})", k.max, got);
 }
 
 namespace {

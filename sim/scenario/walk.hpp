@@ -36,6 +36,10 @@ using Pos = Mark;
 [[nodiscard]] std::optional<std::string> point_text(const Node& item);
 
 struct Key;
+/// Why `item` is no point of the point list `k` (two finite numbers, each at most k.max in size),
+/// "must be a point [x, y] of two finite numbers of at most 10000000 m in size (got [.nan, 0])",
+/// or nothing.
+[[nodiscard]] std::optional<std::string> point_problem(const Key& k, const Node& item);
 /// A typed front end's value that is not of the key's type (a string for a number, a real for an
 /// integer, a string for a list): the key's rule and what was given; nothing for YAML's untyped
 /// text, which the key's own rule judges.

@@ -114,7 +114,23 @@ TEST(Boundary, EveryBadBoundaryIsALocatedError) {
       {"boundary_m: [[0, 0], [50, 0]]",
        "s.yaml:2:24: field.boundary_m: the boundary needs at least 3 vertices (got 2)"},
       {"boundary_m: [[0, 0], [50, 0], [50, x], [0, 200]]",
-       "s.yaml:2:54: field.boundary_m[2]: must be a point [x, y] of two numbers (got a sequence)"},
+       "s.yaml:2:54: field.boundary_m[2]: must be a point [x, y] of two finite numbers of at most 10000000 m in size (got [50, x])"},
+      // A coordinate out of range or not a number is its vertex's error (it was the whole list's, "got 4 points").
+      {"boundary_m: [[0, 0], [1e8, 0], [50, 200], [0, 200]]",
+       "s.yaml:2:45: field.boundary_m[1]: must be a point [x, y] of two finite numbers of at most 10000000 m in size (got [1e8, 0])"},
+      {"boundary_m: [[0, 0], [.nan, 0], [50, 200], [0, 200]]",
+       "s.yaml:2:45: field.boundary_m[1]: must be a point [x, y] of two finite numbers of at most 10000000 m in size (got [.nan, 0])"},
+      // Vertices on one line: GEOS called it a self-intersection "where edges 0 and 1 meet", which every ring's neighbours do.
+      {"boundary_m: [[0, 0], [50, 0], [100, 0]]",
+       "s.yaml:2:24: field.boundary_m: the boundary encloses 0 m²: its vertices all lie on one line"},
+      // Vertex 3, (50, 0), lies on edge 0 from (0, 0) to (100, 0).
+      {"boundary_m: [[0, 0], [100, 0], [100, 100], [50, 0], [0, 100]]",
+       "s.yaml:2:67: field.boundary_m[3]: the boundary is not a simple polygon: Ring Self-intersection at (50, 0), where vertex 3 "
+       "touches edge 0"},
+      // A spike: edge 1 runs back from (100, 0) to (50, 0) along edge 0.
+      {"boundary_m: [[0, 0], [100, 0], [50, 0], [50, 50]]",
+       "s.yaml:2:45: field.boundary_m[1]: the boundary is not a simple polygon: Self-intersection at (100, 0), where edges 0 and 1 "
+       "overlap"},
       {"boundary_m: [[0, 0], [0.5, 0], [0, 0.5]]",
        "s.yaml:2:24: field.boundary_m: the boundary encloses 0.125 m²; a field must have at least 1 m² (are its vertices on one line?)"},
       {"width_m: 50, boundary_m: [[0, 0], [50, 0], [50, 200], [0, 200]]",
