@@ -223,11 +223,18 @@ Key text(std::string path, Ref ref) {
                     [](std::string_view t) { return t.size() <= kMaxTextBytes && !core::first_invalid_utf8(t); });
 }
 
+/// Text that names something (`what`: "a file's path"), so that it cannot be empty: an empty
+/// name would silently stand for the default.
+template <class Ref>
+Key name_text(std::string path, Ref ref, std::string_view what) {
+  return string_key(std::move(path), ref, fmt::format("must be {}, of at most {} bytes", what, kMaxTextBytes),
+                    [](std::string_view t) { return !t.empty() && t.size() <= kMaxTextBytes && !core::first_invalid_utf8(t); });
+}
+
 /// A file's path (read as the scenario is loaded, relative to the scenario's file).
 template <class Ref>
 Key file_path(std::string path, Ref ref) {
-  return string_key(std::move(path), ref, fmt::format("must be a file's path, of at most {} bytes", kMaxTextBytes),
-                    [](std::string_view t) { return !t.empty() && t.size() <= kMaxTextBytes && !core::first_invalid_utf8(t); });
+  return name_text(std::move(path), ref, "a file's path");
 }
 
 /// A string that `accepts` allows; `allowed` names the accepted values for the message.
@@ -390,9 +397,9 @@ std::vector<Key> make_keys() {
   k.back().applies = [](const Scenario& s) { return was_given(s, &field::FieldDef::skew_deg); };
   k.push_back(number(TILLSIM_KEY(field.taper), Bound::positive, 100));
   k.back().applies = [](const Scenario& s) { return was_given(s, &field::FieldDef::taper); };
-  k.push_back(text(TILLSIM_KEY(field.boundary_feature)));
+  k.push_back(name_text(TILLSIM_KEY(field.boundary_feature), "the name of a feature of the boundary file"));
   k.back().applies = [](const Scenario& s) { return !s.field.boundary_feature.empty(); };
-  k.push_back(text(TILLSIM_KEY(field.crs)));
+  k.push_back(name_text(TILLSIM_KEY(field.crs), "a projected CRS GDAL knows (EPSG:5186, WKT, PROJ)"));
   k.back().applies = [](const Scenario& s) { return !s.field.crs.empty(); };
 
   k.push_back(text(TILLSIM_KEY(tractor.name)));

@@ -1,6 +1,6 @@
 // Every file tillsim reads is opened by one rule (core::InputFile): a regular file, or a clear
-// error with the system's reason. A FIFO with no writer once blocked the scenario, the noise
-// data, a sweep's base, a part's meta and every data file for ever; each command runs under
+// error with the system's reason. A FIFO with no writer once blocked the scenario, the boundary
+// file, the noise data, a sweep's base and a part's meta for ever; each command runs under
 // `timeout` so that a return of that bug fails the test (exit 124) instead of hanging the suite.
 #include <sys/stat.h>
 
@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "cli_helpers.hpp"
+#include "tillsim/field/boundary_file.hpp"
 
 namespace {
 
@@ -74,6 +75,27 @@ TEST(InputFiles, AFifoAsADataFileOfAnyCommandIsRefused) {
     EXPECT_EQ(r.rc, 3) << args << "\n" << r.out;
     EXPECT_NE(r.out.find(f + ": cannot open: " + kFifo), std::string::npos) << args << "\n" << r.out;
   }
+}
+
+TEST(InputFiles, AFifoAsABoundaryFileOrBesideOneIsALocatedError) {
+  if (!tillsim::field::reads_boundary_files()) GTEST_SKIP() << "built without GDAL";
+  const fs::path d = with_fifo("boundary");
+  const auto scenario = [&](const std::string& file) {
+    std::ofstream(d / "s.yaml") << "schema_version: 1\nfield: {headland_m: 7, boundary_file: " + file + "}\n";
+    return (d / "s.yaml").string();
+  };
+  auto r = bounded("validate " + scenario("fifo"));
+  EXPECT_EQ(r.rc, 3) << r.out;
+  EXPECT_EQ(r.out, (d / "s.yaml").string() + ":2:24: field.boundary_file: " + (d / "fifo").string() + ": cannot open: " + kFifo + "\n");
+  // GDAL's CSV driver reads b.csvt beside b.csv for the columns' types: a FIFO there blocked GDAL.
+  std::ofstream(d / "b.csv") << "id,WKT\n1,\"POLYGON ((0 0, 50 0, 50 200, 0 200, 0 0))\"\n";
+  fs::create_symlink(d / "fifo", d / "b.csvt");
+  r = bounded("validate " + scenario("b.csv"));
+  EXPECT_EQ(r.rc, 3) << r.out;
+  EXPECT_NE(r.out.find("field.boundary_file: " + (d / "b.csvt").string() + ": cannot open: " + kFifo), std::string::npos) << r.out;
+  fs::remove(d / "b.csvt");
+  r = bounded("validate " + scenario("b.csv"));
+  EXPECT_EQ(r.rc, 0) << r.out;
 }
 
 }  // namespace

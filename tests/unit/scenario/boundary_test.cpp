@@ -1,5 +1,9 @@
 // A field given by its boundary: the rectangle as a polygon equals the rectangle by its sides,
 // boundary files are read and projected, and every bad boundary is a located error.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -185,6 +189,22 @@ class BoundaryFile : public ::testing::Test {
     std::ofstream(dir_ / name) << text;
     return (dir_ / name).string();
   }
+  /// Every diagnostic of the paper's scenario with `field` (written as s.yaml here), one a line.
+  std::string error_of(const std::string& field) {
+    write("s.yaml", paper(field));
+    try {
+      (void)load_file((dir_ / "s.yaml").string());
+    } catch (const core::InputError& e) {
+      std::string all;
+      for (const auto& x : e.diagnostics()) all += x.str() + "\n";
+      return all;
+    }
+    return "no error";
+  }
+  /// The start of a diagnostic at field.boundary_file (2:24) naming the file `name` of this folder.
+  std::string at_file(const std::string& name) const {
+    return fmt::format("{}:2:24: field.boundary_file: {}: ", (dir_ / "s.yaml").string(), (dir_ / name).string());
+  }
   std::filesystem::path dir_;
 };
 
@@ -253,17 +273,6 @@ TEST_F(BoundaryFile, EveryFileProblemNamesTheFileAndTheFeature) {
   write("hole.geojson", R"({"type": "FeatureCollection", "features": [)" + hole + "]}");
   write("bow.geojson", geojson("[[127.0, 37.5], [127.001, 37.501], [127.001, 37.5], [127.0, 37.501], [127.0, 37.5]]"));
   write("none.txt", "not a vector file");
-  const auto error_of = [&](const std::string& field) {
-    write("s.yaml", paper(field));
-    try {
-      (void)load_file((dir_ / "s.yaml").string());
-    } catch (const core::InputError& e) {
-      std::string all;
-      for (const auto& x : e.diagnostics()) all += x.str() + "\n";
-      return all;
-    }
-    return std::string("no error");
-  };
   const std::string s = (dir_ / "s.yaml").string(), d = dir_.string();
   EXPECT_EQ(error_of("boundary_file: hole.geojson"),
             fmt::format("{}:2:24: field.boundary_file: {}/hole.geojson: feature 'pond': has 1 hole (obstacles inside the field); "
@@ -274,8 +283,160 @@ TEST_F(BoundaryFile, EveryFileProblemNamesTheFileAndTheFeature) {
   EXPECT_NE(bow.find("): the boundary is not a simple polygon: Self-intersection at ("), std::string::npos) << bow;
   EXPECT_EQ(error_of("boundary_file: hole.geojson, boundary_feature: field 9"),
             fmt::format("{}:2:24: field.boundary_file: {}/hole.geojson: no feature has the name 'field 9'\n", s, d));
-  EXPECT_NE(error_of("boundary_file: none.txt").find("none.txt: GDAL cannot read it as a vector file"), std::string::npos);
-  EXPECT_NE(error_of("boundary_file: missing.geojson").find("missing.geojson: GDAL cannot read it"), std::string::npos);
+  EXPECT_EQ(error_of("boundary_file: none.txt"), at_file("none.txt") + "is not a vector file of a format tillsim reads (GeoJSON, "
+                                                                          "Shapefile, GeoPackage, KML, CSV with a WKT column, FlatGeobuf, GPX)\n");
+}
+
+TEST_F(BoundaryFile, AFileThatCannotBeOpenedGivesTheSystemsReason) {
+  // It was "GDAL cannot read it as a vector file (no reason given)" for each; now tillsim opens it
+  // by the rule of every input file (core::input_file_problem) and says what the system says.
+  std::filesystem::create_directories(dir_ / "folder");
+  std::filesystem::create_symlink(dir_ / "loop_b", dir_ / "loop_a");
+  std::filesystem::create_symlink(dir_ / "loop_a", dir_ / "loop_b");
+  ASSERT_EQ(::mkfifo((dir_ / "fifo.geojson").c_str(), 0600), 0);
+  EXPECT_EQ(error_of("boundary_file: missing.geojson"), at_file("missing.geojson") + "cannot open: No such file or directory\n");
+  EXPECT_EQ(error_of("boundary_file: folder"), at_file("folder") + "cannot open: is a directory, not a file\n");
+  EXPECT_EQ(error_of("boundary_file: loop_a"), at_file("loop_a") + "cannot open: Too many levels of symbolic links\n");
+  EXPECT_EQ(error_of("boundary_file: fifo.geojson"), at_file("fifo.geojson") + "cannot open: is a FIFO (named pipe), not a regular file\n");
+  // URLs and GDAL's virtual file systems are not local files (they made requests, or read standard input).
+  const std::string s = (dir_ / "s.yaml").string();
+  EXPECT_EQ(error_of("boundary_file: /vsistdin/"),
+            s + ":2:24: field.boundary_file: /vsistdin/: names one of GDAL's virtual file systems; tillsim reads local files only "
+                "(give the file's path)\n");
+  EXPECT_EQ(error_of("boundary_file: /vsicurl/http://127.0.0.1:9/f.geojson"),
+            s + ":2:24: field.boundary_file: /vsicurl/http://127.0.0.1:9/f.geojson: names one of GDAL's virtual file systems; tillsim "
+                "reads local files only (give the file's path)\n");
+  try {
+    (void)field::read_boundary_file("http://127.0.0.1:9/f.geojson", "", "");
+    ADD_FAILURE() << "a URL read";
+  } catch (const field::BoundaryFileError& e) {
+    EXPECT_STREQ(e.what(), "http://127.0.0.1:9/f.geojson: is a URL; tillsim reads local files only (download it and give its path)");
+  }
+}
+
+TEST_F(BoundaryFile, ALongitudeOutOfRangeIsItsVertexsError) {
+  // 400.03° is 40.03° again to PROJ, but the UTM zone was taken from the number as written
+  // (zone 97 clamped to 60): the area came out 17 494 m² for 12 358 m².
+  const auto ring = [](double lon) {
+    return fmt::format("[[{0}, 37.5], [{1}, 37.5], [{1}, 37.501], [{0}, 37.501], [{0}, 37.5]]", lon, lon + 0.0015);
+  };
+  write("f.geojson", geojson(ring(40.03)));
+  EXPECT_EQ(error_of("boundary_file: f.geojson"), "no error");
+  write("f.geojson", geojson(ring(400.03)));
+  EXPECT_EQ(error_of("boundary_file: f.geojson"),
+            at_file("f.geojson") + "feature 'plot': vertex 0 (400.03, 37.5) is not a longitude and latitude: a longitude lies within "
+                                   "[-180°, 180°] and a latitude within [-90°, 90°]\n");
+  write("f.geojson", geojson("[[40.03, 37.5], [40.04, 37.5], [40.04, 97.5], [40.03, 37.5]]"));
+  EXPECT_EQ(error_of("boundary_file: f.geojson"),
+            at_file("f.geojson") + "feature 'plot': vertex 2 (40.04, 97.5) is not a longitude and latitude: a longitude lies within "
+                                   "[-180°, 180°] and a latitude within [-90°, 90°]\n");
+}
+
+TEST_F(BoundaryFile, ARingThatIsNotClosedIsRefusedNamingItsEnds) {
+  // GDAL accepts it with a warning to no one; the message was "has no centroid".
+  write("f.geojson", geojson("[[127.0, 37.5], [127.001, 37.5], [127.001, 37.501], [127.0, 37.501]]"));
+  EXPECT_EQ(error_of("boundary_file: f.geojson"),
+            at_file("f.geojson") + "feature 'plot': its outer ring is not closed: its last vertex 3 (127, 37.501) is not its first "
+                                   "(127, 37.5) again (a ring ends where it starts)\n");
+}
+
+TEST_F(BoundaryFile, WhatIsNoPolygonIsNamedFeatureByFeature) {
+  // All three were "holds no polygon".
+  write("wkt.csv", "id,WKT\n1,\"POLYGON ((0 0, 50 0, 50\"\n");
+  write("gc.csv", "id,WKT\n1,\"GEOMETRYCOLLECTION (POLYGON ((0 0, 50 0, 50 200, 0 200, 0 0)))\"\n");
+  write("points.geojson", R"({"type": "FeatureCollection", "features": [)"
+                          R"({"type": "Feature", "properties": {}, "geometry": {"type": "Point", "coordinates": [1, 2]}}, )"
+                          R"({"type": "Feature", "properties": {}, "geometry": null}]})");
+  write("empty.geojson", R"({"type": "FeatureCollection", "features": []})");
+  EXPECT_EQ(error_of("boundary_file: wkt.csv"), at_file("wkt.csv") + "holds no polygon: feature 0 of layer 'wkt' has a geometry GDAL "
+                                                                     "cannot read (Unsupported WKB type 0)\n");
+  EXPECT_EQ(error_of("boundary_file: gc.csv"), at_file("gc.csv") + "holds no polygon: feature 0 of layer 'gc' is a geometry collection "
+                                                                   "of 1 geometry; a field is one polygon (give the polygon itself)\n");
+  EXPECT_EQ(error_of("boundary_file: points.geojson"),
+            at_file("points.geojson") + "holds no polygon: feature 0 of layer 'points' is a Point, not a polygon; feature 1 of layer "
+                                        "'points' has no geometry\n");
+  EXPECT_EQ(error_of("boundary_file: empty.geojson"), at_file("empty.geojson") + "holds no feature\n");
+  // A triangle is the polygon it is: 50 m × 200 m / 2 = 5000 m² (the file has no CRS: metres).
+  write("tri.csv", "id,WKT\n1,\"TRIANGLE ((0 0, 50 0, 50 200, 0 0))\"\n");
+  const auto tri = field::read_boundary_file((dir_ / "tri.csv").string(), "", "");
+  EXPECT_EQ(tri.vertices_m.size(), 3u);
+  EXPECT_EQ(field::signed_area_m2(tri.vertices_m), 5000.0);
+}
+
+TEST_F(BoundaryFile, TwoFeaturesOfTheNameAskedForAreAnErrorAndAnEmptyNameIsNoName) {
+  // The first was used silently; an empty boundary_feature took the file's first polygon.
+  const std::string plot = R"({"type": "Feature", "properties": {"name": "a"}, "geometry": {"type": "Polygon", "coordinates": )"
+                           R"([[[127.0, 37.5], [127.001, 37.5], [127.001, 37.501], [127.0, 37.5]]]}})";
+  write("two.geojson", R"({"type": "FeatureCollection", "features": [)" + plot + ", " + plot + "]}");
+  EXPECT_EQ(error_of("boundary_file: two.geojson, boundary_feature: a"),
+            at_file("two.geojson") + "feature 0 of layer 'two' and feature 1 of layer 'two' both have the name 'a' "
+                                     "(field.boundary_feature): give each feature a name of its own\n");
+  // Without a name asked for, the first polygon is the field, as documented.
+  EXPECT_EQ(error_of("boundary_file: two.geojson"), "no error");
+  EXPECT_EQ(error_of("boundary_file: two.geojson, boundary_feature: ''"),
+            fmt::format("{}:2:52: field.boundary_feature: must be the name of a feature of the boundary file, of at most 1000 bytes "
+                        "(got no value)\n",
+                        (dir_ / "s.yaml").string()));
+}
+
+TEST_F(BoundaryFile, ACrsMemberGdalCannotReadIsAnError) {
+  // GDAL took an unknown crs as WGS 84: coordinates in metres came out at "latitude 4.5e+06°".
+  const auto with_crs = [](const std::string& crs) {
+    return geojson("[[331200, 4152400], [331235, 4152400], [331235, 4152650], [331200, 4152650], [331200, 4152400]]", "plot",
+                   R"("crs": )" + crs + ", ");
+  };
+  write("f.geojson", with_crs(R"({"type": "name", "properties": {"name": "urn:ogc:def:crs:EPSG::999999"}})"));
+  EXPECT_EQ(error_of("boundary_file: f.geojson"),
+            at_file("f.geojson") + "its crs member names 'urn:ogc:def:crs:EPSG::999999', which is not a CRS GDAL knows (GDAL would take "
+                                   "the coordinates as WGS 84 longitude/latitude)\n");
+  write("f.geojson", with_crs(R"({"type": "EPSG", "properties": {"code": 32652}})"));
+  EXPECT_EQ(error_of("boundary_file: f.geojson"), "no error");
+}
+
+/// A TCP port on the loopback that listens and never answers: whether anything connected to it.
+class Listener {
+ public:
+  Listener() {
+    fd_ = ::socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    socklen_t len = sizeof a;
+    if (::bind(fd_, reinterpret_cast<sockaddr*>(&a), len) != 0 || ::listen(fd_, 8) != 0 ||
+        ::getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &len) != 0)
+      ADD_FAILURE() << "no listening socket";
+    port_ = ntohs(a.sin_port);
+  }
+  ~Listener() { ::close(fd_); }
+  [[nodiscard]] int port() const { return port_; }
+  /// Whether a connection is waiting (accept on a non-blocking socket: no waiting here).
+  [[nodiscard]] bool connected() const {
+    const int c = ::accept(fd_, nullptr, nullptr);
+    if (c >= 0) ::close(c);
+    return c >= 0;
+  }
+
+ private:
+  int fd_ = -1;
+  int port_ = 0;
+};
+
+TEST_F(BoundaryFile, NothingIsFetchedFromTheNetwork) {
+  // A GeoJSON crs of type link made GDAL fetch its href (and, answered, accept the file as WGS 84).
+  // A short GDAL timeout keeps a return of that bug from hanging the test: it fails on the connection.
+  ::setenv("GDAL_HTTP_TIMEOUT", "2", 1);
+  const Listener server;
+  const std::string url = fmt::format("http://127.0.0.1:{}/crs", server.port());
+  write("f.geojson", geojson("[[127.0, 37.5], [127.001, 37.5], [127.001, 37.501], [127.0, 37.501], [127.0, 37.5]]", "plot",
+                             R"("crs": {"type": "link", "properties": {"href": ")" + url + R"(", "type": "ogcwkt"}}, )"));
+  EXPECT_EQ(error_of("boundary_file: f.geojson"),
+            at_file("f.geojson") + "its crs member is of type 'link'; tillsim reads a crs of type 'name' "
+                                   "(\"urn:ogc:def:crs:EPSG::32652\") or 'epsg' (a link would be fetched from the network)\n");
+  // field.crs as a URL, and a file, are no CRS given as text.
+  write("g.geojson", geojson("[[127.0, 37.5], [127.001, 37.5], [127.001, 37.501], [127.0, 37.501], [127.0, 37.5]]"));
+  EXPECT_EQ(error_of("boundary_file: g.geojson, crs: '" + url + "'"),
+            at_file("g.geojson") + "field.crs '" + url + "' is not a CRS GDAL knows\n");
+  EXPECT_FALSE(server.connected());
 }
 
 }  // namespace
@@ -314,6 +475,45 @@ TEST_F(BoundaryFile, PathGeoJsonReadsBackWithGdalOntoTheFieldItCameFrom) {
   std::unique_ptr<OGRFeature> turn(layer->GetNextFeature());
   EXPECT_STREQ(turn->GetFieldAsString("kind"), "turn");
   EXPECT_GT(turn->GetGeometryRef()->toLineString()->getNumPoints(), 20);
+}
+
+TEST_F(BoundaryFile, AShapefilesPrjThatGdalCannotReadIsAnError) {
+  // A 35 m × 250 m rectangle in UTM 52N, written by GDAL with its .prj.
+  GDALAllRegister();
+  const std::string shp = (dir_ / "plot.shp").string();
+  {
+    std::unique_ptr<GDALDataset> ds(
+        GetGDALDriverManager()->GetDriverByName("ESRI Shapefile")->Create(shp.c_str(), 0, 0, 0, GDT_Unknown, nullptr));
+    ASSERT_TRUE(ds);
+    OGRSpatialReference utm;
+    utm.importFromEPSG(32652);
+    OGRLayer* layer = ds->CreateLayer("plot", &utm, wkbPolygon, nullptr);
+    OGRFieldDefn name("name", OFTString);
+    ASSERT_EQ(layer->CreateField(&name), OGRERR_NONE);
+    std::unique_ptr<OGRFeature> f(OGRFeature::CreateFeature(layer->GetLayerDefn()));
+    f->SetField("name", "plot");
+    OGRGeometry* g = nullptr;
+    OGRGeometryFactory::createFromWkt("POLYGON ((331200 4152400, 331235 4152400, 331235 4152650, 331200 4152650, 331200 4152400))",
+                                      nullptr, &g);
+    f->SetGeometryDirectly(g);
+    ASSERT_EQ(layer->CreateFeature(f.get()), OGRERR_NONE);
+  }
+  EXPECT_EQ(field::read_boundary_file(shp, "", "").crs, "EPSG:32652");
+  // A .prj GDAL cannot read left the layer without a CRS: the UTM metres were taken as local
+  // metres, silently (here they happen to be metres; longitudes would not be).
+  std::ofstream(dir_ / "plot.prj") << "this is no coordinate reference system";
+  EXPECT_EQ(error_of("boundary_file: plot.shp"),
+            fmt::format("{}:2:24: field.boundary_file: {}: is not a coordinate reference system GDAL can read (without it the "
+                        "boundary's coordinates would be taken as metres as they stand): give the .prj its data source wrote, or "
+                        "remove it\n",
+                        (dir_ / "s.yaml").string(), (dir_ / "plot.prj").string()));
+  // A sidecar that is no regular file is refused before GDAL opens anything (a FIFO blocked it).
+  std::filesystem::remove(dir_ / "plot.prj");
+  ASSERT_EQ(::mkfifo((dir_ / "plot.prj").c_str(), 0600), 0);
+  EXPECT_EQ(error_of("boundary_file: plot.shp"),
+            fmt::format("{}:2:24: field.boundary_file: {}: cannot open: is a FIFO (named pipe), not a regular file (GDAL reads the files "
+                        "beside {} that share its name)\n",
+                        (dir_ / "s.yaml").string(), (dir_ / "plot.prj").string(), shp));
 }
 
 }  // namespace
