@@ -1,12 +1,14 @@
 #include "tillsim/scenario/load.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "field_shape.hpp"
 #include "schema.hpp"
+#include "tillsim/field/boundary_file.hpp"
 #include "tillsim/plan/method.hpp"
 #include "tillsim/plan/plan.hpp"
 #include "tillsim/timing/time_model.hpp"
@@ -174,6 +176,25 @@ std::string unread_keys_warning(const Scenario& s, const std::vector<std::string
   return fmt::format("warning: {} {} read only by the {} time model; this scenario's is {} (time_model.kind), so {} nothing",
                      unread, unread.find(',') == std::string::npos ? "is" : "are", other, kind,
                      unread.find(',') == std::string::npos ? "it changes" : "they change");
+}
+
+std::string boundary_crs_warning(const Scenario& s) {
+  const auto& f = s.field;
+  if (f.boundary_file.empty() || std::abs(f.boundary_area_ratio - 1.0) <= field::kMaxAreaDistortion) return {};
+  const double change = (f.boundary_area_ratio - 1.0) * 100;
+  return fmt::format("warning: {}: {} scales the field's area by {:+.1f}% where it lies ({:.0f} m² projected against {:.0f} m² on the "
+                     "ellipsoid), so the plan and its times are those of a field of the wrong size: {}",
+                     f.crs.empty() ? "field.boundary_file" : "field.crs", f.boundary_crs, change,
+                     f.boundary_ground_area_m2 * f.boundary_area_ratio, f.boundary_ground_area_m2,
+                     f.crs.empty() ? "give field.crs, a projected CRS true to area there"
+                                   : "leave field.crs out to project to the field's own UTM zone, or give a CRS true to area there");
+}
+
+std::vector<std::string> warnings(const Scenario& s, const std::vector<std::string>& more_keys) {
+  std::vector<std::string> out;
+  for (auto w : {unread_keys_warning(s, more_keys), boundary_crs_warning(s)})
+    if (!w.empty()) out.push_back(std::move(w));
+  return out;
 }
 
 }  // namespace tillsim::scenario

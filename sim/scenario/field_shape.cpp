@@ -38,6 +38,8 @@ std::vector<core::KeyProblem> read_boundary(Scenario& s, const std::string& scen
     f.boundary_m = read.vertices_m;
     f.boundary_origin_m = read.origin_m;
     f.boundary_crs = read.crs;
+    f.boundary_ground_area_m2 = read.ground_area_m2;
+    f.boundary_area_ratio = read.area_ratio;
   } catch (const field::BoundaryFileError& e) {
     problems.push_back({kBoundaryFile, e.what()});
   }

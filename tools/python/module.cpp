@@ -93,8 +93,8 @@ std::vector<scenario::Override> overrides_of(const py::object& set) {
 }
 
 void warn_unread(const scenario::Scenario& s) {
-  if (const auto w = scenario::unread_keys_warning(s); !w.empty())
-    PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 1) == 0 ? void() : throw py::error_already_set();
+  for (const auto& w : scenario::warnings(s))
+    if (PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 1) != 0) throw py::error_already_set();
 }
 
 PyScenario load_scenario(const py::object& path, const py::object& set) {

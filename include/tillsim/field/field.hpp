@@ -39,6 +39,10 @@ struct FieldDef {
   /// Where boundary_m's (0, 0) lies in `boundary_crs` (a file's boundary; zero otherwise).
   Eigen::Vector2d boundary_origin_m{0.0, 0.0};
   std::string boundary_crs;  ///< the CRS of a file's boundary, as "EPSG:32652"; empty: local metres
+  /// A file's boundary: its area on the WGS 84 ellipsoid, m², and its area in boundary_crs over
+  /// that (field::FileBoundary); 0 and 1 when it has no CRS, and for any other field.
+  double boundary_ground_area_m2 = 0.0;
+  double boundary_area_ratio = 1.0;
 
   /// Derived (scenario::derive) for a boundary or a driving direction: where the field frame lies
   /// in the boundary's coordinates, and the names of the frame rectangle's sides (south, east,

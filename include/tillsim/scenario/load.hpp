@@ -97,6 +97,15 @@ struct Machine {
 /// of model is not given, makes every such key read at some point, so nothing is said.
 [[nodiscard]] std::string unread_keys_warning(const Scenario& s, const std::vector<std::string>& more_keys = {});
 
+/// One line when the CRS a boundary file was projected to scales the field's area by more than
+/// field::kMaxAreaDistortion (field.crs: EPSG:3857, a UTM zone far from the field): by how much,
+/// against the area on the ellipsoid. Empty otherwise.
+[[nodiscard]] std::string boundary_crs_warning(const Scenario& s);
+
+/// Every warning of `s` to tell its user (unread_keys_warning, boundary_crs_warning), each one
+/// line starting "warning: ".
+[[nodiscard]] std::vector<std::string> warnings(const Scenario& s, const std::vector<std::string>& more_keys = {});
+
 /// One key of the schema with its value: the scenario as run, in schema order.
 struct KeyValue {
   std::string key_path;

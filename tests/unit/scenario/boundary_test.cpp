@@ -439,6 +439,35 @@ TEST_F(BoundaryFile, NothingIsFetchedFromTheNetwork) {
   EXPECT_FALSE(server.connected());
 }
 
+TEST_F(BoundaryFile, AProjectionThatScalesTheAreaIsWarnedOf) {
+  // 0.0015° × 0.001° at 40.03°E, 37.5°N. Web Mercator (EPSG:3857) puts ellipsoidal latitudes on
+  // a sphere of radius a: its area scale is k_x k_y = (1 − e² sin²φ)² / ((1 − e²) cos²φ), at
+  // φ = 37.5005° (e² = 0.00669438) 1.5916: +59.2 %. The field's own UTM zone, 37N (EPSG:32637),
+  // 1.03° east of its central meridian, scales it by k² = (0.9996 (1 + (Δλ cosφ)²/2))² = 0.9994:
+  // no warning.
+  write("f.geojson", geojson("[[40.03, 37.5], [40.0315, 37.5], [40.0315, 37.501], [40.03, 37.501], [40.03, 37.5]]"));
+  write("s.yaml", paper("boundary_file: f.geojson"));
+  const Scenario own = load_file((dir_ / "s.yaml").string());
+  EXPECT_EQ(own.field.boundary_crs, "EPSG:32637");
+  EXPECT_TRUE(warnings(own).empty());
+  // By hand (as in the test above, at φ = 37.5005°): N cosφ Δλ = 132.637 m by M Δφ = 110.987 m, 14 721 m².
+  EXPECT_NEAR(own.field.boundary_ground_area_m2, 14721, 15);
+  write("s.yaml", paper("boundary_file: f.geojson, crs: 'EPSG:3857'"));
+  const Scenario mercator = load_file((dir_ / "s.yaml").string());
+  EXPECT_NEAR(mercator.field.boundary_area_ratio, 1.5916, 1e-3);
+  ASSERT_EQ(warnings(mercator).size(), 1u);
+  EXPECT_EQ(warnings(mercator)[0].rfind("warning: field.crs: EPSG:3857 scales the field's area by +59.2% where it lies (", 0), 0u)
+      << warnings(mercator)[0];
+  // A UTM zone 12 zones (72°) away.
+  write("s.yaml", paper("boundary_file: f.geojson, crs: 'EPSG:32652'"));
+  EXPECT_EQ(warnings(load_file((dir_ / "s.yaml").string())).size(), 1u);
+  write("s.yaml", paper("boundary_file: f.geojson, crs: 'EPSG:32637'"));
+  EXPECT_TRUE(warnings(load_file((dir_ / "s.yaml").string())).empty());
+  // A CRS in feet gave feet as metres (an area 10.76 times too small): refused.
+  EXPECT_EQ(error_of("boundary_file: f.geojson, crs: 'EPSG:2227'"),
+            at_file("f.geojson") + "field.crs 'EPSG:2227' measures in US survey foot (0.30480061 m), not in metres\n");
+}
+
 }  // namespace
 }  // namespace tillsim::scenario
 
