@@ -1,9 +1,12 @@
 // Harness: a field's boundary, as a scenario gives it. The first byte chooses the form the rest
 // takes: 'm' a field.boundary_m list (YAML), 'g' a GeoJSON file, 'w' a polygon in WKT in a CSV
-// file (GDAL's CSV driver reads its WKT column); anything else is skipped. The scenario is loaded
-// as `tillsim run` loads it and, when valid, simulated and reported.
+// file (GDAL's CSV driver reads its WKT column), 'k' a line of more field keys (YAML, such as
+// `boundary_feature: a` or `crs: EPSG:3857`) and then a GeoJSON file; anything else is skipped.
+// The scenario is loaded as `tillsim run` loads it and, when valid, its warnings are made and it
+// is simulated and reported.
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -43,6 +46,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     field = "  boundary_file: " + scratch("b.geojson", rest) + "\n";
   } else if (form == 'w') {
     field = "  boundary_file: " + scratch("b.csv", "id,WKT\n1,\"" + std::string(rest) + "\"\n") + "\n";
+  } else if (form == 'k') {
+    const auto eol = std::min(rest.find('\n'), rest.size());
+    field = "  " + std::string(rest.substr(0, eol)) + "\n  boundary_file: " + scratch("b.geojson", rest.substr(std::min(eol + 1, rest.size()))) +
+            "\n";
   } else {
     return 0;
   }
@@ -51,6 +58,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::expect_documented_errors([&] {
     const scenario::Scenario s = scenario::load_string(yaml, "fuzz.yaml");
     fuzz::require(s.field.boundary_m.size() >= 3, "a boundary field loaded without its boundary");
+    for (const auto& w : scenario::warnings(s)) fuzz::require(w.rfind("warning: ", 0) == 0, "a warning that does not say it is one");
     fuzz::run_scenario(s, "fuzz.yaml");
   });
   return 0;
