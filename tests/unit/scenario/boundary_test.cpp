@@ -377,6 +377,11 @@ TEST_F(BoundaryFile, TwoFeaturesOfTheNameAskedForAreAnErrorAndAnEmptyNameIsNoNam
             fmt::format("{}:2:52: field.boundary_feature: must be the name of a feature of the boundary file, of at most 1000 bytes "
                         "(got no value)\n",
                         (dir_ / "s.yaml").string()));
+  // So is an empty field.crs, which stood for the centroid's UTM zone.
+  EXPECT_EQ(error_of("boundary_file: two.geojson, crs: ''"),
+            fmt::format("{}:2:52: field.crs: must be a projected CRS GDAL knows (EPSG:5186, WKT, PROJ), of at most 1000 bytes (got no "
+                        "value)\n",
+                        (dir_ / "s.yaml").string()));
 }
 
 TEST_F(BoundaryFile, ACrsMemberGdalCannotReadIsAnError) {
