@@ -45,6 +45,10 @@ struct FieldDef {
   /// A corner of a boundary is where it turns by this or more within the tractor's turning
   /// diameter (field::outline); the sides between corners are driven along, bends and all, deg.
   double corner_deg = 30.0;
+  /// A file's boundary: its area on the WGS 84 ellipsoid, m², and its area in boundary_crs over
+  /// that (field::FileBoundary); 0 and 1 when it has no CRS, and for any other field.
+  double boundary_ground_area_m2 = 0.0;
+  double boundary_area_ratio = 1.0;
 
   /// Derived (scenario::derive) for a boundary or a driving direction: where the field frame lies
   /// in the boundary's coordinates, and the names of the frame rectangle's sides (south, east,
