@@ -497,4 +497,24 @@ Outline outline(const Polygon& v, double window_m, double corner_deg) {
   return out;
 }
 
+double longest_side_angle_deg(const Polygon& vertices, double window_m, double corner_deg, double simplify_m) {
+  Polygon ccw = simplify(vertices, simplify_m).polygon;
+  if (signed_area_m2(ccw) < 0) std::reverse(ccw.begin(), ccw.end());
+  Outline o;
+  try {
+    o = outline(ccw, window_m, corner_deg);
+  } catch (const std::invalid_argument&) {
+    return longest_edge_angle_deg(ccw);  // a boundary check refuses such a polygon first
+  }
+  const Side* best = nullptr;
+  for (const auto& side : o.sides)
+    if (!side.closed && (!best || side.length_m > best->length_m)) best = &side;
+  if (!best) return longest_edge_angle_deg(ccw);
+  if (best->points.size() == 2) return longest_edge_angle_deg(best->points);
+  const Tangent t = fit_line(best->points, 0.0, best->length_m);
+  double deg = std::atan2(t.dir.y(), t.dir.x()) * 180.0 / std::numbers::pi;
+  deg = std::fmod(deg, 180.0);
+  return deg < 0 ? deg + 180.0 : deg;
+}
+
 }  // namespace tillsim::field

@@ -204,6 +204,39 @@ std::optional<Path> sideways_shift(const Pose& from, const Pose& to, double r) {
   return p;
 }
 
+std::optional<Path> shift(const Pose& from, const Pose& to, double r) {
+  // Headings that differ by a rounding of the lines they lie on (at most 1e-4 rad) are the same:
+  // the second arc turns that much more, and its angles are solved for the lateral offset exactly.
+  const double dh = angle_diff(to.heading_rad, from.heading_rad);
+  if (std::abs(dh) > 1e-4) return std::nullopt;
+  const Eigen::Vector2d u(std::cos(from.heading_rad), std::sin(from.heading_rad)), v(-u.y(), u.x());
+  const Eigen::Vector2d d = to.p - from.p;
+  const double side = d.dot(v);
+  if (std::abs(side) < 1e-9 || std::abs(side) > 4 * r - 1e-9) return std::nullopt;
+  const double s = side > 0 ? 1.0 : -1.0;
+  auto arcs = [&](double theta) {
+    Path p(from);
+    p.arc(r, -s * theta, Drive::reverse).arc(r, s * theta + dh, Drive::reverse);
+    return p;
+  };
+  auto lateral = [&](double theta) {  // where the arcs end, across `to`'s line (0 on it)
+    const Pose e = arcs(theta).end();
+    const Eigen::Vector2d n(-std::sin(to.heading_rad), std::cos(to.heading_rad));
+    return (to.p - e.p).dot(n);
+  };
+  // The offset grows with the angle over (0, π): bisection to the last bit.
+  double lo = 0.0, hi = std::numbers::pi;
+  const double at_lo = lateral(lo);
+  for (int i = 0; i < 200 && hi - lo > 1e-15; ++i) {
+    const double mid = (lo + hi) / 2;
+    ((lateral(mid) > 0) == (at_lo > 0) ? lo : hi) = mid;
+  }
+  Path p = arcs((lo + hi) / 2);
+  const double on = (to.p - p.end().p).dot(Eigen::Vector2d(std::cos(to.heading_rad), std::sin(to.heading_rad)));
+  p.straight(std::abs(on), on >= 0 ? Drive::forward : Drive::reverse);
+  return p;
+}
+
 std::optional<Path> quarter_turn(const Pose& from, const Pose& to, double r) {
   const double turn = angle_diff(to.heading_rad, from.heading_rad);
   if (std::abs(std::abs(turn) - kPi / 2) > 1e-9) return std::nullopt;

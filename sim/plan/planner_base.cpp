@@ -40,6 +40,10 @@ namespace detail {
 
 namespace {
 constexpr double kPi = std::numbers::pi;
+/// The order turns are tried in to keep the machine inside: forward-only ones first.
+constexpr std::array kInOrder{turn::TurnType::u,        turn::TurnType::omega,  turn::TurnType::figure8,
+                              turn::TurnType::fishtail, turn::TurnType::rs_ccc, turn::TurnType::v,
+                              turn::TurnType::hook_away, turn::TurnType::hook_toward};
 
 /// The machine's footprint and how wide it swings in a quarter arc of its radius, for the last
 /// tractor and implement this thread planned with (a sweep plans field after field with one).
@@ -331,6 +335,18 @@ path::Path PlannerBase::driven_transfer(const path::Pose& from, const path::Pose
   if (about) return *std::move(about);
   auto shortest = path::transfer(from, to, r_);
   if (inside(shortest)) return shortest;
+  if (join_driven_) {
+    // On a field of another shape, runs side by side need not start level: shifted across by two
+    // reverse arcs, then straight along to the next; or, facing the other way, turned about by the
+    // first of the turns (with the straight the offset needs) that keeps the machine in.
+    if (auto p = path::shift(from, to, r_); p && inside(*p)) return *std::move(p);
+    if (std::abs(path::angle_diff(to.heading_rad, from.heading_rad)) > kPi - 1e-4) {
+      const Vector2d left(-std::sin(from.heading_rad), std::cos(from.heading_rad));
+      const double side = (to.p - from.p).dot(left) < 0 ? -1.0 : 1.0;
+      for (const auto type : kInOrder)
+        if (auto p = offset_turn(type, from, to, side); p && inside(*p)) return *std::move(p);
+    }
+  }
   for (const InsideRouter& router : routers_)
     if (auto p = routed_transfer(router, from, to); p && inside(*p)) return *std::move(p);
   ++transfers_leaving_;
@@ -389,6 +405,24 @@ void PlannerBase::add(Operation&& op, std::optional<double> end_heading, std::op
   plan_.ops.push_back(std::move(op));
 }
 
+std::optional<path::Path> PlannerBase::offset_turn(turn::TurnType type, const path::Pose& out, const path::Pose& entry,
+                                                   double side) const {
+  // The offset along the passes is driven forward, lifted: after the turn where the next pass
+  // starts short of where this one ended (on to it), before the turn where it starts beyond (on
+  // to level with it, as a driver runs on to the end of a longer line).
+  const Vector2d u(std::cos(out.heading_rad), std::sin(out.heading_rad));
+  const double k = (out.p - entry.p).dot(u);
+  std::optional<path::Path> p;
+  if (k >= 0) {
+    p = turn::turn_path(type, r_, out, {entry.p + k * u, entry.heading_rad}, nullptr, side);
+    if (p) p->straight(k, path::Drive::forward);
+  } else if (auto t = turn::turn_path(type, r_, {out.p - k * u, out.heading_rad}, entry, nullptr, side)) {
+    p = path::Path(out).straight(-k, path::Drive::forward);
+    p->append(*t);
+  }
+  return p;
+}
+
 void PlannerBase::add_turn(Vector2d from, Vector2d to, double heading, double interval, Part part, int section, double weight,
                            std::optional<path::Pose> entry) {
   std::string why;
@@ -418,11 +452,8 @@ void PlannerBase::add_turn(Vector2d from, Vector2d to, double heading, double in
     const double k = (out.p - entry->p).dot(u);
     const path::Pose back{entry->p + k * u, entry->heading_rad};
     const double x = std::abs((back.p - out.p).dot(Vector2d(-u.y(), u.x())));
-    auto driven = [&](turn::TurnType ty) {
-      auto p = turn::turn_path(ty, r_, out, back, nullptr, side);
-      if (p) p->straight(std::abs(k), k >= 0 ? path::Drive::forward : path::Drive::reverse);
-      return p;
-    };
+    const path::Pose on{out.p - std::min(k, 0.0) * u, out.heading_rad};
+    auto driven = [&](turn::TurnType ty) { return offset_turn(ty, out, *entry, side); };
     // The paper's type at the paper's interval; where the driven interval is outside its domain,
     // the policy's type for the driven one; where that swings the machine over a bund beside the
     // passes (an Ω beside a side bund does, whatever the headland), the first type that keeps it
@@ -439,9 +470,6 @@ void PlannerBase::add_turn(Vector2d from, Vector2d to, double heading, double in
     bool for_bund = false;
     if (placing_ && (!o || (along_y ? o->x_m : o->y_m) > 1e-6)) {
       // The first that fits; where none does, the one that leaves least, if less.
-      static constexpr std::array kInOrder{turn::TurnType::u,         turn::TurnType::omega,      turn::TurnType::figure8,
-                                           turn::TurnType::fishtail,  turn::TurnType::rs_ccc,     turn::TurnType::v,
-                                           turn::TurnType::hook_away, turn::TurnType::hook_toward};
       const std::optional<turn::TurnType> tried = p ? std::optional(p_type) : std::nullopt;
       double least = o ? std::max(o->x_m, o->y_m) : std::numeric_limits<double>::infinity();
       for (const auto alt : kInOrder) {
@@ -461,8 +489,9 @@ void PlannerBase::add_turn(Vector2d from, Vector2d to, double heading, double in
       ++driven_as_[for_bund][static_cast<int>(*type)][static_cast<int>(p_type)];
     }
     if (!p) {
-      p = path::transfer(out, back, r_);
-      p->straight(std::abs(k), k >= 0 ? path::Drive::forward : path::Drive::reverse);
+      p = path::Path(out).straight(std::max(-k, 0.0), path::Drive::forward);
+      p->append(path::transfer(on, k >= 0 ? back : *entry, r_));
+      if (k > 0) p->straight(k, path::Drive::forward);
     }
     t.path = *std::move(p);
   }

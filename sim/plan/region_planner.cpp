@@ -32,11 +32,20 @@ double cross(const Vector2d& a, const Vector2d& b) { return a.x() * b.y() - a.y(
 /// segment's rectangle, so that a bend inward leaves no loop.
 Region band_along(const Polyline& line, double width_m) {
   std::vector<Region> parts;
+  std::optional<Vector2d> last_in;
   for (std::size_t i = 0; i + 1 < line.size(); ++i) {
     const Vector2d a = line[i], b = line[i + 1], d = b - a;
     if (d.norm() < 1e-9) continue;
     const Vector2d in = Vector2d(-d.y(), d.x()).normalized() * width_m;
     parts.emplace_back(field::Polygon{a, b, b + in, a + in});
+    // Where the line bends away from the band, the two rectangles meet at a point only: the wedge
+    // between them belongs to the band too.
+    if (last_in && std::abs(cross(*last_in, in)) > 1e-12 * width_m * width_m) {
+      field::Polygon wedge{a, a + *last_in, a + in};
+      if (field::signed_area_m2(wedge) < 0) std::swap(wedge[1], wedge[2]);
+      parts.emplace_back(wedge);
+    }
+    last_in = in;
   }
   return Region::union_of(parts, 1e-9);
 }

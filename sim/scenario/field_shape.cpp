@@ -9,6 +9,7 @@
 
 #include "tillsim/field/boundary_file.hpp"
 #include "tillsim/field/shape.hpp"
+#include "tillsim/field/sides.hpp"
 
 namespace tillsim::scenario::detail {
 
@@ -121,7 +122,9 @@ void shape_of(Scenario& s, std::vector<core::KeyProblem>& problems) {
   if (problems.size() > before) return;
 
   // `best` is settled when the scenario runs; until then the boundary lies in its default frame.
-  const double angle = angle_given && !s.plan.driving_angle_best ? s.plan.driving_angle_deg : field::longest_edge_angle_deg(f.boundary_m);
+  const double angle = angle_given && !s.plan.driving_angle_best
+                           ? s.plan.driving_angle_deg
+                           : field::longest_side_angle_deg(f.boundary_m, 2 * s.tractor.min_turn_radius_m, f.corner_deg, f.simplify_m);
   const field::FramedBoundary framed = field::frame_boundary(f.boundary_m, angle);
   const char* key = from_file ? kBoundaryFile : kBoundaryM;
   if (std::max(framed.width_m, framed.length_m) > field::kMaxBoundaryExtentM) {

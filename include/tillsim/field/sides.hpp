@@ -125,4 +125,11 @@ struct Outline {
 ///   one corner, its bend the whole ring (turn 2π), and no side.
 [[nodiscard]] Outline outline(const Polygon& ccw, double window_m, double corner_deg = kCornerDeg);
 
+/// The direction of a boundary's longest side, degrees in [0, 180): of its sides (outline of the
+/// polygon simplified within simplify_m, window_m and corner_deg as outline's), the longest, its
+/// direction fitted over its whole length (a side of one edge: that edge's, exactly, as
+/// longest_edge_angle_deg gives it). A polygon with no corner: its longest edge. A GPS trace's
+/// longest edge is any one of its noisy pieces; its longest side is the field's.
+[[nodiscard]] double longest_side_angle_deg(const Polygon& vertices, double window_m, double corner_deg, double simplify_m);
+
 }  // namespace tillsim::field
