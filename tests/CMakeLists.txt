@@ -38,7 +38,7 @@ tillsim_test(core_test
   unit/core/diagnostic_test.cpp
   unit/core/io_test.cpp unit/core/csv_test.cpp unit/core/utf8_test.cpp)
 tillsim_test(scenario_test unit/scenario/loader_test.cpp unit/scenario/rotary_scenario_test.cpp unit/scenario/boundary_test.cpp unit/scenario/shape_test.cpp
-  unit/scenario/hostile_input_test.cpp)
+  unit/scenario/hostile_input_test.cpp unit/scenario/hostile_values_test.cpp)
 # The boundary tests read path.geojson back with GDAL itself.
 if(TILLSIM_WITH_GDAL)
   target_link_libraries(scenario_test PRIVATE GDAL::GDAL)

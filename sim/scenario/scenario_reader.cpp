@@ -138,7 +138,11 @@ class FileReader {
   /// `fleet:`, a list of machines: each a map of `count` and `tractor` and `implement` sections
   /// whose keys are checked as the scenario's own are; problems are named fleet[K].KEY.
   void read_fleet(const Node& seq, Pos at) {
-    if (!seq.is_sequence() || seq.items.empty()) {
+    if (seq.is_sequence() && seq.items.empty()) {
+      add(at, "fleet", "must list at least one machine, each a map of count, tractor and implement (got an empty list)");
+      return;
+    }
+    if (!seq.is_sequence()) {
       add(at, "fleet", fmt::format("must be a list of machines, each a map of count, tractor and implement (got {})", describe(seq)));
       return;
     }
