@@ -1,5 +1,9 @@
 #include "tillsim/core/utf8.hpp"
 
+#include <cstdint>
+
+#include <fmt/format.h>
+
 namespace tillsim::core {
 
 std::optional<std::size_t> first_invalid_utf8(std::string_view text) {
@@ -31,5 +35,20 @@ std::optional<std::size_t> first_invalid_utf8(std::string_view text) {
   }
   return std::nullopt;
 }
+
+std::optional<ControlCharacter> first_control_character(std::string_view text) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto b = static_cast<unsigned char>(text[i]);
+    if (b < 0x20 || b == 0x7F) return ControlCharacter{i, b};
+    // C1 is C2 80 ... C2 9F in UTF-8; a C2 is always a lead byte, so this is never inside another character.
+    if (b == 0xC2 && i + 1 < text.size()) {
+      const auto next = static_cast<unsigned char>(text[i + 1]);
+      if (next >= 0x80 && next <= 0x9F) return ControlCharacter{i, next};
+    }
+  }
+  return std::nullopt;
+}
+
+std::string code_point_name(char32_t code_point) { return fmt::format("U+{:04X}", static_cast<std::uint32_t>(code_point)); }
 
 }  // namespace tillsim::core

@@ -72,9 +72,12 @@ class FileReader {
  private:
   void add(Pos p, std::string message) { diagnostics_.push_back({file_, p.line, p.col, std::move(message)}); }
   void add(Pos p, const std::string& path, const std::string& message) {
-    diagnostics_.push_back({file_, p.line, p.col, path.empty() ? message : fmt::format("{}: {}", path, message), path});
+    diagnostics_.push_back({file_, p.line, p.col, path.empty() ? message : fmt::format("{}: {}", shown(path), message), path});
     bad_.insert(path);
   }
+  /// Where a value is, for a problem of what it holds: the value itself, else its key `key_at`
+  /// (a front end that gives no positions).
+  static Pos value_at(const Node& value, Pos key_at) { return value.mark.line > 0 ? value.mark : key_at; }
 
   void walk(const Node& map, const std::string& section) {
     const Schema& schema = Schema::get();
@@ -91,7 +94,7 @@ class FileReader {
       const std::string& name = key.scalar;
       const std::string path = child_path(section, name);
       if (const auto [seen, fresh] = first_line.emplace(name, at.line); !fresh) {
-        add(at, path, fmt::format("duplicate key '{}' (first at line {})", name, seen->second));
+        add(at, path, fmt::format("duplicate key '{}' (first at line {})", shown(name), seen->second));
         continue;
       }
       if (path == "fleet") {
@@ -119,7 +122,7 @@ class FileReader {
         } else if (value.is_map() || value.is_sequence()) {
           add(at, path, rejection(*k, describe(value)));
         } else if (const std::string t = value.is_scalar() ? value.scalar : std::string(); !k->set(scenario_, t)) {
-          add(at, path, rejection(*k, shown(t)));
+          add(held_in(*k, t) ? value_at(value, at) : at, path, refusal(*k, t));
         }
       } else if (schema.is_section(path)) {
         marks_.emplace(path, at);
@@ -211,7 +214,8 @@ class FileReader {
       else if (k->list && e.value.is_sequence()) text = joined(e.value);
       Scenario probe;  // the key's own rule, judged as the scenario's section would judge it
       if (!text || !k->set(probe, *text)) {
-        add(e.key.mark, path, rejection(*k, text ? shown(*text) : describe(e.value)));
+        const bool held = text && held_in(*k, *text);
+        add(held ? value_at(e.value, e.key.mark) : e.key.mark, path, text ? refusal(*k, *text) : rejection(*k, describe(e.value)));
         continue;
       }
       entry.keys.emplace_back(key, *text);
@@ -296,7 +300,7 @@ const Key& resolve(const Override& o) {
 
 void apply(Scenario& s, const Override& o) {
   const Key& k = resolve(o);
-  if (!k.set(s, o.value)) bad_override(o, rejection(k, shown(o.value)));
+  if (!k.set(s, o.value)) bad_override(o, refusal(k, o.value));
   s.given.insert(k.subject);
 }
 

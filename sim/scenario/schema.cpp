@@ -53,17 +53,27 @@ std::string shown(std::string_view text) {
   std::size_t n = std::min(text.size(), kShownBytes);
   while (utf8 && n < text.size() && n > 0 && (static_cast<unsigned char>(text[n]) & 0xC0) == 0x80) --n;  // whole characters
   std::string s;
-  for (const char ch : text.substr(0, n)) {
-    const auto byte = static_cast<unsigned char>(ch);
-    if (ch == '\n')
+  const std::string_view head = text.substr(0, n);
+  for (std::size_t i = 0; i < head.size(); ++i) {
+    const auto byte = static_cast<unsigned char>(head[i]);
+    if (head[i] == '\n')
       s += "\\n";
-    else if (byte < 0x20 || (!utf8 && byte >= 0x80))
+    else if (byte < 0x20 || byte == 0x7F || (!utf8 && byte >= 0x80))
       s += fmt::format("\\x{:02x}", byte);
+    else if (utf8 && byte == 0xC2 && i + 1 < head.size() && static_cast<unsigned char>(head[i + 1]) <= 0x9F)  // C1
+      s += fmt::format("\\u{:04x}", static_cast<unsigned char>(head[++i]));
     else
-      s += ch;
+      s += head[i];
   }
   if (n < text.size()) s += fmt::format("… ({} bytes)", text.size());
   return s;
+}
+
+std::optional<std::string> control_character(std::string_view text) {
+  if (core::first_invalid_utf8(text)) return std::nullopt;  // the key's rule says what is wrong
+  const auto c = core::first_control_character(text);
+  if (!c) return std::nullopt;
+  return fmt::format("must not hold control characters (got {} at byte {})", core::code_point_name(c->code_point), c->offset + 1);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -77,6 +87,16 @@ std::string rejection(const Key& k, std::string_view got) {
     return fmt::format("must be ≤ {:g} (got {})", k.max, got);
   if (const auto v = parse_number(got); v && *v > 0.0 && *v < k.min) return fmt::format("must be ≥ {:g} (got {})", k.min, got);
   return fmt::format("{} (got {})", k.expect_now ? k.expect_now() : k.expect, got);
+}
+
+std::optional<std::string> held_in(const Key& k, std::string_view text) {
+  if (k.type != Key::Type::string || k.list || k.points) return std::nullopt;
+  return control_character(text);
+}
+
+std::string refusal(const Key& k, std::string_view text) {
+  if (auto held = held_in(k, text)) return *std::move(held);
+  return rejection(k, shown(text));
 }
 
 enum class Bound { positive, non_negative, any };
@@ -219,14 +239,16 @@ Key string_key(std::string path, Ref ref, std::string expect, std::function<bool
 template <class Ref>
 Key text(std::string path, Ref ref) {
   return string_key(std::move(path), ref, fmt::format("must be UTF-8 text of at most {} bytes", kMaxTextBytes),
-                    [](std::string_view t) { return t.size() <= kMaxTextBytes && !core::first_invalid_utf8(t); });
+                    [](std::string_view t) { return t.size() <= kMaxTextBytes && !core::first_invalid_utf8(t) && !control_character(t); });
 }
 
 /// A file's path (read as the scenario is loaded, relative to the scenario's file).
 template <class Ref>
 Key file_path(std::string path, Ref ref) {
   return string_key(std::move(path), ref, fmt::format("must be a file's path, of at most {} bytes", kMaxTextBytes),
-                    [](std::string_view t) { return !t.empty() && t.size() <= kMaxTextBytes && !core::first_invalid_utf8(t); });
+                    [](std::string_view t) {
+                      return !t.empty() && t.size() <= kMaxTextBytes && !core::first_invalid_utf8(t) && !control_character(t);
+                    });
 }
 
 /// A string that `accepts` allows; `allowed` names the accepted values for the message.
@@ -623,7 +645,7 @@ bool integral(const Key& k) { return std::holds_alternative<int>(k.get(Scenario{
 std::string set_key(Scenario& s, std::string_view key_path, std::string_view text) {
   const detail::Key* k = detail::Schema::get().leaf(key_path);
   if (!k) return detail::unknown_key(key_path, detail::leaf_paths());
-  if (!k->set(s, text)) return detail::rejection(*k, detail::shown(std::string(text)));
+  if (!k->set(s, text)) return detail::refusal(*k, text);
   s.given.insert(k->subject);
   return {};
 }

@@ -30,8 +30,13 @@ using Value = std::variant<double, int, std::string>;
 [[nodiscard]] std::string join(const std::vector<std::string>& items, std::string_view sep);
 /// "must be one of a, b, c"
 [[nodiscard]] std::string must_be_one_of(const std::vector<std::string>& allowed);
-/// A value as messages quote it: at most 80 bytes, line breaks and bytes that are not UTF-8 escaped.
+/// A value as messages quote it: at most 80 bytes, line breaks, control characters and bytes that
+/// are not UTF-8 escaped (\n, \x1b, \u0085), so that none reaches a terminal as it is.
 [[nodiscard]] std::string shown(std::string_view text);
+/// "must not hold control characters (got U+001B at byte 3)" when UTF-8 `text` holds one (C0, DEL,
+/// C1; core::first_control_character); nothing otherwise. Every text value of a scenario or a sweep
+/// (names, features, paths, names of choices) is held to it, whichever front end gave it.
+[[nodiscard]] std::optional<std::string> control_character(std::string_view text);
 
 /// One leaf key of the schema.
 struct Key {
@@ -73,6 +78,12 @@ struct Key {
 /// The rule and the rejected value, "must be a finite number > 0 (got -3)"; the caller prefixes the
 /// key path (file) or the override ("--set field.width_m=-3: ...").
 [[nodiscard]] std::string rejection(const Key& k, std::string_view got);
+/// For a text key (Key::Type::string), the control character its value holds, as
+/// control_character() words it: what a reader locates at the value rather than at its key.
+[[nodiscard]] std::optional<std::string> held_in(const Key& k, std::string_view text);
+/// Why key `k` refused the value `text`: the control character it holds (held_in), else the key's
+/// rule and the value shown (rejection).
+[[nodiscard]] std::string refusal(const Key& k, std::string_view text);
 
 /// Every leaf key of the schema, in its order.
 [[nodiscard]] std::vector<Key> make_keys();

@@ -33,7 +33,7 @@ class SeenKeys {
   std::optional<std::string> repeat(const std::string& name, Pos at) {
     const auto [it, fresh] = first_line_.try_emplace(name, at.line);
     if (fresh) return std::nullopt;
-    return fmt::format("duplicate key '{}' (first at line {})", name, it->second);
+    return fmt::format("duplicate key '{}' (first at line {})", shown(name), it->second);
   }
 
  private:
@@ -81,7 +81,7 @@ class SweepReader {
       if (std::find(kTop.begin(), kTop.end(), name) == kTop.end()) {
         add(at, unknown_key(name, kTop));
       } else if (const auto [seen, fresh] = top.try_emplace(name, entry.value, at); !fresh) {
-        add(at, fmt::format("duplicate key '{}' (first at line {})", name, seen->second.second.line));
+        add(at, fmt::format("duplicate key '{}' (first at line {})", shown(name), seen->second.second.line));
       }
     }
     if (const auto v = top.find("schema_version"); v == top.end())
@@ -118,10 +118,18 @@ class SweepReader {
 
   void add(Pos p, std::string message) { diagnostics_.push_back({file_, p.line, p.col, std::move(message)}); }
 
+  /// A text value of the sweep itself (its name, its scenario's path); empty, and reported, when it
+  /// is not one or holds a control character.
   std::string scalar_or_report(const Entry& e, const char* key) {
-    if (e.first.is_scalar()) return e.first.scalar;
-    add(e.second, fmt::format("{}: must be a string (got {})", key, describe(e.first)));
-    return {};
+    if (!e.first.is_scalar()) {
+      add(e.second, fmt::format("{}: must be a string (got {})", key, describe(e.first)));
+      return {};
+    }
+    if (const auto held = control_character(e.first.scalar)) {
+      add(e.first.mark.line > 0 ? e.first.mark : e.second, fmt::format("{}: {}", key, *held));
+      return {};
+    }
+    return e.first.scalar;
   }
 
   void read_base(SweepDef& d, const Entry& e) {
@@ -217,7 +225,7 @@ class SweepReader {
       else if (!is_list && !entry.value.is_scalar() && !entry.value.is_null())
         add(entry.value.mark, fmt::format("set.{}: {}", key, rejection(*k, describe(entry.value))));
       else if (!k->set(d.base, text))
-        add(entry.value.mark, fmt::format("set.{}: {}", key, rejection(*k, shown(text))));
+        add(entry.value.mark, fmt::format("set.{}: {}", key, refusal(*k, text)));
       d.base.given.insert(k->subject);
     }
   }
@@ -239,7 +247,7 @@ class SweepReader {
     if (auto why = read_with_the_scenario(key); !why.empty()) return why;
     Scenario scratch;
     const Key& k = *Schema::get().leaf(key);
-    return k.set(scratch, text) ? std::string() : rejection(k, shown(text));
+    return k.set(scratch, text) ? std::string() : refusal(k, text);
   }
 
   void read_axes(SweepDef& d, const Entry& e) {
@@ -261,7 +269,7 @@ class SweepReader {
         continue;
       }
       if (const auto [it, fresh] = seen.try_emplace(key, at); !fresh) {
-        add(at, fmt::format("axes: duplicate key '{}' (first at line {})", key, it->second.line));
+        add(at, fmt::format("axes: duplicate key '{}' (first at line {})", shown(key), it->second.line));
         continue;
       }
       Axis axis{key, {}};
@@ -411,7 +419,7 @@ class SweepReader {
       for (const auto& item : e->first.items) {
         const std::string name = item.is_scalar() ? item.scalar : std::string();
         if (std::find(groups.begin(), groups.end(), name) == groups.end())
-          add(item.mark, fmt::format("outputs: unknown group '{}' (groups: {})", name, join(groups, ", ")));
+          add(item.mark, fmt::format("outputs: unknown group '{}' (groups: {})", shown(name), join(groups, ", ")));
         else
           want.insert(name);
       }

@@ -96,3 +96,15 @@ def test_a_bad_set_is_a_value_error():
         tillsim.load_scenario("scenarios/paper/default.yaml", set={"field.width_m": "35"})
     with pytest.raises(ValueError, match="unknown key"):
         tillsim.load_scenario("scenarios/paper/default.yaml", set={"field.widht_m": 35})
+
+
+@pytest.mark.parametrize("text,code", [("\x01", "U+0001"), ("\x1b[31m", "U+001B"), ("a\x00b", "U+0000"), ("\x85", "U+0085")])
+def test_a_control_character_in_a_dict_name_is_refused(text, code):
+    # The same rule as a file's: the name (and every text value) holds no control character.
+    with pytest.raises(tillsim.InputError) as e:
+        tillsim.scenario_from_dict(dict(field(), name=text))
+    assert e.value.key == "name"
+    assert f"must not hold control characters (got {code}" in e.value.message
+    with pytest.raises(tillsim.InputError) as e:
+        tillsim.scenario_from_dict(field(tractor__name=text))
+    assert e.value.key == "tractor.name"

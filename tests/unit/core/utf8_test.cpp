@@ -53,5 +53,31 @@ TEST(Utf8, StrayAndMissingContinuationsAreRejected) {
   EXPECT_EQ(first_invalid_utf8("ok \xC3"), 3u);             // a lead as the last byte
 }
 
+// Control characters: C0 (U+0000-U+001F, tab and line feed included), DEL (U+007F) and C1
+// (U+0080-U+009F, two bytes C2 80 ... C2 9F); offsets and code points counted by hand.
+TEST(Utf8, ControlCharactersAreFoundWithTheirCodePoint) {
+  EXPECT_EQ(first_control_character(""), std::nullopt);
+  EXPECT_EQ(first_control_character("plot A, 5 cm"), std::nullopt);
+  // é (C3 A9), U+00A0 (C2 A0, the first after C1), 耕 (E8 80 95): printable.
+  EXPECT_EQ(first_control_character("caf\xC3\xA9\xC2\xA0\xE8\x80\x95"), std::nullopt);
+  const auto at = [](std::string_view t) {
+    const auto c = first_control_character(t);
+    return c ? std::pair{c->offset, c->code_point} : std::pair{std::size_t{999}, char32_t{0}};
+  };
+  EXPECT_EQ(at(std::string("a\0b", 3)), (std::pair{std::size_t{1}, char32_t{0x00}}));
+  EXPECT_EQ(at("ab\x01"), (std::pair{std::size_t{2}, char32_t{0x01}}));
+  EXPECT_EQ(at("\t"), (std::pair{std::size_t{0}, char32_t{0x09}}));
+  EXPECT_EQ(at("x\x1b[31m"), (std::pair{std::size_t{1}, char32_t{0x1B}}));
+  EXPECT_EQ(at("\x1f"), (std::pair{std::size_t{0}, char32_t{0x1F}}));
+  EXPECT_EQ(at("a\x7f"), (std::pair{std::size_t{1}, char32_t{0x7F}}));
+  // é is two bytes, so the C1 after it is at offset 2: the first (C2 80) and the last (C2 9F).
+  EXPECT_EQ(at("\xC3\xA9\xC2\x80"), (std::pair{std::size_t{2}, char32_t{0x80}}));
+  EXPECT_EQ(at("\xC2\x9F"), (std::pair{std::size_t{0}, char32_t{0x9F}}));
+  // The first of several.
+  EXPECT_EQ(at("a\x7f\x01"), (std::pair{std::size_t{1}, char32_t{0x7F}}));
+  EXPECT_EQ(code_point_name(0x1B), "U+001B");
+  EXPECT_EQ(code_point_name(0x9F), "U+009F");
+}
+
 }  // namespace
 }  // namespace tillsim::core

@@ -18,30 +18,10 @@ namespace tillsim::scenario {
 namespace {
 
 using testing::diagnostics;
+using testing::sweep_diagnostics;
+using testing::usage_error;
 
 const std::string kField = "schema_version: 1\nfield: {width_m: 50, length_m: 200}\n";
-
-std::string usage_error(const std::string& yaml, const std::vector<std::string>& sets) {
-  std::vector<Override> ov;
-  for (const auto& s : sets) ov.push_back(parse_override(s));
-  try {
-    (void)load_string(yaml, "s.yaml", ov);
-  } catch (const core::UsageError& e) {
-    return e.what();
-  }
-  return "no UsageError";
-}
-
-std::vector<std::string> sweep_diagnostics(const std::string& yaml, const std::string& file = "w.yaml") {
-  try {
-    (void)load_sweep_string(yaml, file);
-  } catch (const core::InputError& e) {
-    std::vector<std::string> out;
-    for (const auto& d : e.diagnostics()) out.push_back(d.str());
-    return out;
-  }
-  return {"no InputError"};
-}
 
 // yaml-cpp 0.7's LoadAll hands out the same empty document for ever on a stray comma (it never
 // consumes the token); the loader must stop at once with a located error.

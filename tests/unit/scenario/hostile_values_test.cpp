@@ -14,8 +14,81 @@ namespace tillsim::scenario {
 namespace {
 
 using testing::diagnostics;
+using testing::sweep_diagnostics;
+using testing::usage_error;
 
 const std::string kField = "schema_version: 1\nfield: {width_m: 50, length_m: 200}\n";
+
+// A control character in a text value (a name, a feature, a path): refused at the value, named as
+// U+XXXX, whatever front end gave it. YAML's double-quoted escapes \x01, \e and \0 make U+0001,
+// U+001B and U+0000.
+TEST(HostileText, AControlCharacterInANameIsRefusedAtTheValue) {
+  // `name: "` is 6 characters: the value starts in column 7; "ab" puts the character at byte 3.
+  EXPECT_EQ(diagnostics(kField + "name: \"ab\\x01\"\n"),
+            std::vector<std::string>{"s.yaml:3:7: name: must not hold control characters (got U+0001 at byte 3)"});
+  EXPECT_EQ(diagnostics(kField + "name: \"\\e[31mred\"\n"),
+            std::vector<std::string>{"s.yaml:3:7: name: must not hold control characters (got U+001B at byte 1)"});
+  EXPECT_EQ(diagnostics(kField + "name: \"a\\0b\"\n"),
+            std::vector<std::string>{"s.yaml:3:7: name: must not hold control characters (got U+0000 at byte 2)"});
+  // DEL and C1 (U+0085, NEL: C2 85, written as its bytes: yaml-cpp makes YAML's \\N a lone 0x85) too; a block scalar's line feed as well (`name: |` at 3:7).
+  EXPECT_EQ(diagnostics(kField + "name: \"\\x7f\"\n"),
+            std::vector<std::string>{"s.yaml:3:7: name: must not hold control characters (got U+007F at byte 1)"});
+  EXPECT_EQ(diagnostics(kField + "name: \"\xC2\x85\"\n"),
+            std::vector<std::string>{"s.yaml:3:7: name: must not hold control characters (got U+0085 at byte 1)"});
+  EXPECT_EQ(diagnostics(kField + "name: |\n  two\n  lines\n"),
+            std::vector<std::string>{"s.yaml:3:7: name: must not hold control characters (got U+000A at byte 4)"});
+  // Every text key: the tractor's name (`tractor: {name: ` is 16 characters), a fleet entry's, the
+  // boundary's feature and CRS, a file's path.
+  EXPECT_EQ(diagnostics(kField + "tractor: {name: \"\\e\"}\n"),
+            std::vector<std::string>{"s.yaml:3:17: tractor.name: must not hold control characters (got U+001B at byte 1)"});
+  EXPECT_EQ(diagnostics(kField + "fleet: [{tractor: {name: \"\\x01\"}}]\n"),
+            std::vector<std::string>{
+                "s.yaml:3:26: fleet[0].tractor.name: must not hold control characters (got U+0001 at byte 1)"});
+  EXPECT_EQ(diagnostics("schema_version: 1\nfield: {boundary_file: \"a\\x01.geojson\"}\n"),
+            std::vector<std::string>{"s.yaml:2:24: field.boundary_file: must not hold control characters (got U+0001 at byte 2)"});
+  EXPECT_EQ(diagnostics(kField + "time_model: {stochastic: {replications: 2, data: \"\\t\"}}\n"),
+            std::vector<std::string>{
+                "s.yaml:3:50: time_model.stochastic.data: must not hold control characters (got U+0009 at byte 1)"});
+  // A name key: an enumeration holding one is told so rather than listed the allowed names.
+  EXPECT_EQ(diagnostics(kField + "plan: {peripheral: \"mixed\\e\"}\n"),
+            std::vector<std::string>{"s.yaml:3:20: plan.peripheral: must not hold control characters (got U+001B at byte 6)"});
+  // Printable text beyond ASCII stays welcome: é, U+00A0 (the first after C1), 耕.
+  EXPECT_EQ(load_string(kField + "name: \"caf\xC3\xA9\xC2\xA0\xE8\x80\x95\"\n", "s.yaml").name, "caf\xC3\xA9\xC2\xA0\xE8\x80\x95");
+}
+
+TEST(HostileText, AControlCharacterThroughSetIsAUsageErrorShownEscaped) {
+  // The override's own text is quoted with its characters escaped, so none reaches the terminal.
+  EXPECT_EQ(usage_error(kField, {"name=a\x1b[2J"}), "--set name=a\\x1b[2J: must not hold control characters (got U+001B at byte 2)");
+  EXPECT_EQ(usage_error(kField, {"tractor.name=\x7f"}),
+            "--set tractor.name=\\x7f: must not hold control characters (got U+007F at byte 1)");
+  EXPECT_EQ(usage_error(kField, {"tractor.name=\xC2\x9B"}),
+            "--set tractor.name=\\u009b: must not hold control characters (got U+009B at byte 1)");
+}
+
+TEST(HostileText, AControlCharacterInASweepIsRefusedAtTheValue) {
+  const std::string head = "schema_version: 1\nscenario: " + std::string(TILLSIM_SOURCE_DIR) + "/scenarios/paper/default.yaml\n";
+  // `name: "` 6 characters, `set: {tractor.name: ` 20, `axes: {tractor.name: [` 22.
+  EXPECT_EQ(sweep_diagnostics(head + "name: \"\\e\"\naxes: {ratio: [1]}\n"),
+            std::vector<std::string>{"w.yaml:3:7: name: must not hold control characters (got U+001B at byte 1)"});
+  EXPECT_EQ(sweep_diagnostics(head + "set: {tractor.name: \"\\x01\"}\naxes: {ratio: [1]}\n"),
+            std::vector<std::string>{"w.yaml:3:21: set.tractor.name: must not hold control characters (got U+0001 at byte 1)"});
+  EXPECT_EQ(sweep_diagnostics(head + "axes: {tractor.name: [a, \"b\\x01\"]}\n"),
+            std::vector<std::string>{"w.yaml:3:26: axes.tractor.name: must not hold control characters (got U+0001 at byte 2)"});
+  // `scenario: "` is 11 characters.
+  EXPECT_EQ(sweep_diagnostics("schema_version: 1\nscenario: \"a\\x01.yaml\"\naxes: {ratio: [1]}\n"),
+            std::vector<std::string>{"w.yaml:2:11: scenario: must not hold control characters (got U+0001 at byte 2)"});
+}
+
+TEST(HostileText, KeysAndGroupsAreQuotedEscaped) {
+  // A repeated key that holds a control character is quoted with it escaped (\e at 3:1 and 4:1).
+  EXPECT_EQ(diagnostics(kField + "\"\\e\": 1\n\"\\e\": 2\n"),
+            (std::vector<std::string>{"s.yaml:3:1: \\x1b: unknown key '\\x1b'",
+                                      "s.yaml:4:1: \\x1b: duplicate key '\\x1b' (first at line 3)"}));
+  const std::string head = "schema_version: 1\nscenario: " + std::string(TILLSIM_SOURCE_DIR) + "/scenarios/paper/default.yaml\n";
+  EXPECT_EQ(sweep_diagnostics(head + "axes: {ratio: [1]}\noutputs: [\"\\e\"]\n"),
+            std::vector<std::string>{"w.yaml:4:11: outputs: unknown group '\\x1b' (groups: totals, breakdown, closed_form, "
+                                     "efficiency, methods, clearance, replications)"});
+}
 
 TEST(HostileFleet, AnEmptyFleetSaysItListsNoMachine) {
   // `fleet: []` is a list, only an empty one: the message says so, at the key (line 3, column 1).

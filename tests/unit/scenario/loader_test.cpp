@@ -206,10 +206,11 @@ TEST(LoadString, TrailingEmptyDocumentIsHarmless) {
 }
 
 TEST(LoadString, MultiLineValueIsShownOnOneLine) {
+  EXPECT_EQ(diagnostics(kMinimal + "plan:\n  section_m: |\n    7\n    14\n"),
+            (std::vector<std::string>{"s.yaml:6:3: plan.section_m: must be a finite number > 0 (got 7\\n14\\n)"}));
+  // A name's line break is a control character (U+000A), refused at the value (6:15).
   EXPECT_EQ(diagnostics(kMinimal + "plan:\n  peripheral: |\n    back\n    mixed\n"),
-            (std::vector<std::string>{
-                "s.yaml:6:3: plan.peripheral: must be one of mixed, back, semi_continuous, continuous, best "
-                "(got back\\nmixed\\n)"}));
+            (std::vector<std::string>{"s.yaml:6:15: plan.peripheral: must not hold control characters (got U+000A at byte 5)"}));
 }
 
 TEST(LoadString, NonScalarKeyIsReported) {
