@@ -245,10 +245,12 @@ class SweepReader {
                  : fmt::format("must be a finite number > 0 and ≤ {} (got {})", static_cast<long long>(max), shown(text));
     }
     if (auto why = read_with_the_scenario(key); !why.empty()) return why;
-    Scenario scratch;
     const Key& k = *Schema::get().leaf(key);
-    return k.set(scratch, text) ? std::string() : refusal(k, text);
+    return k.set(scratch_, text) ? std::string() : refusal(k, text);
   }
+
+  /// A count as messages state it: whole up to 10¹⁵, so that 10⁷ + 1 is not shown as 1e+07.
+  static std::string count_text(double n) { return n < 1e15 ? fmt::format("{:.0f}", n) : fmt::format("{:.4g}", n); }
 
   void read_axes(SweepDef& d, const Entry& e) {
     if (!e.first.is_map() || e.first.size() == 0) {
@@ -256,6 +258,9 @@ class SweepReader {
       return;
     }
     std::map<std::string, Pos> seen;
+    // Each axis with its count; a range's values are made only once the product is known to be
+    // within the limit (three ranges of 10⁷ values would be 3·10⁷ values made to refuse 10²¹ points).
+    std::vector<std::pair<Axis, std::optional<Range>>> found;
     double points = 1;
     for (const auto& entry : e.first.entries) {
       const Pos at = entry.key.mark;
@@ -286,20 +291,22 @@ class SweepReader {
           else
             axis.values.push_back(text);
         }
+        if (axis.values.empty()) continue;
+        points *= static_cast<double>(axis.values.size());
+        found.emplace_back(std::move(axis), std::nullopt);
       } else if (v.is_map()) {
         if (!special && !numeric(*k)) {
           add(at, fmt::format("axes.{}: a range needs a number key; list the values instead", key));
           continue;
         }
-        read_range(axis, v, at, !special && integral(*k));
+        auto range = range_of(key, v, at, !special && integral(*k));
+        if (!range) continue;
+        points *= static_cast<double>(range->n);
+        found.emplace_back(std::move(axis), std::move(range));
       } else {
         add(at, fmt::format("axes.{}: must be a list of values or a range {{from, to, step or count}} (got {})", key,
                             describe(v)));
-        continue;
       }
-      if (axis.values.empty()) continue;
-      points *= static_cast<double>(axis.values.size());
-      d.axes.push_back(std::move(axis));
     }
     const bool shape = seen.count(kRatioAxis) || seen.count(kAreaAxis) || seen.count(kAreaHaAxis);
     for (const char* side : {"field.width_m", "field.length_m"})
@@ -314,10 +321,29 @@ class SweepReader {
           fmt::format("axes.{}: the area is given once, in m² or in ha (also {} at line {})", second, first, seen.at(first).line));
     }
     constexpr auto kMaxPoints = static_cast<double>(kMaxSweepPoints);
-    if (points > kMaxPoints) add(e.second, fmt::format("axes: {:.4g} points; a sweep holds at most {:g}", points, kMaxPoints));
+    if (points > kMaxPoints) {
+      add(e.second, fmt::format("axes: {} points; a sweep holds at most {:g}", count_text(points), kMaxPoints));
+      return;
+    }
+    for (auto& [axis, range] : found) {
+      if (range) fill(axis, *range);
+      if (!axis.values.empty()) d.axes.push_back(std::move(axis));
+    }
   }
 
-  void read_range(Axis& axis, const Node& v, Pos at, bool whole) {
+  /// A range before its values are made: where they start, their spacing (or, for a count, where
+  /// they end) and how many there are.
+  struct Range {
+    double from = 0, to = 0;
+    std::optional<double> step;  ///< none: `count` values spaced evenly from `from` to `to`
+    std::int64_t n = 0;
+    Pos at;
+    bool whole = false;  ///< an integer key's: every value must be whole
+  };
+
+  /// A range's parts checked and its count worked out from them, with no value made; nothing (and
+  /// each problem reported) when they make no range or more values than an axis holds.
+  std::optional<Range> range_of(const std::string& key, const Node& v, Pos at, bool whole) {
     std::map<std::string, std::pair<double, Pos>> got;
     SeenKeys seen;
     bool repeated = false;
@@ -326,72 +352,78 @@ class SweepReader {
       const Pos p = entry.key.mark;
       static const std::vector<std::string> kRange{"from", "to", "step", "count"};
       if (std::find(kRange.begin(), kRange.end(), name) == kRange.end()) {
-        add(p, fmt::format("axes.{}: {}", axis.key, unknown_key(name, kRange)));
+        add(p, fmt::format("axes.{}: {}", key, unknown_key(name, kRange)));
         continue;
       }
       if (const auto dup = seen.repeat(name, p)) {
-        add(p, fmt::format("axes.{}: {}", axis.key, *dup));
+        add(p, fmt::format("axes.{}: {}", key, *dup));
         repeated = true;
         continue;
       }
       const auto x = entry.value.is_scalar() ? parse_number(entry.value.scalar) : std::nullopt;
       if (!x || !std::isfinite(*x)) {
-        add(entry.value.mark, fmt::format("axes.{}.{}: must be a finite number (got {})", axis.key, name,
-                                                    describe(entry.value)));
+        add(entry.value.mark, fmt::format("axes.{}.{}: must be a finite number (got {})", key, name, describe(entry.value)));
         continue;
       }
       got[name] = {*x, entry.value.mark};
     }
     const bool bad_parts = repeated || got.size() != v.size();
     for (const char* need : {"from", "to"})
-      if (!got.count(need)) add(at, fmt::format("axes.{}: a range needs '{}'", axis.key, need));
+      if (!got.count(need)) add(at, fmt::format("axes.{}: a range needs '{}'", key, need));
     if (got.count("step") == got.count("count"))
-      add(at, fmt::format("axes.{}: a range needs exactly one of 'step' and 'count'", axis.key));
-    if (bad_parts || !got.count("from") || !got.count("to") || got.count("step") == got.count("count")) return;
-    const double from = got["from"].first, to = got["to"].first;
-    if (to < from) {
-      add(got["to"].second, fmt::format("axes.{}.to: must be ≥ from = {:g} (got {:g})", axis.key, from, to));
-      return;
+      add(at, fmt::format("axes.{}: a range needs exactly one of 'step' and 'count'", key));
+    if (bad_parts || !got.count("from") || !got.count("to") || got.count("step") == got.count("count")) return std::nullopt;
+    Range r;
+    r.from = got["from"].first, r.to = got["to"].first, r.at = at, r.whole = whole;
+    if (r.to < r.from) {
+      add(got["to"].second, fmt::format("axes.{}.to: must be ≥ from = {:g} (got {:g})", key, r.from, r.to));
+      return std::nullopt;
     }
     constexpr double kMaxValues = 1e7;
-    std::vector<double> xs;
     if (got.count("step")) {
       const double step = got["step"].first;
       if (!(step > 0)) {
-        add(got["step"].second, fmt::format("axes.{}.step: must be > 0 (got {:g})", axis.key, step));
-        return;
+        add(got["step"].second, fmt::format("axes.{}.step: must be > 0 (got {:g})", key, step));
+        return std::nullopt;
       }
-      const double n = std::floor((to - from) / step + 1e-9) + 1;
+      const double n = std::floor((r.to - r.from) / step + 1e-9) + 1;
       if (n > kMaxValues) {
-        add(got["step"].second, fmt::format("axes.{}.step: gives {:.4g} values; an axis holds at most {:g}", axis.key, n, kMaxValues));
-        return;
+        add(got["step"].second, fmt::format("axes.{}.step: gives {} values; an axis holds at most {:g}", key, count_text(n), kMaxValues));
+        return std::nullopt;
       }
-      for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) xs.push_back(from + static_cast<double>(i) * step);
+      r.step = step, r.n = static_cast<std::int64_t>(n);
     } else {
       const double count = got["count"].first;
       if (count < 1 || count != std::floor(count) || count > kMaxValues) {
-        add(got["count"].second, fmt::format("axes.{}.count: must be a whole number from 1 to {:g} (got {:g})", axis.key,
-                                             kMaxValues, count));
-        return;
+        add(got["count"].second,
+            fmt::format("axes.{}.count: must be a whole number from 1 to {:g} (got {:g})", key, kMaxValues, count));
+        return std::nullopt;
       }
-      const auto n = static_cast<std::int64_t>(count);
-      if (n == 1 && to != from) {
-        add(got["count"].second, fmt::format("axes.{}.count: 1 value cannot span from {:g} to {:g}", axis.key, from, to));
-        return;
+      r.n = static_cast<std::int64_t>(count);
+      if (r.n == 1 && r.to != r.from) {
+        add(got["count"].second, fmt::format("axes.{}.count: 1 value cannot span from {:g} to {:g}", key, r.from, r.to));
+        return std::nullopt;
       }
-      for (std::int64_t i = 0; i < n; ++i)
-        xs.push_back(n == 1 ? from : from + (to - from) * static_cast<double>(i) / static_cast<double>(n - 1));
     }
-    // 12 significant digits: 0.1 + 2·0.1 is 0.3, not 0.30000000000000004.
-    for (double x : xs) {
-      if (whole && std::abs(x - std::round(x)) > 1e-9) {
-        add(at, fmt::format("axes.{}: an integer key takes whole values (the range gives {:g})", axis.key, x));
+    return r;
+  }
+
+  /// A range's values, each judged by its key's rule; none (and the first refused reported) when
+  /// one is refused.
+  void fill(Axis& axis, const Range& r) {
+    axis.values.reserve(static_cast<std::size_t>(r.n));
+    for (std::int64_t i = 0; i < r.n; ++i) {
+      const auto at = static_cast<double>(i);
+      const double x = r.step ? r.from + at * *r.step : r.n == 1 ? r.from : r.from + (r.to - r.from) * at / static_cast<double>(r.n - 1);
+      if (r.whole && std::abs(x - std::round(x)) > 1e-9) {
+        add(r.at, fmt::format("axes.{}: an integer key takes whole values (the range gives {:g})", axis.key, x));
         axis.values.clear();
         return;
       }
-      const std::string text = whole ? fmt::format("{}", std::llround(x)) : fmt::format("{}", core::tidy(x));
+      // 12 significant digits: 0.1 + 2·0.1 is 0.3, not 0.30000000000000004.
+      const std::string text = r.whole ? fmt::format("{}", std::llround(x)) : fmt::format("{}", core::tidy(x));
       if (const std::string why = check_value(axis.key, text); !why.empty()) {
-        add(at, fmt::format("axes.{}: {}", axis.key, why));
+        add(r.at, fmt::format("axes.{}: {}", axis.key, why));
         axis.values.clear();
         return;
       }
@@ -437,6 +469,9 @@ class SweepReader {
   std::vector<core::Diagnostic> diagnostics_;
   std::vector<core::Diagnostic> base_diagnostics_;  ///< the base scenario's own, in its file order
   bool base_unread_ = false;                        ///< the base scenario could not be read
+  /// What an axis's values are set on to judge them: one for all (a default Scenario costs more to
+  /// make than the value to judge, and a range may hold 10⁷ values).
+  Scenario scratch_;
 };
 
 }  // namespace

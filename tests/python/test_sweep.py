@@ -69,3 +69,15 @@ def test_a_sweep_too_large_to_hold_is_refused_before_it_runs():
                                        "field.length_m": {"from": 100, "to": 200, "count": 10000}}}
     with pytest.raises(ValueError, match="100000000 points"):
         tillsim.sweep(d)
+
+
+def test_a_sweep_of_huge_ranges_is_refused_by_their_counts():
+    # (9·10⁶)³ = 7.29·10²⁰ points from the ranges' counts alone: no value is made, so the values
+    # (headlands over 1000 m, sides over 10000 m, which a reader that made them would report
+    # instead) are never judged.
+    big = {"from": 1, "to": 9_000_000, "step": 1}
+    d = {"schema_version": 1, "scenario": "scenarios/paper/default.yaml",
+         "axes": {"field.headland_m": big, "field.width_m": big, "field.length_m": big}}
+    with pytest.raises(tillsim.InputError) as e:
+        tillsim.sweep(d)
+    assert [p["message"] for p in e.value.problems] == ["axes: 7.29e+20 points; a sweep holds at most 1e+08"]

@@ -101,5 +101,29 @@ TEST(HostileFleet, AnEmptyFleetSaysItListsNoMachine) {
                                      "implement (got 2)"});
 }
 
+// A sweep's size is the product of its axes' counts, each range's count worked out from its
+// from, to and step (or count) before any value is made: three ranges of 9·10⁶ values are refused
+// at once. Their values are each out of their key's range (headland ≤ 1000 m, sides ≤ 10000 m), so
+// a reader that made the values first would report those and never the product.
+TEST(HostileSweep, TheProductOfTheAxesIsCheckedBeforeAnyValueIsMade) {
+  const std::string head = "schema_version: 1\nscenario: " + std::string(TILLSIM_SOURCE_DIR) + "/scenarios/paper/default.yaml\n";
+  // (9·10⁶)³ = 7.29·10²⁰ points; `axes:` at 3:1.
+  EXPECT_EQ(sweep_diagnostics(head + "axes:\n  field.headland_m: {from: 1, to: 9000000, step: 1}\n"
+                                     "  field.width_m: {from: 1, to: 9000000, step: 1}\n"
+                                     "  field.length_m: {from: 1, to: 9e6, count: 9e6}\n"),
+            std::vector<std::string>{"w.yaml:3:1: axes: 7.29e+20 points; a sweep holds at most 1e+08"});
+  // A list counts its items: 2 × 10⁸ (a range of 10⁸ values, more than an axis holds, is refused by itself).
+  EXPECT_EQ(sweep_diagnostics(head + "axes:\n  plan.peripheral: [mixed, back]\n  field.headland_m: {from: 1, to: 1e7, step: 1}\n"
+                                     "  field.width_m: {from: 1, to: 10, step: 1}\n"),
+            std::vector<std::string>{"w.yaml:3:1: axes: 200000000 points; a sweep holds at most 1e+08"});
+  // Within the limit the values are made and judged as before: 1001 m is the first headland over 1000 m.
+  EXPECT_EQ(sweep_diagnostics(head + "axes:\n  field.headland_m: {from: 1, to: 2000, step: 1}\n"),
+            std::vector<std::string>{"w.yaml:4:3: axes.field.headland_m: must be ≤ 1000 (got 1001)"});
+  // An axis's own limit, 10⁷ values, from the arithmetic too: (10⁷ − 0)/1 + 1 values, stated
+  // exactly (the step's value at 4:48).
+  EXPECT_EQ(sweep_diagnostics(head + "axes:\n  clearance.margin_m: {from: 0, to: 1e7, step: 1}\n"),
+            std::vector<std::string>{"w.yaml:4:48: axes.clearance.margin_m.step: gives 10000001 values; an axis holds at most 1e+07"});
+}
+
 }  // namespace
 }  // namespace tillsim::scenario

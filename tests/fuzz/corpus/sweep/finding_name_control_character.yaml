@@ -1,6 +1,6 @@
 schema_version: 1
 name: "\e]0;title\a"
-scenario: default.yaml
+scenario: ../paper/default.yaml
 set: {tractor.name: "\x01"}
 axes: {tractor.name: [a, "b\e"]}
 outputs: ["\e"]
