@@ -140,7 +140,19 @@ std::vector<core::KeyProblem> check(const Scenario& s) {
   return problems;
 }
 
-std::string unread_keys_warning(const Scenario& s, const std::vector<std::string>& more_keys) {
+namespace {
+
+/// "warning: A, B are read only WHERE; this scenarioWHAT, so they change nothing" (WHAT: "'s
+/// field is ...", " has ...").
+std::string nothing_changed(const std::vector<std::string>& keys, std::string_view where, std::string_view what) {
+  const bool one = keys.size() == 1;
+  return fmt::format("warning: {} {} read only {}; this scenario{}, so {} nothing", detail::join(keys, ", "), one ? "is" : "are",
+                     where, what, one ? "it changes" : "they change");
+}
+
+/// The keys the time model does not read but the other built-in model does; empty when an axis
+/// (`more_keys`) makes every such key read at some point.
+std::string unread_by_the_time_model(const Scenario& s, const std::vector<std::string>& keys, const std::vector<std::string>& more_keys) {
   // What only one built-in model reads; a registered model's keys are its own business. The
   // measured regressions and V3 also set the closed form printed beside a run of either model, so
   // they are read under kinematic too; only the transfer speed is the paper model's alone.
@@ -153,27 +165,96 @@ std::string unread_keys_warning(const Scenario& s, const std::vector<std::string
   };
   const std::string& kind = s.time_model.kind;
   if (kind != "paper" && kind != "kinematic") return {};
+  // An axis of the kind (or of the implement, whose kind decides the default model) makes every
+  // such key read at some point.
+  for (const auto& k : more_keys)
+    if (k == "time_model.kind" || (k == "implement.kind" && !was_given(s, &timing::TimeModelDef::kind))) return {};
+  std::vector<std::string> unread;
+  std::string_view other;
+  for (const auto& k : keys)
+    if (const auto by = read_by(k); !by.empty() && by != kind) {
+      unread.push_back(k);
+      other = by;
+    }
+  if (unread.empty()) return {};
+  return nothing_changed(unread, fmt::format("by the {} time model", other), fmt::format("'s is {} (time_model.kind)", kind));
+}
+
+/// Keys that only some scenarios read: what reads them, and what this scenario is instead.
+struct ReadOnlyWhere {
+  std::vector<std::string_view> keys;
+  std::string_view axis;  ///< a sweep axis of this key makes them read at some point (empty: none can)
+  bool (*reads)(const Scenario&);
+  std::string (*where)(const Scenario&);  ///< "with field.boundary_file (...)"
+  std::string (*what)(const Scenario&);   ///< "'s field is given by field.boundary_m", " has one machine"
+};
+
+int machine_count(const Scenario& s) {
+  int n = 0;
+  for (const auto& e : s.fleet) n += e.count;
+  return std::max(n, 1);
+}
+
+/// A key read only by `method` (and `best`, which runs every method); `also` reads it on a field
+/// other than the rectangle.
+template <const char* method, const char* also = nullptr>
+ReadOnlyWhere by_method(std::vector<std::string_view> keys) {
+  return {std::move(keys), "plan.peripheral",
+          [](const Scenario& s) {
+            const auto& p = s.plan.peripheral;
+            return p == plan::kBest || p == method || (also && field::is_polygon(s.field) && p == also);
+          },
+          [](const Scenario&) { return fmt::format("by the {} method", method); },
+          [](const Scenario& s) { return fmt::format("'s is {} (plan.peripheral)", s.plan.peripheral); }};
+}
+constexpr char kMixed[] = "mixed", kSemiContinuous[] = "semi_continuous", kContinuous[] = "continuous";
+
+const std::vector<ReadOnlyWhere>& read_only_where() {
+  static const std::vector<ReadOnlyWhere> rules{
+      {{"field.boundary_feature", "field.crs"}, "",
+       [](const Scenario& s) { return !s.field.boundary_file.empty(); },
+       [](const Scenario&) { return std::string("with field.boundary_file (they choose a GIS file's feature and its projection)"); },
+       [](const Scenario& s) {
+         return std::string(s.field.boundary_m.empty() ? "'s field is given by length_m and width_m" : "'s field is given by field.boundary_m");
+       }},
+      {{"plan.fleet_assignment", "plan.fleet_entry_interval_s"}, "fleet.count",
+       [](const Scenario& s) { return machine_count(s) > 1; },
+       [](const Scenario&) { return std::string("for a fleet of two machines or more (fleet:)"); },
+       [](const Scenario&) { return std::string(" has one machine"); }},
+      by_method<kMixed>({"plan.mixed_headland_strips"}),
+      // A ring's corners: the semi-continuous method's, and the continuous method's on a polygon.
+      by_method<kSemiContinuous, kContinuous>({"plan.corner_distance"}),
+      // The arcs and the closed form of the continuous method.
+      by_method<kContinuous>({"plan.arc_radius_m", "time_model.arc_speed_m_s"}),
+      {{"clearance.step_m"}, "clearance.mode",
+       [](const Scenario& s) { return s.clearance.mode != check::ClearanceMode::off; },
+       [](const Scenario&) { return std::string("when the clearance is checked"); },
+       [](const Scenario&) { return std::string("'s clearance.mode is off"); }},
+  };
+  return rules;
+}
+
+}  // namespace
+
+std::vector<std::string> unread_keys_warnings(const Scenario& s, const std::vector<std::string>& more_keys) {
   auto keys = given_paths(s);
   for (const auto& k : more_keys) {
-    // An axis of the kind (or of the implement, whose kind decides the default model) makes every
-    // such key read at some point.
-    if (k == "time_model.kind" || (k == "implement.kind" && !was_given(s, &timing::TimeModelDef::kind))) return {};
     const detail::Key* leaf = detail::Schema::get().leaf(k);
     keys.push_back(leaf ? leaf->given_path() : k);  // a key in km/h stands for its m/s key
   }
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-  std::string unread;
-  std::string_view other;
-  for (const auto& k : keys)
-    if (const auto by = read_by(k); !by.empty() && by != kind) {
-      unread += (unread.empty() ? "" : ", ") + k;
-      other = by;
-    }
-  if (unread.empty()) return {};
-  return fmt::format("warning: {} {} read only by the {} time model; this scenario's is {} (time_model.kind), so {} nothing",
-                     unread, unread.find(',') == std::string::npos ? "is" : "are", other, kind,
-                     unread.find(',') == std::string::npos ? "it changes" : "they change");
+  std::vector<std::string> out;
+  if (auto line = unread_by_the_time_model(s, keys, more_keys); !line.empty()) out.push_back(std::move(line));
+  for (const ReadOnlyWhere& rule : read_only_where()) {
+    if (rule.reads(s)) continue;
+    if (!rule.axis.empty() && std::find(more_keys.begin(), more_keys.end(), rule.axis) != more_keys.end()) continue;
+    std::vector<std::string> unread;
+    for (const auto& k : keys)
+      if (std::find(rule.keys.begin(), rule.keys.end(), k) != rule.keys.end()) unread.push_back(k);
+    if (!unread.empty()) out.push_back(nothing_changed(unread, rule.where(s), rule.what(s)));
+  }
+  return out;
 }
 
 }  // namespace tillsim::scenario

@@ -126,10 +126,26 @@ TEST(CliRunSummary, KeysTheTimeModelDoesNotReadAreNamedInOneWarningOnStandardErr
   EXPECT_EQ(r.out.front(), '{');
   // Under the model that reads them, nothing is said; the paper model's transfer speed under
   // kinematic is. The regressions are not: the closed form beside a kinematic run reads them.
-  const auto k = tillsim("run " + (dir / "w.yaml").string() + " --set time_model.kind=kinematic --set time_model.arc_speed_m_s=0.9");
+  const auto k = tillsim("run " + (dir / "w.yaml").string() +
+                         " --set time_model.kind=kinematic --set time_model.arc_speed_m_s=0.9 --set plan.peripheral=continuous");
   EXPECT_EQ(k.err.find("warning"), std::string::npos) << k.err;
   const auto p = tillsim("run " + (dir / "w.yaml").string() + " --set time_model.kind=kinematic --set time_model.transfer_speed_m_s=1");
   EXPECT_NE(p.err.find("warning: time_model.transfer_speed_m_s is read only by the paper time model"), std::string::npos) << p.err;
+}
+
+TEST(CliRunSummary, EveryReasonAKeyChangesNothingIsOneWarningLineOfItsOwn) {
+  const fs::path dir = scratch() / "unread_more";
+  fs::create_directories(dir);
+  std::ofstream(dir / "w.yaml") << "schema_version: 1\nfield: {length_m: 100, width_m: 30, crs: EPSG:32652}\n"
+                                   "plan: {fleet_entry_interval_s: 30}\n";
+  const auto r = tillsim("validate " + (dir / "w.yaml").string());
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const std::string p = (dir / "w.yaml").string();
+  EXPECT_EQ(r.err, p + ": warning: field.crs is read only with field.boundary_file (they choose a GIS file's feature and its "
+                       "projection); this scenario's field is given by length_m and width_m, so it changes nothing\n" +
+                       p + ": warning: plan.fleet_entry_interval_s is read only for a fleet of two machines or more (fleet:); "
+                       "this scenario has one machine, so it changes nothing\n");
+  EXPECT_EQ(r.out, p + ": ok\n");
 }
 
 TEST(CliRunSummary, ThePhysicalCornerDistanceIsRefusedWhereNoModelReadsIt) {

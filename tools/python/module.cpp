@@ -93,7 +93,7 @@ std::vector<scenario::Override> overrides_of(const py::object& set) {
 }
 
 void warn_unread(const scenario::Scenario& s) {
-  if (const auto w = scenario::unread_keys_warning(s); !w.empty())
+  for (const auto& w : scenario::unread_keys_warnings(s))
     PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 1) == 0 ? void() : throw py::error_already_set();
 }
 

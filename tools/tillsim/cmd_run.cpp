@@ -93,7 +93,7 @@ int validate(const ValidateOptions& o) {
     try {
       const auto s = scenario::load_file(p, ov);
       fmt::print("{}: ok\n", p);
-      if (const auto w = scenario::unread_keys_warning(s); !w.empty()) fmt::print(stderr, "{}: {}\n", p, w);
+      for (const auto& w : scenario::unread_keys_warnings(s)) fmt::print(stderr, "{}: {}\n", p, w);
     } catch (const core::InputError& e) {
       for (const auto& d : e.diagnostics()) fmt::print(stderr, "{}\n", d.str());
       rc = kInputError;

@@ -52,7 +52,7 @@ int run_sweep(const SweepOptions& o) {
   const scenario::SweepDef d = scenario::load_sweep_file(o.sweep_path);
   std::vector<std::string> axis_keys;
   for (const auto& a : d.axes) axis_keys.push_back(a.key);
-  if (const auto w = scenario::unread_keys_warning(d.base, axis_keys); !w.empty()) fmt::print(stderr, "tillsim sweep: {}\n", w);
+  for (const auto& w : scenario::unread_keys_warnings(d.base, axis_keys)) fmt::print(stderr, "tillsim sweep: {}\n", w);
   const fs::path target = sweep::part_path(o.out, shard);
   const sweep::Meta meta = sweep::meta_of(d, shard);
   const std::uint64_t rows = meta.rows();

@@ -55,7 +55,7 @@ void check_outputs(std::string_view command, const std::string& scenario_path, c
 
 Prepared prepare(std::string_view command, const std::string& scenario_path, const std::vector<std::string>& sets, unsigned jobs) {
   Prepared p{scenario::load_file(scenario_path, overrides(sets)), {}};
-  if (const auto w = scenario::unread_keys_warning(p.scenario); !w.empty()) fmt::print(stderr, "tillsim {}: {}\n", command, w);
+  for (const auto& w : scenario::unread_keys_warnings(p.scenario)) fmt::print(stderr, "tillsim {}: {}\n", command, w);
   p.hash = scenario::scenario_hash(p.scenario);
   run::settle_driving_angle(p.scenario, jobs);
   return p;

@@ -89,13 +89,22 @@ struct Machine {
 /// The SI key paths of the members `s` gave, sorted.
 [[nodiscard]] std::vector<std::string> given_paths(const Scenario& s);
 
-/// One line when `s` gives keys that its time model does not read but the other built-in model
-/// does (the tractor's speeds and times under `paper`, time_model.transfer_speed_m_s under
-/// `kinematic`; the measured regressions also set the closed form beside either): it names them
-/// and the model that reads them. Empty otherwise. `more_keys` are key paths given besides the
-/// scenario's own (a sweep's axes); an axis of time_model.kind, or of implement.kind when the kind
-/// of model is not given, makes every such key read at some point, so nothing is said.
-[[nodiscard]] std::string unread_keys_warning(const Scenario& s, const std::vector<std::string>& more_keys = {});
+/// One warning line for each reason why keys `s` gives change nothing, naming them and what would
+/// read them; empty when every key given is read:
+/// - keys its time model does not read but the other built-in model does (the tractor's speeds and
+///   times under `paper`, time_model.transfer_speed_m_s under `kinematic`; the measured
+///   regressions also set the closed form beside either);
+/// - field.boundary_feature and field.crs without field.boundary_file;
+/// - plan.fleet_assignment and plan.fleet_entry_interval_s without a fleet of two machines or more;
+/// - a method's own keys under another method (plan.mixed_headland_strips: mixed;
+///   plan.corner_distance: semi_continuous, and continuous on a field other than the rectangle;
+///   plan.arc_radius_m and time_model.arc_speed_m_s: continuous), `best` reading them all;
+/// - clearance.step_m with clearance.mode: off.
+/// `more_keys` are key paths given besides the scenario's own (a sweep's axes); an axis of what
+/// decides whether a key is read (time_model.kind, or implement.kind when the kind of model is
+/// not given; fleet.count; plan.peripheral; clearance.mode) makes it read at some point, so
+/// nothing is said of it.
+[[nodiscard]] std::vector<std::string> unread_keys_warnings(const Scenario& s, const std::vector<std::string>& more_keys = {});
 
 /// One key of the schema with its value: the scenario as run, in schema order.
 struct KeyValue {

@@ -125,5 +125,54 @@ TEST(HostileSweep, TheProductOfTheAxesIsCheckedBeforeAnyValueIsMade) {
             std::vector<std::string>{"w.yaml:4:48: axes.clearance.margin_m.step: gives 10000001 values; an axis holds at most 1e+07"});
 }
 
+// Keys that change nothing in the scenario given are named, one warning line per reason, as the
+// keys of the other time model always were.
+TEST(UnreadKeys, KeysOfAGisFileAFleetAMethodOrTheClearanceCheckAreNamedWhereNothingReadsThem) {
+  const auto warnings = [](const std::string& yaml, const std::vector<std::string>& axes = {}) {
+    return unread_keys_warnings(load_string(yaml, "s.yaml"), axes);
+  };
+  using Lines = std::vector<std::string>;
+  EXPECT_EQ(warnings(kField), Lines{});
+  // The CRS and the feature choose and project a GIS file's boundary: nothing reads them without one.
+  EXPECT_EQ(warnings("schema_version: 1\nfield: {width_m: 50, length_m: 200, crs: EPSG:32652, boundary_feature: plot 3}\n"),
+            Lines{"warning: field.boundary_feature, field.crs are read only with field.boundary_file (they choose a GIS file's "
+                  "feature and its projection); this scenario's field is given by length_m and width_m, so they change nothing"});
+  EXPECT_EQ(warnings("schema_version: 1\nfield: {boundary_m: [[0, 0], [50, 0], [50, 200], [0, 200]], crs: EPSG:3857}\n"),
+            Lines{"warning: field.crs is read only with field.boundary_file (they choose a GIS file's feature and its "
+                  "projection); this scenario's field is given by field.boundary_m, so it changes nothing"});
+  // A fleet's keys without a fleet of two machines or more; an axis of fleet.count makes one.
+  const std::string fleet_keys = kField + "plan: {fleet_assignment: round_robin, fleet_entry_interval_s: 60}\n";
+  EXPECT_EQ(warnings(fleet_keys),
+            Lines{"warning: plan.fleet_assignment, plan.fleet_entry_interval_s are read only for a fleet of two machines or "
+                  "more (fleet:); this scenario has one machine, so they change nothing"});
+  EXPECT_EQ(warnings(fleet_keys + "fleet: [{count: 1}]\n"), warnings(fleet_keys));
+  EXPECT_EQ(warnings(fleet_keys + "fleet: [{count: 2}]\n"), Lines{});
+  EXPECT_EQ(warnings(fleet_keys, {"fleet.count"}), Lines{});
+  // A method's own keys under another method (the default semi_continuous); `best` runs every
+  // method, and so does a sweep with an axis of plan.peripheral.
+  const std::string method_keys = kField + "plan: {mixed_headland_strips: 1, arc_radius_m: 4}\ntime_model: {arc_speed_m_s: 0.9}\n";
+  EXPECT_EQ(warnings(method_keys),
+            (Lines{"warning: plan.mixed_headland_strips is read only by the mixed method; this scenario's is semi_continuous "
+                   "(plan.peripheral), so it changes nothing",
+                   "warning: plan.arc_radius_m, time_model.arc_speed_m_s are read only by the continuous method; this "
+                   "scenario's is semi_continuous (plan.peripheral), so they change nothing"}));
+  EXPECT_EQ(warnings(kField + "plan: {peripheral: best, mixed_headland_strips: 1, arc_radius_m: 4}\n"), Lines{});
+  EXPECT_EQ(warnings(method_keys, {"plan.peripheral"}), Lines{});
+  EXPECT_EQ(warnings(kField + "plan: {peripheral: mixed, corner_distance: physical}\n"),
+            Lines{"warning: plan.corner_distance is read only by the semi_continuous method; this scenario's is mixed "
+                  "(plan.peripheral), so it changes nothing"});
+  // The sampled clearance check's step without a clearance check.
+  EXPECT_EQ(warnings(kField + "clearance: {mode: off, step_m: 0.05}\n"),
+            Lines{"warning: clearance.step_m is read only when the clearance is checked; this scenario's clearance.mode is "
+                  "off, so it changes nothing"});
+  EXPECT_EQ(warnings(kField + "clearance: {mode: off, step_m: 0.05}\n", {"clearance.mode"}), Lines{});
+  // The time model's own, as before, beside them.
+  EXPECT_EQ(warnings(kField + "tractor: {cusp_s: 3}\nclearance: {mode: off, step_m: 0.05}\n"),
+            (Lines{"warning: tractor.cusp_s is read only by the kinematic time model; this scenario's is paper "
+                   "(time_model.kind), so it changes nothing",
+                   "warning: clearance.step_m is read only when the clearance is checked; this scenario's clearance.mode is "
+                   "off, so it changes nothing"}));
+}
+
 }  // namespace
 }  // namespace tillsim::scenario

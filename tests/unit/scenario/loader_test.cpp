@@ -575,14 +575,15 @@ namespace {
 
 TEST(UnreadKeys, ASweepsAxesCountAsGivenAndAKindAxisSilencesTheWarning) {
   const Scenario s = load_string("schema_version: 1\nfield: {length_m: 100, width_m: 30}\n", "s.yaml");  // paper, plow
-  EXPECT_EQ(unread_keys_warning(s), "");
+  using Lines = std::vector<std::string>;
+  EXPECT_EQ(unread_keys_warnings(s), Lines{});
   // An axis in km/h stands for its m/s key, which only the kinematic model reads.
-  EXPECT_EQ(unread_keys_warning(s, {"tractor.turn_speed_km_h"}),
-            "warning: tractor.turn_speed_m_s is read only by the kinematic time model; this scenario's is paper "
-            "(time_model.kind), so it changes nothing");
+  EXPECT_EQ(unread_keys_warnings(s, {"tractor.turn_speed_km_h"}),
+            Lines{"warning: tractor.turn_speed_m_s is read only by the kinematic time model; this scenario's is paper "
+                  "(time_model.kind), so it changes nothing"});
   // Points of either kind of model, or of either implement (whose kind decides the model), read it.
-  EXPECT_EQ(unread_keys_warning(s, {"tractor.turn_speed_km_h", "time_model.kind"}), "");
-  EXPECT_EQ(unread_keys_warning(s, {"tractor.turn_speed_km_h", "implement.kind"}), "");
+  EXPECT_EQ(unread_keys_warnings(s, {"tractor.turn_speed_km_h", "time_model.kind"}), Lines{});
+  EXPECT_EQ(unread_keys_warnings(s, {"tractor.turn_speed_km_h", "implement.kind"}), Lines{});
 }
 
 }  // namespace
