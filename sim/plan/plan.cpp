@@ -182,46 +182,75 @@ std::vector<core::Problem> check(const PlanInput& in, const timing::TimeModel& m
 }
 
 std::vector<core::Problem> check_methods(const PlanInput& given, const timing::TimeModel& model) {
+  std::vector<core::Problem> out;
+  for (auto& p : check_methods(std::vector<PlanInput>{given}, {&model})) out.push_back(std::move(p.problem));
+  return out;
+}
+
+std::vector<MachineProblem> check_methods(const std::vector<PlanInput>& machines, const std::vector<const timing::TimeModel*>& models) {
   // Whatever stops a plan from being built or timed: try it, keeping of the plan only what its
   // times need (the paths when the model reads them), as a sweep does, and not its coverage.
-  PlanInput in = given;
-  in.paths = model.needs_paths();
-  in.transfer_lengths = in.paths || model.reads_transfer_length();
-  in.note_texts = false;
-  in.coverage = false;
-  const bool best = in.plan.peripheral == kBest;
+  std::vector<PlanInput> ins = machines;
+  for (std::size_t i = 0; i < ins.size(); ++i) {
+    ins[i].paths = models[i]->needs_paths();
+    ins[i].transfer_lengths = ins[i].paths || models[i]->reads_transfer_length();
+    ins[i].note_texts = false;
+    ins[i].coverage = false;
+  }
+  const PlanDef& plan = ins.front().plan;
+  const bool best = plan.peripheral == kBest;
   std::vector<const PeripheralMethod*> candidates;
   if (best) {
     candidates = methods();
-  } else if (const PeripheralMethod* m = find_method(in.plan.peripheral)) {
+  } else if (const PeripheralMethod* m = find_method(plan.peripheral)) {
     candidates = {m};
   } else {
-    return {{Subject::of(&PlanDef::peripheral), fmt::format("unknown peripheral method '{}'", in.plan.peripheral)}};
+    return {{0, {Subject::of(&PlanDef::peripheral), fmt::format("unknown peripheral method '{}'", plan.peripheral)}}};
   }
-  std::vector<core::Problem> failures, bad_times;
+  std::vector<MachineProblem> failures, bad_times;
   for (const PeripheralMethod* m : candidates) {
-    const Outcome o = build_plan(in, *m, model);
-    if (!o.ok()) {
-      failures.push_back({o.why.subject, candidates.size() > 1 ? fmt::format("{}: {}", m->name(), o.why.reason) : o.why.reason});
-      continue;
-    }
-    // Every operation must take a finite, non-negative time under the model (a fitted line can go
-    // negative at large intervals). Unlike an infeasible method, `best` cannot skip this.
-    for (const Operation& op : o.plan->ops) {
-      const double d = model.duration_s(op);
-      if (std::isfinite(d) && d >= 0.0) continue;
-      const std::string what = op.kind == OpKind::turn || op.kind == OpKind::corner
-                                   ? fmt::format("{} at x = {:g} m", name(op.kind), op.paper.interval_or_length(op.kind))
-                                   : fmt::format("{} of {:g} m", name(op.kind), op.paper.length_m);
-      const core::Problem problem{duration_subject(op),
-                                  fmt::format("gives {:.4g} s for a {}; every time must be finite and ≥ 0", d, what)};
-      if (std::none_of(bad_times.begin(), bad_times.end(), [&](const auto& b2) { return b2.subject == problem.subject; }))
-        bad_times.push_back(problem);
+    std::optional<std::vector<int>> lands;
+    for (std::size_t i = 0; i < ins.size(); ++i) {
+      const Outcome o = build_plan(ins[i], *m, *models[i]);
+      if (!o.ok()) {
+        failures.push_back({i, {o.why.subject, candidates.size() > 1 ? fmt::format("{}: {}", m->name(), o.why.reason) : o.why.reason}});
+        break;
+      }
+      // Every operation must take a finite, non-negative time under the model (a fitted line can go
+      // negative at large intervals). Unlike an infeasible method, `best` cannot skip this.
+      for (const Operation& op : o.plan->ops) {
+        const double d = models[i]->duration_s(op);
+        if (std::isfinite(d) && d >= 0.0) continue;
+        const std::string what = op.kind == OpKind::turn || op.kind == OpKind::corner
+                                     ? fmt::format("{} at x = {:g} m", name(op.kind), op.paper.interval_or_length(op.kind))
+                                     : fmt::format("{} of {:g} m", name(op.kind), op.paper.length_m);
+        const MachineProblem problem{i, {duration_subject(op), fmt::format("gives {:.4g} s for a {}; every time must be finite and ≥ 0", d, what)}};
+        if (std::none_of(bad_times.begin(), bad_times.end(),
+                         [&](const auto& b2) { return b2.machine == i && b2.problem.subject == problem.problem.subject; }))
+          bad_times.push_back(problem);
+      }
+      auto these = inner_lands(*o.plan);
+      if (lands && these != *lands) {
+        const std::string why = "its plan has other inner lands than the first machine's (a turning radius or a speed that "
+                                "changes the plan's layout): give the machines the same";
+        failures.push_back({i, {{}, candidates.size() > 1 ? fmt::format("{}: {}", m->name(), why) : why}});
+        break;
+      }
+      lands = std::move(these);
     }
   }
   if (!bad_times.empty()) return bad_times;
   if (failures.size() == candidates.size()) return failures;  // `best` needs one method that works
   return {};
+}
+
+std::vector<int> inner_lands(const Plan& p) {
+  std::vector<int> lands;
+  for (const Operation& op : p.ops) {
+    if (op.part != route::Part::inner) break;
+    if (lands.empty() || lands.back() != op.section) lands.push_back(op.section);
+  }
+  return lands;
 }
 
 }  // namespace tillsim::plan

@@ -122,7 +122,7 @@ std::variant<FleetPlan, plan::Infeasible> plan_fleet(const scenario::Scenario& s
   for (std::size_t a = 0; a < n; ++a) {
     const plan::Plan& p = plans.at(machines[a].entry);
     jobs[a] = jobs_of(p);
-    if (jobs[a].lands != base_jobs.lands)
+    if (plan::inner_lands(p) != plan::inner_lands(f.base))
       return plan::Infeasible{{}, fmt::format("fleet[{}]'s plan has other inner lands than fleet[{}]'s (a turning radius or "
                                               "a speed that changes the plan's layout): give the machines the same",
                                               machines[a].entry, machines[0].entry)};

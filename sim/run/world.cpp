@@ -191,7 +191,8 @@ struct World::Impl {
     if (s.clearance.mode != check::ClearanceMode::off) checker = check::make_checker(s.clearance.step_m);
     if (!s.fleet.empty()) {
       machines = scenario::machines(s);
-      for (const auto& m : machines) models.push_back(timing::make_time_model(s.time_model, m.tractor, m.implement));
+      // Each machine priced as it would be alone (a tiller by the kinematic model its kind defaults to).
+      for (const auto& m : machines) models.push_back(timing::make_time_model(m.time_model, m.tractor, m.implement));
       in.paths = in.transfer_lengths = true;  // the machines' separation is measured along their paths
     }
     if (s.plan.peripheral == plan::kBest) {

@@ -86,6 +86,62 @@ std::vector<core::KeyProblem> check_fleet(const Scenario& s) {
   return out;
 }
 
+/// Problems each fleet entry's machine has, by entry: a problem of a key the entry gives is named
+/// fleet[K].KEY; one every entry has alike is the scenario's, said once; any other is the entry's
+/// (`fleet[K]: KEY: ...`), which is what differs.
+std::vector<core::KeyProblem> by_entry(const Scenario& s, const std::vector<std::pair<std::size_t, core::Problem>>& found) {
+  const auto gives = [&](std::size_t e, const std::string& key) {
+    return std::any_of(s.fleet[e].keys.begin(), s.fleet[e].keys.end(), [&](const auto& kv) {
+      const detail::Key* k = detail::Schema::get().leaf(kv.first);
+      return k && k->given_path() == key;
+    });
+  };
+  std::vector<core::KeyProblem> out;
+  for (const auto& [e, p] : found) {
+    const std::string key = scenario::key_path(p.subject);
+    const std::string leaf = detail::Schema::get().leaf_path_of(p.subject);
+    if (!key.empty() && gives(e, leaf.empty() ? key : leaf)) {
+      out.push_back({fmt::format("fleet[{}].{}", e, key), p.message});
+      continue;
+    }
+    const auto alike = [&](const auto& other) { return other.second.subject == p.subject && other.second.message == p.message; };
+    const bool everyone = static_cast<std::size_t>(std::count_if(found.begin(), found.end(), alike)) == s.fleet.size();
+    core::KeyProblem kp = everyone ? core::KeyProblem{key.empty() ? std::string("fleet") : key, p.message}
+                                   : core::KeyProblem{fmt::format("fleet[{}]", e), key.empty() ? p.message : fmt::format("{}: {}", key, p.message)};
+    if (std::none_of(out.begin(), out.end(), [&](const auto& o) { return o.key_path == kp.key_path && o.message == kp.message; }))
+      out.push_back(std::move(kp));
+  }
+  return out;
+}
+
+/// What `run` asks of a fleet's machines, each as it runs (its tractor, implement and time model):
+/// the sizes no plan can work, then a method that can plan the field for every machine with the
+/// same lands (plan::check_methods of the machines), each problem named by the entry it is of.
+std::vector<core::KeyProblem> check_fleet_methods(const Scenario& s, const plan::PlanInput& in) {
+  std::vector<plan::PlanInput> ins;
+  std::vector<std::unique_ptr<timing::TimeModel>> models;
+  std::vector<std::pair<std::size_t, core::Problem>> found;
+  for (std::size_t e = 0; e < s.fleet.size(); ++e) {
+    const Scenario m = machine_scenario(s, e);
+    plan::PlanInput pin = in;
+    pin.tractor = m.tractor;
+    pin.implement = m.implement;
+    try {
+      models.push_back(timing::make_time_model(m.time_model, m.tractor, m.implement));
+    } catch (const std::invalid_argument& x) {
+      found.emplace_back(e, core::Problem{core::Subject::of(&timing::TimeModelDef::kind), x.what()});
+      continue;
+    }
+    for (auto& p : plan::check_geometry(pin)) found.emplace_back(e, std::move(p));
+    ins.push_back(std::move(pin));
+  }
+  if (!found.empty()) return by_entry(s, found);
+  std::vector<const timing::TimeModel*> priced;
+  for (const auto& m : models) priced.push_back(m.get());
+  for (auto& p : plan::check_methods(ins, priced)) found.emplace_back(p.machine, std::move(p.problem));
+  return by_entry(s, found);
+}
+
 }  // namespace
 
 Scenario machine_scenario(const Scenario& s, std::size_t entry, std::vector<core::KeyProblem>* problems) {
@@ -102,11 +158,11 @@ Scenario machine_scenario(const Scenario& s, std::size_t entry, std::vector<core
 }
 
 std::vector<Machine> machines(const Scenario& s, std::vector<core::KeyProblem>* problems) {
-  if (s.fleet.empty()) return {Machine{0, 0, s.tractor, s.implement}};
+  if (s.fleet.empty()) return {Machine{0, 0, s.tractor, s.implement, s.time_model}};
   std::vector<Machine> out;
   for (std::size_t e = 0; e < s.fleet.size(); ++e) {
     const Scenario m = machine_scenario(s, e, problems);
-    for (int c = 0; c < s.fleet[e].count; ++c) out.push_back({static_cast<int>(e), c, m.tractor, m.implement});
+    for (int c = 0; c < s.fleet[e].count; ++c) out.push_back({static_cast<int>(e), c, m.tractor, m.implement, m.time_model});
   }
   return out;
 }
@@ -129,8 +185,12 @@ std::vector<core::KeyProblem> check(const Scenario& s) {
   if (auto fleet = check_fleet(s); !fleet.empty()) return fleet;
   const plan::PlanInput in{s.field, s.tractor, s.implement, s.plan, s.accounting, s.clearance.margin_m};
   if (auto stochastic = check_stochastic(s, in); !stochastic.empty()) return key_problems(stochastic);
-  if (auto geometry = plan::check_geometry(in); !geometry.empty()) return key_problems(geometry);
-  auto problems = key_problems(plan::check_methods(in, *model));
+  // A fleet is run as its machines are, each with its own tractor, implement and time model.
+  auto problems = s.fleet.empty() ? std::vector<core::KeyProblem>{} : check_fleet_methods(s, in);
+  if (s.fleet.empty()) {
+    if (auto geometry = plan::check_geometry(in); !geometry.empty()) return key_problems(geometry);
+    problems = key_problems(plan::check_methods(in, *model));
+  }
   // Several methods that cannot work the field (`best`): by key, each message once.
   if (problems.size() > 1) {
     std::stable_sort(problems.begin(), problems.end(), [](const auto& a, const auto& b) { return a.key_path < b.key_path; });

@@ -107,6 +107,22 @@ struct Outcome {
 /// no candidate method can work the field, why each cannot (`best` needs one).
 [[nodiscard]] std::vector<core::Problem> check_methods(const PlanInput& in, const timing::TimeModel& model);
 
+/// A problem of one of several machines (a fleet's): its index and the problem.
+struct MachineProblem {
+  std::size_t machine = 0;
+  core::Problem problem;
+};
+/// check_methods for machines that share each method's plan out (a fleet's, each with its own
+/// tractor, implement and time model): a method can work the field when it can plan it for every
+/// machine, timed by the machine's model, with the same inner lands for each (inner_lands).
+/// `best` needs one such method; a machine whose plan has other lands than the first's is told
+/// so (with an empty subject). Each problem names the machine that stops the method.
+[[nodiscard]] std::vector<MachineProblem> check_methods(const std::vector<PlanInput>& machines,
+                                                        const std::vector<const timing::TimeModel*>& models);
+/// The inner lands of a plan in the order it works them (the section of each run of its leading
+/// Part::inner operations): a fleet's machines share them out, so their plans must have the same.
+[[nodiscard]] std::vector<int> inner_lands(const Plan& p);
+
 /// The most operations one plan may hold; check_geometry refuses, before building, a field whose
 /// estimated_operations exceed it.
 inline constexpr std::size_t kMaxOperations = 250'000;

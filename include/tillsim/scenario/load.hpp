@@ -59,6 +59,9 @@ struct Machine {
   int copy = 0;   ///< which of the entry's `count`
   vehicle::TractorDef tractor;
   vehicle::ImplementDef implement;
+  /// The time model it is priced by: the scenario's, its kind derived for this machine's implement
+  /// when not given (a rotary tiller's kinematic, as a lone tiller's).
+  timing::TimeModelDef time_model;
 };
 /// The scenario as fleet entry `entry`'s machine sees it: the fleet left out, the entry's keys set
 /// and derived. What its keys cannot make is added to `problems` (named fleet[K].KEY) when given.

@@ -132,5 +132,22 @@ TEST(Fleet, RefusesMachinesOfOtherWidthsAndNamesTheEntry) {
   EXPECT_EQ(problems[0].key_path, "fleet[1].implement.width_m");
 }
 
+// One tiller (a plow scenario whose fleet entry is a rotary tiller) is priced as a lone tiller: by
+// the kinematic model a tiller defaults to. A fleet's entry was once priced by the scenario's
+// model (the plow's paper model).
+TEST(Fleet, OfOneTillerIsTheLoneTiller) {
+  auto lone = field(50, 200, "semi_continuous");
+  ASSERT_EQ(scenario::set_key(lone, "implement.kind", "rotary_tiller"), "");
+  ASSERT_TRUE(scenario::derive(lone).empty());
+  auto one = field(50, 200, "semi_continuous");
+  one.fleet = {{1, {{"implement.kind", "rotary_tiller"}}}};
+  ASSERT_TRUE(scenario::derive(one).empty());
+  ASSERT_TRUE(scenario::check(one).empty());
+  ASSERT_EQ(lone.time_model.kind, "kinematic");
+  const auto a = simulate(lone), b = simulate(one);
+  EXPECT_EQ(a.result().total_s, b.result().total_s);
+  EXPECT_EQ(report::events_csv(a.result()), report::events_csv(b.result()));
+}
+
 }  // namespace
 }  // namespace tillsim::run

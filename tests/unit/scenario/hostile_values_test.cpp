@@ -90,6 +90,35 @@ TEST(HostileText, KeysAndGroupsAreQuotedEscaped) {
                                      "efficiency, methods, clearance, replications)"});
 }
 
+// What `run` refuses of a fleet's machines, the load refuses, located: each machine is checked as
+// it runs, with its own tractor, implement and time model. Such fleets once loaded and then
+// stopped `run` with exit 1 and no location.
+TEST(HostileFleet, WhatRunRefusesOfAMachineTheLoadRefusesAtItsKey) {
+  // Tillers work no reverse runs, which the mixed method's corners are (`plan: {` at 3:1, its key
+  // peripheral at 3:8). Every machine alike: the scenario's problem, said once.
+  const std::string mixed = kField + "plan: {peripheral: mixed}\n";
+  const std::string refusal = "the mixed method works the headland corners with reverse-plowing runs, which tillsim refuses "
+                              "for a rotary tiller (a rotary works forward only); semi_continuous has none";
+  EXPECT_EQ(diagnostics(mixed + "fleet: [{count: 2, implement: {kind: rotary_tiller}}]\n"),
+            std::vector<std::string>{"s.yaml:3:8: plan.peripheral: " + refusal});
+  // One machine of two: at its entry, which is what differs (`fleet: [{count: 1}, ` puts it at 4:21).
+  EXPECT_EQ(diagnostics(mixed + "fleet: [{count: 1}, {implement: {kind: rotary_tiller}}]\n"),
+            std::vector<std::string>{"s.yaml:4:21: fleet[1]: plan.peripheral: " + refusal});
+  // `best` finds the method every machine can work (semi_continuous).
+  EXPECT_NO_THROW((void)load_string(kField + "plan: {peripheral: best}\nfleet: [{count: 1}, {implement: {kind: rotary_tiller}}]\n", "s.yaml"));
+  // A tractor that cannot drive the continuous method's 3.5 m arcs, priced by paths (kinematic),
+  // at its entry (5:21).
+  EXPECT_EQ(diagnostics(kField + "plan: {peripheral: continuous}\ntime_model: {kind: kinematic}\n"
+                                 "fleet: [{count: 1}, {tractor: {min_turn_radius_m: 5}}]\n"),
+            std::vector<std::string>{"s.yaml:5:21: fleet[1]: plan.arc_radius_m: arc tighter than the tractor can turn: "
+                                     "plan.arc_radius_m = 3.5 m < tractor.min_turn_radius_m = 5 m; the kinematic time model "
+                                     "prices the arcs as driven"});
+  // A machine's own sizes (its rear overhang past its length) at the key its entry gives (5:15).
+  EXPECT_EQ(diagnostics(kField + "fleet:\n  - {count: 1}\n  - tractor: {rear_overhang_m: 4}\n"),
+            std::vector<std::string>{"s.yaml:5:15: fleet[1].tractor.rear_overhang_m: must be less than tractor.length_m "
+                                     "(3.02 m), got 4 m"});
+}
+
 TEST(HostileFleet, AnEmptyFleetSaysItListsNoMachine) {
   // `fleet: []` is a list, only an empty one: the message says so, at the key (line 3, column 1).
   EXPECT_EQ(diagnostics(kField + "fleet: []\n"),
