@@ -34,8 +34,12 @@ class DiscretePlanner final : public PlannerBase {
     const double lo = along_y ? block.y0 : block.x0, hi = along_y ? block.y1 : block.x1;
     const int passes = strips(across);
     const char* what = blk.part == Part::inner ? "inner block" : "headland strip";
-    note_gap(across, passes, hi - lo, what);
+    const bool gap = note_gap(across, passes, hi - lo, what) > 0.0;
     const auto order = pattern_.order(passes, blk.passes_per_land);
+    // The gap lies beyond the last slot, in its land.
+    if (gap && blk.part == Part::inner && !blk.one_section)
+      for (const auto& [slot, land] : order)
+        if (slot == passes - 1) lies_in(plan_.unplowed, blk.first_section + land);
     auto point = [&](double c, double a) { return along_y ? Vector2d(c, a) : Vector2d(a, c); };
     // A last strip narrower than b is plowed with the plow's edge on the block's edge, not centred
     // on the strip, which would put the tractor over the bund.
@@ -62,12 +66,14 @@ class DiscretePlanner final : public PlannerBase {
     std::optional<Pass> next_pass;  // made before the turn to it, so that the turn is driven to where it starts
     for (std::size_t i = 0; i < order.size(); ++i) {
       const Slot q = slot_of(i);
-      if (q.against_edge)
+      if (q.against_edge) {
         plowed_twice((b_ - q.strip) * (hi - lo), [&] {
           return fmt::format("{}: the last strip, {:.3f} m wide, is worked with the whole {:g} m implement against the "
                              "edge, over {:.3f} m of the strip before it",
                              what, q.strip, b_, b_ - q.strip);
         });
+        if (blk.part == Part::inner) lies_in(plan_.plowed_twice, q.section);
+      }
       Pass pass = next_pass ? std::move(*next_pass) : pass_of(q);
       const Vector2d to = pass.op.end;
       const double heading = pass.op.heading_rad;

@@ -144,7 +144,7 @@ PlannerBase::Driven PlannerBase::place(Vector2d from, Vector2d to, double h, dou
     if (d_right < need_r - 1e-12 && d_left - (need_r - d_right) >= need_l - 1e-12) shift = -(need_r - d_right);
     else if (d_left < need_l - 1e-12 && d_right - (need_l - d_left) >= need_r - 1e-12) shift = need_l - d_left;
   }
-  if (shift != 0.0) beside_m2_ += std::abs(shift) * len * weight, ++beside_;
+  if (shift != 0.0) beside_m2_ += std::abs(shift) * len * weight, beside_in_[land_] += std::abs(shift) * len * weight, ++beside_;
   from += shift * right, to += shift * right;
   // A line that reaches past the field (the paper's diagonal corner runs) is worked where it lies
   // in it.
@@ -178,8 +178,8 @@ PlannerBase::Driven PlannerBase::place(Vector2d from, Vector2d to, double h, dou
   // Too short for the machine to drive it between those stops: it is not worked at all.
   const bool drives = in_field + end_m - start_m > 1e-12;
   const double short_m = drives ? std::max(0.0, end_wanted - end_m) : in_field, behind_m = drives ? std::max(0.0, start_m - start_wanted) : 0.0;
-  if (short_m > 1e-12) short_m2_ += short_m * width * weight, ++short_;
-  if (behind_m > 1e-12) behind_m2_ += behind_m * width * weight, ++behind_;
+  if (short_m > 1e-12) short_m2_ += short_m * width * weight, short_in_[land_] += short_m * width * weight, ++short_;
+  if (behind_m > 1e-12) behind_m2_ += behind_m * width * weight, behind_in_[land_] += behind_m * width * weight, ++behind_;
   const Vector2d a = from + start_m * u + axle;
   const Vector2d b = drives ? to + end_m * u + axle : a;
   return {{a, h}, {b, h}};
@@ -218,7 +218,7 @@ double PlannerBase::driven_lap_m(double d, double lap_length_m) {
   if (!placing_) return d;
   const double need = room_m(true);
   if (d >= need - 1e-12) return d;
-  beside_m2_ += (need - d) * lap_length_m, ++beside_;
+  beside_m2_ += (need - d) * lap_length_m, beside_in_[0] += (need - d) * lap_length_m, ++beside_;  // a lap: the periphery
   return need;
 }
 
@@ -230,6 +230,7 @@ PlannerBase::Pass PlannerBase::work(Vector2d from, Vector2d to, double width, Pa
   w.worked_width_m = width;
   if (placed && placing_) {
     const double lost_before = short_m2_ + behind_m2_;
+    land_ = part == Part::inner ? section : 0;
     p.driven = place(from, to, w.heading_rad, width, weight);
     if (width > 0) w.unworked_m = (short_m2_ + behind_m2_ - lost_before) / (width * weight);
   } else {
@@ -251,6 +252,7 @@ void PlannerBase::reverse_run(Vector2d at, double heading, double length, double
   double axle_m = length;
   if (placed && placing_) {
     const double lost_before = short_m2_ + behind_m2_;
+    land_ = part == Part::inner ? section : 0;
     const Driven run = place(at - length * Vector2d(std::cos(heading), std::sin(heading)), at, heading, width, weight);
     if (width > 0) r.unworked_m = (short_m2_ + behind_m2_ - lost_before) / (width * weight);
     d = {run.end, run.end};
@@ -430,19 +432,30 @@ void PlannerBase::finish() {
           mirrored_ ? reach_.right_of_cut_m : reach_.left_of_cut_m, b_, margin_m_);
     });
     unplowed(beside_m2_, [&] { return what + ", so the strip between the cut and the bund is left unplowed"; });
+    in_lands(plan_.unplowed, beside_in_);
     plowed_twice(beside_m2_, [&] { return what + ", so each overlaps the pass beside it"; });
+    in_lands(plan_.plowed_twice, beside_in_);
   }
-  if (short_m2_ > 1e-9)
+  if (short_m2_ > 1e-9) {
     unplowed(short_m2_, [&] {
       return fmt::format("{} passes end short of a bund: the tractor's front stops clearance.margin_m = {:g} m "
                          "from it, {:.2f} m ahead of the implement's working section",
                          short_, margin_m_, reach_.front_m + reach_.implement_front_m);
     });
-  if (behind_m2_ > 1e-9)
+    in_lands(plan_.unplowed, short_in_);
+  }
+  if (behind_m2_ > 1e-9) {
     unplowed(behind_m2_, [&] {
       return fmt::format("{} passes start short of the bund behind them: the machine's rear keeps "
                          "clearance.margin_m = {:g} m from it", behind_, margin_m_);
     });
+    in_lands(plan_.unplowed, behind_in_);
+  }
+}
+
+void PlannerBase::in_lands(std::vector<AreaNote>& notes, const std::map<int, double>& by_land) {
+  for (const auto& [land, area_m2] : by_land)
+    if (land > 0) notes.back().by_land_m2.emplace_back(land, area_m2);
 }
 
 double PlannerBase::note_gap(double extent, int strips, double along, std::string_view what) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -114,6 +115,12 @@ class PlannerBase : public Planner {
   }
   /// Records (and returns) the area that `strips` passes of b leave of a band `extent` wide.
   double note_gap(double extent, int strips, double along, std::string_view what);
+  /// The last note made lies in the inner lands as `by_land` says (land 0, the periphery, left out).
+  static void in_lands(std::vector<AreaNote>& notes, const std::map<int, double>& by_land);
+  /// The last note made lies in inner land `land` (AreaNote::by_land_m2); 0: in the periphery.
+  static void lies_in(std::vector<AreaNote>& notes, int land) {
+    if (land > 0 && !notes.empty()) notes.back().by_land_m2 = {{land, notes.back().area_m2}};
+  }
 
   const timing::TimeModel& model_;
   const InnerPattern& pattern_;
@@ -166,9 +173,12 @@ class PlannerBase : public Planner {
   int transfers_leaving_ = 0;
   bool placing_;  ///< the discrete planner places the machine; the fractional one counts as the paper does
   bool bunds_known_ = true;  ///< placing keeps the machine inside the rectangle's bunds
-  // Areas the placing leaves unworked (beside a bund, short of one) and works twice.
+  // Areas the placing leaves unworked (beside a bund, short of one) and works twice, and of each
+  // the part in each inner land (0: the periphery), where the operation placed lies.
   double beside_m2_ = 0.0, short_m2_ = 0.0, behind_m2_ = 0.0;
   int beside_ = 0, short_ = 0, behind_ = 0;
+  std::map<int, double> beside_in_, short_in_, behind_in_;
+  int land_ = 0;  ///< the inner land of the operation being placed; 0: the periphery
   /// Turns driven as another type than the paper's, by [to keep inside the bund beside the passes,
   /// else for the driven interval][paper's type][type driven].
   std::array<std::array<std::array<int, turn::kTurnTypes.size()>, turn::kTurnTypes.size()>, 2> driven_as_{};

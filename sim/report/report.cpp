@@ -128,7 +128,8 @@ json fleet_json(const run::MethodResult& r) {
                       {"idle_s", tidy(a.idle_s)},
                       {"worked_m2", tidy(a.worked_m2)},
                       {"lands", a.lands},
-                      {"periphery", a.periphery}});
+                      {"periphery", a.periphery},
+                      {"rotary_tiller", a.rotary ? detail::rotary_json(*a.rotary) : json(nullptr)}});
   json waits = json::array();
   for (const auto& w : r.waits)
     waits.push_back({{"agent", w.agent}, {"before_op", w.before_op}, {"start_s", tidy(w.start_s)}, {"end_s", tidy(w.end_s)}, {"why", w.why}});
@@ -356,7 +357,7 @@ std::string summary_json(const scenario::Scenario& s, const run::RunResult& r, c
     for (const auto& sk : r.skipped) skipped[sk.method] = sk.why.reason;
     j["skipped"] = skipped;
   }
-  j["rotary_tiller"] = detail::rotary_json(s, best);
+  j["rotary_tiller"] = detail::rotary_json(best);
   if (best.replications) j["stochastic"] = stochastic_json(s, r);
   if (!best.agents.empty()) {
     j["makespan_s"] = tidy(best.total_s);
@@ -515,7 +516,9 @@ std::string summary_text(const scenario::Scenario& s, const run::RunResult& r, s
   for (const auto& n : m.area.unplowed) out += fmt::format("  unplowed {:.2f} m²: {}\n", n.area_m2, n.reason);
   for (const auto& n : m.area.plowed_twice) out += fmt::format("  plowed twice {:.2f} m²: {}\n", n.area_m2, n.reason);
   out += clearance_text(m);
-  out += detail::rotary_text(s, m);
+  out += detail::rotary_text(m);
+  for (const auto& a : m.agents)
+    if (a.rotary) out += fmt::format("machine {} ({}), over the jobs it worked: {}", a.agent + 1, a.name, detail::rotary_text(*a.rotary));
   return out;
 }
 

@@ -102,9 +102,10 @@ std::string soil_text(const soil::PassOutcomes& o) {
 
 }  // namespace
 
-json rotary_json(const scenario::Scenario& s, const run::MethodResult& m) {
-  if (!m.rotary) return nullptr;
-  const auto& t = m.rotary->tiller;
+json rotary_json(const run::MethodResult& m) { return m.rotary ? rotary_json(*m.rotary) : json(nullptr); }
+
+json rotary_json(const run::RotaryOutcome& o) {
+  const auto& t = o.tiller;
   constexpr double kDeg = 180.0 / 3.14159265358979323846;
   auto opt = [](const std::optional<rotary::Bite>& b, double rotary::Bite::*f) { return b ? json(tidy((*b).*f)) : json(nullptr); };
   json gear = nullptr;
@@ -137,23 +138,24 @@ json rotary_json(const scenario::Scenario& s, const run::MethodResult& m) {
           {"tip_speed_surface_m_s", tidy(t.tip_speed_surface_m_s)},
           {"tip_accel_surface_m_s2", tidy(t.tip_accel_surface_m_s2)},
           {"theta_delta_at_depth_deg", tidy(t.angles_at_depth.delta * kDeg)},
-          {"loosened_soil_m3", tidy(m.rotary->loosened_m3)},
+          {"loosened_soil_m3", tidy(o.loosened_m3)},
           {"gear", gear},
           {"checks", checks},
-          {"kinematics_note", s.implement.rotor_type == "down_cut" ? json(nullptr)
+          {"kinematics_note", o.implement.rotor_type == "down_cut" ? json(nullptr)
                                                                      : json("seed 001's kinematics are a down-cut rotor's; this block's "
                                                                             "kinematic numbers do not describe an up-cut rotor")},
           {"manoeuvres", "rotor lifted for every manoeuvre; corners reverse with the rotor lifted"},
-          {"soil_outcomes", soil_json(m.rotary->soil)}};
+          {"soil_outcomes", soil_json(o.soil)}};
 }
 
-std::string rotary_text(const scenario::Scenario& s, const run::MethodResult& m) {
-  if (!m.rotary) return {};
-  const auto& t = m.rotary->tiller;
+std::string rotary_text(const run::MethodResult& m) { return m.rotary ? rotary_text(*m.rotary) : std::string(); }
+
+std::string rotary_text(const run::RotaryOutcome& o) {
+  const auto& t = o.tiller;
   std::string out = fmt::format(
       "rotary tiller (seed 001): r {:g} m, z {}, {:.4g} rpm, pitch {:.4g} m, {:.4g} m/s, depth {:g} m, width {:g} m\n",
       t.rotor.radius_m, t.rotor.blades_per_plane, t.setting.rpm, t.setting.pitch_m, t.setting.speed_m_s, t.depth_m,
-      s.implement.width_m);
+      o.implement.width_m);
   if (t.gear) out += fmt::format("  gear {:g} m/s: the fastest of {} whose pitch passes the checks\n", t.gears[*t.gear].speed_m_s, t.gears.size());
   out += fmt::format("  λ {:.4g}, v_r {:.4g} m/s; tip speed {:.4g} m/s at the bottom, {:.4g} m/s at the surface\n",
                      t.kinematics.lambda, t.kinematics.circumferential_speed_m_s, t.tip_speed_bottom_m_s,
@@ -162,15 +164,15 @@ std::string rotary_text(const scenario::Scenario& s, const run::MethodResult& m)
     out += fmt::format("  bite {:.4g} cm² per blade, uncut ridge {:.4g} cm² ({:.3g} % of p·h, {:.3g} mm high); "
                        "loosened soil {:.5g} m³\n",
                        1e4 * t.bite->area_m2, 1e4 * t.bite->ridge_area_m2, 100 * t.bite->untilled_share,
-                       1e3 * t.bite->ridge_height_m, m.rotary->loosened_m3);
+                       1e3 * t.bite->ridge_height_m, o.loosened_m3);
   const auto lines = vehicle::check_lines(t);
   const auto passed = std::count_if(lines.begin(), lines.end(), [](const auto& c) { return c.passed; });
   out += fmt::format("  checks: {} of {} pass\n", passed, lines.size());
   for (const auto& c : lines) out += fmt::format("    {} {}\n", c.passed ? "pass" : "FAIL", c.what);
   out += "  rotor lifted for every manoeuvre; corners reverse with the rotor lifted\n";
-  if (s.implement.rotor_type != "down_cut")
+  if (o.implement.rotor_type != "down_cut")
     out += "  note: seed 001's kinematics are a down-cut rotor's; the numbers above do not describe an up-cut rotor\n";
-  out += soil_text(m.rotary->soil);
+  out += soil_text(o.soil);
   return out;
 }
 

@@ -10,7 +10,10 @@
 
 namespace tillsim::report::detail {
 
-[[nodiscard]] nlohmann::ordered_json rotary_json(const scenario::Scenario& s, const run::MethodResult& m);
-[[nodiscard]] std::string rotary_text(const scenario::Scenario& s, const run::MethodResult& m);
+[[nodiscard]] nlohmann::ordered_json rotary_json(const run::MethodResult& m);
+[[nodiscard]] std::string rotary_text(const run::MethodResult& m);
+/// One tiller's outcome (a fleet machine's, over the jobs it worked).
+[[nodiscard]] nlohmann::ordered_json rotary_json(const run::RotaryOutcome& o);
+[[nodiscard]] std::string rotary_text(const run::RotaryOutcome& o);
 
 }  // namespace tillsim::report::detail

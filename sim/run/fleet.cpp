@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -93,6 +94,59 @@ std::vector<std::size_t> balanced_cuts(const std::vector<std::vector<double>>& l
   return cuts;
 }
 
+/// A note's part in the jobs of one machine or entry: the lands `lands` and, when `periphery`, the
+/// periphery (AreaNote::by_land_m2).
+double share_m2(const plan::AreaNote& n, const std::set<int>& lands, bool periphery) {
+  double in_lands = 0.0, all_lands = 0.0;
+  for (const auto& [land, a] : n.by_land_m2) {
+    all_lands += a;
+    if (lands.count(land)) in_lands += a;
+  }
+  return in_lands + (periphery ? n.area_m2 - all_lands : 0.0);
+}
+
+/// What the plans of several entries say of the jobs their machines work. Each plan's areas are
+/// of its own machine (how far it moves a pass in beside a bund, how short its front stops): a
+/// job's area is its own plan's, so each entry's notes are taken for the jobs its machines work,
+/// named by the entry (`fleet[K]'s plan: ...`), and the fleet's account adds up as each plan's
+/// does. Entries whose plans say the same give it once, as it is.
+void gather_notes(plan::Plan& into, const std::map<int, plan::Plan>& plans, const std::map<int, std::set<int>>& lands_of,
+                  int periphery_entry, bool word) {
+  std::vector<int> working;  // the entries whose machines work some job, in entry order
+  for (const auto& [e, p] : plans)
+    if (!lands_of.at(e).empty() || e == periphery_entry) working.push_back(e);
+  const plan::Plan& first = plans.at(working.front());
+  const auto same = [&](auto member) {
+    return std::all_of(working.begin(), working.end(), [&](int e) { return plans.at(e).*member == first.*member; });
+  };
+  const auto named = [&](int e, const std::string& what) { return word ? fmt::format("fleet[{}]'s plan: {}", e, what) : std::string(); };
+  for (auto member : {&plan::Plan::unplowed, &plan::Plan::plowed_twice}) {
+    if (same(member)) {
+      into.*member = first.*member;
+      continue;
+    }
+    (into.*member).clear();
+    for (const int e : working)
+      for (const plan::AreaNote& n : plans.at(e).*member) {
+        const double a = share_m2(n, lands_of.at(e), e == periphery_entry);
+        if (std::abs(a) <= 1e-9) continue;
+        const bool part = std::abs(a - n.area_m2) > 1e-9;
+        std::string why = named(e, n.reason);
+        if (word && part) why += fmt::format(" ({:.2f} m² of its {:.2f} m² lie in the jobs its machines work)", a, n.area_m2);
+        (into.*member).push_back({a, std::move(why), {}});
+      }
+  }
+  for (auto member : {&plan::Plan::flags, &plan::Plan::driven}) {
+    if (same(member)) {
+      into.*member = first.*member;
+      continue;
+    }
+    (into.*member).clear();
+    for (const int e : working)
+      for (const std::string& line : plans.at(e).*member) (into.*member).push_back(named(e, line));
+  }
+}
+
 }  // namespace
 
 std::variant<FleetPlan, plan::Infeasible> plan_fleet(const scenario::Scenario& s, const plan::PlanInput& in,
@@ -159,6 +213,21 @@ std::variant<FleetPlan, plan::Infeasible> plan_fleet(const scenario::Scenario& s
     if (inner_end[a] > inner_end[periphery]) periphery = a;
   }
   f.periphery_agent = static_cast<int>(periphery);
+  // Each machine's and each entry's jobs, and the notes of the jobs worked.
+  std::map<int, std::set<int>> lands_of;  // by entry
+  for (const auto& [e, p] : plans) lands_of[e];
+  for (std::size_t a = 0; a < n; ++a) {
+    std::set<int> mine;
+    for (std::size_t l : assigned[a]) mine.insert(jobs[a].lands[l]);
+    lands_of[machines[a].entry].insert(mine.begin(), mine.end());
+    const plan::Plan& p = plans.at(machines[a].entry);
+    double unplowed = 0.0, twice = 0.0;
+    for (const auto& note : p.unplowed) unplowed += share_m2(note, mine, a == periphery);
+    for (const auto& note : p.plowed_twice) twice += share_m2(note, mine, a == periphery);
+    f.unplowed_m2.push_back(unplowed);
+    f.plowed_twice_m2.push_back(twice);
+  }
+  gather_notes(f.base, plans, lands_of, machines[periphery].entry, in.note_texts);
   f.ops.resize(n);
   f.gate.resize(n);
   f.lands.resize(n);

@@ -3,6 +3,7 @@
 // rotary tiller, given its setting's kinematics and soil outcomes, so that the reports only format.
 #include "tillsim/run/world.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
@@ -125,17 +126,19 @@ std::optional<ClosedForm> closed_form(const scenario::Scenario& s, const plan::P
   return cf;
 }
 
-/// A rotary tiller's setting, loosened soil and soil outcomes over the area the plan worked.
-RotaryOutcome rotary_outcome(const scenario::Scenario& s, const MethodResult& m) {
-  RotaryOutcome o{vehicle::rotary_tiller(s.implement, scenario::given_key(s)), 0.0, {}};
-  o.loosened_m3 = (m.area.field_m2 - m.area.unplowed_m2) * o.tiller.loosened_m3_per_m2();
+/// A rotary tiller's setting (its scenario `s`: a lone tiller's, or a fleet machine's), and the
+/// soil it loosened and the soil outcomes over the area it tilled: `tilled_m2` at least once, of
+/// it `twice_m2` twice.
+RotaryOutcome rotary_outcome(const scenario::Scenario& s, double tilled_m2, double twice_m2) {
+  RotaryOutcome o{s.implement, vehicle::rotary_tiller(s.implement, scenario::given_key(s)), 0.0, {}};
+  o.loosened_m3 = tilled_m2 * o.tiller.loosened_m3_per_m2();
   soil::PassSetting p;
   p.rotor = *soil::rotor_type_from_name(s.implement.rotor_type);  // the loader allows only these names
   p.soil = *soil::soil_from_name(s.field.soil);
   p.pitch_m = o.tiller.setting.pitch_m;
   p.depth_m = o.tiller.depth_m;
-  p.area_twice_m2 = m.area.plowed_twice_m2;
-  p.area_once_m2 = m.area.field_m2 - m.area.unplowed_m2 - m.area.plowed_twice_m2;
+  p.area_twice_m2 = twice_m2;
+  p.area_once_m2 = tilled_m2 - twice_m2;
   o.soil = soil::pass_outcomes(p);
   return o;
 }
@@ -325,7 +328,38 @@ struct World::Impl {
     for (const auto& m : machines) capacity_m2_s += m.implement.width_m * m.implement.speed_m_s;
     if (machines.empty()) capacity_m2_s = s.implement.width_m * s.implement.speed_m_s;
     r.theoretical_time_s = (r.area.field_m2 - r.area.unplowed_m2) / capacity_m2_s;
-    if (vehicle::is_rotary(s.implement)) r.rotary = rotary_outcome(s, r);
+    if (fleet)
+      fleet_rotary(r);
+    else if (vehicle::is_rotary(s.implement))
+      r.rotary = rotary_outcome(s, r.area.field_m2 - r.area.unplowed_m2, r.area.plowed_twice_m2);
+  }
+
+  /// A fleet's tillers: one tiller in every machine is the method's outcome over the field, as a
+  /// lone tiller's; otherwise each tiller's is its own, over the jobs it worked.
+  void fleet_rotary(MethodResult& r) {
+    std::vector<scenario::Scenario> entries;
+    for (std::size_t e = 0; e < s.fleet.size(); ++e) entries.push_back(scenario::machine_scenario(s, e));
+    // Entries that give the same implement keys have the same implement.
+    const auto implement_keys = [&](std::size_t e) {
+      std::vector<std::pair<std::string, std::string>> keys;
+      for (const auto& kv : s.fleet[e].keys)
+        if (kv.first.rfind("implement.", 0) == 0) keys.push_back(kv);
+      std::sort(keys.begin(), keys.end());
+      return keys;
+    };
+    bool one_tiller = true;
+    for (std::size_t e = 0; e < entries.size(); ++e)
+      one_tiller = one_tiller && vehicle::is_rotary(entries[e].implement) && implement_keys(e) == implement_keys(0);
+    if (one_tiller) {
+      r.rotary = rotary_outcome(entries.front(), r.area.field_m2 - r.area.unplowed_m2, r.area.plowed_twice_m2);
+      return;
+    }
+    for (auto& a : r.agents) {
+      const auto i = static_cast<std::size_t>(a.agent);
+      if (!vehicle::is_rotary(machines[i].implement)) continue;
+      const double twice = fleet->plowed_twice_m2[i];
+      a.rotary = rotary_outcome(entries[static_cast<std::size_t>(a.entry)], a.worked_m2 - twice, twice);
+    }
   }
 
   /// `best` prefers plans that work the whole field (a plan that skips a strip by design, mixed

@@ -148,6 +148,32 @@ TEST(CliRunSummary, EveryReasonAKeyChangesNothingIsOneWarningLineOfItsOwn) {
   EXPECT_EQ(r.out, p + ": ok\n");
 }
 
+TEST(CliRunSummary, AFleetThatRunWouldRefuseIsAnErrorOfTheFileForValidateAndRunAlike) {
+  const fs::path dir = scratch() / "fleet_refused";
+  fs::create_directories(dir);
+  // `fleet:` on line 4, `  - {count: 1}` on 5, the tiller's entry at 6:5.
+  std::ofstream(dir / "f.yaml") << "schema_version: 1\nfield: {length_m: 200, width_m: 50}\nplan: {peripheral: mixed}\n"
+                                   "fleet:\n  - {count: 1}\n  - {implement: {kind: rotary_tiller}}\n";
+  const std::string f = (dir / "f.yaml").string();
+  const std::string why = f + ":6:5: fleet[1]: plan.peripheral: the mixed method works the headland corners with reverse-plowing "
+                              "runs, which tillsim refuses for a rotary tiller (a rotary works forward only); semi_continuous has none\n";
+  for (const char* command : {"validate ", "run "}) {
+    const auto r = tillsim(command + f);
+    EXPECT_EQ(r.rc, 3) << command << r.err;
+    EXPECT_EQ(r.err, why) << command;
+  }
+  // With semi_continuous the tiller runs (an invalid file takes no override), and its outcome is
+  // its own (the plow's is none).
+  std::ofstream(dir / "ok.yaml") << "schema_version: 1\nfield: {length_m: 200, width_m: 50}\n"
+                                    "fleet:\n  - {count: 1}\n  - {implement: {kind: rotary_tiller}}\n";
+  const auto ok = tillsim("run " + (dir / "ok.yaml").string() + " --summary-json -");
+  ASSERT_EQ(ok.rc, 0) << ok.err;
+  const auto j = nlohmann::json::parse(ok.out);
+  EXPECT_TRUE(j["rotary_tiller"].is_null());
+  EXPECT_TRUE(j["agents"][0]["rotary_tiller"].is_null());
+  EXPECT_EQ(j["agents"][1]["rotary_tiller"]["pitch_m"], 0.08);
+}
+
 TEST(CliRunSummary, ThePhysicalCornerDistanceIsRefusedWhereNoModelReadsIt) {
   const fs::path dir = scratch() / "corner";
   fs::create_directories(dir);

@@ -10,6 +10,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tillsim/core/subject.hpp"
@@ -30,6 +31,12 @@ class PeripheralMethod;
 struct AreaNote {
   double area_m2 = 0.0;
   std::string reason;
+  /// Of area_m2, what lies in each inner land (by the `section` of its Part::inner operations),
+  /// the rest lying in the periphery: the jobs a fleet's machines share a plan out in, each taking
+  /// the part of the notes of its own plan that lies in its jobs. Made by the discrete planner of a
+  /// rectangle (the plans a fleet shares); empty otherwise.
+  std::vector<std::pair<int, double>> by_land_m2;
+  [[nodiscard]] bool operator==(const AreaNote&) const = default;
 };
 
 /// A whole-field plan for one peripheral method.

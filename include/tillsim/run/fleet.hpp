@@ -47,7 +47,13 @@ struct FleetPlan {
   std::vector<double> enter_s;                     ///< per machine
   std::vector<std::vector<int>> lands;             ///< per machine
   int periphery_agent = -1;
-  plan::Plan base;                                 ///< the first machine's plan of the whole field (its notes, areas, counts)
+  /// The first machine's plan of the whole field (its areas and counts), with the notes (areas
+  /// left and worked twice, flags, turns driven otherwise) of the jobs the machines work, each
+  /// job's from its own machine's plan: the same as that plan's when every machine's says the same,
+  /// else each entry's part named `fleet[K]'s plan: ...`.
+  plan::Plan base;
+  /// Per machine: of its jobs, the area its plan leaves unplowed and works twice.
+  std::vector<double> unplowed_m2, plowed_twice_m2;
 };
 
 /// Shares `method` out among `machines` (scenario::machines), each priced by its model. Infeasible

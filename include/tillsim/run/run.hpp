@@ -69,6 +69,7 @@ struct ClearanceReport {
 /// What a rotary tiller's run did besides its times: the setting as run, with its kinematics and
 /// checks, the soil it loosened and the soil outcomes of its passes (seed 002's empirical defaults).
 struct RotaryOutcome {
+  vehicle::ImplementDef implement;  ///< the tiller it is of (a fleet's machines may differ)
   vehicle::RotaryTiller tiller;
   double loosened_m3 = 0.0;  ///< A·h·(1 − R/(p·h)) over the area worked
   soil::PassOutcomes soil;
@@ -105,6 +106,9 @@ struct AgentAccount {
   double worked_m2 = 0.0;
   std::vector<int> lands;       ///< the inner lands it worked, in its order
   bool periphery = false;       ///< it worked the headlands or the ring
+  /// A rotary tiller's outcome over the jobs it worked, when the fleet's machines are not all one
+  /// tiller (whose outcome is then the method's, over the whole field, as a lone tiller's).
+  std::optional<RotaryOutcome> rotary;
 };
 
 /// A machine held before one of its operations until another's work let it go on.

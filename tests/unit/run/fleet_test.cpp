@@ -132,9 +132,52 @@ TEST(Fleet, RefusesMachinesOfOtherWidthsAndNamesTheEntry) {
   EXPECT_EQ(problems[0].key_path, "fleet[1].implement.width_m");
 }
 
-// One tiller (a plow scenario whose fleet entry is a rotary tiller) is priced as a lone tiller: by
-// the kinematic model a tiller defaults to. A fleet's entry was once priced by the scenario's
-// model (the plow's paper model).
+// The area account of a fleet whose machines differ (a longer tractor stops its passes shorter, a
+// wider one or one that turns wider moves its passes beside a bund further in): worked − worked
+// twice + unplowed = the field, each job's areas taken from the plan of the machine that works it,
+// no area negative and none "not explained". A fleet's notes once came from the first machine's
+// plan alone: a longer second tractor gave "plowed twice −74.86 m²: not explained by the plan".
+TEST(Fleet, TheAreaAccountOfMachinesThatDifferAddsUp) {
+  const std::vector<std::vector<std::pair<std::string, std::string>>> others{
+      {{"tractor.length_m", "8"}},       {{"tractor.rear_overhang_m", "2.5"}}, {{"tractor.min_turn_radius_m", "40"}},
+      {{"tractor.width_m", "3"}},        {{"implement.length_m", "4"}},
+      {{"tractor.min_turn_radius_m", "12"}, {"tractor.length_m", "5"}, {"implement.speed_m_s", "1.3"}}};
+  int notes_named = 0;
+  for (const auto& other : others)
+    for (const bool other_first : {false, true})
+      for (const char* method : {"mixed", "back", "semi_continuous", "continuous"})
+        for (const auto rule : {plan::FleetAssignment::balanced, plan::FleetAssignment::round_robin}) {
+          auto s = field(60, 120, method);
+          s.plan.fleet_assignment = rule;
+          s.clearance.mode = check::ClearanceMode::off;  // the separation check is not what is tested
+          const scenario::FleetEntry lone{1, {}}, differ{1, other};
+          s.fleet = other_first ? std::vector{differ, lone} : std::vector{lone, differ};
+          SCOPED_TRACE(::testing::Message() << other.front().first << "=" << other.front().second << (other_first ? " first, " : " second, ")
+                                            << method << ", " << plan::name(rule));
+          ASSERT_TRUE(scenario::check(s).empty());
+          const auto r = simulate(s).result();
+          const auto& a = r.area;
+          EXPECT_NEAR(a.worked_m2 - a.plowed_twice_m2 + a.unplowed_m2, a.field_m2, 1e-6 * a.field_m2);
+          double unplowed = 0.0, twice = 0.0;
+          for (const auto& n : a.unplowed) {
+            EXPECT_GT(n.area_m2, 0.0) << n.reason;
+            unplowed += n.area_m2;
+          }
+          for (const auto& n : a.plowed_twice) {
+            EXPECT_GT(n.area_m2, 0.0) << n.reason;
+            EXPECT_EQ(n.reason.find("not explained"), std::string::npos) << n.reason;
+            twice += n.area_m2;
+            notes_named += n.reason.rfind("fleet[", 0) == 0 && n.reason.find("]'s plan: ") != std::string::npos;
+          }
+          EXPECT_NEAR(unplowed, a.unplowed_m2, 1e-9 * a.field_m2);
+          EXPECT_NEAR(twice, a.plowed_twice_m2, 1e-6 * a.field_m2);
+        }
+  EXPECT_GT(notes_named, 0);  // where the plans differ, each entry's part is named
+}
+
+// One tiller (a plow scenario whose fleet entry is a rotary tiller) is priced and reported as a
+// lone tiller: by the kinematic model a tiller defaults to, with its rotary outcome. A fleet's
+// entry was once priced by the scenario's model (the plow's paper model) and had no outcome.
 TEST(Fleet, OfOneTillerIsTheLoneTiller) {
   auto lone = field(50, 200, "semi_continuous");
   ASSERT_EQ(scenario::set_key(lone, "implement.kind", "rotary_tiller"), "");
@@ -147,6 +190,35 @@ TEST(Fleet, OfOneTillerIsTheLoneTiller) {
   const auto a = simulate(lone), b = simulate(one);
   EXPECT_EQ(a.result().total_s, b.result().total_s);
   EXPECT_EQ(report::events_csv(a.result()), report::events_csv(b.result()));
+  ASSERT_TRUE(b.result().rotary.has_value());
+  EXPECT_EQ(b.result().rotary->loosened_m3, a.result().rotary->loosened_m3);
+  EXPECT_EQ(b.result().rotary->tiller.setting.pitch_m, a.result().rotary->tiller.setting.pitch_m);
+}
+
+// A plow and a tiller: each priced as it would be alone, the tiller's outcome its own, over the
+// jobs it worked (its worked area less what it worked twice, loosened to the tiller's depth).
+TEST(Fleet, APlowAndATillerHaveEachTheirOwn) {
+  auto s = field(50, 200, "semi_continuous");
+  s.fleet = {{1, {}}, {1, {{"implement.kind", "rotary_tiller"}}}};
+  ASSERT_TRUE(scenario::check(s).empty());
+  const auto m = simulate(s).result();
+  EXPECT_FALSE(m.rotary.has_value());
+  ASSERT_EQ(m.agents.size(), 2u);
+  EXPECT_FALSE(m.agents[0].rotary.has_value());
+  ASSERT_TRUE(m.agents[1].rotary.has_value());
+  const auto& o = *m.agents[1].rotary;
+  EXPECT_EQ(o.implement.kind, "rotary_tiller");
+  const double once = o.soil.setting.area_once_m2, twice = o.soil.setting.area_twice_m2;
+  EXPECT_NEAR(once + 2 * twice, m.agents[1].worked_m2, 1e-6);
+  EXPECT_NEAR(o.loosened_m3, (once + twice) * o.tiller.loosened_m3_per_m2(), 1e-9);
+  // The tiller priced by the kinematic model: its passes at its own 0.5 m/s (the book's standard
+  // setting), the plow's at its 1 m/s.
+  for (std::size_t i = 0; i < m.plan.ops.size(); ++i) {
+    const auto& op = m.plan.ops[i];
+    if (op.kind != route::OpKind::work || op.part != route::Part::inner || op.paper.length_m < 1) continue;
+    const double speed = (op.paper.length_m - op.unworked_m) / m.records[i].duration_s;
+    EXPECT_NEAR(speed, op.agent == 0 ? 1.0 : 0.5, 0.05) << "operation " << i;
+  }
 }
 
 }  // namespace
