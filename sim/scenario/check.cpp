@@ -88,6 +88,62 @@ std::vector<core::KeyProblem> check_fleet(const Scenario& s) {
   return out;
 }
 
+/// Problems each fleet entry's machine has, by entry: a problem of a key the entry gives is named
+/// fleet[K].KEY; one every entry has alike is the scenario's, said once; any other is the entry's
+/// (`fleet[K]: KEY: ...`), which is what differs.
+std::vector<core::KeyProblem> by_entry(const Scenario& s, const std::vector<std::pair<std::size_t, core::Problem>>& found) {
+  const auto gives = [&](std::size_t e, const std::string& key) {
+    return std::any_of(s.fleet[e].keys.begin(), s.fleet[e].keys.end(), [&](const auto& kv) {
+      const detail::Key* k = detail::Schema::get().leaf(kv.first);
+      return k && k->given_path() == key;
+    });
+  };
+  std::vector<core::KeyProblem> out;
+  for (const auto& [e, p] : found) {
+    const std::string key = scenario::key_path(p.subject);
+    const std::string leaf = detail::Schema::get().leaf_path_of(p.subject);
+    if (!key.empty() && gives(e, leaf.empty() ? key : leaf)) {
+      out.push_back({fmt::format("fleet[{}].{}", e, key), p.message});
+      continue;
+    }
+    const auto alike = [&](const auto& other) { return other.second.subject == p.subject && other.second.message == p.message; };
+    const bool everyone = static_cast<std::size_t>(std::count_if(found.begin(), found.end(), alike)) == s.fleet.size();
+    core::KeyProblem kp = everyone ? core::KeyProblem{key.empty() ? std::string("fleet") : key, p.message}
+                                   : core::KeyProblem{fmt::format("fleet[{}]", e), key.empty() ? p.message : fmt::format("{}: {}", key, p.message)};
+    if (std::none_of(out.begin(), out.end(), [&](const auto& o) { return o.key_path == kp.key_path && o.message == kp.message; }))
+      out.push_back(std::move(kp));
+  }
+  return out;
+}
+
+/// What `run` asks of a fleet's machines, each as it runs (its tractor, implement and time model):
+/// the sizes no plan can work, then a method that can plan the field for every machine with the
+/// same lands (plan::check_methods of the machines), each problem named by the entry it is of.
+std::vector<core::KeyProblem> check_fleet_methods(const Scenario& s, const plan::PlanInput& in) {
+  std::vector<plan::PlanInput> ins;
+  std::vector<std::unique_ptr<timing::TimeModel>> models;
+  std::vector<std::pair<std::size_t, core::Problem>> found;
+  for (std::size_t e = 0; e < s.fleet.size(); ++e) {
+    const Scenario m = machine_scenario(s, e);
+    plan::PlanInput pin = in;
+    pin.tractor = m.tractor;
+    pin.implement = m.implement;
+    try {
+      models.push_back(timing::make_time_model(m.time_model, m.tractor, m.implement));
+    } catch (const std::invalid_argument& x) {
+      found.emplace_back(e, core::Problem{core::Subject::of(&timing::TimeModelDef::kind), x.what()});
+      continue;
+    }
+    for (auto& p : plan::check_geometry(pin)) found.emplace_back(e, std::move(p));
+    ins.push_back(std::move(pin));
+  }
+  if (!found.empty()) return by_entry(s, found);
+  std::vector<const timing::TimeModel*> priced;
+  for (const auto& m : models) priced.push_back(m.get());
+  for (auto& p : plan::check_methods(ins, priced)) found.emplace_back(p.machine, std::move(p.problem));
+  return by_entry(s, found);
+}
+
 }  // namespace
 
 Scenario machine_scenario(const Scenario& s, std::size_t entry, std::vector<core::KeyProblem>* problems) {
@@ -104,11 +160,11 @@ Scenario machine_scenario(const Scenario& s, std::size_t entry, std::vector<core
 }
 
 std::vector<Machine> machines(const Scenario& s, std::vector<core::KeyProblem>* problems) {
-  if (s.fleet.empty()) return {Machine{0, 0, s.tractor, s.implement}};
+  if (s.fleet.empty()) return {Machine{0, 0, s.tractor, s.implement, s.time_model}};
   std::vector<Machine> out;
   for (std::size_t e = 0; e < s.fleet.size(); ++e) {
     const Scenario m = machine_scenario(s, e, problems);
-    for (int c = 0; c < s.fleet[e].count; ++c) out.push_back({static_cast<int>(e), c, m.tractor, m.implement});
+    for (int c = 0; c < s.fleet[e].count; ++c) out.push_back({static_cast<int>(e), c, m.tractor, m.implement, m.time_model});
   }
   return out;
 }
@@ -131,8 +187,12 @@ std::vector<core::KeyProblem> check(const Scenario& s) {
   if (auto fleet = check_fleet(s); !fleet.empty()) return fleet;
   const plan::PlanInput in{s.field, s.tractor, s.implement, s.plan, s.accounting, s.clearance.margin_m};
   if (auto stochastic = check_stochastic(s, in); !stochastic.empty()) return key_problems(stochastic);
-  if (auto geometry = plan::check_geometry(in); !geometry.empty()) return key_problems(geometry);
-  auto problems = key_problems(plan::check_methods(in, *model));
+  // A fleet is run as its machines are, each with its own tractor, implement and time model.
+  auto problems = s.fleet.empty() ? std::vector<core::KeyProblem>{} : check_fleet_methods(s, in);
+  if (s.fleet.empty()) {
+    if (auto geometry = plan::check_geometry(in); !geometry.empty()) return key_problems(geometry);
+    problems = key_problems(plan::check_methods(in, *model));
+  }
   // Several methods that cannot work the field (`best`): by key, each message once.
   if (problems.size() > 1) {
     std::stable_sort(problems.begin(), problems.end(), [](const auto& a, const auto& b) { return a.key_path < b.key_path; });
@@ -142,7 +202,19 @@ std::vector<core::KeyProblem> check(const Scenario& s) {
   return problems;
 }
 
-std::string unread_keys_warning(const Scenario& s, const std::vector<std::string>& more_keys) {
+namespace {
+
+/// "warning: A, B are read only WHERE; this scenarioWHAT, so they change nothing" (WHAT: "'s
+/// field is ...", " has ...").
+std::string nothing_changed(const std::vector<std::string>& keys, std::string_view where, std::string_view what) {
+  const bool one = keys.size() == 1;
+  return fmt::format("warning: {} {} read only {}; this scenario{}, so {} nothing", detail::join(keys, ", "), one ? "is" : "are",
+                     where, what, one ? "it changes" : "they change");
+}
+
+/// The keys the time model does not read but the other built-in model does; empty when an axis
+/// (`more_keys`) makes every such key read at some point.
+std::string unread_by_the_time_model(const Scenario& s, const std::vector<std::string>& keys, const std::vector<std::string>& more_keys) {
   // What only one built-in model reads; a registered model's keys are its own business. The
   // measured regressions and V3 also set the closed form printed beside a run of either model, so
   // they are read under kinematic too; only the transfer speed is the paper model's alone.
@@ -155,27 +227,96 @@ std::string unread_keys_warning(const Scenario& s, const std::vector<std::string
   };
   const std::string& kind = s.time_model.kind;
   if (kind != "paper" && kind != "kinematic") return {};
+  // An axis of the kind (or of the implement, whose kind decides the default model) makes every
+  // such key read at some point.
+  for (const auto& k : more_keys)
+    if (k == "time_model.kind" || (k == "implement.kind" && !was_given(s, &timing::TimeModelDef::kind))) return {};
+  std::vector<std::string> unread;
+  std::string_view other;
+  for (const auto& k : keys)
+    if (const auto by = read_by(k); !by.empty() && by != kind) {
+      unread.push_back(k);
+      other = by;
+    }
+  if (unread.empty()) return {};
+  return nothing_changed(unread, fmt::format("by the {} time model", other), fmt::format("'s is {} (time_model.kind)", kind));
+}
+
+/// Keys that only some scenarios read: what reads them, and what this scenario is instead.
+struct ReadOnlyWhere {
+  std::vector<std::string_view> keys;
+  std::string_view axis;  ///< a sweep axis of this key makes them read at some point (empty: none can)
+  bool (*reads)(const Scenario&);
+  std::string (*where)(const Scenario&);  ///< "with field.boundary_file (...)"
+  std::string (*what)(const Scenario&);   ///< "'s field is given by field.boundary_m", " has one machine"
+};
+
+int machine_count(const Scenario& s) {
+  int n = 0;
+  for (const auto& e : s.fleet) n += e.count;
+  return std::max(n, 1);
+}
+
+/// A key read only by `method` (and `best`, which runs every method); `also` reads it on a field
+/// other than the rectangle.
+template <const char* method, const char* also = nullptr>
+ReadOnlyWhere by_method(std::vector<std::string_view> keys) {
+  return {std::move(keys), "plan.peripheral",
+          [](const Scenario& s) {
+            const auto& p = s.plan.peripheral;
+            return p == plan::kBest || p == method || (also && field::is_polygon(s.field) && p == also);
+          },
+          [](const Scenario&) { return fmt::format("by the {} method", method); },
+          [](const Scenario& s) { return fmt::format("'s is {} (plan.peripheral)", s.plan.peripheral); }};
+}
+constexpr char kMixed[] = "mixed", kSemiContinuous[] = "semi_continuous", kContinuous[] = "continuous";
+
+const std::vector<ReadOnlyWhere>& read_only_where() {
+  static const std::vector<ReadOnlyWhere> rules{
+      {{"field.boundary_feature", "field.crs"}, "",
+       [](const Scenario& s) { return !s.field.boundary_file.empty(); },
+       [](const Scenario&) { return std::string("with field.boundary_file (they choose a GIS file's feature and its projection)"); },
+       [](const Scenario& s) {
+         return std::string(s.field.boundary_m.empty() ? "'s field is given by length_m and width_m" : "'s field is given by field.boundary_m");
+       }},
+      {{"plan.fleet_assignment", "plan.fleet_entry_interval_s"}, "fleet.count",
+       [](const Scenario& s) { return machine_count(s) > 1; },
+       [](const Scenario&) { return std::string("for a fleet of two machines or more (fleet:)"); },
+       [](const Scenario&) { return std::string(" has one machine"); }},
+      by_method<kMixed>({"plan.mixed_headland_strips"}),
+      // A ring's corners: the semi-continuous method's, and the continuous method's on a polygon.
+      by_method<kSemiContinuous, kContinuous>({"plan.corner_distance"}),
+      // The arcs and the closed form of the continuous method.
+      by_method<kContinuous>({"plan.arc_radius_m", "time_model.arc_speed_m_s"}),
+      {{"clearance.step_m"}, "clearance.mode",
+       [](const Scenario& s) { return s.clearance.mode != check::ClearanceMode::off; },
+       [](const Scenario&) { return std::string("when the clearance is checked"); },
+       [](const Scenario&) { return std::string("'s clearance.mode is off"); }},
+  };
+  return rules;
+}
+
+}  // namespace
+
+std::vector<std::string> unread_keys_warnings(const Scenario& s, const std::vector<std::string>& more_keys) {
   auto keys = given_paths(s);
   for (const auto& k : more_keys) {
-    // An axis of the kind (or of the implement, whose kind decides the default model) makes every
-    // such key read at some point.
-    if (k == "time_model.kind" || (k == "implement.kind" && !was_given(s, &timing::TimeModelDef::kind))) return {};
     const detail::Key* leaf = detail::Schema::get().leaf(k);
     keys.push_back(leaf ? leaf->given_path() : k);  // a key in km/h stands for its m/s key
   }
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-  std::string unread;
-  std::string_view other;
-  for (const auto& k : keys)
-    if (const auto by = read_by(k); !by.empty() && by != kind) {
-      unread += (unread.empty() ? "" : ", ") + k;
-      other = by;
-    }
-  if (unread.empty()) return {};
-  return fmt::format("warning: {} {} read only by the {} time model; this scenario's is {} (time_model.kind), so {} nothing",
-                     unread, unread.find(',') == std::string::npos ? "is" : "are", other, kind,
-                     unread.find(',') == std::string::npos ? "it changes" : "they change");
+  std::vector<std::string> out;
+  if (auto line = unread_by_the_time_model(s, keys, more_keys); !line.empty()) out.push_back(std::move(line));
+  for (const ReadOnlyWhere& rule : read_only_where()) {
+    if (rule.reads(s)) continue;
+    if (!rule.axis.empty() && std::find(more_keys.begin(), more_keys.end(), rule.axis) != more_keys.end()) continue;
+    std::vector<std::string> unread;
+    for (const auto& k : keys)
+      if (std::find(rule.keys.begin(), rule.keys.end(), k) != rule.keys.end()) unread.push_back(k);
+    if (!unread.empty()) out.push_back(nothing_changed(unread, rule.where(s), rule.what(s)));
+  }
+  return out;
 }
 
 std::string boundary_crs_warning(const Scenario& s) {
@@ -191,9 +332,8 @@ std::string boundary_crs_warning(const Scenario& s) {
 }
 
 std::vector<std::string> warnings(const Scenario& s, const std::vector<std::string>& more_keys) {
-  std::vector<std::string> out;
-  for (auto w : {unread_keys_warning(s, more_keys), boundary_crs_warning(s)})
-    if (!w.empty()) out.push_back(std::move(w));
+  std::vector<std::string> out = unread_keys_warnings(s, more_keys);
+  if (auto w = boundary_crs_warning(s); !w.empty()) out.push_back(std::move(w));
   return out;
 }
 

@@ -207,3 +207,15 @@ def test_a_path_that_is_no_file_name_is_an_input_error(tmp_path):
             tillsim.load_scenario(bad)
         with pytest.raises(TypeError, match=r"^sweep: must be a dict, or a str, bytes or os.PathLike \(got "):
             tillsim.sweep(bad)
+
+
+@pytest.mark.parametrize("text,code", [("\x01", "U+0001"), ("\x1b[31m", "U+001B"), ("a\x00b", "U+0000"), ("\x85", "U+0085")])
+def test_a_control_character_in_a_dict_name_is_refused(text, code):
+    # The same rule as a file's: the name (and every text value) holds no control character.
+    with pytest.raises(tillsim.InputError) as e:
+        tillsim.scenario_from_dict(dict(field(), name=text))
+    assert e.value.key == "name"
+    assert f"must not hold control characters (got {code}" in e.value.message
+    with pytest.raises(tillsim.InputError) as e:
+        tillsim.scenario_from_dict(field(tractor__name=text))
+    assert e.value.key == "tractor.name"

@@ -206,10 +206,11 @@ TEST(LoadString, TrailingEmptyDocumentIsHarmless) {
 }
 
 TEST(LoadString, MultiLineValueIsShownOnOneLine) {
+  EXPECT_EQ(diagnostics(kMinimal + "plan:\n  section_m: |\n    7\n    14\n"),
+            (std::vector<std::string>{"s.yaml:6:3: plan.section_m: must be a finite number > 0 (got 7\\n14\\n)"}));
+  // A name's line break is a control character (U+000A), refused at the value (6:15).
   EXPECT_EQ(diagnostics(kMinimal + "plan:\n  peripheral: |\n    back\n    mixed\n"),
-            (std::vector<std::string>{
-                "s.yaml:6:3: plan.peripheral: must be one of mixed, back, semi_continuous, continuous, best "
-                "(got back\\nmixed\\n)"}));
+            (std::vector<std::string>{"s.yaml:6:15: plan.peripheral: must not hold control characters (got U+000A at byte 5)"}));
 }
 
 TEST(LoadString, NonScalarKeyIsReported) {
@@ -574,14 +575,15 @@ namespace {
 
 TEST(UnreadKeys, ASweepsAxesCountAsGivenAndAKindAxisSilencesTheWarning) {
   const Scenario s = load_string("schema_version: 1\nfield: {length_m: 100, width_m: 30}\n", "s.yaml");  // paper, plow
-  EXPECT_EQ(unread_keys_warning(s), "");
+  using Lines = std::vector<std::string>;
+  EXPECT_EQ(unread_keys_warnings(s), Lines{});
   // An axis in km/h stands for its m/s key, which only the kinematic model reads.
-  EXPECT_EQ(unread_keys_warning(s, {"tractor.turn_speed_km_h"}),
-            "warning: tractor.turn_speed_m_s is read only by the kinematic time model; this scenario's is paper "
-            "(time_model.kind), so it changes nothing");
+  EXPECT_EQ(unread_keys_warnings(s, {"tractor.turn_speed_km_h"}),
+            Lines{"warning: tractor.turn_speed_m_s is read only by the kinematic time model; this scenario's is paper "
+                  "(time_model.kind), so it changes nothing"});
   // Points of either kind of model, or of either implement (whose kind decides the model), read it.
-  EXPECT_EQ(unread_keys_warning(s, {"tractor.turn_speed_km_h", "time_model.kind"}), "");
-  EXPECT_EQ(unread_keys_warning(s, {"tractor.turn_speed_km_h", "implement.kind"}), "");
+  EXPECT_EQ(unread_keys_warnings(s, {"tractor.turn_speed_km_h", "time_model.kind"}), Lines{});
+  EXPECT_EQ(unread_keys_warnings(s, {"tractor.turn_speed_km_h", "implement.kind"}), Lines{});
 }
 
 }  // namespace
