@@ -72,7 +72,7 @@ std::optional<BoundaryProblem> geos_validity(const Polygon& v) {
         }
       if (!pair && through.size() >= 2) pair = {through[0], through[1]};
       if (pair) {
-        const auto [i, j] = *pair;
+        const std::size_t i = pair->first, j = pair->second;
         // The vertex to blame: one of theirs lying on the other edge, else the first edge's start.
         problem.vertex = i;
         for (const std::size_t k : {i, (i + 1) % n, j, (j + 1) % n})
