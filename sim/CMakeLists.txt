@@ -46,10 +46,10 @@ tillsim_module(core SOURCES core/csv.cpp core/hash.cpp core/diagnostic.cpp core/
 tillsim_module(des SOURCES des/simulation.cpp)
 tillsim_module(path SOURCES path/path.cpp DEPENDS core)
 if(TILLSIM_WITH_GDAL)
-  tillsim_module(field SOURCES field/field.cpp field/shape.cpp field/region.cpp field/boundary_file.cpp DEPENDS core
+  tillsim_module(field SOURCES field/field.cpp field/shape.cpp field/narrow.cpp field/region.cpp field/boundary_file.cpp DEPENDS core
                  THIRD_PARTY fmt::fmt GEOS::geos_c GDAL::GDAL)
 else()
-  tillsim_module(field SOURCES field/field.cpp field/shape.cpp field/region.cpp field/no_boundary_file.cpp DEPENDS core
+  tillsim_module(field SOURCES field/field.cpp field/shape.cpp field/narrow.cpp field/region.cpp field/no_boundary_file.cpp DEPENDS core
                  THIRD_PARTY fmt::fmt GEOS::geos_c)
 endif()
 tillsim_module(rotary SOURCES rotary/kinematics.cpp DEPENDS core THIRD_PARTY fmt::fmt)
