@@ -24,6 +24,7 @@ tillsim_test(engine_test
   unit/run/driving_angle_test.cpp
   unit/run/replications_test.cpp
   unit/run/fleet_test.cpp
+  unit/run/polygon_plan_guard_test.cpp
   analytic/engine_vs_closed_form_test.cpp)
 # OMPL (Debian's libompl-dev) is the reference for exact Dubins and Reeds-Shepp lengths, in tests only.
 find_package(ompl 1.5 REQUIRED)
@@ -38,6 +39,7 @@ tillsim_test(core_test
   unit/core/diagnostic_test.cpp
   unit/core/io_test.cpp unit/core/csv_test.cpp unit/core/utf8_test.cpp)
 tillsim_test(scenario_test unit/scenario/loader_test.cpp unit/scenario/rotary_scenario_test.cpp unit/scenario/boundary_test.cpp unit/scenario/shape_test.cpp
+  unit/scenario/polygon_guard_test.cpp
   unit/scenario/hostile_input_test.cpp)
 # The boundary tests read path.geojson back with GDAL itself.
 if(TILLSIM_WITH_GDAL)

@@ -6,11 +6,15 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include <fmt/format.h>
 
 #include "planner_base.hpp"
+#include "tillsim/field/narrow.hpp"
 #include "tillsim/plan/method.hpp"
 #include "tillsim/timing/time_model.hpp"
 
@@ -78,7 +82,86 @@ void mirror_x(Operation& op, double W) {
   op.path = path::replayed(op.path, {point(s.p), heading(s.heading_rad)}, true);
 }
 
+/// The most of the field a complete plan of a field of another shape may leave unplowed: its
+/// planner measures what its strips do not cover (rounding at slanted ends and at corners), and
+/// names no other cause for it; more than this is a gap in the plan, which makes it incomplete.
+constexpr double kMaxUnplowedShare = 0.01;
+
+/// A polygon's plan that leaves more than kMaxUnplowedShare of the field unplowed is incomplete,
+/// with the reason: `best` then passes it over, and the summary says why.
+void check_unplowed(const PlanInput& in, Plan& plan) {
+  if (!field::is_polygon(in.field) || !in.coverage || !plan.incomplete.empty() || !(plan.field_area_m2 > 0)) return;
+  double left_m2 = 0.0;
+  for (const AreaNote& n : plan.unplowed) left_m2 += n.area_m2;
+  if (left_m2 <= kMaxUnplowedShare * plan.field_area_m2) return;
+  const auto largest = std::max_element(plan.unplowed.begin(), plan.unplowed.end(),
+                                        [](const AreaNote& a, const AreaNote& b) { return a.area_m2 < b.area_m2; });
+  plan.incomplete = fmt::format("leaves {:.2f} m² of the field's {:.2f} m² unplowed ({:.1f} %), more than the {:g} % a complete plan "
+                                "of a field of another shape than the rectangle may leave{}",
+                                left_m2, plan.field_area_m2, 100 * left_m2 / plan.field_area_m2, 100 * kMaxUnplowedShare,
+                                largest->reason.empty() ? "" : ": " + largest->reason);
+}
+
+/// Where the boundary is narrower than the implement (field::narrow_part) or turns back sharply
+/// (field::sharpest_corner), as the problem of the key that gave it, its points named as they were
+/// given (a file's in its CRS). (A parametric shape's corners and sides are held by its keys' ranges.)
+std::optional<core::Problem> narrow_problem(const PlanInput& in) {
+  const field::FieldDef& f = in.field;
+  if (f.boundary_m.empty()) return std::nullopt;
+  const field::Polygon& v = f.boundary_m;
+  const double b = in.implement.width_m;
+  const auto point = [&](const Eigen::Vector2d& p) {
+    return fmt::format("({:.3f}, {:.3f})", p.x() + f.boundary_origin_m.x(), p.y() + f.boundary_origin_m.y());
+  };
+  const std::string in_crs = f.boundary_crs.empty() ? "" : fmt::format(" (in {})", f.boundary_crs);
+  const Subject subject = Subject::of(&field::FieldDef::boundary_m);
+  const char* const what = "the boundary";
+  const char* const cannot = "that the implement cannot enter or work and that no plan can be laid round";
+  if (const auto c = field::sharpest_corner(v, field::kMinCornerDeg))
+    return core::Problem{subject, fmt::format("{} has a corner of {:.3g}° at vertex {} {}{}: a {} sharper than {:.1f}° {}; give it a "
+                                              "wider corner or leave it out of the boundary",
+                                              what, c->angle_deg, c->vertex, point(v[c->vertex]), in_crs, c->notch ? "notch" : "spike",
+                                              field::kMinCornerDeg, cannot)};
+  const auto part = field::narrow_part(v, b, field::kNarrowAlongWidths * b);
+  if (!part) return std::nullopt;
+  const auto where = [&](std::optional<std::size_t> vertex, std::size_t edge, const Eigen::Vector2d& p) {
+    return vertex ? fmt::format("vertex {} {}", *vertex, point(p)) : fmt::format("edge {} at {}", edge, point(p));
+  };
+  return core::Problem{subject, fmt::format("{} is narrower than the implement (implement.width_m = {:g} m) between {} and {}{}: "
+                                            "{:.3g} m apart, and {:.4g} m apart along the boundary: a slit, notch or spike {}; "
+                                            "widen it to the implement's width or leave it out of the boundary",
+                                            what, b, where(part->vertex_a, part->edge_a, part->at_a),
+                                            where(part->vertex_b, part->edge_b, part->at_b), in_crs, part->gap_m, part->along_m,
+                                            cannot)};
+}
+
+/// How far beyond the field's bounding box a plan's operations may lie: a turn or transfer at a
+/// bund swings out by about its radius and the machine's length past the headland, and nothing
+/// a planner lays should come near this; beyond it a coordinate is a planner's bug (a lap's corner
+/// taken where two lines that are nearly parallel meet), never a plan.
+double plan_reach_m(const PlanInput& in) {
+  const double machine_m = in.tractor.length_m + in.implement.hitch_offset_m + in.implement.length_m;
+  return 100.0 + 4 * (in.tractor.min_turn_radius_m + machine_m) + 2 * in.field.headland_m;
+}
+
 }  // namespace
+
+void check_plan_extent(const PlanInput& in, const Plan& plan) {
+  const field::Rect box = field::extent(in.field);
+  const double reach = plan_reach_m(in);
+  const auto outside = [&](const Eigen::Vector2d& p) {
+    return !(p.x() >= box.x0 - reach && p.x() <= box.x1 + reach && p.y() >= box.y0 - reach && p.y() <= box.y1 + reach);
+  };
+  for (std::size_t i = 0; i < plan.ops.size(); ++i) {
+    const Operation& op = plan.ops[i];
+    for (const Eigen::Vector2d& p : {op.start, op.end})
+      if (outside(p))
+        throw std::logic_error(fmt::format(
+            "internal error: the {} plan puts operation #{} ({}) at ({:.6g}, {:.6g}) in the field frame, more than {:g} m "
+            "outside the field's {:g} m × {:g} m: a planner's bug, not a plan (please report it with the scenario)",
+            plan.method_name(), i, route::label(op), p.x(), p.y(), reach, box.width(), box.height()));
+  }
+}
 
 Outcome build_plan(const PlanInput& in, const PeripheralMethod& method, const timing::TimeModel& model) {
   Outcome out;
@@ -122,6 +205,8 @@ Outcome build_plan(const PlanInput& in, const PeripheralMethod& method, const ti
     out.why = std::move(*why);
     return out;
   }
+  check_plan_extent(in, plan);
+  check_unplowed(in, plan);
   out.plan = std::move(plan);
   return out;
 }
@@ -155,11 +240,25 @@ std::vector<core::Problem> check_geometry(const PlanInput& in) {
   const double b = in.implement.width_m, l = in.field.headland_m;
   if (l < b)
     out.push_back({Subject::of(&FieldDef::headland_m), fmt::format("must be ≥ implement.width_m = {:g} m (got {:g})", b, l)});
-  // (A polygon's planner says where its headlands leave no room.)
-  for (const auto& [subject, side] : {std::pair{Subject::of(&FieldDef::width_m), in.field.width_m},
-                                      std::pair{Subject::of(&FieldDef::length_m), in.field.length_m}})
-    if (!field::is_polygon(in.field) && side - 2 * l < b - 1e-9)
-      out.push_back({subject, fmt::format("must be ≥ 2·field.headland_m + implement.width_m = {:g} m (got {:g})", 2 * l + b, side)});
+  // (A polygon's planner says where its headlands leave no room.) A boundary that is its frame's
+  // rectangle has no width_m or length_m of its own: the boundary is to blame.
+  const bool polygon = field::is_polygon(in.field), given = !in.field.boundary_m.empty();
+  // A boundary is framed (scenario::derive) once its own checks pass; until then it has no sides.
+  const bool framed = polygon || !in.field.side_names.empty();
+  if (given) {
+    if (framed && !polygon && std::min(in.field.width_m, in.field.length_m) - 2 * l < b - 1e-9)
+      out.push_back({Subject::of(&FieldDef::boundary_m),
+                     fmt::format("the boundary is a {:g} m × {:g} m rectangle (passes along {:g}°): both sides must be ≥ "
+                                 "2·field.headland_m + implement.width_m = {:g} m",
+                                 in.field.width_m, in.field.length_m, in.field.frame.driving_angle_deg, 2 * l + b)});
+  } else if (!polygon) {
+    for (const auto& [subject, side] : {std::pair{Subject::of(&FieldDef::width_m), in.field.width_m},
+                                        std::pair{Subject::of(&FieldDef::length_m), in.field.length_m}})
+      if (side - 2 * l < b - 1e-9)
+        out.push_back({subject, fmt::format("must be ≥ 2·field.headland_m + implement.width_m = {:g} m (got {:g})", 2 * l + b, side)});
+  }
+  if (polygon)  // (a rectangle is no narrower than W − 2l ≥ b allows)
+    if (auto narrow = narrow_problem(in)) out.push_back(std::move(*narrow));
   if (in.plan.section_m < b - 1e-9)
     out.push_back({Subject::of(&PlanDef::section_m), fmt::format("must be ≥ implement.width_m = {:g} m (got {:g})", b, in.plan.section_m)});
   if (in.plan.mixed_headland_strips != 1 && in.plan.mixed_headland_strips != 2)

@@ -86,6 +86,14 @@ std::vector<core::KeyProblem> check_fleet(const Scenario& s) {
   return out;
 }
 
+/// A problem of the boundary is the key's that gave it: field.boundary_file for a file's.
+std::vector<core::KeyProblem> at_boundary_key(const Scenario& s, std::vector<core::KeyProblem> problems) {
+  if (!s.field.boundary_file.empty())
+    for (auto& p : problems)
+      if (p.key_path == "field.boundary_m") p.key_path = "field.boundary_file";
+  return problems;
+}
+
 }  // namespace
 
 Scenario machine_scenario(const Scenario& s, std::size_t entry, std::vector<core::KeyProblem>* problems) {
@@ -129,8 +137,8 @@ std::vector<core::KeyProblem> check(const Scenario& s) {
   if (auto fleet = check_fleet(s); !fleet.empty()) return fleet;
   const plan::PlanInput in{s.field, s.tractor, s.implement, s.plan, s.accounting, s.clearance.margin_m};
   if (auto stochastic = check_stochastic(s, in); !stochastic.empty()) return key_problems(stochastic);
-  if (auto geometry = plan::check_geometry(in); !geometry.empty()) return key_problems(geometry);
-  auto problems = key_problems(plan::check_methods(in, *model));
+  if (auto geometry = plan::check_geometry(in); !geometry.empty()) return at_boundary_key(s, key_problems(geometry));
+  auto problems = at_boundary_key(s, key_problems(plan::check_methods(in, *model)));
   // Several methods that cannot work the field (`best`): by key, each message once.
   if (problems.size() > 1) {
     std::stable_sort(problems.begin(), problems.end(), [](const auto& a, const auto& b) { return a.key_path < b.key_path; });

@@ -98,6 +98,12 @@ struct Outcome {
 /// (policy `fastest`).
 [[nodiscard]] Outcome build_plan(const PlanInput& in, const PeripheralMethod& method, const timing::TimeModel& model);
 
+/// Every operation of `plan` within a reach of the field's bounding box (100 m, 4 times the turning
+/// radius and the machine's length, twice the headland, beyond it): an operation further out is a
+/// planner's bug, thrown as std::logic_error (an internal error), never a total. build_plan checks
+/// every plan so.
+void check_plan_extent(const PlanInput& in, const Plan& plan);
+
 /// Why the plan cannot be built: the geometry below, then whatever stops a plan of the scenario's
 /// method (every method for `best`, which needs one) from being built or timed (it builds them).
 [[nodiscard]] std::vector<core::Problem> check(const PlanInput& in, const timing::TimeModel& model);
