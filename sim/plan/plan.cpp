@@ -211,15 +211,47 @@ Outcome build_plan(const PlanInput& in, const PeripheralMethod& method, const ti
   return out;
 }
 
+namespace {
+
+/// A polygon's estimated operations, `lines` lines of passes across it and `laps` of its headland:
+/// a transfer too where a line of passes is cut in pieces, and every side's run, corner and
+/// reverse runs at its ends in each lap.
+double polygon_operations(double lines, double vertices, double laps) { return 3 * lines + (4 * vertices + 16) * laps + 16; }
+
+/// Its work: each line of passes is cut against the whole boundary (GEOS), in the plan and again
+/// for the reach of its cut; kVertexVisitsPerOperation such vertex visits take what an operation does.
+double polygon_work(double lines, double vertices, double laps) {
+  return polygon_operations(lines, vertices, laps) + lines * vertices / kVertexVisitsPerOperation;
+}
+
+}  // namespace
+
 double estimated_operations(const PlanInput& in) {
   const double b = in.implement.width_m;
   // Inner passes and their turns across the field; each headland strip of every method is worked by
   // at most 4 passes, 4 corners or turns and their reverse runs and transfers in a lap.
   if (!field::is_polygon(in.field)) return 2 * std::ceil(in.field.width_m / b) + 16 * std::ceil(in.field.headland_m / b) + 16;
-  // A polygon: a transfer too where a line of passes is cut in pieces, and every side's run,
-  // corner and reverse runs at its ends in each lap.
-  const double across = field::extent(in.field).width(), sides = static_cast<double>(in.field.framed_m.size());
-  return 3 * std::ceil(across / b) + (4 * sides + 16) * std::ceil(in.field.headland_m / b) + 16;
+  return polygon_operations(std::ceil(field::extent(in.field).width() / b), static_cast<double>(in.field.framed_m.size()),
+                            std::ceil(in.field.headland_m / b));
+}
+
+double estimated_plan_work(const PlanInput& in) {
+  if (!field::is_polygon(in.field)) return estimated_operations(in);
+  const double b = in.implement.width_m;
+  return polygon_work(std::ceil(field::extent(in.field).width() / b), static_cast<double>(in.field.framed_m.size()),
+                      std::ceil(in.field.headland_m / b));
+}
+
+double estimated_angle_search_work(const PlanInput& in, std::size_t methods) {
+  // At any angle the field is at most its bounding box's diagonal across, and a polygon of the
+  // boundary's vertices (its rectangle too, turned off its sides).
+  const field::Polygon& v = in.field.boundary_m.empty() ? in.field.framed_m : in.field.boundary_m;
+  Eigen::Vector2d lo = v.empty() ? Eigen::Vector2d::Zero() : v.front(), hi = lo;
+  for (const auto& p : v) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const double b = in.implement.width_m;
+  const double per_plan = polygon_work(std::ceil((hi - lo).norm() / b), static_cast<double>(v.size()), std::ceil(in.field.headland_m / b));
+  // Each angle is checked (every candidate's plan built once) and then run (built again).
+  return kDrivingAnglesTried * 2.0 * static_cast<double>(methods) * per_plan;
 }
 
 int passes_per_section(const PlanInput& in) {
@@ -263,12 +295,33 @@ std::vector<core::Problem> check_geometry(const PlanInput& in) {
     out.push_back({Subject::of(&PlanDef::section_m), fmt::format("must be ≥ implement.width_m = {:g} m (got {:g})", b, in.plan.section_m)});
   if (in.plan.mixed_headland_strips != 1 && in.plan.mixed_headland_strips != 2)
     out.push_back({Subject::of(&PlanDef::mixed_headland_strips), fmt::format("must be 1 or 2 (got {})", in.plan.mixed_headland_strips)});
-  // A bound on the plan's size (memory, time), before any plan is built.
-  if (const double n = estimated_operations(in); n > static_cast<double>(kMaxOperations))
-    out.push_back({Subject::of(&vehicle::ImplementDef::width_m),
-                   fmt::format("gives about {:.3g} operations per plan ({:g} m passes across a {:g} m × {:g} m field with {:g} m "
-                               "headlands); a plan holds at most {}: use a wider implement or a smaller field",
-                               n, b, in.field.width_m, in.field.length_m, l, kMaxOperations)});
+  // A bound on the plan's size (memory, time), before any plan is built. A polygon's operations
+  // and work grow with its vertices: where they are the larger part, the boundary is to blame.
+  const double n = estimated_operations(in), work = estimated_plan_work(in);
+  const double vertices = static_cast<double>(in.field.framed_m.size()), laps = std::ceil(l / b);
+  const double lines = std::ceil(field::extent(in.field).width() / b);
+  const Subject boundary = given ? Subject::of(&FieldDef::boundary_m) : Subject::of(&FieldDef::shape);
+  if (n > static_cast<double>(kMaxOperations)) {
+    if (polygon && 4 * vertices * laps > n / 2)
+      out.push_back({boundary, fmt::format("has {:g} vertices: {:g} laps of the headland (field.headland_m = {:g} m in {:g} m strips) "
+                                           "along every side give about {:.3g} operations per plan; a plan holds at most {}: "
+                                           "simplify the boundary to at most {:g} vertices, or use a wider implement or a "
+                                           "narrower headland",
+                                           vertices, laps, l, b, n, kMaxOperations,
+                                           std::max(3.0, std::floor((static_cast<double>(kMaxOperations) - (n - 4 * vertices * laps)) / (4 * laps))))});
+    else
+      out.push_back({Subject::of(&vehicle::ImplementDef::width_m),
+                     fmt::format("gives about {:.3g} operations per plan ({:g} m passes across a {:g} m × {:g} m field with {:g} m "
+                                 "headlands); a plan holds at most {}: use a wider implement or a smaller field",
+                                 n, b, in.field.width_m, in.field.length_m, l, kMaxOperations)});
+  } else if (work > kMaxPlanWork) {
+    out.push_back({boundary, fmt::format("has {:g} vertices, and {:g} lines of passes ({:g} m across in {:g} m passes) are cut against "
+                                         "all of them: planning the field is about {:.3g} operations' work per method, more than the "
+                                         "{:.3g} a plan may take; simplify the boundary to at most {:g} vertices, or use a wider "
+                                         "implement",
+                                         vertices, lines, field::extent(in.field).width(), b, work, kMaxPlanWork,
+                                         std::max(3.0, std::floor((kMaxPlanWork - n) * kVertexVisitsPerOperation / lines)))});
+  }
   if (in.tractor.rear_overhang_m >= in.tractor.length_m)
     out.push_back({Subject::of(&vehicle::TractorDef::rear_overhang_m),
                    fmt::format("must be less than tractor.length_m ({:g} m), got {:g} m", in.tractor.length_m, in.tractor.rear_overhang_m)});

@@ -86,6 +86,22 @@ std::vector<core::KeyProblem> check_fleet(const Scenario& s) {
   return out;
 }
 
+/// `plan.driving_angle_deg: best`: the search plans the field at every angle it tries, a bound on
+/// which is checked before it starts.
+std::vector<core::KeyProblem> check_angle_search(const Scenario& s, const plan::PlanInput& in) {
+  if (!s.plan.driving_angle_best) return {};
+  const std::size_t methods = s.plan.peripheral == plan::kBest ? plan::methods().size() : 1;
+  const double work = plan::estimated_angle_search_work(in, methods);
+  if (work <= plan::kMaxAngleSearchWork) return {};
+  const std::size_t vertices = s.field.boundary_m.size();
+  return {{"plan.driving_angle_deg",
+           fmt::format("is best, which plans the field at up to {} angles, {} method{} twice at each: about {:.3g} operations' work "
+                       "for this boundary of {} vertices (its planner cuts every line of passes against every vertex), more "
+                       "than the {:.3g} the search may take; give plan.driving_angle_deg an angle (left out, the passes run "
+                       "along the longest edge), or simplify the boundary to fewer vertices",
+                       plan::kDrivingAnglesTried, methods, methods == 1 ? "" : "s", work, vertices, plan::kMaxAngleSearchWork)}};
+}
+
 /// A problem of the boundary is the key's that gave it: field.boundary_file for a file's.
 std::vector<core::KeyProblem> at_boundary_key(const Scenario& s, std::vector<core::KeyProblem> problems) {
   if (!s.field.boundary_file.empty())
@@ -138,6 +154,7 @@ std::vector<core::KeyProblem> check(const Scenario& s) {
   const plan::PlanInput in{s.field, s.tractor, s.implement, s.plan, s.accounting, s.clearance.margin_m};
   if (auto stochastic = check_stochastic(s, in); !stochastic.empty()) return key_problems(stochastic);
   if (auto geometry = plan::check_geometry(in); !geometry.empty()) return at_boundary_key(s, key_problems(geometry));
+  if (auto search = check_angle_search(s, in); !search.empty()) return search;
   auto problems = at_boundary_key(s, key_problems(plan::check_methods(in, *model)));
   // Several methods that cannot work the field (`best`): by key, each message once.
   if (problems.size() > 1) {

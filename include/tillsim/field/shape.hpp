@@ -17,8 +17,10 @@ namespace tillsim::field {
 using Polygon = std::vector<Eigen::Vector2d>;
 
 /// Limits checked before any work: a boundary's vertices, its extent (as field.length_m's) and its
-/// smallest area.
-inline constexpr std::size_t kMaxBoundaryVertices = 100000;
+/// smallest area. The polygon planner's work grows with the vertices (plan::estimated_plan_work):
+/// at 10 000 a run of every method takes some tens of seconds, and a GPS trace of a field that
+/// large is simplified without losing its shape.
+inline constexpr std::size_t kMaxBoundaryVertices = 10000;
 inline constexpr double kMaxBoundaryExtentM = 1e4;
 inline constexpr double kMinBoundaryAreaM2 = 1.0;
 /// A boundary whose vertices all lie within this of a rectangle's is that rectangle (a vertex on

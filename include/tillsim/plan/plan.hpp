@@ -116,8 +116,32 @@ void check_plan_extent(const PlanInput& in, const Plan& plan);
 /// The most operations one plan may hold; check_geometry refuses, before building, a field whose
 /// estimated_operations exceed it.
 inline constexpr std::size_t kMaxOperations = 250'000;
-/// An upper estimate of a plan's operations for any method: 2·⌈W/b⌉ + 16·⌈l/b⌉ + 16.
+/// An upper estimate of a plan's operations for any method: 2·⌈W/b⌉ + 16·⌈l/b⌉ + 16 on a rectangle;
+/// on a polygon of n vertices 3·⌈W/b⌉ + (4n + 16)·⌈l/b⌉ + 16 (every side's run, corner and reverse
+/// runs in every lap).
 [[nodiscard]] double estimated_operations(const PlanInput& in);
+
+/// How many vertex visits of cutting a line against a boundary (GEOS) take the time of planning
+/// one operation, measured on the polygon planner (docs/performance.md).
+inline constexpr double kVertexVisitsPerOperation = 25.0;
+/// The most work planning one method may take, in operations (estimated_plan_work); check_geometry
+/// refuses more before building.
+inline constexpr double kMaxPlanWork = 500'000.0;
+/// An upper estimate of the work of building one method's plan, in operations: the rectangle's
+/// are its operations; a polygon's add every line of passes cut against every vertex,
+/// ⌈W/b⌉·n / kVertexVisitsPerOperation.
+[[nodiscard]] double estimated_plan_work(const PlanInput& in);
+
+/// The most directions `plan.driving_angle_deg: best` tries: the 180 whole degrees, then at most
+/// 12 golden sections within 1° of the best (run/driving_angle.cpp).
+inline constexpr int kDrivingAnglesTried = 192;
+/// The most work that search may take, in operations (estimated_angle_search_work); the scenario's
+/// check refuses more before it starts.
+inline constexpr double kMaxAngleSearchWork = 1e7;
+/// An upper estimate of the search's work with `methods` candidate methods: at each angle tried,
+/// every candidate's plan built twice (the angle's check and its run), the field a polygon of its
+/// boundary's vertices as wide across as its bounding box's diagonal.
+[[nodiscard]] double estimated_angle_search_work(const PlanInput& in, std::size_t methods);
 
 /// Passes per land n = round(w/b), at least 1.
 [[nodiscard]] int passes_per_section(const PlanInput& in);

@@ -108,7 +108,7 @@ TEST(Boundary, EveryBadBoundaryIsALocatedError) {
        "s.yaml:2:54: field.boundary_m[2]: the boundary vertex 2 repeats vertex 1"},
       // No boundary at all is not the default rectangle (a fuzzer found `boundary_m:` loading as one).
       {"boundary_m: []",
-       "s.yaml:2:24: field.boundary_m: must be a list of 1 to 100000 points [x, y], finite numbers of at most 10000000 m in size (got 0 points)"},
+       "s.yaml:2:24: field.boundary_m: must be a list of 1 to 10000 points [x, y], finite numbers of at most 10000000 m in size (got 0 points)"},
       {"boundary_file: ",
        "s.yaml:2:24: field.boundary_file: must be a file's path, of at most 1000 bytes (got no value)"},
       {"boundary_m: [[0, 0], [50, 0]]",

@@ -1,7 +1,8 @@
 // The guards of a field given as a polygon, checked as the scenario is read (a scenario in, its
 // diagnostics out), so that they hold for any planner: a slit, notch or spike narrower than the
 // implement is a located error while fields of every ordinary shape load; a boundary's problem
-// names the boundary's key.
+// names the boundary's key; one vertex limit, and work limits that name the vertex count; the
+// driving-angle search bounded before it starts.
 #include <unistd.h>
 
 #include <algorithm>
@@ -173,6 +174,41 @@ TEST(PolygonGuard, AFilesBoundaryIsBlamedAtFieldBoundaryFile) {
   EXPECT_TRUE(holds(tiny[0], "s.yaml:2:24: field.boundary_file: the boundary is a 1 m × 1 m rectangle"));
 }
 #endif
+
+TEST(PolygonGuard, OneVertexLimitAndWorkLimitsThatNameTheVertexCount) {
+  // Beyond the one limit of boundary vertices, refused as read, naming the count.
+  EXPECT_TRUE(holds(only_diagnostic(boundary(circle(20000, 100))), "field.boundary_m: must be a list of 1 to 10000 points"));
+  EXPECT_TRUE(holds(only_diagnostic(boundary(circle(20000, 100))), "(got 20000 points)"));
+  // 9000 vertices and 10 laps of 7 m headlands in 0.7 m strips: 3·⌈200/0.7⌉ + (4·9000 + 16)·10 + 16
+  // = 361 034 operations; at most (250 000 − 3·286 − 160 − 16)/40 = 6224 vertices fit (hand).
+  EXPECT_EQ(only_diagnostic(boundary(circle(9000, 100))),
+            "s.yaml:2:24: field.boundary_m: has 9000 vertices: 10 laps of the headland (field.headland_m = 7 m in 0.7 m strips) "
+            "along every side give about 3.61e+05 operations per plan; a plan holds at most 250000: simplify the boundary to at "
+            "most 6224 vertices, or use a wider implement or a narrower headland");
+  // 5000 vertices round a circle 4 km across: ⌈4000/0.7⌉ = 5715 lines, each cut against every
+  // vertex: 3·5715 + 20 016·10 + 16 + 5715·5000/25 = 1.36e6 operations' work, and at most
+  // (500 000 − 217 321)·25/5715 = 1236 vertices (hand).
+  EXPECT_TRUE(holds(only_diagnostic(boundary(circle(5000, 2000))),
+                    "field.boundary_m: has 5000 vertices, and 5715 lines of passes (4000 m across in 0.7 m passes) are cut against "
+                    "all of them: planning the field is about 1.36e+06 operations' work per method, more than the 5e+05 a plan may "
+                    "take; simplify the boundary to at most 1236 vertices"));
+}
+
+TEST(PolygonGuard, TheDrivingAngleSearchIsBoundedBeforeItStarts) {
+  // A 200-vertex circle 200 m across (4 KB): at any angle at most its box's diagonal, 282.8 m, is
+  // across, ⌈282.8/0.7⌉ = 405 lines; 3·405 + (4·200 + 16)·10 + 16 + 405·200/25 = 12 631 operations'
+  // work a plan, 4 methods twice at 192 angles: 1.94e7 (hand), more than the 1e7 allowed.
+  EXPECT_EQ(testing::diagnostics(paper(boundary(circle(200, 100)), "peripheral: best, driving_angle_deg: best")),
+            (std::vector<std::string>{"s.yaml:5:26: plan.driving_angle_deg: is best, which plans the field at up to 192 angles, 4 "
+                                      "methods twice at each: about 1.94e+07 operations' work for this boundary of 200 vertices (its "
+                                      "planner cuts every line of passes against every vertex), more than the 1e+07 the search may "
+                                      "take; give plan.driving_angle_deg an angle (left out, the passes run along the longest edge), "
+                                      "or simplify the boundary to fewer vertices"}));
+  // scenarios/examples/l_shaped.yaml's L searched so (its 8 s search, docs/scenario-schema.md) loads.
+  EXPECT_NO_THROW((void)load_string(paper("boundary_m: [[0, 0], [100, 0], [100, 60], [40, 60], [40, 150], [0, 150]]",
+                                          "peripheral: best, driving_angle_deg: best"),
+                                    "s.yaml"));
+}
 
 }  // namespace
 }  // namespace tillsim::scenario
