@@ -63,7 +63,8 @@ tillsim_test(cli_test
   cli/rotary_run_test.cpp
   cli/run_rough_edges_test.cpp
   cli/tutorial_test.cpp
-  cli/plot_cli_test.cpp)
+  cli/plot_cli_test.cpp
+  cli/headland_cli_test.cpp)
 target_link_libraries(cli_test PRIVATE pugixml::pugixml)
 if(TILLSIM_WITH_PNG)
   target_compile_definitions(cli_test PRIVATE TILLSIM_TEST_PNG=1)

@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <thread>
 #include <vector>
 
 #include <fmt/format.h>
 
+#include "tillsim/core/diagnostic.hpp"
 #include "tillsim/core/parallel.hpp"
 #include "tillsim/plan/method.hpp"
 #include "tillsim/plan/plan.hpp"
@@ -44,7 +47,8 @@ Trial trial(const scenario::Scenario& base, const std::string& method, double he
   Trial t;
   if (!plan::check_geometry(run::plan_input(s)).empty()) return t;
   try {
-    World w(s, Options{.summary_only = false, .first_leaving_only = true});
+    // Whether it fits and its total: neither needs the area a polygon's strips cover.
+    World w(s, Options{.summary_only = false, .first_leaving_only = true, .totals_only = true});
     w.run();
     const MethodResult& m = w.result().result();
     t.admitted = true;
@@ -58,40 +62,96 @@ Trial trial(const scenario::Scenario& base, const std::string& method, double he
 
 }  // namespace
 
-HeadlandSearch find_min_headland(const scenario::Scenario& s, const std::optional<std::string>& method) {
-  HeadlandSearch out;
+HeadlandRange headland_range(const scenario::Scenario& s, std::size_t methods, std::optional<double> to_m) {
+  HeadlandRange out;
   // At a bund the implement is lifted with its front on the headland's inner edge, and the tractor's
-  // front is then that far ahead of it: no turn, whatever its type, needs less.
+  // front is then that far ahead of it: no turn, whatever its type, needs less. Nor can a plan have
+  // a headland narrower than its implement (plan::check_geometry).
   const auto r = vehicle::reach(s.tractor, s.implement);
-  const double bound = r.implement_front_m + r.front_m + s.clearance.margin_m;
-  out.bound_why = fmt::format("the tractor's front is {:.2f} m ahead of the implement's working section when it lifts at "
-                              "the headland's edge, plus clearance.margin_m = {:g} m",
-                              r.implement_front_m + r.front_m, s.clearance.margin_m);
-  const int lo = static_cast<int>(std::ceil(bound * 100 - 1e-9));
-  const double widest = (std::min(s.field.width_m, s.field.length_m) - s.implement.width_m) / 2;
-  const int hi = static_cast<int>(std::floor(widest * 100 + 1e-9));
+  const double reach = r.implement_front_m + r.front_m + s.clearance.margin_m, b = s.implement.width_m;
+  out.bound_why = b > reach ? fmt::format("a headland must be at least as wide as the implement (implement.width_m = {:g} m)", b)
+                            : fmt::format("the tractor's front is {:.2f} m ahead of the implement's working section when it lifts at "
+                                          "the headland's edge, plus clearance.margin_m = {:g} m",
+                                          r.implement_front_m + r.front_m, s.clearance.margin_m);
+  const int lo = static_cast<int>(std::ceil(std::max(reach, b) * 100 - 1e-9));
+  const double narrower = std::min(s.field.width_m, s.field.length_m), widest = (narrower - b) / 2;
+  const int hi = static_cast<int>(std::floor(std::min(widest, to_m.value_or(widest)) * 100 + 1e-9));
   out.from_m = lo / 100.0;
   out.to_m = hi / 100.0;
   out.widths = std::max(0, hi - lo + 1);
+  if (out.widths == 0 && to_m && *to_m < widest) {
+    out.problems.push_back({"", fmt::format("--to-m {:g} is below {:.2f} m, the narrowest headland searched ({})", *to_m, out.from_m,
+                                            out.bound_why)});
+    return out;
+  }
+  if (out.widths == 0) {
+    const std::string side = !s.field.boundary_file.empty()   ? "field.boundary_file"
+                             : !s.field.boundary_m.empty()    ? "field.boundary_m"
+                             : s.field.width_m <= s.field.length_m ? "field.width_m"
+                                                                   : "field.length_m";
+    const std::string fits = fmt::format("the field's narrower side, {:g} m, leaves headlands of at most ({:g} − {:g})/2 = {:.2f} m beside "
+                                         "the implement's pass",
+                                         narrower, narrower, b, std::max(0.0, widest));
+    if (b >= reach)
+      out.problems.push_back({"implement.width_m", fmt::format("is {:g} m, and a headland must be at least as wide as the implement: {}, "
+                                                               "so no headland fits",
+                                                               b, fits)});
+    else
+      out.problems.push_back({side, fmt::format("{}: narrower than the {:.2f} m every headland needs here ({}), so no headland fits", fits,
+                                                std::max(reach, b), out.bound_why)});
+    return out;
+  }
+  scenario::Scenario widest_s = s;
+  widest_s.field.headland_m = out.to_m;
+  const double trial = plan::estimated_plan_work(plan_input(widest_s)) * (field::is_polygon(s.field) ? kPolygonTrialWeight : 1.0) *
+                       (s.fleet.empty() ? 1.0 : kFleetTrialWeight);
+  out.work = static_cast<double>(out.widths) * static_cast<double>(methods) * trial;
+  return out;
+}
+
+HeadlandSearch find_min_headland(const scenario::Scenario& s, const std::optional<std::string>& method, bool all,
+                                 std::optional<double> to_m) {
   std::vector<std::string> names;
   if (method) names.push_back(*method);
   else
     for (const auto* m : plan::methods()) names.emplace_back(m->name());
+  HeadlandSearch out;
+  static_cast<HeadlandRange&>(out) = headland_range(s, names.size(), to_m);
+  out.all = all;
+  if (const auto& p = out.problems; !p.empty())
+    throw core::UsageError(p.front().key_path.empty() ? p.front().message : fmt::format("{}: {}", p.front().key_path, p.front().message));
+  if (out.work > kMaxHeadlandSearchWork)
+    throw core::UsageError(fmt::format(
+        "the search may simulate {} widths ({:.2f} to {:.2f} m) of {} method{}, a plan of up to {:.3g} operations' work at each: {:.3g} in "
+        "all, more than the {:.3g} a search may take; search one method (--method) or fewer widths (--to-m)",
+        out.widths, out.from_m, out.to_m, names.size(), names.size() == 1 ? "" : "s",
+        out.work / static_cast<double>(out.widths) / static_cast<double>(names.size()), out.work,
+        kMaxHeadlandSearchWork));
+  const int lo = static_cast<int>(std::lround(out.from_m * 100));
+  const auto width_m = [&](std::size_t i) { return (lo + static_cast<int>(i)) / 100.0; };
+  const auto widths = static_cast<std::size_t>(out.widths);
+  // Widths on every core, a batch at a time upward, each trial in its own slot: the answer is the
+  // first width that fits, whichever thread ran which.
+  const std::size_t batch = all ? widths : 2 * std::max(1u, std::thread::hardware_concurrency());
   for (const auto& name : names) {
-    // The widths on every core, each trial in its own slot: the answer does not depend on which
-    // thread ran which width.
-    std::vector<Trial> trials(static_cast<std::size_t>(out.widths));
-    core::for_each_index(trials.size(), 0, [&](std::size_t i) { trials[i] = trial(s, name, (lo + static_cast<int>(i)) / 100.0); });
+    std::vector<Trial> trials;
+    std::optional<std::size_t> first;
+    while (trials.size() < widths && (all || !first)) {
+      const std::size_t from = trials.size(), n = std::min(batch, widths - from);
+      trials.resize(from + n);
+      core::for_each_index(n, 0, [&](std::size_t i) { trials[from + i] = trial(s, name, width_m(from + i)); });
+      for (std::size_t i = from; i < from + n && !first; ++i)
+        if (trials[i].admitted && trials[i].fits) first = i;
+    }
     HeadlandAnswer a;
     a.method = name;
-    std::optional<std::size_t> first;
-    for (std::size_t i = 0; i < trials.size(); ++i) {
-      if (!trials[i].admitted) continue;
-      if (!first && trials[i].fits) first = i;
-      else if (first && !trials[i].fits) a.fails_again_at_m.push_back((lo + static_cast<int>(i)) / 100.0);
-    }
+    // The widths up to the answer (a batch may run a few past it, which depends on the cores).
+    a.simulated = static_cast<int>(all || !first ? trials.size() : *first + 1);
+    if (first && all)
+      for (std::size_t i = *first + 1; i < trials.size(); ++i)
+        if (trials[i].admitted && !trials[i].fits) a.fails_again_at_m.push_back(width_m(i));
     if (first) {
-      a.min_headland_m = (lo + static_cast<int>(*first)) / 100.0;
+      a.min_headland_m = width_m(*first);
       a.total_s_at_min = trials[*first].total_s;
       a.limiting_operation = *first > 0 ? trials[*first - 1].worst : out.bound_why;
     } else {
@@ -100,7 +160,7 @@ HeadlandSearch find_min_headland(const scenario::Scenario& s, const std::optiona
         if (trials[i].admitted) last = i;
       a.reason = !last ? fmt::format("the method cannot plan this field at any headland from {:.2f} to {:.2f} m", out.from_m, out.to_m)
                        : fmt::format("some operation leaves at every headland from {:.2f} to {:.2f} m; at {:.2f} m: {}", out.from_m,
-                                     out.to_m, (lo + static_cast<int>(*last)) / 100.0, trials[*last].worst);
+                                     out.to_m, width_m(*last), trials[*last].worst);
       if (last) a.limiting_operation = trials[*last].worst;
     }
     out.methods.push_back(std::move(a));

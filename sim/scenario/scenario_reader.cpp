@@ -304,7 +304,8 @@ std::vector<core::KeyProblem> derive_and_check(Scenario& s) {
 }
 
 /// The scenario a reader read, checked across keys, with the overrides applied.
-Scenario finish(const FileReader& reader, const std::string& file_name, const std::vector<Override>& overrides) {
+Scenario finish(const FileReader& reader, const std::string& file_name, const std::vector<Override>& overrides,
+               const Prepare& prepare = {}) {
   std::vector<core::Diagnostic> in_file = reader.diagnostics();
 
   // The file must stand on its own: its problems are the file's (exit 3), all of them at once, so
@@ -318,7 +319,20 @@ Scenario finish(const FileReader& reader, const std::string& file_name, const st
   };
   if (!s.field.boundary_file.empty() && !reader.reported("field.boundary_file")) file_problems(read_boundary(s, file_name));
   if (!s.time_model.stochastic.data.empty() && !reader.reported(kNoiseDataKey)) file_problems(read_noise_data(s, file_name));
+  // What the command sets itself, on the scenario as derived (a boundary's frame gives its sides).
+  const auto prepared = [&prepare](Scenario& x) {
+    Scenario derived = x;
+    if (!prepare || !derive(derived).empty()) return std::vector<core::KeyProblem>{};  // derive_and_check reports those
+    auto problems = prepare(derived);
+    x = std::move(derived);
+    return problems;
+  };
   if (in_file.empty() || reader.checkable()) {
+    if (const auto problems = prepared(s); !problems.empty()) {
+      file_problems(problems);
+      core::sort_by_position(in_file);
+      throw core::InputError(std::move(in_file));
+    }
     const auto& rotary_only = rotary_only_subjects();
     const auto rotary_key = [&](const std::string& path) {
       return std::any_of(rotary_only.begin(), rotary_only.end(), [&](const core::Subject& m) { return key_path(m) == path; });
@@ -354,7 +368,8 @@ Scenario finish(const FileReader& reader, const std::string& file_name, const st
   });
   reread([](std::string_view key) { return key == kNoiseDataKey; }, !s.time_model.stochastic.data.empty(),
          [&] { return read_noise_data(s, file_name); });
-  const auto problems = derive_and_check(s);
+  auto problems = prepared(s);
+  if (problems.empty()) problems = derive_and_check(s);
   if (problems.empty()) return s;
   std::vector<std::string> all_texts;
   for (const Override& o : overrides) all_texts.push_back("--set " + shown(o.text));
@@ -416,6 +431,12 @@ Scenario load_string(std::string_view yaml, const std::string& file_name, const 
 
 Scenario load_file(const std::string& path, const std::vector<Override>& overrides) {
   return load_string(core::read_input_file(path, kMaxYamlBytes), path, overrides);
+}
+
+Scenario load_file(const std::string& path, const std::vector<Override>& overrides, const Prepare& prepare) {
+  FileReader reader(path);
+  reader.read(core::read_input_file(path, kMaxYamlBytes));
+  return finish(reader, path, overrides, prepare);
 }
 
 Scenario load_document(const Node& root, const std::string& name, const std::vector<Override>& overrides) {

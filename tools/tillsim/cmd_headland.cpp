@@ -1,6 +1,7 @@
 // `tillsim headland`: the headland a scenario's machine needs, per method, by simulating the plans;
 // or, without a scenario, the smallest headland in which one turn fits, by bisection.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <fmt/format.h>
@@ -9,6 +10,7 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "tillsim/check/clearance.hpp"
+#include "tillsim/core/diagnostic.hpp"
 #include "tillsim/core/tidy.hpp"
 #include "tillsim/plan/method.hpp"
 #include "tillsim/run/driving_angle.hpp"
@@ -33,30 +35,45 @@ struct Options {
   std::string scenario_path;
   std::vector<std::string> sets;
   std::string method;
+  bool all = false;
+  std::optional<double> to_m;
 };
 
 /// The scenario form: every method's narrowest headland, by simulating the whole plan.
 int run_scenario(const Options& o) {
-  scenario::Scenario s = scenario::load_file(o.scenario_path, overrides(o.sets));
-  // `best` is found once, at the scenario's own headland, and every width is tried at that angle.
-  run::settle_driving_angle(s);
-  std::optional<std::string> method;
-  if (!o.method.empty()) {
-    if (!plan::find_method(o.method)) {
-      std::string names;
-      for (const auto* m : plan::methods()) names += (names.empty() ? "" : ", ") + std::string(m->name());
-      usage_error("headland", "--method", fmt::format("unknown method '{}' (one of {})", o.method, names));
-      return kUsageError;
-    }
-    method = o.method;
+  if (!o.method.empty() && !plan::find_method(o.method)) {
+    std::string names;
+    for (const auto* m : plan::methods()) names += (names.empty() ? "" : ", ") + std::string(m->name());
+    usage_error("headland", "--method", fmt::format("unknown method '{}' (one of {})", o.method, names));
+    return kUsageError;
   }
-  const auto found = run::find_min_headland(s, method);
-  json methods = json::object();
+  const std::optional<std::string> method = o.method.empty() ? std::nullopt : std::optional<std::string>(o.method);
+  const std::size_t methods = method ? 1 : plan::methods().size();
+  // The file's own headland is not read: the scenario is checked at the narrowest width searched,
+  // and one that no width can fit is refused at once, at the key to blame.
+  scenario::Scenario s = scenario::load_file(o.scenario_path, overrides(o.sets), [&](scenario::Scenario& x) {
+    const run::HeadlandRange range = run::headland_range(x, methods, o.to_m);
+    if (!range.problems.empty() && range.problems.front().key_path.empty())  // --to-m's own
+      throw core::UsageError(fmt::format("tillsim headland: {}", range.problems.front().message));
+    if (range.problems.empty()) x.field.headland_m = range.from_m;
+    return range.problems;
+  });
+  // `best` is found once, at that narrowest width, and every width is tried at that angle.
+  run::settle_driving_angle(s);
+  const auto found = [&] {
+    try {
+      return run::find_min_headland(s, method, o.all, o.to_m);
+    } catch (const core::UsageError& e) {  // a search too large to start
+      throw core::UsageError(fmt::format("tillsim headland: {}", e.what()));
+    }
+  }();
+  json methods_json = json::object();
   std::string text = fmt::format(
       "narrowest headland on a 1 cm grid at which no operation of the plan leaves the field{} ({} × {} m field; widths "
-      "{:.2f} to {:.2f} m simulated, {} per method):\n",
+      "{:.2f} to {:.2f} m, {} per method, {}; at most {:.3g} operations' work):\n",
       s.clearance.margin_m > 0 ? fmt::format(" or comes within {:g} m of a bund", s.clearance.margin_m) : "", s.field.width_m,
-      s.field.length_m, found.from_m, found.to_m, found.widths);
+      s.field.length_m, found.from_m, found.to_m, found.widths, found.all ? "every one simulated" : "simulated upward to the first that fits",
+      found.work);
   for (const auto& a : found.methods) {
     json m;
     m["min_headland_m"] = a.min_headland_m ? json(tidy(*a.min_headland_m)) : json(nullptr);
@@ -65,7 +82,7 @@ int run_scenario(const Options& o) {
       m["limiting_operation"] = a.limiting_operation;
       json again = json::array();
       for (double w : a.fails_again_at_m) again.push_back(tidy(w));
-      m["fails_again_at_m"] = again;
+      m["fails_again_at_m"] = found.all ? again : json(nullptr);  // null: the wider widths were not searched (--all)
       text += fmt::format("  {:<16} {:.2f} m  (total {:.2f} s there; 1 cm less: {}){}\n", a.method, *a.min_headland_m,
                           a.total_s_at_min, a.limiting_operation,
                           a.fails_again_at_m.empty() ? ""
@@ -75,13 +92,21 @@ int run_scenario(const Options& o) {
       m["reason"] = a.reason;
       text += fmt::format("  {:<16} none: {}\n", a.method, a.reason);
     }
-    methods[a.method] = m;
+    m["widths_simulated"] = a.simulated;
+    methods_json[a.method] = m;
   }
   text += fmt::format("below {:.2f} m no plan fits: {}\n", found.from_m, found.bound_why);
   text += "the plan's turns start where the implement lifts (its front on the headland's edge)\n";
   if (o.json) {
-    json j{{"methods", methods},
-           {"searched", {{"from_m", tidy(found.from_m)}, {"to_m", tidy(found.to_m)}, {"step_m", 0.01}, {"bound", found.bound_why}}}};
+    json j{{"methods", methods_json},
+           {"searched",
+            {{"from_m", tidy(found.from_m)},
+             {"to_m", tidy(found.to_m)},
+             {"step_m", 0.01},
+             {"bound", found.bound_why},
+             {"widths", found.widths},
+             {"all", found.all},
+             {"work_bound_operations", tidy(found.work)}}}};
     fmt::print("{}\n", j.dump(2));
   } else {
     fmt::print("{}", text);
@@ -149,6 +174,11 @@ Runner add_headland(CLI::App& app) {
   sub->add_option("scenario", o->scenario_path, "Scenario file (YAML): search every method's plan")->type_name("SCENARIO");
   add_set_option(sub, o->sets);
   sub->add_option("--method", o->method, "With a scenario: only this peripheral method");
+  sub->add_option("--to-m", o->to_m, "With a scenario: the widest headland to try, m (by default the widest the field admits)")
+      ->check(positive_finite(0, 10000));
+  sub->add_flag("--all", o->all,
+                "With a scenario: simulate every width up to the widest the field admits (fails_again_at_m), not only up to "
+                "the first that fits");
   std::vector<std::string> types{"all"};
   for (auto t : turn::kTurnTypes) types.emplace_back(turn::name(t));
   sub->add_option("--type", o->type, "Turn type, or all")->check(CLI::IsMember(types))->capture_default_str();

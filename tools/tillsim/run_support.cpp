@@ -22,9 +22,10 @@ namespace fs = std::filesystem;
 /// With `best` and no plan that fits: the headland each method would need, when the search is
 /// small enough to run here (it simulates every 1 cm of headland), else the command that finds it.
 std::string needed_headlands(const scenario::Scenario& s, const std::string& path) {
-  const double widths = (std::min(s.field.width_m, s.field.length_m) - s.implement.width_m) / 2 / 0.01;
-  constexpr double kBudget = 3e7;  // widths × operations per plan × methods: a few seconds
-  if (widths * plan::estimated_operations(run::plan_input(s)) * static_cast<double>(plan::methods().size()) > kBudget)
+  // The search's own bound on its work (widths × methods × each plan's): a few seconds here.
+  constexpr double kBudget = 3e7;
+  const auto range = run::headland_range(s, plan::methods().size());
+  if (!range.problems.empty() || range.work > kBudget)
     return fmt::format("  no method's plan fits; `tillsim headland {}` finds the headland each would need\n", path);
   std::string out = "  no method's plan fits; the headland each would need (tillsim headland):\n";
   for (const auto& a : run::find_min_headland(s, std::nullopt).methods)

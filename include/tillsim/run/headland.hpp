@@ -1,13 +1,15 @@
 #pragma once
 /// Which headland does my machine need? For each peripheral method, the narrowest headland (on a
 /// 1 cm grid) at which no operation of the whole plan leaves the field or its margin, found by
-/// simulating the plans at every width from a bound no plan can beat up to the widest the field
-/// admits, since leaving need not be monotone in the width.
+/// simulating the plans upward from a bound no plan can beat, to the first width that fits (or,
+/// asked for all, every width up to the widest the field admits, since leaving need not be
+/// monotone in the width: the wider widths at which something leaves again).
 
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "tillsim/core/diagnostic.hpp"
 #include "tillsim/scenario/scenario.hpp"
 
 namespace tillsim::run {
@@ -19,20 +21,52 @@ struct HeadlandAnswer {
   /// At 1 cm below the answer (or, with no answer, at the widest width), the operation that comes
   /// closest to a bund, and by how much it leaves.
   std::string limiting_operation;
-  std::vector<double> fails_again_at_m;  ///< wider widths than the answer at which something leaves again
+  /// Wider widths than the answer at which something leaves again (searched for with `all` only).
+  std::vector<double> fails_again_at_m;
   std::string reason;                    ///< when there is no answer
+  int simulated = 0;                     ///< widths simulated for this method
 };
 
-struct HeadlandSearch {
-  double from_m = 0.0;   ///< the bound: no plan fits a narrower headland
+/// The widths a search tries, known before it starts.
+struct HeadlandRange {
+  double from_m = 0.0;   ///< the bound: no plan fits a narrower headland (nor one narrower than the implement)
   std::string bound_why;
   double to_m = 0.0;     ///< the widest headland the field admits
-  int widths = 0;        ///< widths simulated per method
+  int widths = 0;        ///< widths on the 1 cm grid from from_m to to_m: the most simulated per method
+  /// An upper estimate of the whole search's work, in operations (plan::estimated_plan_work at the
+  /// widest width, each width of each method): the bound kMaxHeadlandSearchWork holds it to.
+  double work = 0.0;
+  /// Why no width can fit, by the key to blame (empty when some can): the implement wider than any
+  /// headland the field admits, or the machine's reach.
+  std::vector<core::KeyProblem> problems;
+};
+
+/// The most work a headland search may take, in operations (HeadlandRange::work): about a minute
+/// of one core (docs/performance.md).
+inline constexpr double kMaxHeadlandSearchWork = 2e8;
+/// What one operation costs a width's trial, in operations of one machine's plan of a rectangle
+/// (measured in CPU time, docs/performance.md): a field of another shape's plan is cut out of its
+/// polygon with GEOS, paths included, and its clearance sampled (scenarios/examples/l_shaped.yaml:
+/// 40 ms a width for about 1200 operations, against the paper field's 0.2 ms for 736); a fleet's
+/// is shared out and its machines' separation measured along their paths
+/// (scenarios/examples/fleet.yaml: 36 ms for 1438).
+inline constexpr double kPolygonTrialWeight = 100.0;
+inline constexpr double kFleetTrialWeight = 10.0;
+
+/// The range of a search of `methods` methods, before any is simulated: up to `to_m` when given
+/// (a narrower range than the field admits).
+[[nodiscard]] HeadlandRange headland_range(const scenario::Scenario& s, std::size_t methods, std::optional<double> to_m = std::nullopt);
+
+struct HeadlandSearch : HeadlandRange {
+  bool all = false;  ///< every width was simulated (fails_again_at_m is known)
   std::vector<HeadlandAnswer> methods;
 };
 
-/// Searches every registered method (or `method`). The scenario's own headland is ignored;
-/// clearance is measured whatever its mode (clearance.margin_m and step_m as given).
-[[nodiscard]] HeadlandSearch find_min_headland(const scenario::Scenario& s, const std::optional<std::string>& method);
+/// Searches every registered method (or `method`): upward to the first width that fits, or, with
+/// `all`, every width (up to `to_m` when given). The scenario's own headland is ignored; clearance is measured whatever its
+/// mode (clearance.margin_m and step_m as given). Refuses (core::UsageError) a range with no width
+/// or one whose work exceeds kMaxHeadlandSearchWork, before simulating any.
+[[nodiscard]] HeadlandSearch find_min_headland(const scenario::Scenario& s, const std::optional<std::string>& method, bool all = false,
+                                               std::optional<double> to_m = std::nullopt);
 
 }  // namespace tillsim::run

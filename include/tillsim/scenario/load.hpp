@@ -4,6 +4,7 @@
 /// scenarios and sweeps walk it. Every problem of a file is reported at once, each as
 /// FILE:LINE:COL: message naming the key.
 
+#include <functional>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -35,6 +36,14 @@ struct Override {
 /// for a bad override, one line naming it:
 ///   --set field.widht_m=3: unknown key 'widht_m' (did you mean 'width_m'?)
 [[nodiscard]] Scenario load_file(const std::string& path, const std::vector<Override>& overrides = {});
+/// What a command sets in a scenario itself instead of reading it from the file: called on the
+/// scenario as read and derived (when it derives), before the checks across keys, and again after
+/// the overrides; the problems it returns, by key, are the file's (exit 3), or the overrides'
+/// (exit 2) once they applied. `tillsim headland` sets the headland so (it chooses the headland:
+/// the file's field.headland_m is not read).
+using Prepare = std::function<std::vector<core::KeyProblem>(Scenario&)>;
+/// load_file, with what the command sets itself.
+[[nodiscard]] Scenario load_file(const std::string& path, const std::vector<Override>& overrides, const Prepare& prepare);
 /// The same from text; `file_name` is used in diagnostics.
 [[nodiscard]] Scenario load_string(std::string_view yaml, const std::string& file_name,
                                    const std::vector<Override>& overrides = {});

@@ -119,5 +119,59 @@ TEST(HeadlandSearch, RandomMachinesFitAtTheAnswerAndNotACentimetreBelowIt) {
   EXPECT_GT(answered, 0);
 }
 
+TEST(HeadlandSearch, UpwardToTheFirstWidthThatFitsGivesTheAnswerOfEveryWidthSimulated) {
+  // The same answer as simulating every width (the search as it was), from fewer widths: those
+  // up to the answer, (answer − bound)/1 cm + 1 of them.
+  auto s = small_field("semi_continuous");
+  const auto upward = run::find_min_headland(s, std::string("semi_continuous"));
+  const auto every = run::find_min_headland(s, std::string("semi_continuous"), true);
+  const auto& a = upward.methods[0];
+  const auto& b = every.methods[0];
+  ASSERT_TRUE(a.min_headland_m && b.min_headland_m);
+  EXPECT_EQ(*a.min_headland_m, *b.min_headland_m);
+  EXPECT_EQ(a.total_s_at_min, b.total_s_at_min);
+  EXPECT_EQ(a.limiting_operation, b.limiting_operation);
+  EXPECT_EQ(a.simulated, static_cast<int>(std::lround((*a.min_headland_m - upward.from_m) * 100)) + 1);
+  EXPECT_LT(a.simulated, upward.widths);
+  EXPECT_EQ(b.simulated, every.widths);
+  EXPECT_FALSE(upward.all);
+  EXPECT_TRUE(every.all);
+}
+
+TEST(HeadlandSearch, NoWidthNarrowerThanTheImplementIsTriedAndAFieldNoneFitsIsRefusedAtOnce) {
+  // A 5 m implement: the bound is its width, not the machine's 3.17 m reach (hand).
+  auto s = small_field("semi_continuous");
+  s.implement.width_m = 5.0;
+  const auto range = run::headland_range(s, 1);
+  EXPECT_NEAR(range.from_m, 5.0, 1e-12);
+  EXPECT_NEAR(range.to_m, (30 - 5.0) / 2, 1e-12);
+  EXPECT_TRUE(range.problems.empty());
+  // A 20 m implement on the 30 m wide field: headlands of at most (30 − 20)/2 = 5 m, narrower than
+  // the implement: nothing is simulated, the implement is to blame.
+  s.implement.width_m = 20.0;
+  const auto none = run::headland_range(s, 1);
+  EXPECT_EQ(none.widths, 0);
+  ASSERT_EQ(none.problems.size(), 1u);
+  EXPECT_EQ(none.problems[0].key_path, "implement.width_m");
+  EXPECT_NE(none.problems[0].message.find("at most (30 − 20)/2 = 5.00 m"), std::string::npos) << none.problems[0].message;
+  EXPECT_THROW((void)run::find_min_headland(s, std::string("semi_continuous")), core::UsageError);
+}
+
+TEST(HeadlandSearch, ItsWorkIsBoundedBeforeAnyWidthIsSimulated) {
+  // A 2 km square field with the 0.7 m plow: (2000 − 0.7)/2 − 3.17 m in 1 cm is 99 649 widths, each
+  // plan up to 2·⌈2000/0.7⌉ + 16·⌈999.65/0.7⌉ + 16 = 28 596 operations (hand): 2.8e9 for one method.
+  scenario::Scenario s;
+  s.field = field::rectangle(2000, 2000, 7);
+  const auto range = run::headland_range(s, 1);
+  EXPECT_EQ(range.widths, 99649);
+  EXPECT_NEAR(range.work, 99649.0 * 28596, 1.0);
+  try {
+    (void)run::find_min_headland(s, std::string("semi_continuous"));
+    FAIL() << "searched";
+  } catch (const core::UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("the search may simulate 99649 widths"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace tillsim
