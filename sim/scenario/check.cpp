@@ -102,15 +102,15 @@ std::vector<core::KeyProblem> check_angle_search(const Scenario& s, const plan::
                        plan::kDrivingAnglesTried, methods, methods == 1 ? "" : "s", work, vertices, plan::kMaxAngleSearchWork)}};
 }
 
-/// A problem of the boundary is the key's that gave it: field.boundary_file for a file's.
-std::vector<core::KeyProblem> at_boundary_key(const Scenario& s, std::vector<core::KeyProblem> problems) {
-  if (!s.field.boundary_file.empty())
-    for (auto& p : problems)
-      if (p.key_path == "field.boundary_m") p.key_path = "field.boundary_file";
-  return problems;
-}
-
 }  // namespace
+
+std::vector<core::KeyProblem> key_problems(const Scenario& s, const std::vector<core::Problem>& problems) {
+  auto out = key_problems(problems);
+  if (!s.field.boundary_file.empty())
+    for (auto& p : out)
+      if (p.key_path == "field.boundary_m") p.key_path = "field.boundary_file";
+  return out;
+}
 
 Scenario machine_scenario(const Scenario& s, std::size_t entry, std::vector<core::KeyProblem>* problems) {
   Scenario m = s;
@@ -153,9 +153,9 @@ std::vector<core::KeyProblem> check(const Scenario& s) {
   if (auto fleet = check_fleet(s); !fleet.empty()) return fleet;
   const plan::PlanInput in{s.field, s.tractor, s.implement, s.plan, s.accounting, s.clearance.margin_m};
   if (auto stochastic = check_stochastic(s, in); !stochastic.empty()) return key_problems(stochastic);
-  if (auto geometry = plan::check_geometry(in); !geometry.empty()) return at_boundary_key(s, key_problems(geometry));
+  if (auto geometry = plan::check_geometry(in); !geometry.empty()) return key_problems(s, geometry);
   if (auto search = check_angle_search(s, in); !search.empty()) return search;
-  auto problems = at_boundary_key(s, key_problems(plan::check_methods(in, *model)));
+  auto problems = key_problems(s, plan::check_methods(in, *model));
   // Several methods that cannot work the field (`best`): by key, each message once.
   if (problems.size() > 1) {
     std::stable_sort(problems.begin(), problems.end(), [](const auto& a, const auto& b) { return a.key_path < b.key_path; });

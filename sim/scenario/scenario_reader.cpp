@@ -321,8 +321,9 @@ Scenario finish(const FileReader& reader, const std::string& file_name, const st
   if (!s.time_model.stochastic.data.empty() && !reader.reported(kNoiseDataKey)) file_problems(read_noise_data(s, file_name));
   // What the command sets itself, on the scenario as derived (a boundary's frame gives its sides).
   const auto prepared = [&prepare](Scenario& x) {
+    if (!prepare) return std::vector<core::KeyProblem>{};
     Scenario derived = x;
-    if (!prepare || !derive(derived).empty()) return std::vector<core::KeyProblem>{};  // derive_and_check reports those
+    if (!derive(derived).empty()) return std::vector<core::KeyProblem>{};  // derive_and_check reports those
     auto problems = prepare(derived);
     x = std::move(derived);
     return problems;

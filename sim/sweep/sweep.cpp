@@ -87,7 +87,7 @@ std::string problem_text(const std::vector<core::KeyProblem>& problems) {
 
 std::string simulate_point(const scenario::Scenario& s, bool replicate, run::RunResult& out) {
   const plan::PlanInput in{s.field, s.tractor, s.implement, s.plan, s.accounting, s.clearance.margin_m};
-  if (const auto problems = plan::check_geometry(in); !problems.empty()) return problem_text(scenario::key_problems(problems));
+  if (const auto problems = plan::check_geometry(in); !problems.empty()) return problem_text(scenario::key_problems(s, problems));
   try {
     // The points run in parallel already: a point's replications run on its own thread.
     out = run::simulate(s, {.summary_only = true, .replicate = replicate, .jobs = 1});

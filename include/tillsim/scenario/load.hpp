@@ -95,6 +95,9 @@ struct Machine {
 [[nodiscard]] std::string key_path(const core::Subject& subject);
 /// Problems by member as problems by key path.
 [[nodiscard]] std::vector<core::KeyProblem> key_problems(const std::vector<core::Problem>& problems);
+/// The same for `s`: a problem of the boundary is the key's that gave it (field.boundary_file for
+/// a file's boundary, which has no field.boundary_m in the file).
+[[nodiscard]] std::vector<core::KeyProblem> key_problems(const Scenario& s, const std::vector<core::Problem>& problems);
 /// The SI key paths of the members `s` gave, sorted.
 [[nodiscard]] std::vector<std::string> given_paths(const Scenario& s);
 
