@@ -144,7 +144,31 @@ std::vector<core::KeyProblem> check_fleet_methods(const Scenario& s, const plan:
   return by_entry(s, found);
 }
 
+/// `plan.driving_angle_deg: best`: the search plans the field at every angle it tries, a bound on
+/// which is checked before it starts.
+std::vector<core::KeyProblem> check_angle_search(const Scenario& s, const plan::PlanInput& in) {
+  if (!s.plan.driving_angle_best) return {};
+  const std::size_t methods = s.plan.peripheral == plan::kBest ? plan::methods().size() : 1;
+  const double work = plan::estimated_angle_search_work(in, methods);
+  if (work <= plan::kMaxAngleSearchWork) return {};
+  const std::size_t vertices = s.field.boundary_m.size();
+  return {{"plan.driving_angle_deg",
+           fmt::format("is best, which plans the field at up to {} angles, {} method{} twice at each: about {:.3g} operations' work "
+                       "for this boundary of {} vertices (its planner cuts every line of passes against every vertex), more "
+                       "than the {:.3g} the search may take; give plan.driving_angle_deg an angle (left out, the passes run "
+                       "along the longest edge), or simplify the boundary to fewer vertices",
+                       plan::kDrivingAnglesTried, methods, methods == 1 ? "" : "s", work, vertices, plan::kMaxAngleSearchWork)}};
+}
+
 }  // namespace
+
+std::vector<core::KeyProblem> key_problems(const Scenario& s, const std::vector<core::Problem>& problems) {
+  auto out = key_problems(problems);
+  if (!s.field.boundary_file.empty())
+    for (auto& p : out)
+      if (p.key_path == "field.boundary_m") p.key_path = "field.boundary_file";
+  return out;
+}
 
 Scenario machine_scenario(const Scenario& s, std::size_t entry, std::vector<core::KeyProblem>* problems) {
   Scenario m = s;
@@ -189,10 +213,11 @@ std::vector<core::KeyProblem> check(const Scenario& s) {
   if (auto stochastic = check_stochastic(s, in); !stochastic.empty()) return key_problems(stochastic);
   // A fleet is run as its machines are, each with its own tractor, implement and time model.
   auto problems = s.fleet.empty() ? std::vector<core::KeyProblem>{} : check_fleet_methods(s, in);
-  if (s.fleet.empty()) {
-    if (auto geometry = plan::check_geometry(in); !geometry.empty()) return key_problems(geometry);
-    problems = key_problems(plan::check_methods(in, *model));
-  }
+  if (s.fleet.empty())
+    if (auto geometry = plan::check_geometry(in); !geometry.empty()) return key_problems(s, geometry);
+  if (problems.empty())
+    if (auto search = check_angle_search(s, in); !search.empty()) return search;
+  if (s.fleet.empty()) problems = key_problems(s, plan::check_methods(in, *model));
   // Several methods that cannot work the field (`best`): by key, each message once.
   if (problems.size() > 1) {
     std::stable_sort(problems.begin(), problems.end(), [](const auto& a, const auto& b) { return a.key_path < b.key_path; });
