@@ -40,7 +40,7 @@ endfunction()
 find_package(Threads REQUIRED)
 include(GNUInstallDirs)
 
-tillsim_module(core SOURCES core/csv.cpp core/hash.cpp core/diagnostic.cpp core/io.cpp core/memory.cpp core/tidy.cpp
+tillsim_module(core SOURCES core/csv.cpp core/hash.cpp core/diagnostic.cpp core/io.cpp core/memory.cpp core/output_path.cpp core/tidy.cpp
                             core/utf8.cpp core/version.cpp
                PUBLIC_THIRD_PARTY Eigen3::Eigen Threads::Threads THIRD_PARTY fmt::fmt)
 tillsim_module(des SOURCES des/simulation.cpp)

@@ -549,4 +549,69 @@ TEST(CliRotary, GridAndDrawing) {
   EXPECT_NE(d.find("uncut ridge, R = 0.952 cm²"), std::string::npos);
 }
 
+// ---- output paths: one rule for every option that names an output ----
+
+/// `tillsim args` run in `dir` (so that a file named "-" would land there).
+Result tillsim_in(const fs::path& dir, const std::string& args) {
+  const fs::path err = scratch() / "stderr_in.txt";
+  Result r = shell("cd " + dir.string() + " && " + std::string(TILLSIM_EXE) + " " + args + " 2>" + err.string());
+  r.err = slurp(err);
+  return r;
+}
+
+TEST(CliOutputs, AnEmptyPathDashOrAWrongExtensionIsAUsageErrorBeforeAnyWork) {
+  const fs::path dir = scratch() / "outputs_rule";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "a_dir.html");
+  const std::string s = scenario_path("paper/default.yaml");
+  const std::string sweep = std::string(TILLSIM_SOURCE_DIR) + "/scenarios/sweeps/ratio-methods.yaml";
+  std::ofstream(dir / "t.csv") << "x,y\n1,2\n2,3\n";
+  struct Case {
+    std::string args, message;
+  };
+  // Each message as the rule words it (core::output_path_problem), after CLI11's "--option: ".
+  const std::vector<Case> cases{
+      {"run " + s + " --out ''", "--out: must name a directory, not an empty path (got '')"},
+      {"run " + s + " --svg ''", "--svg: must name a file, not an empty path (got '')"},
+      {"run " + s + " --summary-json ''", "--summary-json: must name a file, not an empty path (got '')"},
+      {"run " + s + " --svg -", "--svg: must name a file: '-' (standard output) is not one here (got '-')"},
+      {"run " + s + " --svg map.png", "--svg: a field map is .svg, not .png (got 'map.png')"},
+      {"run " + s + " --summary-json summary.txt", "--summary-json: a summary is .json, not .txt (got 'summary.txt')"},
+      {"run " + s + " --out t.csv", "--out: must name a directory, and this is a file (got 't.csv')"},
+      {"report " + s + " --out ''", "--out: must name a file, not an empty path (got '')"},
+      {"report " + s + " --out -", "--out: must name a file: '-' (standard output) is not one here (got '-')"},
+      {"report " + s + " --out x.pdf", "--out: a report is .html, not .pdf (got 'x.pdf')"},
+      {"report " + s + " --out report", "--out: a report is .html: the path has no extension (got 'report')"},
+      {"report " + s + " --out a_dir.html", "--out: must name a file, and this is a directory (got 'a_dir.html')"},
+      {"plot t.csv --x x --y y --out ''", "--out: must name a file, not an empty path (got '')"},
+      {"plot t.csv --x x --y y --out -", "--out: must name a file: '-' (standard output) is not one here (got '-')"},
+      {"figures --out ''", "--out: must name a directory, not an empty path (got '')"},
+      {"figures --out -", "--out: must name a directory: '-' (standard output) is not one here (got '-')"},
+      {"sweep " + sweep + " --out ''", "--out: must name a file, not an empty path (got '')"},
+      {"sweep " + sweep + " --out ratio.txt", "--out: a sweep's result is .csv, not .txt (got 'ratio.txt')"},
+      {"merge t.csv --out -", "--out: must name a file: '-' (standard output) is not one here (got '-')"},
+      {"table1 --csv ''", "--csv: must name a file, not an empty path (got '')"},
+      {"table1 --csv table1.json", "--csv: a table is .csv, not .json (got 'table1.json')"},
+      {"calibrate --svg ''", "--svg: must name a file, not an empty path (got '')"},
+      {"calibrate --svg fit.png", "--svg: a chart is .svg, not .png (got 'fit.png')"},
+      {"rotary --grid ''", "--grid: must name a file, not an empty path (got '')"},
+      {"rotary --svg -", "--svg: must name a file: '-' (standard output) is not one here (got '-')"},
+  };
+  for (const auto& c : cases) {
+    const auto r = tillsim_in(dir, c.args);
+    EXPECT_EQ(r.rc, 2) << c.args;
+    EXPECT_EQ(r.err, "tillsim: " + c.message + "\n") << c.args;
+    EXPECT_EQ(r.out, "") << c.args;  // nothing run: run and report print their summary after the simulation
+  }
+  // Nothing was written: the folder holds what it held.
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"a_dir.html", "t.csv"}));
+  // '-' stays standard output where it is one.
+  const auto json = tillsim_in(dir, "run " + s + " --set plan.peripheral=mixed --summary-json -");
+  EXPECT_EQ(json.rc, 0) << json.err;
+  EXPECT_EQ(json.out.rfind("{", 0), 0u);
+}
+
 }  // namespace

@@ -48,7 +48,10 @@ int run(int argc, char** argv, int rank, int size) {
   bool resume = false, quiet = false;
   CLI::App* sub = app.add_subcommand("sweep", "Run every point of a sweep file, shared out over the ranks");
   sub->add_option("sweep", sweep_path, "Sweep file (YAML)")->required()->type_name("SWEEP");
-  sub->add_option("--out", out, "Result CSV, written by rank 0 (a shard writes OUT's .part-K-of-N file)")->required()->type_name("PATH");
+  sub->add_option("--out", out, "Result CSV, written by rank 0 (a shard writes OUT's .part-K-of-N file)")
+      ->required()
+      ->check(CLI::Validator([](std::string& p) { return core::output_path_problem(p, sweep::kResultFile); }, "*.csv"))
+      ->type_name("PATH");
   sub->add_option("-j,--jobs", jobs, "Worker threads per rank (default 1)")->check(CLI::Range(1u, core::kMaxJobs));
   sub->add_option("--shard", shard_text, "Run only the points p with p % N == K")->type_name("K/N");
   sub->add_flag("--resume", resume, "Continue an interrupted run from its .partial file");

@@ -39,15 +39,21 @@ void require_png(std::string_view what) {
   if (!report::png_supported()) throw core::UsageError(fmt::format("{}: this tillsim was built without librsvg; write .svg", what));
 }
 
-void check_chart_path(std::string_view option, const std::string& path) {
-  if (path.ends_with(".svg")) return;
-  if (!path.ends_with(".png")) {
-    const auto dot = path.find_last_of("./");
-    if (dot == std::string::npos || path[dot] != '.')
-      throw core::UsageError(fmt::format("{} {}: a chart is .svg or .png: the path has no extension", option, path));
-    throw core::UsageError(fmt::format("{} {}: a chart is .svg or .png, not {}", option, path, path.substr(dot)));
-  }
-  require_png(fmt::format("{} {}", option, path));
+CLI::Validator output_path(core::OutputKind kind) {
+  std::string desc = kind.extensions.empty() ? "DIR" : "";
+  for (const auto e : kind.extensions) desc += (desc.empty() ? "*" : "|*") + std::string(e);
+  return CLI::Validator([kind = std::move(kind)](std::string& path) { return core::output_path_problem(path, kind); }, desc);
+}
+
+CLI::Validator chart_path() {
+  return CLI::Validator(
+      [](std::string& path) {
+        std::string why = core::output_path_problem(path, {"a chart", {".svg", ".png"}});
+        if (why.empty() && path.ends_with(".png") && !report::png_supported())
+          why = fmt::format("this tillsim was built without librsvg; write .svg (got '{}')", path);
+        return why;
+      },
+      "FILE.svg|FILE.png");
 }
 
 std::string chart_file(const std::string& path, const std::string& svg, int png_width_px) {

@@ -7,6 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "tillsim/core/output_path.hpp"
+
 namespace tillsim::scenario {
 struct Override;
 }
@@ -45,11 +47,14 @@ inline constexpr int kChartWidthPx = 1080;
 /// A usage error naming `what` in a build without librsvg (no PNG).
 void require_png(std::string_view what);
 
-/// Refuses (a usage error naming `option`) a chart path that ends neither in .svg nor in .png, or
-/// in .png when this build has no librsvg; checked before any work is done.
-void check_chart_path(std::string_view option, const std::string& path);
+/// The check of every option that names an output (core::output_path_problem): a usage error when
+/// the command line is parsed, so before any work.
+[[nodiscard]] CLI::Validator output_path(core::OutputKind kind);
 
-/// The file of a chart checked by check_chart_path: the SVG itself, or rendered `png_width_px` wide.
+/// A chart's path: .svg, or .png unless this build has no librsvg (then that is refused too).
+[[nodiscard]] CLI::Validator chart_path();
+
+/// The file of a chart checked by chart_path: the SVG itself, or rendered `png_width_px` wide.
 [[nodiscard]] std::string chart_file(const std::string& path, const std::string& svg, int png_width_px);
 
 /// --width PX: a PNG chart's width (10…20000 px; the height in proportion).

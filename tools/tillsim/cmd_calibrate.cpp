@@ -250,6 +250,7 @@ Runner add_calibrate(CLI::App& app) {
       ->check(positive_finite(0, 100))
       ->capture_default_str();
   sub->add_option("--svg", o->svg_path, "Also draw measured points, paper lines and the kinematic fit to PATH")
+      ->check(output_path({"a chart", {".svg"}}))
       ->type_name("PATH");
   sub->add_flag("--json", o->json, "Print one JSON object");
   return [o] { return run(*o); };

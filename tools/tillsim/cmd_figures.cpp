@@ -41,7 +41,7 @@ int run(const FiguresOptions& o) {
 Runner add_figures(CLI::App& app) {
   auto o = std::make_shared<FiguresOptions>();
   CLI::App* sub = app.add_subcommand("figures", "The paper's Figs. 6, 16, 17, 18 and 19: formula lines and simulated points");
-  sub->add_option("--out", o->out, "Folder for fig06.svg, fig16.svg, fig17.svg, fig18.svg and fig19.svg")->required()->type_name("DIR");
+  sub->add_option("--out", o->out, "Folder for fig06.svg, fig16.svg, fig17.svg, fig18.svg and fig19.svg")->required()->check(output_path({"", {}}))->type_name("DIR");
   sub->add_flag("--png", o->png, "Each figure as PNG too (fig06.png, …)");
   add_chart_width_option(sub, o->width_px);
   return [o] { return run(*o); };

@@ -35,7 +35,6 @@ int run(const PlotOptions& o) {
     spec.where.emplace_back(w.substr(0, eq), w.substr(eq + 1));
   }
   if (spec.y.empty()) throw core::UsageError("--y: name at least one column");
-  check_chart_path("--out", o.out);
   if (o.heatmap && (o.z.empty() || spec.y.size() != 1 || !o.by.empty()))
     throw core::UsageError("--heatmap: give one --y column and the --z column its cells are coloured by (no --by)");
   if (!o.heatmap && !o.z.empty()) throw core::UsageError("--z: colours the cells of a --heatmap");
@@ -64,7 +63,7 @@ Runner add_plot(CLI::App& app) {
   sub->add_flag("--heatmap", o->heatmap, "A grid over --x and --y coloured by --z (a two-axis sweep)");
   sub->add_option("--z", o->z, "The column that colours a --heatmap's cells")->type_name("COL");
   sub->add_option("--title", o->title, "The chart's title (default: the file and the columns)")->type_name("TEXT");
-  sub->add_option("--out", o->out, "The chart: SVG, or PNG for a path ending in .png")->required()->type_name("FILE.svg|FILE.png");
+  sub->add_option("--out", o->out, "The chart: SVG, or PNG for a path ending in .png")->required()->check(chart_path())->type_name("FILE.svg|FILE.png");
   add_chart_width_option(sub, o->width_px);
   return [o] { return run(*o); };
 }

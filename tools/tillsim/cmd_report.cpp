@@ -43,7 +43,7 @@ Runner add_report(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("report", "Simulate a scenario and write one self-contained HTML report");
   sub->add_option("scenario", o->scenario_path, "Scenario file (YAML)")->required()->type_name("SCENARIO");
   add_set_option(sub, o->sets);
-  sub->add_option("--out", o->out_path, "The HTML file to write")->required()->type_name("FILE.html");
+  sub->add_option("--out", o->out_path, "The HTML file to write")->required()->check(output_path({"a report", {".html"}}))->type_name("FILE.html");
   sub->add_option("-j,--jobs", o->jobs, "Threads for the driving-angle search and the replications (default: every core); the page does not depend on it")
       ->type_name("N")
       ->check(CLI::Range(1u, core::kMaxJobs));

@@ -253,8 +253,12 @@ Runner add_rotary(CLI::App& app) {
   sub->add_option("--min-pitch-m", o->limits.min_pitch_m, "Pitch window, lower end, m")->check(non_negative_finite(2))->capture_default_str();
   sub->add_option("--max-pitch-m", o->limits.max_pitch_m, "Pitch window, upper end, m")->check(positive_finite(0, 2))->capture_default_str();
   sub->add_flag("--json", o->json, "Print one JSON object");
-  sub->add_option("--grid", o->grid_path, "Write the book's §2.3 parameter grid (r × p × y × v) as CSV")->type_name("PATH");
-  sub->add_option("--svg", o->svg_path, "Draw two successive blade paths, the bite and the uncut ridge, to scale")->type_name("PATH");
+  sub->add_option("--grid", o->grid_path, "Write the book's §2.3 parameter grid (r × p × y × v) as CSV")
+      ->check(output_path({"a grid", {".csv"}}))
+      ->type_name("PATH");
+  sub->add_option("--svg", o->svg_path, "Draw two successive blade paths, the bite and the uncut ridge, to scale")
+      ->check(output_path({"a drawing", {".svg"}}))
+      ->type_name("PATH");
   return [o] { return run(*o); };
 }
 

@@ -111,10 +111,14 @@ Runner add_run(CLI::App& app) {
   sub->add_option("scenario", o->scenario_path, "Scenario file (YAML)")->required()->type_name("SCENARIO");
   add_set_option(sub, o->sets);
   sub->add_option("--out", o->out_dir, "Write events.csv, summary.json, path.svg and path.geojson into DIR (created if missing)")
+      ->check(output_path({"", {}}))
       ->type_name("DIR");
   sub->add_option("--summary-json", o->summary_json, "Write summary.json to PATH; '-' for standard output only")
+      ->check(output_path({"a summary", {".json"}, true}))
       ->type_name("PATH");
-  sub->add_option("--svg", o->svg_path, "Draw the field map of the chosen method to PATH (SVG)")->type_name("PATH");
+  sub->add_option("--svg", o->svg_path, "Draw the field map of the chosen method to PATH (SVG)")
+      ->check(output_path({"a field map", {".svg"}}))
+      ->type_name("PATH");
   sub->add_option("-j,--jobs", o->jobs, "Threads for the driving-angle search and the replications (default: every core); the outputs do not depend on it")
       ->type_name("N")
       ->check(CLI::Range(1u, core::kMaxJobs));

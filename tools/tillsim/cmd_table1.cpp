@@ -235,7 +235,9 @@ Runner add_table1(CLI::App& app) {
          "Formula variant shown against the printed values")
       ->check(CLI::IsMember({"published", "exact", "repaired"}))
       ->default_str("published");
-  sub->add_option("--csv", o->csv_path, "Also write one CSV row per cell to PATH")->type_name("PATH");
+  sub->add_option("--csv", o->csv_path, "Also write one CSV row per cell to PATH")
+      ->check(output_path({"a table", {".csv"}}))
+      ->type_name("PATH");
   sub->add_option("--printed", o->printed_path, "Use this transcription of the printed table instead of the built-in one")
       ->type_name("FILE");
   return [o] { return run(*o); };

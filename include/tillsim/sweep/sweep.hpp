@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tillsim/core/diagnostic.hpp"
+#include "tillsim/core/output_path.hpp"
 #include "tillsim/scenario/sweep_def.hpp"
 
 namespace tillsim::sweep {
@@ -31,6 +32,8 @@ struct Shard {
 
 /// "K/N" with 0 ≤ K < N ≤ kMaxShards (part_files.hpp: merge reads no more parts than that).
 [[nodiscard]] std::optional<Shard> parse_shard(std::string_view text);
+/// What a sweep's --out names (tillsim and tillsim-mpi check it alike): a CSV file.
+inline const core::OutputKind kResultFile{"a sweep's result", {".csv"}};
 /// OUT, or for shard K/N of OUT = "dir/name.csv" the part "dir/name.part-K-of-N.csv".
 [[nodiscard]] std::filesystem::path part_path(const std::filesystem::path& out, const Shard& shard);
 
