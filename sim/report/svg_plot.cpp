@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <tuple>
 
 #include <fmt/format.h>
@@ -26,35 +27,57 @@ struct Axis {
   double lo, hi, step;
 };
 
+/// Where v stands in [lo, hi], 0 at lo and 1 at hi. Taken from the halves, whose differences a
+/// double always holds (from −1e308 to 1e308 is beyond one); for any other values the same number
+/// as (v − lo) / (hi − lo), halving being exact. NaN when lo = hi.
+double fraction(double v, double lo, double hi) { return (v / 2 - lo / 2) / (hi / 2 - lo / 2); }
+
+/// A range that is a single value made one: ±1 about it, or ±1/1000 of it where ±1 does not change
+/// it (1e20), kept within the doubles. (hi < lo is not a range either, and is taken as lo.)
+void widen(double& lo, double& hi) {
+  if (hi / 2 - lo / 2 > 0) return;
+  constexpr double kMax = std::numeric_limits<double>::max();
+  const double v = lo, d = v - 1 < v && v + 1 > v ? 1.0 : std::abs(v) * 1e-3;
+  lo = std::max(v - d, -kMax), hi = std::min(v + d, kMax);
+}
+
 /// The nice axis (ticks 1, 2 or 5 × 10^k apart, 3 to 12 intervals) that wastes least of the plot
 /// on either side of [lo, hi]: a range from the data is widened out to whole ticks, a fixed one
 /// kept, its ticks chosen to land on its ends where they can. Among steps wasting about as little,
 /// the one nearest 7 intervals; so data from 1 to 10 get ticks 1, 2, …, 10, not an axis from 0.
 Axis nice_axis(double lo, double hi, bool fixed) {
-  const double span = hi - lo;
+  // Lengths are measured in units of f: 1, or 1/2 where the span itself overflows (±1e308), so
+  // that every difference below is finite; with f = 1 each is the plain one.
+  const double f = std::isfinite(hi - lo) ? 1.0 : 0.5;
+  const double span = hi * f - lo * f;
   if (!std::isfinite(span) || !(span > 0)) return {lo, hi, 0.0};  // no ticks
-  const double top = std::pow(10.0, std::ceil(std::log10(span)));
+  const double e = std::ceil(std::log10(span) - std::log10(f));
+  const double top = std::pow(10.0, e);
   struct Pick {
-    double step, waste;
+    double step, waste, first, last;
     int intervals;
   };
   std::vector<Pick> picks;
   for (int k = 0; k <= 3; ++k)  // 12 intervals at most: steps down to span / 12 > top / 1000
     for (const double m : {5.0, 2.0, 1.0}) {
-      const double s = m * top / std::pow(10.0, k);
+      double s = m * top / std::pow(10.0, k);
+      if (!std::isfinite(s)) s = m * std::pow(10.0, e - k);  // 5e308 overflows, 5e307 does not
       const double first = fixed ? std::ceil(lo / s - 1e-9) * s : std::floor(lo / s + 1e-9) * s;
       const double last = fixed ? std::floor(hi / s + 1e-9) * s : std::ceil(hi / s - 1e-9) * s;
-      const int intervals = static_cast<int>(std::lround((last - first) / s));
-      if (intervals >= 3 && intervals <= 12) picks.push_back({s, std::abs(first - lo) + std::abs(hi - last), intervals});
+      const double n = (last * f - first * f) / s / f;
+      if (!std::isfinite(s) || !std::isfinite(first) || !std::isfinite(last) || !(n >= 2.5 && n <= 12.5)) continue;
+      const int intervals = static_cast<int>(std::lround(n));
+      if (intervals >= 3 && intervals <= 12)
+        picks.push_back({s, std::abs(first * f - lo * f) + std::abs(hi * f - last * f), first, last, intervals});
     }
-  if (picks.empty()) return {lo, hi, span / 4};
+  if (picks.empty()) return {lo, hi, span / 4 / f};
   double least = picks.front().waste;
   for (const auto& p : picks) least = std::min(least, p.waste);
   const Pick* best = nullptr;
   for (const auto& p : picks)
     if (p.waste <= least + 0.02 * span && (!best || std::abs(p.intervals - 7) < std::abs(best->intervals - 7))) best = &p;
   if (fixed) return {lo, hi, best->step};
-  return {std::floor(lo / best->step + 1e-9) * best->step, std::ceil(hi / best->step - 1e-9) * best->step, best->step};
+  return {best->first, best->last, best->step};
 }
 
 /// The ticks of [lo, hi], each a whole multiple of the step (computed from its index, so the
@@ -62,7 +85,9 @@ Axis nice_axis(double lo, double hi, bool fixed) {
 std::vector<double> ticks(double lo, double hi, double step) {
   std::vector<double> out;
   if (!(step > 0) || !std::isfinite(lo / step) || !std::isfinite(hi / step) || std::abs(hi / step) > 1e15) return out;
-  for (auto i = static_cast<long long>(std::ceil(lo / step - 1e-9)); i * step <= hi + step * 1e-9; ++i)
+  // Near the largest double, hi plus the margin overflows: then hi itself is the end.
+  const double end = std::isfinite(hi + step * 1e-9) ? hi + step * 1e-9 : hi;
+  for (auto i = static_cast<long long>(std::ceil(lo / step - 1e-9)); i * step <= end && out.size() <= 100; ++i)
     out.push_back(static_cast<double>(i) * step + 0.0);  // + 0.0: no "-0"
   return out;
 }
@@ -102,7 +127,7 @@ std::string viridis(double t) {
                                                              {122, 209, 81},
                                                              {189, 223, 38},
                                                              {253, 231, 37}}};
-  t = std::clamp(t, 0.0, 1.0) * (kStops.size() - 1);
+  t = (std::isnan(t) ? 0.0 : std::clamp(t, 0.0, 1.0)) * (kStops.size() - 1);
   const std::size_t k = std::min(static_cast<std::size_t>(t), kStops.size() - 2);
   const double f = t - static_cast<double>(k);
   std::array<int, 3> c{};
@@ -111,12 +136,46 @@ std::string viridis(double t) {
 }
 
 /// Where cell i of increasing centres `v` begins and ends: half way to its neighbours (a lone
-/// value gets a unit cell).
+/// value gets a unit cell, or one of 1/500 of it where ±0.5 does not change it, 1e20). Sums and
+/// differences of halves, so that values near the ends of the doubles give cells within them.
 std::pair<double, double> cell_span(const std::vector<double>& v, std::size_t i) {
-  if (v.size() == 1) return {v[0] - 0.5, v[0] + 0.5};
-  const double lo = i > 0 ? (v[i - 1] + v[i]) / 2 : v[0] - (v[1] - v[0]) / 2;
-  const double hi = i + 1 < v.size() ? (v[i] + v[i + 1]) / 2 : v[i] + (v[i] - v[i - 1]) / 2;
+  constexpr double kMax = std::numeric_limits<double>::max();
+  if (v.size() == 1) {
+    const double d = v[0] - 0.5 < v[0] && v[0] + 0.5 > v[0] ? 0.5 : std::abs(v[0]) * 1e-3;
+    return {std::max(v[0] - d, -kMax), std::min(v[0] + d, kMax)};
+  }
+  const double lo = i > 0 ? v[i - 1] / 2 + v[i] / 2 : std::max(v[0] - (v[1] / 2 - v[0] / 2), -kMax);
+  const double hi = i + 1 < v.size() ? v[i] / 2 + v[i + 1] / 2 : std::min(v[i] + (v[i] / 2 - v[i - 1] / 2), kMax);
   return {lo, hi};
+}
+
+/// When a line is too long to draw whole, the indices of the points to draw: a line of finite
+/// points in x order with more than 4 a pixel column (a million-row sweep) is drawn through each
+/// column's first, lowest, highest and last point, in their order, which is the same line at the
+/// chart's resolution. Nothing (draw every point) otherwise. `column(x)`: the pixel column of x,
+/// 0 … columns − 1, not decreasing in x.
+template <class Column>
+std::optional<std::vector<std::size_t>> decimated(const std::vector<std::pair<double, double>>& pts, Column column,
+                                                  std::size_t columns) {
+  if (pts.size() <= 4 * columns) return std::nullopt;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    if (!std::isfinite(pts[i].first) || !std::isfinite(pts[i].second) || (i > 0 && pts[i].first < pts[i - 1].first))
+      return std::nullopt;
+  std::vector<std::size_t> keep;
+  for (std::size_t i = 0; i < pts.size();) {
+    const auto c = column(pts[i].first);
+    std::size_t j = i, lowest = i, highest = i;
+    for (; j < pts.size() && column(pts[j].first) == c; ++j) {
+      if (pts[j].second < pts[lowest].second) lowest = j;
+      if (pts[j].second > pts[highest].second) highest = j;
+    }
+    std::array<std::size_t, 4> four{i, lowest, highest, j - 1};
+    std::sort(four.begin(), four.end());
+    for (const std::size_t k : four)
+      if (keep.empty() || keep.back() != k) keep.push_back(k);
+    i = j;
+  }
+  return keep;
 }
 
 /// Up to about a dozen of the values to label an axis with, evenly picked, the first and last among them.
@@ -135,12 +194,13 @@ std::string render_heatmap_svg(const Heatmap& m) {
   double z0 = std::numeric_limits<double>::infinity(), z1 = -z0;
   for (const double z : m.z)
     if (std::isfinite(z)) z0 = std::min(z0, z), z1 = std::max(z1, z);
-  if (!(z1 > z0)) z0 = std::isfinite(z0) ? z0 - 1 : 0, z1 = z0 + 2;
+  if (!std::isfinite(z0)) z0 = 0, z1 = 2;  // no cell has a value
+  widen(z0, z1);
   // Plain doubles, not structured bindings: the lambdas below capture them.
   const double x0 = cell_span(m.xs, 0).first, xe = cell_span(m.xs, m.xs.size() - 1).second;
   const double y0 = cell_span(m.ys, 0).first, ye = cell_span(m.ys, m.ys.size() - 1).second;
-  auto px = [&](double x) { return left + (x - x0) / (xe - x0) * pw; };
-  auto py = [&](double y) { return top + ph - (y - y0) / (ye - y0) * ph; };
+  auto px = [&](double x) { return left + fraction(x, x0, xe) * pw; };
+  auto py = [&](double y) { return top + ph - fraction(y, y0, ye) * ph; };
   std::string s = open_svg(W, H, left + pw / 2, m.title);
   for (std::size_t j = 0; j < m.ys.size(); ++j)
     for (std::size_t i = 0; i < m.xs.size(); ++i) {
@@ -150,7 +210,7 @@ std::string render_heatmap_svg(const Heatmap& m) {
       const double X = px(a), Y = py(d), w = px(b) - px(a), h = py(c) - py(d);
       if (std::isfinite(z)) {
         s += fmt::format("<rect class=\"cell\" data-z=\"{:.12g}\" x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"{}\"/>\n",
-                         z, X, Y, w, h, viridis((z - z0) / (z1 - z0)));
+                         z, X, Y, w, h, viridis(fraction(z, z0, z1)));
       } else {
         s += fmt::format("<g class=\"cell\" data-z=\"none\"><rect x=\"{0:.2f}\" y=\"{1:.2f}\" width=\"{2:.2f}\" height=\"{3:.2f}\" "
                          "fill=\"white\" stroke=\"#bbb\"/><line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{4:.2f}\" y2=\"{5:.2f}\" "
@@ -172,7 +232,7 @@ std::string render_heatmap_svg(const Heatmap& m) {
   s += fmt::format("<rect class=\"colour-bar\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"black\"/>\n", bx, top, bw, ph);
   // Labelled at nice values inside the range, each where its colour is.
   for (const double z : ticks(z0, z1, nice_axis(z0, z1, true).step)) {
-    const double y = top + ph * (1 - (z - z0) / (z1 - z0));
+    const double y = top + ph * (1 - fraction(z, z0, z1));
     s += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.2f}\" x2=\"{2:.1f}\" y2=\"{1:.2f}\" stroke=\"black\"/>\n", bx + bw, y, bx + bw + 4);
     s += fmt::format("<text class=\"z-tick\" x=\"{:.1f}\" y=\"{:.2f}\">{:g}</text>\n", bx + bw + 6, y + 4, z);
   }
@@ -196,8 +256,8 @@ std::string render_svg(const Plot& plot) {
   if (plot.y_range) std::tie(y0, y1) = *plot.y_range;
   if (!std::isfinite(x0) || !std::isfinite(x1)) x0 = 0, x1 = 1;  // no point to draw
   if (!std::isfinite(y0) || !std::isfinite(y1)) y0 = 0, y1 = 1;
-  if (!(x1 > x0)) x0 -= 1, x1 += 1;
-  if (!(y1 > y0)) y0 -= 1, y1 += 1;
+  widen(x0, x1);
+  widen(y0, y1);
   const Axis ax = nice_axis(x0, x1, plot.x_range.has_value()), ay = nice_axis(y0, y1, plot.y_range.has_value());
   x0 = ax.lo, x1 = ax.hi, y0 = ay.lo, y1 = ay.hi;
   // Markers on the range's ends would be cut in half by the frame: the range is drawn inset by a
@@ -207,26 +267,35 @@ std::string render_svg(const Plot& plot) {
   const double pad = largest > 0 ? largest + 2 : 0.0;  // + a ring's stroke and a pixel
   const double pw = W - left - right, ph = H - top - bottom, iw = pw - 2 * pad, ih = ph - 2 * pad;
   if (plot.equal_aspect) {  // widen the range that is drawn larger per unit, about its middle
-    const double per_x = (x1 - x0) / iw, per_y = (y1 - y0) / ih;
+    // Halves again, so that no difference overflows; a range widened past the doubles draws nothing.
+    const double per_x = (x1 / 2 - x0 / 2) / iw * 2, per_y = (y1 / 2 - y0 / 2) / ih * 2;
     if (per_x < per_y) {
-      const double mid = 0.5 * (x0 + x1), half = 0.5 * per_y * iw;
+      const double mid = x0 / 2 + x1 / 2, half = 0.5 * per_y * iw;
       x0 = mid - half, x1 = mid + half;
     } else {
-      const double mid = 0.5 * (y0 + y1), half = 0.5 * per_x * ih;
+      const double mid = y0 / 2 + y1 / 2, half = 0.5 * per_x * ih;
       y0 = mid - half, y1 = mid + half;
     }
   }
-  auto px = [&](double x) { return left + pad + (x - x0) / (x1 - x0) * iw; };
-  auto py = [&](double y) { return top + pad + ih - (y - y0) / (y1 - y0) * ih; };  // y up in data, down in SVG
+  // Only finite positions reach the document: a point whose position is not is drawn as a gap.
+  auto px = [&](double x) { return left + pad + fraction(x, x0, x1) * iw; };
+  auto py = [&](double y) { return top + pad + ih - fraction(y, y0, y1) * ih; };  // y up in data, down in SVG
+  const auto columns = static_cast<std::size_t>(iw) + 1;
+  auto column = [&](double x) {
+    return std::min(columns - 1, static_cast<std::size_t>(std::clamp(std::floor(fraction(x, x0, x1) * iw), 0.0, iw)));
+  };
+  std::vector<std::string> decimation_notes;
 
   std::string s = open_svg(W, H, left + pw / 2, plot.title);
   // Each tick labelled with the value it stands at.
   for (const double x : ticks(x0, x1, ax.step)) {
+    if (!std::isfinite(px(x))) continue;
     s += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\" stroke=\"#ddd\"/>\n", px(x), top,
                      top + ph);
     s += fmt::format("<text class=\"x-tick\" x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{:g}</text>\n", px(x), top + ph + 18, x);
   }
   for (const double y : ticks(y0, y1, ay.step)) {
+    if (!std::isfinite(py(y))) continue;
     s += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{2:.1f}\" y2=\"{1:.1f}\" stroke=\"#ddd\"/>\n", left, py(y),
                      left + pw);
     s += fmt::format("<text class=\"y-tick\" x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{:g}</text>\n", left - 6, py(y) + 4, y);
@@ -242,6 +311,8 @@ std::string render_svg(const Plot& plot) {
     s += fmt::format("<g class=\"series\" data-name=\"{}\" clip-path=\"url(#plot-area)\">", markup_escape(ser.name));
     const bool line = ser.style == Series::Style::solid || ser.style == Series::Style::dashed || ser.style == Series::Style::solid_markers;
     const char* dash = ser.style == Series::Style::dashed ? " stroke-dasharray=\"6 4\"" : "";
+    const auto few = line ? decimated(ser.points, column, columns) : std::nullopt;
+    if (few) decimation_notes.push_back(fmt::format("{}: {} of {} points drawn", ser.name, few->size(), ser.points.size()));
     if (line) {
       std::string pts;
       auto flush = [&] {
@@ -249,33 +320,41 @@ std::string render_svg(const Plot& plot) {
           s += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.8\"{}/>", pts, ser.colour, dash);
         pts.clear();
       };
-      for (const auto& [x, y] : ser.points) {
-        if (!std::isfinite(x) || !std::isfinite(y)) {
+      const std::size_t n = few ? few->size() : ser.points.size();
+      for (std::size_t k = 0; k < n; ++k) {
+        const auto [x, y] = ser.points[few ? (*few)[k] : k];
+        const double X = px(x), Y = py(y);
+        if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(X) || !std::isfinite(Y)) {
           flush();
           continue;
         }
-        pts += fmt::format("{:.2f},{:.2f} ", px(x), py(y));
+        pts += fmt::format("{:.2f},{:.2f} ", X, Y);
       }
       flush();
     }
-    const double r = marker_radius(ser.style);
+    // A decimated line is too dense to mark: its markers would be one band.
+    const double r = few ? 0.0 : marker_radius(ser.style);
+    const double legend_r = marker_radius(ser.style);
     const std::string paint = ser.style == Series::Style::rings
                                   ? fmt::format("fill=\"none\" stroke=\"{}\" stroke-width=\"1.5\"", ser.colour)
                                   : fmt::format("fill=\"{}\"", ser.colour);
     if (r > 0)
       for (const auto& [x, y] : ser.points)
-        if (std::isfinite(x) && std::isfinite(y))
+        if (std::isfinite(x) && std::isfinite(y) && std::isfinite(px(x)) && std::isfinite(py(y)))
           s += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{}\" {}/>", px(x), py(y), r, paint);
     s += "</g>\n";
     if (!ser.in_legend) continue;
     if (line)
       s += fmt::format("<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\" stroke-width=\"1.8\"{}/>\n", lx,
                        ly, lx + 24, ly, ser.colour, dash);
-    if (r > 0) s += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{}\" {}/>\n", lx + 12, ly, r, paint);
+    if (legend_r > 0) s += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"{}\" {}/>\n", lx + 12, ly, legend_r, paint);
     s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n", lx + 30, ly + 4, markup_escape(ser.name));
     ++row;
   }
-  for (const auto& note : plot.notes) {
+  std::vector<std::string> notes = plot.notes;
+  notes.insert(notes.end(), decimation_notes.begin(), decimation_notes.end());
+  if (!decimation_notes.empty()) notes.emplace_back("(each pixel column's first, lowest, highest, last)");
+  for (const auto& note : notes) {
     s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\">{}</text>\n", left + pw + 16, top + 14 + 18.0 * row,
                      markup_escape(note));
     ++row;

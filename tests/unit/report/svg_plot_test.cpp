@@ -6,6 +6,8 @@
 #include "tillsim/report/svg_plot.hpp"
 
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -159,6 +161,112 @@ TEST(SvgPlot, AHeatmapsColourBarIsLabelledAtNiceValuesWhereTheirColoursAre) {
   EXPECT_DOUBLE_EQ(t.back().value, 0.85);
   for (const auto& k : t) EXPECT_NEAR(k.at_px, 540 - 490 * (k.value - 0.5397) / 0.3215, 0.006) << k.value;
   EXPECT_EQ(doc.select_nodes("//rect[@class='colour-bar']").size(), 1u);
+}
+
+/// Every coordinate and size the document gives is a finite number (no "nan", no "inf").
+void expect_every_position_finite(const std::string& svg) {
+  EXPECT_EQ(svg.find("nan"), std::string::npos);
+  EXPECT_EQ(svg.find("inf"), std::string::npos);
+  const auto doc = parse(svg);
+  int seen = 0;
+  for (const auto& n : doc.select_nodes("//*[@cx or @x or @x1]")) {
+    for (const char* a : {"cx", "cy", "x", "y", "x1", "y1", "x2", "y2", "width", "height"}) {
+      const auto attr = n.node().attribute(a);
+      if (attr.empty()) continue;
+      char* end = nullptr;
+      const double v = std::strtod(attr.value(), &end);
+      EXPECT_TRUE(std::isfinite(v) && *end == '\0') << a << "=\"" << attr.value() << "\"";
+      ++seen;
+    }
+  }
+  EXPECT_GT(seen, 0);
+}
+
+TEST(SvgPlot, ValuesAtTheEndsOfTheDoubleRangeGetFiniteTickedAxes) {
+  // y from −1e308 to 1e308: the span, 2e308, is beyond a double. By hand, the steps 1, 2, 5 × 10ᵏ
+  // that give 3 to 12 intervals are 5e307 (4) and 2e307 (10); both waste nothing and are as far
+  // from 7 intervals, so the first tried, 5e307: ticks −1e308, −5e307, 0, 5e307, 1e308.
+  Plot p;
+  p.series.push_back({"huge", "#000", Series::Style::solid_markers, {{1, 1e308}, {2, -1e308}, {3, 0}}});
+  const std::string svg = render_svg(p);
+  expect_every_position_finite(svg);
+  const auto y = ticks(parse(svg), "y-tick");
+  ASSERT_EQ(y.size(), 5u);
+  // Each where its value is: the markers' inset leaves 479 px from 534.5 (−1e308) to 55.5 (1e308),
+  // 119.75 px a tick.
+  for (std::size_t i = 0; i < 5; ++i) {
+    EXPECT_NEAR(y[i].value / 1e308, -1 + 0.5 * static_cast<double>(i), 1e-5) << i;
+    EXPECT_NEAR(y[i].at_px, 534.5 - 119.75 * static_cast<double>(i), 0.06) << i;
+  }
+  // The largest double on its own, and one point far from 0 (where ±1 changes nothing).
+  for (const double v : {std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(), 1e20}) {
+    Plot one;
+    one.series.push_back({"one", "#000", Series::Style::solid_markers, {{v, v}}});
+    expect_every_position_finite(render_svg(one));
+  }
+}
+
+TEST(SvgPlot, AHeatmapOverTheDoubleRangeHasFiniteCellsAndColours) {
+  const double big = std::numeric_limits<double>::max();
+  for (const Heatmap& m : {Heatmap{"t", "x", "y", "z", {-big, big}, {-1e308, 1e308}, {-big, 0, 1, big}},
+                           Heatmap{"t", "x", "y", "z", {1e20}, {-1e300}, {1e300}}}) {
+    const std::string svg = render_heatmap_svg(m);
+    expect_every_position_finite(svg);
+    EXPECT_EQ(parse(svg).select_nodes("//rect[@class='cell']").size(), m.z.size());
+  }
+}
+
+/// The points of a polyline.
+std::vector<std::pair<double, double>> points_of(const pugi::xml_node& polyline) {
+  std::vector<std::pair<double, double>> out;
+  const std::string text = polyline.attribute("points").value();
+  const char* at = text.c_str();
+  char* end = nullptr;
+  while (true) {
+    const double x = std::strtod(at, &end);
+    if (end == at) break;
+    const double y = std::strtod(end + 1, &end);  // past the comma
+    out.emplace_back(x, y);
+    at = end;
+  }
+  return out;
+}
+
+TEST(SvgPlot, ALineOfMorePointsThanPixelsIsDrawnThroughEachColumnsExtremesAndSaysSo) {
+  // 100 000 points over x 0…1 (about 150 a pixel column), y a sawtooth from −1 to 1 with one spike
+  // to 5 at x = 0.5: the line drawn keeps each column's first, lowest, highest and last point, so
+  // at most 4 in each of the 650 columns of the 649 px inside the markers' 5.5 px inset (660 − 11),
+  // and its y extent is the data's.
+  Plot p;
+  Series s{"saw", "#000", Series::Style::solid_markers, {}};
+  constexpr int n = 100000;
+  for (int i = 0; i < n; ++i) s.points.emplace_back(i / double(n - 1), i == n / 2 ? 5.0 : (i % 7) / 3.0 - 1.0);
+  p.series.push_back(s);
+  const auto doc = parse(render_svg(p));
+  const auto lines = doc.select_nodes("//g[@class='series']/polyline");
+  ASSERT_EQ(lines.size(), 1u);
+  const auto pts = points_of(lines.first().node());
+  EXPECT_GT(pts.size(), 650u);
+  EXPECT_LE(pts.size(), 4u * 650);
+  double top = 1e9, bottom = -1e9, prev_x = -1;
+  for (const auto& [x, y] : pts) {
+    top = std::min(top, y), bottom = std::max(bottom, y);
+    EXPECT_GE(x, prev_x);  // still in x order
+    prev_x = x;
+  }
+  // y −1…5 is ticked −1…5; with the markers' 5.5 px inset, 5 is at 55.5 px and −1 at 534.5 px.
+  EXPECT_NEAR(top, 55.5, 0.006);
+  EXPECT_NEAR(bottom, 534.5, 0.006);
+  EXPECT_EQ(doc.select_nodes("//g[@class='series']/circle").size(), 0u);  // too many to mark
+  EXPECT_EQ(doc.select_nodes(("/svg/text[.='saw: " + std::to_string(pts.size()) + " of 100000 points drawn']").c_str()).size(), 1u);
+  // A line of fewer points than 4 a pixel column is drawn whole, each point marked, with no note.
+  Plot small;
+  small.series.push_back({"few", "#000", Series::Style::solid_markers, {}});
+  for (int i = 0; i < 2000; ++i) small.series[0].points.emplace_back(i, i % 5);
+  const auto whole = parse(render_svg(small));
+  EXPECT_EQ(points_of(whole.select_node("//polyline").node()).size(), 2000u);
+  EXPECT_EQ(whole.select_nodes("//g[@class='series']/circle").size(), 2000u);
+  EXPECT_EQ(whole.select_nodes("/svg/text[@font-size='11']").size(), 0u);
 }
 
 }  // namespace
