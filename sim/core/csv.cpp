@@ -39,10 +39,11 @@ class Cursor {
   int line_ = 1;
 };
 
-/// One field as read, with the extent of its bytes in the text (quotes included).
+/// One field as read, with the extent of its bytes in the text (quotes included) and its place in the record.
 struct RawField {
   CsvField field;
   std::size_t begin = 0, end = 0;
+  std::size_t index = 0;
 };
 
 /// One record: its first `keep` fields and how many it has (a line of a million commas is counted,
@@ -52,13 +53,14 @@ struct Record {
   std::size_t count = 0;
 };
 
-/// A record, or nothing when it is malformed (the error appended, the cursor past it). `name(i)`
-/// prefixes messages about field i.
-template <class Name>
-std::optional<Record> read_record(Cursor& c, std::size_t keep, const std::string& file, Name name, std::vector<Diagnostic>& errors) {
+/// A record, or nothing when it is malformed (the error appended, the cursor past it); only the
+/// fields i with keep(i) are stored. `name(i)` prefixes messages about field i.
+template <class Keep, class Name>
+std::optional<Record> read_record(Cursor& c, Keep keep, const std::string& file, Name name, std::vector<Diagnostic>& errors) {
   Record r;
   for (;; ++r.count) {
-    RawField f{{{}, c.line(), c.col()}, c.pos(), c.pos()};
+    const bool kept = keep(r.count);
+    RawField f{{{}, c.line(), c.col()}, c.pos(), c.pos(), r.count};
     if (c.at('"')) {
       c.advance();
       for (;;) {
@@ -71,7 +73,7 @@ std::optional<Record> read_record(Cursor& c, std::size_t keep, const std::string
           c.advance();
           if (!c.at('"')) break;  // the closing quote; a doubled one stands for one quote
         }
-        f.field.text += c.peek();
+        if (kept) f.field.text += c.peek();
         c.advance();
       }
       if (!c.at(',') && !c.at_line_end()) {
@@ -84,10 +86,13 @@ std::optional<Record> read_record(Cursor& c, std::size_t keep, const std::string
         return std::nullopt;
       }
     } else {
-      while (!c.at(',') && !c.at_line_end()) f.field.text += c.peek(), c.advance();
+      while (!c.at(',') && !c.at_line_end()) {
+        if (kept) f.field.text += c.peek();
+        c.advance();
+      }
     }
     f.end = c.pos();
-    if (r.fields.size() < keep) r.fields.push_back(std::move(f));
+    if (kept) r.fields.push_back(std::move(f));
     if (c.at(',')) {
       c.advance();
       continue;
@@ -127,6 +132,18 @@ Diagnostic at(const std::string& file_name, const CsvField& field, std::string m
 CsvTable read_csv(std::string_view text, std::string_view header, std::size_t fields, const std::string& file_name,
                   std::vector<Diagnostic>& errors, const CsvRowLimit& limit) {
   CsvTable table;
+  table.header_line =
+      read_csv_rows(text, header, fields, file_name, errors, limit, {}, [&](CsvRow&& row) {
+        table.rows.push_back(std::move(row));
+        return true;
+      });
+  return table;
+}
+
+int read_csv_rows(std::string_view text, std::string_view header, std::size_t fields, const std::string& file_name,
+                  std::vector<Diagnostic>& errors, const CsvRowLimit& limit, const std::vector<bool>& keep,
+                  const std::function<bool(CsvRow&&)>& sink) {
+  int header_line = 1;
   // A UTF-8 byte-order mark (Excel's "CSV UTF-8") is not part of the header; columns count after it.
   if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
   const std::vector<std::string_view> names = split(header);
@@ -146,8 +163,8 @@ CsvTable read_csv(std::string_view text, std::string_view header, std::size_t fi
     const int line = c.line();
     if (!header_seen) {
       header_seen = true;
-      table.header_line = line;
-      const auto got = read_record(c, names.size(), file_name, header_name, errors);
+      header_line = line;
+      const auto got = read_record(c, [&](std::size_t i) { return i < names.size(); }, file_name, header_name, errors);
       bool same = got && got->count == names.size();
       for (std::size_t i = 0; same && i < names.size(); ++i) same = got->fields[i].field.text == names[i];
       if (got && !same) errors.push_back({file_name, line, 1, fmt::format("header must be '{}'", header)});
@@ -157,7 +174,8 @@ CsvTable read_csv(std::string_view text, std::string_view header, std::size_t fi
       errors.push_back({file_name, line, 1, fmt::format("more than {} data rows: {}", limit.max_rows, limit.why)});
       break;
     }
-    auto got = read_record(c, fields, file_name, field_name, errors);
+    auto got = read_record(
+        c, [&](std::size_t i) { return i < fields && (keep.empty() || (i < keep.size() && keep[i])); }, file_name, field_name, errors);
     if (got && got->count != fields) {
       errors.push_back({file_name, line, 1,
                         fmt::format("expected {} comma-separated fields ({}), found {}", fields, header, got->count)});
@@ -170,7 +188,7 @@ CsvTable read_csv(std::string_view text, std::string_view header, std::size_t fi
       if (const auto bad = first_invalid_utf8(text.substr(f.begin, f.end - f.begin))) {
         const auto [l, col] = position_in(text, f, f.begin + *bad);
         errors.push_back({file_name, l, col,
-                          fmt::format("{}byte 0x{:02X} is not UTF-8 (tillsim reads CSV files as UTF-8)", field_name(i),
+                          fmt::format("{}byte 0x{:02X} is not UTF-8 (tillsim reads CSV files as UTF-8)", field_name(f.index),
                                       static_cast<unsigned char>(text[f.begin + *bad]))});
         valid = false;
       }
@@ -181,14 +199,14 @@ CsvTable read_csv(std::string_view text, std::string_view header, std::size_t fi
     }
     CsvRow row{line, {}, rejected};
     for (RawField& f : got->fields) row.fields.push_back(std::move(f.field));
-    table.rows.push_back(std::move(row));
+    if (!sink(std::move(row))) break;
     rejected = false;
   }
   if (!header_seen)
     errors.push_back({file_name, 1, 1, fmt::format("no header '{}' found: the file has no data", header)});
   else if (records == 0)
-    errors.push_back({file_name, table.header_line, 1, "no data rows after the header"});
-  return table;
+    errors.push_back({file_name, header_line, 1, "no data rows after the header"});
+  return header_line;
 }
 
 }  // namespace tillsim::core

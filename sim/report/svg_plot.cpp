@@ -149,6 +149,9 @@ std::pair<double, double> cell_span(const std::vector<double>& v, std::size_t i)
   return {lo, hi};
 }
 
+/// The most points of lines with markers a chart marks (lines with more in all are drawn unmarked).
+constexpr std::size_t kMaxMarkedPoints = 10000;
+
 /// When a line is too long to draw whole, the indices of the points to draw: a line of finite
 /// points in x order with more than 4 a pixel column (a million-row sweep) is drawn through each
 /// column's first, lowest, highest and last point, in their order, which is the same line at the
@@ -284,7 +287,23 @@ std::string render_svg(const Plot& plot) {
   auto column = [&](double x) {
     return std::min(columns - 1, static_cast<std::size_t>(std::clamp(std::floor(fraction(x, x0, x1) * iw), 0.0, iw)));
   };
+  auto is_line = [](const Series& ser) {
+    return ser.style == Series::Style::solid || ser.style == Series::Style::dashed || ser.style == Series::Style::solid_markers;
+  };
   std::vector<std::string> decimation_notes;
+  std::vector<std::optional<std::vector<std::size_t>>> drawn;
+  std::size_t marked = 0;  // the points of lines with markers that are not decimated
+  for (const auto& ser : plot.series) {
+    drawn.push_back(is_line(ser) ? decimated(ser.points, column, columns) : std::nullopt);
+    if (drawn.back())
+      decimation_notes.push_back(fmt::format("{}: {} of {} points drawn", ser.name, drawn.back()->size(), ser.points.size()));
+    else if (ser.style == Series::Style::solid_markers)
+      marked += ser.points.size();
+  }
+  // Past some thousands of markers the lines are no longer read by their dots, and each dot costs
+  // a renderer as much as a line: many lines of many points are drawn unmarked.
+  const bool mark_lines = marked <= kMaxMarkedPoints;
+  if (!mark_lines) decimation_notes.push_back(fmt::format("{} points: too many to mark", marked));
 
   std::string s = open_svg(W, H, left + pw / 2, plot.title);
   // Each tick labelled with the value it stands at.
@@ -306,13 +325,13 @@ std::string render_svg(const Plot& plot) {
   s += fmt::format("<clipPath id=\"plot-area\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/></clipPath>\n", left, top,
                    pw, ph);
   int row = 0;
-  for (const auto& ser : plot.series) {
+  for (std::size_t i = 0; i < plot.series.size(); ++i) {
+    const Series& ser = plot.series[i];
+    const auto& few = drawn[i];
     const double ly = top + 10 + 18.0 * row, lx = left + pw + 16;
     s += fmt::format("<g class=\"series\" data-name=\"{}\" clip-path=\"url(#plot-area)\">", markup_escape(ser.name));
-    const bool line = ser.style == Series::Style::solid || ser.style == Series::Style::dashed || ser.style == Series::Style::solid_markers;
+    const bool line = is_line(ser);
     const char* dash = ser.style == Series::Style::dashed ? " stroke-dasharray=\"6 4\"" : "";
-    const auto few = line ? decimated(ser.points, column, columns) : std::nullopt;
-    if (few) decimation_notes.push_back(fmt::format("{}: {} of {} points drawn", ser.name, few->size(), ser.points.size()));
     if (line) {
       std::string pts;
       auto flush = [&] {
@@ -333,7 +352,7 @@ std::string render_svg(const Plot& plot) {
       flush();
     }
     // A decimated line is too dense to mark: its markers would be one band.
-    const double r = few ? 0.0 : marker_radius(ser.style);
+    const double r = few || (line && !mark_lines) ? 0.0 : marker_radius(ser.style);
     const double legend_r = marker_radius(ser.style);
     const std::string paint = ser.style == Series::Style::rings
                                   ? fmt::format("fill=\"none\" stroke=\"{}\" stroke-width=\"1.5\"", ser.colour)
@@ -353,7 +372,8 @@ std::string render_svg(const Plot& plot) {
   }
   std::vector<std::string> notes = plot.notes;
   notes.insert(notes.end(), decimation_notes.begin(), decimation_notes.end());
-  if (!decimation_notes.empty()) notes.emplace_back("(each pixel column's first, lowest, highest, last)");
+  if (std::any_of(drawn.begin(), drawn.end(), [](const auto& d) { return d.has_value(); }))
+    notes.emplace_back("(each pixel column's first, lowest, highest, last)");
   for (const auto& note : notes) {
     s += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\">{}</text>\n", left + pw + 16, top + 14 + 18.0 * row,
                      markup_escape(note));

@@ -144,4 +144,74 @@ TEST(PlotCli, ThePaperFiguresAreWrittenAsPngToo) {
 }
 #endif
 
+TEST(PlotCli, ValuesAtTheEndsOfTheDoubleRangeAreDrawnOnFiniteTickedAxes) {
+  const fs::path csv = scratch() / "huge.csv", svg = scratch() / "huge.svg";
+  std::ofstream(csv) << "x,y\n1,1e308\n2,-1e308\n3,0\n";
+  const auto r = tillsim("plot " + csv.string() + " --x x --y y --out " + svg.string());
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const std::string text = slurp(svg);
+  EXPECT_EQ(text.find("nan"), std::string::npos);
+  EXPECT_EQ(text.find("inf"), std::string::npos);
+  // −1e308 … 1e308 by 5e307 (by hand, as in the chart's unit test): five ticks.
+  const auto doc = svg_of(svg);
+  EXPECT_EQ(doc.select_nodes("//text[@class='y-tick']").size(), 5u);
+  EXPECT_EQ(doc.select_nodes("//g[@class='series']/circle").size(), 3u);
+}
+
+TEST(PlotCli, AMillionRowsAreDrawnDecimatedAndTheRowBeyondIsRefusedAsItIsRead) {
+  // A 10⁶-point sweep in two columns (13 MB); y a sawtooth, so every pixel column has its extremes.
+  const fs::path csv = scratch() / "million.csv", svg = scratch() / "million.svg";
+  {
+    std::ofstream out(csv);
+    out << "point,total_s\n";
+    for (int i = 0; i < 1000000; ++i) out << i << ',' << 15000 + i % 1000 << '\n';
+  }
+  const auto r = tillsim("plot " + csv.string() + " --x point --y total_s --out " + svg.string());
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto doc = svg_of(svg);
+  // Drawn through at most 4 points in each of the 650 pixel columns (the markers' inset), unmarked,
+  // and said so: a chart of a few hundred kB, not the 70 MB of a million points.
+  EXPECT_LT(fs::file_size(svg), 200u * 1024);
+  EXPECT_EQ(doc.select_nodes("//g[@class='series']/circle").size(), 0u);
+  const auto note = doc.select_node("/svg/text[contains(., 'of 1000000 points drawn')]");
+  ASSERT_TRUE(note) << "no decimation note";
+  EXPECT_EQ(std::string(note.node().child_value()).rfind("total_s: ", 0), 0u);
+#if TILLSIM_TEST_PNG
+  const fs::path png = scratch() / "million.png";
+  const auto p = tillsim("plot " + csv.string() + " --x point --y total_s --out " + png.string());
+  ASSERT_EQ(p.rc, 0) << p.err;
+  EXPECT_EQ(slurp(png).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+#endif
+  // One row more than a chart reads: refused at that row (the header is line 1), nothing written.
+  std::ofstream(csv, std::ios::app) << "1000000,15000\n";
+  fs::remove(svg);
+  const auto over = tillsim("plot " + csv.string() + " --x point --y total_s --out " + svg.string());
+  EXPECT_EQ(over.rc, 3);
+  EXPECT_EQ(over.err, csv.string() + ":1000002:1: more than 1000000 data rows: a chart reads at most 1000000 rows\n");
+  EXPECT_FALSE(fs::exists(svg));
+}
+
+TEST(PlotCli, CellsThatAreNotNumbersAreWarnedOfWithTheirCountAndRepeatedNamesRefused) {
+  const fs::path csv = scratch() / "text.csv", svg = scratch() / "text.svg";
+  // By hand: total_s is text on lines 3 and 5: two rows without a point, the first at line 3.
+  std::ofstream(csv) << "ratio,total_s\n1,100\n2,n/a\n3,300\n4,error\n";
+  const auto r = tillsim("plot " + csv.string() + " --x ratio --y total_s --out " + svg.string());
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(r.err, "tillsim plot: warning: " + csv.string() +
+                       ": 2 rows whose total_s is not a number have no point of total_s (the first at line 3)\n");
+  EXPECT_EQ(svg_of(svg).select_nodes("//g[@class='series']/circle").size(), 2u);
+  EXPECT_TRUE(svg_of(svg).select_node("/svg/text[.='left out: 2 points, total_s not a number']"));
+  // Two columns named total_s (the 2nd and 3rd, at bytes 7 and 15 of the header): which would be drawn?
+  const fs::path twice = scratch() / "twice.csv";
+  std::ofstream(twice) << "ratio,total_s,total_s\n1,100,200\n";
+  const auto dup = tillsim("plot " + twice.string() + " --x ratio --y total_s --out " + svg.string());
+  EXPECT_EQ(dup.rc, 3);
+  EXPECT_EQ(dup.err, twice.string() + ":1:15: columns 2 and 3 are both named 'total_s', which --y names: rename one\n");
+  // A repeated name the chart does not read is a warning.
+  std::ofstream(twice) << "ratio,total_s,reason,reason\n1,100,,\n2,200,,\n";
+  const auto unread = tillsim("plot " + twice.string() + " --x ratio --y total_s --out " + svg.string());
+  EXPECT_EQ(unread.rc, 0) << unread.err;
+  EXPECT_EQ(unread.err, "tillsim plot: warning: " + twice.string() + ":1:22: columns 3 and 4 are both named 'reason' (neither is drawn)\n");
+}
+
 }  // namespace

@@ -38,10 +38,18 @@ int run(const PlotOptions& o) {
   if (o.heatmap && (o.z.empty() || spec.y.size() != 1 || !o.by.empty()))
     throw core::UsageError("--heatmap: give one --y column and the --z column its cells are coloured by (no --by)");
   if (!o.heatmap && !o.z.empty()) throw core::UsageError("--z: colours the cells of a --heatmap");
-  const report::TextTable table = report::read_text_table(o.csv);
-  const std::string svg =
-      o.heatmap ? report::render_heatmap_svg(report::table_heatmap(table, {spec.x, spec.y.front(), o.z, spec.where, spec.title}))
-                : report::render_svg(report::table_plot(table, spec));
+  const report::TableHeatmapSpec map_spec{spec.x, spec.y.front(), o.z, spec.where, spec.title};
+  // Only the columns the chart reads are kept: a million rows of a wide sweep cost those cells alone.
+  const report::TextTable table = report::read_text_table(o.csv, o.heatmap ? report::columns_read(map_spec) : report::columns_read(spec));
+  std::vector<std::string> warnings;
+  struct Warn {  // printed whether the chart is drawn or refused: they may say why nothing is left
+    const std::vector<std::string>& lines;
+    ~Warn() {
+      for (const auto& w : lines) fmt::print(stderr, "tillsim plot: warning: {}\n", w);
+    }
+  } warn{warnings};
+  const std::string svg = o.heatmap ? report::render_heatmap_svg(report::table_heatmap(table, map_spec, warnings))
+                                    : report::render_svg(report::table_plot(table, spec, warnings));
   core::write_file_atomically(o.out, chart_file(o.out, svg, o.width_px));
   fmt::print("wrote {}\n", o.out);
   return kOk;

@@ -3,6 +3,7 @@
 /// way spreadsheets and pandas write them: RFC 4180, plus '#' comment lines.
 
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <string>
 #include <string_view>
@@ -54,6 +55,15 @@ struct CsvRowLimit {
 /// a record beyond `limit`.
 [[nodiscard]] CsvTable read_csv(std::string_view text, std::string_view header, std::size_t fields,
                                 const std::string& file_name, std::vector<Diagnostic>& errors, const CsvRowLimit& limit = {});
+
+/// As read_csv, but each row is handed to `row` as it is read rather than kept (a large file's rows
+/// are never all held), with only the fields `keep` marks (keep[i] for field i; the others are
+/// read, counted and checked for their quotes, neither stored nor checked for UTF-8: nothing of
+/// them reaches an output). Reading stops where `row` returns false (it has appended its own
+/// error). Returns the header's line (where a problem of the data as a whole is reported).
+int read_csv_rows(std::string_view text, std::string_view header, std::size_t fields, const std::string& file_name,
+                  std::vector<Diagnostic>& errors, const CsvRowLimit& limit, const std::vector<bool>& keep,
+                  const std::function<bool(CsvRow&&)>& row);
 
 /// `message` at the field's position.
 [[nodiscard]] Diagnostic at(const std::string& file_name, const CsvField& field, std::string message);

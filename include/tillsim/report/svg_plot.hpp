@@ -45,7 +45,11 @@ struct Heatmap {
 
 /// The chart as an SVG document; each series element carries class="series" and data-name, each
 /// tick label class="x-tick" or "y-tick", and the data are clipped to the plot area (clipPath
-/// "plot-area", the frame).
+/// "plot-area", the frame). Any finite data get finite axes (±1e308 included); a point whose
+/// position would not be finite is a gap. A line of finite points in x order with more than 4 a
+/// pixel column is drawn through each column's first, lowest, highest and last point, unmarked,
+/// and lines with markers of more than 10 000 points in all are drawn unmarked: each is said in a
+/// note, so that a chart of a million points stays a chart of some thousand elements.
 [[nodiscard]] std::string render_svg(const Plot& plot);
 
 }  // namespace tillsim::report

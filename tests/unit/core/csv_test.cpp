@@ -186,5 +186,30 @@ TEST(Csv, ALineOfManyFieldsIsCountedNotStored) {
   EXPECT_EQ(errors[0].str(), "f.csv:2:1: expected 2 comma-separated fields (a,b), found 100001");
 }
 
+TEST(Csv, RowsHandedOnKeepOnlyTheFieldsAskedForAndStopWhereTheReceiverSays) {
+  // Fields 1 and 3 of "a,b,c" kept: b's byte 0xFF (line 2, column 3) is neither kept nor an error,
+  // a quoted kept field is unquoted, and the receiver's false after the second row ends the reading.
+  std::vector<Diagnostic> errors;
+  std::vector<CsvRow> rows;
+  const int header = read_csv_rows("# note\na,b,c\n1,\xff,\"x,y\"\n2,b,z\n3,b,w\n", "a,b,c", 3, "f.csv", errors, {},
+                                   {true, false, true}, [&](CsvRow&& r) {
+                                     rows.push_back(std::move(r));
+                                     return rows.size() < 2;
+                                   });
+  EXPECT_EQ(header, 2);
+  EXPECT_TRUE(errors.empty()) << errors.front().str();
+  ASSERT_EQ(rows.size(), 2u);
+  ASSERT_EQ(rows[0].fields.size(), 2u);
+  EXPECT_EQ(rows[0].fields[0].text, "1");
+  EXPECT_EQ(rows[0].fields[1].text, "x,y");
+  EXPECT_EQ(rows[0].fields[1].col, 5);
+  EXPECT_EQ(rows[1].line, 4);
+  // A byte that is not UTF-8 in a kept field is still an error, named by its column.
+  errors.clear();
+  (void)read_csv_rows("a,b,c\n1,2,\xff\n", "a,b,c", 3, "f.csv", errors, {}, {true, false, true}, [](CsvRow&&) { return true; });
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].str(), "f.csv:2:5: c: byte 0xFF is not UTF-8 (tillsim reads CSV files as UTF-8)");
+}
+
 }  // namespace
 }  // namespace tillsim::core

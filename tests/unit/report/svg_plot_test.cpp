@@ -267,6 +267,18 @@ TEST(SvgPlot, ALineOfMorePointsThanPixelsIsDrawnThroughEachColumnsExtremesAndSay
   EXPECT_EQ(points_of(whole.select_node("//polyline").node()).size(), 2000u);
   EXPECT_EQ(whole.select_nodes("//g[@class='series']/circle").size(), 2000u);
   EXPECT_EQ(whole.select_nodes("/svg/text[@font-size='11']").size(), 0u);
+  // Lines of 10 000 points in all are marked; of 11 000 (11 × 1000), drawn whole but unmarked.
+  for (const int lines : {10, 11}) {
+    Plot many;
+    for (int k = 0; k < lines; ++k) {
+      many.series.push_back({"l" + std::to_string(k), "#000", Series::Style::solid_markers, {}});
+      for (int i = 0; i < 1000; ++i) many.series.back().points.emplace_back(i, k);
+    }
+    const auto doc = parse(render_svg(many));
+    EXPECT_EQ(doc.select_nodes("//g[@class='series']/circle").size(), lines == 10 ? 10000u : 0u) << lines;
+    EXPECT_EQ(doc.select_nodes("/svg/text[.='11000 points: too many to mark']").size(), lines == 10 ? 0u : 1u) << lines;
+    EXPECT_EQ(doc.select_nodes("//g[@class='series']/polyline").size(), static_cast<std::size_t>(lines));
+  }
 }
 
 }  // namespace
