@@ -106,28 +106,46 @@ TextTable read_text_table(const std::string& path, const std::vector<std::string
   const std::string text = core::read_input_file(path, kMaxTableBytes);
   TextTable t;
   t.file = path;
-  // The header is the first line that is neither blank nor a comment; its names hold no commas.
+  // The header is the first line that is neither blank nor a comment. Its names as a spreadsheet
+  // may write them, quoted ("y ""2""" is y "2"); a quoted line break or text after a closing
+  // quote is left to core::read_csv, which reports it. Byte columns count after a BOM on line 1,
+  // at a quoted name's opening quote, as core::read_csv counts them.
   const std::size_t bom = text.starts_with("\xEF\xBB\xBF") ? 3 : 0;
   std::size_t at = bom;
-  std::string header;
   for (int line = 1; at < text.size(); ++line) {
     const std::size_t end = std::min(text.find('\n', at), text.size());
     std::string_view l = std::string_view(text).substr(at, end - at);
     if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
     at = end + 1;
     if (l.empty() || l.front() == '#') continue;
-    header = l;
     t.header_line = line;
-    // Byte columns, counted after a BOM on line 1 as core::read_csv counts them.
-    std::size_t from = 0;
-    while (true) {
-      const std::size_t comma = std::min(header.find(',', from), header.size());
-      t.columns.push_back(header.substr(from, comma - from));
-      t.header_cols.push_back(1 + static_cast<int>(from));
-      if (comma == header.size()) break;
-      from = comma + 1;
+    for (std::size_t i = 0;; ++i) {  // i: at a name's first byte
+      t.header_cols.push_back(1 + static_cast<int>(i));
+      std::string name;
+      if (i < l.size() && l[i] == '"') {
+        for (++i; i < l.size(); ++i) {
+          if (l[i] == '"' && !(i + 1 < l.size() && l[i + 1] == '"')) break;
+          if (l[i] == '"') ++i;  // a doubled quote is one
+          name += l[i];
+        }
+        while (i < l.size() && l[i] != ',') ++i;
+      } else {
+        for (; i < l.size() && l[i] != ','; ++i) name += l[i];
+      }
+      t.columns.push_back(std::move(name));
+      if (i >= l.size()) break;
     }
     break;
+  }
+  // The header read_csv checks: the names joined by commas, which none may hold.
+  std::string header;
+  for (std::size_t i = 0; i < t.columns.size(); ++i) {
+    if (t.columns[i].find(',') != std::string::npos)
+      throw core::InputError({{path, t.header_line, t.header_cols[i],
+                               fmt::format("column {}'s name '{}' holds a comma: rename it (a chart names its columns by "
+                                           "their names)",
+                                           i + 1, t.columns[i])}});
+    header += (i == 0 ? "" : ",") + t.columns[i];
   }
   std::vector<bool> keep(t.columns.size());
   t.slot.assign(t.columns.size(), TextTable::kNotRead);

@@ -230,6 +230,17 @@ TEST(TablePlot, OnlyTheColumnsAChartReadsAreKeptAndTheRowsAndCellsReadAreLimited
             std::string::npos);
 }
 
+TEST(TablePlot, AQuotedHeaderIsReadAsItsNamesAndANameWithACommaIsRefused) {
+  // As a spreadsheet writes it: every name quoted, one with a doubled quote, CRLF line ends.
+  const TextTable t = table_of("\"x\",\"y \"\"2\"\"\",z\r\n1,2,3\r\n");
+  EXPECT_EQ(t.columns, (std::vector<std::string>{"x", "y \"2\"", "z"}));
+  EXPECT_EQ(t.header_cols, (std::vector<int>{1, 5, 15}));  // z after the 14 bytes of `"x","y ""2""",`
+  EXPECT_EQ(t.cell(0, 1), "2");
+  // "a,b" names column 1 (from byte 1); a chart could not be told which columns it means.
+  EXPECT_NE(input_error([&] { (void)table_of("\"a,b\",c\n1,2\n"); }).find(":1:1: column 1's name 'a,b' holds a comma: rename it"),
+            std::string::npos);
+}
+
 TEST(TablePlot, MoreLinesThanAChartDrawsOrMoreCellsThanAHeatmapDrawsAreRefused) {
   // 25 groups, one row each: 25 lines (by hand), one more than kMaxChartLines.
   std::string csv = "x,y,g\n";
