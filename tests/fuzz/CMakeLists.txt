@@ -1,7 +1,7 @@
 # Fuzzing (docs/reliability.md). Each harness defines LLVMFuzzerTestOneInput. The replay driver
 # runs it on its committed corpus in every ctest run, with any compiler; with -DTILLSIM_FUZZ=ON
 # (clang) each harness is also a libFuzzer executable, tillsim_fuzz_NAME.
-set(TILLSIM_FUZZ_HARNESSES scenario override sweep part sieve movement calibrate table1 boundary dict)
+set(TILLSIM_FUZZ_HARNESSES scenario override sweep part sieve movement calibrate table1 boundary dict plot report)
 set(TILLSIM_FUZZ_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 
 # Seconds one input may take in the replay before it counts as a hang (the seeds take well under

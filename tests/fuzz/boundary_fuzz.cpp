@@ -4,34 +4,12 @@
 // `boundary_feature: a` or `crs: EPSG:3857`) and then a GeoJSON file; anything else is skipped.
 // The scenario is loaded as `tillsim run` loads it and, when valid, its warnings are made and it
 // is simulated and reported.
-#include <unistd.h>
-
 #include <algorithm>
-#include <filesystem>
-#include <fstream>
 
 #include "fuzz_support.hpp"
 
 namespace {
-
-/// A directory of this process's own, removed at exit.
-struct ScratchDir {
-  std::filesystem::path path = std::filesystem::temp_directory_path() / ("tillsim_fuzz_boundary_" + std::to_string(::getpid()));
-  ScratchDir() { std::filesystem::create_directories(path); }
-  ~ScratchDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path, ec);
-  }
-};
-
-/// A file of that directory, rewritten for every input.
-std::string scratch(const char* name, std::string_view text) {
-  static const ScratchDir dir;
-  const auto path = dir.path / name;
-  std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
-  return path.string();
-}
-
+std::string scratch(const char* name, std::string_view text) { return tillsim::fuzz::scratch_file("boundary", name, text); }
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

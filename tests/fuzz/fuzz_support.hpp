@@ -3,12 +3,17 @@
 /// to bad input (anything else escapes and is a finding), and a scenario run as `tillsim run` does
 /// it, within a work budget.
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "tillsim/core/diagnostic.hpp"
 #include "tillsim/field/field.hpp"
@@ -29,6 +34,25 @@ inline std::string_view text_of(const std::uint8_t* data, std::size_t size) {
   return {reinterpret_cast<const char*>(data), size};
 }
 
+/// The paper's setting on a small field, every method: the base that the `--set` lines of the
+/// override and report harnesses change.
+inline constexpr std::string_view kOverrideBase = R"(schema_version: 1
+name: override base
+field: {length_m: 100, width_m: 50, headland_m: 7}
+plan: {peripheral: best}
+)";
+
+/// The lines of `text`, without their newlines (a last line without one included).
+inline std::vector<std::string_view> lines_of(std::string_view text) {
+  std::vector<std::string_view> out;
+  while (!text.empty()) {
+    const auto end = text.find('\n');
+    out.push_back(text.substr(0, end));
+    text = end == std::string_view::npos ? std::string_view() : text.substr(end + 1);
+  }
+  return out;
+}
+
 /// Fields of one CSV line (up to its newline); a quoted field's commas and newlines are its own.
 inline std::size_t csv_fields(std::string_view line) {
   std::size_t n = 1;
@@ -42,6 +66,26 @@ inline std::size_t csv_fields(std::string_view line) {
       break;
   }
   return n;
+}
+
+/// A file `name` in a directory of this process's own (removed at exit), rewritten with `text` for
+/// every input: for the readers that take a path.
+inline std::string scratch_file(const char* harness, const char* name, std::string_view text) {
+  struct ScratchDir {
+    std::filesystem::path path;
+    explicit ScratchDir(const char* harness)
+        : path(std::filesystem::temp_directory_path() / (std::string("tillsim_fuzz_") + harness + "_" + std::to_string(::getpid()))) {
+      std::filesystem::create_directories(path);
+    }
+    ~ScratchDir() {
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    }
+  };
+  static const ScratchDir dir(harness);
+  const auto path = dir.path / name;
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
+  return path.string();
 }
 
 /// A broken promise of the library. Thrown past the harness, as any undocumented exception is: the

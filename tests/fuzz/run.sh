@@ -12,7 +12,7 @@ if [ "${1:-}" = "--one" ]; then  # one harness; the parallel loop below calls th
   build="$2" seconds="$3" out="$4" h="$5"
   mkdir -p "$out/corpus/$h" "$out/findings/$h"
   dict=()
-  case "$h" in scenario | override | sweep | boundary) dict=(-dict="$here/scenario.dict") ;; esac
+  case "$h" in scenario | override | sweep | boundary | report) dict=(-dict="$here/scenario.dict") ;; esac
   # In scenarios/sweeps a sweep seed's relative `scenario:` resolves as it does beside its file.
   cd "$root/scenarios/sweeps"
   rc=0
@@ -38,7 +38,7 @@ seconds="${2:?usage: run.sh BUILD_DIR SECONDS [OUT] [HARNESS...]}"
 out="${3:-$build/fuzz-run}"
 shift $(($# < 3 ? $# : 3))
 harnesses=("$@")
-[ ${#harnesses[@]} -gt 0 ] || harnesses=(scenario override sweep part sieve movement calibrate table1 boundary dict)
+[ ${#harnesses[@]} -gt 0 ] || harnesses=(scenario override sweep part sieve movement calibrate table1 boundary dict plot report)
 mkdir -p "$out"
 out="$(cd "$out" && pwd)"
 rm -rf "$out/findings" "$out"/*.rc
