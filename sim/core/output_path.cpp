@@ -12,7 +12,7 @@ std::string output_path_problem(const std::string& path, const OutputKind& kind)
   const bool directory = kind.extensions.empty();
   const char* noun = directory ? "a directory" : "a file";
   // An empty path is what an unset shell variable gives: it names nothing, so nothing would be written.
-  if (path.empty()) return fmt::format("must name {}, not an empty path (got '')", noun);
+  if (path.empty()) return directory ? "must name a directory, not an empty path (got '')" : input_path_problem(path);
   if (path == "-" && !kind.standard_output)
     return fmt::format("must name {}: '-' (standard output) is not one here (got '-')", noun);
   if (path == "-") return {};
@@ -35,6 +35,10 @@ std::string output_path_problem(const std::string& path, const OutputKind& kind)
   }
   if (fs::is_directory(st)) return fmt::format("must name a file, and this is a directory (got '{}')", path);
   return {};
+}
+
+std::string input_path_problem(const std::string& path) {
+  return path.empty() ? "must name a file, not an empty path (got '')" : "";
 }
 
 }  // namespace tillsim::core

@@ -608,6 +608,16 @@ TEST(CliOutputs, AnEmptyPathDashOrAWrongExtensionIsAUsageErrorBeforeAnyWork) {
   for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
   EXPECT_EQ(names, (std::vector<std::string>{"a_dir.html", "t.csv"}));
+  // An input named by an empty path: refused alike, not read as "not given" (calibrate --data,
+  // table1 --printed and headland's scenario fell back to the built-in data or the turn alone).
+  for (const std::string& args : std::vector<std::string>{"calibrate --data ''", "table1 --printed ''", "headland ''", "run ''", "validate " + s + " ''",
+                                 "report '' --out r.html", "sweep '' --out r.csv", "merge t.csv '' --out m.csv",
+                                 "plot '' --x x --y y --out p.svg", "sieve-fit ''", "soil-movement ''"}) {
+    const auto r = tillsim_in(dir, args);
+    EXPECT_EQ(r.rc, 2) << args;
+    EXPECT_NE(r.err.find(": must name a file, not an empty path (got '')\n"), std::string::npos) << args << ": " << r.err;
+    EXPECT_EQ(r.out, "") << args;
+  }
   // '-' stays standard output where it is one.
   const auto json = tillsim_in(dir, "run " + s + " --set plan.peripheral=mixed --summary-json -");
   EXPECT_EQ(json.rc, 0) << json.err;

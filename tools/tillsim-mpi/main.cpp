@@ -47,7 +47,10 @@ int run(int argc, char** argv, int rank, int size) {
   unsigned jobs = 1;
   bool resume = false, quiet = false;
   CLI::App* sub = app.add_subcommand("sweep", "Run every point of a sweep file, shared out over the ranks");
-  sub->add_option("sweep", sweep_path, "Sweep file (YAML)")->required()->type_name("SWEEP");
+  sub->add_option("sweep", sweep_path, "Sweep file (YAML)")
+      ->required()
+      ->check(CLI::Validator([](std::string& p) { return core::input_path_problem(p); }, ""))
+      ->type_name("SWEEP");
   sub->add_option("--out", out, "Result CSV, written by rank 0 (a shard writes OUT's .part-K-of-N file)")
       ->required()
       ->check(CLI::Validator([](std::string& p) { return core::output_path_problem(p, sweep::kResultFile); }, "*.csv"))

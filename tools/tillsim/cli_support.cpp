@@ -45,6 +45,10 @@ CLI::Validator output_path(core::OutputKind kind) {
   return CLI::Validator([kind = std::move(kind)](std::string& path) { return core::output_path_problem(path, kind); }, desc);
 }
 
+CLI::Validator input_path() {
+  return CLI::Validator([](std::string& path) { return core::input_path_problem(path); }, "");
+}
+
 CLI::Validator chart_path() {
   return CLI::Validator(
       [](std::string& path) {

@@ -51,6 +51,9 @@ void require_png(std::string_view what);
 /// the command line is parsed, so before any work.
 [[nodiscard]] CLI::Validator output_path(core::OutputKind kind);
 
+/// The check of every option that names an input file (core::input_path_problem).
+[[nodiscard]] CLI::Validator input_path();
+
 /// A chart's path: .svg, or .png unless this build has no librsvg (then that is refused too).
 [[nodiscard]] CLI::Validator chart_path();
 

@@ -245,6 +245,7 @@ Runner add_calibrate(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("calibrate", "Fit the paper's measured times: its straight lines and the kinematic model");
   sub->add_option("--data", o->data_path, "Measurements (series,x_m,y); default: the paper's Appendices 1-4")
+      ->check(input_path())
       ->type_name("FILE");
   sub->add_option("--radius-m", o->radius_m, "Turning radius r of the turn paths, m")
       ->check(positive_finite(0, 100))

@@ -146,7 +146,9 @@ Runner add_headland(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "headland", "Narrowest headland a scenario's machine needs, per method (simulating the plans); or, without a "
                   "scenario, the smallest headland in which one turn fits (Box2D clearance, bisection)");
-  sub->add_option("scenario", o->scenario_path, "Scenario file (YAML): search every method's plan")->type_name("SCENARIO");
+  sub->add_option("scenario", o->scenario_path, "Scenario file (YAML): search every method's plan")
+      ->check(input_path())
+      ->type_name("SCENARIO");
   add_set_option(sub, o->sets);
   sub->add_option("--method", o->method, "With a scenario: only this peripheral method");
   std::vector<std::string> types{"all"};

@@ -60,7 +60,7 @@ int run(const PlotOptions& o) {
 Runner add_plot(CLI::App& app) {
   auto o = std::make_shared<PlotOptions>();
   CLI::App* sub = app.add_subcommand("plot", "A chart of a sweep's result: y columns against an x column, a line per group, or a --heatmap");
-  sub->add_option("csv", o->csv, "The CSV (a sweep's --out)")->required()->type_name("SWEEP.csv");
+  sub->add_option("csv", o->csv, "The CSV (a sweep's --out)")->required()->check(input_path())->type_name("SWEEP.csv");
   sub->add_option("--x", o->x, "The column along the x axis")->required()->type_name("COL");
   sub->add_option("--y", o->y, "The column(s) along the y axis, one line each (a,b or repeated)")
       ->required()

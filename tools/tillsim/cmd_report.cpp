@@ -41,7 +41,7 @@ int report_command(const ReportOptions& o) {
 Runner add_report(CLI::App& app) {
   auto o = std::make_shared<ReportOptions>();
   CLI::App* sub = app.add_subcommand("report", "Simulate a scenario and write one self-contained HTML report");
-  sub->add_option("scenario", o->scenario_path, "Scenario file (YAML)")->required()->type_name("SCENARIO");
+  sub->add_option("scenario", o->scenario_path, "Scenario file (YAML)")->required()->check(input_path())->type_name("SCENARIO");
   add_set_option(sub, o->sets);
   sub->add_option("--out", o->out_path, "The HTML file to write")->required()->check(output_path({"a report", {".html"}}))->type_name("FILE.html");
   sub->add_option("-j,--jobs", o->jobs, "Threads for the driving-angle search and the replications (default: every core); the page does not depend on it")

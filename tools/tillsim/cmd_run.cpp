@@ -108,7 +108,7 @@ int validate(const ValidateOptions& o) {
 Runner add_run(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* sub = app.add_subcommand("run", "Simulate a scenario with the discrete-event engine");
-  sub->add_option("scenario", o->scenario_path, "Scenario file (YAML)")->required()->type_name("SCENARIO");
+  sub->add_option("scenario", o->scenario_path, "Scenario file (YAML)")->required()->check(input_path())->type_name("SCENARIO");
   add_set_option(sub, o->sets);
   sub->add_option("--out", o->out_dir, "Write events.csv, summary.json, path.svg and path.geojson into DIR (created if missing)")
       ->check(output_path({"", {}}))
@@ -128,7 +128,7 @@ Runner add_run(CLI::App& app) {
 Runner add_validate(CLI::App& app) {
   auto o = std::make_shared<ValidateOptions>();
   CLI::App* sub = app.add_subcommand("validate", "Check scenario files without running them");
-  sub->add_option("scenarios", o->paths, "Scenario files (YAML)")->required()->type_name("SCENARIO...");
+  sub->add_option("scenarios", o->paths, "Scenario files (YAML)")->required()->check(input_path())->type_name("SCENARIO...");
   add_set_option(sub, o->sets);
   return [o] { return validate(*o); };
 }

@@ -124,7 +124,7 @@ int run(const Options& o) {
 Runner add_sieve_fit(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("sieve-fit", "Sieve data (opening_mm,retained_g) fitted to the clod-size laws of seed 002");
-  sub->add_option("FILE", o->file, "CSV: opening_mm,retained_g, the pan as opening 0, finest first")->required();
+  sub->add_option("FILE", o->file, "CSV: opening_mm,retained_g, the pan as opening 0, finest first")->required()->check(input_path());
   sub->add_flag("--include-origin", o->include_origin, "Add the point (x = 0, R1 = 1) to the Weibull lines (Tables 3-3-8/3-3-9)");
   sub->add_flag("--json", o->json, "Print one JSON object");
   return [o] { return run(*o); };

@@ -221,6 +221,7 @@ Runner add_soil_movement(CLI::App& app) {
                                      "Layer-to-layer soil transfer matrix R from pre- and post-tillage EC (seed 002, KCl tracer)");
   sub->add_option("FILE", o->path, "Movement CSV (docs/soil-movement.md; examples in scenarios/soil/movement_*.csv)")
       ->required()
+      ->check(input_path())
       ->type_name("FILE");
   sub->add_flag("--mean", o->mean, "Also the mean R over all cases (the thesis' 'mean' rows of Tables 4-2-7 and 4-2-8)");
   sub->add_flag("--no-ec-sum-correction", o->no_correction, "Use the post-tillage EC as measured, without the proportional correction");

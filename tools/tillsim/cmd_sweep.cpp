@@ -115,7 +115,7 @@ int run_merge(const MergeOptions& o) {
 Runner add_sweep(CLI::App& app) {
   auto o = std::make_shared<SweepOptions>();
   CLI::App* sub = app.add_subcommand("sweep", "Run every point of a sweep file, in parallel, resumable, in shards");
-  sub->add_option("sweep", o->sweep_path, "Sweep file (YAML)")->required()->type_name("SWEEP");
+  sub->add_option("sweep", o->sweep_path, "Sweep file (YAML)")->required()->check(input_path())->type_name("SWEEP");
   sub->add_option("--out", o->out, "Result CSV (a shard writes OUT's .part-K-of-N file)")
       ->required()
       ->check(output_path(sweep::kResultFile))
@@ -130,7 +130,7 @@ Runner add_sweep(CLI::App& app) {
 Runner add_merge(CLI::App& app) {
   auto o = std::make_shared<MergeOptions>();
   CLI::App* sub = app.add_subcommand("merge", "Join the part files of a sharded sweep into the unsharded file");
-  sub->add_option("parts", o->parts, "Part files (any order)")->required()->type_name("PART...");
+  sub->add_option("parts", o->parts, "Part files (any order)")->required()->check(input_path())->type_name("PART...");
   sub->add_option("--out", o->out, "Merged CSV")->required()->check(output_path(sweep::kResultFile))->type_name("PATH");
   return [o] { return run_merge(*o); };
 }

@@ -239,6 +239,7 @@ Runner add_table1(CLI::App& app) {
       ->check(output_path({"a table", {".csv"}}))
       ->type_name("PATH");
   sub->add_option("--printed", o->printed_path, "Use this transcription of the printed table instead of the built-in one")
+      ->check(input_path())
       ->type_name("FILE");
   return [o] { return run(*o); };
 }

@@ -1,6 +1,7 @@
 #pragma once
 /// The one rule every command-line option that names an output is checked by, before any work:
-/// the path must name something, and a file of a fixed format must say so by its extension.
+/// the path must name something, and a file of a fixed format must say so by its extension; and
+/// its counterpart for the options that name an input.
 
 #include <initializer_list>
 #include <string>
@@ -25,5 +26,10 @@ struct OutputKind {
 /// existing path that is not one. Only these: whether the file can be written is the writer's
 /// question (its reason, when it cannot, is the system's).
 [[nodiscard]] std::string output_path_problem(const std::string& path, const OutputKind& kind);
+
+/// Why `path` cannot name an input file, as output_path_problem words it; empty when it can. Only
+/// an empty path is refused here (where an option has a default it was taken as "not given"):
+/// whether the file can be read is the reader's question, with the system's reason.
+[[nodiscard]] std::string input_path_problem(const std::string& path);
 
 }  // namespace tillsim::core
