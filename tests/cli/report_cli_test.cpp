@@ -147,7 +147,8 @@ TEST(CliReport, BadScenarioFailsAsRunDoesAndWritesNothing) {
 TEST(CliReport, UsageErrors) {
   const std::string s = scenario_path("paper/default.yaml");
   EXPECT_EQ(tillsim("report " + s).rc, 2);  // --out is required
-  const fs::path copy = scratch() / "copy.yaml";
+  // A scenario file named as a page would be (.html), so that --out on it passes the extension rule.
+  const fs::path copy = scratch() / "copy.html";
   fs::copy_file(s, copy, fs::copy_options::overwrite_existing);
   const auto over = tillsim("report " + copy.string() + " --out " + copy.string());
   EXPECT_EQ(over.rc, 2);

@@ -237,15 +237,16 @@ TEST(Sweep, APartialFileIsNeverOverwrittenWithoutResume) {
   EXPECT_EQ(r.rc, 3);  // no sidecar: not a partial file of a sweep
   EXPECT_NE(r.err.find("p.csv.partial.meta.json: cannot open: No such file or directory"), std::string::npos) << r.err;
   EXPECT_EQ(slurp(out.string() + ".partial"), "# not ours\n");
-  // An --out that is a folder is refused before any work.
+  // An --out that is a folder is refused before any work (by the rule of every output option).
   fs::create_directories(scratch() / "dir.csv");
+  const std::string is_a_directory = "tillsim: --out: must name a file, and this is a directory (got '" + (scratch() / "dir.csv").string() + "')\n";
   r = tillsim("sweep " + sw + " --out " + (scratch() / "dir.csv").string());
   EXPECT_EQ(r.rc, 2);
-  EXPECT_NE(r.err.find("tillsim sweep: --out: " + (scratch() / "dir.csv").string() + " is a directory"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err, is_a_directory);
   ASSERT_EQ(tillsim("sweep " + sw + " -q --out " + (scratch() / "pp.csv").string()).rc, 0);
   r = tillsim("merge " + (scratch() / "pp.csv").string() + " --out " + (scratch() / "dir.csv").string());
   EXPECT_EQ(r.rc, 2);
-  EXPECT_NE(r.err.find("tillsim merge: --out: " + (scratch() / "dir.csv").string() + " is a directory"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err, is_a_directory);
 }
 
 TEST(Sweep, ClearanceAskedForAddsItsColumnsWhichAreWhatTillsimRunSays) {
