@@ -27,15 +27,34 @@ struct Axis {
   double lo, hi, step;
 };
 
-/// Where v stands in [lo, hi], 0 at lo and 1 at hi. Taken from the halves, whose differences a
-/// double always holds (from −1e308 to 1e308 is beyond one); for any other values the same number
-/// as (v − lo) / (hi − lo), halving being exact. NaN when lo = hi.
-double fraction(double v, double lo, double hi) { return (v / 2 - lo / 2) / (hi / 2 - lo / 2); }
+/// hi − lo, or, where that overflows (from −1e308 to 1e308), twice the difference of the halves
+/// (which a double holds): `half` tells which, so that callers divide it out again.
+struct Difference {
+  double value;
+  bool half;
+};
+Difference difference(double lo, double hi) {
+  const double d = hi - lo;
+  return std::isfinite(d) ? Difference{d, false} : Difference{hi / 2 - lo / 2, true};
+}
+
+/// Where v stands in [lo, hi], 0 at lo and 1 at hi: (v − lo) / (hi − lo), from the halves where
+/// the span overflows (not always: halving a subnormal span loses it). NaN when lo = hi.
+double fraction(double v, double lo, double hi) {
+  const Difference span = difference(lo, hi);
+  return span.half ? (v / 2 - lo / 2) / span.value : (v - lo) / span.value;
+}
+
+/// (a + b) / 2, from the halves where the sum overflows.
+double midpoint(double a, double b) {
+  const double s = a + b;
+  return std::isfinite(s) ? s / 2 : a / 2 + b / 2;
+}
 
 /// A range that is a single value made one: ±1 about it, or ±1/1000 of it where ±1 does not change
 /// it (1e20), kept within the doubles. (hi < lo is not a range either, and is taken as lo.)
 void widen(double& lo, double& hi) {
-  if (hi / 2 - lo / 2 > 0) return;
+  if (hi > lo) return;
   constexpr double kMax = std::numeric_limits<double>::max();
   const double v = lo, d = v - 1 < v && v + 1 > v ? 1.0 : std::abs(v) * 1e-3;
   lo = std::max(v - d, -kMax), hi = std::min(v + d, kMax);
@@ -144,8 +163,13 @@ std::pair<double, double> cell_span(const std::vector<double>& v, std::size_t i)
     const double d = v[0] - 0.5 < v[0] && v[0] + 0.5 > v[0] ? 0.5 : std::abs(v[0]) * 1e-3;
     return {std::max(v[0] - d, -kMax), std::min(v[0] + d, kMax)};
   }
-  const double lo = i > 0 ? v[i - 1] / 2 + v[i] / 2 : std::max(v[0] - (v[1] / 2 - v[0] / 2), -kMax);
-  const double hi = i + 1 < v.size() ? v[i] / 2 + v[i + 1] / 2 : std::min(v[i] + (v[i] / 2 - v[i - 1] / 2), kMax);
+  // Half the gap to the one neighbour, at either end.
+  auto half_gap = [](double a, double b) {
+    const Difference d = difference(a, b);
+    return d.half ? d.value : d.value / 2;
+  };
+  const double lo = i > 0 ? midpoint(v[i - 1], v[i]) : std::max(v[0] - half_gap(v[0], v[1]), -kMax);
+  const double hi = i + 1 < v.size() ? midpoint(v[i], v[i + 1]) : std::min(v[i] + half_gap(v[i - 1], v[i]), kMax);
   return {lo, hi};
 }
 
@@ -270,13 +294,17 @@ std::string render_svg(const Plot& plot) {
   const double pad = largest > 0 ? largest + 2 : 0.0;  // + a ring's stroke and a pixel
   const double pw = W - left - right, ph = H - top - bottom, iw = pw - 2 * pad, ih = ph - 2 * pad;
   if (plot.equal_aspect) {  // widen the range that is drawn larger per unit, about its middle
-    // Halves again, so that no difference overflows; a range widened past the doubles draws nothing.
-    const double per_x = (x1 / 2 - x0 / 2) / iw * 2, per_y = (y1 / 2 - y0 / 2) / ih * 2;
+    // No difference overflows; a range widened past the doubles draws nothing.
+    auto per_px = [](double lo, double hi, double px) {
+      const Difference d = difference(lo, hi);
+      return d.half ? d.value / px * 2 : d.value / px;
+    };
+    const double per_x = per_px(x0, x1, iw), per_y = per_px(y0, y1, ih);
     if (per_x < per_y) {
-      const double mid = x0 / 2 + x1 / 2, half = 0.5 * per_y * iw;
+      const double mid = midpoint(x0, x1), half = 0.5 * per_y * iw;
       x0 = mid - half, x1 = mid + half;
     } else {
-      const double mid = y0 / 2 + y1 / 2, half = 0.5 * per_x * ih;
+      const double mid = midpoint(y0, y1), half = 0.5 * per_x * ih;
       y0 = mid - half, y1 = mid + half;
     }
   }

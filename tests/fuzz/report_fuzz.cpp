@@ -2,8 +2,9 @@
 // checked by the rule every output option is (core::output_path_problem, as a report's .html),
 // `-j N` sets the threads, any other line is a `--set KEY=VALUE` override. The scenario (the
 // override harness's base) is loaded with the overrides as report loads it and, within the fuzz
-// budget, simulated and written as the HTML page, with run's summary. The page must be whole UTF-8 HTML and the same for 1 thread as
-// for 2 (docs/cli.md: the page does not depend on -j).
+// budget, simulated and written as the HTML page, with run's summary. The page must be whole UTF-8
+// HTML, and with replications (the only work -j shares out once `best` angles are beyond the
+// budget) the same for 1 thread as for 2 (docs/cli.md: the page does not depend on -j).
 #include <charconv>
 #include <vector>
 
@@ -38,7 +39,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     run::settle_driving_angle(s, jobs);
     const std::string title = report::title(s, "base.yaml");
     std::string first;
-    for (const unsigned j : {jobs, jobs == 1 ? 2u : 1u}) {
+    const std::vector<unsigned> threads = s.time_model.stochastic.replications > 0 ? std::vector<unsigned>{jobs, jobs == 1 ? 2u : 1u}
+                                                                                   : std::vector<unsigned>{jobs};
+    for (const unsigned j : threads) {
       const run::RunResult r = run::simulate(s, {.jobs = j});
       const std::string page = report::html_report(s, r, {"base.yaml", hash}, title);
       (void)report::summary_text(s, r, title);

@@ -199,17 +199,22 @@ TEST(SvgPlot, ValuesAtTheEndsOfTheDoubleRangeGetFiniteTickedAxes) {
     EXPECT_NEAR(y[i].at_px, 534.5 - 119.75 * static_cast<double>(i), 0.06) << i;
   }
   // The largest double on its own, and one point far from 0 (where ±1 changes nothing).
-  for (const double v : {std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(), 1e20}) {
+  for (const double v : {std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(), 1e20, 4.9e-324}) {
     Plot one;
     one.series.push_back({"one", "#000", Series::Style::solid_markers, {{v, v}}});
     expect_every_position_finite(render_svg(one));
   }
+  Plot tiny;  // a span of one subnormal step
+  tiny.series.push_back({"tiny", "#000", Series::Style::solid_markers, {{0, 0}, {1, 4.9e-324}}});
+  expect_every_position_finite(render_svg(tiny));
 }
 
 TEST(SvgPlot, AHeatmapOverTheDoubleRangeHasFiniteCellsAndColours) {
   const double big = std::numeric_limits<double>::max();
+  // And the other end: y values 0 and the least subnormal, whose half is 0 (found by the plot harness).
   for (const Heatmap& m : {Heatmap{"t", "x", "y", "z", {-big, big}, {-1e308, 1e308}, {-big, 0, 1, big}},
-                           Heatmap{"t", "x", "y", "z", {1e20}, {-1e300}, {1e300}}}) {
+                           Heatmap{"t", "x", "y", "z", {1e20}, {-1e300}, {1e300}},
+                           Heatmap{"t", "x", "y", "z", {3, 4}, {0, 4.9e-324}, {big, 0, 0, 1}}}) {
     const std::string svg = render_heatmap_svg(m);
     expect_every_position_finite(svg);
     EXPECT_EQ(parse(svg).select_nodes("//rect[@class='cell']").size(), m.z.size());
