@@ -245,11 +245,13 @@ Runner add_calibrate(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("calibrate", "Fit the paper's measured times: its straight lines and the kinematic model");
   sub->add_option("--data", o->data_path, "Measurements (series,x_m,y); default: the paper's Appendices 1-4")
+      ->check(input_path())
       ->type_name("FILE");
   sub->add_option("--radius-m", o->radius_m, "Turning radius r of the turn paths, m")
       ->check(positive_finite(0, 100))
       ->capture_default_str();
   sub->add_option("--svg", o->svg_path, "Also draw measured points, paper lines and the kinematic fit to PATH")
+      ->check(output_path({"a chart", {".svg"}}))
       ->type_name("PATH");
   sub->add_flag("--json", o->json, "Print one JSON object");
   return [o] { return run(*o); };
