@@ -55,7 +55,7 @@ void account(MethodResult& r) {
   for (const auto& n : r.area.plowed_twice) explained += n.area_m2;
   const double rest = r.area.plowed_twice_m2 - explained;
   if (std::abs(rest) > 1e-6 * r.area.field_m2)
-    r.area.plowed_twice.push_back({rest, "not explained by the plan (overlaps or gaps the planner does not know of)"});
+    r.area.plowed_twice.push_back({rest, "not explained by the plan (overlaps or gaps the planner does not know of)", {}});
 }
 
 /// Sweeps the footprint along every operation against the bunds.

@@ -129,12 +129,12 @@ void BM_Table1Cells(benchmark::State& state) {
 }
 BENCHMARK(BM_Table1Cells)->Unit(benchmark::kMillisecond);
 
-/// About the largest boundary accepted (field::kMaxBoundaryVertices, 100 000): a 4.99 km square
+/// About the largest boundary accepted (field::kMaxBoundaryVertices, 10 000): a 499 m square
 /// traced every 0.1–0.3 m with ±1 cm of noise, cut into corners and sides (a 9 m window).
 field::Polygon largest_trace() {
   std::mt19937 rng(1);
   field::test::Turtle t(0, 0, 0);
-  for (int k = 0; k < 4; ++k) t.straight(4990).turn(90);
+  for (int k = 0; k < 4; ++k) t.straight(499).turn(90);
   return t.trace(rng, 0.1, 0.3, 0.01);
 }
 

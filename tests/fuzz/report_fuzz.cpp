@@ -33,7 +33,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
     }
     scenario::Scenario s = scenario::load_string(fuzz::kOverrideBase, "base.yaml", overrides);
-    (void)scenario::unread_keys_warning(s);
+    (void)scenario::warnings(s);
     const std::string hash = scenario::scenario_hash(s);
     if (!scenario::check(s).empty() || !fuzz::within_budget(s, s.clearance.mode != check::ClearanceMode::off)) return;
     run::settle_driving_angle(s, jobs);

@@ -42,9 +42,9 @@ def test_jobs_of_another_type_is_a_type_error(jobs):
             call()
 
 
-def test_the_command_line_has_the_same_bound():
+def test_the_command_line_has_the_same_bound(tmp_path):
     for j in ("0", "1025"):
-        p = cli("sweep", "scenarios/sweeps/ratio-methods.yaml", "--out", "-", "-j", j, check=False)
+        p = cli("sweep", "scenarios/sweeps/ratio-methods.yaml", "--out", tmp_path / "ratio.csv", "-j", j, check=False)
         assert p.returncode == 2 and "1 to 1024" in p.stderr
         p = cli("run", PAPER, "-j", j, check=False)
         assert p.returncode == 2 and "1 to 1024" in p.stderr

@@ -111,10 +111,10 @@ class Planner {
   /// Notes an area the plan leaves unplowed, or plows twice. `reason` is a string or a callable
   /// that makes one, called only when the plan words its notes (PlanInput::note_texts).
   template <class Reason>
-  void unplowed(double area_m2, Reason&& reason) { plan_.unplowed.push_back({area_m2, word(std::forward<Reason>(reason))}); }
+  void unplowed(double area_m2, Reason&& reason) { plan_.unplowed.push_back({area_m2, word(std::forward<Reason>(reason)), {}}); }
   template <class Reason>
   void plowed_twice(double area_m2, Reason&& reason) {
-    plan_.plowed_twice.push_back({area_m2, word(std::forward<Reason>(reason))});
+    plan_.plowed_twice.push_back({area_m2, word(std::forward<Reason>(reason)), {}});
   }
   /// The plan leaves part of the field by design (`best` does not choose it).
   void incomplete(std::string why) { plan_.incomplete = std::move(why); }
