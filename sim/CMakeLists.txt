@@ -40,16 +40,16 @@ endfunction()
 find_package(Threads REQUIRED)
 include(GNUInstallDirs)
 
-tillsim_module(core SOURCES core/csv.cpp core/hash.cpp core/diagnostic.cpp core/io.cpp core/memory.cpp core/tidy.cpp
+tillsim_module(core SOURCES core/csv.cpp core/hash.cpp core/diagnostic.cpp core/io.cpp core/memory.cpp core/output_path.cpp core/tidy.cpp
                             core/utf8.cpp core/version.cpp
                PUBLIC_THIRD_PARTY Eigen3::Eigen Threads::Threads THIRD_PARTY fmt::fmt)
 tillsim_module(des SOURCES des/simulation.cpp)
 tillsim_module(path SOURCES path/path.cpp DEPENDS core)
 if(TILLSIM_WITH_GDAL)
-  tillsim_module(field SOURCES field/field.cpp field/shape.cpp field/region.cpp field/sides.cpp field/polyline.cpp field/boundary_file.cpp DEPENDS core
+  tillsim_module(field SOURCES field/field.cpp field/shape.cpp field/narrow.cpp field/region.cpp field/sides.cpp field/polyline.cpp field/boundary_file.cpp DEPENDS core
                  THIRD_PARTY fmt::fmt GEOS::geos_c GDAL::GDAL)
 else()
-  tillsim_module(field SOURCES field/field.cpp field/shape.cpp field/region.cpp field/sides.cpp field/polyline.cpp field/no_boundary_file.cpp DEPENDS core
+  tillsim_module(field SOURCES field/field.cpp field/shape.cpp field/narrow.cpp field/region.cpp field/sides.cpp field/polyline.cpp field/no_boundary_file.cpp DEPENDS core
                  THIRD_PARTY fmt::fmt GEOS::geos_c)
 endif()
 tillsim_module(rotary SOURCES rotary/kinematics.cpp DEPENDS core THIRD_PARTY fmt::fmt)

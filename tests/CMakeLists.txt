@@ -37,6 +37,7 @@ tillsim_test(engine_test
   unit/run/replications_test.cpp
   unit/run/fleet_test.cpp
   unit/sweep/sweep_run_test.cpp
+  unit/run/polygon_plan_guard_test.cpp
   analytic/engine_vs_closed_form_test.cpp)
 # OMPL (Debian's libompl-dev) is the reference for exact Dubins and Reeds-Shepp lengths, in tests only.
 find_package(ompl 1.5 REQUIRED)
@@ -52,7 +53,8 @@ tillsim_test(core_test
   unit/core/diagnostic_test.cpp
   unit/core/io_test.cpp unit/core/csv_test.cpp unit/core/utf8_test.cpp unit/core/parallel_test.cpp)
 tillsim_test(scenario_test unit/scenario/loader_test.cpp unit/scenario/rotary_scenario_test.cpp unit/scenario/boundary_test.cpp unit/scenario/shape_test.cpp unit/plan/region_planner_test.cpp
-  unit/scenario/hostile_input_test.cpp)
+  unit/scenario/polygon_guard_test.cpp
+  unit/scenario/hostile_input_test.cpp unit/scenario/hostile_values_test.cpp)
 # The boundary tests read path.geojson back with GDAL itself.
 if(TILLSIM_WITH_GDAL)
   target_link_libraries(scenario_test PRIVATE GDAL::GDAL)
@@ -76,7 +78,8 @@ tillsim_test(cli_test
   cli/run_rough_edges_test.cpp
   cli/tutorial_test.cpp
   cli/plot_cli_test.cpp
-  cli/input_files_test.cpp)
+  cli/input_files_test.cpp
+  cli/headland_cli_test.cpp)
 target_link_libraries(cli_test PRIVATE pugixml::pugixml)
 if(TILLSIM_WITH_PNG)
   target_compile_definitions(cli_test PRIVATE TILLSIM_TEST_PNG=1)

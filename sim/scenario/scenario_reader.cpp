@@ -72,9 +72,12 @@ class FileReader {
  private:
   void add(Pos p, std::string message) { diagnostics_.push_back({file_, p.line, p.col, std::move(message)}); }
   void add(Pos p, const std::string& path, const std::string& message) {
-    diagnostics_.push_back({file_, p.line, p.col, path.empty() ? message : fmt::format("{}: {}", path, message), path});
+    diagnostics_.push_back({file_, p.line, p.col, path.empty() ? message : fmt::format("{}: {}", shown(path), message), path});
     bad_.insert(path);
   }
+  /// Where a value is, for a problem of what it holds: the value itself, else its key `key_at`
+  /// (a front end that gives no positions).
+  static Pos value_at(const Node& value, Pos key_at) { return value.mark.line > 0 ? value.mark : key_at; }
 
   void walk(const Node& map, const std::string& section) {
     const Schema& schema = Schema::get();
@@ -91,7 +94,7 @@ class FileReader {
       const std::string& name = key.scalar;
       const std::string path = child_path(section, name);
       if (const auto [seen, fresh] = first_line.emplace(name, at.line); !fresh) {
-        add(at, path, fmt::format("duplicate key '{}' (first at line {})", name, seen->second));
+        add(at, path, fmt::format("duplicate key '{}' (first at line {})", shown(name), seen->second));
         continue;
       }
       if (path == "fleet") {
@@ -119,7 +122,7 @@ class FileReader {
         } else if (value.is_map() || value.is_sequence()) {
           add(at, path, rejection(*k, describe(value)));
         } else if (const std::string t = value.is_scalar() ? value.scalar : std::string(); !k->set(scenario_, t)) {
-          add(at, path, rejection(*k, shown(t)));
+          add(held_in(*k, t) ? value_at(value, at) : at, path, refusal(*k, t));
         }
       } else if (schema.is_section(path)) {
         marks_.emplace(path, at);
@@ -138,7 +141,11 @@ class FileReader {
   /// `fleet:`, a list of machines: each a map of `count` and `tractor` and `implement` sections
   /// whose keys are checked as the scenario's own are; problems are named fleet[K].KEY.
   void read_fleet(const Node& seq, Pos at) {
-    if (!seq.is_sequence() || seq.items.empty()) {
+    if (seq.is_sequence() && seq.items.empty()) {
+      add(at, "fleet", "must list at least one machine, each a map of count, tractor and implement (got an empty list)");
+      return;
+    }
+    if (!seq.is_sequence()) {
       add(at, "fleet", fmt::format("must be a list of machines, each a map of count, tractor and implement (got {})", describe(seq)));
       return;
     }
@@ -207,7 +214,8 @@ class FileReader {
       else if (k->list && e.value.is_sequence()) text = joined(e.value);
       Scenario probe;  // the key's own rule, judged as the scenario's section would judge it
       if (!text || !k->set(probe, *text)) {
-        add(e.key.mark, path, rejection(*k, text ? shown(*text) : describe(e.value)));
+        const bool held = text && held_in(*k, *text);
+        add(held ? value_at(e.value, e.key.mark) : e.key.mark, path, text ? refusal(*k, *text) : rejection(*k, describe(e.value)));
         continue;
       }
       entry.keys.emplace_back(key, *text);
@@ -291,7 +299,7 @@ const Key& resolve(const Override& o) {
 
 void apply(Scenario& s, const Override& o) {
   const Key& k = resolve(o);
-  if (!k.set(s, o.value)) bad_override(o, rejection(k, shown(o.value)));
+  if (!k.set(s, o.value)) bad_override(o, refusal(k, o.value));
   s.given.insert(k.subject);
 }
 
@@ -303,7 +311,8 @@ std::vector<core::KeyProblem> derive_and_check(Scenario& s) {
 }
 
 /// The scenario a reader read, checked across keys, with the overrides applied.
-Scenario finish(const FileReader& reader, const std::string& file_name, const std::vector<Override>& overrides) {
+Scenario finish(const FileReader& reader, const std::string& file_name, const std::vector<Override>& overrides,
+               const Prepare& prepare = {}) {
   std::vector<core::Diagnostic> in_file = reader.diagnostics();
 
   // The file must stand on its own: its problems are the file's (exit 3), all of them at once, so
@@ -317,7 +326,21 @@ Scenario finish(const FileReader& reader, const std::string& file_name, const st
   };
   if (!s.field.boundary_file.empty() && !reader.reported("field.boundary_file")) file_problems(read_boundary(s, file_name));
   if (!s.time_model.stochastic.data.empty() && !reader.reported(kNoiseDataKey)) file_problems(read_noise_data(s, file_name));
+  // What the command sets itself, on the scenario as derived (a boundary's frame gives its sides).
+  const auto prepared = [&prepare](Scenario& x) {
+    if (!prepare) return std::vector<core::KeyProblem>{};
+    Scenario derived = x;
+    if (!derive(derived).empty()) return std::vector<core::KeyProblem>{};  // derive_and_check reports those
+    auto problems = prepare(derived);
+    x = std::move(derived);
+    return problems;
+  };
   if (in_file.empty() || reader.checkable()) {
+    if (const auto problems = prepared(s); !problems.empty()) {
+      file_problems(problems);
+      core::sort_by_position(in_file);
+      throw core::InputError(std::move(in_file));
+    }
     const auto& rotary_only = rotary_only_subjects();
     const auto rotary_key = [&](const std::string& path) {
       return std::any_of(rotary_only.begin(), rotary_only.end(), [&](const core::Subject& m) { return key_path(m) == path; });
@@ -353,7 +376,8 @@ Scenario finish(const FileReader& reader, const std::string& file_name, const st
   });
   reread([](std::string_view key) { return key == kNoiseDataKey; }, !s.time_model.stochastic.data.empty(),
          [&] { return read_noise_data(s, file_name); });
-  const auto problems = derive_and_check(s);
+  auto problems = prepared(s);
+  if (problems.empty()) problems = derive_and_check(s);
   if (problems.empty()) return s;
   std::vector<std::string> all_texts;
   for (const Override& o : overrides) all_texts.push_back("--set " + shown(o.text));
@@ -414,6 +438,12 @@ Scenario load_string(std::string_view yaml, const std::string& file_name, const 
 
 Scenario load_file(const std::string& path, const std::vector<Override>& overrides) {
   return load_string(core::read_input_file(path, kMaxYamlBytes), path, overrides);
+}
+
+Scenario load_file(const std::string& path, const std::vector<Override>& overrides, const Prepare& prepare) {
+  FileReader reader(path);
+  reader.read(core::read_input_file(path, kMaxYamlBytes));
+  return finish(reader, path, overrides, prepare);
 }
 
 Scenario load_document(const Node& root, const std::string& name, const std::vector<Override>& overrides) {

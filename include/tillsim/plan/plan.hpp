@@ -10,6 +10,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tillsim/core/subject.hpp"
@@ -30,6 +31,12 @@ class PeripheralMethod;
 struct AreaNote {
   double area_m2 = 0.0;
   std::string reason;
+  /// Of area_m2, what lies in each inner land (by the `section` of its Part::inner operations),
+  /// the rest lying in the periphery: the jobs a fleet's machines share a plan out in, each taking
+  /// the part of the notes of its own plan that lies in its jobs. Made by the discrete planner of a
+  /// rectangle (the plans a fleet shares); empty otherwise.
+  std::vector<std::pair<int, double>> by_land_m2;
+  [[nodiscard]] bool operator==(const AreaNote&) const = default;
 };
 
 /// A whole-field plan for one peripheral method.
@@ -104,6 +111,12 @@ struct Outcome {
 /// (policy `fastest`).
 [[nodiscard]] Outcome build_plan(const PlanInput& in, const PeripheralMethod& method, const timing::TimeModel& model);
 
+/// Every operation of `plan` within a reach of the field's bounding box (100 m, 4 times the turning
+/// radius and the machine's length, twice the headland, beyond it): an operation further out is a
+/// planner's bug, thrown as std::logic_error (an internal error), never a total. build_plan checks
+/// every plan so.
+void check_plan_extent(const PlanInput& in, const Plan& plan);
+
 /// Why the plan cannot be built: the geometry below, then whatever stops a plan of the scenario's
 /// method (every method for `best`, which needs one) from being built or timed (it builds them).
 [[nodiscard]] std::vector<core::Problem> check(const PlanInput& in, const timing::TimeModel& model);
@@ -113,11 +126,51 @@ struct Outcome {
 /// no candidate method can work the field, why each cannot (`best` needs one).
 [[nodiscard]] std::vector<core::Problem> check_methods(const PlanInput& in, const timing::TimeModel& model);
 
+/// A problem of one of several machines (a fleet's): its index and the problem.
+struct MachineProblem {
+  std::size_t machine = 0;
+  core::Problem problem;
+};
+/// check_methods for machines that share each method's plan out (a fleet's, each with its own
+/// tractor, implement and time model): a method can work the field when it can plan it for every
+/// machine, timed by the machine's model, with the same inner lands for each (inner_lands).
+/// `best` needs one such method; a machine whose plan has other lands than the first's is told
+/// so (with an empty subject). Each problem names the machine that stops the method.
+[[nodiscard]] std::vector<MachineProblem> check_methods(const std::vector<PlanInput>& machines,
+                                                        const std::vector<const timing::TimeModel*>& models);
+/// The inner lands of a plan in the order it works them (the section of each run of its leading
+/// Part::inner operations): a fleet's machines share them out, so their plans must have the same.
+[[nodiscard]] std::vector<int> inner_lands(const Plan& p);
+
 /// The most operations one plan may hold; check_geometry refuses, before building, a field whose
 /// estimated_operations exceed it.
 inline constexpr std::size_t kMaxOperations = 250'000;
-/// An upper estimate of a plan's operations for any method: 2·⌈W/b⌉ + 16·⌈l/b⌉ + 16.
+/// An upper estimate of a plan's operations for any method: 2·⌈W/b⌉ + 16·⌈l/b⌉ + 16 on a rectangle;
+/// on a polygon of n vertices 3·⌈W/b⌉ + (4n + 16)·⌈l/b⌉ + 16 (every side's run, corner and reverse
+/// runs in every lap).
 [[nodiscard]] double estimated_operations(const PlanInput& in);
+
+/// How many vertex visits of cutting a line against a boundary (GEOS) take the time of planning
+/// one operation, measured on the polygon planner (docs/performance.md).
+inline constexpr double kVertexVisitsPerOperation = 25.0;
+/// The most work planning one method may take, in operations (estimated_plan_work); check_geometry
+/// refuses more before building.
+inline constexpr double kMaxPlanWork = 500'000.0;
+/// An upper estimate of the work of building one method's plan, in operations: the rectangle's
+/// are its operations; a polygon's add every line of passes cut against every vertex,
+/// ⌈W/b⌉·n / kVertexVisitsPerOperation.
+[[nodiscard]] double estimated_plan_work(const PlanInput& in);
+
+/// The most directions `plan.driving_angle_deg: best` tries: the 180 whole degrees, then at most
+/// 12 golden sections within 1° of the best (run/driving_angle.cpp).
+inline constexpr int kDrivingAnglesTried = 192;
+/// The most work that search may take, in operations (estimated_angle_search_work); the scenario's
+/// check refuses more before it starts.
+inline constexpr double kMaxAngleSearchWork = 1e7;
+/// An upper estimate of the search's work with `methods` candidate methods: at each angle tried,
+/// every candidate's plan built twice (the angle's check and its run), the field a polygon of its
+/// boundary's vertices as wide across as its bounding box's diagonal.
+[[nodiscard]] double estimated_angle_search_work(const PlanInput& in, std::size_t methods);
 
 /// Passes per land n = round(w/b), at least 1.
 [[nodiscard]] int passes_per_section(const PlanInput& in);

@@ -4,6 +4,7 @@
 /// scenarios and sweeps walk it. Every problem of a file is reported at once, each as
 /// FILE:LINE:COL: message naming the key.
 
+#include <functional>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -35,6 +36,14 @@ struct Override {
 /// for a bad override, one line naming it:
 ///   --set field.widht_m=3: unknown key 'widht_m' (did you mean 'width_m'?)
 [[nodiscard]] Scenario load_file(const std::string& path, const std::vector<Override>& overrides = {});
+/// What a command sets in a scenario itself instead of reading it from the file: called on the
+/// scenario as read and derived (when it derives), before the checks across keys, and again after
+/// the overrides; the problems it returns, by key, are the file's (exit 3), or the overrides'
+/// (exit 2) once they applied. `tillsim headland` sets the headland so (it chooses the headland:
+/// the file's field.headland_m is not read).
+using Prepare = std::function<std::vector<core::KeyProblem>(Scenario&)>;
+/// load_file, with what the command sets itself.
+[[nodiscard]] Scenario load_file(const std::string& path, const std::vector<Override>& overrides, const Prepare& prepare);
 /// The same from text; `file_name` is used in diagnostics.
 [[nodiscard]] Scenario load_string(std::string_view yaml, const std::string& file_name,
                                    const std::vector<Override>& overrides = {});
@@ -59,6 +68,9 @@ struct Machine {
   int copy = 0;   ///< which of the entry's `count`
   vehicle::TractorDef tractor;
   vehicle::ImplementDef implement;
+  /// The time model it is priced by: the scenario's, its kind derived for this machine's implement
+  /// when not given (a rotary tiller's kinematic, as a lone tiller's).
+  timing::TimeModelDef time_model;
 };
 /// The scenario as fleet entry `entry`'s machine sees it: the fleet left out, the entry's keys set
 /// and derived. What its keys cannot make is added to `problems` (named fleet[K].KEY) when given.
@@ -86,23 +98,35 @@ struct Machine {
 [[nodiscard]] std::string key_path(const core::Subject& subject);
 /// Problems by member as problems by key path.
 [[nodiscard]] std::vector<core::KeyProblem> key_problems(const std::vector<core::Problem>& problems);
+/// The same for `s`: a problem of the boundary is the key's that gave it (field.boundary_file for
+/// a file's boundary, which has no field.boundary_m in the file).
+[[nodiscard]] std::vector<core::KeyProblem> key_problems(const Scenario& s, const std::vector<core::Problem>& problems);
 /// The SI key paths of the members `s` gave, sorted.
 [[nodiscard]] std::vector<std::string> given_paths(const Scenario& s);
 
-/// One line when `s` gives keys that its time model does not read but the other built-in model
-/// does (the tractor's speeds and times under `paper`, time_model.transfer_speed_m_s under
-/// `kinematic`; the measured regressions also set the closed form beside either): it names them
-/// and the model that reads them. Empty otherwise. `more_keys` are key paths given besides the
-/// scenario's own (a sweep's axes); an axis of time_model.kind, or of implement.kind when the kind
-/// of model is not given, makes every such key read at some point, so nothing is said.
-[[nodiscard]] std::string unread_keys_warning(const Scenario& s, const std::vector<std::string>& more_keys = {});
+/// One warning line for each reason why keys `s` gives change nothing, naming them and what would
+/// read them; empty when every key given is read:
+/// - keys its time model does not read but the other built-in model does (the tractor's speeds and
+///   times under `paper`, time_model.transfer_speed_m_s under `kinematic`; the measured
+///   regressions also set the closed form beside either);
+/// - field.boundary_feature and field.crs without field.boundary_file;
+/// - plan.fleet_assignment and plan.fleet_entry_interval_s without a fleet of two machines or more;
+/// - a method's own keys under another method (plan.mixed_headland_strips: mixed;
+///   plan.corner_distance: semi_continuous, and continuous on a field other than the rectangle;
+///   plan.arc_radius_m and time_model.arc_speed_m_s: continuous), `best` reading them all;
+/// - clearance.step_m with clearance.mode: off.
+/// `more_keys` are key paths given besides the scenario's own (a sweep's axes); an axis of what
+/// decides whether a key is read (time_model.kind, or implement.kind when the kind of model is
+/// not given; fleet.count; plan.peripheral; clearance.mode) makes it read at some point, so
+/// nothing is said of it.
+[[nodiscard]] std::vector<std::string> unread_keys_warnings(const Scenario& s, const std::vector<std::string>& more_keys = {});
 
 /// One line when the CRS a boundary file was projected to scales the field's area by more than
 /// field::kMaxAreaDistortion (field.crs: EPSG:3857, a UTM zone far from the field): by how much,
 /// against the area on the ellipsoid. Empty otherwise.
 [[nodiscard]] std::string boundary_crs_warning(const Scenario& s);
 
-/// Every warning of `s` to tell its user (unread_keys_warning, boundary_crs_warning), each one
+/// Every warning of `s` to tell its user (unread_keys_warnings, boundary_crs_warning), each one
 /// line starting "warning: ".
 [[nodiscard]] std::vector<std::string> warnings(const Scenario& s, const std::vector<std::string>& more_keys = {});
 
