@@ -99,7 +99,9 @@ std::vector<core::KeyProblem> by_entry(const Scenario& s, const std::vector<std:
     });
   };
   std::vector<core::KeyProblem> out;
-  for (const auto& [e, p] : found) {
+  for (const auto& entry : found) {
+    const std::size_t e = entry.first;
+    const core::Problem& p = entry.second;
     const std::string key = scenario::key_path(p.subject);
     const std::string leaf = detail::Schema::get().leaf_path_of(p.subject);
     if (!key.empty() && gives(e, leaf.empty() ? key : leaf)) {
