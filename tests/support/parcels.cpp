@@ -299,7 +299,12 @@ std::optional<Skeleton> draw_skeleton(Kind kind, double area_m2, const Options& 
       return Skeleton({{0, 0}, {w, 0}, {w, l}, {arm1 + gap, l}, {arm1 + gap, l - depth}, {arm1, l - depth}, {arm1, l}, {0, l}});
     }
     case Kind::trapezoid:
-      return Skeleton(scaled_to(trapezoid(rnd.uniform(1.0, 4.0), rnd.uniform(0.35, 0.85), rnd.uniform(-1.0, 1.0)), area_m2));
+    {
+      // Each draw in a statement of its own, the last argument first: the order in which the
+      // shipped parcels were drawn, whatever order a compiler evaluates arguments in.
+      const double c = rnd.uniform(-1.0, 1.0), b = rnd.uniform(0.35, 0.85), a = rnd.uniform(1.0, 4.0);
+      return Skeleton(scaled_to(trapezoid(a, b, c), area_m2));
+    }
     case Kind::reflex_corner: {
       const double ratio = rnd.uniform(1.5, 4.0), t = rnd.uniform(0.3, 0.7), depth_f = rnd.uniform(0.15, 0.35);
       Polygon c = {{0, 0}, {1, 0}, {1 - depth_f, t * ratio}, {1, ratio}, {0, ratio}};
@@ -308,8 +313,13 @@ std::optional<Skeleton> draw_skeleton(Kind kind, double area_m2, const Options& 
       return Skeleton(c);
     }
     case Kind::rounded_corner: {
-      Polygon c = rnd.chance(0.5) ? rectangle(1.0, rnd.uniform(1.0, 4.0))
-                                  : trapezoid(rnd.uniform(1.0, 3.0), rnd.uniform(0.5, 0.9), rnd.uniform(-1.0, 1.0));
+      Polygon c;
+      if (rnd.chance(0.5)) {
+        c = rectangle(1.0, rnd.uniform(1.0, 4.0));
+      } else {
+        const double sk = rnd.uniform(-1.0, 1.0), tp = rnd.uniform(0.5, 0.9), ra = rnd.uniform(1.0, 3.0);
+        c = trapezoid(ra, tp, sk);
+      }
       const auto k = static_cast<std::size_t>(rnd.integer(0, static_cast<int>(c.size()) - 1));
       const double r = rnd.uniform(5.0, 30.0);
       const double half = interior_deg(c, k) * kDeg / 2;
@@ -324,7 +334,13 @@ std::optional<Skeleton> draw_skeleton(Kind kind, double area_m2, const Options& 
     }
     case Kind::curved_side: {
       const int n = o.corners > 0 ? o.corners : 4;
-      Polygon c = n == 4 ? trapezoid(rnd.uniform(1.0, 3.0), rnd.uniform(0.75, 1.0), rnd.uniform(-1.0, 1.0)) : irregular_corners(n, rnd);
+      Polygon c;
+      if (n == 4) {
+        const double sk = rnd.uniform(-1.0, 1.0), tp = rnd.uniform(0.75, 1.0), ra = rnd.uniform(1.0, 3.0);
+        c = trapezoid(ra, tp, sk);
+      } else {
+        c = irregular_corners(n, rnd);
+      }
       if (n != 4 && !distinct_corners(scaled_to(c, area_m2))) return std::nullopt;
       // The curve on a long side: one at least half the longest.
       double longest = 0;
@@ -414,7 +430,10 @@ double distance_to_ring(const Vector2d& p, const Polygon& ring) {
 
 Polygon noised(const Polygon& exact, double noise_m, Random& rnd) {
   Polygon out = exact;
-  for (auto& p : out) p += Vector2d(rnd.uniform(-noise_m, noise_m), rnd.uniform(-noise_m, noise_m));
+  for (auto& p : out) {
+    const double dy = rnd.uniform(-noise_m, noise_m), dx = rnd.uniform(-noise_m, noise_m);  // y first, as drawn
+    p += Vector2d(dx, dy);
+  }
   return out;
 }
 
@@ -465,7 +484,8 @@ std::vector<Obstacle> draw_obstacles(const Parcel& parcel, const Options& o, Ran
     Obstacle ob = obstacle_shape(kind, rnd);
     bool placed = false;
     for (int attempt = 0; attempt < 1000 && !placed; ++attempt) {
-      const Vector2d c(rnd.uniform(lo.x(), hi.x()), rnd.uniform(lo.y(), hi.y()));
+      const double cy = rnd.uniform(lo.y(), hi.y()), cx = rnd.uniform(lo.x(), hi.x());  // y first, as drawn
+      const Vector2d c(cx, cy);
       if (!outer.contains(c) || distance_to_ring(c, parcel.exact) < o.obstacle_margin_m + ob.radius_m + slack_m) continue;
       placed = std::all_of(out.begin(), out.end(), [&](const Obstacle& other) {
         return (other.centre_m - c).norm() >= o.obstacle_margin_m + ob.radius_m + other.radius_m + slack_m;
@@ -561,7 +581,8 @@ Parcel generate(std::uint64_t seed, Kind kind, const Options& o) {
     const bool snapped = rnd.chance(0.3);
     parcel.outer = parcel.exact;
     for (std::size_t k = 0; k < v.size(); ++k) {
-      const Vector2d d(rnd.uniform(-o.noise_m, o.noise_m), rnd.uniform(-o.noise_m, o.noise_m));
+      const double dy = rnd.uniform(-o.noise_m, o.noise_m), dx = rnd.uniform(-o.noise_m, o.noise_m);  // y first, as drawn
+      const Vector2d d(dx, dy);
       if (!(snapped && v[k].on_straight && rnd.chance(0.1))) parcel.outer[k] += d;
     }
     if (!field::check_boundary(parcel.outer).empty()) continue;
