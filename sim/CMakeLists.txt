@@ -66,7 +66,8 @@ tillsim_module(route SOURCES route/operation.cpp DEPENDS path turn)
 tillsim_module(timing SOURCES timing/paper_time_model.cpp timing/kinematic_time_model.cpp timing/registry.cpp timing/calibrate.cpp timing/noise.cpp
                               ${CMAKE_CURRENT_BINARY_DIR}/appendix_data.cpp
                DEPENDS core path turn vehicle route analytic THIRD_PARTY fmt::fmt)
-tillsim_module(check SOURCES check/clearance.cpp check/footprint_gap.cpp check/box2d_clearance.cpp check/analytic_clearance.cpp DEPENDS core field path turn vehicle
+tillsim_module(check SOURCES check/clearance.cpp check/footprint_gap.cpp check/box2d_clearance.cpp check/analytic_clearance.cpp
+                             check/boundary_index.cpp check/polygon_clearance.cpp DEPENDS core field path turn vehicle
                THIRD_PARTY box2d::box2d)
 tillsim_module(plan SOURCES plan/plan_def.cpp plan/plan.cpp plan/planner_base.cpp plan/discrete_planner.cpp
                             plan/fractional_planner.cpp plan/shape_planner.cpp plan/registry.cpp plan/methods/mixed.cpp plan/methods/back.cpp

@@ -31,7 +31,7 @@ tillsim_test(turn_test unit/turn/turn_path_test.cpp)
 target_include_directories(turn_test SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(turn_test PRIVATE ${OMPL_LIBRARIES})
 tillsim_test(timing_test unit/timing/time_model_test.cpp)
-tillsim_test(check_test unit/check/clearance_test.cpp)
+tillsim_test(check_test unit/check/clearance_test.cpp unit/check/polygon_clearance_test.cpp)
 tillsim_test(rotary_test unit/rotary/kinematics_test.cpp)
 tillsim_test(soil_movement_test unit/soil/movement_test.cpp unit/soil/transfer_test.cpp)
 tillsim_test(core_test

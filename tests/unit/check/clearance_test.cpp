@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "random_turn.hpp"
 #include "tillsim/turn/turn_path.hpp"
 
 namespace tillsim::check {
@@ -78,13 +79,7 @@ path::Path random_manoeuvre(std::mt19937& rng, double r) {
   const path::Pose from{{4 + 32 * U(rng), 4 + 52 * U(rng)}, 2 * pi * U(rng)};
   const Eigen::Vector2d ahead(std::cos(from.heading_rad), std::sin(from.heading_rad)), left(-ahead.y(), ahead.x());
   switch (static_cast<int>(U(rng) * 5)) {
-    case 0: {
-      const auto type = turn::kTurnTypes[static_cast<std::size_t>(U(rng) * turn::kTurnTypes.size()) % turn::kTurnTypes.size()];
-      const auto d = turn::domain(type, r);
-      const double x = d.min_m + (std::min(d.max_m, 4 * r) - d.min_m) * U(rng);
-      const path::Pose to{from.p + (U(rng) < 0.5 ? x : -x) * left, from.heading_rad + pi};
-      return *turn::turn_path(type, r, from, to);
-    }
+    case 0: return test::random_turn(rng, r, from);
     case 1: {
       const path::Pose to{from.p + (r + 3 * U(rng)) * ahead + (U(rng) < 0.5 ? 1 : -1) * (r + 3 * U(rng)) * left,
                           from.heading_rad + (U(rng) < 0.5 ? pi / 2 : -pi / 2)};
