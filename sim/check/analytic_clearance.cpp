@@ -6,13 +6,14 @@
 // its largest value is at an end. Along an arc the body turns rigidly about the arc's centre, so
 // each vertex runs on a circle and its distance past a line is d(c) + ρ cos(φ − θ): largest where
 // its bearing φ from the centre points along the line's outward normal θ, when the arc sweeps
-// that bearing, else at an end (turn::furthest). A field that is not convex goes to the fallback
-// checker.
+// that bearing, else at an end (turn::furthest). A field that is not convex goes to the polygon
+// checker (check/boundary_index.hpp).
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
 
+#include "tillsim/check/boundary_index.hpp"
 #include "tillsim/check/clearance.hpp"
 #include "tillsim/turn/turn_path.hpp"
 
@@ -64,8 +65,6 @@ class AnalyticChecker final : public ClearanceChecker {
 
 }  // namespace
 
-std::unique_ptr<ClearanceChecker> make_checker(double step_m) {
-  return std::make_unique<AnalyticChecker>(make_box2d_checker(step_m));
-}
+std::unique_ptr<ClearanceChecker> make_checker() { return std::make_unique<AnalyticChecker>(make_polygon_checker()); }
 
 }  // namespace tillsim::check

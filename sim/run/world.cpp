@@ -188,7 +188,7 @@ struct World::Impl {
     in.transfer_lengths = in.paths || model->reads_transfer_length();
     in.note_texts = !options.summary_only;
     in.coverage = !options.totals_only;
-    if (s.clearance.mode != check::ClearanceMode::off) checker = check::make_checker(s.clearance.step_m);
+    if (s.clearance.mode != check::ClearanceMode::off) checker = check::make_checker();
     if (!s.fleet.empty()) {
       machines = scenario::machines(s);
       for (const auto& m : machines) models.push_back(timing::make_time_model(s.time_model, m.tractor, m.implement));

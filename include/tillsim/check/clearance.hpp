@@ -1,8 +1,9 @@
 #pragma once
 /// Does a manoeuvre stay inside the field? The footprint is swept along a path and its distance to
-/// the boundary (the bunds) measured: in closed form in a convex field, by Box2D behind this
-/// interface in any other (sim/check/box2d_clearance.cpp is the only file that includes it). The
-/// sampled Box2D checker and an Eigen brute force are the test oracles.
+/// the boundary (the bunds) measured, exactly: in closed form in a convex field, through the
+/// boundary index (check/boundary_index.hpp) in any other. The sampled Box2D checker
+/// (sim/check/box2d_clearance.cpp is the only file that includes Box2D) and an Eigen brute force
+/// are the test oracles.
 
 #include <memory>
 #include <optional>
@@ -26,9 +27,8 @@ enum class ClearanceMode { off, report, error };
 
 struct ClearanceDef {
   ClearanceMode mode = ClearanceMode::report;
-  /// Sample spacing along a path, m. Between samples the time-of-impact sweep finds every step
-  /// that comes within 5 mm of a bund, and such a step is searched to 0.1 mm; elsewhere the
-  /// spacing bounds how far a reported minimum can sit above the true one.
+  /// Sample spacing along a path, m, of the sampled checks: a fleet's separation, and the Box2D
+  /// checker (a test oracle). The clearance check of a run is exact and does not read it.
   double step_m = 0.1;
   /// How close to a bund any part of the tractor or implement may come, m. The planners place the
   /// machine so that it keeps this distance where it can; an operation that comes closer does not fit.
@@ -52,10 +52,10 @@ struct Clearance {
   int swept_contacts = 0;
 };
 
-/// Measures clearance at poses sampled along the path, at most `step_m` apart. An empty path is
-/// checked at its start pose.
+/// Measures the footprint's clearance along the path. An empty path is checked at its start pose.
 /// Threading: implementations may be called from several threads; the Box2D one serialises its
-/// calls behind a mutex because Box2D 2.4 bumps global profiling counters on every query.
+/// calls behind a mutex because Box2D 2.4 bumps global profiling counters on every query, the
+/// others need no lock.
 class ClearanceChecker {
  public:
   virtual ~ClearanceChecker() = default;
@@ -76,11 +76,12 @@ class ClearanceChecker {
 [[nodiscard]] double footprint_gap(const vehicle::Footprint& a, const path::Pose& pose_a, const vehicle::Footprint& b,
                                    const path::Pose& pose_b);
 
-/// The checker runs use: exact and without sampling in a convex field (every footprint vertex
-/// against every edge's line, in closed form along straights and arcs: sim/check/
-/// analytic_clearance.cpp), the Box2D checker of `step_m` in any other. Its worst pose is the
-/// first pose of the path where the clearance is least.
-[[nodiscard]] std::unique_ptr<ClearanceChecker> make_checker(double step_m = 0.05);
+/// The checker runs use, exact and without sampling: in a convex field every footprint vertex
+/// against every edge's line, in closed form along straights and arcs (sim/check/
+/// analytic_clearance.cpp); in any other the polygon checker (make_polygon_checker,
+/// check/boundary_index.hpp). Its worst pose is the first pose of the path where the clearance is
+/// least (to 0.01 mm over the bund, where a deepest stretch is searched).
+[[nodiscard]] std::unique_ptr<ClearanceChecker> make_checker();
 /// The same measure by brute force with Eigen (vertex-to-segment distances): the test oracle.
 [[nodiscard]] Clearance brute_force_clearance(const path::Path& p, const vehicle::Footprint& fp, const Boundary& field,
                                               double step_m = 0.05);

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tillsim/check/boundary_index.hpp"
 #include "random_turn.hpp"
 #include "tillsim/turn/turn_path.hpp"
 
@@ -136,13 +137,17 @@ TEST(Clearance, TheAnalyticCheckerAgreesWithTheSampledOnesOnRandomManoeuvres) {
   EXPECT_LT(crossing, 180);
 }
 
-TEST(Clearance, TheAnalyticCheckerLeavesAFieldThatIsNotConvexToBox2d) {
+TEST(Clearance, TheAnalyticCheckerLeavesAFieldThatIsNotConvexToThePolygonChecker) {
   const Boundary l{{0, 0}, {20, 0}, {20, 10}, {10, 10}, {10, 20}, {0, 20}};
-  const auto p = path::Path(path::Pose{{5, 5}, 0.3}).straight(12).arc(3, pi / 2);
-  const auto fp = vehicle::make_footprint({}, {});
-  const auto a = make_checker(0.05)->check(p, fp, l), b = make_box2d_checker(0.05)->check(p, fp, l);
-  EXPECT_EQ(a.min_clearance_m, b.min_clearance_m);
-  EXPECT_EQ(a.edge, b.edge);
+  for (const auto& p : {path::Path(path::Pose{{5, 5}, 0.3}).straight(12).arc(3, pi / 2),  // leaves over the east bund
+                        path::Path(path::Pose{{3, 3}, 0.0}).straight(4).arc(3, pi / 2)}) {  // stays inside
+    const auto fp = vehicle::make_footprint({}, {});
+    const auto a = make_checker()->check(p, fp, l), b = make_polygon_checker()->check(p, fp, l);
+    EXPECT_EQ(a.min_clearance_m, b.min_clearance_m);
+    EXPECT_EQ(a.edge, b.edge);
+    EXPECT_EQ(a.s_m, b.s_m);
+    EXPECT_NEAR(a.min_clearance_m, make_box2d_checker(0.01)->check(p, fp, l).min_clearance_m, 1e-3);
+  }
 }
 
 TEST(Clearance, TheContinuousSweepFindsACrossingBetweenSamples) {
