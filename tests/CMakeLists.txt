@@ -124,7 +124,7 @@ endif()
 add_test(NAME outputs_fixture
          COMMAND bash -c "rm -rf \"$1\" && \"${CMAKE_CURRENT_SOURCE_DIR}/outputs/generate.sh\" \"$0\" \"$1\" && diff -r \"${CMAKE_CURRENT_SOURCE_DIR}/outputs/expected\" \"$1\""
                  $<TARGET_FILE:tillsim> ${CMAKE_CURRENT_BINARY_DIR}/outputs_now)
-# The three GPS-traced parcel examples (699, 326 and 373 vertices) take about 70 s of CPU of its 80.
+# About 7 s in Release; the sanitizer build takes many times that.
 set_tests_properties(outputs_fixture PROPERTIES TIMEOUT 900)
 
 # The plain Python reference of the discrete model (tools/reference) against tillsim: every
