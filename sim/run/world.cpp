@@ -191,7 +191,7 @@ struct World::Impl {
     in.transfer_lengths = in.paths || model->reads_transfer_length();
     in.note_texts = !options.summary_only;
     in.coverage = !options.totals_only;
-    if (s.clearance.mode != check::ClearanceMode::off) checker = check::make_checker(s.clearance.step_m);
+    if (s.clearance.mode != check::ClearanceMode::off) checker = check::make_checker();
     if (!s.fleet.empty()) {
       machines = scenario::machines(s);
       // Each machine priced as it would be alone (a tiller by the kinematic model its kind defaults to).

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tillsim/check/boundary_index.hpp"
+#include "random_turn.hpp"
 #include "tillsim/turn/turn_path.hpp"
 
 namespace tillsim::check {
@@ -78,13 +80,7 @@ path::Path random_manoeuvre(std::mt19937& rng, double r) {
   const path::Pose from{{4 + 32 * U(rng), 4 + 52 * U(rng)}, 2 * pi * U(rng)};
   const Eigen::Vector2d ahead(std::cos(from.heading_rad), std::sin(from.heading_rad)), left(-ahead.y(), ahead.x());
   switch (static_cast<int>(U(rng) * 5)) {
-    case 0: {
-      const auto type = turn::kTurnTypes[static_cast<std::size_t>(U(rng) * turn::kTurnTypes.size()) % turn::kTurnTypes.size()];
-      const auto d = turn::domain(type, r);
-      const double x = d.min_m + (std::min(d.max_m, 4 * r) - d.min_m) * U(rng);
-      const path::Pose to{from.p + (U(rng) < 0.5 ? x : -x) * left, from.heading_rad + pi};
-      return *turn::turn_path(type, r, from, to);
-    }
+    case 0: return test::random_turn(rng, r, from);
     case 1: {
       const path::Pose to{from.p + (r + 3 * U(rng)) * ahead + (U(rng) < 0.5 ? 1 : -1) * (r + 3 * U(rng)) * left,
                           from.heading_rad + (U(rng) < 0.5 ? pi / 2 : -pi / 2)};
@@ -141,13 +137,17 @@ TEST(Clearance, TheAnalyticCheckerAgreesWithTheSampledOnesOnRandomManoeuvres) {
   EXPECT_LT(crossing, 180);
 }
 
-TEST(Clearance, TheAnalyticCheckerLeavesAFieldThatIsNotConvexToBox2d) {
+TEST(Clearance, TheAnalyticCheckerLeavesAFieldThatIsNotConvexToThePolygonChecker) {
   const Boundary l{{0, 0}, {20, 0}, {20, 10}, {10, 10}, {10, 20}, {0, 20}};
-  const auto p = path::Path(path::Pose{{5, 5}, 0.3}).straight(12).arc(3, pi / 2);
-  const auto fp = vehicle::make_footprint({}, {});
-  const auto a = make_checker(0.05)->check(p, fp, l), b = make_box2d_checker(0.05)->check(p, fp, l);
-  EXPECT_EQ(a.min_clearance_m, b.min_clearance_m);
-  EXPECT_EQ(a.edge, b.edge);
+  for (const auto& p : {path::Path(path::Pose{{5, 5}, 0.3}).straight(12).arc(3, pi / 2),  // leaves over the east bund
+                        path::Path(path::Pose{{3, 3}, 0.0}).straight(4).arc(3, pi / 2)}) {  // stays inside
+    const auto fp = vehicle::make_footprint({}, {});
+    const auto a = make_checker()->check(p, fp, l), b = make_polygon_checker()->check(p, fp, l);
+    EXPECT_EQ(a.min_clearance_m, b.min_clearance_m);
+    EXPECT_EQ(a.edge, b.edge);
+    EXPECT_EQ(a.s_m, b.s_m);
+    EXPECT_NEAR(a.min_clearance_m, make_box2d_checker(0.01)->check(p, fp, l).min_clearance_m, 1e-3);
+  }
 }
 
 TEST(Clearance, TheContinuousSweepFindsACrossingBetweenSamples) {
