@@ -131,6 +131,9 @@ inline bool within_budget(const scenario::Scenario& s, bool clearance) {
   // of its edges (no closed form): it costs some hundred times a rectangle of its size.
   const bool polygon = tillsim::field::is_polygon(s.field);
   if (!(passes <= (polygon ? 300 : 2000))) return false;
+  // And its planner cuts every line of passes against every vertex: a 1000-vertex circle of 285
+  // passes takes 3.6 s in Release, ten times that under the sanitizers.
+  if (polygon && passes * static_cast<double>(s.field.framed_m.size()) > 3e4) return false;
   // `best` runs the field at some 190 angles: the load and its check are fuzzed, the search not.
   if (s.plan.driving_angle_best) return false;
   // Every replication drives every operation again: a few hundred fuzz the same code as many.
