@@ -318,11 +318,16 @@ class SweepReader {
       add(e.second, fmt::format("axes: {} points; a sweep holds at most {:g}", count_text(points), kMaxPoints));
       return;
     }
+    // A file already refused makes no large range's values (up to 10⁷ each): they are judged once
+    // the problems said are put right.
+    const bool refused = !diagnostics_.empty();
     for (auto& [axis, range] : found) {
-      if (range) fill(axis, *range);
+      if (range && (!refused || range->n <= kMaxValuesJudgedWhenRefused)) fill(axis, *range);
       if (!axis.values.empty()) d.axes.push_back(std::move(axis));
     }
   }
+
+  static constexpr std::int64_t kMaxValuesJudgedWhenRefused = 100000;
 
   /// A range before its values are made: where they start, their spacing (or, for a count, where
   /// they end) and how many there are.
