@@ -150,6 +150,7 @@ Polyline offset(const Polyline& line, double d_m, double extend_m, double fit_m)
 }
 
 std::vector<Crossing> intersections(const Polyline& a, const Polyline& b) {
+  constexpr double kJointM = 1e-9;
   std::vector<Crossing> out;
   if (a.size() < 2 || b.size() < 2) return out;
   const std::vector<double> sa = arc_lengths(a), sb = arc_lengths(b);
@@ -183,12 +184,16 @@ std::vector<Crossing> intersections(const Polyline& a, const Polyline& b) {
         const Vector2d p = a[i], r = a[i + 1] - a[i];
         for (std::size_t j = y.first; j < y.last; ++j) {
           const Vector2d q = b[j], v = b[j + 1] - b[j];
-          if (!overlap(p.cwiseMin(a[i + 1]), p.cwiseMax(a[i + 1]), q.cwiseMin(b[j + 1]), q.cwiseMax(b[j + 1]))) continue;
+          // A crossing at a joint of either line is kept within a nanometre of rounding (else a
+          // line through a corner of the other could slip between its two segments).
+          const Vector2d pad = Vector2d::Constant(kJointM);
+          if (!overlap(p.cwiseMin(a[i + 1]) - pad, p.cwiseMax(a[i + 1]) + pad, q.cwiseMin(b[j + 1]), q.cwiseMax(b[j + 1]))) continue;
           const double den = cross(r, v);
           const double scale = r.norm() * v.norm();
           if (std::abs(den) > 1e-12 * scale) {
             const double t = cross(q - p, v) / den, u = cross(q - p, r) / den;
-            if (t >= 0 && t <= 1 && u >= 0 && u <= 1) add(i, t, j, u);
+            const double et = kJointM / std::max(r.norm(), kJointM), eu = kJointM / std::max(v.norm(), kJointM);
+            if (t >= -et && t <= 1 + et && u >= -eu && u <= 1 + eu) add(i, std::clamp(t, 0.0, 1.0), j, std::clamp(u, 0.0, 1.0));
             continue;
           }
           // Parallel: they meet only on one line, where the overlap's ends are the points.

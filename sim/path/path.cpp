@@ -27,6 +27,18 @@ Path replayed(const Path& p, const Pose& start, bool mirrored) {
   return out;
 }
 
+Path retraced(const Path& p) {
+  Path out(p.end());
+  const auto& segs = p.segments();
+  for (auto g = segs.rbegin(); g != segs.rend(); ++g) {
+    const Drive back = g->drive == Drive::forward ? Drive::reverse : Drive::forward;
+    // The same circle, its heading unwound: backing with the same steering retraces the arc.
+    if (g->is_arc()) out.arc(1.0 / std::abs(g->curvature_1_m), -g->curvature_1_m * g->length_m, back);
+    else out.straight(g->length_m, back);
+  }
+  return out;
+}
+
 Pose Segment::at(double s) const {
   const double dir = drive == Drive::forward ? 1.0 : -1.0;
   const double h0 = start.heading_rad, k = curvature_1_m;

@@ -82,24 +82,28 @@ void mirror_x(Operation& op, double W) {
   op.path = path::replayed(op.path, {point(s.p), heading(s.heading_rad)}, true);
 }
 
-/// The most of the field a complete plan of a field of another shape may leave unplowed: its
-/// planner measures what its strips do not cover (rounding at slanted ends and at corners), and
-/// names no other cause for it; more than this is a gap in the plan, which makes it incomplete.
+/// The most of the field a complete plan of a field of another shape may leave unplowed beyond
+/// what placing the machine leaves (as on a rectangle): its planner measures what its strips do not
+/// cover (rounding at slanted ends and at corners); more is a gap in the plan, which makes it
+/// incomplete.
 constexpr double kMaxUnplowedShare = 0.01;
 
-/// A polygon's plan that leaves more than kMaxUnplowedShare of the field unplowed is incomplete,
+/// A polygon's plan whose coverage gap is more than kMaxUnplowedShare of the field is incomplete,
 /// with the reason: `best` then passes it over, and the summary says why.
 void check_unplowed(const PlanInput& in, Plan& plan) {
   if (!field::is_polygon(in.field) || !in.coverage || !plan.incomplete.empty() || !(plan.field_area_m2 > 0)) return;
+  const double gap_m2 = plan.coverage_gap_m2;
+  if (gap_m2 <= kMaxUnplowedShare * plan.field_area_m2) return;
   double left_m2 = 0.0;
   for (const AreaNote& n : plan.unplowed) left_m2 += n.area_m2;
-  if (left_m2 <= kMaxUnplowedShare * plan.field_area_m2) return;
   const auto largest = std::max_element(plan.unplowed.begin(), plan.unplowed.end(),
                                         [](const AreaNote& a, const AreaNote& b) { return a.area_m2 < b.area_m2; });
-  plan.incomplete = fmt::format("leaves {:.2f} m² of the field's {:.2f} m² unplowed ({:.1f} %), more than the {:g} % a complete plan "
-                                "of a field of another shape than the rectangle may leave{}",
-                                left_m2, plan.field_area_m2, 100 * left_m2 / plan.field_area_m2, 100 * kMaxUnplowedShare,
-                                largest->reason.empty() ? "" : ": " + largest->reason);
+  plan.incomplete = fmt::format("leaves {:.2f} m² of the field's {:.2f} m² unplowed ({:.1f} %), {:.2f} m² ({:.1f} %) of it where no "
+                                "strip reaches, more than the {:g} % beyond what placing the machine leaves that a complete plan of "
+                                "a field of another shape than the rectangle may leave{}",
+                                left_m2, plan.field_area_m2, 100 * left_m2 / plan.field_area_m2, gap_m2,
+                                100 * gap_m2 / plan.field_area_m2, 100 * kMaxUnplowedShare,
+                                largest == plan.unplowed.end() || largest->reason.empty() ? "" : ": " + largest->reason);
 }
 
 /// Where the boundary is narrower than the implement (field::narrow_part) or turns back sharply

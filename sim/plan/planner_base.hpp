@@ -187,6 +187,8 @@ class PlannerBase : public Planner {
   }
   /// The reference point's pose when the cut's centre is at `cut` heading `heading`.
   [[nodiscard]] path::Pose axle_at(Eigen::Vector2d cut, double heading) const;
+  /// Whether the machine is placed against the bunds (the discrete planners).
+  [[nodiscard]] bool placing() const { return placing_; }
   /// Centre of strip j (0-based) of a band `extent` wide cut in strips of b from its outer edge:
   /// (j + ½)b, or the middle of the last strip where it is clipped to the band.
   [[nodiscard]] double strip_centre(int j, double extent) const;

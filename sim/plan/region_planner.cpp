@@ -11,6 +11,7 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -188,10 +189,19 @@ class RegionPlanner final : public PlannerBase {
   [[nodiscard]] std::vector<Strip> band_lines(std::size_t k) const;
   /// A working run along a polyline: its path follows the line's bends at the turning radius, the
   /// implement lowered with its rear on the start and lifted with its front on the end; each end
-  /// pose moved back along the line until the machine keeps the margin there.
-  Pass work_line(const Polyline& cut, double width, Part part, int section, int lap);
+  /// pose moved back along the line until the machine keeps the margin there. An end joined to a
+  /// working arc (`arc_behind`, `arc_ahead`) is driven as the ring's arcs are, as a whole: the
+  /// reference point beside the cut's end, where the arc begins, the implement taken to follow.
+  Pass work_line(const Polyline& cut, double width, Part part, int section, int lap, bool arc_behind = false,
+                 bool arc_ahead = false);
+  /// A reverse run along a polyline: lifted where the cut ends, backed along the line to where it
+  /// starts, lowered there and plowed forward along it, following its bends; placed as work_line.
+  void reverse_line(const Polyline& cut, double width, Part part, int section);
   /// Works pieces in order, alternating their direction, a turn between consecutive ones.
   void work_pieces(const std::vector<Piece>& pieces, Part part, double across);
+  /// A band strip's cut run along its side (`along_side`) or back, moved in from the bund as far
+  /// as the machine's room from it needs (beside the bund; the strip it leaves is noted).
+  Polyline kept_from_bund(Polyline cut, const Strip& strip, bool along_side);
   /// Works a band's strips in the inner pattern's order, alternating, a turn between neighbours.
   void work_strips(const std::vector<Strip>& strips, double corner_m, int section);
   /// The laps of the ring (arcs at convex corners with `arc_m`).
@@ -216,6 +226,8 @@ class RegionPlanner final : public PlannerBase {
     double radius_m, from_rad, turn_rad, width_m;
   };
   std::vector<Arc> arcs_;
+  int arcs_refused_ = 0;                        ///< laps' corners turned with the manoeuvre, not an arc
+  std::set<std::size_t> cornered_first_lap_;   ///< the corners (by index) the first lap so turned
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -351,7 +363,8 @@ void RegionPlanner::work_pieces(const std::vector<Piece>& pieces, Part part, dou
 // ---------------------------------------------------------------------------------------------
 // Runs along a line
 
-PlannerBase::Pass RegionPlanner::work_line(const Polyline& cut, double width, Part part, int section, int lap) {
+PlannerBase::Pass RegionPlanner::work_line(const Polyline& cut, double width, Part part, int section, int lap, bool arc_behind,
+                                           bool arc_ahead) {
   const double len = field::length_m(cut);
   const Vector2d d0 = (cut[1] - cut[0]).normalized();
   Pass p{make(OpKind::work, part, cut.front(), cut.back(), std::atan2(d0.y(), d0.x()), 1.0, section, lap), {}};
@@ -363,7 +376,7 @@ PlannerBase::Pass RegionPlanner::work_line(const Polyline& cut, double width, Pa
   const double ext = reach_.implement_rear_m + 1.0;
   const Polyline axle = field::offset(cut, reach_.cut_offset_m, ext, 0.0);
   const double total = field::length_m(axle);
-  double s0 = ext + reach_.implement_rear_m, s1 = ext + len + reach_.implement_front_m;
+  double s0 = ext + (arc_behind ? 0.0 : reach_.implement_rear_m), s1 = ext + len + (arc_ahead ? 0.0 : reach_.implement_front_m);
   auto pose_at = [&](double s) {
     const field::Tangent t = field::point_at(axle, s);
     return path::Pose{t.point, std::atan2(t.dir.y(), t.dir.x())};
@@ -393,6 +406,22 @@ PlannerBase::Pass RegionPlanner::work_line(const Polyline& cut, double width, Pa
   }
   if (len - lost_ahead - lost_behind > 1e-9) cuts_.push_back({field::slice(cut, lost_behind, len - lost_ahead), width});
   return p;
+}
+
+void RegionPlanner::reverse_line(const Polyline& cut, double width, Part part, int section) {
+  Pass run = work_line(cut, width, part, section, 0);
+  Operation& r = run.op;
+  const Vector2d d1 = (cut.back() - cut[cut.size() - 2]).normalized();
+  r.kind = OpKind::reverse;
+  r.start = r.end;
+  r.heading_rad = std::atan2(d1.y(), d1.x());
+  if (paths_) {
+    path::Path p = path::retraced(r.path);
+    p.append(r.path);
+    r.path = std::move(p);
+  }
+  const path::Pose lifted = run.driven.end;
+  add(std::move(r), std::nullopt, Driven{lifted, lifted});
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -434,6 +463,14 @@ void RegionPlanner::band_strips(std::size_t k, double corner_m, int section) {
   work_strips(middle, corner_m, section);
 }
 
+Polyline RegionPlanner::kept_from_bund(Polyline cut, const Strip& strip, bool along_side) {
+  // The bund is on the right of a run along the side, on its left of one run back.
+  const double c = strip_centre(strip.slot, headland_m());
+  const double need = driven_lap_m(c, field::length_m(cut) * strip.width / b_, along_side);
+  if (need > c + 1e-9) cut = field::offset(cut, (need - c) * (along_side ? 1.0 : -1.0), 0.0, 0.0);
+  return cut;
+}
+
 void RegionPlanner::work_strips(const std::vector<Strip>& strips_in, double, int section) {
   if (strips_in.empty()) return;
   // One land of all the band's strips in the inner pattern's order (as the rectangle's headland
@@ -444,21 +481,11 @@ void RegionPlanner::work_strips(const std::vector<Strip>& strips_in, double, int
   for (const auto& [slot, land] : pattern_.order(slots, slots))
     for (const auto& s : strips_in)
       if (s.slot == slot) ordered.push_back(&s);
-  const double l = headland_m();
   std::optional<Pass> next;
   auto pass_of = [&](std::size_t i) {
     Polyline cut = ordered[i]->cut;
     if (i % 2 == 1) std::reverse(cut.begin(), cut.end());
-    // The strip beside the bund keeps the machine's room from it (the bund on its right when run
-    // along the side, on its left when run back).
-    const double c = strip_centre(ordered[i]->slot, l);
-    const bool right = i % 2 == 0;
-    const double need = driven_lap_m(c, field::length_m(cut) * ordered[i]->width / b_, right);
-    if (need > c + 1e-9) {
-      const double shift = (need - c) * (right ? 1.0 : -1.0);
-      cut = field::offset(cut, shift, 0.0, 0.0);
-    }
-    return work_line(cut, ordered[i]->width, Part::headland_strip, section, 0);
+    return work_line(kept_from_bund(std::move(cut), *ordered[i], i % 2 == 0), ordered[i]->width, Part::headland_strip, section, 0);
   };
   for (std::size_t i = 0; i < ordered.size(); ++i) {
     Pass pass = next ? std::move(*next) : pass_of(i);
@@ -474,20 +501,25 @@ void RegionPlanner::work_strips(const std::vector<Strip>& strips_in, double, int
 
 void RegionPlanner::band_reverse_runs(std::size_t k, double corner_m, Part part, int section) {
   const std::vector<Strip> lines = band_lines(k);
-  // First every strip's run at its start (facing along it), then at its end (facing back); with
-  // corner_m = 0 both halves from the middle, the far half first.
-  for (const bool first_end : {true, false})
+  // First every strip's runs at the end of the band the machine is nearer (at its start facing
+  // along it, at its end facing back), then at the other; with corner_m = 0 both halves from the
+  // middle, the far half first.
+  bool start_first = true;
+  if (corner_m > 0 && has_pos_ && !lines.empty())
+    start_first = (lines.front().cut.front() - pos_.p).norm() <= (lines.front().cut.back() - pos_.p).norm();
+  for (const bool at_start : {start_first, !start_first})
     for (const auto& s : lines) {
+      const bool first_end = at_start;
       const double len = field::length_m(s.cut);
       const bool halves = corner_m <= 0 || len <= 2 * corner_m + 1e-9;
       const double run = halves ? len / 2 : corner_m;
       // Back plowing: the first place faces back and plows the far half, as on the rectangle.
       const bool facing_along = halves ? !first_end : first_end;
       const double from = halves ? len / 2 : first_end ? corner_m : len - corner_m;
-      const field::Tangent t = field::point_at(s.cut, from, std::min(run, 2 * r_));
-      const Vector2d dir = facing_along ? t.dir : Vector2d(-t.dir);
-      const Driven worked = reverse_run(t.point, std::atan2(dir.y(), dir.x()), run, s.width, part, section, 1.0);
-      if (const auto cut = worked_cut(worked)) cuts_.push_back({{cut->first, cut->second}, s.width});
+      // The run plows towards `from` (where it is lifted), along the strip from its end.
+      Polyline cut = facing_along ? field::slice(s.cut, from - run, from) : field::slice(s.cut, from, from + run);
+      if (!facing_along) std::reverse(cut.begin(), cut.end());
+      if (field::length_m(cut) > 1e-6) reverse_line(kept_from_bund(std::move(cut), s, facing_along), s.width, part, section);
     }
 }
 
@@ -509,14 +541,25 @@ void RegionPlanner::ring_with_arcs(double r1, const std::function<double(double 
   const auto& sides = areas_.outline.sides;
   const auto& corners = areas_.outline.corners;
   int corner = 0;
-  for (std::size_t i = 0; i < sides.size(); ++i) {
+  // A field with no corner (a round one) has no corner pieces.
+  for (std::size_t i = 0; !corners.empty() && i < sides.size(); ++i) {
     const field::Corner& c = corners[(i + 1) % corners.size()];
     if (c.turn_rad <= 0) continue;
+    // Where the first lap turned this corner with the corner manoeuvre, its runs reached the bund.
+    if (cornered_first_lap_.count((i + 1) % sides.size())) continue;
     ++corner;
     const auto bund = crossing_near(side_line(i, 0), side_line(i + 1, 0), c.apex);
     const auto in = crossing_near(side_line(i, l), side_line(i + 1, l), c.apex);
     if (!bund || !in) continue;
-    const Vector2d pb = field::point_at(side_line(i, 0), *bund).point, pi = field::point_at(side_line(i, l), *in).point;
+    // A bend rounded at least as wide as the first lap's arc leaves no piece outside it.
+    const double bend_m = std::abs(c.turn_rad) > 1e-9 ? c.length_m / std::abs(c.turn_rad) : 0.0;
+    if (bend_m - b_ / 2 >= r1) continue;
+    // The runs reach the bund, or the boundary where a rounded bend keeps it short of the sides'
+    // meeting point.
+    const Vector2d pi = field::point_at(side_line(i, l), *in).point;
+    Vector2d pb = field::point_at(side_line(i, 0), *bund).point;
+    if (const auto inside = near_.clip(pi, pb); !inside.empty() && (inside.front().from - pi).norm() < 1e-6) pb = inside.front().to;
+    if ((pi - pb).norm() < 1e-6) continue;
     reverse_runs_centred({{pi, std::atan2(pi.y() - pb.y(), pi.x() - pb.x())},
                           2 * r1 * std::sin(c.turn_rad / 2) / b_,
                           (pi - pb).norm(),
@@ -531,12 +574,8 @@ void RegionPlanner::laps(const std::function<double(double d)>& corner_reverse_m
   const int laps = strips(l);
   const auto& sides = areas_.outline.sides;
   const auto& corners = areas_.outline.corners;
-  const std::size_t n = sides.size();
-  if (n == 0) infeasible(core::Subject::of(&field::FieldDef::boundary_m), "has no side to drive a lap along");
-  // Corner i + 1 is at the end of side i.
-  const auto turn_after = [&](std::size_t i) { return corners.empty() ? 0.0 : corners[(i + 1) % corners.size()].turn_rad; };
-  const auto arced = [&](std::size_t i) { return arc_m && turn_after(i % n) > 0; };
-  std::size_t start = 0;
+  if (sides.empty()) infeasible(core::Subject::of(&field::FieldDef::boundary_m), "has no side to drive a lap along");
+  std::size_t start_side = 0;
   bool first = true, after_arc = false;
   for (int k = 1; k <= laps; ++k) {
     const double d0 = strip_centre(k - 1, l), width = std::min(b_, l - (k - 1) * b_);
@@ -544,6 +583,21 @@ void RegionPlanner::laps(const std::function<double(double d)>& corner_reverse_m
     for (const auto& s : sides) lap_m += s.length_m;
     // The lap keeps the machine's room from the bund on its right.
     const double d = driven_lap_m(d0, lap_m * width / b_);
+    // The lap's sides, each with the corner behind it (its turn and where it lies): a side whose
+    // run vanishes this far in (shorter than its corners take) is left out, its neighbours meeting
+    // at one corner of both turns, as in the inward offset of the lap outside it.
+    std::vector<std::size_t> sid;
+    std::vector<double> turn_behind, bend_behind;  // the corner's turn, and the radius its bend is rounded to
+    std::vector<Vector2d> apex_behind;
+    std::vector<char> arc_ok;  // whether the corner behind may be turned on a working arc
+    for (std::size_t i = 0; i < sides.size(); ++i) {
+      sid.push_back(i);
+      arc_ok.push_back(1);
+      const field::Corner* c = corners.empty() ? nullptr : &corners[i % corners.size()];
+      turn_behind.push_back(c ? c->turn_rad : 0.0);
+      bend_behind.push_back(c && std::abs(c->turn_rad) > 1e-9 ? c->length_m / std::abs(c->turn_rad) : 0.0);
+      apex_behind.push_back(c ? c->apex : sides[i].points.front());
+    }
     // Each side's run: its line d in, from the bund behind (the line before it at 0) to the
     // headland's inner line ahead (the next side's line at l) at a convex corner, to the lap's own
     // corner (the next line at d) at a reflex one; with arcs, short of each convex corner by the
@@ -552,41 +606,86 @@ void RegionPlanner::laps(const std::function<double(double d)>& corner_reverse_m
       Polyline cut;
       double arc_back_m = 0, arc_ahead_m = 0;
     };
-    std::vector<Run> runs(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const Polyline line = side_line(i, d);
-      const std::size_t before = (i + n - 1) % n, after = (i + 1) % n;
-      double from, to;
-      if (corners.empty()) {
-        from = 0, to = field::length_m(line);
-      } else {
-        const field::Corner& c_behind = corners[i % corners.size()];
-        const field::Corner& c_ahead = corners[after % corners.size()];
-        const bool convex_behind = c_behind.turn_rad > 0, convex_ahead = c_ahead.turn_rad > 0;
-        const auto f = crossing_near(line, side_line(before, arced(before) || !convex_behind ? d : 0.0), c_behind.apex);
-        const auto t = crossing_near(line, side_line(after, arced(i) || !convex_ahead ? d : l), c_ahead.apex);
-        if (!f || !t || !(*t > *f + 1e-6))
-          infeasible(core::Subject::of(&field::FieldDef::headland_m),
-                     fmt::format("is too wide for {}: its lap {:g} m from the bund has no run along it", side_name(i), d));
-        from = *f, to = *t;
-        if (arced(before)) runs[i].arc_back_m = *arc_m * std::tan(turn_after(before) / 2), from += runs[i].arc_back_m;
-        if (arced(i)) runs[i].arc_ahead_m = *arc_m * std::tan(turn_after(i) / 2), to -= runs[i].arc_ahead_m;
-        if (!(to > from + 1e-6)) {
-          infeasible(core::Subject::of(&PlanDef::arc_radius_m),
-                     fmt::format("is {:g} m: the arcs at the ends of {} leave its lap {:g} m from the bund no run along it",
-                                 *arc_m, side_name(i), d));
+    std::vector<Run> runs;
+    std::size_t n = 0;
+    const auto turn_after = [&](std::size_t m) { return corners.empty() ? 0.0 : turn_behind[(m + 1) % n]; };
+    const auto arced = [&](std::size_t m) { return arc_m && turn_after(m) > 0 && arc_ok[(m + 1) % n]; };
+    // The arc at the corner after position m: of r1, or of the lap's own rounding where the
+    // boundary's bend is rounded wider (a lap d in from a bend of radius R follows R − d).
+    const auto arc_after = [&](std::size_t m) { return std::max(arc_m.value_or(0.0), bend_behind[(m + 1) % n] - d); };
+    for (;;) {
+      n = sid.size();
+      runs.assign(n, Run{});
+      std::optional<std::size_t> vanished;
+      for (std::size_t m = 0; m < n && !vanished; ++m) {
+        const std::size_t i = sid[m], before = (m + n - 1) % n, after = (m + 1) % n;
+        const Polyline line = side_line(i, d);
+        double from, to;
+        if (corners.empty()) {
+          from = 0, to = field::length_m(line);
+        } else {
+          const bool convex_behind = turn_behind[m] > 0, convex_ahead = turn_behind[after] > 0;
+          const auto f = crossing_near(line, side_line(sid[before], arced(before) || !convex_behind ? d : 0.0), apex_behind[m]);
+          const auto t = crossing_near(line, side_line(sid[after], arced(m) || !convex_ahead ? d : l), apex_behind[after]);
+          if (!f || !t || !(*t > *f + 1e-6)) {
+            vanished = m;
+            break;
+          }
+          from = *f, to = *t;
+          if (arced(before)) runs[m].arc_back_m = arc_after(before) * std::tan(turn_after(before) / 2), from += runs[m].arc_back_m;
+          if (arced(m)) runs[m].arc_ahead_m = arc_after(m) * std::tan(turn_after(m) / 2), to -= runs[m].arc_ahead_m;
+          if (!(to > from + 1e-6)) {
+            vanished = m;
+            break;
+          }
         }
+        runs[m].cut = field::slice(line, from, to);
       }
-      runs[i].cut = field::slice(line, from, to);
+      // An arc that would take the machine over a bund (at a bend rounded too tight for it) is not
+      // driven: this lap turns that corner with the corner manoeuvre, its runs laid again.
+      if (!vanished && arc_m) {
+        bool refused = false;
+        for (std::size_t m = 0; m < n; ++m) {
+          if (!arced(m)) continue;
+          const Polyline& c = runs[m].cut;
+          const Vector2d dir = (c.back() - c[c.size() - 2]).normalized();
+          const double h = std::atan2(dir.y(), dir.x());
+          path::Path p(axle_at(c.back(), h));
+          p.arc(arc_after(m) - reach_.cut_offset_m, turn_after(m), path::Drive::forward, true);
+          if (placing() && !over(p).fits()) {
+            arc_ok[(m + 1) % n] = 0, refused = true, ++arcs_refused_;
+            if (k == 1) cornered_first_lap_.insert(sid[(m + 1) % n]);
+          }
+        }
+        if (refused) continue;
+      }
+      if (!vanished) break;
+      if (n <= 3)
+        infeasible(core::Subject::of(&field::FieldDef::headland_m),
+                   fmt::format("is too wide for {}: its lap {:g} m from the bund has no run along it", side_name(sid[*vanished]), d));
+      const std::size_t m = *vanished, after = (m + 1) % n;
+      turn_behind[after] += turn_behind[m];
+      bend_behind[after] = 0.0;
+      apex_behind[after] = (apex_behind[m] + apex_behind[after]) / 2;
+      sid.erase(sid.begin() + static_cast<std::ptrdiff_t>(m));
+      arc_ok.erase(arc_ok.begin() + static_cast<std::ptrdiff_t>(m));
+      bend_behind.erase(bend_behind.begin() + static_cast<std::ptrdiff_t>(m));
+      turn_behind.erase(turn_behind.begin() + static_cast<std::ptrdiff_t>(m));
+      apex_behind.erase(apex_behind.begin() + static_cast<std::ptrdiff_t>(m));
     }
+    // Every lap starts on the side the first started on (or the first after it that is left).
+    std::size_t start = 0;
+    while (start + 1 < n && sid[start] < start_side) ++start;
+    if (sid[start] < start_side) start = 0;
     if (k == 1 && has_pos_) {
       double best = std::numeric_limits<double>::infinity();
-      for (std::size_t i = 0; i < n; ++i)
-        if (const double away = (runs[i].cut.front() - pos_.p).norm(); away < best - 1e-9) best = away, start = i;
+      for (std::size_t m = 0; m < n; ++m)
+        if (const double away = (runs[m].cut.front() - pos_.p).norm(); away < best - 1e-9) best = away, start = m;
+      start_side = sid[start];
     }
     for (std::size_t m = 0; m < n; ++m) {
       const std::size_t i = (start + m) % n;
-      Pass run = work_line(runs[i].cut, width, Part::ring, 0, k);
+      Pass run = work_line(runs[i].cut, width, Part::ring, 0, k, arced((i + n - 1) % n), arced(i));
       if (!first && !after_arc) {
         // The corner manoeuvre at any angle, as driven: on to where an arc of r turning onto the
         // next run's line lands on it, then along the line to where it starts (backing where it
@@ -608,16 +707,15 @@ void RegionPlanner::laps(const std::function<double(double d)>& corner_reverse_m
       if (after_arc) {
         // On to the next side's run, the cut on the arc of r1 about a centre r1 to the left.
         const double theta = turn_after(i);
-        const Vector2d left(-std::sin(h_end), std::cos(h_end)), centre = cut_end + *arc_m * left;
+        const double rho = arc_after(i);
+        const Vector2d left(-std::sin(h_end), std::cos(h_end)), centre = cut_end + rho * left;
         const Vector2d rv = cut_end - centre;
         const Vector2d end = centre + Vector2d(std::cos(theta) * rv.x() - std::sin(theta) * rv.y(),
                                                std::sin(theta) * rv.x() + std::cos(theta) * rv.y());
-        arcs_.push_back({centre, *arc_m, std::atan2(-left.y(), -left.x()), theta, width});
-        add_arc(cut_end, end, h_end, *arc_m, width, k, 1.0, cut_end, theta);
+        arcs_.push_back({centre, rho, std::atan2(-left.y(), -left.x()), theta, width});
+        add_arc(cut_end, end, h_end, rho, width, k, 1.0, cut_end, theta);
       }
     }
-    // A closed lap (a field with no corner) ends where it began: the next lap begins there.
-    if (corners.empty()) start = 0;
   }
 }
 
@@ -626,6 +724,11 @@ void RegionPlanner::laps(const std::function<double(double d)>& corner_reverse_m
 
 void RegionPlanner::finish() {
   PlannerBase::finish();
+  if (arcs_refused_)
+    plan_.driven.push_back(fmt::format(
+        "{} corner{} of the laps turned with the corner manoeuvre instead of a working arc: the arc would take the machine "
+        "over the bund where the boundary's bend is rounded tighter than the arc (priced as corner manoeuvres)",
+        arcs_refused_, arcs_refused_ == 1 ? " is" : "s are"));
   if (!in_.coverage) return;
   // What the strips worked cover, measured against the boundary as given: unplowed is the field
   // less it, plowed twice the worked area less it, so that worked − plowed twice + unplowed is the
@@ -654,12 +757,13 @@ void RegionPlanner::finish() {
         return w;
       });
       notes.clear();
-      if (total > 1e-6) notes.push_back({total, word([&] { return rest_reason() + (why.empty() ? "" : "; also: " + why); })});
+      if (total > 1e-6) notes.push_back({total, word([&] { return rest_reason() + (why.empty() ? "" : "; also: " + why); }), {}});
     } else if (total - noted > 1e-6) {
-      notes.push_back({total - noted, word(rest_reason)});
+      notes.push_back({total - noted, word(rest_reason), {}});
     }
+    return std::max(0.0, total - noted);
   };
-  settle(plan_.unplowed, unplowed_m2, [&] {
+  plan_.coverage_gap_m2 = settle(plan_.unplowed, unplowed_m2, [&] {
     const Region left = given.minus(covered);
     std::size_t pieces = 0;
     double largest = 0.0;

@@ -81,6 +81,10 @@ struct Breakdown {
 /// path moved rigidly to `start`, or its mirror image.
 [[nodiscard]] Path replayed(const Path& p, const Pose& start, bool mirrored = false);
 
+/// `p` driven back over itself from its end to its start, each segment the other way (forward
+/// becomes reverse), the implement lifted: how a tractor backs along a run it is about to plow.
+[[nodiscard]] Path retraced(const Path& p);
+
 /// Heading difference a − b wrapped to (−π, π]. Inline, and without fmod for a difference within
 /// one turn (where fmod returns it unchanged): the planner compares headings at every operation.
 [[nodiscard]] inline double angle_diff(double a_rad, double b_rad) {

@@ -64,6 +64,9 @@ struct Plan {
   std::vector<field::Polygon> inner_area;
   std::size_t simplified_vertices = 0;
   double simplified_area_m2 = 0.0;
+  /// A field of another shape: the part of the unplowed area that no rule of placing the machine
+  /// explains (pieces no strip covers, beyond what passes moved in or stopped short leave).
+  double coverage_gap_m2 = 0.0;
   int passes_per_section = 0; ///< n = round(w/b)
   /// The method's name ("semi_continuous", ...).
   [[nodiscard]] std::string_view method_name() const;

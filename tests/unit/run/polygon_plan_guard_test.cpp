@@ -32,29 +32,27 @@ std::string circle_scenario(int n, double r) {
          "plan: {peripheral: best}\nclearance: {mode: off}\n";
 }
 
-TEST(PolygonPlanGuard, APlanLeavingMoreThanOnePercentUnplowedIsIncompleteSoBestPassesItOverAndSaysWhy) {
-  // The same 100 m circle digitised with 1000 vertices (edges of 0.31 m, shorter than the plow can
-  // work a band along): the headland methods' plans leave whole pieces of the headland (13.7 %).
+TEST(PolygonPlanGuard, WhatPlacingTheMachineLeavesIsNotAGapWhatNoStripReachesBeyondOnePercentIs) {
+  // The same 100 m circle digitised with 1000 vertices (edges of 0.31 m). The paper's tractor
+  // reaches more than half the 0.7 m plow beside it, so a lap with the bund on its right keeps
+  // the machine's room from it (as on a rectangle): that strip is unplowed by the placing rule,
+  // named, and no gap of the plan. Every plan whose strips leave no more than 1 % of the field
+  // uncovered beyond it is complete; one that does is incomplete and says so.
   const auto s = scenario::load_string(circle_scenario(1000, 50), "circle.yaml");
   const auto r = run::simulate(s);
-  bool some_incomplete = false;
   for (const auto& m : r.methods) {
     SCOPED_TRACE(std::string(m.plan.method_name()));
-    const double share = m.area.unplowed_m2 / m.area.field_m2;
-    // The rule: beyond 1 % unplowed, the plan says why it is incomplete (docs/scenario-schema.md).
-    if (share > 0.01) {
-      EXPECT_NE(m.plan.incomplete.find(fmt::format("unplowed ({:.1f} %)", 100 * share)), std::string::npos) << m.plan.incomplete;
-      some_incomplete = true;
-    }
+    const double gap = m.plan.coverage_gap_m2 / m.area.field_m2;
+    EXPECT_LE(m.plan.coverage_gap_m2, m.area.unplowed_m2 + 1e-6);
+    if (gap > 0.01) EXPECT_NE(m.plan.incomplete.find("where no strip reaches"), std::string::npos) << m.plan.incomplete;
+    else EXPECT_TRUE(m.plan.incomplete.empty()) << m.plan.incomplete;
   }
-  EXPECT_TRUE(some_incomplete);  // the input reproduces the gap this test is about
-  // `best` chooses a plan that works the field when there is one, and the summary names the others' reason.
+  // The ring methods' plans: complete, their unplowed the strip the moved-in laps leave, named.
   const auto& chosen = r.result();
   EXPECT_TRUE(chosen.plan.incomplete.empty()) << chosen.plan.method_name();
-  EXPECT_LE(chosen.area.unplowed_m2, 0.01 * chosen.area.field_m2);
+  EXPECT_LE(chosen.plan.coverage_gap_m2, 0.01 * chosen.area.field_m2);
   const std::string text = report::summary_text(s, r, "circle");
-  EXPECT_NE(text.find("more than the 1 % a complete plan of a field of another shape than the rectangle may leave"), std::string::npos)
-      << text;
+  EXPECT_NE(text.find("passes beside a bund are moved in"), std::string::npos) << text;
 }
 
 TEST(PolygonPlanGuard, APlansOperationFarOutsideTheFieldIsAnInternalErrorNotATotal) {

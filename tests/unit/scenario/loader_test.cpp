@@ -476,7 +476,7 @@ TEST(Overrides, UnknownKeySuggestsTheClosest) {
 
 TEST(Overrides, OnlyLeavesCanBeSet) {
   EXPECT_EQ(usage_error(kMinimal, {"field=3"}),
-            "--set field=3: 'field' is a section, not a key (its keys: length_m, width_m, headland_m, soil, boundary_m, boundary_file, shape, skew_deg, taper, boundary_feature, crs)");
+            "--set field=3: 'field' is a section, not a key (its keys: length_m, width_m, headland_m, soil, boundary_m, boundary_file, shape, skew_deg, taper, boundary_feature, crs, simplify_m, corner_deg)");
   EXPECT_EQ(usage_error(kMinimal, {"field.width_m.x=3"}), "--set field.width_m.x=3: 'field.width_m' is a key, not a section");
 }
 

@@ -55,7 +55,8 @@ void expect_accounted(const run::MethodResult& m, double field_m2) {
 
 /// A parametric shape of the paper's 50 m × 200 m (semi-continuous): its inner passes, `lines` of
 /// them, `full` running the whole 186 m between the ring's ends and none longer; its operations
-/// joined and its area, still W·L, accounted.
+/// joined and its area, still W·L, accounted. A pass runs where its cut's centre is in the inner
+/// area (beside a slanted end the cut reaches half its width over it, worked again by the ring).
 void expect_inner_lines(const std::string& shape, std::size_t lines, int full) {
   const auto r = run::simulate(load_string(paper("length_m: 200, width_m: 50, " + shape), "shape.yaml"));
   const auto& m = r.result();
@@ -72,10 +73,9 @@ TEST(Shape, AParallelogramsInnerPassesAreCountedAndMeasuredByHand) {
   // (semi-continuous). By hand: the inset's ends lie 7 m in (y = 7, 193), 186 m apart; a side
   // moves l / cos 10° = 7.1081 m across, so an end of the inset is 50 − 2·7.1081 = 35.7838 m wide
   // and its far end is 186·tan 10° = 32.7971 m further across: the passes span 68.5809 m, in
-  // ⌈68.5809 / 0.7⌉ = 98 lines. A line runs the full 186 m where its cut touches both ends: its
-  // centre within 0.35 m of [32.7971, 35.7838] from the near corner, (j + ½)·0.7 ∈ [32.447,
-  // 36.134]: j = 46…51, six passes.
-  expect_inner_lines("shape: parallelogram, skew_deg: 10", 98, 6);
+  // ⌈68.5809 / 0.7⌉ = 98 lines. A line runs the full 186 m where its centre meets both ends: in
+  // [32.7971, 35.7838] from the near corner, (j + ½)·0.7 there: j = 47…50, four passes.
+  expect_inner_lines("shape: parallelogram, skew_deg: 10", 98, 4);
 }
 
 TEST(Shape, ATrapezoidsInnerPassesAreCountedAndMeasuredByHand) {
@@ -83,16 +83,16 @@ TEST(Shape, ATrapezoidsInnerPassesAreCountedAndMeasuredByHand) {
   // 16.667/200 (tan φ = 1/12, cos φ = 0.996546). The inset moves a side l / cos φ = 7.0243 m
   // across: at y = 7 the inner area runs from 7/12 + 7.0243 = 7.6076 m to 59.0591 m, 51.4515 m:
   // ⌈73.502⌉ = 74 lines. At y = 193 it runs from 23.1076 to 43.5591 m; a line is 186 m long where
-  // its cut touches that end: centre in [23.1076 − 0.35, 43.5591 + 0.35] − 7.6076 =
-  // [15.150, 36.302], (j + ½)·0.7 there: j = 21…51, but j = 21 at 15.05 falls short: j = 22…51, 30.
-  expect_inner_lines("shape: trapezoid, taper: 0.5", 74, 30);
+  // its centre meets that end: in [23.1076, 43.5591] − 7.6076 = [15.5, 35.9515], (j + ½)·0.7
+  // there: j = 22…50, 29.
+  expect_inner_lines("shape: trapezoid, taper: 0.5", 74, 29);
 }
 
 TEST(Shape, AnLsLinesFallIntoTwoCellsJoinedByATransfer) {
   // A 100 × 60 m block with a 40 × 150 m arm on its west side; the inset by 7 m is the arm
   // x ∈ [7, 33], y ∈ [7, 143] and the block x ∈ [7, 93], y ∈ [7, 53]: 86 m across, ⌈122.86⌉ = 123
-  // lines. A line is the arm's (136 m) while its cut touches x ≤ 33: centre ≤ 33.35, (j + ½)·0.7
-  // ≤ 26.35, j ≤ 37: 38 of them; the other 85 are the block's (46 m). The arm's last line and the
+  // lines. A line is the arm's (136 m) while its centre is at x ≤ 33: (j + ½)·0.7 ≤ 26, j ≤ 36:
+  // 37 of them; the other 86 are the block's (46 m). The arm's last line and the
   // block's first end 90 m apart: no headland holds that turn, so they are two cells, joined by a
   // transfer (hand).
   const auto r = run::simulate(load_string(
@@ -100,8 +100,8 @@ TEST(Shape, AnLsLinesFallIntoTwoCellsJoinedByATransfer) {
   const auto& m = r.result();
   const auto lengths = inner_lengths(m.plan);
   EXPECT_EQ(lengths.size(), 123u);
-  EXPECT_EQ(count_of(lengths, 136.0), 38);
-  EXPECT_EQ(count_of(lengths, 46.0), 85);
+  EXPECT_EQ(count_of(lengths, 136.0), 37);
+  EXPECT_EQ(count_of(lengths, 46.0), 86);
   // Between the first inner pass and the last, one transfer leaves an arm pass for a block pass.
   int between_cells = 0;
   const auto& ops = m.plan.ops;
@@ -171,9 +171,10 @@ TEST(Shape, TheContinuousRingArcsEveryConvexCornerAndTurnsAReflexOneWithTheCorne
   EXPECT_EQ(qc.corner_runs, 2 * 9 + 2 * 6);
   expect_continuous(q.result().plan);
   expect_accounted(q.result(), 200 * 50);
-  // Every strip counts: no gap of the coverage is larger than the slivers where strips meet at an
-  // angle (a union that lost a strip would leave one 0.7 m wide along a whole side).
-  for (const auto& n : q.result().area.unplowed) EXPECT_LT(n.area_m2, 10.0) << n.reason;
+  // Every strip counts: beyond the strips the moved-in laps leave by the bunds (the placing rule),
+  // the coverage leaves no more than the slivers where strips meet at an angle (a union that lost
+  // a strip would leave one 0.7 m wide along a whole side, 140 m² and more).
+  EXPECT_LT(q.result().plan.coverage_gap_m2, 10.0);
 }
 
 TEST(Shape, RandomPolygonsAreAccountedExactly) {
