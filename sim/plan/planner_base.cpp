@@ -349,10 +349,18 @@ path::Path PlannerBase::driven_transfer(const path::Pose& from, const path::Pose
         if (auto p = offset_turn(type, from, to, side); p && inside(*p)) return *std::move(p);
     }
   }
+  // Round the field's inner corners; where no way keeps the machine in, the one that leaves least.
+  path::Path least = shortest;
+  double least_m = [&] { const Over o = over(shortest); return std::max(o.x_m, o.y_m); }();
   for (const InsideRouter& router : routers_)
-    if (auto p = routed_transfer(router, from, to); p && inside(*p)) return *std::move(p);
+    if (auto p = routed_transfer(router, from, to)) {
+      const Over o = over(*p);
+      const double by = std::max(o.x_m, o.y_m);
+      if (by <= 1e-6) return *std::move(p);
+      if (by < least_m) least_m = by, least = *std::move(p);
+    }
   ++transfers_leaving_;
-  return shortest;
+  return least;
 }
 
 std::optional<path::Path> PlannerBase::routed_transfer(const InsideRouter& router, const path::Pose& from,
@@ -371,9 +379,47 @@ std::optional<path::Path> PlannerBase::routed_transfer(const InsideRouter& route
     poses.push_back({way[i], mid.norm() > 1e-9 ? std::atan2(mid.y(), mid.x()) : std::atan2(out.y(), out.x())});
   }
   poses.push_back(to);
-  path::Path p(from);
-  for (std::size_t i = 0; i + 1 < poses.size(); ++i) p.append(path::dubins(poses[i], poses[i + 1], r_));
-  return p;
+  // The middle legs forward; the first may start by backing a quarter arc either way (a machine at
+  // a pass's end faces the bund), the last may end so (backing onto where the next begins). The
+  // first that keeps the machine in, else the one that leaves least.
+  auto starts = [&](int k) {
+    if (k == 0) return path::Path(from);
+    return path::Path(from).arc(r_, (k == 1 ? 1.0 : -1.0) * kPi / 2, path::Drive::reverse);
+  };
+  auto ends = [&](int k) {
+    if (k == 0) return path::Path(to);
+    return path::retraced(path::Path(to).arc(r_, (k == 1 ? 1.0 : -1.0) * kPi / 2, path::Drive::forward));
+  };
+  // Between the way's first and last bends: through each bend's point along its bisector, or along
+  // the way with each bend rounded to r (which cuts the bend where the first swings wide).
+  auto heading = [](const Vector2d& p, const Vector2d& q) { return std::atan2(q.y() - p.y(), q.x() - p.x()); };
+  std::optional<path::Path> best;
+  double least = std::numeric_limits<double>::infinity();
+  for (const bool rounded : {false, true}) {
+    if (rounded && way.size() < 4) break;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        path::Path p = starts(i);
+        const path::Path tail = ends(j);
+        if (!rounded) {
+          std::vector<path::Pose> legs = poses;
+          legs.front() = p.end();
+          legs.back() = tail.start();
+          for (std::size_t k = 0; k + 1 < legs.size(); ++k) p.append(path::dubins(legs[k], legs[k + 1], r_));
+        } else {
+          const path::Path mid = path::along({way.begin() + 1, way.end() - 1}, r_);
+          p.append(path::dubins(p.end(), {way[1], heading(way[1], way[2])}, r_));
+          p.append(path::replayed(mid, p.end()));
+          p.append(path::dubins(p.end(), tail.start(), r_));
+        }
+        p.append(tail);
+        const Over o = over(p);
+        const double by = std::max(o.x_m, o.y_m);
+        if (by < least) least = by, best = std::move(p);
+        if (least <= 1e-6) return best;
+      }
+  }
+  return best;
 }
 
 void PlannerBase::add(Operation&& op, std::optional<double> end_heading, std::optional<Driven> driven) {
@@ -504,9 +550,10 @@ void PlannerBase::finish() {
   if (transfers_leaving_)
     plan_.driven.push_back(word([&] {
       return fmt::format(
-          "{} transfer{} found no path that keeps the machine in the field (a quarter turn, a lane change, a turn-about): "
-          "driven as the shortest path, which leaves it",
-          transfers_leaving_, transfers_leaving_ == 1 ? "" : "s");
+          "{} transfer{} found no path that keeps the machine in the field (a quarter turn, a lane change, a turn-about{}): "
+          "driven as the {}",
+          transfers_leaving_, transfers_leaving_ == 1 ? "" : "s", routers_.empty() ? "" : ", a way round the field's inner corners",
+          routers_.empty() ? "shortest path, which leaves it" : "one that leaves it least");
     }));
   for (const bool for_bund : {false, true})
     for (const auto from : turn::kTurnTypes)

@@ -51,6 +51,23 @@ Region band_along(const Polyline& line, double width_m) {
   return Region::union_of(parts, 1e-9);
 }
 
+/// The polygon a polyline sweeps moved `width_m` along the passes (y) into the field: each
+/// segment's parallelogram, towards the side its inward (left) normal points. With the band
+/// along it, it gives every pass that ends on the line the headland's width of room ahead, also
+/// where the line curves round towards the passes (a corner rounded over metres).
+Region swept_along_passes(const Polyline& line, double width_m) {
+  std::vector<Region> parts;
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const Vector2d a = line[i], b = line[i + 1], d = b - a;
+    if (d.norm() < 1e-9 || std::abs(d.x()) < 1e-9 * d.norm()) continue;
+    const Vector2d v(0.0, d.x() < 0 ? -width_m : width_m);  // the left normal's side along y
+    field::Polygon q{a, b, b + v, a + v};
+    if (field::signed_area_m2(q) < 0) std::swap(q[1], q[3]);
+    parts.emplace_back(q);
+  }
+  return parts.empty() ? Region() : Region::union_of(parts, 1e-9);
+}
+
 /// Whether a side runs along the passes: all its points within half the implement's width across
 /// them, so that no line of passes ends on it.
 bool runs_along(const field::Side& s, double width_m) {
@@ -78,17 +95,37 @@ ShapeAreas shape_areas(const field::FieldDef& f, InnerBlock inner, double radius
   }
   // A band along each side the passes end on, l wide inward of it; where two meet, the first has
   // the corner.
+  // A band runs on round the bends of the corners at its ends (where passes end too on a corner
+  // rounded over metres), up to the next side.
+  const auto& corners = out.outline.corners;
+  const auto with_corners = [&](std::size_t i) {
+    const field::Side& side = out.outline.sides[i];
+    if (corners.empty()) return side.points;
+    const std::size_t n = out.planned.size();
+    const field::Corner& before = corners[i % corners.size()];
+    const field::Corner& after = corners[(i + 1) % corners.size()];
+    Polyline line;
+    for (std::size_t v = before.first_vertex; v != before.last_vertex; v = (v + 1) % n) line.push_back(out.planned[v]);
+    line.insert(line.end(), side.points.begin(), side.points.end());
+    for (std::size_t v = (after.first_vertex + 1) % n, end = (after.last_vertex + 1) % n; after.first_vertex != after.last_vertex && v != end;
+         v = (v + 1) % n)
+      line.push_back(out.planned[v]);
+    return line;
+  };
   Region taken;
   for (std::size_t i = 0; i < out.outline.sides.size(); ++i) {
     const field::Side& side = out.outline.sides[i];
     if (runs_along(side, width_m)) continue;
-    Region band = out.field.intersection(band_along(side.points, l));
+    Polyline line = with_corners(i);
+    Region band = out.field.intersection(band_along(line, l).united(swept_along_passes(line, l)));
     if (!taken.empty()) band = band.minus(taken);
     if (band.empty() || band.area_m2() < 1e-6) continue;
-    out.bands.push_back({i, band});
+    out.bands.push_back({i, band, std::move(line)});
     taken = taken.empty() ? band : taken.united(band);
   }
-  out.inner = taken.empty() ? out.field : out.field.minus(taken);
+  // Opened by a tenth of a millimetre: a sliver the bands' union leaves between them along one
+  // line is no place for a pass.
+  out.inner = taken.empty() ? out.field : out.field.minus(taken).inset(1e-4).inset(-1e-4);
   return out;
 }
 
@@ -401,6 +438,8 @@ PlannerBase::Pass RegionPlanner::work_line(const Polyline& cut, double width, Pa
   {
     path::Path route = path::along(field::slice(axle, s0, std::min(s1, total)), r_, path::Drive::forward, true);
     if (route.segments().empty()) route = path::Path(p.driven.start);
+    // As the path runs: its first segment's heading where the line's pose lies on a bend.
+    p.driven.start = route.start();
     p.driven.end = route.end();
     if (paths_) w.path = std::move(route);
   }
@@ -429,13 +468,12 @@ void RegionPlanner::reverse_line(const Polyline& cut, double width, Part part, i
 
 std::vector<RegionPlanner::Strip> RegionPlanner::band_lines(std::size_t k) const {
   const EndBand& band = areas_.bands.at(k);
-  const field::Side& side = areas_.outline.sides[band.side];
   const double l = headland_m();
   std::vector<Strip> out;
   const int n = strips(l);
   for (int j = 0; j < n; ++j) {
     const double c = strip_centre(j, l);
-    const Polyline line = field::offset(side.points, c, 2 * l + 2 * r_ + 1.0, r_);
+    const Polyline line = field::offset(band.line, c, 2 * l + 2 * r_ + 1.0, r_);
     for (auto& piece : pieces_inside(band.area, line))
       if (field::length_m(piece) >= shortest_m()) out.push_back({std::move(piece), j, std::min(b_, l - j * b_)});
   }

@@ -21,6 +21,7 @@ namespace tillsim::plan {
 struct EndBand {
   std::size_t side = 0;  ///< in outline.sides
   field::Region area;    ///< field.headland_m wide inward from the side, less the bands before it
+  field::Polyline line;  ///< what it lies along: the side, on round the bends of the corners at its ends
 };
 
 struct ShapeAreas {
