@@ -140,9 +140,12 @@ double PolygonBunds::signed_distance(const Vector2d& q, bool* beside, double cap
 }
 
 double PolygonBunds::to_bund(const Vector2d& p, const Vector2d& d) const {
+  // Along the ray to where it meets the bund (the bund's point is any point of its line, and an
+  // edge at an angle to the ray meets it elsewhere).
   Vector2d normal, point;
   if (!bund_ahead(p, d, &normal, &point)) return std::numeric_limits<double>::infinity();
-  return (point - p).dot(d);
+  const double facing = d.dot(normal);
+  return facing > 1e-15 ? std::max(0.0, (point - p).dot(normal) / facing) : 0.0;
 }
 
 bool PolygonBunds::bund_ahead(const Vector2d& p, const Vector2d& d, Vector2d* normal, Vector2d* point) const {
