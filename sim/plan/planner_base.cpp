@@ -194,7 +194,8 @@ PlannerBase::Driven PlannerBase::place(Vector2d from, Vector2d to, double h, dou
   const double short_m = drives ? std::max(0.0, end_wanted - end_m) : in_field, behind_m = drives ? std::max(0.0, start_m - start_wanted) : 0.0;
   if (short_m > 1e-12) short_m2_ += short_m * width * weight, short_in_[land_] += short_m * width * weight, ++short_;
   if (behind_m > 1e-12) behind_m2_ += behind_m * width * weight, behind_in_[land_] += behind_m * width * weight, ++behind_;
-  Vector2d a = from + start_m * u + axle;
+  // A run too short to drive stays where it lies (at its start, or where its start may be).
+  Vector2d a = from + std::clamp(start_m, 0.0, in_field) * u + axle;
   Vector2d b = drives ? to + end_m * u + axle : a;
   if (poly_ && drives) {
     // A polygon's bund ahead or behind need not be straight where the footprint meets it: each end

@@ -157,6 +157,9 @@ bool PolygonBunds::bund_ahead(const Vector2d& p, const Vector2d& d, Vector2d* no
     if (std::abs(den) < 1e-15) continue;
     const double t = cross(a - p, e) / den, s = cross(a - p, d) / den;
     if (t < -1e-12 || s < -1e-12 || s > 1 + 1e-12 || t >= best) continue;
+    // The ray leaves the field through the edge (its outward normal ahead): at a reflex vertex it
+    // only grazes the edge that faces back.
+    if (d.x() * e.y() - d.y() * e.x() <= 0) continue;
     best = std::max(t, 0.0);
     *normal = Vector2d(e.y(), -e.x()).normalized();
     *point = a;
