@@ -167,6 +167,19 @@ std::vector<Polyline> pieces_inside(const Region& region, const Polyline& line) 
   return out;
 }
 
+/// The arc length along a polyline of its point nearest q.
+double nearest_s(const Polyline& line, const Vector2d& q) {
+  double best = std::numeric_limits<double>::infinity(), at = 0.0, s = 0.0;
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const Vector2d a = line[i], d = line[i + 1] - a;
+    const double len = d.norm();
+    const double t = len > 0 ? std::clamp((q - a).dot(d) / (len * len), 0.0, 1.0) : 0.0;
+    if (const double e = (a + t * d - q).norm(); e < best) best = e, at = s + t * len;
+    s += len;
+  }
+  return at;
+}
+
 /// The crossing of two polylines nearest a point, as an arc length along the first; empty when they do not meet.
 std::optional<double> crossing_near(const Polyline& a, const Polyline& b, const Vector2d& near) {
   std::optional<double> best;
@@ -545,15 +558,19 @@ void RegionPlanner::band_reverse_runs(std::size_t k, double corner_m, Part part,
   bool start_first = true;
   if (corner_m > 0 && has_pos_ && !lines.empty())
     start_first = (lines.front().cut.front() - pos_.p).norm() <= (lines.front().cut.back() - pos_.p).norm();
+  // Halves split level with the middle of the band's first strip, so that the machine lifts beside
+  // where it lifted on the strip before (a sideways shift, as on a rectangle), within each strip.
+  const Vector2d split = lines.empty() ? Vector2d::Zero() : field::point_at(lines.front().cut, field::length_m(lines.front().cut) / 2).point;
   for (const bool at_start : {start_first, !start_first})
     for (const auto& s : lines) {
       const bool first_end = at_start;
       const double len = field::length_m(s.cut);
       const bool halves = corner_m <= 0 || len <= 2 * corner_m + 1e-9;
-      const double run = halves ? len / 2 : corner_m;
+      const double mid = std::clamp(nearest_s(s.cut, split), std::min(len / 2, shortest_m()), std::max(len / 2, len - shortest_m()));
       // Back plowing: the first place faces back and plows the far half, as on the rectangle.
       const bool facing_along = halves ? !first_end : first_end;
-      const double from = halves ? len / 2 : first_end ? corner_m : len - corner_m;
+      const double from = halves ? mid : first_end ? corner_m : len - corner_m;
+      const double run = halves ? (facing_along ? mid : len - mid) : corner_m;
       // The run plows towards `from` (where it is lifted), along the strip from its end.
       Polyline cut = facing_along ? field::slice(s.cut, from - run, from) : field::slice(s.cut, from, from + run);
       if (!facing_along) std::reverse(cut.begin(), cut.end());
