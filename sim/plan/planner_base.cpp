@@ -316,6 +316,14 @@ void PlannerBase::add_corner(Vector2d from, Vector2d to, double heading, double 
 }
 
 path::Path PlannerBase::driven_transfer(const path::Pose& from, const path::Pose& to) {
+  bool fits = false;
+  path::Path p = inside_path(from, to, &fits);
+  if (!fits) ++transfers_leaving_;
+  return p;
+}
+
+path::Path PlannerBase::inside_path(const path::Pose& from, const path::Pose& to, bool* fits) const {
+  *fits = true;
   // The first of these that keeps the machine in the field: a quarter turn, a lane change
   // (whose arcs turn θ, swinging the machine's ends sideways by ends·sin θ: within half the lane
   // when sin θ ≤ s / (2·ends)); else the shortest forward path.
@@ -360,7 +368,7 @@ path::Path PlannerBase::driven_transfer(const path::Pose& from, const path::Pose
       if (by <= 1e-6) return *std::move(p);
       if (by < least_m) least_m = by, least = *std::move(p);
     }
-  ++transfers_leaving_;
+  *fits = false;
   return least;
 }
 

@@ -241,6 +241,8 @@ class PlannerBase : public Planner {
     [[nodiscard]] bool fits() const { return x_m <= 1e-6 && y_m <= 1e-6; }
   };
   [[nodiscard]] Over over(const path::Path& p) const;
+  /// The path driven_transfer drives, and whether it keeps the machine in (`fits`), uncounted.
+  [[nodiscard]] path::Path inside_path(const path::Pose& from, const path::Pose& to, bool* fits) const;
   [[nodiscard]] double margin_m() const { return margin_m_; }
 
  private:

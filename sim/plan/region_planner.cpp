@@ -672,7 +672,8 @@ void RegionPlanner::laps(const std::function<double(double d)>& corner_reverse_m
       n = sid.size();
       runs.assign(n, Run{});
       std::optional<std::size_t> vanished;
-      for (std::size_t m = 0; m < n && !vanished; ++m) {
+      bool arcs_dropped = false;
+      for (std::size_t m = 0; m < n && !vanished && !arcs_dropped; ++m) {
         const std::size_t i = sid[m], before = (m + n - 1) % n, after = (m + 1) % n;
         const Polyline line = side_line(i, d);
         double from, to;
@@ -690,7 +691,11 @@ void RegionPlanner::laps(const std::function<double(double d)>& corner_reverse_m
           if (arced(before)) runs[m].arc_back_m = arc_after(before) * std::tan(turn_after(before) / 2), from += runs[m].arc_back_m;
           if (arced(m)) runs[m].arc_ahead_m = arc_after(m) * std::tan(turn_after(m) / 2), to -= runs[m].arc_ahead_m;
           if (!(to > from + 1e-6)) {
-            vanished = m;
+            // The arcs at its ends leave the side no run: this lap turns those corners with the
+            // corner manoeuvre instead (the run is laid again without them).
+            arc_ok[m] = 0, arc_ok[after] = 0, arcs_refused_ += 2;
+            if (k == 1) cornered_first_lap_.insert(sid[m]), cornered_first_lap_.insert(sid[after]);
+            arcs_dropped = true;
             break;
           }
         }
@@ -698,6 +703,7 @@ void RegionPlanner::laps(const std::function<double(double d)>& corner_reverse_m
       }
       // An arc that would take the machine over a bund (at a bend rounded too tight for it) is not
       // driven: this lap turns that corner with the corner manoeuvre, its runs laid again.
+      if (arcs_dropped) continue;
       if (!vanished && arc_m) {
         bool refused = false;
         for (std::size_t m = 0; m < n; ++m) {
@@ -748,8 +754,15 @@ void RegionPlanner::laps(const std::function<double(double d)>& corner_reverse_m
         Operation c = make(OpKind::corner, Part::ring_corner, pos_.p, run.op.start, pos_.heading_rad, 1.0, 0, k);
         c.paper.corner_reverse_m = corner_reverse_m(d0);
         if (paths_) {
+          // Where it would take the machine over a bund (at a reflex corner, its body round the
+          // field's inner corner), the first way a transfer takes that keeps it in.
           auto p = path::corner_turn(at_, run.driven.start, r_);
-          c.path = p ? *std::move(p) : path::transfer(at_, run.driven.start, r_);
+          if (!p || !over(*p).fits()) {
+            bool fits = false;
+            path::Path q = inside_path(at_, run.driven.start, &fits);
+            if (fits || !p) p = std::move(q);
+          }
+          c.path = *std::move(p);
         }
         add(std::move(c), run.op.heading_rad, Driven{at_, run.driven.start});
       }
@@ -782,7 +795,8 @@ void RegionPlanner::finish() {
   if (arcs_refused_)
     plan_.driven.push_back(fmt::format(
         "{} corner{} of the laps turned with the corner manoeuvre instead of a working arc: the arc would take the machine "
-        "over the bund where the boundary's bend is rounded tighter than the arc (priced as corner manoeuvres)",
+        "over the bund where the boundary's bend is rounded tighter than the arc, or leave a short side no run between "
+        "two arcs (priced as corner manoeuvres)",
         arcs_refused_, arcs_refused_ == 1 ? " is" : "s are"));
   if (!in_.coverage) return;
   // What the strips worked cover, measured against the boundary as given: unplowed is the field
