@@ -217,11 +217,11 @@ std::optional<Path> sideways_shift(const Pose& from, const Pose& to, double r) {
 }
 
 std::optional<Path> shift(const Pose& from, const Pose& to, double r) {
-  // Headings that differ a little (at most 0.05 rad: the rounding of the lines they lie on, or the
-  // noise of a traced side the two lines follow) are taken up by the second arc, which turns that
-  // much more; its angles are solved for the lateral offset exactly.
+  // Headings that differ a little (at most 0.15 rad: the rounding of the lines they lie on, the
+  // noise of a traced side the two lines follow, a bend between them) are taken up by the second
+  // arc, which turns that much more; its angles are solved for the lateral offset exactly.
   const double dh = angle_diff(to.heading_rad, from.heading_rad);
-  if (std::abs(dh) > 0.05) return std::nullopt;
+  if (std::abs(dh) > 0.15) return std::nullopt;
   const Eigen::Vector2d u(std::cos(from.heading_rad), std::sin(from.heading_rad)), v(-u.y(), u.x());
   const Eigen::Vector2d d = to.p - from.p;
   const double side = d.dot(v);

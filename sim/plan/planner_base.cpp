@@ -525,7 +525,10 @@ void PlannerBase::add_turn(Vector2d from, Vector2d to, double heading, double in
     const bool along_y = std::abs(u.x()) < std::abs(u.y());
     const std::optional<Over> o = p ? std::optional(over(*p)) : std::nullopt;
     bool for_bund = false;
-    if (placing_ && (!o || (along_y ? o->x_m : o->y_m) > 1e-6)) {
+    // On a field of another shape a headland strip's turn has no headland beyond it: over any bund
+    // it looks for one that stays too.
+    const bool any_bund = join_driven_ && part == Part::headland_strip;
+    if (placing_ && (!o || (along_y ? o->x_m : o->y_m) > 1e-6 || (any_bund && !o->fits()))) {
       // The first that fits; where none does, the one that leaves least, if less.
       const std::optional<turn::TurnType> tried = p ? std::optional(p_type) : std::nullopt;
       double least = o ? std::max(o->x_m, o->y_m) : std::numeric_limits<double>::infinity();

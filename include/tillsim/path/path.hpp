@@ -108,8 +108,8 @@ struct Breakdown {
 
 /// The same shift to a pose with the same heading that lies beside `from` and anywhere along it:
 /// the two reverse arcs, then straight along the heading (forward or back) to `to`. Headings that
-/// differ by at most 0.05 rad (lines of a traced boundary, its noise) are taken as the same, the
-/// second arc turning the difference more. Empty unless `to` lies within 4r beside (and not on the line of)
+/// differ by at most 0.15 rad (lines of a traced boundary, its noise, a bend between them) are
+/// taken as the same, the second arc turning the difference more. Empty unless `to` lies within 4r beside (and not on the line of)
 /// `from`.
 [[nodiscard]] std::optional<Path> shift(const Pose& from, const Pose& to, double radius_m);
 
