@@ -20,6 +20,10 @@ add_executable(make_parcels support/make_parcels.cpp)
 target_link_libraries(make_parcels PRIVATE tillsim_test_parcels CLI11::CLI11 fmt::fmt)
 tillsim_test(parcels_test unit/support/parcels_test.cpp)
 target_link_libraries(parcels_test PRIVATE tillsim_test_parcels)
+# The planner on 200 generated parcels: long (minutes), so outside the sanitizer pass (label long).
+add_executable(parcels_plan_test unit/plan/parcels_plan_test.cpp)
+target_link_libraries(parcels_plan_test PRIVATE tillsim_test_parcels tillsim::tillsim GTest::gtest_main fmt::fmt)
+gtest_discover_tests(parcels_plan_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS long TIMEOUT 900)
 target_compile_definitions(parcels_test PRIVATE MAKE_PARCELS_EXE="$<TARGET_FILE:make_parcels>")
 add_dependencies(parcels_test make_parcels)
 

@@ -9,7 +9,9 @@
 schema_version: 1
 name: curved parcel from a GPS-traced GeoJSON file
 field:
-  headland_m: 10
+  # 15 m: this machine's turns need 14.35–14.75 m on a rectangle of the parcel's area, L/W 2.5
+  # (tillsim headland on a 77.5 m × 193.7 m field); at 10 m its Ω turns leave that field and this one.
+  headland_m: 15
   boundary_file: parcel_curved.geojson
 tractor:    {min_turn_radius_m: 4.5, length_m: 4.6, width_m: 2.4, rear_overhang_m: 1.0}
 implement:  {width_m: 3.0, speed_km_h: 7, hitch_offset_m: 0.9, length_m: 2.0, body_width_m: 3.1, lateral_offset_m: 0}

@@ -487,8 +487,16 @@ std::vector<RegionPlanner::Strip> RegionPlanner::band_lines(std::size_t k) const
   for (int j = 0; j < n; ++j) {
     const double c = strip_centre(j, l);
     const Polyline line = field::offset(band.line, c, 2 * l + 2 * r_ + 1.0, r_);
-    for (auto& piece : pieces_inside(band.area, line))
-      if (field::length_m(piece) >= shortest_m()) out.push_back({std::move(piece), j, std::min(b_, l - j * b_)});
+    // A strip the band's shape cuts in pieces keeps those a driver would work: none shorter than
+    // the implement, and beside a longer one none shorter than the turning diameter (a scrap at a
+    // corner is not worth the way there and back; the coverage counts it).
+    auto pieces = pieces_inside(band.area, line);
+    double longest = 0.0;
+    for (const auto& piece : pieces) longest = std::max(longest, field::length_m(piece));
+    for (auto& piece : pieces) {
+      const double len = field::length_m(piece);
+      if (len >= shortest_m() && (len >= 2 * r_ || len >= longest)) out.push_back({std::move(piece), j, std::min(b_, l - j * b_)});
+    }
   }
   return out;
 }

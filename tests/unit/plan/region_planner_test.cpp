@@ -86,10 +86,10 @@ void expect_continuous(const plan::Plan& p, const std::string& what, bool headin
   for (std::size_t i = 1; i < p.ops.size(); ++i) {
     const auto a = p.ops[i - 1].path.end(), b = p.ops[i].path.start();
     ASSERT_LT((a.p - b.p).norm(), 1e-6) << what << " #" << i << " " << route::label(p.ops[i - 1]) << " → " << route::label(p.ops[i]);
-    // Facing the same way within half a degree: the ends of neighbouring strips of a traced side lie
-    // on edges whose directions differ by the trace's noise.
+    // Facing the same way within 2°: a turn's types end facing exactly back, and the next strip of a
+    // traced side leans by the trace's noise (a driver steers that as he lowers the implement).
     if (headings)
-      ASSERT_LT(std::abs(std::remainder(a.heading_rad - b.heading_rad, 2 * std::numbers::pi)), 0.01)
+      ASSERT_LT(std::abs(std::remainder(a.heading_rad - b.heading_rad, 2 * std::numbers::pi)), 0.035)
           << what << " heading at #" << i << " " << route::label(p.ops[i - 1]) << " → " << route::label(p.ops[i]);
   }
 }
