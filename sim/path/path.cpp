@@ -245,8 +245,10 @@ std::optional<Path> shift(const Pose& from, const Pose& to, double r) {
     ((lateral(mid) > 0) == (at_lo > 0) ? lo : hi) = mid;
   }
   Path p = arcs((lo + hi) / 2);
+  if (std::abs(lateral((lo + hi) / 2)) > 1e-6) return std::nullopt;  // no angle lands on `to`'s line
   const double on = (to.p - p.end().p).dot(Eigen::Vector2d(std::cos(to.heading_rad), std::sin(to.heading_rad)));
   p.straight(std::abs(on), on >= 0 ? Drive::forward : Drive::reverse);
+  if ((p.end().p - to.p).norm() > 1e-6) return std::nullopt;
   return p;
 }
 

@@ -71,7 +71,9 @@ Vector2d InsideRouter::nearest_on_boundary(const Vector2d& q) const {
 }
 
 std::vector<Vector2d> InsideRouter::way(const Vector2d& a, const Vector2d& b) const {
-  if (!contains(a) || !contains(b)) return {};
+  // On the boundary counts as inside (an end brought onto it from outside).
+  auto inside = [&](const Vector2d& q) { return contains(q) || (nearest_on_boundary(q) - q).norm() <= 1e-7; };
+  if (!inside(a) || !inside(b)) return {};
   if (sees(a, b)) return {a, b};
   // Nodes: the reflex vertices, then a and b.
   const std::size_t m = reflex_.size(), na = m, nb = m + 1;

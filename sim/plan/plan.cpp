@@ -186,6 +186,12 @@ Outcome build_plan(const PlanInput& in, const PeripheralMethod& method, const ti
   plan.accounting = in.accounting;
   plan.field_area_m2 = field::area_m2(in.field);
   plan.passes_per_section = passes_per_section(in);
+  if (field::is_polygon(in.field) && method.name() == "mixed" && in.plan.mixed_headland_strips == 1) {
+    out.why = {Subject::of(&PlanDef::mixed_headland_strips),
+               "1 is the paper's accounting of its rectangle's two end headlands; on a field of another shape the mixed "
+               "method works every headland band (2)"};
+    return out;
+  }
   if (field::is_polygon(in.field) && in.accounting != Accounting::discrete) {
     out.why = {Subject::of(&field::FieldDef::shape),
                "fractional accounting counts the closed form's rectangle; a field of another shape is planned "

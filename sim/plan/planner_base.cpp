@@ -136,12 +136,12 @@ PlannerBase::Driven PlannerBase::place(Vector2d from, Vector2d to, double h, dou
   const Vector2d u = len > 0 ? Vector2d((to - from) / len) : Vector2d(std::cos(h), std::sin(h)), right(u.y(), -u.x());
   // Beside a bund: the machine reaches further from the cut's centre than half the cut, and swings
   // wider still when it turns at the pass's end, so the cut moves in until the machine keeps the
-  // margin (a field too narrow for it either way stays put, and the clearance check says so). A
-  // diagonal run is not moved: the stops ahead and behind keep it inside.
+  // margin (a field too narrow for it either way stays put, and the clearance check says so). On a
+  // rectangle a diagonal run is not moved: the stops ahead and behind keep it inside.
   double shift = 0.0;  // of the cut, to the right
   if (poly_ || std::abs(u.x()) < 1e-9 || std::abs(u.y()) < 1e-9) {  // along a rectangle's bund: the same distances at both ends
     double d_right = to_bund(from, right), d_left = to_bund(from, -right);
-    if (poly_)  // the nearest bund beside the pass anywhere along it
+    if (poly_)  // the nearest bund beside the pass along it (every 2 m and at its ends)
       for (int i = 1, n = std::max(1, static_cast<int>(len / 2.0)); i <= n; ++i) {
         const Vector2d q = from + (to - from) * (static_cast<double>(i) / n);
         d_right = std::min(d_right, to_bund(q, right)), d_left = std::min(d_left, to_bund(q, -right));
@@ -195,7 +195,7 @@ PlannerBase::Driven PlannerBase::place(Vector2d from, Vector2d to, double h, dou
   if (short_m > 1e-12) short_m2_ += short_m * width * weight, short_in_[land_] += short_m * width * weight, ++short_;
   if (behind_m > 1e-12) behind_m2_ += behind_m * width * weight, behind_in_[land_] += behind_m * width * weight, ++behind_;
   // A run too short to drive stays where it lies (at its start, or where its start may be).
-  Vector2d a = from + std::clamp(start_m, 0.0, in_field) * u + axle;
+  Vector2d a = from + (drives ? start_m : std::clamp(start_m, 0.0, in_field)) * u + axle;
   Vector2d b = drives ? to + end_m * u + axle : a;
   if (poly_ && drives) {
     // A polygon's bund ahead or behind need not be straight where the footprint meets it: each end
@@ -355,7 +355,7 @@ path::Path PlannerBase::inside_path(const path::Pose& from, const path::Pose& to
       const Vector2d left(-std::sin(from.heading_rad), std::cos(from.heading_rad));
       const double side = (to.p - from.p).dot(left) < 0 ? -1.0 : 1.0;
       for (const auto type : kInOrder)
-        if (auto p = offset_turn(type, from, to, side); p && inside(*p)) return *std::move(p);
+        if (auto p = turn::offset_turn_path(type, r_, from, to, side); p && inside(*p)) return *std::move(p);
     }
   }
   // Round the field's inner corners; where no way keeps the machine in, the one that leaves least.
@@ -462,24 +462,6 @@ void PlannerBase::add(Operation&& op, std::optional<double> end_heading, std::op
   plan_.ops.push_back(std::move(op));
 }
 
-std::optional<path::Path> PlannerBase::offset_turn(turn::TurnType type, const path::Pose& out, const path::Pose& entry,
-                                                   double side) const {
-  // The offset along the passes is driven forward, lifted: after the turn where the next pass
-  // starts short of where this one ended (on to it), before the turn where it starts beyond (on
-  // to level with it, as a driver runs on to the end of a longer line).
-  const Vector2d u(std::cos(out.heading_rad), std::sin(out.heading_rad));
-  const double k = (out.p - entry.p).dot(u);
-  std::optional<path::Path> p;
-  if (k >= 0) {
-    p = turn::turn_path(type, r_, out, {entry.p + k * u, entry.heading_rad}, nullptr, side);
-    if (p) p->straight(k, path::Drive::forward);
-  } else if (auto t = turn::turn_path(type, r_, {out.p - k * u, out.heading_rad}, entry, nullptr, side)) {
-    p = path::Path(out).straight(-k, path::Drive::forward);
-    p->append(*t);
-  }
-  return p;
-}
-
 void PlannerBase::add_turn(Vector2d from, Vector2d to, double heading, double interval, Part part, int section, double weight,
                            std::optional<path::Pose> entry) {
   std::string why;
@@ -510,7 +492,7 @@ void PlannerBase::add_turn(Vector2d from, Vector2d to, double heading, double in
     const path::Pose back{entry->p + k * u, entry->heading_rad};
     const double x = std::abs((back.p - out.p).dot(Vector2d(-u.y(), u.x())));
     const path::Pose on{out.p - std::min(k, 0.0) * u, out.heading_rad};
-    auto driven = [&](turn::TurnType ty) { return offset_turn(ty, out, *entry, side); };
+    auto driven = [&](turn::TurnType ty) { return turn::offset_turn_path(ty, r_, out, *entry, side); };
     // The paper's type at the paper's interval; where the driven interval is outside its domain,
     // the policy's type for the driven one; where that swings the machine over a bund beside the
     // passes (an Ω beside a side bund does, whatever the headland), the first type that keeps it

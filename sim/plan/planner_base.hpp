@@ -257,10 +257,6 @@ class PlannerBase : public Planner {
   /// shortest forward path.
   /// One that cannot stay inside is counted, and the plan says so.
   [[nodiscard]] path::Path driven_transfer(const path::Pose& from, const path::Pose& to);
-  /// A 180° turn of `type` from `out` to `entry` (headings opposite) as driven, the offset along
-  /// the passes between them a straight driven forward, lifted; `side` +1 where entry lies left.
-  [[nodiscard]] std::optional<path::Path> offset_turn(turn::TurnType type, const path::Pose& out, const path::Pose& entry,
-                                                      double side) const;
   /// The transfer along the shortest way a router gives: forward paths of curvature ≤ 1/r through
   /// its points, each point passed heading along the bisector of the way's bend there.
   [[nodiscard]] std::optional<path::Path> routed_transfer(const InsideRouter& router, const path::Pose& from,

@@ -461,6 +461,7 @@ PlannerBase::Pass RegionPlanner::work_line(const Polyline& cut, double width, Pa
 }
 
 void RegionPlanner::reverse_line(const Polyline& cut, double width, Part part, int section) {
+  if (cut.size() < 2) return;
   Pass run = work_line(cut, width, part, section, 0);
   Operation& r = run.op;
   const Vector2d d1 = (cut.back() - cut[cut.size() - 2]).normalized();
@@ -526,7 +527,8 @@ Polyline RegionPlanner::kept_from_bund(Polyline cut, const Strip& strip, bool al
   // The bund is on the right of a run along the side, on its left of one run back.
   const double c = strip_centre(strip.slot, headland_m());
   const double need = driven_lap_m(c, field::length_m(cut) * strip.width / b_, along_side);
-  if (need > c + 1e-9) cut = field::offset(cut, (need - c) * (along_side ? 1.0 : -1.0), 0.0, 0.0);
+  if (need > c + 1e-9)
+    if (Polyline moved = field::offset(cut, (need - c) * (along_side ? 1.0 : -1.0), 0.0, 0.0); moved.size() >= 2) cut = std::move(moved);
   return cut;
 }
 
@@ -536,15 +538,25 @@ void RegionPlanner::work_strips(const std::vector<Strip>& strips_in, double, int
   // strip); a strip cut in pieces is worked piece by piece.
   int slots = 0;
   for (const auto& s : strips_in) slots = std::max(slots, s.slot + 1);
-  std::vector<const Strip*> ordered;
-  for (const auto& [slot, land] : pattern_.order(slots, slots))
+  // Each slot's pieces one after another the way it is run (along its side, then back on the next
+  // slot), so that the machine goes on along a strip from one piece to the next.
+  std::vector<std::pair<const Strip*, bool>> ordered;  // a piece, and whether it is run along the side
+  bool along = true;
+  for (const auto& [slot, land] : pattern_.order(slots, slots)) {
+    std::vector<const Strip*> of_slot;
     for (const auto& s : strips_in)
-      if (s.slot == slot) ordered.push_back(&s);
+      if (s.slot == slot) of_slot.push_back(&s);
+    if (of_slot.empty()) continue;
+    if (!along) std::reverse(of_slot.begin(), of_slot.end());
+    for (const Strip* s : of_slot) ordered.emplace_back(s, along);
+    along = !along;
+  }
   std::optional<Pass> next;
   auto pass_of = [&](std::size_t i) {
-    Polyline cut = ordered[i]->cut;
-    if (i % 2 == 1) std::reverse(cut.begin(), cut.end());
-    return work_line(kept_from_bund(std::move(cut), *ordered[i], i % 2 == 0), ordered[i]->width, Part::headland_strip, section, 0);
+    const auto& [strip, run_along] = ordered[i];
+    Polyline cut = strip->cut;
+    if (!run_along) std::reverse(cut.begin(), cut.end());
+    return work_line(kept_from_bund(std::move(cut), *strip, run_along), strip->width, Part::headland_strip, section, 0);
   };
   for (std::size_t i = 0; i < ordered.size(); ++i) {
     Pass pass = next ? std::move(*next) : pass_of(i);
@@ -553,7 +565,9 @@ void RegionPlanner::work_strips(const std::vector<Strip>& strips_in, double, int
     add(std::move(pass.op), heading, pass.driven);
     if (i + 1 == ordered.size()) break;
     next = pass_of(i + 1);
-    const double interval = std::abs(ordered[i + 1]->slot - ordered[i]->slot) * b_;
+    // On along the same strip to its next piece: a transfer (add makes it); else a turn.
+    if (ordered[i + 1].first->slot == ordered[i].first->slot) continue;
+    const double interval = std::abs(ordered[i + 1].first->slot - ordered[i].first->slot) * b_;
     add_turn(end, next->op.start, heading, interval, Part::headland_strip, section, 1.0, next->driven.start);
   }
 }
@@ -573,7 +587,8 @@ void RegionPlanner::band_reverse_runs(std::size_t k, double corner_m, Part part,
     for (const auto& s : lines) {
       const bool first_end = at_start;
       const double len = field::length_m(s.cut);
-      const bool halves = corner_m <= 0 || len <= 2 * corner_m + 1e-9;
+      // A strip too short for a middle (band_strips leaves it) is plowed back in two halves.
+      const bool halves = corner_m <= 0 || len <= 2 * corner_m + shortest_m();
       const double mid = std::clamp(nearest_s(s.cut, split), std::min(len / 2, shortest_m()), std::max(len / 2, len - shortest_m()));
       // Back plowing: the first place faces back and plows the far half, as on the rectangle.
       const bool facing_along = halves ? !first_end : first_end;
@@ -701,9 +716,12 @@ void RegionPlanner::laps(const std::function<double(double d)>& corner_reverse_m
           if (!(to > from + 1e-6)) {
             // The arcs at its ends leave the side no run: this lap turns those corners with the
             // corner manoeuvre instead (the run is laid again without them).
-            arc_ok[m] = 0, arc_ok[after] = 0, arcs_refused_ += 2;
-            if (k == 1) cornered_first_lap_.insert(sid[m]), cornered_first_lap_.insert(sid[after]);
-            arcs_dropped = true;
+            for (const std::size_t c : {m, after})
+              if (arc_ok[c] && turn_behind[c] > 0) {
+                arc_ok[c] = 0, ++arcs_refused_, arcs_dropped = true;
+                if (k == 1) cornered_first_lap_.insert(sid[c]);
+              }
+            if (!arcs_dropped) vanished = m;
             break;
           }
         }
@@ -733,6 +751,10 @@ void RegionPlanner::laps(const std::function<double(double d)>& corner_reverse_m
         infeasible(core::Subject::of(&field::FieldDef::headland_m),
                    fmt::format("is too wide for {}: its lap {:g} m from the bund has no run along it", side_name(sid[*vanished]), d));
       const std::size_t m = *vanished, after = (m + 1) % n;
+      // Its neighbours would meet turning back on themselves: no lap fits that far in.
+      if (std::abs(turn_behind[after] + turn_behind[m]) >= std::numbers::pi - 1e-3)
+        infeasible(core::Subject::of(&field::FieldDef::headland_m),
+                   fmt::format("is too wide for {}: its lap {:g} m from the bund has no run along it", side_name(sid[m]), d));
       turn_behind[after] += turn_behind[m];
       bend_behind[after] = 0.0;
       apex_behind[after] = (apex_behind[m] + apex_behind[after]) / 2;

@@ -75,6 +75,21 @@ std::optional<Path> turn_path(TurnType type, double r, const Pose& exit, const P
   return path::replayed(*local, exit, side < 0);
 }
 
+std::optional<Path> offset_turn_path(TurnType type, double r, const Pose& exit, const Pose& entry, double on_line) {
+  const Eigen::Vector2d u(std::cos(exit.heading_rad), std::sin(exit.heading_rad));
+  const double k = (exit.p - entry.p).dot(u);  // how far the next pass starts short of this one's end
+  if (k >= 0) {
+    auto p = turn_path(type, r, exit, {entry.p + k * u, entry.heading_rad}, nullptr, on_line);
+    if (p) p->straight(k, path::Drive::forward);
+    return p;
+  }
+  auto t = turn_path(type, r, {exit.p - k * u, exit.heading_rad}, entry, nullptr, on_line);
+  if (!t) return std::nullopt;
+  Path p = Path(exit).straight(-k, path::Drive::forward);
+  p.append(*t);
+  return p;
+}
+
 std::string_view name(CornerTurn c) {
   switch (c) {
     case CornerTurn::round: return "corner_round";

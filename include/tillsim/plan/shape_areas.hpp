@@ -20,7 +20,7 @@ namespace tillsim::plan {
 /// passes (whose points lie within half the implement's width across them).
 struct EndBand {
   std::size_t side = 0;  ///< in outline.sides
-  field::Region area;    ///< field.headland_m wide inward from the side, less the bands before it
+  field::Region area;    ///< field.headland_m wide inward from its line and that far ahead of every pass ending on it, less the bands before it
   field::Polyline line;  ///< what it lies along: the side, on round the bends of the corners at its ends
 };
 

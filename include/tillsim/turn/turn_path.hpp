@@ -23,6 +23,15 @@ namespace tillsim::turn {
 [[nodiscard]] std::optional<path::Path> turn_path(TurnType type, double radius_m, const path::Pose& exit,
                                                   const path::Pose& entry, std::string* why = nullptr, double on_line = 1.0);
 
+/// The turn between two pass ends that do not lie level (passes ending on a headland line at an
+/// angle to them, docs/formulas.md §2.6): `type` at the interval across, from `exit` to `entry`
+/// (headings opposite), the offset k along the passes a straight driven forward, lifted: after the
+/// turn where the next pass starts short of where this one ended (on to it), before it where it
+/// starts beyond (on to level with it, as a driver runs on to the end of a longer line). Its length
+/// is the type's at the interval plus |k|. `on_line` as for turn_path. Empty outside the domain.
+[[nodiscard]] std::optional<path::Path> offset_turn_path(TurnType type, double radius_m, const path::Pose& exit,
+                                                         const path::Pose& entry, double on_line = 1.0);
+
 /// The 90° corner turns for ring work (docs/formulas.md §2.5).
 enum class CornerTurn {
   round,    ///< a quarter arc inside the corner, πr/2 (leaves an unworked patch)

@@ -20,8 +20,8 @@ class Mixed final : public PeripheralMethod {
 
   void plan_periphery(Planner& p) const override {
     const double l = p.headland_m();
-    // plan.mixed_headland_strips: 2 works every end headland (the physical field), 1 all but the
-    // first one's middle (the paper's accounting, E9).
+    // plan.mixed_headland_strips: 2 works every end headland (the physical field), 1 leaves the
+    // second's middle strip (the paper's accounting of its rectangle, E9; refused on other shapes).
     const bool all = p.input().plan.mixed_headland_strips == 2;
     for (std::size_t k = 0; k < p.end_bands(); ++k) {
       const int section = static_cast<int>(k) + 1;

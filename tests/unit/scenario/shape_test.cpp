@@ -115,6 +115,19 @@ TEST(Shape, AnLsLinesFallIntoTwoCellsJoinedByATransfer) {
   expect_accounted(m, 100 * 60 + 40 * 90);
 }
 
+TEST(Shape, TheMixedMethodsOneStripAccountingIsTheRectanglesAndRefusedOnAnotherShape) {
+  // plan.mixed_headland_strips: 1 leaves one of the rectangle's two end headlands' middle strip
+  // unplowed, the paper's accounting (docs/errata.md E9); a field of another shape has as many
+  // bands as sides its passes end on, and `best` skips mixed there, naming the key.
+  const auto r = run::simulate(load_string(
+      paper("boundary_m: [[0, 0], [100, 0], [100, 60], [40, 60], [40, 150], [0, 150]]", "best, mixed_headland_strips: 1"), "l.yaml"));
+  bool skipped = false;
+  for (const auto& k : r.skipped)
+    if (k.method == "mixed") skipped = k.why.reason.find("rectangle's two end headlands") != std::string::npos;
+  EXPECT_TRUE(skipped);
+  for (const auto& m : r.methods) EXPECT_NE(m.plan.method_name(), "mixed");
+}
+
 TEST(Shape, AUsLinesAcrossItsArmsAreCutInTwoPieces) {
   // A U: 100 m wide, 100 m deep, a 40 m wide notch 60 m deep in the middle of its top; passes at
   // 0° (along x). The inset's lines at y ∈ (47, 93) cross the arms x ∈ [7, 23] and [77, 93]:

@@ -6,8 +6,10 @@
 #include <cmath>
 #include <vector>
 #include <numbers>
+#include <string>
 
 #include <Eigen/Geometry>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
@@ -198,6 +200,43 @@ TEST(TurnPath, ShortestForwardTypeEqualsOmplDubinsAndRsCccEqualsReedsShepp) {
             << "r=" << r << " x=" << x;
       }
     }
+  }
+}
+
+TEST(TurnPath, TurnsBetweenOffsetEndsAreTheTypeAndTheStraightAndNoShorterThanOmpl) {
+  // docs/formulas.md §2.6: between pass ends k apart along the passes (a headland line at an angle
+  // to them), each type at the interval x across plus a straight |k| driven forward: its length is
+  // the type's own plus |k| (hand), from the one pass end to the other's start, and no path of
+  // curvature ≤ 1/r between the same poses is shorter: at least OMPL's Reeds–Shepp distance, and a
+  // forward-only type at least its Dubins distance. Passes at 20° from the axes, either side.
+  for (const double r : {2.65, 4.5}) {
+    ob::DubinsStateSpace dubins(r);
+    ob::ReedsSheppStateSpace rs(r);
+    for (const double x : {0.7, 3.0, 7.0, 12.0})
+      for (const double k : {-9.0, -2.5, 0.0, 1.2, 6.0})
+        for (const double side : {1.0, -1.0}) {
+          const double h = 20.0 * pi / 180.0;
+          const Eigen::Vector2d u(std::cos(h), std::sin(h)), left(-u.y(), u.x());
+          const path::Pose exit{{3.0, -2.0}, h}, entry{exit.p + side * x * left - k * u, h + pi};
+          for (const TurnType t : kTurnTypes) {
+            const auto p = offset_turn_path(t, r, exit, entry, side);
+            const auto level = local_turn_path(t, r, x);
+            ASSERT_EQ(p.has_value(), level.has_value()) << name(t);
+            if (!p) continue;
+            const std::string what = fmt::format("{} r={} x={} k={} side={}", name(t), r, x, k, side);
+            EXPECT_NEAR(p->length_m(), level->length_m() + std::abs(k), 1e-9) << what;
+            EXPECT_LT((p->start().p - exit.p).norm(), 1e-9) << what;
+            EXPECT_LT((p->end().p - entry.p).norm(), 1e-9) << what;
+            EXPECT_NEAR(std::abs(path::angle_diff(p->end().heading_rad, entry.heading_rad)), 0.0, 1e-9) << what;
+            const double to_rs = ompl_distance(rs, exit.p.x(), exit.p.y(), exit.heading_rad, entry.p.x(), entry.p.y(), entry.heading_rad);
+            EXPECT_GE(p->length_m(), to_rs - 1e-6) << what;
+            if (p->reverse_m() == 0.0) {
+              const double to_dubins =
+                  ompl_distance(dubins, exit.p.x(), exit.p.y(), exit.heading_rad, entry.p.x(), entry.p.y(), entry.heading_rad);
+              EXPECT_GE(p->length_m(), to_dubins - 1e-6) << what;
+            }
+          }
+        }
   }
 }
 
