@@ -20,10 +20,15 @@ add_executable(make_parcels support/make_parcels.cpp)
 target_link_libraries(make_parcels PRIVATE tillsim_test_parcels CLI11::CLI11 fmt::fmt)
 tillsim_test(parcels_test unit/support/parcels_test.cpp)
 target_link_libraries(parcels_test PRIVATE tillsim_test_parcels)
-# The planner on 200 generated parcels: long (minutes), so outside the sanitizer pass (label long).
+# The planner on 200 generated parcels, and on every shape with both machines and every method:
+# long (minutes; ten times that under the sanitizers), so outside the sanitizer pass (label long),
+# where the shape tests and the examples of the outputs fixture plan the same code.
 add_executable(parcels_plan_test unit/plan/parcels_plan_test.cpp)
 target_link_libraries(parcels_plan_test PRIVATE tillsim_test_parcels tillsim::tillsim GTest::gtest_main fmt::fmt)
 gtest_discover_tests(parcels_plan_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS long TIMEOUT 900)
+add_executable(region_planner_test unit/plan/region_planner_test.cpp)
+target_link_libraries(region_planner_test PRIVATE tillsim::tillsim GTest::gtest_main fmt::fmt)
+gtest_discover_tests(region_planner_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS long TIMEOUT 900)
 target_compile_definitions(parcels_test PRIVATE MAKE_PARCELS_EXE="$<TARGET_FILE:make_parcels>")
 add_dependencies(parcels_test make_parcels)
 
@@ -56,7 +61,7 @@ tillsim_test(soil_movement_test unit/soil/movement_test.cpp unit/soil/transfer_t
 tillsim_test(core_test
   unit/core/diagnostic_test.cpp
   unit/core/io_test.cpp unit/core/csv_test.cpp unit/core/utf8_test.cpp unit/core/parallel_test.cpp)
-tillsim_test(scenario_test unit/scenario/loader_test.cpp unit/scenario/rotary_scenario_test.cpp unit/scenario/boundary_test.cpp unit/scenario/shape_test.cpp unit/plan/region_planner_test.cpp
+tillsim_test(scenario_test unit/scenario/loader_test.cpp unit/scenario/rotary_scenario_test.cpp unit/scenario/boundary_test.cpp unit/scenario/shape_test.cpp
   unit/scenario/polygon_guard_test.cpp
   unit/scenario/hostile_input_test.cpp unit/scenario/hostile_values_test.cpp)
 # The boundary tests read path.geojson back with GDAL itself.

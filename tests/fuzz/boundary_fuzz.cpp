@@ -31,8 +31,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } else {
     return 0;
   }
+  // One method: the boundary is what is fuzzed here (the scenario harness fuzzes the methods); the
+  // load plans every method it is asked for, and `best` made a 1000-vertex circle of the corpus
+  // take 41 s under the sanitizers.
   const std::string yaml = "schema_version: 1\nfield:\n  headland_m: 7\n" + field +
-                           "tractor: {min_turn_radius_m: 2.65}\nimplement: {width_m: 0.7}\nplan: {peripheral: best}\n";
+                           "tractor: {min_turn_radius_m: 2.65}\nimplement: {width_m: 0.7}\nplan: {peripheral: semi_continuous}\n";
   fuzz::expect_documented_errors([&] {
     const scenario::Scenario s = scenario::load_string(yaml, "fuzz.yaml");
     fuzz::require(s.field.boundary_m.size() >= 3, "a boundary field loaded without its boundary");

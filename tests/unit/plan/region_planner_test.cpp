@@ -46,7 +46,13 @@ std::vector<Vector2d> traced(const std::vector<Vector2d>& corners, unsigned seed
   for (std::size_t k = 0; k < corners.size(); ++k) {
     const Vector2d a = corners[k], b = corners[(k + 1) % corners.size()];
     const double len = (b - a).norm();
-    for (double s = 0; s < len - 0.3; s += u(0.3, 3.0)) out.push_back(a + (b - a) * (s / len) + Vector2d(u(-0.05, 0.05), u(-0.05, 0.05)));
+    for (double s = 0; s < len - 0.3; s += u(0.3, 3.0)) {
+      // One draw a statement (the order of a call's arguments is the compiler's): y first, the
+      // fields this test was written on.
+      const double dy = u(-0.05, 0.05);
+      const double dx = u(-0.05, 0.05);
+      out.push_back(a + (b - a) * (s / len) + Vector2d(dx, dy));
+    }
   }
   return out;
 }
