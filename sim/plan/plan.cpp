@@ -167,6 +167,8 @@ void check_plan_extent(const PlanInput& in, const Plan& plan) {
   }
 }
 
+std::uint64_t poses_tested_on_this_thread() { return detail::poses_tested(); }
+
 Outcome build_plan(const PlanInput& in, const PeripheralMethod& method, const timing::TimeModel& model) {
   Outcome out;
   const InnerPattern* pattern = find_inner_pattern(in.plan.inner_pattern);
@@ -179,7 +181,10 @@ Outcome build_plan(const PlanInput& in, const PeripheralMethod& method, const ti
   // it, and the tractor's wider side away from it) and its plan mirrored back in x = W/2.
   const bool mirror = in.accounting == Accounting::discrete && in.implement.lateral_offset_m < 0 && !field::is_polygon(in.field);
   PlanInput mirrored_in;
-  if (mirror) mirrored_in = in, mirrored_in.implement.lateral_offset_m = -in.implement.lateral_offset_m;
+  if (mirror) {
+    mirrored_in = in, mirrored_in.implement.lateral_offset_m = -in.implement.lateral_offset_m;
+    mirrored_in.stop_if_leaves = nullptr;  // it would see the operations before they are mirrored back
+  }
   const PlanInput& use = mirror ? mirrored_in : in;
   Plan plan;
   plan.method = &method;
@@ -206,6 +211,11 @@ Outcome build_plan(const PlanInput& in, const PeripheralMethod& method, const ti
     planner->finish();
   } catch (const detail::PlanStop& stop) {
     out.why = stop.why;
+    return out;
+  } catch (const detail::PlanLeaves&) {
+    // The operations up to the first that leaves, as the whole plan has them.
+    plan.stopped_leaving = true;
+    out.plan = std::move(plan);
     return out;
   }
   if (mirror)

@@ -201,7 +201,7 @@ PlannerBase::Driven PlannerBase::place(Vector2d from, Vector2d to, double h, dou
     // A polygon's bund ahead or behind need not be straight where the footprint meets it: each end
     // pose is moved back along the pass (bisection, to a millimetre) until the machine there keeps
     // the margin.
-    auto fits_at = [&](const Vector2d& q) { return over(path::Path({q, h})).fits(); };
+    auto fits_at = [&](const Vector2d& q) { return fits(path::Path({q, h})); };
     for (Vector2d* end : {&b, &a}) {
       const Vector2d toward = end == &b ? Vector2d(-u) : u;
       const double room = (b - a).norm();
@@ -220,9 +220,9 @@ PlannerBase::Driven PlannerBase::place(Vector2d from, Vector2d to, double h, dou
   return {{a, h}, {b, h}};
 }
 
-PlannerBase::Over PlannerBase::over(const path::Path& p) const {
+PlannerBase::Over PlannerBase::over(const path::Path& p, double stop_above_m) const {
   if (poly_) {
-    const PolygonBunds::Over o = poly_->over(p, footprint_, body_m_, margin_m_);
+    const PolygonBunds::Over o = poly_->over(p, footprint_, body_m_, margin_m_, stop_above_m);
     return {o.beside_m, o.across_m};
   }
   // The footprint's parts are convex and the field a rectangle: how far its vertices reach toward
@@ -327,7 +327,7 @@ path::Path PlannerBase::inside_path(const path::Pose& from, const path::Pose& to
   // The first of these that keeps the machine in the field: a quarter turn, a lane change
   // (whose arcs turn θ, swinging the machine's ends sideways by ends·sin θ: within half the lane
   // when sin θ ≤ s / (2·ends)); else the shortest forward path.
-  auto inside = [&](const path::Path& p) { return over(p).fits(); };
+  auto inside = [&](const path::Path& p) { return PlannerBase::fits(p); };
   if (auto p = path::quarter_turn(from, to, r_); p && inside(*p)) return *std::move(p);
   const double side = std::abs((to.p - from.p).dot(Vector2d(-std::sin(from.heading_rad), std::cos(from.heading_rad))));
   if (auto p = path::lane_change(from, to, r_, std::asin(std::min(1.0, side / (2 * std::max(ends_m_, 1e-9)))));
@@ -363,7 +363,7 @@ path::Path PlannerBase::inside_path(const path::Pose& from, const path::Pose& to
   double least_m = [&] { const Over o = over(shortest); return std::max(o.x_m, o.y_m); }();
   for (const InsideRouter& router : routers_)
     if (auto p = routed_transfer(router, from, to)) {
-      const Over o = over(*p);
+      const Over o = over(*p, least_m);
       const double by = std::max(o.x_m, o.y_m);
       if (by <= 1e-6) return *std::move(p);
       if (by < least_m) least_m = by, least = *std::move(p);
@@ -422,7 +422,7 @@ std::optional<path::Path> PlannerBase::routed_transfer(const InsideRouter& route
           p.append(path::dubins(p.end(), tail.start(), r_));
         }
         p.append(tail);
-        const Over o = over(p);
+        const Over o = over(p, least);
         const double by = std::max(o.x_m, o.y_m);
         if (by < least) least = by, best = std::move(p);
         if (least <= 1e-6) return best;
@@ -452,6 +452,7 @@ void PlannerBase::add(Operation&& op, std::optional<double> end_heading, std::op
       if (paths_ && placing_) t.path = driven_transfer(at_, d.start);
     }
     plan_.ops.push_back(std::move(t));
+    if (in_.stop_if_leaves && in_.stop_if_leaves(plan_.ops.back())) throw PlanLeaves{};
   }
   pos_ = {op.end, end_heading.value_or(op.heading_rad)};
   at_ = d.end;
@@ -460,6 +461,7 @@ void PlannerBase::add(Operation&& op, std::optional<double> end_heading, std::op
   if (plan_.ops.size() + 1 >= kMaxOperations)
     infeasible(core::Subject::of(&vehicle::ImplementDef::width_m), fmt::format("the plan needs more than {} operations", kMaxOperations));
   plan_.ops.push_back(std::move(op));
+  if (in_.stop_if_leaves && in_.stop_if_leaves(plan_.ops.back())) throw PlanLeaves{};
 }
 
 void PlannerBase::add_turn(Vector2d from, Vector2d to, double heading, double interval, Part part, int section, double weight,
@@ -518,7 +520,7 @@ void PlannerBase::add_turn(Vector2d from, Vector2d to, double heading, double in
         if (alt == tried) continue;
         auto q = driven(alt);
         if (!q) continue;
-        const Over oq = over(*q);
+        const Over oq = over(*q, least);
         const double by = std::max(oq.x_m, oq.y_m);
         if (by < least - 1e-9) {
           least = by, p_type = alt, p = std::move(q), for_bund = o.has_value();

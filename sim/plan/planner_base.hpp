@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -25,6 +26,9 @@ class TimeModel;
 }
 
 namespace tillsim::plan::detail {
+
+/// Thrown where PlanInput::stop_if_leaves says an operation made leaves the field.
+struct PlanLeaves {};
 
 /// Thrown by Planner::infeasible, caught by build_plan alone.
 struct PlanStop {
@@ -236,11 +240,15 @@ class PlannerBase : public Planner {
   /// How far the machine driven along `p` comes past clearance.margin_m from the bunds along the
   /// passes' y (x = 0 or W on the rectangle) and across it (y = 0 or L), m: positive where it does
   /// (exact then; where it does not, a bound at or above the exact value).
+  static constexpr double kFitsWithin_m = 1e-6;
   struct Over {
     double x_m, y_m;
-    [[nodiscard]] bool fits() const { return x_m <= 1e-6 && y_m <= 1e-6; }
+    [[nodiscard]] bool fits() const { return x_m <= kFitsWithin_m && y_m <= kFitsWithin_m; }
   };
-  [[nodiscard]] Over over(const path::Path& p) const;
+  /// On a polygon it may return as soon as it finds the machine further over than `stop_above_m`.
+  [[nodiscard]] Over over(const path::Path& p, double stop_above_m = std::numeric_limits<double>::infinity()) const;
+  /// Whether the machine driven along `p` keeps the margin (over(p).fits(), found sooner where not).
+  [[nodiscard]] bool fits(const path::Path& p) const { return over(p, kFitsWithin_m).fits(); }
   /// The path driven_transfer drives, and whether it keeps the machine in (`fits`), uncounted.
   [[nodiscard]] path::Path inside_path(const path::Pose& from, const path::Pose& to, bool* fits) const;
   [[nodiscard]] double margin_m() const { return margin_m_; }

@@ -14,6 +14,8 @@ using Eigen::Vector2d;
 
 namespace {
 
+thread_local std::uint64_t tested = 0;
+
 double cross(const Vector2d& a, const Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 /// The distance from q to segment a-b, and where along it (0…1) the nearest point lies.
@@ -74,12 +76,77 @@ PolygonBunds::PolygonBunds(const std::vector<Vector2d>& vertices) : v_(vertices)
       inside_[c] = static_cast<signed char>(left % 2);
     }
   }
+  build_fine_grid();
   for (std::size_t k = 0; k < n; ++k) {
     if (cross(v_[k] - v_[(k + n - 1) % n], v_[(k + 1) % n] - v_[k]) >= 0) continue;  // convex
     if (reflex_cells_.empty()) reflex_cells_.assign(cells_.size(), {});
     const int i = std::clamp(static_cast<int>((v_[k].x() - lo_.x()) / cell_m_), 0, nx_ - 1);
     const int j = std::clamp(static_cast<int>((v_[k].y() - lo_.y()) / cell_m_), 0, ny_ - 1);
     reflex_cells_[static_cast<std::size_t>(j) * nx_ + i].push_back(k);
+  }
+}
+
+void PolygonBunds::build_fine_grid() {
+  const std::size_t n = v_.size();
+  fine_m_ = cell_m_ / 4;
+  fx_ = 4 * nx_, fy_ = 4 * ny_;
+  const std::size_t cells = static_cast<std::size_t>(fx_) * static_cast<std::size_t>(fy_);
+  // Cells an edge may pass through: those whose centre lies within half a diagonal of it.
+  constexpr unsigned char kFar = 255;
+  fine_rings_.assign(cells, kFar);
+  const double reach = fine_m_ * 0.7072;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vector2d a = v_[k], b = v_[(k + 1) % n];
+    const int i0 = std::clamp(static_cast<int>(std::floor((std::min(a.x(), b.x()) - reach - lo_.x()) / fine_m_)), 0, fx_ - 1);
+    const int i1 = std::clamp(static_cast<int>(std::floor((std::max(a.x(), b.x()) + reach - lo_.x()) / fine_m_)), 0, fx_ - 1);
+    const int j0 = std::clamp(static_cast<int>(std::floor((std::min(a.y(), b.y()) - reach - lo_.y()) / fine_m_)), 0, fy_ - 1);
+    const int j1 = std::clamp(static_cast<int>(std::floor((std::max(a.y(), b.y()) + reach - lo_.y()) / fine_m_)), 0, fy_ - 1);
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) {
+        const Vector2d c = lo_ + Vector2d((i + 0.5) * fine_m_, (j + 0.5) * fine_m_);
+        if (segment_distance(c, a, b, nullptr) <= reach) fine_rings_[static_cast<std::size_t>(j) * fx_ + i] = 0;
+      }
+  }
+  // Chebyshev distance in cells to the nearest such cell: two passes of the chamfer.
+  auto at = [&](int i, int j) -> unsigned char& { return fine_rings_[static_cast<std::size_t>(j) * fx_ + i]; };
+  auto relax = [](unsigned char& to, unsigned char from) { to = std::min<int>(to, std::min<int>(from + 1, kFar)); };
+  for (int j = 0; j < fy_; ++j)
+    for (int i = 0; i < fx_; ++i) {
+      unsigned char& c = at(i, j);
+      if (i > 0) relax(c, at(i - 1, j));
+      if (j > 0) {
+        relax(c, at(i, j - 1));
+        if (i > 0) relax(c, at(i - 1, j - 1));
+        if (i + 1 < fx_) relax(c, at(i + 1, j - 1));
+      }
+    }
+  for (int j = fy_ - 1; j >= 0; --j)
+    for (int i = fx_ - 1; i >= 0; --i) {
+      unsigned char& c = at(i, j);
+      if (i + 1 < fx_) relax(c, at(i + 1, j));
+      if (j + 1 < fy_) {
+        relax(c, at(i, j + 1));
+        if (i + 1 < fx_) relax(c, at(i + 1, j + 1));
+        if (i > 0) relax(c, at(i - 1, j + 1));
+      }
+    }
+  // The side of each cell's centre: the crossings of its row's centre line to its left.
+  fine_inside_.assign(cells, 0);
+  std::vector<double> xs;
+  for (int j = 0; j < fy_; ++j) {
+    const double y = lo_.y() + (j + 0.5) * fine_m_;
+    xs.clear();
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vector2d a = v_[k], b = v_[(k + 1) % n];
+      if ((a.y() > y) != (b.y() > y)) xs.push_back(a.x() + (y - a.y()) / (b.y() - a.y()) * (b.x() - a.x()));
+    }
+    std::sort(xs.begin(), xs.end());
+    auto left = xs.begin();
+    for (int i = 0; i < fx_; ++i) {
+      const double x = lo_.x() + (i + 0.5) * fine_m_;
+      left = std::lower_bound(left, xs.end(), x);
+      fine_inside_[static_cast<std::size_t>(j) * fx_ + i] = static_cast<unsigned char>((left - xs.begin()) % 2);
+    }
   }
 }
 
@@ -97,6 +164,15 @@ void PolygonBunds::cells_near(const Vector2d& q, double r, std::vector<std::size
 }
 
 double PolygonBunds::signed_distance(const Vector2d& q, bool* beside, double cap_m) const {
+  // Far from every edge (most of the machine, most of the time): the fine grid says so, and the side.
+  {
+    const int i = static_cast<int>(std::floor((q.x() - lo_.x()) / fine_m_)), j = static_cast<int>(std::floor((q.y() - lo_.y()) / fine_m_));
+    if (i >= 0 && j >= 0 && i < fx_ && j < fy_) {
+      const std::size_t c = static_cast<std::size_t>(j) * fx_ + i;
+      // No edge passes the cells fewer than `rings` away: between q and any edge lie rings − 1 whole cells.
+      if ((fine_rings_[c] - 1) * fine_m_ > cap_m) return fine_inside_[c] ? cap_m : -cap_m;
+    }
+  }
   thread_local std::vector<std::size_t> near;
   const std::size_t n = v_.size();
   cells_near(q, cap_m, near);
@@ -168,6 +244,7 @@ bool PolygonBunds::bund_ahead(const Vector2d& p, const Vector2d& d, Vector2d* no
 }
 
 double PolygonBunds::pose_over(const path::Pose& pose, const vehicle::Footprint& fp, double margin_m, bool* beside) const {
+  ++tested;
   const Eigen::Rotation2Dd rot(pose.heading_rad);
   double worst = -std::numeric_limits<double>::infinity();
   const std::size_t n = v_.size();
@@ -267,12 +344,14 @@ void PolygonBunds::straight_over(const path::Pose& a, const path::Pose& b, const
 }
 
 PolygonBunds::Over PolygonBunds::over(const path::Path& p, const vehicle::Footprint& fp, double body_m, double margin_m,
-                                      double tol_m) const {
+                                      double stop_above_m, double tol_m) const {
   tol_m = std::max(tol_m, 0.01);
   Over out;
+  bool done = false;
   auto note = [&](double over, bool beside) {
     double& slot = beside ? out.beside_m : out.across_m;
     slot = std::max(slot, over);
+    done = done || over > stop_above_m;
   };
   // Every pose a step apart; between two, no vertex moves further than the step times (1 + body /
   // radius) on an arc (the step on a straight): where a sample's overreach is within that of 0,
@@ -286,7 +365,7 @@ PolygonBunds::Over PolygonBunds::over(const path::Path& p, const vehicle::Footpr
     const double L = seg.length_m;
     const double step = std::max(0.05, std::min(0.5, 0.25 / stretch));
     const int n = std::max(1, static_cast<int>(std::ceil(L / step)));
-    for (int i = 0; i <= n; ++i) {
+    for (int i = 0; i <= n && !done; ++i) {
       const double s = L * i / n;
       bool b = false;
       const double o = pose_over(seg.at(s), fp, margin_m, &b);
@@ -295,7 +374,7 @@ PolygonBunds::Over PolygonBunds::over(const path::Path& p, const vehicle::Footpr
       if (i < n && o > -h * stretch) {
         // This step could hold a deeper pose: sampled so finely that none lies tol_m beyond.
         const int m = std::min(64, static_cast<int>(std::ceil(h * stretch / tol_m)));
-        for (int q = 1; q < m; ++q) {
+        for (int q = 1; q < m && !done; ++q) {
           const double o2 = pose_over(seg.at(s + q * h / m), fp, margin_m, &b);
           note(o2, b);
         }
@@ -306,9 +385,14 @@ PolygonBunds::Over PolygonBunds::over(const path::Path& p, const vehicle::Footpr
     bool b = false;
     note(pose_over(p.start(), fp, margin_m, &b), b);
   }
-  for (const auto& seg : p.segments()) visit(seg);
+  for (const auto& seg : p.segments()) {
+    if (done) break;
+    visit(seg);
+  }
   return out;
 }
+
+std::uint64_t poses_tested() { return tested; }
 
 std::shared_ptr<const PolygonBunds> polygon_bunds(const std::vector<Vector2d>& vertices) {
   thread_local std::vector<Vector2d> key;

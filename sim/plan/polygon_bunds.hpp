@@ -5,6 +5,8 @@
 // the passes), as the rectangle's four bunds are split. Private to the plan module.
 
 #include <cstddef>
+#include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -39,8 +41,11 @@ class PolygonBunds {
   struct Over {
     double beside_m = -1e9, across_m = -1e9;
   };
+  /// It returns as soon as one pose comes further than `stop_above_m` past the margin (the result
+  /// then exceeds it, and is not the deepest): enough to say a path does not fit, or leaves more
+  /// than another.
   [[nodiscard]] Over over(const path::Path& p, const vehicle::Footprint& fp, double body_m, double margin_m,
-                          double tol_m = 1e-3) const;
+                          double stop_above_m = std::numeric_limits<double>::infinity(), double tol_m = 1e-3) const;
 
   [[nodiscard]] const std::vector<Eigen::Vector2d>& vertices() const { return v_; }
 
@@ -49,6 +54,7 @@ class PolygonBunds {
   template <class Note>
   void straight_over(const path::Pose& a, const path::Pose& b, const vehicle::Footprint& fp, double margin_m, Note&& note) const;
   void cells_near(const Eigen::Vector2d& q, double r, std::vector<std::size_t>& edges) const;
+  void build_fine_grid();
 
   std::vector<Eigen::Vector2d> v_;    ///< counter-clockwise
   std::vector<bool> beside_;          ///< edge k runs along the passes
@@ -59,7 +65,16 @@ class PolygonBunds {
   std::vector<std::vector<std::size_t>> cells_;
   std::vector<signed char> inside_;   ///< whether each cell's centre is inside (1) or not (0)
   std::vector<std::vector<std::size_t>> reflex_cells_;  ///< the reflex vertices in each cell
+  // A finer grid that answers most distance queries without an edge: for each of its cells, the
+  // side it lies on and how many cells away (Chebyshev, capped) the nearest cell an edge passes is.
+  double fine_m_ = 0.5;
+  int fx_ = 1, fy_ = 1;
+  std::vector<unsigned char> fine_rings_;
+  std::vector<unsigned char> fine_inside_;
 };
+
+/// Poses this thread has tested against a polygon's bunds so far: a planner's work on such a field.
+[[nodiscard]] std::uint64_t poses_tested();
 
 /// The bunds of a polygon, built once per thread for the last polygon asked for (a headland search
 /// plans one field at many widths).

@@ -431,7 +431,7 @@ PlannerBase::Pass RegionPlanner::work_line(const Polyline& cut, double width, Pa
     const field::Tangent t = field::point_at(axle, s);
     return path::Pose{t.point, std::atan2(t.dir.y(), t.dir.x())};
   };
-  auto fits = [&](double s) { return over(path::Path(pose_at(s))).fits(); };
+  auto fits = [&](double s) { return PlannerBase::fits(path::Path(pose_at(s))); };
   // Each end moved back along the line (to a millimetre) until the machine keeps the margin there.
   double lost_ahead = 0, lost_behind = 0;
   if (s1 > s0 && !fits(s1)) {
@@ -739,7 +739,7 @@ void RegionPlanner::laps(const std::function<double(double d)>& corner_reverse_m
           const double h = std::atan2(dir.y(), dir.x());
           path::Path p(axle_at(c.back(), h));
           p.arc(arc_after(m) - reach_.cut_offset_m, turn_after(m), path::Drive::forward, true);
-          if (placing() && !over(p).fits()) {
+          if (placing() && !fits(p)) {
             arc_ok[(m + 1) % n] = 0, refused = true, ++arcs_refused_;
             if (k == 1) cornered_first_lap_.insert(sid[(m + 1) % n]);
           }
@@ -787,7 +787,7 @@ void RegionPlanner::laps(const std::function<double(double d)>& corner_reverse_m
           // Where it would take the machine over a bund (at a reflex corner, its body round the
           // field's inner corner), the first way a transfer takes that keeps it in.
           auto p = path::corner_turn(at_, run.driven.start, r_);
-          if (!p || !over(*p).fits()) {
+          if (!p || !fits(*p)) {
             bool fits = false;
             path::Path q = inside_path(at_, run.driven.start, &fits);
             if (fits || !p) p = std::move(q);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <thread>
 #include <vector>
@@ -23,6 +24,7 @@ struct Trial {
   bool admitted = false;  ///< the method can plan the field at this width
   bool fits = false;
   double total_s = 0.0;
+  double work = 0.0;      ///< what the plan took, in operations' work, as the search's bound counts it
   std::string worst;      ///< the operation nearest a bund, and by how much it leaves
 };
 
@@ -45,7 +47,13 @@ Trial trial(const scenario::Scenario& base, const std::string& method, double he
   s.plan.peripheral = method;
   if (s.clearance.mode == check::ClearanceMode::off) s.clearance.mode = check::ClearanceMode::report;
   Trial t;
+  t.work = kTrialSetupWork;
   if (!plan::check_geometry(run::plan_input(s)).empty()) return t;
+  // The plan's operations, the poses it tested against a polygon's bunds (counted on this thread,
+  // also where the method finds it cannot plan the field) and the cutting of its lines.
+  const plan::PlanInput in = run::plan_input(s);
+  const std::uint64_t poses_before = plan::poses_tested_on_this_thread();
+  t.work += plan::estimated_plan_work(in) - plan::estimated_operations(in);
   try {
     // Whether it fits and its total: neither needs the area a polygon's strips cover.
     World w(s, Options{.summary_only = false, .first_leaving_only = true, .totals_only = true});
@@ -53,10 +61,12 @@ Trial trial(const scenario::Scenario& base, const std::string& method, double he
     const MethodResult& m = w.result().result();
     t.admitted = true;
     t.fits = m.clearance.leaving == 0 && m.plan.flags.empty();
+    t.work += static_cast<double>(m.plan.ops.size());
     t.total_s = m.total_s;
     t.worst = m.plan.flags.empty() ? describe(m) : m.plan.flags.front();
   } catch (const Unworkable&) {
   }
+  t.work += kPoseWork * static_cast<double>(plan::poses_tested_on_this_thread() - poses_before);
   return t;
 }
 
@@ -103,14 +113,14 @@ HeadlandRange headland_range(const scenario::Scenario& s, std::size_t methods, s
   }
   scenario::Scenario widest_s = s;
   widest_s.field.headland_m = out.to_m;
-  const double trial = plan::estimated_plan_work(plan_input(widest_s)) * (field::is_polygon(s.field) ? kPolygonTrialWeight : 1.0) *
-                       (s.fleet.empty() ? 1.0 : kFleetTrialWeight);
-  out.work = static_cast<double>(out.widths) * static_cast<double>(methods) * trial;
+  out.trial_work = plan::estimated_plan_work(plan_input(widest_s)) * (field::is_polygon(s.field) ? kPolygonTrialWeight : 1.0) *
+                   (s.fleet.empty() ? 1.0 : kFleetTrialWeight);
+  out.work = static_cast<double>(out.widths) * static_cast<double>(methods) * out.trial_work;
   return out;
 }
 
 HeadlandSearch find_min_headland(const scenario::Scenario& s, const std::optional<std::string>& method, bool all,
-                                 std::optional<double> to_m) {
+                                 std::optional<double> to_m, double bound) {
   std::vector<std::string> names;
   if (method) names.push_back(*method);
   else
@@ -120,33 +130,56 @@ HeadlandSearch find_min_headland(const scenario::Scenario& s, const std::optiona
   out.all = all;
   if (const auto& p = out.problems; !p.empty())
     throw core::UsageError(p.front().key_path.empty() ? p.front().message : fmt::format("{}: {}", p.front().key_path, p.front().message));
-  if (out.work > kMaxHeadlandSearchWork)
+  if (out.trial_work > bound)
     throw core::UsageError(fmt::format(
-        "the search may simulate {} widths ({:.2f} to {:.2f} m) of {} method{}, a plan of up to {:.3g} operations' work at each: {:.3g} in "
-        "all, more than the {:.3g} a search may take; search one method (--method) or fewer widths (--to-m)",
-        out.widths, out.from_m, out.to_m, names.size(), names.size() == 1 ? "" : "s",
-        out.work / static_cast<double>(out.widths) / static_cast<double>(names.size()), out.work,
-        kMaxHeadlandSearchWork));
+        "a plan of this field may take up to {:.3g} operations' work, more than the {:.3g} a whole search may do: a headland "
+        "search cannot simulate even one width",
+        out.trial_work, bound));
   const int lo = static_cast<int>(std::lround(out.from_m * 100));
   const auto width_m = [&](std::size_t i) { return (lo + static_cast<int>(i)) / 100.0; };
   const auto widths = static_cast<std::size_t>(out.widths);
-  // Widths on every core, a batch at a time upward, each trial in its own slot: the answer is the
-  // first width that fits, whichever thread ran which.
-  const std::size_t batch = all ? widths : 2 * std::max(1u, std::thread::hardware_concurrency());
+  // Widths on every core, a batch at a time upward, each trial in its own slot. The bound holds the
+  // work done: width after width in order, each counted as its plan took (one that leaves stops at
+  // the first operation that does), a width is taken only while the work before it leaves room for
+  // the most its plan may take. A batch may run past the answer or the bound; what it ran there is
+  // dropped, so the answer is the same whichever thread ran which.
+  const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t batch = (all ? 8 : 2) * cores;
+  double used = 0.0;
   for (const auto& name : names) {
     std::vector<Trial> trials;
     std::optional<std::size_t> first;
-    while (trials.size() < widths && (all || !first)) {
+    bool bounded = false;
+    while (trials.size() < widths && (all || !first) && !bounded) {
       const std::size_t from = trials.size(), n = std::min(batch, widths - from);
       trials.resize(from + n);
       core::for_each_index(n, 0, [&](std::size_t i) { trials[from + i] = trial(s, name, width_m(from + i)); });
-      for (std::size_t i = from; i < from + n && !first; ++i)
-        if (trials[i].admitted && trials[i].fits) first = i;
+      for (std::size_t i = from; i < from + n; ++i) {
+        if (used + out.trial_work > bound) {
+          bounded = true;
+          trials.resize(i);
+          break;
+        }
+        used += trials[i].work;
+        if (!first && trials[i].admitted && trials[i].fits) {
+          first = i;
+          if (!all) {
+            trials.resize(i + 1);
+            break;
+          }
+        }
+      }
     }
     HeadlandAnswer a;
     a.method = name;
-    // The widths up to the answer (a batch may run a few past it, which depends on the cores).
-    a.simulated = static_cast<int>(all || !first ? trials.size() : *first + 1);
+    a.simulated = static_cast<int>(trials.size());
+    const double searched_to_m = trials.empty() ? out.from_m : width_m(trials.size() - 1);
+    if (bounded)
+      a.bounded = fmt::format("the search's bound on its work ({:.3g} operations' work) stopped it "
+                              "after {:.2f} m; {}",
+                              bound, searched_to_m,
+                              names.size() > 1 ? "search this method alone (--method) for more widths"
+                                               : "wider widths were not simulated");
     if (first && all)
       for (std::size_t i = *first + 1; i < trials.size(); ++i)
         if (trials[i].admitted && !trials[i].fits) a.fails_again_at_m.push_back(width_m(i));
@@ -158,13 +191,16 @@ HeadlandSearch find_min_headland(const scenario::Scenario& s, const std::optiona
       std::optional<std::size_t> last;
       for (std::size_t i = 0; i < trials.size(); ++i)
         if (trials[i].admitted) last = i;
-      a.reason = !last ? fmt::format("the method cannot plan this field at any headland from {:.2f} to {:.2f} m", out.from_m, out.to_m)
+      const double to_m = bounded ? searched_to_m : out.to_m;
+      a.reason = !last ? fmt::format("the method cannot plan this field at any headland from {:.2f} to {:.2f} m", out.from_m, to_m)
                        : fmt::format("some operation leaves at every headland from {:.2f} to {:.2f} m; at {:.2f} m: {}", out.from_m,
-                                     out.to_m, width_m(*last), trials[*last].worst);
+                                     to_m, width_m(*last), trials[*last].worst);
+      if (bounded) a.reason += fmt::format(" ({})", a.bounded);
       if (last) a.limiting_operation = trials[*last].worst;
     }
     out.methods.push_back(std::move(a));
   }
+  out.work_done = used;
   return out;
 }
 

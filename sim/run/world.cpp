@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -192,6 +193,14 @@ struct World::Impl {
     in.note_texts = !options.summary_only;
     in.coverage = !options.totals_only;
     if (s.clearance.mode != check::ClearanceMode::off) checker = check::make_checker();
+    if (options.first_leaving_only && checker && s.fleet.empty()) {
+      // Whether the plan fits is all that is asked: it stops where the check would.
+      ClearanceReport judge;
+      judge.margin_m = s.clearance.margin_m;
+      auto bunds = std::make_shared<const field::Boundary>(field::boundary(s.field));
+      in.stop_if_leaves = [chk = checker.get(), fp = vehicle::make_footprint(s.tractor, s.implement), bunds,
+                           judge](const route::Operation& op) { return judge.leaves(chk->check(op.path, fp, *bunds)); };
+    }
     if (!s.fleet.empty()) {
       machines = scenario::machines(s);
       // Each machine priced as it would be alone (a tiller by the kinematic model its kind defaults to).

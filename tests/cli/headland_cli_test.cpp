@@ -1,6 +1,7 @@
 // `tillsim headland SCENARIO`: the search upward to the first width that fits (every width with
 // --all), the scenario's own headland not read, and what cannot fit, or would take too long to
 // search, refused before any width is simulated.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -28,18 +29,21 @@ TEST(CliHeadland, SimulatesUpwardToTheFirstWidthThatFitsAndEveryWidthWithAll) {
   EXPECT_TRUE(m["fails_again_at_m"].is_null());  // the wider widths were not searched
   EXPECT_EQ(j["searched"]["widths"], 2149);
   EXPECT_EQ(j["searched"]["all"], false);
-  EXPECT_GT(j["searched"]["work_bound_operations"].get<double>(), 0.0);
+  // The work done, within the bound.
+  EXPECT_GT(j["searched"]["work_operations"].get<double>(), 0.0);
+  EXPECT_LE(j["searched"]["work_operations"].get<double>(), j["searched"]["work_bound_operations"].get<double>());
+  EXPECT_TRUE(m["bounded"].is_null());
   const auto all = tillsim("headland " + kDefault + " --method semi_continuous --json --all");
   ASSERT_EQ(all.rc, 0) << all.err;
   const auto k = nlohmann::json::parse(all.out);
   EXPECT_EQ(k["methods"]["semi_continuous"]["min_headland_m"], 9.26);
   EXPECT_EQ(k["methods"]["semi_continuous"]["widths_simulated"], 2149);
   EXPECT_TRUE(k["methods"]["semi_continuous"]["fails_again_at_m"].is_array());
-  // The text states the bound on the work before the answers.
+  // The text states the work done and its bound before the answers.
   const auto text = tillsim("headland " + kDefault + " --method semi_continuous");
-  EXPECT_NE(text.out.find("widths 3.17 to 24.65 m, 2149 per method, simulated upward to the first that fits; at most "),
-            std::string::npos)
+  EXPECT_NE(text.out.find("widths 3.17 to 24.65 m, 2149 per method, simulated upward to the first that fits; "), std::string::npos)
       << text.out;
+  EXPECT_NE(text.out.find(" operations' work done, of the 2e+08 a search may do):"), std::string::npos) << text.out;
 }
 
 TEST(CliHeadland, TheScenariosOwnHeadlandIsNotRead) {
@@ -71,11 +75,35 @@ TEST(CliHeadland, AnImplementNoHeadlandCanHoldIsRefusedAtOnceAtItsKey) {
       << file.err;
 }
 
-TEST(CliHeadland, ASearchTooLargeIsRefusedBeforeAnyWidthIsSimulated) {
-  // A 2 km square with the paper's plow: 99 649 widths of plans up to 28 596 operations (hand).
-  const auto r = tillsim("headland " + kDefault + " --set field.width_m=2000 --set field.length_m=2000");
+TEST(CliHeadland, AFieldOneWidthOfWhichMayTakeMoreThanTheBoundIsRefusedBeforeAnyWidthIsSimulated) {
+  // A 400-gon 2 km across with the paper's 0.7 m plow: a plan of it may take (3·2858 + (4·400 + 16)·1424
+  // + 16 + 2858·400/25)·100 = 2.35e8 operations' work at the widest width (hand, plan::estimated_plan_work
+  // weighted for a field of another shape), more than the whole search's 2e8.
+  const auto dir = scratch();
+  std::ofstream f(dir / "big_polygon.yaml");
+  f << "schema_version: 1\nfield:\n  headland_m: 7\n  boundary_m: [";
+  for (int k = 0; k < 400; ++k) {
+    const double a = 2 * 3.141592653589793 * k / 400;
+    f << (k ? ", " : "") << "[" << 1000 + 1000 * std::cos(a) << ", " << 1000 + 1000 * std::sin(a) << "]";
+  }
+  f << "]\n";
+  f.close();
+  const auto r = tillsim("headland " + (dir / "big_polygon.yaml").string() + " --method semi_continuous");
   EXPECT_EQ(r.rc, 2) << r.err;
-  EXPECT_EQ(r.err.rfind("tillsim headland: the search may simulate 99649 widths (3.17 to 999.65 m) of 4 methods", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("more than the 2e+08 a whole search may do: a headland search cannot simulate even one width"), std::string::npos)
+      << r.err;
+}
+
+TEST(CliHeadland, ABigRectangleIsSearchedTheWorkCountedAsDone) {
+  // A 2 km square: 99 649 widths (hand), each plan up to 28 596 operations; a search that counted
+  // every width's whole plan would refuse it, but the plans that leave stop at their first leaving
+  // operation, and the answer comes at once.
+  const auto r = tillsim("headland " + kDefault + " --set field.width_m=2000 --set field.length_m=2000 --method semi_continuous --json");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["searched"]["widths"], 99649);
+  EXPECT_TRUE(j["methods"]["semi_continuous"]["min_headland_m"].is_number());
+  EXPECT_LE(j["searched"]["work_operations"].get<double>(), 2e8);
 }
 
 }  // namespace

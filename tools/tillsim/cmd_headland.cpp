@@ -70,10 +70,10 @@ int run_scenario(const Options& o) {
   json methods_json = json::object();
   std::string text = fmt::format(
       "narrowest headland on a 1 cm grid at which no operation of the plan leaves the field{} ({} × {} m field; widths "
-      "{:.2f} to {:.2f} m, {} per method, {}; at most {:.3g} operations' work):\n",
+      "{:.2f} to {:.2f} m, {} per method, {}; {:.3g} operations' work done, of the {:.3g} a search may do):\n",
       s.clearance.margin_m > 0 ? fmt::format(" or comes within {:g} m of a bund", s.clearance.margin_m) : "", s.field.width_m,
       s.field.length_m, found.from_m, found.to_m, found.widths, found.all ? "every one simulated" : "simulated upward to the first that fits",
-      found.work);
+      found.work_done, run::kMaxHeadlandSearchWork);
   for (const auto& a : found.methods) {
     json m;
     m["min_headland_m"] = a.min_headland_m ? json(tidy(*a.min_headland_m)) : json(nullptr);
@@ -83,16 +83,18 @@ int run_scenario(const Options& o) {
       json again = json::array();
       for (double w : a.fails_again_at_m) again.push_back(tidy(w));
       m["fails_again_at_m"] = found.all ? again : json(nullptr);  // null: the wider widths were not searched (--all)
-      text += fmt::format("  {:<16} {:.2f} m  (total {:.2f} s there; 1 cm less: {}){}\n", a.method, *a.min_headland_m,
+      text += fmt::format("  {:<16} {:.2f} m  (total {:.2f} s there; 1 cm less: {}){}{}\n", a.method, *a.min_headland_m,
                           a.total_s_at_min, a.limiting_operation,
                           a.fails_again_at_m.empty() ? ""
                                                      : fmt::format("; leaves again at {} wider widths, the first {:.2f} m",
-                                                                   a.fails_again_at_m.size(), a.fails_again_at_m.front()));
+                                                                   a.fails_again_at_m.size(), a.fails_again_at_m.front()),
+                          a.bounded.empty() ? "" : "; " + a.bounded);
     } else {
       m["reason"] = a.reason;
       text += fmt::format("  {:<16} none: {}\n", a.method, a.reason);
     }
     m["widths_simulated"] = a.simulated;
+    m["bounded"] = a.bounded.empty() ? json(nullptr) : json(a.bounded);
     methods_json[a.method] = m;
   }
   text += fmt::format("below {:.2f} m no plan fits: {}\n", found.from_m, found.bound_why);
@@ -106,7 +108,9 @@ int run_scenario(const Options& o) {
              {"bound", found.bound_why},
              {"widths", found.widths},
              {"all", found.all},
-             {"work_bound_operations", tidy(found.work)}}}};
+             {"work_bound_operations", tidy(run::kMaxHeadlandSearchWork)},
+             {"work_operations", tidy(found.work_done)},
+             {"plan_work_bound_operations", tidy(found.trial_work)}}}};
     fmt::print("{}\n", j.dump(2));
   } else {
     fmt::print("{}", text);

@@ -8,6 +8,8 @@
 /// turns what a method asks for into operations under an accounting: discrete (whole passes, as a
 /// tractor drives) or fractional (the closed form's real counts).
 
+#include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -68,6 +70,8 @@ struct Plan {
   /// explains (pieces no strip covers, beyond what passes moved in or stopped short leave).
   double coverage_gap_m2 = 0.0;
   int passes_per_section = 0; ///< n = round(w/b)
+  /// Planning stopped at an operation that leaves (PlanInput::stop_if_leaves): its last.
+  bool stopped_leaving = false;
   /// The method's name ("semi_continuous", ...).
   [[nodiscard]] std::string_view method_name() const;
 };
@@ -95,6 +99,11 @@ struct PlanInput {
   /// the areas left and worked twice, from GEOS). Without, those notes are not made: for the load's
   /// check, which only asks whether each method can plan the field.
   bool coverage = true;
+  /// Stop planning at the first operation this says leaves the field (a search that asks only
+  /// whether a plan stays inside): the plan then holds the operations up to that one and
+  /// `stopped_leaving` is set. Planning is deterministic and no operation is changed once made, so
+  /// the whole plan would have had the same operations up to it.
+  std::function<bool(const route::Operation&)> stop_if_leaves;
 };
 
 /// Why a method cannot work a field: the setting to blame and the reason.
@@ -109,6 +118,11 @@ struct Outcome {
   Infeasible why;  ///< when there is no plan
   [[nodiscard]] bool ok() const { return plan.has_value(); }
 };
+
+/// Poses of the machine this thread's planners have tested against the bunds of fields of other
+/// shapes than the rectangle so far: most of the work of such a plan (the headland search counts it
+/// against its bound).
+[[nodiscard]] std::uint64_t poses_tested_on_this_thread();
 
 /// The plan of `method`. Turn types come from the plan's turn policy, which may ask the time model
 /// (policy `fastest`).

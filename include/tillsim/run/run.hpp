@@ -193,7 +193,9 @@ struct Options {
   /// not their words (PlanInput::note_texts). The numbers are the same either way.
   bool summary_only = false;
   /// Whether a plan fits is all that matters (the headland search): the clearance check stops at
-  /// the first operation that leaves, so `leaving` is 0 or 1 and the worst is that one.
+  /// the first operation that leaves, so `leaving` is 0 or 1 and the worst is that one; a lone
+  /// machine's plan stops there too (plan::Plan::stopped_leaving), its totals those of the
+  /// operations up to it.
   bool first_leaving_only = false;
   /// Only the totals and the choice matter (the driving-angle search): a field of another shape
   /// than the rectangle is not measured for the area it leaves and works twice (a GEOS union of

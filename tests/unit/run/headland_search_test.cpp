@@ -2,13 +2,20 @@
 // (an independent path to the same number), the runs on either side of it, and random machines.
 #include "tillsim/run/headland.hpp"
 
+#include <array>
 #include <cmath>
+#include <optional>
 #include <random>
+#include <utility>
+#include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "tillsim/check/clearance.hpp"
 #include "tillsim/run/run.hpp"
+#include "tillsim/run/world.hpp"
+#include "tillsim/scenario/load.hpp"
 #include "tillsim/vehicle/footprint.hpp"
 
 namespace tillsim {
@@ -157,20 +164,93 @@ TEST(HeadlandSearch, NoWidthNarrowerThanTheImplementIsTriedAndAFieldNoneFitsIsRe
   EXPECT_THROW((void)run::find_min_headland(s, std::string("semi_continuous")), core::UsageError);
 }
 
-TEST(HeadlandSearch, ItsWorkIsBoundedBeforeAnyWidthIsSimulated) {
+TEST(HeadlandSearch, ItsWorkIsCountedAsDoneAndBounded) {
   // A 2 km square field with the 0.7 m plow: (2000 − 0.7)/2 − 3.17 m in 1 cm is 99 649 widths, each
-  // plan up to 2·⌈2000/0.7⌉ + 16·⌈999.65/0.7⌉ + 16 = 28 596 operations (hand): 2.8e9 for one method.
+  // plan up to 2·⌈2000/0.7⌉ + 16·⌈999.65/0.7⌉ + 16 = 28 596 operations (hand): 2.8e9 for one method
+  // if every plan ran to its end. The plans that leave stop at their first leaving operation, and
+  // the search is not refused.
   scenario::Scenario s;
   s.field = field::rectangle(2000, 2000, 7);
   const auto range = run::headland_range(s, 1);
   EXPECT_EQ(range.widths, 99649);
+  EXPECT_NEAR(range.trial_work, 28596, 1.0);
   EXPECT_NEAR(range.work, 99649.0 * 28596, 1.0);
-  try {
-    (void)run::find_min_headland(s, std::string("semi_continuous"));
-    FAIL() << "searched";
-  } catch (const core::UsageError& e) {
-    EXPECT_NE(std::string(e.what()).find("the search may simulate 99649 widths"), std::string::npos) << e.what();
-  }
+  const auto found = run::find_min_headland(s, std::string("semi_continuous"));
+  ASSERT_TRUE(found.methods[0].min_headland_m);
+  EXPECT_TRUE(found.methods[0].bounded.empty());
+  EXPECT_GT(found.work_done, 0.0);
+  EXPECT_LE(found.work_done, run::kMaxHeadlandSearchWork);
+  // A bound below one plan's most refuses the search before any width.
+  EXPECT_THROW((void)run::find_min_headland(s, std::string("semi_continuous"), false, std::nullopt, 28000), core::UsageError);
+  // The small field with room for about 40 widths' plans: the search stops where the work done
+  // leaves no room for the next width's, with no answer, and says so. Each width is counted as its
+  // plan took, so the stop is the same whatever the cores.
+  auto f = small_field("semi_continuous");
+  const auto r = run::headland_range(f, 1);
+  const double bound = 40 * r.trial_work;
+  const auto stopped = run::find_min_headland(f, std::string("semi_continuous"), true, std::nullopt, bound);
+  const auto& a = stopped.methods[0];
+  EXPECT_FALSE(a.bounded.empty());
+  EXPECT_NE(a.bounded.find("stopped it after"), std::string::npos) << a.bounded;
+  EXPECT_LT(a.simulated, stopped.widths);
+  // Each width taken had room for its plan's most (its estimate, plus a trial's 16 besides).
+  EXPECT_LE(stopped.work_done, bound + 16);
+  EXPECT_GT(stopped.work_done + r.trial_work, bound);
+  const auto again = run::find_min_headland(f, std::string("semi_continuous"), true, std::nullopt, bound);
+  EXPECT_EQ(again.methods[0].simulated, a.simulated);
+  EXPECT_EQ(again.work_done, stopped.work_done);
+}
+
+/// The operations' ends, to compare two plans.
+std::vector<std::array<double, 4>> ends(const plan::Plan& p) {
+  std::vector<std::array<double, 4>> out;
+  for (const auto& op : p.ops) out.push_back({op.start.x(), op.start.y(), op.end.x(), op.end.y()});
+  return out;
+}
+
+TEST(HeadlandSearch, APlanThatStopsAtItsFirstLeavingOperationHasTheWholePlansOperationsUpToIt) {
+  // The search's trials stop planning at the first operation that leaves: the rectangle and a
+  // GPS-traced parcel, every method, at widths where plans leave and where they fit. The stopped
+  // plan must be the whole plan's first operations, up to and with its first leaving one, and say
+  // the same of it (the search reports it).
+  std::vector<std::pair<scenario::Scenario, std::vector<double>>> cases;
+  cases.emplace_back(small_field("semi_continuous"), std::vector<double>{5.0, 8.0, 12.0});
+  cases.emplace_back(scenario::load_file(std::string(TILLSIM_SOURCE_DIR) + "/scenarios/examples/parcel_gps.yaml"),
+                     std::vector<double>{9.0, 15.0});
+  for (auto& [base, widths] : cases)
+    for (const char* method : {"semi_continuous", "mixed", "continuous", "back"})
+      for (const double w : widths) {
+        scenario::Scenario s = base;
+        s.field.headland_m = w;
+        s.plan.peripheral = method;
+        s.clearance.mode = check::ClearanceMode::report;
+        const std::string what = fmt::format("{} at {} m, {}", s.name, w, method);
+        std::optional<run::World> full, stopped;
+        try {
+          full.emplace(s, run::Options{.totals_only = true});
+        } catch (const run::Unworkable&) {  // the method cannot work the field at this width: nor can the trial
+          EXPECT_THROW(stopped.emplace(s, run::Options{.first_leaving_only = true, .totals_only = true}), run::Unworkable) << what;
+          continue;
+        }
+        full->run();
+        stopped.emplace(s, run::Options{.first_leaving_only = true, .totals_only = true});
+        stopped->run();
+        const auto& a = full->result().result();
+        const auto& b = stopped->result().result();
+        std::optional<std::size_t> first;
+        for (std::size_t i = 0; i < a.clearance.by_op.size() && !first; ++i)
+          if (a.clearance.leaves(*a.clearance.by_op[i])) first = i;
+        EXPECT_EQ(b.plan.stopped_leaving, first.has_value()) << what;
+        auto want = ends(a.plan);
+        if (first) want.resize(*first + 1);
+        EXPECT_EQ(ends(b.plan), want) << what;
+        EXPECT_EQ(b.clearance.leaving, first ? 1u : 0u) << what;
+        if (first) {
+          ASSERT_TRUE(b.clearance.worst_op) << what;
+          EXPECT_EQ(*b.clearance.worst_op, *first) << what;
+          EXPECT_EQ(b.clearance.worst().min_clearance_m, a.clearance.by_op[*first]->min_clearance_m) << what;
+        }
+      }
 }
 
 }  // namespace
