@@ -146,7 +146,10 @@ HeadlandSearch find_min_headland(const scenario::Scenario& s, const std::optiona
   const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
   const std::size_t batch = (all ? 8 : 2) * cores;
   double used = 0.0;
-  for (const auto& name : names) {
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const std::string& name = names[k];
+    // Each method an equal share of what the methods before it left.
+    const double mine = (bound - used) / static_cast<double>(names.size() - k), share = used + mine;
     std::vector<Trial> trials;
     std::optional<std::size_t> first;
     bool bounded = false;
@@ -155,7 +158,7 @@ HeadlandSearch find_min_headland(const scenario::Scenario& s, const std::optiona
       trials.resize(from + n);
       core::for_each_index(n, 0, [&](std::size_t i) { trials[from + i] = trial(s, name, width_m(from + i)); });
       for (std::size_t i = from; i < from + n; ++i) {
-        if (used + out.trial_work > bound) {
+        if (used + out.trial_work > share) {
           bounded = true;
           trials.resize(i);
           break;
@@ -175,11 +178,11 @@ HeadlandSearch find_min_headland(const scenario::Scenario& s, const std::optiona
     a.simulated = static_cast<int>(trials.size());
     const double searched_to_m = trials.empty() ? out.from_m : width_m(trials.size() - 1);
     if (bounded)
-      a.bounded = fmt::format("the search's bound on its work ({:.3g} operations' work) stopped it "
-                              "after {:.2f} m; {}",
-                              bound, searched_to_m,
-                              names.size() > 1 ? "search this method alone (--method) for more widths"
-                                               : "wider widths were not simulated");
+      a.bounded = names.size() > 1 ? fmt::format("its share of the search's bound on its work ({:.3g} of {:.3g} operations' work) "
+                                                 "stopped it after {:.2f} m; search this method alone (--method) for more widths",
+                                                 mine, bound, searched_to_m)
+                                   : fmt::format("the search's bound on its work ({:.3g} operations' work) stopped it after {:.2f} m",
+                                                 bound, searched_to_m);
     if (first && all)
       for (std::size_t i = *first + 1; i < trials.size(); ++i)
         if (trials[i].admitted && !trials[i].fits) a.fails_again_at_m.push_back(width_m(i));
@@ -192,7 +195,8 @@ HeadlandSearch find_min_headland(const scenario::Scenario& s, const std::optiona
       for (std::size_t i = 0; i < trials.size(); ++i)
         if (trials[i].admitted) last = i;
       const double to_m = bounded ? searched_to_m : out.to_m;
-      a.reason = !last ? fmt::format("the method cannot plan this field at any headland from {:.2f} to {:.2f} m", out.from_m, to_m)
+      a.reason = trials.empty() ? std::string("no width was simulated")
+                 : !last          ? fmt::format("the method cannot plan this field at any headland from {:.2f} to {:.2f} m", out.from_m, to_m)
                        : fmt::format("some operation leaves at every headland from {:.2f} to {:.2f} m; at {:.2f} m: {}", out.from_m,
                                      to_m, width_m(*last), trials[*last].worst);
       if (bounded) a.reason += fmt::format(" ({})", a.bounded);

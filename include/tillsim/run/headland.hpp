@@ -47,10 +47,11 @@ struct HeadlandRange {
   std::vector<core::KeyProblem> problems;
 };
 
-/// The most work a headland search may do, in operations' work: about a minute of one core
-/// (docs/performance.md). It counts each width's plan as it took: its operations, and on a field of
-/// another shape the poses tested against the bunds (kPoseWork each) and the cutting of its lines.
-inline constexpr double kMaxHeadlandSearchWork = 2e8;
+/// The most work a headland search may do, in operations' work: about two minutes of one core, a
+/// minute on two (docs/performance.md). It counts each width's plan as it took: its operations, and
+/// on a field of another shape the poses tested against the bunds (kPoseWork each) and the cutting
+/// of its lines. Each method searched has an equal share of what the methods before it left.
+inline constexpr double kMaxHeadlandSearchWork = 4e8;
 /// One pose of the machine tested against a polygon's bunds, in operations of a rectangle's plan
 /// (measured in CPU time: 1.4 µs against 0.3 µs, docs/performance.md).
 inline constexpr double kPoseWork = 4.5;

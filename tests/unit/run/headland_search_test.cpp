@@ -180,8 +180,14 @@ TEST(HeadlandSearch, ItsWorkIsCountedAsDoneAndBounded) {
   EXPECT_TRUE(found.methods[0].bounded.empty());
   EXPECT_GT(found.work_done, 0.0);
   EXPECT_LE(found.work_done, run::kMaxHeadlandSearchWork);
-  // A bound below one plan's most refuses the search before any width.
-  EXPECT_THROW((void)run::find_min_headland(s, std::string("semi_continuous"), false, std::nullopt, 28000), core::UsageError);
+  // A bound below one plan's most refuses the search before any width (the CLI exits 2).
+  try {
+    (void)run::find_min_headland(s, std::string("semi_continuous"), false, std::nullopt, 28000);
+    FAIL() << "searched";
+  } catch (const core::UsageError& e) {
+    EXPECT_EQ(std::string(e.what()), "a plan of this field may take up to 2.86e+04 operations' work, more than the 2.8e+04 a whole search "
+                                     "may do: a headland search cannot simulate even one width");
+  }
   // The small field with room for about 40 widths' plans: the search stops where the work done
   // leaves no room for the next width's, with no answer, and says so. Each width is counted as its
   // plan took, so the stop is the same whatever the cores.
