@@ -365,35 +365,20 @@ PolygonBunds::Over PolygonBunds::over(const path::Path& p, const vehicle::Footpr
     const double L = seg.length_m;
     const double step = std::max(0.05, std::min(0.5, 0.25 / stretch));
     const int n = std::max(1, static_cast<int>(std::ceil(L / step)));
-    thread_local std::vector<double> at;
-    at.assign(static_cast<std::size_t>(n) + 1, 0.0);
     for (int i = 0; i <= n && !done; ++i) {
+      const double s = L * i / n;
       bool b = false;
-      at[static_cast<std::size_t>(i)] = pose_over(seg.at(L * i / n), fp, margin_m, &b);
-      note(at[static_cast<std::size_t>(i)], b);
-    }
-    // Between two poses h apart no vertex moves further than h·stretch, so none comes further past
-    // the margin than (o0 + o1 + h·stretch)/2: a step is halved until that bound is past neither 0
-    // nor, by tol_m, what both kinds of bund have seen, or the step is finer than tol_m.
-    struct Span {
-      double s0, o0, s1, o1;
-    };
-    thread_local std::vector<Span> todo;
-    todo.clear();
-    for (int i = n - 1; i >= 0 && !done; --i)
-      todo.push_back({L * i / n, at[static_cast<std::size_t>(i)], L * (i + 1) / n, at[static_cast<std::size_t>(i) + 1]});
-    while (!todo.empty() && !done) {
-      const Span sp = todo.back();
-      todo.pop_back();
-      const double h = sp.s1 - sp.s0, bound = (sp.o0 + sp.o1 + h * stretch) / 2;
-      if (bound <= std::max(0.0, std::min(out.beside_m, out.across_m) + tol_m)) continue;
-      if (h * stretch <= tol_m) continue;
-      const double mid = (sp.s0 + sp.s1) / 2;
-      bool b = false;
-      const double om = pose_over(seg.at(mid), fp, margin_m, &b);
-      note(om, b);
-      todo.push_back({mid, om, sp.s1, sp.o1});
-      todo.push_back({sp.s0, sp.o0, mid, om});
+      const double o = pose_over(seg.at(s), fp, margin_m, &b);
+      note(o, b);
+      const double h = L / n;
+      if (i < n && o > -h * stretch) {
+        // This step could hold a deeper pose: sampled so finely that none lies tol_m beyond.
+        const int m = std::min(64, static_cast<int>(std::ceil(h * stretch / tol_m)));
+        for (int q = 1; q < m && !done; ++q) {
+          const double o2 = pose_over(seg.at(s + q * h / m), fp, margin_m, &b);
+          note(o2, b);
+        }
+      }
     }
   };
   if (p.segments().empty()) {

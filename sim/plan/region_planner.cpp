@@ -242,8 +242,9 @@ class RegionPlanner final : public PlannerBase {
   /// pose moved back along the line until the machine keeps the margin there. An end joined to a
   /// working arc (`arc_behind`, `arc_ahead`) is driven as the ring's arcs are, as a whole: the
   /// reference point beside the cut's end, where the arc begins, the implement taken to follow.
+  /// `record`: note what it leaves unworked and what it cuts (false: only where it would be driven).
   Pass work_line(const Polyline& cut, double width, Part part, int section, int lap, bool arc_behind = false,
-                 bool arc_ahead = false);
+                 bool arc_ahead = false, bool record = true);
   /// A reverse run along a polyline: lifted where the cut ends, backed along the line to where it
   /// starts, lowered there and plowed forward along it, following its bends; placed as work_line.
   void reverse_line(const Polyline& cut, double width, Part part, int section);
@@ -414,7 +415,7 @@ void RegionPlanner::work_pieces(const std::vector<Piece>& pieces, Part part, dou
 // Runs along a line
 
 PlannerBase::Pass RegionPlanner::work_line(const Polyline& cut, double width, Part part, int section, int lap, bool arc_behind,
-                                           bool arc_ahead) {
+                                           bool arc_ahead, bool record) {
   const double len = field::length_m(cut);
   const Vector2d d0 = (cut[1] - cut[0]).normalized();
   Pass p{make(OpKind::work, part, cut.front(), cut.back(), std::atan2(d0.y(), d0.x()), 1.0, section, lap), {}};
@@ -444,7 +445,7 @@ PlannerBase::Pass RegionPlanner::work_line(const Polyline& cut, double width, Pa
     while (hi - lo > 1e-3) (fits((lo + hi) / 2) ? hi : lo) = (lo + hi) / 2;
     lost_behind = hi - s0, s0 = hi;
   }
-  note_stops(lost_ahead * width, lost_behind * width);
+  if (record) note_stops(lost_ahead * width, lost_behind * width);
   w.unworked_m = std::min(len, lost_ahead + lost_behind);
   s1 = std::max(s1, s0);
   p.driven = {pose_at(s0), pose_at(s1)};
@@ -456,7 +457,7 @@ PlannerBase::Pass RegionPlanner::work_line(const Polyline& cut, double width, Pa
     p.driven.end = route.end();
     if (paths_) w.path = std::move(route);
   }
-  if (len - lost_ahead - lost_behind > 1e-9) cuts_.push_back({field::slice(cut, lost_behind, len - lost_ahead), width});
+  if (record && len - lost_ahead - lost_behind > 1e-9) cuts_.push_back({field::slice(cut, lost_behind, len - lost_ahead), width});
   return p;
 }
 
@@ -769,9 +770,23 @@ void RegionPlanner::laps(const std::function<double(double d)>& corner_reverse_m
     while (start + 1 < n && sid[start] < start_side) ++start;
     if (sid[start] < start_side) start = 0;
     if (k == 1 && has_pos_) {
-      double best = std::numeric_limits<double>::infinity();
-      for (std::size_t m = 0; m < n; ++m)
-        if (const double away = (runs[m].cut.front() - pos_.p).norm(); away < best - 1e-9) best = away, start = m;
+      // The run that starts nearest the machine, of those a transfer reaches inside the field (a
+      // run starts at the bund behind it, and in a sharp corner none may); where none is, the nearest.
+      std::vector<std::size_t> order(n);
+      for (std::size_t m = 0; m < n; ++m) order[m] = m;
+      const auto away = [&](std::size_t m) { return (runs[m].cut.front() - pos_.p).norm(); };
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return away(a) < away(b) - 1e-9; });
+      start = order.front();
+      if (paths_ && placing())
+        for (const std::size_t m : order) {
+          const Pass run = work_line(runs[m].cut, width, Part::ring, 0, k, arced((m + n - 1) % n), arced(m), false);
+          bool reached = false;
+          (void)inside_path(at_, run.driven.start, &reached);
+          if (reached) {
+            start = m;
+            break;
+          }
+        }
       start_side = sid[start];
     }
     for (std::size_t m = 0; m < n; ++m) {
