@@ -27,6 +27,29 @@ double segment_distance(const Vector2d& q, const Vector2d& a, const Vector2d& b,
   return (q - (a + t * ab)).norm();
 }
 
+/// Whether the centre of each cell of a grid (nx × ny cells of `cell` m from `lo`, row after row)
+/// lies inside the ring: along each row, the crossings of its centre line to the left of the cell's.
+std::vector<signed char> centres_inside(const std::vector<Vector2d>& v, const Vector2d& lo, double cell, int nx, int ny) {
+  const std::size_t n = v.size();
+  std::vector<signed char> out(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), 0);
+  std::vector<double> xs;
+  for (int j = 0; j < ny; ++j) {
+    const double y = lo.y() + (j + 0.5) * cell;
+    xs.clear();
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vector2d a = v[k], b = v[(k + 1) % n];
+      if ((a.y() > y) != (b.y() > y)) xs.push_back(a.x() + (y - a.y()) / (b.y() - a.y()) * (b.x() - a.x()));
+    }
+    std::sort(xs.begin(), xs.end());
+    auto left = xs.begin();
+    for (int i = 0; i < nx; ++i) {
+      left = std::lower_bound(left, xs.end(), lo.x() + (i + 0.5) * cell);
+      out[static_cast<std::size_t>(j) * nx + i] = static_cast<signed char>((left - xs.begin()) % 2);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 PolygonBunds::PolygonBunds(const std::vector<Vector2d>& vertices) : v_(vertices) {
@@ -57,25 +80,8 @@ PolygonBunds::PolygonBunds(const std::vector<Vector2d>& vertices) : v_(vertices)
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i) cells_[static_cast<std::size_t>(j) * nx_ + i].push_back(k);
   }
-  // Whether each cell without edges is inside: along each row of cells, the crossings of the row's
-  // centre line to the left of each cell's centre.
-  inside_.assign(cells_.size(), -1);
-  std::vector<double> xs;
-  for (int j = 0; j < ny_; ++j) {
-    const double y = lo_.y() + (j + 0.5) * cell_m_;
-    xs.clear();
-    for (std::size_t k = 0; k < n; ++k) {
-      const Vector2d a = v_[k], b = v_[(k + 1) % n];
-      if ((a.y() > y) != (b.y() > y)) xs.push_back(a.x() + (y - a.y()) / (b.y() - a.y()) * (b.x() - a.x()));
-    }
-    std::sort(xs.begin(), xs.end());
-    for (int i = 0; i < nx_; ++i) {
-      const std::size_t c = static_cast<std::size_t>(j) * nx_ + i;
-      const double x = lo_.x() + (i + 0.5) * cell_m_;
-      const auto left = std::lower_bound(xs.begin(), xs.end(), x) - xs.begin();
-      inside_[c] = static_cast<signed char>(left % 2);
-    }
-  }
+  // Whether each cell's centre is inside (for cells without edges).
+  inside_ = centres_inside(v_, lo_, cell_m_, nx_, ny_);
   build_fine_grid();
   for (std::size_t k = 0; k < n; ++k) {
     if (cross(v_[k] - v_[(k + n - 1) % n], v_[(k + 1) % n] - v_[k]) >= 0) continue;  // convex
@@ -130,24 +136,7 @@ void PolygonBunds::build_fine_grid() {
         if (i > 0) relax(c, at(i - 1, j + 1));
       }
     }
-  // The side of each cell's centre: the crossings of its row's centre line to its left.
-  fine_inside_.assign(cells, 0);
-  std::vector<double> xs;
-  for (int j = 0; j < fy_; ++j) {
-    const double y = lo_.y() + (j + 0.5) * fine_m_;
-    xs.clear();
-    for (std::size_t k = 0; k < n; ++k) {
-      const Vector2d a = v_[k], b = v_[(k + 1) % n];
-      if ((a.y() > y) != (b.y() > y)) xs.push_back(a.x() + (y - a.y()) / (b.y() - a.y()) * (b.x() - a.x()));
-    }
-    std::sort(xs.begin(), xs.end());
-    auto left = xs.begin();
-    for (int i = 0; i < fx_; ++i) {
-      const double x = lo_.x() + (i + 0.5) * fine_m_;
-      left = std::lower_bound(left, xs.end(), x);
-      fine_inside_[static_cast<std::size_t>(j) * fx_ + i] = static_cast<unsigned char>((left - xs.begin()) % 2);
-    }
-  }
+  fine_inside_ = centres_inside(v_, lo_, fine_m_, fx_, fy_);
 }
 
 void PolygonBunds::cells_near(const Vector2d& q, double r, std::vector<std::size_t>& edges) const {

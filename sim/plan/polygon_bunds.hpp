@@ -70,7 +70,7 @@ class PolygonBunds {
   double fine_m_ = 0.5;
   int fx_ = 1, fy_ = 1;
   std::vector<unsigned char> fine_rings_;
-  std::vector<unsigned char> fine_inside_;
+  std::vector<signed char> fine_inside_;
 };
 
 /// Poses this thread has tested against a polygon's bunds so far: a planner's work on such a field.

@@ -146,41 +146,57 @@ HeadlandSearch find_min_headland(const scenario::Scenario& s, const std::optiona
   const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
   const std::size_t batch = (all ? 8 : 2) * cores;
   double used = 0.0;
-  for (std::size_t k = 0; k < names.size(); ++k) {
-    const std::string& name = names[k];
-    // Each method an equal share of what the methods before it left.
-    const double mine = (bound - used) / static_cast<double>(names.size() - k), share = used + mine;
+  struct Search {
     std::vector<Trial> trials;
     std::optional<std::size_t> first;
     bool bounded = false;
-    while (trials.size() < widths && (all || !first) && !bounded) {
-      const std::size_t from = trials.size(), n = std::min(batch, widths - from);
-      trials.resize(from + n);
-      core::for_each_index(n, 0, [&](std::size_t i) { trials[from + i] = trial(s, name, width_m(from + i)); });
+  };
+  std::vector<Search> searches(names.size());
+  // Method k's widths upward from where it stopped, while the work done stays within `share`.
+  auto search = [&](std::size_t k, double share) {
+    Search& m = searches[k];
+    m.bounded = false;
+    while (m.trials.size() < widths && (all || !m.first) && !m.bounded) {
+      const std::size_t from = m.trials.size(), n = std::min(batch, widths - from);
+      m.trials.resize(from + n);
+      core::for_each_index(n, 0, [&](std::size_t i) { m.trials[from + i] = trial(s, names[k], width_m(from + i)); });
       for (std::size_t i = from; i < from + n; ++i) {
         if (used + out.trial_work > share) {
-          bounded = true;
-          trials.resize(i);
+          m.bounded = true;
+          m.trials.resize(i);
           break;
         }
-        used += trials[i].work;
-        if (!first && trials[i].admitted && trials[i].fits) {
-          first = i;
+        used += m.trials[i].work;
+        if (!m.first && m.trials[i].admitted && m.trials[i].fits) {
+          m.first = i;
           if (!all) {
-            trials.resize(i + 1);
+            m.trials.resize(i + 1);
             break;
           }
         }
       }
     }
+  };
+  // Each method an equal share of what the methods before it left; then the methods their share
+  // stopped, in order, each an equal share of what is left.
+  for (std::size_t k = 0; k < names.size(); ++k) search(k, used + (bound - used) / static_cast<double>(names.size() - k));
+  std::vector<std::size_t> again;
+  for (std::size_t k = 0; k < names.size(); ++k)
+    if (searches[k].bounded) again.push_back(k);
+  for (std::size_t a = 0; a < again.size(); ++a) search(again[a], used + (bound - used) / static_cast<double>(again.size() - a));
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const std::string& name = names[k];
+    const auto& trials = searches[k].trials;
+    const auto& first = searches[k].first;
+    const bool bounded = searches[k].bounded;
     HeadlandAnswer a;
     a.method = name;
     a.simulated = static_cast<int>(trials.size());
     const double searched_to_m = trials.empty() ? out.from_m : width_m(trials.size() - 1);
     if (bounded)
-      a.bounded = names.size() > 1 ? fmt::format("its share of the search's bound on its work ({:.3g} of {:.3g} operations' work) "
+      a.bounded = names.size() > 1 ? fmt::format("the search's bound on its work ({:.3g} operations' work, shared by the methods) "
                                                  "stopped it after {:.2f} m; search this method alone (--method) for more widths",
-                                                 mine, bound, searched_to_m)
+                                                 bound, searched_to_m)
                                    : fmt::format("the search's bound on its work ({:.3g} operations' work) stopped it after {:.2f} m",
                                                  bound, searched_to_m);
     if (first && all)

@@ -47,10 +47,11 @@ struct HeadlandRange {
   std::vector<core::KeyProblem> problems;
 };
 
-/// The most work a headland search may do, in operations' work: about two minutes of one core, a
-/// minute on two (docs/performance.md). It counts each width's plan as it took: its operations, and
+/// The most work a headland search may do, in operations' work: 1¼ to 3⅓ minutes of one core on
+/// the fields measured, about half that on two (docs/performance.md). It counts each width's plan as it took: its operations, and
 /// on a field of another shape the poses tested against the bunds (kPoseWork each) and the cutting
-/// of its lines. Each method searched has an equal share of what the methods before it left.
+/// of its lines. Each method searched has an equal share of what the methods before it left, and
+/// those their share stopped then go on, in order, each with an equal share of what is left.
 inline constexpr double kMaxHeadlandSearchWork = 4e8;
 /// One pose of the machine tested against a polygon's bunds, in operations of a rectangle's plan
 /// (measured in CPU time: 1.4 µs against 0.3 µs, docs/performance.md).
