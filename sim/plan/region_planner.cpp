@@ -777,7 +777,7 @@ void RegionPlanner::laps(const std::function<double(double d)>& corner_reverse_m
       const auto away = [&](std::size_t m) { return (runs[m].cut.front() - pos_.p).norm(); };
       std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return away(a) < away(b) - 1e-9; });
       start = order.front();
-      if (paths_ && placing())
+      if (placing())
         for (const std::size_t m : order) {
           const Pass run = work_line(runs[m].cut, width, Part::ring, 0, k, arced((m + n - 1) % n), arced(m), false);
           bool reached = false;

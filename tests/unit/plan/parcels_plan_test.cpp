@@ -22,6 +22,7 @@
 #include "tillsim/check/clearance.hpp"
 #include "tillsim/field/field.hpp"
 #include "tillsim/run/run.hpp"
+#include "tillsim/run/world.hpp"
 #include "tillsim/scenario/load.hpp"
 
 namespace tillsim {
@@ -108,6 +109,36 @@ TEST(Parcels, TwoHundredGeneratedParcelsArePlannedAsOneDriveAndEveryTransferThat
   EXPECT_TRUE(failures.empty()) << all;
   std::cout << fmt::format("{} of {} parcels have a transfer that leaves the field, {} transfers in all:{}\n", parcels_leaving,
                            planned, leaving, listed);
+}
+
+TEST(Parcels, ARunWithoutPathsPlansTheSameOperationsAsOneWithThem) {
+  // A sweep's run (no paths, no worded notes) and `tillsim run` make the same plan, whatever the
+  // planner chooses by way of the paths it tries: one parcel of each kind, every method.
+  for (std::uint64_t seed = 0; seed < parcels::kinds().size(); ++seed) {
+    const auto kind = parcels::kinds()[seed];
+    parcels::Options o;
+    o.obstacles = false;
+    o.min_area_m2 = 8000;
+    const parcels::Parcel p = parcels::generate(seed + 11, kind, o);
+    for (const char* method : kMethods) {
+      const std::string what = fmt::format("{} seed {} {}", parcels::name(kind), seed + 11, method);
+      const auto s = scenario::load_string(scenario_of(p, true, method), "parcel.yaml");
+      run::World full(s), summary(s, run::Options{.summary_only = true});
+      full.run(), summary.run();
+      ASSERT_EQ(full.result().methods.size(), summary.result().methods.size()) << what;
+      for (std::size_t i = 0; i < full.result().methods.size(); ++i) {
+        const auto& a = full.result().methods[i];
+        const auto& b = summary.result().methods[i];
+        ASSERT_EQ(a.plan.ops.size(), b.plan.ops.size()) << what;
+        for (std::size_t k = 0; k < a.plan.ops.size(); ++k) {
+          ASSERT_EQ(a.plan.ops[k].kind, b.plan.ops[k].kind) << what << " #" << k;
+          ASSERT_EQ(a.plan.ops[k].start, b.plan.ops[k].start) << what << " #" << k;
+        }
+        EXPECT_EQ(a.total_s, b.total_s) << what;
+        EXPECT_EQ(a.area.unplowed_m2, b.area.unplowed_m2) << what;
+      }
+    }
+  }
 }
 
 }  // namespace
