@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <tuple>
 
@@ -57,6 +58,18 @@ void check_finite(const Polyline& line) {
 }  // namespace
 
 double length_m(const Polyline& line) { return line.size() < 2 ? 0.0 : arc_lengths(line).back(); }
+
+double nearest_s(const Polyline& line, const Vector2d& q) {
+  double best = std::numeric_limits<double>::infinity(), at = 0.0, s = 0.0;
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const Vector2d a = line[i], d = line[i + 1] - a;
+    const double len = d.norm();
+    const double t = len > 0 ? std::clamp((q - a).dot(d) / (len * len), 0.0, 1.0) : 0.0;
+    if (const double e = (a + t * d - q).norm(); e < best) best = e, at = s + t * len;
+    s += len;
+  }
+  return at;
+}
 
 Polyline slice(const Polyline& line, double from_m, double to_m) {
   if (line.empty() || from_m > to_m) return {};

@@ -319,20 +319,27 @@ Path along(const std::vector<Eigen::Vector2d>& points, double r, Drive drive, bo
     return std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
   };
   auto tangent = [&](std::size_t i) { return r * std::tan(std::abs(turn_at(i)) / 2); };
-  // Merge bends whose arcs do not fit between them into one at the meeting point of the straights
-  // on either side (a bend of nearly 180° cannot be followed: it is kept and its arc overlaps).
+  // Merge bends whose arcs do not fit between them into one (a bend of nearly 180° cannot be
+  // followed: it is kept and its arc overlaps).
   for (bool merged = true; merged && v.size() > 2;) {
     merged = false;
     for (std::size_t i = 1; i + 2 < v.size(); ++i) {
       const double room = (v[i + 1] - v[i]).norm();
       if (tangent(i) + tangent(i + 1) <= room + 1e-12) continue;
-      const Vector2d u = v[i] - v[i - 1], w = v[i + 2] - v[i + 1];
-      const double den = u.x() * w.y() - u.y() * w.x();
-      if (std::abs(den) < 1e-12) continue;
-      const double t = ((v[i + 1] - v[i - 1]).x() * w.y() - (v[i + 1] - v[i - 1]).y() * w.x()) / den;
-      const Vector2d x = v[i - 1] + t * u;
-      if (!(t > 0) || (x - v[i]).norm() > 4 * room + r) continue;
-      v[i] = x;
+      // Bends the same way about are one, at the meeting point of the straights before and after.
+      // Bends the other way about (a jog, as a traced side's noise makes) meet nowhere between:
+      // the jog is taken as one bend at its middle.
+      if (turn_at(i) * turn_at(i + 1) > 0) {
+        const Vector2d u = v[i] - v[i - 1], w = v[i + 2] - v[i + 1];
+        const double den = u.x() * w.y() - u.y() * w.x();
+        if (std::abs(den) < 1e-12) continue;
+        const double t = ((v[i + 1] - v[i - 1]).x() * w.y() - (v[i + 1] - v[i - 1]).y() * w.x()) / den;
+        const Vector2d x = v[i - 1] + t * u;
+        if (!(t > 0) || (x - v[i]).norm() > 4 * room + r) continue;
+        v[i] = x;
+      } else {
+        v[i] = (v[i] + v[i + 1]) / 2;
+      }
       v.erase(v.begin() + static_cast<std::ptrdiff_t>(i) + 1);
       merged = true;
       break;

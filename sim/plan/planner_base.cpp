@@ -327,7 +327,9 @@ path::Path PlannerBase::inside_path(const path::Pose& from, const path::Pose& to
   // The first of these that keeps the machine in the field: a quarter turn, a lane change
   // (whose arcs turn θ, swinging the machine's ends sideways by ends·sin θ: within half the lane
   // when sin θ ≤ s / (2·ends)); else the shortest forward path.
-  auto inside = [&](const path::Path& p) { return PlannerBase::fits(p); };
+  const bool dbg = std::getenv("DBG_T") && (from.p - Vector2d(std::atof(std::getenv("DBG_T")), std::atof(std::getenv("DBG_T2")))).norm() < 0.05;
+  if (dbg) fmt::print(stderr, "FROM ({:.3f},{:.3f},{:.3f}) TO ({:.3f},{:.3f},{:.3f})\n", from.p.x(), from.p.y(), from.heading_rad, to.p.x(), to.p.y(), to.heading_rad);
+  auto inside = [&](const path::Path& p) { if (dbg) { const Over o = over(p); fmt::print(stderr, "  cand len {:.2f} over {:.3f} {:.3f} end ({:.2f},{:.2f})\n", p.length_m(), o.x_m, o.y_m, p.end().p.x(), p.end().p.y()); } return PlannerBase::fits(p); };
   if (auto p = path::quarter_turn(from, to, r_); p && inside(*p)) return *std::move(p);
   const double side = std::abs((to.p - from.p).dot(Vector2d(-std::sin(from.heading_rad), std::cos(from.heading_rad))));
   if (auto p = path::lane_change(from, to, r_, std::asin(std::min(1.0, side / (2 * std::max(ends_m_, 1e-9)))));
@@ -344,6 +346,7 @@ path::Path PlannerBase::inside_path(const path::Pose& from, const path::Pose& to
     }
   }
   if (about) return *std::move(about);
+  if (auto p = backed_along_run(from, to); p && inside(*p)) return *std::move(p);
   auto shortest = path::transfer(from, to, r_);
   if (inside(shortest)) return shortest;
   if (join_driven_) {
@@ -370,6 +373,33 @@ path::Path PlannerBase::inside_path(const path::Pose& from, const path::Pose& to
     }
   *fits = false;
   return least;
+}
+
+std::optional<path::Path> PlannerBase::backed_along_run(const path::Pose& from, const path::Pose& to) const {
+  // Where the machine ends a run beside a bund facing where it cannot turn (a band's last strip
+  // towards the corner), a driver backs along the run to where the next begins on its line.
+  if (line_.size() < 2 || (line_.back() - from.p).norm() > 1e-6) return std::nullopt;
+  const double s = field::nearest_s(line_, to.p), len = field::length_m(line_);
+  const field::Tangent on = field::point_at(line_, s);
+  if (len - s < 1e-6 || (on.point - to.p).norm() > 0.05 ||
+      std::abs(path::angle_diff(to.heading_rad, std::atan2(on.dir.y(), on.dir.x()))) > 0.05)
+    return std::nullopt;
+  field::Polyline back = field::slice(line_, s, len);
+  std::reverse(back.begin(), back.end());
+  path::Path p = path::along(back, r_, path::Drive::reverse);
+  if (p.segments().empty()) return std::nullopt;
+  // Onto `to` from beside it on the line (millimetres to centimetres across, where the next run's
+  // line was moved in from the bund by another amount): two arcs and a straight.
+  const Vector2d u(std::cos(to.heading_rad), std::sin(to.heading_rad)), d = to.p - p.end().p;
+  const double turned = std::abs(path::angle_diff(p.end().heading_rad, to.heading_rad));
+  if (std::abs(d.dot(Vector2d(-u.y(), u.x()))) < 1e-9 && turned < 1e-9) {
+    if (d.norm() > 1e-9) p.straight(std::abs(d.dot(u)), d.dot(u) >= 0 ? path::Drive::forward : path::Drive::reverse);
+  } else {
+    auto onto = path::shift(p.end(), to, r_);
+    if (!onto) return std::nullopt;
+    p.append(*onto);
+  }
+  return p;
 }
 
 std::optional<path::Path> PlannerBase::routed_transfer(const InsideRouter& router, const path::Pose& from,
@@ -456,6 +486,7 @@ void PlannerBase::add(Operation&& op, std::optional<double> end_heading, std::op
   }
   pos_ = {op.end, end_heading.value_or(op.heading_rad)};
   at_ = d.end;
+  line_ = driven ? std::move(driven->line) : field::Polyline{};
   has_pos_ = true;
   // check_geometry's estimate keeps plans far below this; the cap is what bounds memory regardless.
   if (plan_.ops.size() + 1 >= kMaxOperations)

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "inside_route.hpp"
+#include "tillsim/field/polyline.hpp"
 #include "polygon_bunds.hpp"
 #include "tillsim/plan/method.hpp"
 #include "tillsim/plan/planner.hpp"
@@ -128,6 +129,9 @@ class PlannerBase : public Planner {
   /// Where the reference point starts and ends an operation as driven.
   struct Driven {
     path::Pose start, end;
+    /// A run's: the line its reference point followed to `end` (working), on straight behind where
+    /// it was lowered, which the machine may back along to leave it; empty for other operations.
+    field::Polyline line;
   };
 
   /// Appends an operation; when `joined` (the discrete planner), a transfer (the shortest forward
@@ -231,6 +235,7 @@ class PlannerBase : public Planner {
   double body_m_ = 0.0;                     ///< the furthest vertex from the reference point
   path::Pose pos_;      ///< where the tractor is, nominally
   path::Pose at_;       ///< where it is as driven
+  field::Polyline line_;  ///< the line the last operation, a run, followed to at_ (Driven::line)
   bool has_pos_ = false;
   std::shared_ptr<const PolygonBunds> poly_;  ///< a polygon's bunds; null: the rectangle's
   std::vector<InsideRouter> routers_;
@@ -250,6 +255,9 @@ class PlannerBase : public Planner {
   /// Whether the machine driven along `p` keeps the margin (over(p).fits(), found sooner where not).
   [[nodiscard]] bool fits(const path::Path& p) const { return over(p, kFitsWithin_m).fits(); }
   /// The path driven_transfer drives, and whether it keeps the machine in (`fits`), uncounted.
+  /// Backing along the run just driven (line_) from its end to where `to` lies on its line, then
+  /// onto `to`: empty where `from` is not that run's end or `to` is not on its line.
+  [[nodiscard]] std::optional<path::Path> backed_along_run(const path::Pose& from, const path::Pose& to) const;
   [[nodiscard]] path::Path inside_path(const path::Pose& from, const path::Pose& to, bool* fits) const;
   [[nodiscard]] double margin_m() const { return margin_m_; }
 

@@ -7,6 +7,7 @@
 // it inside, its transfers routed round the field's inner corners; the coverage is measured on the
 // strips worked, against the boundary as given.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -167,19 +168,6 @@ std::vector<Polyline> pieces_inside(const Region& region, const Polyline& line) 
   return out;
 }
 
-/// The arc length along a polyline of its point nearest q.
-double nearest_s(const Polyline& line, const Vector2d& q) {
-  double best = std::numeric_limits<double>::infinity(), at = 0.0, s = 0.0;
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-    const Vector2d a = line[i], d = line[i + 1] - a;
-    const double len = d.norm();
-    const double t = len > 0 ? std::clamp((q - a).dot(d) / (len * len), 0.0, 1.0) : 0.0;
-    if (const double e = (a + t * d - q).norm(); e < best) best = e, at = s + t * len;
-    s += len;
-  }
-  return at;
-}
-
 /// The crossing of two polylines nearest a point, as an arc length along the first; empty when they do not meet.
 std::optional<double> crossing_near(const Polyline& a, const Polyline& b, const Vector2d& near) {
   std::optional<double> best;
@@ -251,8 +239,9 @@ class RegionPlanner final : public PlannerBase {
   /// Works pieces in order, alternating their direction, a turn between consecutive ones.
   void work_pieces(const std::vector<Piece>& pieces, Part part, double across);
   /// A band strip's cut run along its side (`along_side`) or back, moved in from the bund as far
-  /// as the machine's room from it needs (beside the bund; the strip it leaves is noted).
-  Polyline kept_from_bund(Polyline cut, const Strip& strip, bool along_side);
+  /// as the machine's room from it needs (beside the bund; the strip it leaves is noted where
+  /// `record`).
+  Polyline kept_from_bund(Polyline cut, const Strip& strip, bool along_side, bool record = true);
   /// Works a band's strips in the inner pattern's order, alternating, a turn between neighbours.
   void work_strips(const std::vector<Strip>& strips, double corner_m, int section);
   /// The laps of the ring (arcs at convex corners with `arc_m`).
@@ -278,6 +267,7 @@ class RegionPlanner final : public PlannerBase {
   };
   std::vector<Arc> arcs_;
   int arcs_refused_ = 0;                        ///< laps' corners turned with the manoeuvre, not an arc
+  int bends_followed_ = 0;                      ///< laps' corners of a method without arcs followed on one
   std::set<std::size_t> cornered_first_lap_;   ///< the corners (by index) the first lap so turned
 };
 
@@ -450,7 +440,9 @@ PlannerBase::Pass RegionPlanner::work_line(const Polyline& cut, double width, Pa
   s1 = std::max(s1, s0);
   p.driven = {pose_at(s0), pose_at(s1)};
   {
-    path::Path route = path::along(field::slice(axle, s0, std::min(s1, total)), r_, path::Drive::forward, true);
+    const Polyline driven = field::slice(axle, s0, std::min(s1, total));
+    path::Path route = path::along(driven, r_, path::Drive::forward, true);
+    p.driven.line = field::slice(axle, 0.0, std::min(s1, total));
     if (route.segments().empty()) route = path::Path(p.driven.start);
     // As the path runs: its first segment's heading where the line's pose lies on a bend.
     p.driven.start = route.start();
@@ -475,7 +467,7 @@ void RegionPlanner::reverse_line(const Polyline& cut, double width, Part part, i
     r.path = std::move(p);
   }
   const path::Pose lifted = run.driven.end;
-  add(std::move(r), std::nullopt, Driven{lifted, lifted});
+  add(std::move(r), std::nullopt, Driven{lifted, lifted, std::move(run.driven.line)});
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -524,10 +516,11 @@ void RegionPlanner::band_strips(std::size_t k, double corner_m, int section) {
   work_strips(middle, corner_m, section);
 }
 
-Polyline RegionPlanner::kept_from_bund(Polyline cut, const Strip& strip, bool along_side) {
+Polyline RegionPlanner::kept_from_bund(Polyline cut, const Strip& strip, bool along_side, bool record) {
   // The bund is on the right of a run along the side, on its left of one run back.
   const double c = strip_centre(strip.slot, headland_m());
-  const double need = driven_lap_m(c, field::length_m(cut) * strip.width / b_, along_side);
+  const double need = record ? driven_lap_m(c, field::length_m(cut) * strip.width / b_, along_side)
+                             : placing() ? std::max(c, room_m(along_side)) : c;
   if (need > c + 1e-9)
     if (Polyline moved = field::offset(cut, (need - c) * (along_side ? 1.0 : -1.0), 0.0, 0.0); moved.size() >= 2) cut = std::move(moved);
   return cut;
@@ -575,31 +568,49 @@ void RegionPlanner::work_strips(const std::vector<Strip>& strips_in, double, int
 
 void RegionPlanner::band_reverse_runs(std::size_t k, double corner_m, Part part, int section) {
   const std::vector<Strip> lines = band_lines(k);
-  // First every strip's runs at the end of the band the machine is nearer (at its start facing
-  // along it, at its end facing back), then at the other; with corner_m = 0 both halves from the
-  // middle, the far half first.
-  bool start_first = true;
-  if (corner_m > 0 && has_pos_ && !lines.empty())
-    start_first = (lines.front().cut.front() - pos_.p).norm() <= (lines.front().cut.back() - pos_.p).norm();
   // Halves split level with the middle of the band's first strip, so that the machine lifts beside
   // where it lifted on the strip before (a sideways shift, as on a rectangle), within each strip.
   const Vector2d split = lines.empty() ? Vector2d::Zero() : field::point_at(lines.front().cut, field::length_m(lines.front().cut) / 2).point;
+  // A strip's run at one end (`first_end`: its start): its cut, empty where the strip leaves none.
+  auto run_of = [&](const Strip& s, bool first_end, bool record) {
+    const double len = field::length_m(s.cut);
+    // A strip too short for a middle (band_strips leaves it) is plowed back in two halves.
+    const bool halves = corner_m <= 0 || len <= 2 * corner_m + shortest_m();
+    const double mid = std::clamp(field::nearest_s(s.cut, split), std::min(len / 2, shortest_m()), std::max(len / 2, len - shortest_m()));
+    // Back plowing: the first place faces back and plows the far half, as on the rectangle.
+    const bool facing_along = halves ? !first_end : first_end;
+    const double from = halves ? mid : first_end ? corner_m : len - corner_m;
+    const double run = halves ? (facing_along ? mid : len - mid) : corner_m;
+    // The run plows towards `from` (where it is lifted), along the strip from its end.
+    Polyline cut = facing_along ? field::slice(s.cut, from - run, from) : field::slice(s.cut, from, from + run);
+    if (!facing_along) std::reverse(cut.begin(), cut.end());
+    if (field::length_m(cut) <= 1e-6) return Polyline{};
+    return kept_from_bund(std::move(cut), s, facing_along, record);
+  };
+  // First every strip's runs at one end of the band (at its start facing along it, at its end
+  // facing back), then at the other; with corner_m = 0 both halves from the middle, the far half
+  // first. The first end is the nearer whose first run a transfer reaches inside the field (a
+  // machine that plowed the band's last strip beside the bund towards an end cannot turn about
+  // there, where its ends swing over the bund); where neither is, the nearer.
+  bool start_first = true;
+  if (corner_m > 0 && has_pos_ && !lines.empty()) {
+    const Polyline& c = lines.front().cut;
+    start_first = (c.front() - pos_.p).norm() <= (c.back() - pos_.p).norm();
+    if (placing())
+      for (const bool first_end : {start_first, !start_first}) {
+        const Polyline cut = run_of(lines.front(), first_end, false);
+        if (cut.size() < 2) continue;
+        bool reached = false;
+        (void)inside_path(at_, work_line(cut, lines.front().width, part, section, 0, false, false, false).driven.end, &reached);
+        if (reached) {
+          start_first = first_end;
+          break;
+        }
+      }
+  }
   for (const bool at_start : {start_first, !start_first})
-    for (const auto& s : lines) {
-      const bool first_end = at_start;
-      const double len = field::length_m(s.cut);
-      // A strip too short for a middle (band_strips leaves it) is plowed back in two halves.
-      const bool halves = corner_m <= 0 || len <= 2 * corner_m + shortest_m();
-      const double mid = std::clamp(nearest_s(s.cut, split), std::min(len / 2, shortest_m()), std::max(len / 2, len - shortest_m()));
-      // Back plowing: the first place faces back and plows the far half, as on the rectangle.
-      const bool facing_along = halves ? !first_end : first_end;
-      const double from = halves ? mid : first_end ? corner_m : len - corner_m;
-      const double run = halves ? (facing_along ? mid : len - mid) : corner_m;
-      // The run plows towards `from` (where it is lifted), along the strip from its end.
-      Polyline cut = facing_along ? field::slice(s.cut, from - run, from) : field::slice(s.cut, from, from + run);
-      if (!facing_along) std::reverse(cut.begin(), cut.end());
-      if (field::length_m(cut) > 1e-6) reverse_line(kept_from_bund(std::move(cut), s, facing_along), s.width, part, section);
-    }
+    for (const auto& s : lines)
+      if (const Polyline cut = run_of(s, at_start, true); !cut.empty()) reverse_line(cut, s.width, part, section);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -648,6 +659,10 @@ void RegionPlanner::ring_with_arcs(double r1, const std::function<double(double 
   }
 }
 
+/// The factors a lap's arc at a corner is widened by, in turn, where it would take the machine over
+/// a bund.
+constexpr std::array kArcWidening{1.0, 1.25, 1.5, 2.0, 3.0};
+
 void RegionPlanner::laps(const std::function<double(double d)>& corner_reverse_m, std::optional<double> arc_m) {
   const double l = headland_m();
   const int laps = strips(l);
@@ -669,9 +684,11 @@ void RegionPlanner::laps(const std::function<double(double d)>& corner_reverse_m
     std::vector<double> turn_behind, bend_behind;  // the corner's turn, and the radius its bend is rounded to
     std::vector<Vector2d> apex_behind;
     std::vector<char> arc_ok;  // whether the corner behind may be turned on a working arc
+    std::vector<int> widened;  // how many times its arc was widened to keep the machine in
     for (std::size_t i = 0; i < sides.size(); ++i) {
       sid.push_back(i);
       arc_ok.push_back(1);
+      widened.push_back(0);
       const field::Corner* c = corners.empty() ? nullptr : &corners[i % corners.size()];
       turn_behind.push_back(c ? c->turn_rad : 0.0);
       bend_behind.push_back(c && std::abs(c->turn_rad) > 1e-9 ? c->length_m / std::abs(c->turn_rad) : 0.0);
@@ -688,10 +705,19 @@ void RegionPlanner::laps(const std::function<double(double d)>& corner_reverse_m
     std::vector<Run> runs;
     std::size_t n = 0;
     const auto turn_after = [&](std::size_t m) { return corners.empty() ? 0.0 : turn_behind[(m + 1) % n]; };
-    const auto arced = [&](std::size_t m) { return arc_m && turn_after(m) > 0 && arc_ok[(m + 1) % n]; };
     // The arc at the corner after position m: of r1, or of the lap's own rounding where the
     // boundary's bend is rounded wider (a lap d in from a bend of radius R follows R − d).
-    const auto arc_after = [&](std::size_t m) { return std::max(arc_m.value_or(0.0), bend_behind[(m + 1) % n] - d); };
+    const auto arc_after = [&](std::size_t m) {
+      return std::max(arc_m.value_or(0.0), bend_behind[(m + 1) % n] - d) * kArcWidening[widened[(m + 1) % n]];
+    };
+    // A corner whose bend the lap can follow (its reference point's arc no tighter than the
+    // tractor turns) is driven round on a working arc by every method, as a driver follows a round
+    // bend: there is no corner there to make a manoeuvre in, and one would take the machine over
+    // the bend's bund.
+    const auto followed = [&](std::size_t m) { return bend_behind[(m + 1) % n] - d - reach_.cut_offset_m >= r_ - 1e-9; };
+    const auto arced = [&](std::size_t m) { return turn_after(m) > 0 && arc_ok[(m + 1) % n] && (arc_m || followed(m)); };
+    // Whether the method's arcs were refused there (its own corners are arcs), not a bend's.
+    const auto refuse = [&](std::size_t c) { arc_ok[c] = 0, arcs_refused_ += arc_m ? 1 : 0; };
     for (;;) {
       n = sid.size();
       runs.assign(n, Run{});
@@ -719,7 +745,7 @@ void RegionPlanner::laps(const std::function<double(double d)>& corner_reverse_m
             // corner manoeuvre instead (the run is laid again without them).
             for (const std::size_t c : {m, after})
               if (arc_ok[c] && turn_behind[c] > 0) {
-                arc_ok[c] = 0, ++arcs_refused_, arcs_dropped = true;
+                refuse(c), arcs_dropped = true;
                 if (k == 1) cornered_first_lap_.insert(sid[c]);
               }
             if (!arcs_dropped) vanished = m;
@@ -728,10 +754,11 @@ void RegionPlanner::laps(const std::function<double(double d)>& corner_reverse_m
         }
         runs[m].cut = field::slice(line, from, to);
       }
-      // An arc that would take the machine over a bund (at a bend rounded too tight for it) is not
-      // driven: this lap turns that corner with the corner manoeuvre, its runs laid again.
+      // An arc that would take the machine over a bund (at a bend rounded too tight for it) is
+      // widened, or else not driven: this lap turns that corner with the corner manoeuvre, its
+      // runs laid again.
       if (arcs_dropped) continue;
-      if (!vanished && arc_m) {
+      if (!vanished) {
         bool refused = false;
         for (std::size_t m = 0; m < n; ++m) {
           if (!arced(m)) continue;
@@ -741,8 +768,16 @@ void RegionPlanner::laps(const std::function<double(double d)>& corner_reverse_m
           path::Path p(axle_at(c.back(), h));
           p.arc(arc_after(m) - reach_.cut_offset_m, turn_after(m), path::Drive::forward, true);
           if (placing() && !fits(p)) {
-            arc_ok[(m + 1) % n] = 0, refused = true, ++arcs_refused_;
-            if (k == 1) cornered_first_lap_.insert(sid[(m + 1) % n]);
+            // Wider, it swings the machine's ends out less and lies further from the bund at the
+            // bend's middle (what it leaves there is measured); the widest refused, the manoeuvre.
+            const std::size_t c = (m + 1) % n;
+            refused = true;
+            if (widened[c] + 1 < static_cast<int>(kArcWidening.size())) {
+              ++widened[c];
+            } else {
+              refuse(c);
+              if (k == 1) cornered_first_lap_.insert(sid[c]);
+            }
           }
         }
         if (refused) continue;
@@ -761,6 +796,7 @@ void RegionPlanner::laps(const std::function<double(double d)>& corner_reverse_m
       apex_behind[after] = (apex_behind[m] + apex_behind[after]) / 2;
       sid.erase(sid.begin() + static_cast<std::ptrdiff_t>(m));
       arc_ok.erase(arc_ok.begin() + static_cast<std::ptrdiff_t>(m));
+      widened.erase(widened.begin() + static_cast<std::ptrdiff_t>(m));
       bend_behind.erase(bend_behind.begin() + static_cast<std::ptrdiff_t>(m));
       turn_behind.erase(turn_behind.begin() + static_cast<std::ptrdiff_t>(m));
       apex_behind.erase(apex_behind.begin() + static_cast<std::ptrdiff_t>(m));
@@ -817,6 +853,7 @@ void RegionPlanner::laps(const std::function<double(double d)>& corner_reverse_m
       const double h_end = end_pose.heading_rad;
       add(std::move(run.op), h_end, run.driven);
       after_arc = arced(i);
+      if (after_arc && !arc_m) ++bends_followed_;
       if (after_arc) {
         // On to the next side's run, the cut on the arc of r1 about a centre r1 to the left.
         const double theta = turn_after(i);
@@ -843,6 +880,11 @@ void RegionPlanner::finish() {
         "over the bund where the boundary's bend is rounded tighter than the arc, or leave a short side no run between "
         "two arcs (priced as corner manoeuvres)",
         arcs_refused_, arcs_refused_ == 1 ? " is" : "s are"));
+  if (bends_followed_)
+    plan_.driven.push_back(fmt::format(
+        "{} corner{} of the laps rounded wider than the tractor turns {} followed on a working arc instead of being turned "
+        "with the corner manoeuvre (priced as driven)",
+        bends_followed_, bends_followed_ == 1 ? "" : "s", bends_followed_ == 1 ? "is" : "are"));
   if (!in_.coverage) return;
   // What the strips worked cover, measured against the boundary as given: unplowed is the field
   // less it, plowed twice the worked area less it, so that worked − plowed twice + unplowed is the
@@ -880,21 +922,23 @@ void RegionPlanner::finish() {
   plan_.coverage_gap_m2 = settle(plan_.unplowed, unplowed_m2, [&] {
     const Region left = given.minus(covered);
     std::size_t pieces = 0;
-    double largest = 0.0;
+    double largest = 0.0, all = 0.0;
     Vector2d where{0, 0};
     for (const auto& [ring, holes, a] : left.polygons()) {
       if (a < 1e-4) continue;  // slivers of rounding where strips abut
-      ++pieces;
+      ++pieces, all += a;
       if (a > largest) {
         largest = a, where = Vector2d::Zero();
         for (const auto& v : ring) where += v / static_cast<double>(ring.size());
       }
     }
-    return fmt::format("{} piece{} of the field no strip covers, the largest {:.2f} m² about ({:.1f}, {:.1f}) in the field "
-                       "frame: where passes end on lines at an angle to them, at corners, between the boundary as given "
-                       "and as simplified ({} vertices, {:.2f} m² left out), and where a band's strips stop short of its "
-                       "ends (measured on the strips as worked)",
-                       pieces, pieces == 1 ? "" : "s", largest, where.x(), where.y(), areas_.vertices_removed,
+    // The pieces are all the field no strip covers: the strips the placing notes name are among them.
+    return fmt::format("{} piece{} of the field no strip covers, {:.2f} m² in all (what any other note names "
+                       "included), the largest {:.2f} m² about ({:.1f}, {:.1f}) in the field frame: where passes end on "
+                       "lines at an angle to them, at corners, between the boundary as given and as simplified ({} "
+                       "vertices, {:.2f} m² left out), and where a band's strips stop short of its ends (measured on "
+                       "the strips as worked)",
+                       pieces, pieces == 1 ? "" : "s", all, largest, where.x(), where.y(), areas_.vertices_removed,
                        areas_.area_removed_m2);
   });
   settle(plan_.plowed_twice, twice_m2, [&] {

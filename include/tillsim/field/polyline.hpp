@@ -33,6 +33,9 @@ struct Tangent {
 /// Empty when from_m > to_m; one point when they are equal.
 [[nodiscard]] Polyline slice(const Polyline& line, double from_m, double to_m);
 
+/// The arc length along the polyline of its point nearest q (the first, where several are).
+[[nodiscard]] double nearest_s(const Polyline& line, const Eigen::Vector2d& q);
+
 /// The least-squares line of the stretch of the polyline between arc lengths from_m and to_m
 /// (clipped to it): the line through the stretch's centroid along its principal axis, the stretch
 /// taken as a curve (each piece weighted by its length, so that uneven vertex spacing does not

@@ -132,7 +132,8 @@ struct Breakdown {
 /// A path along the points of a line as a vehicle of turning radius `radius_m` follows it: the
 /// straights between them, each bend rounded by an arc of that radius tangent to both (the arc
 /// cuts the corner by radius·(1/cos(θ/2) − 1) for a bend of θ); where two bends lie too close
-/// for their arcs, they are taken as one at the meeting point of the straights before and after.
+/// for their arcs, they are taken as one: at the meeting point of the straights before and after
+/// where they bend the same way, at the middle between them where they bend opposite ways (a jog).
 /// Driven `drive` from the first point to the last (heading along the first segment, or against
 /// it in reverse), working or not. Empty for fewer than two distinct points.
 [[nodiscard]] Path along(const std::vector<Eigen::Vector2d>& points, double radius_m, Drive drive = Drive::forward,

@@ -306,5 +306,27 @@ TEST(SidewaysShift, EndsBesideTheStartWithTheSameHeading) {
   EXPECT_FALSE(sideways_shift({{0, 0}, 0}, {{0, 0.7}, 1}, 2.65));  // another heading
 }
 
+TEST(Along, AJogTooShortForItsArcsIsOneBendAtItsMiddleAndTheRunEndsAtItsLastPoint) {
+  // A strip along a traced side (a run of the back method on a generated parcel): two bends of
+  // +0.108 and −0.139 rad 0.54 m apart, whose arcs of 4.5 m need 0.56 m. The straights before and
+  // after them meet 2.4 m beyond the line's end: taken as one bend there, the path doubled back
+  // and ended 9 m off the line. As one bend at the jog's middle it ends where the line does.
+  const std::vector<Eigen::Vector2d> line{{74.5484, 2.3581}, {50.0847, 2.3483}, {39.9071, 2.3056},
+                                          {39.3687, 2.2451}, {38.8006, 2.2606}, {37.9009, 2.2853}};
+  const Path p = along(line, 4.5);
+  // The arcs cut the bends by at most r·(1/cos(θ/2) − 1), a few millimetres here.
+  EXPECT_LT((p.end().p - line.back()).norm(), 0.05);
+  EXPECT_LT(std::abs(angle_diff(p.end().heading_rad, std::atan2(0.0247, -0.8997))), 0.02);
+  EXPECT_LT(p.length_m(), 36.7);  // the line is 36.65 m
+  // A jog of parallel straights (a sideways step of 5 cm over 0.2 m): one bend, no loop.
+  const Path q = along({{0, 0}, {10, 0}, {10.2, 0.05}, {20, 0.05}}, 4.5);
+  EXPECT_LT((q.end().p - Eigen::Vector2d(20, 0.05)).norm(), 0.05);
+  EXPECT_LT(q.length_m(), 20.1);
+  // Bends the same way about, too close for their arcs, stay one bend at the straights' meeting point.
+  const Path c = along({{0, 0}, {10, 0}, {10.3, 0.3}, {10.3, 10}}, 4.5);
+  EXPECT_LT((c.end().p - Eigen::Vector2d(10.3, 10)).norm(), 1e-6);
+  EXPECT_NEAR(c.length_m(), 10.3 - 4.5 + 10 - 4.5 + 4.5 * std::numbers::pi / 2, 1e-6);
+}
+
 }  // namespace
 }  // namespace tillsim::path
