@@ -216,7 +216,7 @@ std::optional<Path> sideways_shift(const Pose& from, const Pose& to, double r) {
   return p;
 }
 
-std::optional<Path> shift(const Pose& from, const Pose& to, double r) {
+std::optional<Path> shift(const Pose& from, const Pose& to, double r, Drive drive) {
   // Headings that differ a little (at most 0.15 rad: the rounding of the lines they lie on, the
   // noise of a traced side the two lines follow, a bend between them) are taken up by the second
   // arc, which turns that much more; its angles are solved for the lateral offset exactly.
@@ -227,9 +227,11 @@ std::optional<Path> shift(const Pose& from, const Pose& to, double r) {
   const double side = d.dot(v);
   if (std::abs(side) < 1e-9 || std::abs(side) > 4 * r - 1e-9) return std::nullopt;
   const double s = side > 0 ? 1.0 : -1.0;
+  // Backing, the heading turns away from the side moved to first; driving forward, towards it.
+  const double first = drive == Drive::reverse ? -s : s;
   auto arcs = [&](double theta) {
     Path p(from);
-    p.arc(r, -s * theta, Drive::reverse).arc(r, s * theta + dh, Drive::reverse);
+    p.arc(r, first * theta, drive).arc(r, -first * theta + dh, drive);
     return p;
   };
   auto lateral = [&](double theta) {  // where the arcs end, across `to`'s line (0 on it)

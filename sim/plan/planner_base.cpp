@@ -327,9 +327,13 @@ path::Path PlannerBase::inside_path(const path::Pose& from, const path::Pose& to
   // The first of these that keeps the machine in the field: a quarter turn, a lane change
   // (whose arcs turn θ, swinging the machine's ends sideways by ends·sin θ: within half the lane
   // when sin θ ≤ s / (2·ends)); else the shortest forward path.
-  const bool dbg = std::getenv("DBG_T") && (from.p - Vector2d(std::atof(std::getenv("DBG_T")), std::atof(std::getenv("DBG_T2")))).norm() < 0.05;
-  if (dbg) fmt::print(stderr, "FROM ({:.3f},{:.3f},{:.3f}) TO ({:.3f},{:.3f},{:.3f})\n", from.p.x(), from.p.y(), from.heading_rad, to.p.x(), to.p.y(), to.heading_rad);
-  auto inside = [&](const path::Path& p) { if (dbg) { const Over o = over(p); fmt::print(stderr, "  cand len {:.2f} over {:.3f} {:.3f} end ({:.2f},{:.2f})\n", p.length_m(), o.x_m, o.y_m, p.end().p.x(), p.end().p.y()); } return PlannerBase::fits(p); };
+  // Each way tried that leaves is kept, to drive the one that leaves least where none stays in.
+  std::vector<path::Path> leaving;
+  auto inside = [&](const path::Path& p) {
+    if (PlannerBase::fits(p)) return true;
+    leaving.push_back(p);
+    return false;
+  };
   if (auto p = path::quarter_turn(from, to, r_); p && inside(*p)) return *std::move(p);
   const double side = std::abs((to.p - from.p).dot(Vector2d(-std::sin(from.heading_rad), std::cos(from.heading_rad))));
   if (auto p = path::lane_change(from, to, r_, std::asin(std::min(1.0, side / (2 * std::max(ends_m_, 1e-9)))));
@@ -349,11 +353,16 @@ path::Path PlannerBase::inside_path(const path::Pose& from, const path::Pose& to
   if (auto p = backed_along_run(from, to); p && inside(*p)) return *std::move(p);
   auto shortest = path::transfer(from, to, r_);
   if (inside(shortest)) return shortest;
+  leaving.pop_back();  // weighed first, below
   if (join_driven_) {
     // On a field of another shape, runs side by side need not start level: shifted across by two
-    // reverse arcs, then straight along to the next; or, facing the other way, turned about by the
+    // arcs, then straight along to the next; or, facing the other way, turned about by the
     // first of the turns (with the straight the offset needs) that keeps the machine in.
-    if (auto p = path::shift(from, to, r_); p && inside(*p)) return *std::move(p);
+    // (Backing, the front swings over a bund beside; forward, the rear, by less; on arcs twice as
+    // wide, by less again: each in turn.)
+    for (const double radius_m : {r_, 2 * r_})
+      for (const auto drive : {path::Drive::reverse, path::Drive::forward})
+        if (auto p = path::shift(from, to, radius_m, drive); p && inside(*p)) return *std::move(p);
     if (std::abs(path::angle_diff(to.heading_rad, from.heading_rad)) > kPi - 1e-4) {
       const Vector2d left(-std::sin(from.heading_rad), std::cos(from.heading_rad));
       const double side = (to.p - from.p).dot(left) < 0 ? -1.0 : 1.0;
@@ -361,9 +370,14 @@ path::Path PlannerBase::inside_path(const path::Pose& from, const path::Pose& to
         if (auto p = turn::offset_turn_path(type, r_, from, to, side); p && inside(*p)) return *std::move(p);
     }
   }
-  // Round the field's inner corners; where no way keeps the machine in, the one that leaves least.
+  // Round the field's inner corners; where no way keeps the machine in, the one that leaves least
+  // (the shortest where several leave as little).
   path::Path least = shortest;
   double least_m = [&] { const Over o = over(shortest); return std::max(o.x_m, o.y_m); }();
+  for (path::Path& p : leaving) {
+    const Over o = over(p, least_m);
+    if (const double by = std::max(o.x_m, o.y_m); by < least_m) least_m = by, least = std::move(p);
+  }
   for (const InsideRouter& router : routers_)
     if (auto p = routed_transfer(router, from, to)) {
       const Over o = over(*p, least_m);

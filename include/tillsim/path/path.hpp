@@ -107,11 +107,12 @@ struct Breakdown {
 [[nodiscard]] std::optional<Path> sideways_shift(const Pose& from, const Pose& to, double radius_m);
 
 /// The same shift to a pose with the same heading that lies beside `from` and anywhere along it:
-/// the two reverse arcs, then straight along the heading (forward or back) to `to`. Headings that
+/// the two arcs (reverse, or forward where `drive` says), then straight along the heading (forward
+/// or back) to `to`. Headings that
 /// differ by at most 0.15 rad (lines of a traced boundary, its noise, a bend between them) are
 /// taken as the same, the second arc turning the difference more. Empty unless `to` lies within 4r beside (and not on the line of)
 /// `from`.
-[[nodiscard]] std::optional<Path> shift(const Pose& from, const Pose& to, double radius_m);
+[[nodiscard]] std::optional<Path> shift(const Pose& from, const Pose& to, double radius_m, Drive drive = Drive::reverse);
 
 /// A 90° change of heading as a driver makes it beside a bund: on (or back) along the heading to
 /// where a quarter arc of r lands on `to`'s line, the arc, then along that line (reversing where

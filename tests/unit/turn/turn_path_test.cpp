@@ -328,5 +328,26 @@ TEST(Along, AJogTooShortForItsArcsIsOneBendAtItsMiddleAndTheRunEndsAtItsLastPoin
   EXPECT_NEAR(c.length_m(), 10.3 - 4.5 + 10 - 4.5 + 4.5 * std::numbers::pi / 2, 1e-6);
 }
 
+TEST(Shift, DrivenForwardTheArcsTurnTowardsTheSideAndTheStraightBacksOntoTo) {
+  // Hand calculation: 3 m to the left on arcs of 4.5 m, 2r(1 − cos θ) = 3 gives cos θ = 2/3, the
+  // arcs 2rθ = 7.570 m long and 2r·sin θ = 6.708 m ahead; `to` lies 2 m behind, so 8.708 m back.
+  const Pose from{{0, 0}, 0.0}, to{{-2, 3}, 0.0};
+  const auto p = shift(from, to, 4.5, Drive::forward);
+  ASSERT_TRUE(p);
+  EXPECT_LT((p->end().p - to.p).norm(), 1e-6);
+  EXPECT_LT(std::abs(angle_diff(p->end().heading_rad, 0.0)), 1e-9);
+  const double theta = std::acos(2.0 / 3.0);
+  EXPECT_NEAR(p->length_m(), 2 * 4.5 * theta + 2 * 4.5 * std::sin(theta) + 2, 1e-6);
+  ASSERT_EQ(p->segments().size(), 3u);
+  EXPECT_EQ(p->segments()[0].drive, Drive::forward);
+  EXPECT_GT(p->segments()[0].curvature_1_m, 0.0);  // towards the left, where `to` lies
+  EXPECT_EQ(p->segments()[2].drive, Drive::reverse);
+  // Backed (the default), the first arc turns away from the side.
+  const auto q = shift(from, to, 4.5);
+  ASSERT_TRUE(q);
+  EXPECT_LT((q->end().p - to.p).norm(), 1e-6);
+  EXPECT_LT(q->segments()[0].curvature_1_m, 0.0);
+}
+
 }  // namespace
 }  // namespace tillsim::path
