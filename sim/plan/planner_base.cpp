@@ -500,7 +500,7 @@ void PlannerBase::add(Operation&& op, std::optional<double> end_heading, std::op
   }
   pos_ = {op.end, end_heading.value_or(op.heading_rad)};
   at_ = d.end;
-  line_ = driven ? std::move(driven->line) : field::Polyline{};
+  line_.clear();
   has_pos_ = true;
   // check_geometry's estimate keeps plans far below this; the cap is what bounds memory regardless.
   if (plan_.ops.size() + 1 >= kMaxOperations)

@@ -129,9 +129,6 @@ class PlannerBase : public Planner {
   /// Where the reference point starts and ends an operation as driven.
   struct Driven {
     path::Pose start, end;
-    /// A run's: the line its reference point followed to `end` (working), on straight behind where
-    /// it was lowered, which the machine may back along to leave it; empty for other operations.
-    field::Polyline line;
   };
 
   /// Appends an operation; when `joined` (the discrete planner), a transfer (the shortest forward
@@ -149,6 +146,10 @@ class PlannerBase : public Planner {
   struct Pass {
     route::Operation op;
     Driven driven;
+    /// A run along a line's: the line its reference point followed to `driven.end` (working), on
+    /// straight behind where it was lowered, which the machine may back along to leave it (after
+    /// the run is added: `line_`).
+    field::Polyline line;
   };
   Pass work(Eigen::Vector2d from, Eigen::Vector2d to, double width, route::Part part, int section, int lap,
             double weight = 1.0, bool placed = true);
@@ -235,7 +236,7 @@ class PlannerBase : public Planner {
   double body_m_ = 0.0;                     ///< the furthest vertex from the reference point
   path::Pose pos_;      ///< where the tractor is, nominally
   path::Pose at_;       ///< where it is as driven
-  field::Polyline line_;  ///< the line the last operation, a run, followed to at_ (Driven::line)
+  field::Polyline line_;  ///< the line the last operation, a run, followed to at_ (Pass::line); add() empties it
   bool has_pos_ = false;
   std::shared_ptr<const PolygonBunds> poly_;  ///< a polygon's bunds; null: the rectangle's
   std::vector<InsideRouter> routers_;

@@ -442,7 +442,7 @@ PlannerBase::Pass RegionPlanner::work_line(const Polyline& cut, double width, Pa
   {
     const Polyline driven = field::slice(axle, s0, std::min(s1, total));
     path::Path route = path::along(driven, r_, path::Drive::forward, true);
-    p.driven.line = field::slice(axle, 0.0, std::min(s1, total));
+    p.line = field::slice(axle, 0.0, std::min(s1, total));
     if (route.segments().empty()) route = path::Path(p.driven.start);
     // As the path runs: its first segment's heading where the line's pose lies on a bend.
     p.driven.start = route.start();
@@ -467,7 +467,8 @@ void RegionPlanner::reverse_line(const Polyline& cut, double width, Part part, i
     r.path = std::move(p);
   }
   const path::Pose lifted = run.driven.end;
-  add(std::move(r), std::nullopt, Driven{lifted, lifted, std::move(run.driven.line)});
+  add(std::move(r), std::nullopt, Driven{lifted, lifted});
+  line_ = std::move(run.line);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -557,6 +558,7 @@ void RegionPlanner::work_strips(const std::vector<Strip>& strips_in, double, int
     const double heading = std::atan2(std::sin(pass.driven.end.heading_rad), std::cos(pass.driven.end.heading_rad));
     const Vector2d end = pass.op.end;
     add(std::move(pass.op), heading, pass.driven);
+    line_ = std::move(pass.line);
     if (i + 1 == ordered.size()) break;
     next = pass_of(i + 1);
     // On along the same strip to its next piece: a transfer (add makes it); else a turn.
@@ -852,6 +854,7 @@ void RegionPlanner::laps(const std::function<double(double d)>& corner_reverse_m
       const Vector2d cut_end = run.op.end;
       const double h_end = end_pose.heading_rad;
       add(std::move(run.op), h_end, run.driven);
+      line_ = std::move(run.line);
       after_arc = arced(i);
       if (after_arc && !arc_m) ++bends_followed_;
       if (after_arc) {

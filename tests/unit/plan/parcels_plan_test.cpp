@@ -9,8 +9,11 @@
 // the count: the goal is none). Label long: outside the sanitizer pass, which runs the region
 // planner's own test of the same rules.
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <iostream>
+#include <map>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -32,7 +35,7 @@ using route::OpKind;
 
 const char* const kMethods[] = {"semi_continuous", "mixed", "continuous", "back"};
 
-std::string scenario_of(const parcels::Parcel& p, bool big, const char* method) {
+std::string scenario_of(const parcels::Parcel& p, bool big, const char* method, double headland_m = 0) {
   std::string b = "[";
   for (std::size_t i = 0; i < p.outer.size(); ++i) b += fmt::format("{}[{:.4f}, {:.4f}]", i ? ", " : "", p.outer[i].x(), p.outer[i].y());
   b += "]";
@@ -43,8 +46,8 @@ std::string scenario_of(const parcels::Parcel& p, bool big, const char* method) 
           : "tractor: {min_turn_radius_m: 2.65}\nimplement: {kind: moldboard_plow, width_m: 0.7, speed_m_s: 1.0}\n"
             "plan: {peripheral: " + std::string(method) + "}\n";
   // The clearance of the transfers is judged here; the run's own check is left off.
-  return fmt::format("schema_version: 1\nfield: {{headland_m: {}, boundary_m: {}}}\n{}clearance: {{mode: off}}\n", big ? 15 : 10, b,
-                     machine);
+  return fmt::format("schema_version: 1\nfield: {{headland_m: {}, boundary_m: {}}}\n{}clearance: {{mode: off}}\n",
+                     headland_m > 0 ? headland_m : big ? 15 : 10, b, machine);
 }
 
 TEST(Parcels, TwoHundredGeneratedParcelsArePlannedAsOneDriveAndEveryTransferThatLeavesIsSaid) {
@@ -139,6 +142,48 @@ TEST(Parcels, ARunWithoutPathsPlansTheSameOperationsAsOneWithThem) {
       }
     }
   }
+}
+
+// A survey, not a check (run by hand; docs/validation.md §14 keeps its table): every generated
+// parcel with every method and both machines, at the headlands of the test above or at those
+// TILLSIM_SURVEY_HEADLANDS gives ("BIG,PAPER", m). Prints, per machine and method, how many plans
+// have an operation that leaves the field by more than 1 cm (the clearance check), and the worst.
+TEST(Parcels, DISABLED_EveryMethodAndBothMachinesSurveyed) {
+  double big_m = 15, paper_m = 10;
+  if (const char* h = std::getenv("TILLSIM_SURVEY_HEADLANDS")) ASSERT_EQ(std::sscanf(h, "%lf,%lf", &big_m, &paper_m), 2) << h;
+  struct Count {
+    int plans = 0, leaving = 0;
+    double worst_m = 0;
+    std::string worst;
+  };
+  std::map<std::string, Count> counts;
+  for (std::uint64_t seed = 0; seed < 200; ++seed) {
+    const auto kind = parcels::kinds()[seed % parcels::kinds().size()];
+    parcels::Options o;
+    o.obstacles = false;
+    o.min_area_m2 = 8000;
+    const parcels::Parcel p = parcels::generate(seed, kind, o);
+    for (const bool big : {true, false}) {
+      std::string y = scenario_of(p, big, "best", big ? big_m : paper_m);
+      y.replace(y.find("clearance: {mode: off}"), 22, "clearance: {mode: report}");
+      const auto r = run::simulate(scenario::load_string(y, "parcel.yaml"));
+      for (const auto& m : r.methods) {
+        Count& c = counts[fmt::format("{} machine, {}", big ? "big" : "paper", m.plan.method_name())];
+        ++c.plans;
+        double worst = 0;
+        std::size_t at = 0;
+        for (std::size_t i = 0; i < m.plan.ops.size(); ++i)
+          if (const auto& k = m.clearance.by_op[i]; k && -k->min_clearance_m > worst) worst = -k->min_clearance_m, at = i;
+        if (worst <= 0.01) continue;
+        ++c.leaving;
+        if (worst > c.worst_m)
+          c.worst_m = worst, c.worst = fmt::format("{} seed {} #{} {}", parcels::name(kind), seed, at, route::label(m.plan.ops[at]));
+      }
+    }
+  }
+  for (const auto& [what, c] : counts)
+    std::cout << fmt::format("{}: {} of {} plans leave by more than 1 cm; the worst by {:.2f} m ({})\n", what, c.leaving, c.plans,
+                             c.worst_m, c.worst);
 }
 
 }  // namespace
