@@ -13,8 +13,8 @@
 #include <string>
 
 #include "inside_route.hpp"
-#include "tillsim/field/polyline.hpp"
 #include "polygon_bunds.hpp"
+#include "tillsim/field/polyline.hpp"
 #include "tillsim/plan/method.hpp"
 #include "tillsim/plan/planner.hpp"
 #include "tillsim/path/path.hpp"
@@ -255,10 +255,10 @@ class PlannerBase : public Planner {
   [[nodiscard]] Over over(const path::Path& p, double stop_above_m = std::numeric_limits<double>::infinity()) const;
   /// Whether the machine driven along `p` keeps the margin (over(p).fits(), found sooner where not).
   [[nodiscard]] bool fits(const path::Path& p) const { return over(p, kFitsWithin_m).fits(); }
-  /// The path driven_transfer drives, and whether it keeps the machine in (`fits`), uncounted.
   /// Backing along the run just driven (line_) from its end to where `to` lies on its line, then
   /// onto `to`: empty where `from` is not that run's end or `to` is not on its line.
   [[nodiscard]] std::optional<path::Path> backed_along_run(const path::Pose& from, const path::Pose& to) const;
+  /// The path driven_transfer drives, and whether it keeps the machine in (`fits`), uncounted.
   [[nodiscard]] path::Path inside_path(const path::Pose& from, const path::Pose& to, bool* fits) const;
   [[nodiscard]] double margin_m() const { return margin_m_; }
 

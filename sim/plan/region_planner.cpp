@@ -440,8 +440,7 @@ PlannerBase::Pass RegionPlanner::work_line(const Polyline& cut, double width, Pa
   s1 = std::max(s1, s0);
   p.driven = {pose_at(s0), pose_at(s1)};
   {
-    const Polyline driven = field::slice(axle, s0, std::min(s1, total));
-    path::Path route = path::along(driven, r_, path::Drive::forward, true);
+    path::Path route = path::along(field::slice(axle, s0, std::min(s1, total)), r_, path::Drive::forward, true);
     p.line = field::slice(axle, 0.0, std::min(s1, total));
     if (route.segments().empty()) route = path::Path(p.driven.start);
     // As the path runs: its first segment's heading where the line's pose lies on a bend.
@@ -886,7 +885,7 @@ void RegionPlanner::finish() {
   if (bends_followed_)
     plan_.driven.push_back(fmt::format(
         "{} corner{} of the laps rounded wider than the tractor turns {} followed on a working arc instead of being turned "
-        "with the corner manoeuvre (priced as driven)",
+        "with the corner manoeuvre (priced as the continuous method's arcs, by time_model.arc_speed_m_s)",
         bends_followed_, bends_followed_ == 1 ? "" : "s", bends_followed_ == 1 ? "is" : "are"));
   if (!in_.coverage) return;
   // What the strips worked cover, measured against the boundary as given: unplowed is the field

@@ -318,8 +318,10 @@ const std::vector<ReadOnlyWhere>& read_only_where() {
       by_method<kMixed>({"plan.mixed_headland_strips"}),
       // A ring's corners: the semi-continuous method's, and the continuous method's on a polygon.
       by_method<kSemiContinuous, kContinuous>({"plan.corner_distance"}),
-      // The arcs and the closed form of the continuous method.
-      by_method<kContinuous>({"plan.arc_radius_m", "time_model.arc_speed_m_s"}),
+      // The arcs and the closed form of the continuous method; on a polygon the semi-continuous
+      // laps' round bends are arcs too, priced at the same speed.
+      by_method<kContinuous>({"plan.arc_radius_m"}),
+      by_method<kContinuous, kSemiContinuous>({"time_model.arc_speed_m_s"}),
       {{"clearance.step_m"}, "clearance.mode",
        [](const Scenario& s) { return s.clearance.mode != check::ClearanceMode::off; },
        [](const Scenario&) { return std::string("when the clearance is checked"); },

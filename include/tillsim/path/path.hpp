@@ -108,10 +108,9 @@ struct Breakdown {
 
 /// The same shift to a pose with the same heading that lies beside `from` and anywhere along it:
 /// the two arcs (reverse, or forward where `drive` says), then straight along the heading (forward
-/// or back) to `to`. Headings that
-/// differ by at most 0.15 rad (lines of a traced boundary, its noise, a bend between them) are
-/// taken as the same, the second arc turning the difference more. Empty unless `to` lies within 4r beside (and not on the line of)
-/// `from`.
+/// or back) to `to`. Headings that differ by at most 0.15 rad (lines of a traced boundary, its
+/// noise, a bend between them) are taken as the same, the second arc turning the difference more.
+/// Empty unless `to` lies within 4r beside (and not on the line of) `from`.
 [[nodiscard]] std::optional<Path> shift(const Pose& from, const Pose& to, double radius_m, Drive drive = Drive::reverse);
 
 /// A 90° change of heading as a driver makes it beside a bund: on (or back) along the heading to

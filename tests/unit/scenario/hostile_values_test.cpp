@@ -183,8 +183,10 @@ TEST(UnreadKeys, KeysOfAGisFileAFleetAMethodOrTheClearanceCheckAreNamedWhereNoth
   EXPECT_EQ(warnings(method_keys),
             (Lines{"warning: plan.mixed_headland_strips is read only by the mixed method; this scenario's is semi_continuous "
                    "(plan.peripheral), so it changes nothing",
-                   "warning: plan.arc_radius_m, time_model.arc_speed_m_s are read only by the continuous method; this "
-                   "scenario's is semi_continuous (plan.peripheral), so they change nothing"}));
+                   "warning: plan.arc_radius_m is read only by the continuous method; this scenario's is semi_continuous "
+                   "(plan.peripheral), so it changes nothing",
+                   "warning: time_model.arc_speed_m_s is read only by the continuous method; this scenario's is "
+                   "semi_continuous (plan.peripheral), so it changes nothing"}));
   EXPECT_EQ(warnings(kField + "plan: {peripheral: best, mixed_headland_strips: 1, arc_radius_m: 4}\n"), Lines{});
   EXPECT_EQ(warnings(method_keys, {"plan.peripheral"}), Lines{});
   EXPECT_EQ(warnings(kField + "plan: {peripheral: mixed, corner_distance: physical}\n"),
