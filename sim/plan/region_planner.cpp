@@ -526,6 +526,10 @@ Polyline RegionPlanner::kept_from_bund(Polyline cut, const Strip& strip, bool al
   return cut;
 }
 
+/// How far from facing back a strip's next may start and still be joined by a turn (the noise of a
+/// traced side, a gentle bend between them), rad.
+constexpr double kTurnFacingBack_rad = 0.15;
+
 void RegionPlanner::work_strips(const std::vector<Strip>& strips_in, double, int section) {
   if (strips_in.empty()) return;
   // One land of all the band's strips in the inner pattern's order (as the rectangle's headland
@@ -560,8 +564,11 @@ void RegionPlanner::work_strips(const std::vector<Strip>& strips_in, double, int
     line_ = std::move(pass.line);
     if (i + 1 == ordered.size()) break;
     next = pass_of(i + 1);
-    // On along the same strip to its next piece: a transfer (add makes it); else a turn.
+    // On along the same strip to its next piece: a transfer (add makes it); else a turn, where the
+    // next strip starts facing back (a strip that ran round a bend may end facing along the next
+    // side, where no turn type joins the two: a transfer does).
     if (ordered[i + 1].first->slot == ordered[i].first->slot) continue;
+    if (std::abs(path::angle_diff(next->driven.start.heading_rad, pass.driven.end.heading_rad)) < std::numbers::pi - kTurnFacingBack_rad) continue;
     const double interval = std::abs(ordered[i + 1].first->slot - ordered[i].first->slot) * b_;
     add_turn(end, next->op.start, heading, interval, Part::headland_strip, section, 1.0, next->driven.start);
   }
