@@ -87,16 +87,15 @@ std::vector<Field> fields() {
           {"rounded rectangle", rounded_rectangle(100, 70, 12)}};
 }
 
-/// Every operation starts where the one before it ended, facing the same way (`headings`), as driven.
-void expect_continuous(const plan::Plan& p, const std::string& what, bool headings) {
+/// Every operation starts where the one before it ended, facing the same way, as driven.
+void expect_continuous(const plan::Plan& p, const std::string& what) {
   for (std::size_t i = 1; i < p.ops.size(); ++i) {
     const auto a = p.ops[i - 1].path.end(), b = p.ops[i].path.start();
     ASSERT_LT((a.p - b.p).norm(), 1e-6) << what << " #" << i << " " << route::label(p.ops[i - 1]) << " → " << route::label(p.ops[i]);
     // Facing the same way within 2°: a turn's types end facing exactly back, and the next strip of a
     // traced side leans by the trace's noise (a driver steers that as he lowers the implement).
-    if (headings)
-      ASSERT_LT(std::abs(std::remainder(a.heading_rad - b.heading_rad, 2 * std::numbers::pi)), 0.035)
-          << what << " heading at #" << i << " " << route::label(p.ops[i - 1]) << " → " << route::label(p.ops[i]);
+    ASSERT_LT(std::abs(std::remainder(a.heading_rad - b.heading_rad, 2 * std::numbers::pi)), 0.035)
+        << what << " heading at #" << i << " " << route::label(p.ops[i - 1]) << " → " << route::label(p.ops[i]);
   }
 }
 
@@ -111,19 +110,14 @@ TEST(RegionPlanner, EveryPlanIsOneDriveWithItsTransfersInsideAndItsAreaAccounted
       const auto s = scenario::load_string(yaml, f.name + ".yaml");
       const auto r = run::simulate(s);
       const field::Boundary boundary = field::boundary(s.field);
-      // Not yet true of a field whose corners are rounded over metres (bends the corner rule takes
-      // for corners): there the strips of the mixed method that run round a bend meet at headings
-      // that are not opposite (the turn between them ends at a kink), and a few transfers between
-      // the laps and the corner runs leave the field. What is judged there: one drive, the area.
-      const bool rounded = f.name == "rounded rectangle";
       for (const auto& m : r.methods) {
         const std::string what = fmt::format("{} {} {}", f.name, big ? "big" : "paper", m.plan.method_name());
-        expect_continuous(m.plan, what, !rounded);
+        expect_continuous(m.plan, what);
         EXPECT_NEAR(m.area.worked_m2 - m.area.plowed_twice_m2 + m.area.unplowed_m2, m.area.field_m2, 1e-3) << what;
         const auto fp = vehicle::make_footprint(s.tractor, s.implement);
         for (std::size_t i = 0; i < m.plan.ops.size(); ++i) {
           const auto& op = m.plan.ops[i];
-          if (op.kind != OpKind::transfer || rounded) continue;
+          if (op.kind != OpKind::transfer) continue;
           const auto c = checker->check(op.path, fp, boundary);
           EXPECT_GT(c.min_clearance_m, -0.01) << what << " transfer #" << i << " leaves by " << -c.min_clearance_m;
           // The oracle of the oracle: every vertex of the path inside.
