@@ -352,8 +352,7 @@ path::Path PlannerBase::inside_path(const path::Pose& from, const path::Pose& to
   if (about) return *std::move(about);
   if (auto p = backed_along_run(from, to); p && inside(*p)) return *std::move(p);
   auto shortest = path::transfer(from, to, r_);
-  if (inside(shortest)) return shortest;
-  leaving.pop_back();  // weighed first, below
+  if (PlannerBase::fits(shortest)) return shortest;  // where it leaves, weighed first below
   if (join_driven_) {
     // On a field of another shape, runs side by side need not start level: shifted across by two
     // arcs, then straight along to the next; or, facing the other way, turned about by the
